@@ -1,0 +1,9 @@
+//! The reasoner: action language BC compiled to incremental ASP, planning with clingo,
+//! temporal projection and cautious consequences, the home, and (later) the belief state
+//! and the executive loop.
+//!
+//! It knows no parser and no Zenoh: goals and facts arrive as ASP text, and the robot is
+//! reached through the types of [`robot`].
+
+pub mod home;
+pub mod robot;

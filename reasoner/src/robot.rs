@@ -1,0 +1,155 @@
+//! What the reasoner asks of the robot and hears back from it, in the reasoner's own
+//! terms: ground actions of the domain, their outcomes, and what the robot perceived.
+//!
+//! These types know nothing of the wire. The bridge translates its versioned JSON
+//! messages into them at the edge, so the executive never sees a serde type.
+
+use nalgebra::{Isometry2, Isometry3, Point3};
+use std::fmt;
+
+/// An id that ties an action's result to its request. Unique within one run of the
+/// executive; the bridge carries it on the wire.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct ActionId(pub u64);
+
+impl fmt::Display for ActionId {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "a{}", self.0)
+    }
+}
+
+/// A ground action of the domain, such as `moveto(diningtable1)`: the action constant's
+/// name and its arguments, each a symbol of the domain.
+#[derive(Debug, Clone, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct ActionCall {
+    pub name: String,
+    pub args: Vec<String>,
+}
+
+impl ActionCall {
+    pub fn new(name: impl Into<String>, args: impl IntoIterator<Item = impl Into<String>>) -> Self {
+        ActionCall {
+            name: name.into(),
+            args: args.into_iter().map(Into::into).collect(),
+        }
+    }
+}
+
+impl fmt::Display for ActionCall {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.name)?;
+        if !self.args.is_empty() {
+            write!(f, "({})", self.args.join(","))?;
+        }
+        Ok(())
+    }
+}
+
+/// The thing an action is about, as the robot can find it: the kind its recogniser
+/// knows (`pepsi`), and where the reasoner last saw it, in the map frame, if it has.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Target {
+    pub kind: String,
+    pub position: Option<Point3<f64>>,
+}
+
+/// A request to the robot: the action, what to say while doing it (for HRI actions such
+/// as `askobjloc`), and the thing it is about (for `checkdistance`, `fetch`, ...).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ActionRequest {
+    pub id: ActionId,
+    pub call: ActionCall,
+    pub say: Option<String>,
+    pub target: Option<Target>,
+}
+
+/// How an action ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Outcome {
+    Succeeded,
+    /// The robot tried and could not; the reason is the robot's own words ("the gripper
+    /// hit the can", "no path to the side table").
+    Failed { reason: String },
+    /// Cancelled at the executive's request before it finished.
+    Cancelled,
+}
+
+/// The result of one action: its outcome, and what the robot observed at its end.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ActionReport {
+    pub id: ActionId,
+    pub outcome: Outcome,
+    /// The symbolic place the robot stands at when the action ended, if the robot knows
+    /// it (a room, a piece of furniture or a person of the home).
+    pub place: Option<String>,
+    pub percept: Option<Percept>,
+}
+
+/// One snapshot of what the robot senses: its pose, what its camera sees, its gripper.
+///
+/// Positions of seen objects and planes are in the sensor (camera) frame; the camera's
+/// and the gripper's poses are given in the map frame, so grounding can move either
+/// into the other with nalgebra.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Percept {
+    /// Simulated or robot time, in seconds since the robot started.
+    pub time: f64,
+    /// True while the base drives: what is not seen then is not evidence of absence.
+    pub moving: bool,
+    pub base: Isometry2<f64>,
+    pub camera: Isometry3<f64>,
+    pub gripper: Isometry3<f64>,
+    pub objects: Vec<SeenObject>,
+    pub planes: Vec<SeenPlane>,
+    pub hand: Option<GripperState>,
+    /// How many things the basket's load cell says are in the basket.
+    pub basket: Option<u32>,
+}
+
+/// An object the recogniser reports: the label it gave (a kind of the home, such as
+/// `pepsi`; possibly wrong), where in the camera frame, and how sure it is (0..1).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SeenObject {
+    pub label: String,
+    pub position: Point3<f64>,
+    pub confidence: f64,
+}
+
+/// A horizontal plane the camera found: its centre in the camera frame and its height
+/// above the floor in the map frame.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SeenPlane {
+    pub centre: Point3<f64>,
+    pub height: f64,
+}
+
+/// The gripper's state: closed or open, and the pressure its sensor reads (0 with
+/// nothing between the fingers).
+#[derive(Debug, Clone, PartialEq)]
+pub struct GripperState {
+    pub closed: bool,
+    pub pressure: f64,
+}
+
+/// Something the robot heard a person say, as its speech recogniser gives it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Heard {
+    /// Who spoke, when the robot knows (a person of the home).
+    pub speaker: Option<String>,
+    pub text: String,
+}
+
+/// Everything that comes back from the robot, in arrival order.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RobotEvent {
+    /// The robot's liveliness token appeared: it is there and ready.
+    Arrived,
+    /// The robot's liveliness token went away: its session closed or it crashed.
+    Lost,
+    Result(ActionReport),
+    Percept(Percept),
+    Heard(Heard),
+    /// A message from the robot that could not be used (garbage, unknown version, a
+    /// result for an unknown action); the text says which and why. It was skipped.
+    Skipped(String),
+}

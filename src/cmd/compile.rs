@@ -1,0 +1,10 @@
+//! `steward compile`.
+
+use std::process::ExitCode;
+
+#[derive(clap::Args)]
+pub struct Args {}
+
+pub fn run(_args: Args) -> anyhow::Result<ExitCode> {
+    anyhow::bail!("'steward compile' is not built yet")
+}

@@ -1,0 +1,5 @@
+//! The subcommands, one module each.
+
+pub mod compile;
+pub mod parse;
+pub mod plan;

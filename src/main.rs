@@ -1,0 +1,52 @@
+//! steward: the brain of a domestic service robot.
+//!
+//! A person says what they want ("bring me a pepsi"); a CCG parser turns it into an ASP
+//! goal; a BC domain compiled to ASP is planned over with clingo; the plan runs on a
+//! robot over Zenoh (by default a simulated one in this process), and the robot's
+//! percepts are watched while it acts so that it replans when the world disagrees.
+//!
+//! This file is only the command line: each subcommand lives in `cmd/`, and only the
+//! binary knows how the crates are wired together.
+
+mod cmd;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(name = "steward", version, about, long_about = None)]
+#[command(after_help = "With no subcommand, steward starts a conversation with the \
+built-in simulated robot in the paper's home. Type ':help' at the prompt.")]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// The ASP translation of a BC domain.
+    Compile(cmd::compile::Args),
+    /// A plan for a goal from the robot's initial state.
+    Plan(cmd::plan::Args),
+    /// The interpretation of a sentence, or of each line of stdin.
+    Parse(cmd::parse::Args),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Some(Command::Compile(args)) => cmd::compile::run(args),
+        Some(Command::Plan(args)) => cmd::plan::run(args),
+        Some(Command::Parse(args)) => cmd::parse::run(args),
+        None => Err(anyhow::anyhow!(
+            "the conversation is not built yet; try 'steward plan --goal \"obtained(O,alice), pepsi(O)\"'"
+        )),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("steward: {e:#}");
+            ExitCode::from(2)
+        }
+    }
+}
