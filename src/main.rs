@@ -15,8 +15,10 @@ use std::process::ExitCode;
 
 #[derive(Parser)]
 #[command(name = "steward", version, about, long_about = None)]
-#[command(after_help = "With no subcommand, steward starts a conversation with the \
-built-in simulated robot in the paper's home. Type ':help' at the prompt.")]
+#[command(
+    after_help = "With no subcommand, steward starts a conversation with the \
+built-in simulated robot in the paper's home. Type ':help' at the prompt."
+)]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,

@@ -205,11 +205,16 @@ impl Home {
             if !is_symbol(id) {
                 return Err(invalid(
                     at,
-                    format!("'{id}' is not a symbol: use lower-case letters, digits and '_', starting with a letter"),
+                    format!(
+                        "'{id}' is not a symbol: use lower-case letters, digits and '_', starting with a letter"
+                    ),
                 ));
             }
             if RESERVED.contains(&id) {
-                return Err(invalid(at, format!("'{id}' is a name the domain uses itself")));
+                return Err(invalid(
+                    at,
+                    format!("'{id}' is a name the domain uses itself"),
+                ));
             }
             if !ids.insert(id.to_string()) {
                 return Err(invalid(at, format!("'{id}' is used twice")));
@@ -229,7 +234,10 @@ impl Home {
         for (i, f) in self.furniture.iter().enumerate() {
             claim(format!("furniture[{i}].id"), &f.id)?;
             for p in 0..f.planes.len() {
-                claim(format!("furniture[{i}].planes[{p}]"), &plane_symbol(&f.id, p))?;
+                claim(
+                    format!("furniture[{i}].planes[{p}]"),
+                    &plane_symbol(&f.id, p),
+                )?;
             }
         }
         for (i, p) in self.people.iter().enumerate() {
@@ -237,7 +245,10 @@ impl Home {
         }
         let named = |at: String, names: &[String]| -> Result<(), HomeError> {
             if names.is_empty() || names.iter().any(|n| n.trim().is_empty()) {
-                return Err(invalid(at, "every entry needs at least one non-empty name".into()));
+                return Err(invalid(
+                    at,
+                    "every entry needs at least one non-empty name".into(),
+                ));
             }
             Ok(())
         };
@@ -256,19 +267,34 @@ impl Home {
         for (i, r) in self.rooms.iter().enumerate() {
             named(format!("rooms[{i}].names"), &r.names)?;
             if !(r.min.x < r.max.x && r.min.y < r.max.y) {
-                return Err(invalid(format!("rooms[{i}]"), "min must lie below and left of max".into()));
+                return Err(invalid(
+                    format!("rooms[{i}]"),
+                    "min must lie below and left of max".into(),
+                ));
             }
         }
         for (i, f) in self.furniture.iter().enumerate() {
             named(format!("furniture[{i}].names"), &f.names)?;
             if !self.rooms.iter().any(|r| r.id == f.room) {
-                return Err(invalid(format!("furniture[{i}].room"), format!("unknown room '{}'", f.room)));
+                return Err(invalid(
+                    format!("furniture[{i}].room"),
+                    format!("unknown room '{}'", f.room),
+                ));
             }
             if f.planes.is_empty() {
-                return Err(invalid(format!("furniture[{i}].planes"), "furniture needs at least one plane".into()));
+                return Err(invalid(
+                    format!("furniture[{i}].planes"),
+                    "furniture needs at least one plane".into(),
+                ));
             }
-            if f.planes.iter().any(|h| !h.is_finite() || *h <= 0.0 || *h > 3.0) {
-                return Err(invalid(format!("furniture[{i}].planes"), "plane heights are metres above the floor, between 0 and 3".into()));
+            if f.planes
+                .iter()
+                .any(|h| !h.is_finite() || *h <= 0.0 || *h > 3.0)
+            {
+                return Err(invalid(
+                    format!("furniture[{i}].planes"),
+                    "plane heights are metres above the floor, between 0 and 3".into(),
+                ));
             }
         }
         for (i, p) in self.people.iter().enumerate() {
@@ -282,18 +308,30 @@ impl Home {
             .chain(self.people.iter().map(|p| p.id.as_str()))
             .collect();
         if !places.contains(self.robot.start.as_str()) {
-            return Err(invalid("robot.start".into(), format!("unknown place '{}'", self.robot.start)));
+            return Err(invalid(
+                "robot.start".into(),
+                format!("unknown place '{}'", self.robot.start),
+            ));
         }
         let mut object_ids = BTreeSet::new();
         for (i, o) in self.objects.iter().enumerate() {
             if !object_ids.insert(o.id.as_str()) {
-                return Err(invalid(format!("objects[{i}].id"), format!("'{}' is used twice", o.id)));
+                return Err(invalid(
+                    format!("objects[{i}].id"),
+                    format!("'{}' is used twice", o.id),
+                ));
             }
             if !self.kinds.iter().any(|k| k.id == o.kind) {
-                return Err(invalid(format!("objects[{i}].kind"), format!("unknown kind '{}'", o.kind)));
+                return Err(invalid(
+                    format!("objects[{i}].kind"),
+                    format!("unknown kind '{}'", o.kind),
+                ));
             }
             let Some(f) = self.furniture.iter().find(|f| f.id == o.on) else {
-                return Err(invalid(format!("objects[{i}].on"), format!("unknown furniture '{}'", o.on)));
+                return Err(invalid(
+                    format!("objects[{i}].on"),
+                    format!("unknown furniture '{}'", o.on),
+                ));
             };
             if let Some(p) = o.plane
                 && p >= f.planes.len()
@@ -349,8 +387,22 @@ pub fn plane_symbol(furniture: &str, index: usize) -> String {
 
 /// Symbols the serve-drink domain declares itself, which a home may not reuse.
 const RESERVED: &[&str] = &[
-    "gripper", "basket", "prefetch", "distadjust", "distgoto", "none", "true", "false",
-    "thing", "place", "location", "room", "furniture", "person", "carrier", "plane",
+    "gripper",
+    "basket",
+    "prefetch",
+    "distadjust",
+    "distgoto",
+    "none",
+    "true",
+    "false",
+    "thing",
+    "place",
+    "location",
+    "room",
+    "furniture",
+    "person",
+    "carrier",
+    "plane",
     "distclass",
 ];
 
@@ -401,7 +453,13 @@ mod tests {
     fn another_version_is_refused_as_such() {
         let text = DEFAULT_HOME.replacen("\"version\": 1", "\"version\": 7", 1);
         let err = Home::parse(&text, "h.json").unwrap_err();
-        assert_eq!(err, HomeError::Version { file: "h.json".into(), found: 7 });
+        assert_eq!(
+            err,
+            HomeError::Version {
+                file: "h.json".into(),
+                found: 7
+            }
+        );
     }
 
     #[test]

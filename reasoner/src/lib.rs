@@ -5,5 +5,13 @@
 //! It knows no parser and no Zenoh: goals and facts arrive as ASP text, and the robot is
 //! reached through the types of [`robot`].
 
+pub mod asp;
+pub mod bc;
+pub mod cautious;
+pub mod domain;
+pub mod goal;
 pub mod home;
+pub mod planner;
 pub mod robot;
+pub mod state;
+pub mod translate;

@@ -69,7 +69,9 @@ pub enum Outcome {
     Succeeded,
     /// The robot tried and could not; the reason is the robot's own words ("the gripper
     /// hit the can", "no path to the side table").
-    Failed { reason: String },
+    Failed {
+        reason: String,
+    },
     /// Cancelled at the executive's request before it finished.
     Cancelled,
 }

@@ -1,10 +1,180 @@
-//! `steward plan`.
+//! `steward plan`: a shortest plan for a goal from the robot's initial state.
 
+use super::domain::{DomainArgs, load_domain};
+use anyhow::Context;
+use serde_json::json;
 use std::process::ExitCode;
+use std::time::Duration;
+use steward_reasoner::asp::Term;
+use steward_reasoner::cautious::Closer;
+use steward_reasoner::goal::{Goal, parse_facts, query_part};
+use steward_reasoner::planner::{Limits, Outcome, Plan, Planner};
+use steward_reasoner::state::{State, show};
+use steward_reasoner::translate::translate;
 
 #[derive(clap::Args)]
-pub struct Args {}
+pub struct Args {
+    /// The goal, in the paper's form ("goal(1) :- obtained(O,alice,maxstep), pepsi(O).
+    /// :- not goal(1).") or as a conjunction at the end ("obtained(O,alice), pepsi(O)").
+    #[arg(long, value_name = "GOAL", required_unless_present = "query")]
+    goal: Option<String>,
+    /// A home file; the built-in paper home by default.
+    #[arg(long, value_name = "FILE")]
+    home: Option<std::path::PathBuf>,
+    /// A BC file of laws instead of the built-in serve-drink domain.
+    #[arg(long, value_name = "FILE.bc")]
+    domain: Option<std::path::PathBuf>,
+    /// Solve this query of the domain file instead of a goal.
+    #[arg(long, value_name = "LABEL", conflicts_with = "goal")]
+    query: Option<String>,
+    /// A fact the robot knows at the start, such as "believeobjloc(pepsi1,endtable1)."
+    /// (repeatable).
+    #[arg(long, value_name = "FACT")]
+    fact: Vec<String>,
+    /// The longest plan to look for.
+    #[arg(long, value_name = "N", default_value_t = 25)]
+    max_steps: u32,
+    /// The time budget for planning, in milliseconds.
+    #[arg(long, value_name = "MS", default_value_t = 10_000)]
+    budget_ms: u64,
+    /// Print what each action changes.
+    #[arg(long)]
+    states: bool,
+    /// Print the result as one JSON object.
+    #[arg(long)]
+    json: bool,
+}
 
-pub fn run(_args: Args) -> anyhow::Result<ExitCode> {
-    anyhow::bail!("'steward plan' is not built yet")
+pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    let loaded = load_domain(&DomainArgs {
+        domain: args.domain.clone(),
+        home: args.home.clone(),
+        home_always: true,
+    })?;
+    let d = &loaded.description;
+    let mut limits = Limits {
+        max_steps: args.max_steps,
+        budget: Duration::from_millis(args.budget_ms),
+        ..Limits::default()
+    };
+    let (check, goal_text) = match (&args.goal, &args.query) {
+        (Some(g), _) => {
+            let goal = Goal::parse(g, d).map_err(|e| anyhow::anyhow!("--goal {e}"))?;
+            (goal.check_part(d, "g0"), goal.text.clone())
+        }
+        (None, Some(label)) => {
+            let q = d.query(label).with_context(|| {
+                let labels: Vec<&str> = d.queries.iter().map(|q| q.label.as_str()).collect();
+                format!(
+                    "the domain has no query '{label}' (it has: {})",
+                    labels.join(", ")
+                )
+            })?;
+            limits.min_steps = q.min_step;
+            if let Some(m) = q.max_step {
+                limits.max_steps = m;
+            }
+            (query_part(d, q, "g0"), format!("query {label}"))
+        }
+        (None, None) => unreachable!("clap requires one"),
+    };
+    let mut state = State::initial(d);
+    if let Some(home) = &loaded.home
+        && d.constant("roboloc", 0).is_some()
+    {
+        state.set(Term::sym("roboloc"), Term::sym(home.robot.start.clone()));
+    }
+    let program = translate(d);
+    if !args.fact.is_empty() {
+        let mut told = State::new();
+        for f in &args.fact {
+            let facts = parse_facts(f, d).map_err(|e| anyhow::anyhow!("--fact {e}"))?;
+            for fact in &facts {
+                told.apply(d, fact);
+            }
+        }
+        let mut closer = Closer::new(d, &program)?;
+        state = closer
+            .update(&state, &told)?
+            .context("the facts given with --fact contradict the domain's laws")?;
+    }
+    let (mut planner, goal) = Planner::for_goal(d, &program, &check)?;
+    let outcome = planner.plan(goal, &state, &limits)?;
+    if args.json {
+        println!("{}", serde_json::to_string(&outcome_json(&outcome))?);
+    } else {
+        print_outcome(&outcome, &goal_text, args.states);
+    }
+    Ok(if matches!(outcome, Outcome::Plan(_)) {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}
+
+fn state_list(s: &State) -> Vec<String> {
+    s.values().map(|(c, v)| show(c, v)).collect()
+}
+
+pub fn outcome_json(outcome: &Outcome) -> serde_json::Value {
+    let stats = outcome.stats();
+    let mut v = json!({
+        "status": outcome.status(),
+        "sentence": outcome.sentence(),
+        "time_ms": stats.total.as_secs_f64() * 1000.0,
+        "ground_ms": stats.ground.as_secs_f64() * 1000.0,
+        "solve_ms": stats.solve.as_secs_f64() * 1000.0,
+    });
+    if let Outcome::Plan(p) = outcome {
+        v["length"] = json!(p.len());
+        v["actions"] = p
+            .steps()
+            .map(|(i, a)| json!({"step": i, "action": a.to_string()}))
+            .collect();
+        v["states"] = p.states.iter().map(|s| json!(state_list(s))).collect();
+        v["assumed"] = p
+            .assumed
+            .iter()
+            .map(|(c, val)| json!(show(c, val)))
+            .collect();
+    }
+    v
+}
+
+fn print_outcome(outcome: &Outcome, goal: &str, states: bool) {
+    let stats = outcome.stats();
+    println!("Goal: {goal}");
+    println!(
+        "{} ({:.0} ms: grounding {:.0} ms, solving {:.0} ms)",
+        outcome.sentence(),
+        stats.total.as_secs_f64() * 1000.0,
+        stats.ground.as_secs_f64() * 1000.0,
+        stats.solve.as_secs_f64() * 1000.0
+    );
+    if let Outcome::Plan(p) = outcome {
+        print_plan(p, states);
+    }
+}
+
+fn print_plan(p: &Plan, states: bool) {
+    for (i, step) in p.actions.iter().enumerate() {
+        for a in step {
+            println!("{:>4}  {a}", i);
+        }
+        if states {
+            let (before, after) = (&p.states[i], &p.states[i + 1]);
+            let changes: Vec<String> = after
+                .values()
+                .filter(|(c, v)| before.get(c) != Some(*v))
+                .map(|(c, v)| show(c, v))
+                .collect();
+            if !changes.is_empty() {
+                println!("        -> {}", changes.join(" "));
+            }
+        }
+    }
+    if !p.assumed.is_empty() {
+        let assumed: Vec<String> = p.assumed.iter().map(|(c, v)| show(c, v)).collect();
+        println!("Assumed: {}", assumed.join(" "));
+    }
 }

@@ -1,0 +1,271 @@
+//! The syntax tree of a BC file, as written: names are not yet resolved, so `f(X) = v`
+//! and `X = Y` look alike until the checker knows which names are constants.
+
+use super::source::Span;
+
+/// A name as written, with where it was written.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Name {
+    pub text: String,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Item {
+    /// `:- sorts a >> b >> c; d.`: each chain lists sorts from the widest down.
+    Sorts(Vec<Vec<Name>>),
+    Objects(Vec<ObjectGroup>),
+    Constants(Vec<ConstantGroup>),
+    Variables(Vec<VariableGroup>),
+    Query(Query),
+    Include(Vec<Name>),
+    Macros(Vec<(Name, Term)>),
+    /// `:- initial F; G.` (a steward extension): literals that hold in the initial state.
+    Initial(Vec<Formula>),
+    Law(Box<Law>),
+}
+
+/// `b1, b2 :: block` or `blk(1..N) :: block`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ObjectGroup {
+    pub objects: Vec<Term>,
+    pub sort: SortRef,
+}
+
+/// `loc(block), top(peg) :: inertialFluent(location)`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConstantGroup {
+    pub constants: Vec<Signature>,
+    pub kind: ConstantKind,
+}
+
+/// A constant's name and the sorts of its arguments.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Signature {
+    pub name: Name,
+    pub args: Vec<SortRef>,
+}
+
+/// What follows `::` in a constant declaration: a kind with an optional value sort
+/// (`inertialFluent(location)`), or a bare sort, which declares a rigid constant.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ConstantKind {
+    Kind { kind: Name, value: Option<SortRef> },
+    Sort(SortRef),
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct VariableGroup {
+    pub variables: Vec<Name>,
+    pub sort: SortRef,
+}
+
+/// A sort as used in a declaration: a name, an integer range, or a sort with `none`
+/// added (`plane+none`, or Cplus2ASP's `plane*`).
+#[derive(Debug, Clone, PartialEq)]
+pub enum SortRef {
+    Named(Name),
+    Range { low: Term, high: Term, span: Span },
+    WithNone(Box<SortRef>, Span),
+}
+
+impl SortRef {
+    pub fn span(&self) -> Span {
+        match self {
+            SortRef::Named(n) => n.span,
+            SortRef::Range { span, .. } | SortRef::WithNone(_, span) => *span,
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Query {
+    pub items: Vec<QueryItem>,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum QueryItem {
+    Label(Name),
+    /// `maxstep :: 5` or `maxstep :: 5..10`.
+    MaxStep {
+        low: Term,
+        high: Option<Term>,
+        span: Span,
+    },
+    /// `0: F` or `maxstep: F`.
+    Condition {
+        step: QueryStep,
+        formula: Formula,
+    },
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum QueryStep {
+    At(Term),
+    MaxStep,
+}
+
+/// A conjunction of literals, joined by `&` or `,`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Formula {
+    pub literals: Vec<Literal>,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Literal {
+    /// `c` or `~c`: a Boolean constant true or false (checked later).
+    Atom {
+        term: Term,
+        negated: bool,
+        span: Span,
+    },
+    /// `a op b` with op one of `= \= < <= > >=`; `c = v` when `a` is a constant.
+    Compare {
+        op: CompareOp,
+        lhs: Term,
+        rhs: Term,
+        span: Span,
+    },
+    True(Span),
+    False(Span),
+}
+
+impl Literal {
+    pub fn span(&self) -> Span {
+        match self {
+            Literal::Atom { span, .. } | Literal::Compare { span, .. } => *span,
+            Literal::True(s) | Literal::False(s) => *s,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum CompareOp {
+    Eq,
+    Ne,
+    Lt,
+    Le,
+    Gt,
+    Ge,
+}
+
+impl CompareOp {
+    pub fn asp(self) -> &'static str {
+        match self {
+            CompareOp::Eq => "=",
+            CompareOp::Ne => "!=",
+            CompareOp::Lt => "<",
+            CompareOp::Le => "<=",
+            CompareOp::Gt => ">",
+            CompareOp::Ge => ">=",
+        }
+    }
+
+    pub fn bc(self) -> &'static str {
+        match self {
+            CompareOp::Eq => "=",
+            CompareOp::Ne => "\\=",
+            CompareOp::Lt => "<",
+            CompareOp::Le => "<=",
+            CompareOp::Gt => ">",
+            CompareOp::Ge => ">=",
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Term {
+    pub kind: TermKind,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum TermKind {
+    Var(String),
+    Int(i64),
+    /// A name with arguments, or without (`table`, `loc(b1)`).
+    App(String, Vec<Term>),
+    Binary(ArithOp, Box<Term>, Box<Term>),
+    Minus(Box<Term>),
+    /// `1..N` inside an object declaration.
+    Range(Box<Term>, Box<Term>),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum ArithOp {
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Mod,
+}
+
+impl ArithOp {
+    pub fn asp(self) -> &'static str {
+        match self {
+            ArithOp::Add => "+",
+            ArithOp::Sub => "-",
+            ArithOp::Mul => "*",
+            ArithOp::Div => "/",
+            ArithOp::Mod => "\\",
+        }
+    }
+}
+
+/// A law as written.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Law {
+    pub form: LawForm,
+    pub where_: Option<Formula>,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum LawForm {
+    /// `H [if G] [ifcons C] [after D]`: static without `after`, dynamic with it.
+    Basic {
+        head: Head,
+        if_: Option<Formula>,
+        ifcons: Option<Formula>,
+        after: Option<Formula>,
+    },
+    /// `A causes H [if G] [ifcons C]`.
+    Causes {
+        action: Formula,
+        heads: Formula,
+        if_: Option<Formula>,
+        ifcons: Option<Formula>,
+    },
+    /// `default H [if G] [after D]`.
+    Default {
+        head: Literal,
+        if_: Option<Formula>,
+        after: Option<Formula>,
+    },
+    /// `nonexecutable A [if G]`.
+    Nonexecutable {
+        action: Formula,
+        if_: Option<Formula>,
+    },
+    /// `impossible G [after D]`.
+    Impossible {
+        body: Formula,
+        after: Option<Formula>,
+    },
+    /// `constraint F [after D]`.
+    Constraint {
+        body: Formula,
+        after: Option<Formula>,
+    },
+    Inertial(Vec<Term>),
+    Exogenous(Vec<Term>),
+    NoConcurrency,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Head {
+    Literal(Literal),
+    False(Span),
+}

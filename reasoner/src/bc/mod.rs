@@ -1,0 +1,125 @@
+//! Action language BC, as Cplus2ASP's BC mode writes it: reading files (with
+//! `:- include`), and checking them into a [`Description`].
+//!
+//! ```
+//! use steward_reasoner::bc;
+//! let d = bc::parse_str(
+//!     ":- sorts block. :- objects a, b :: block.\n\
+//!      :- constants clear(block) :: inertialFluent; take(block) :: action.\n\
+//!      :- variables B :: block.\n\
+//!      take(B) causes ~clear(B).",
+//!     "blocks.bc",
+//! ).unwrap();
+//! assert_eq!(d.laws.len(), 1);
+//! ```
+
+pub mod ast;
+pub(crate) mod check;
+pub mod model;
+pub mod source;
+pub(crate) mod syntax;
+
+pub use check::suggest;
+pub use model::{Builtin, ConstKind, Constant, Description, Holds, Law, Lit, Query, Sort};
+pub use source::{BcError, Location, SourceMap, Span};
+
+use std::path::{Path, PathBuf};
+
+/// Reads a BC file and the files it includes, and checks them.
+pub fn load(path: &Path) -> Result<Description, BcError> {
+    let mut sources = SourceMap::default();
+    let mut items = Vec::new();
+    let mut stack = Vec::new();
+    read_file(path, None, &mut sources, &mut items, &mut stack)?;
+    check::check(items, sources)
+}
+
+/// Checks BC text given in memory; `name` names it in errors. `:- include` is resolved
+/// against the current directory.
+pub fn parse_str(text: &str, name: &str) -> Result<Description, BcError> {
+    parse_sources(&[(name, text)])
+}
+
+/// Checks several BC texts as one description, in order (the serve-drink laws and the
+/// declarations of a home, say).
+pub fn parse_sources(texts: &[(&str, &str)]) -> Result<Description, BcError> {
+    let mut sources = SourceMap::default();
+    let mut items = Vec::new();
+    let mut stack = Vec::new();
+    for (name, text) in texts {
+        let file = sources.add(*name, *text);
+        parse_into(file, Path::new("."), &mut sources, &mut items, &mut stack)?;
+    }
+    check::check(items, sources)
+}
+
+fn read_file(
+    path: &Path,
+    from: Option<Span>,
+    sources: &mut SourceMap,
+    items: &mut Vec<ast::Item>,
+    stack: &mut Vec<PathBuf>,
+) -> Result<(), BcError> {
+    let io_error = |sources: &SourceMap, message: String| match from {
+        Some(span) => BcError::Io {
+            at: sources.locate(span),
+            path: path.display().to_string(),
+            message,
+        },
+        None => BcError::Io {
+            at: Location {
+                file: path.display().to_string(),
+                line: 0,
+                column: 0,
+            },
+            path: path.display().to_string(),
+            message,
+        },
+    };
+    let canonical = path
+        .canonicalize()
+        .map_err(|e| io_error(sources, e.to_string()))?;
+    if stack.contains(&canonical) {
+        return Err(io_error(sources, "it includes itself".into()));
+    }
+    let text = std::fs::read_to_string(path).map_err(|e| io_error(sources, e.to_string()))?;
+    let file = sources.add(path.display().to_string(), text);
+    stack.push(canonical);
+    let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+    parse_into(file, &dir, sources, items, stack)?;
+    stack.pop();
+    Ok(())
+}
+
+fn parse_into(
+    file: u32,
+    dir: &Path,
+    sources: &mut SourceMap,
+    items: &mut Vec<ast::Item>,
+    stack: &mut Vec<PathBuf>,
+) -> Result<(), BcError> {
+    let parsed = syntax::parse_file(sources.text(file), file).map_err(|(offset, expected)| {
+        BcError::Syntax {
+            at: sources.locate(Span::new(file, offset, offset)),
+            expected,
+        }
+    })?;
+    for item in parsed {
+        if let ast::Item::Include(files) = &item {
+            for f in files {
+                let mut p = PathBuf::from(&f.text);
+                if p.is_relative() {
+                    p = dir.join(p);
+                }
+                // Cplus2ASP lets an include leave out the extension.
+                if !p.exists() && p.extension().is_none() {
+                    p.set_extension("bc");
+                }
+                read_file(&p, Some(f.span), sources, items, stack)?;
+            }
+        } else {
+            items.push(item);
+        }
+    }
+    Ok(())
+}

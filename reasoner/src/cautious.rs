@@ -1,0 +1,133 @@
+//! Cautious consequences: the fluent values true in every answer set of the static laws
+//! over a partial state (clasp's `--enum-mode=cautious`), which close a state after new
+//! facts arrive: told that the pepsi is on the dining table, the robot also believes it
+//! is in the dining room.
+
+use crate::asp::Term;
+use crate::bc::model::{ConstKind, Description};
+use crate::planner::{PlanError, externals, new_control};
+use crate::state::State;
+use crate::translate::Program;
+use clingo::{Control, Part, ShowType, SolveMode, SolverLiteral, TruthValue};
+use std::collections::HashMap;
+
+/// The base part of a domain grounded once, for closing one state after another.
+pub struct Closer {
+    derivable: std::collections::BTreeSet<(String, usize)>,
+    ctl: Option<Control>,
+    init: HashMap<(Term, Term), SolverLiteral>,
+    initnot: HashMap<(Term, Term), SolverLiteral>,
+    assigned: Vec<SolverLiteral>,
+}
+
+impl Closer {
+    pub fn new(d: &Description, program: &Program) -> Result<Closer, PlanError> {
+        let mut ctl = new_control(&["--enum-mode=cautious", "0"])?;
+        ctl.add("base", &[], &program.text())?;
+        ctl.ground(&[Part::new("base", vec![])?])?;
+        let init = externals(&ctl, "init")?;
+        let initnot = externals(&ctl, "initnot")?;
+        // The fluents a static law can derive: their values follow from others.
+        let derivable = d
+            .laws
+            .iter()
+            .filter(|l| !l.dynamic)
+            .filter_map(|l| l.head.as_ref())
+            .map(|h| &d.constants[h.constant])
+            .filter(|c| c.kind != ConstKind::Rigid)
+            .map(|c| (c.name.clone(), c.args.len()))
+            .collect();
+        Ok(Closer {
+            derivable,
+            ctl: Some(ctl),
+            init,
+            initnot,
+            assigned: Vec::new(),
+        })
+    }
+
+    /// `state` with `facts` applied and closed under the static laws. Values a static
+    /// law could derive are reopened first, so that a new fact may change them (told
+    /// the pepsi is on the dining table, the robot stops believing it is not in the
+    /// dining room); those that nothing then decides keep their old value. `None` when
+    /// the facts contradict the laws.
+    pub fn update(&mut self, state: &State, facts: &State) -> Result<Option<State>, PlanError> {
+        let mut open = state.clone();
+        let mut reopened = Vec::new();
+        for (c, v) in state.values() {
+            let key = (c.name().unwrap_or_default().to_string(), c.args().len());
+            if self.derivable.contains(&key) && facts.get(c).is_none() {
+                reopened.push((c.clone(), v.clone()));
+                open.forget(c);
+            }
+        }
+        for (c, v) in facts.values() {
+            open.set(c.clone(), v.clone());
+        }
+        for (c, v) in facts.exclusions() {
+            open.exclude(c.clone(), v.clone());
+        }
+        let Some(closed) = self.close(&open)? else {
+            return Ok(None);
+        };
+        let mut restored = closed.clone();
+        for (c, v) in &reopened {
+            if closed.get(c).is_none() {
+                restored.set(c.clone(), v.clone());
+            }
+        }
+        if restored == closed {
+            return Ok(Some(closed));
+        }
+        Ok(Some(self.close(&restored)?.unwrap_or(closed)))
+    }
+
+    /// The state closed under the static laws: every fluent value that holds in all
+    /// answer sets at step 0, given what `state` says. `None` when no answer set exists:
+    /// the state contradicts the laws.
+    pub fn close(&mut self, state: &State) -> Result<Option<State>, PlanError> {
+        let mut want = Vec::new();
+        for (c, v) in state.values() {
+            let lit = self.init.get(&(c.clone(), v.clone())).copied();
+            want.push(lit.ok_or_else(|| PlanError::UnknownFluent(crate::state::show(c, v)))?);
+        }
+        for (c, v) in state.exclusions() {
+            if let Some(l) = self.initnot.get(&(c.clone(), v.clone())) {
+                want.push(*l);
+            }
+        }
+        let mut ctl = self
+            .ctl
+            .take()
+            .ok_or_else(|| PlanError::Clingo("an earlier solve failed".into()))?;
+        for l in std::mem::take(&mut self.assigned) {
+            ctl.assign_external(l, TruthValue::False)?;
+        }
+        for l in &want {
+            ctl.assign_external(*l, TruthValue::True)?;
+        }
+        self.assigned = want;
+        let mut handle = ctl.solve(SolveMode::YIELD, &[])?;
+        let mut last = None;
+        loop {
+            handle.resume()?;
+            match handle.model()? {
+                Some(m) => last = Some(m.symbols(ShowType::SHOWN)?),
+                None => break,
+            }
+        }
+        self.ctl = Some(handle.close()?);
+        Ok(last.map(|atoms| {
+            let mut s = state.clone();
+            for a in atoms {
+                if let Some(Term::Fn(p, args)) = Term::from_symbol(a)
+                    && p == "h"
+                    && let [c, v, Term::Int(0)] = args.as_slice()
+                {
+                    s.set(c.clone(), v.clone());
+                }
+            }
+            s
+        }))
+    }
+}

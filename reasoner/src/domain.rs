@@ -1,0 +1,149 @@
+//! The serve-drink domain with a home: the laws of `domains/serve_drink.bc` and the
+//! home's symbols declared in BC beside them, checked as one description.
+//!
+//! The home's declarations are written as BC text (shown by `steward compile --home`),
+//! so that they are checked exactly like the laws and their errors read the same way.
+
+use crate::bc::{self, BcError, Description};
+use crate::home::Home;
+use std::fmt::Write;
+use std::path::Path;
+
+/// The laws of the serve-drink domain, built into the binary.
+pub const SERVE_DRINK: &str = include_str!("../domains/serve_drink.bc");
+
+/// The name the built-in laws carry in error messages.
+pub const SERVE_DRINK_NAME: &str = "reasoner/domains/serve_drink.bc";
+
+/// The home's symbols as BC: its categories and kinds as subsorts of `thing`, its
+/// rooms, furniture, people, planes and the first thing of each kind as objects, and
+/// the rigid facts of which room each furniture stands in and which furniture each
+/// plane belongs to.
+pub fn home_bc(home: &Home) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "% The home \"{}\".", home.name.replace('\n', " "));
+    let mut sorts: Vec<String> = home
+        .categories
+        .iter()
+        .map(|c| format!("thing >> {}", c.id))
+        .collect();
+    sorts.extend(
+        home.kinds
+            .iter()
+            .map(|k| format!("{} >> {}", k.category, k.id)),
+    );
+    if !sorts.is_empty() {
+        let _ = writeln!(out, ":- sorts\n  {}.", sorts.join(";\n  "));
+    }
+    let mut objects = Vec::new();
+    let group = |ids: Vec<String>, sort: &str| {
+        (!ids.is_empty()).then(|| format!("{} :: {sort}", ids.join(", ")))
+    };
+    objects.extend(group(
+        home.rooms.iter().map(|r| r.id.clone()).collect(),
+        "room",
+    ));
+    objects.extend(group(
+        home.furniture.iter().map(|f| f.id.clone()).collect(),
+        "furniture",
+    ));
+    objects.extend(group(
+        home.people.iter().map(|p| p.id.clone()).collect(),
+        "person",
+    ));
+    objects.extend(group(home.planes().map(|(p, _, _)| p).collect(), "plane"));
+    for k in &home.kinds {
+        objects.push(format!("{} :: {}", k.instance(), k.id));
+    }
+    if !objects.is_empty() {
+        let _ = writeln!(out, ":- objects\n  {}.", objects.join(";\n  "));
+    }
+    for f in &home.furniture {
+        let _ = writeln!(out, "roomof({}) = {}.", f.id, f.room);
+    }
+    for (p, f, _) in home.planes() {
+        let _ = writeln!(out, "planeof({p}) = {}.", f.id);
+    }
+    out
+}
+
+/// The serve-drink laws with a home. `laws` replaces the built-in laws when given
+/// (a path to read, for `--domain`).
+pub fn serve_drink(home: &Home, laws: Option<&Path>) -> Result<Description, BcError> {
+    let home_text = home_bc(home);
+    match laws {
+        None => bc::parse_sources(&[
+            (SERVE_DRINK_NAME, SERVE_DRINK),
+            ("<home declarations>", &home_text),
+        ]),
+        Some(path) => {
+            let text = std::fs::read_to_string(path).map_err(|e| BcError::Io {
+                at: bc::Location {
+                    file: path.display().to_string(),
+                    line: 0,
+                    column: 0,
+                },
+                path: path.display().to_string(),
+                message: e.to_string(),
+            })?;
+            bc::parse_sources(&[
+                (&path.display().to_string(), &text),
+                ("<home declarations>", &home_text),
+            ])
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_serve_drink_domain_checks_with_the_paper_home() {
+        let d = serve_drink(&Home::paper(), None).unwrap_or_else(|e| panic!("{e}"));
+        for name in [
+            "roboloc",
+            "ordertaken",
+            "gripperempty",
+            "lifted",
+            "lifterheight",
+            "objloc",
+            "at",
+            "distance",
+            "believeobjloc",
+            "believeplat",
+            "believedistance",
+            "needsearch",
+            "obtained",
+        ] {
+            assert!(
+                d.constants.iter().any(|c| c.name == name),
+                "{name} is missing"
+            );
+        }
+        for action in [
+            "askorder",
+            "moveto",
+            "fetch",
+            "adjustgotopose",
+            "adjustpose",
+            "setlifterheight",
+            "liftup",
+            "stepback",
+            "putinbasket",
+            "handover",
+            "askobjloc",
+            "detplane",
+            "checkdistance",
+        ] {
+            let c = d
+                .constants
+                .iter()
+                .find(|c| c.name == action)
+                .unwrap_or_else(|| panic!("{action} is missing"));
+            assert_eq!(c.kind, bc::ConstKind::Action);
+        }
+        let pepsi = d.sort("pepsi").unwrap();
+        assert_eq!(d.objects(pepsi), vec![crate::asp::Term::sym("pepsi1")]);
+    }
+}

@@ -1,0 +1,243 @@
+//! A state of the world as the robot knows it: the value of some fluents, and values
+//! some fluents are known not to have. What it does not say is open, so a planner
+//! chooses it in some possible world.
+
+use crate::asp::{ArithOp, CompareOp, Term};
+use crate::bc::model::{Conditions, Description, Lit};
+use crate::goal::Fact;
+use std::collections::{BTreeMap, BTreeSet};
+use std::fmt;
+
+/// A partial assignment of ground fluents (`believeobjloc(pepsi1,diningtable1)`) to
+/// values (`true`).
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct State {
+    values: BTreeMap<Term, Term>,
+    excluded: BTreeSet<(Term, Term)>,
+}
+
+impl State {
+    pub fn new() -> State {
+        State::default()
+    }
+
+    /// The fluent has this value (and no exclusion of it stands any more).
+    pub fn set(&mut self, fluent: Term, value: Term) {
+        self.excluded.retain(|(c, _)| c != &fluent);
+        self.values.insert(fluent, value);
+    }
+
+    /// The fluent is known not to have this value.
+    pub fn exclude(&mut self, fluent: Term, value: Term) {
+        if self.values.get(&fluent) == Some(&value) {
+            self.values.remove(&fluent);
+        }
+        self.excluded.insert((fluent, value));
+    }
+
+    /// Forgets all that is known of a fluent: it is open again.
+    pub fn forget(&mut self, fluent: &Term) {
+        self.values.remove(fluent);
+        self.excluded.retain(|(c, _)| c != fluent);
+    }
+
+    pub fn get(&self, fluent: &Term) -> Option<&Term> {
+        self.values.get(fluent)
+    }
+
+    /// Whether a Boolean fluent is known true.
+    pub fn is_true(&self, fluent: &Term) -> bool {
+        self.values.get(fluent) == Some(&Term::sym("true"))
+    }
+
+    pub fn values(&self) -> impl Iterator<Item = (&Term, &Term)> {
+        self.values.iter()
+    }
+
+    pub fn exclusions(&self) -> impl Iterator<Item = &(Term, Term)> {
+        self.excluded.iter()
+    }
+
+    pub fn len(&self) -> usize {
+        self.values.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty() && self.excluded.is_empty()
+    }
+
+    /// Applies a fact: a positive fact sets the value; a negated one sets a Boolean
+    /// fluent false, or excludes the value of another.
+    pub fn apply(&mut self, d: &Description, fact: &Fact) {
+        let c = &d.constants[fact.constant];
+        let fluent = Term::app(c.name.clone(), fact.args.clone());
+        if fact.holds {
+            self.set(fluent, fact.value.clone());
+        } else if c.is_boolean(d) {
+            let flipped = if fact.value == Term::sym("true") {
+                "false"
+            } else {
+                "true"
+            };
+            self.set(fluent, Term::sym(flipped));
+        } else {
+            self.exclude(fluent, fact.value.clone());
+        }
+    }
+
+    /// Adds every ground instance of the literals of `conds` (for all values of their
+    /// variables, where their comparisons hold).
+    pub fn extend_with(&mut self, d: &Description, conds: &Conditions) {
+        for binding in bindings(d, conds) {
+            let subst = |v: &str| binding.get(v).cloned();
+            let comparisons_hold = conds.lits.iter().all(|l| match l {
+                Lit::Compare(op, a, b) => compare(
+                    *op,
+                    &eval(&a.substitute(&subst)),
+                    &eval(&b.substitute(&subst)),
+                ),
+                Lit::Holds(_) => true,
+            });
+            if !comparisons_hold {
+                continue;
+            }
+            for l in &conds.lits {
+                if let Lit::Holds(h) = l {
+                    let c = &d.constants[h.constant];
+                    let args: Vec<Term> =
+                        h.args.iter().map(|a| eval(&a.substitute(&subst))).collect();
+                    let fluent = Term::app(c.name.clone(), args);
+                    let value = eval(&h.value.substitute(&subst));
+                    if h.equal {
+                        self.set(fluent, value);
+                    } else {
+                        self.exclude(fluent, value);
+                    }
+                }
+            }
+        }
+    }
+
+    /// The domain's `:- initial` state.
+    pub fn initial(d: &Description) -> State {
+        let mut s = State::new();
+        for c in &d.initial {
+            s.extend_with(d, c);
+        }
+        s
+    }
+
+    /// Whether every fluent this state assigns has the same value in `other`.
+    pub fn agrees_with(&self, other: &State) -> bool {
+        self.values
+            .iter()
+            .all(|(c, v)| other.values.get(c) == Some(v))
+    }
+
+    /// The fluents whose values differ between this (expected) state and what was
+    /// observed, for those the observation assigns: (fluent, expected, observed).
+    pub fn differences(&self, observed: &State) -> Vec<(Term, Option<Term>, Term)> {
+        observed
+            .values
+            .iter()
+            .filter(|(c, v)| self.values.get(*c) != Some(*v))
+            .map(|(c, v)| (c.clone(), self.values.get(c).cloned(), v.clone()))
+            .collect()
+    }
+}
+
+/// Every assignment of objects to the variables of `conds`, respecting their guards.
+fn bindings(d: &Description, conds: &Conditions) -> Vec<BTreeMap<String, Term>> {
+    let mut out = vec![BTreeMap::new()];
+    for (v, sort) in &conds.vars {
+        let objs: Vec<Term> = d
+            .objects(*sort)
+            .into_iter()
+            .filter(|o| {
+                conds
+                    .guards
+                    .iter()
+                    .filter(|(g, _)| g == v)
+                    .all(|(_, s)| d.has_object(*s, o))
+            })
+            .collect();
+        out = out
+            .into_iter()
+            .flat_map(|b| {
+                objs.iter().map(move |o| {
+                    let mut b = b.clone();
+                    b.insert(v.clone(), o.clone());
+                    b
+                })
+            })
+            .collect();
+    }
+    out
+}
+
+/// Evaluates integer arithmetic in a ground term.
+pub fn eval(t: &Term) -> Term {
+    match t {
+        Term::Bin(op, a, b) => match (eval(a), eval(b)) {
+            (Term::Int(x), Term::Int(y)) => {
+                let r = match op {
+                    ArithOp::Add => x.checked_add(y),
+                    ArithOp::Sub => x.checked_sub(y),
+                    ArithOp::Mul => x.checked_mul(y),
+                    ArithOp::Div => x.checked_div(y),
+                    ArithOp::Mod => x.checked_rem(y),
+                };
+                r.map_or_else(|| t.clone(), Term::Int)
+            }
+            _ => t.clone(),
+        },
+        Term::Neg(a) => match eval(a) {
+            Term::Int(x) => Term::Int(-x),
+            _ => t.clone(),
+        },
+        Term::Fn(n, args) => Term::Fn(n.clone(), args.iter().map(eval).collect()),
+        _ => t.clone(),
+    }
+}
+
+fn compare(op: CompareOp, a: &Term, b: &Term) -> bool {
+    match op {
+        CompareOp::Eq => a == b,
+        CompareOp::Ne => a != b,
+        CompareOp::Lt => a < b,
+        CompareOp::Le => a <= b,
+        CompareOp::Gt => a > b,
+        CompareOp::Ge => a >= b,
+    }
+}
+
+/// A fluent and its value as people read them: `gripperempty`, `-lifted`,
+/// `roboloc=kitchen1`.
+pub fn show(fluent: &Term, value: &Term) -> String {
+    match value {
+        Term::Sym(s) if s == "true" => fluent.to_string(),
+        Term::Sym(s) if s == "false" => format!("-{fluent}"),
+        v => format!("{fluent}={v}"),
+    }
+}
+
+impl fmt::Display for State {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mut first = true;
+        for (c, v) in &self.values {
+            if !first {
+                f.write_str(" ")?;
+            }
+            first = false;
+            f.write_str(&show(c, v))?;
+        }
+        for (c, v) in &self.excluded {
+            if !first {
+                f.write_str(" ")?;
+            }
+            first = false;
+            write!(f, "{c}!={v}")?;
+        }
+        Ok(())
+    }
+}

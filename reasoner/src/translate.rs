@@ -1,0 +1,552 @@
+//! The translation of a BC description into one incremental ASP program, law by law as
+//! in Lee, Lifschitz and Yang (IJCAI 2013), for clingo's multi-shot solving:
+//!
+//! - `#program base.`: sorts and objects, step 0: every fluent has exactly one value,
+//!   regular fluents choose theirs freely, static laws hold; the initial state arrives
+//!   through the externals `init(C,V)` and `initnot(C,V)`.
+//! - `#program step(t).`: actions at `t-1` chosen freely (exactly one value each),
+//!   every fluent has exactly one value at `t`, inertia, static laws at `t`, dynamic
+//!   laws from `t-1` to `t`.
+//! - `#program check(t).` (added per goal or query by [`crate::goal`]):
+//!   `#external query(t).` and the goal's constraints under it.
+//!
+//! Fluent `c` having value `v` at step `i` is `h(c,v,i)`; action `a` is `occ(a,v,i)`;
+//! rigid `c` is `r(c,v)`.
+
+use crate::asp::{Atom, BodyLit, CompareOp, Head, Rule, Term};
+use crate::bc::model::{Builtin, ConstKind, Description, Holds, Law, Lit};
+use std::collections::{BTreeMap, BTreeSet};
+use std::fmt::{self, Write};
+
+/// One statement of the program.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Stmt {
+    Rule(Rule),
+    /// `#external atom : cond.`
+    External {
+        atom: Atom,
+        cond: Vec<BodyLit>,
+    },
+    /// `#show pred/arity.`
+    Show {
+        pred: &'static str,
+        arity: usize,
+    },
+}
+
+impl fmt::Display for Stmt {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Stmt::Rule(r) => write!(f, "{r}"),
+            Stmt::External { atom, cond } if cond.is_empty() => write!(f, "#external {atom}."),
+            Stmt::External { atom, cond } => {
+                let cond: Vec<String> = cond.iter().map(ToString::to_string).collect();
+                write!(f, "#external {atom} : {}.", cond.join(", "))
+            }
+            Stmt::Show { pred, arity } => write!(f, "#show {pred}/{arity}."),
+        }
+    }
+}
+
+/// Statements with a comment saying where they come from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Block {
+    pub comment: String,
+    pub stmts: Vec<Stmt>,
+}
+
+/// The translated domain: the `base` and `step(t)` parts.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Program {
+    pub base: Vec<Block>,
+    pub step: Vec<Block>,
+}
+
+impl Program {
+    /// The program as clingo reads it, with its `#program` directives.
+    pub fn text(&self) -> String {
+        let mut out = String::new();
+        render_part(&mut out, "#program base.", &self.base);
+        render_part(&mut out, "#program step(t).", &self.step);
+        out
+    }
+}
+
+/// Blocks as text, without a `#program` header.
+pub fn render_blocks(blocks: &[Block]) -> String {
+    let mut out = String::new();
+    render_part(&mut out, "", blocks);
+    out.trim_start().to_string()
+}
+
+pub fn render_part(out: &mut String, header: &str, blocks: &[Block]) {
+    if !header.is_empty() {
+        let _ = writeln!(out, "{header}");
+    }
+    for b in blocks {
+        if b.stmts.is_empty() {
+            continue;
+        }
+        if !b.comment.is_empty() {
+            for line in b.comment.lines() {
+                let _ = writeln!(out, "% {line}");
+            }
+        }
+        for s in &b.stmts {
+            let _ = writeln!(out, "{s}");
+        }
+    }
+    out.push('\n');
+}
+
+/// When a literal is evaluated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum When {
+    Zero,
+    Now,
+    Before,
+    /// A step given as a term (a goal's step variable, or a fixed step).
+    At,
+}
+
+pub fn time(w: When) -> Term {
+    match w {
+        When::Zero => Term::Int(0),
+        When::Now | When::At => Term::sym("t"),
+        When::Before => Term::Bin(
+            crate::asp::ArithOp::Sub,
+            Box::new(Term::sym("t")),
+            Box::new(Term::Int(1)),
+        ),
+    }
+}
+
+/// The atom for `c(args) = value` at a time.
+pub fn holds_atom(d: &Description, h: &Holds, value: Term, at: Term) -> Atom {
+    let c = &d.constants[h.constant];
+    let ct = Term::app(c.name.clone(), h.args.clone());
+    match c.kind {
+        ConstKind::Rigid => Atom::new("r", vec![ct, value]),
+        ConstKind::Action => Atom::new("occ", vec![ct, value, at]),
+        _ => Atom::new("h", vec![ct, value, at]),
+    }
+}
+
+/// Body literals for a literal at a time. `fresh` numbers the helper variables of
+/// `c \= v`.
+pub fn body_lits(
+    d: &Description,
+    l: &Lit,
+    at: &Term,
+    consistent: bool,
+    fresh: &mut usize,
+    out: &mut Vec<BodyLit>,
+) {
+    match l {
+        Lit::Compare(op, a, b) => out.push(BodyLit::Cmp(*op, a.clone(), b.clone())),
+        Lit::Holds(h) if h.equal => {
+            let a = holds_atom(d, h, h.value.clone(), at.clone());
+            out.push(if consistent {
+                BodyLit::NotNot(a)
+            } else {
+                BodyLit::Pos(a)
+            });
+        }
+        Lit::Holds(h) => {
+            if consistent {
+                out.push(BodyLit::Not(holds_atom(d, h, h.value.clone(), at.clone())));
+            } else {
+                // `c \= v`: c has some other value w.
+                *fresh += 1;
+                let w = Term::var(format!("W_{fresh}"));
+                out.push(BodyLit::Pos(holds_atom(d, h, w.clone(), at.clone())));
+                out.push(BodyLit::Cmp(CompareOp::Ne, w, h.value.clone()));
+            }
+        }
+    }
+}
+
+/// Sort guards for the variables of a law (or query), in a stable order.
+pub fn guards(
+    d: &Description,
+    vars: &BTreeMap<String, usize>,
+    extra: &BTreeSet<(String, usize)>,
+) -> Vec<BodyLit> {
+    let mut out: Vec<BodyLit> = vars
+        .iter()
+        .map(|(v, s)| {
+            BodyLit::Pos(Atom::new(
+                d.sorts[*s].pred.clone(),
+                vec![Term::var(v.clone())],
+            ))
+        })
+        .collect();
+    for (v, s) in extra {
+        out.push(BodyLit::Pos(Atom::new(
+            d.sorts[*s].pred.clone(),
+            vec![Term::var(v.clone())],
+        )));
+    }
+    out
+}
+
+pub fn translate(d: &Description) -> Program {
+    let mut base = vec![sorts(d)];
+    let mut step = Vec::new();
+    base.push(Block {
+        comment: "What a plan shows.".into(),
+        stmts: vec![
+            Stmt::Show {
+                pred: "h",
+                arity: 3,
+            },
+            Stmt::Show {
+                pred: "occ",
+                arity: 3,
+            },
+        ],
+    });
+    let mut decls = Vec::new();
+    for (ci, c) in d.constants.iter().enumerate() {
+        let vars: BTreeMap<String, usize> = c
+            .args
+            .iter()
+            .enumerate()
+            .map(|(i, s)| (format!("X{}", i + 1), *s))
+            .collect();
+        let args: Vec<Term> = (1..=c.args.len())
+            .map(|i| Term::var(format!("X{i}")))
+            .collect();
+        let g = guards(d, &vars, &BTreeSet::new());
+        let ct = Term::app(c.name.clone(), args);
+        let value_pred = d.sorts[d.constants[ci].value].pred.clone();
+        let mut with_value = g.clone();
+        with_value.push(BodyLit::Pos(Atom::new(value_pred, vec![Term::var("V")])));
+        let fact = |pred: &str, body: &[BodyLit]| {
+            Stmt::Rule(Rule {
+                head: Head::Atom(Atom::new(pred, vec![ct.clone()])),
+                body: body.to_vec(),
+            })
+        };
+        let mut stmts = Vec::new();
+        match c.kind {
+            ConstKind::Action => stmts.push(fact("act", &g)),
+            ConstKind::Rigid => {
+                stmts.push(fact("rig", &g));
+                stmts.push(Stmt::Rule(Rule {
+                    head: Head::Atom(Atom::new("rig_value", vec![ct.clone(), Term::var("V")])),
+                    body: with_value.clone(),
+                }));
+            }
+            kind => {
+                stmts.push(fact(
+                    if c.is_boolean(d) {
+                        "fl_bool"
+                    } else {
+                        "fl_multi"
+                    },
+                    &g,
+                ));
+                stmts.push(Stmt::Rule(Rule {
+                    head: Head::Atom(Atom::new("fl_value", vec![ct.clone(), Term::var("V")])),
+                    body: with_value.clone(),
+                }));
+                if kind.is_regular() {
+                    stmts.push(fact("fl_regular", &g));
+                }
+                if kind == ConstKind::InertialFluent {
+                    stmts.push(fact("fl_inertial", &g));
+                }
+            }
+        }
+        decls.push(Block {
+            comment: format!("{}/{} :: {}", c.name, c.args.len(), c.kind.word()),
+            stmts,
+        });
+    }
+    base.extend(decls);
+    let (cv, c, v) = (Term::var("C"), Term::var("C"), Term::var("V"));
+    let pos = |pred: &str, args: Vec<Term>| BodyLit::Pos(Atom::new(pred, args));
+    let not = |pred: &str, args: Vec<Term>| BodyLit::Not(Atom::new(pred, args));
+    let h = |val: Term, at: Term| vec![c.clone(), val, at];
+    let constraint = |body: Vec<BodyLit>| {
+        Stmt::Rule(Rule {
+            head: Head::None,
+            body,
+        })
+    };
+    // Exactly one value for every fluent at a step, written as pairs rather than with
+    // #count: clingo grounds these several times faster.
+    let exactly_one = |at: Term| -> Vec<Stmt> {
+        vec![
+            constraint(vec![
+                pos("fl_bool", vec![c.clone()]),
+                pos("h", h(Term::sym("true"), at.clone())),
+                pos("h", h(Term::sym("false"), at.clone())),
+            ]),
+            constraint(vec![
+                pos("fl_bool", vec![c.clone()]),
+                not("h", h(Term::sym("true"), at.clone())),
+                not("h", h(Term::sym("false"), at.clone())),
+            ]),
+            constraint(vec![
+                pos("fl_multi", vec![c.clone()]),
+                pos("h", h(Term::var("V1"), at.clone())),
+                pos("h", h(Term::var("V2"), at.clone())),
+                BodyLit::Cmp(CompareOp::Lt, Term::var("V1"), Term::var("V2")),
+            ]),
+            Stmt::Rule(Rule {
+                head: Head::Atom(Atom::new("fl_some", vec![c.clone(), at.clone()])),
+                body: vec![
+                    pos("fl_multi", vec![c.clone()]),
+                    pos("h", h(v.clone(), at.clone())),
+                ],
+            }),
+            constraint(vec![
+                pos("fl_multi", vec![c.clone()]),
+                not("fl_some", vec![c.clone(), at.clone()]),
+            ]),
+        ]
+    };
+    let mut zero = vec![Stmt::Rule(Rule {
+        head: Head::Bounded {
+            low: 1,
+            high: 1,
+            atom: Atom::new("h", h(v.clone(), Term::Int(0))),
+            cond: vec![pos("fl_value", vec![cv.clone(), v.clone()])],
+        },
+        body: vec![pos("fl_regular", vec![c.clone()])],
+    })];
+    zero.extend(exactly_one(Term::Int(0)));
+    zero.push(constraint(vec![
+        pos("rig", vec![c.clone()]),
+        BodyLit::Count {
+            elem: vec![v.clone()],
+            cond: vec![pos("r", vec![c.clone(), v.clone()])],
+            op: CompareOp::Ne,
+            bound: Term::Int(1),
+        },
+    ]));
+    base.push(Block {
+        comment: "Step 0: regular fluents take a free initial value; every fluent and rigid constant has exactly one.".into(),
+        stmts: zero,
+    });
+    base.push(Block {
+        comment: "The initial state arrives through these externals: what is known, and what is known not to be.".into(),
+        stmts: ["init", "initnot"]
+            .into_iter()
+            .map(|e| Stmt::External { atom: Atom::new(e, vec![c.clone(), v.clone()]), cond: vec![pos("fl_value", vec![c.clone(), v.clone()])] })
+            .chain([
+                constraint(vec![pos("init", vec![c.clone(), v.clone()]), not("h", h(v.clone(), Term::Int(0)))]),
+                constraint(vec![pos("initnot", vec![c.clone(), v.clone()]), pos("h", h(v.clone(), Term::Int(0)))]),
+            ])
+            .collect(),
+    });
+    base.push(Block {
+        comment: "On for temporal projection (see step).".into(),
+        stmts: vec![Stmt::External {
+            atom: Atom::new("fixing", vec![]),
+            cond: vec![],
+        }],
+    });
+    let mut at_t = exactly_one(time(When::Now));
+    at_t.push(Stmt::Rule(Rule {
+        head: Head::Choice(Atom::new("h", h(v.clone(), time(When::Now)))),
+        body: vec![
+            pos("fl_inertial", vec![c.clone()]),
+            pos("h", h(v.clone(), time(When::Before))),
+        ],
+    }));
+    step.push(Block { comment: "Every fluent has exactly one value; inertial fluents keep theirs unless caused otherwise.".into(), stmts: at_t });
+    let occ = |val: &str| {
+        Atom::new(
+            "occ",
+            vec![Term::var("A"), Term::sym(val), time(When::Before)],
+        )
+    };
+    let planned = Atom::new("planned", vec![Term::var("A"), time(When::Before)]);
+    step.push(Block {
+        comment: "Temporal projection: with `fixing` on, exactly the planned actions occur.".into(),
+        stmts: vec![
+            Stmt::External {
+                atom: planned.clone(),
+                cond: vec![pos("act", vec![Term::var("A")])],
+            },
+            constraint(vec![
+                pos("fixing", vec![]),
+                BodyLit::Pos(occ("true")),
+                BodyLit::Not(planned.clone()),
+            ]),
+            constraint(vec![
+                pos("fixing", vec![]),
+                BodyLit::Pos(planned.clone()),
+                BodyLit::Not(occ("true")),
+            ]),
+        ],
+    });
+    step.push(Block {
+        comment: "Every action is chosen freely at each step: it occurs or it does not.".into(),
+        stmts: vec![
+            Stmt::Rule(Rule {
+                head: Head::Choice(occ("true")),
+                body: vec![pos("act", vec![Term::var("A")])],
+            }),
+            Stmt::Rule(Rule {
+                head: Head::Atom(occ("false")),
+                body: vec![pos("act", vec![Term::var("A")]), BodyLit::Not(occ("true"))],
+            }),
+        ],
+    });
+    if d.noconcurrency {
+        let occ = Atom::new(
+            "occ",
+            vec![Term::var("A"), Term::sym("true"), time(When::Before)],
+        );
+        step.push(Block {
+            comment: "noconcurrency: at most one action at a time.".into(),
+            stmts: vec![Stmt::Rule(Rule {
+                head: Head::None,
+                body: vec![BodyLit::Count {
+                    elem: vec![Term::var("A")],
+                    cond: vec![BodyLit::Pos(occ)],
+                    op: CompareOp::Gt,
+                    bound: Term::Int(1),
+                }],
+            })],
+        });
+    }
+    for law in &d.laws {
+        let comment = law_comment(d, law);
+        let rigid_only = law
+            .head
+            .as_ref()
+            .is_none_or(|h| d.constants[h.constant].kind == ConstKind::Rigid)
+            && law.body.iter().chain(&law.ifcons).all(|l| match l {
+                Lit::Holds(h) => d.constants[h.constant].kind == ConstKind::Rigid,
+                Lit::Compare(..) => true,
+            });
+        let head_rigid = law
+            .head
+            .as_ref()
+            .is_some_and(|h| d.constants[h.constant].kind == ConstKind::Rigid);
+        if law.dynamic {
+            step.push(Block {
+                comment,
+                stmts: vec![Stmt::Rule(law_rule(d, law, When::Now))],
+            });
+        } else if rigid_only || head_rigid {
+            base.push(Block {
+                comment,
+                stmts: vec![Stmt::Rule(law_rule(d, law, When::Zero))],
+            });
+        } else {
+            base.push(Block {
+                comment: comment.clone(),
+                stmts: vec![Stmt::Rule(law_rule(d, law, When::Zero))],
+            });
+            step.push(Block {
+                comment,
+                stmts: vec![Stmt::Rule(law_rule(d, law, When::Now))],
+            });
+        }
+    }
+    Program { base, step }
+}
+
+fn law_comment(d: &Description, law: &Law) -> String {
+    let at = d.sources.locate(law.span);
+    let text: String = d
+        .sources
+        .snippet(law.span)
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ");
+    format!("{}:{}: {text}", at.file, at.line)
+}
+
+/// The rule of a law whose head is evaluated at `now` (`0` in base, `t` in step).
+pub fn law_rule(d: &Description, law: &Law, now: When) -> Rule {
+    let now_t = time(now);
+    let before_t = time(When::Before);
+    let mut fresh = 0;
+    let mut body = guards(d, &law.vars, &law.guards);
+    for l in &law.body {
+        body_lits(d, l, &now_t, false, &mut fresh, &mut body);
+    }
+    for l in &law.ifcons {
+        body_lits(d, l, &now_t, true, &mut fresh, &mut body);
+    }
+    for l in &law.after {
+        body_lits(d, l, &before_t, false, &mut fresh, &mut body);
+    }
+    let head = match &law.head {
+        None => Head::None,
+        Some(h) => {
+            let atom = holds_atom(d, h, h.value.clone(), now_t);
+            if law.choice {
+                Head::Choice(atom)
+            } else {
+                Head::Atom(atom)
+            }
+        }
+    };
+    Rule { head, body }
+}
+
+fn sorts(d: &Description) -> Block {
+    let mut stmts = Vec::new();
+    for s in &d.sorts {
+        let pred = &s.pred;
+        match &s.builtin {
+            Some(Builtin::Boolean) => {
+                for v in ["true", "false"] {
+                    stmts.push(Stmt::Rule(Rule::fact(Atom::new(
+                        pred.clone(),
+                        vec![Term::sym(v)],
+                    ))));
+                }
+            }
+            Some(Builtin::Range(lo, hi)) => {
+                for n in *lo..=*hi {
+                    stmts.push(Stmt::Rule(Rule::fact(Atom::new(
+                        pred.clone(),
+                        vec![Term::Int(n)],
+                    ))));
+                }
+            }
+            Some(Builtin::WithNone(base)) => {
+                stmts.push(Stmt::Rule(Rule {
+                    head: Head::Atom(Atom::new(pred.clone(), vec![Term::var("X")])),
+                    body: vec![BodyLit::Pos(Atom::new(
+                        d.sorts[*base].pred.clone(),
+                        vec![Term::var("X")],
+                    ))],
+                }));
+                stmts.push(Stmt::Rule(Rule::fact(Atom::new(
+                    pred.clone(),
+                    vec![Term::sym("none")],
+                ))));
+            }
+            None => {}
+        }
+        for o in &s.objects {
+            stmts.push(Stmt::Rule(Rule::fact(Atom::new(
+                pred.clone(),
+                vec![o.clone()],
+            ))));
+        }
+        for &c in &s.children {
+            stmts.push(Stmt::Rule(Rule {
+                head: Head::Atom(Atom::new(pred.clone(), vec![Term::var("X")])),
+                body: vec![BodyLit::Pos(Atom::new(
+                    d.sorts[c].pred.clone(),
+                    vec![Term::var("X")],
+                ))],
+            }));
+        }
+    }
+    Block {
+        comment: "Sorts and their objects.".into(),
+        stmts,
+    }
+}
