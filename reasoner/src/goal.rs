@@ -18,10 +18,10 @@
 use crate::asp::{Atom, BodyLit, CompareOp, Head, Rule, Term};
 use crate::bc::ast::{self, TermKind};
 use crate::bc::check::negate;
-use crate::bc::model::{Conditions, ConstKind, Description, Holds, Query};
+use crate::bc::model::{Conditions, ConstKind, Description, Holds, Lit, Query};
 use crate::bc::suggest;
 use crate::bc::syntax::{self, R};
-use crate::translate::{Block, Stmt, body_lits, guards, holds_atom};
+use crate::translate::{Block, Stmt, guards, holds_atom};
 use std::collections::BTreeSet;
 
 /// What is wrong with a goal or a fact, and at which column (1-based) of which line.
@@ -272,8 +272,17 @@ pub fn query_part(d: &Description, q: &Query, tag: &str) -> Vec<Block> {
         for l in &cond.lits {
             let mut body = vec![query.clone()];
             body.extend(guards(d, &cond.vars, &cond.guards));
-            let mut fresh = 0;
-            body_lits(d, &negate(l.clone()), &at, false, &mut fresh, &mut body);
+            // The condition is violated when the literal does not hold.
+            body.push(match l {
+                Lit::Holds(h) if h.equal => {
+                    BodyLit::Not(holds_atom(d, h, h.value.clone(), at.clone()))
+                }
+                Lit::Holds(h) => BodyLit::Pos(holds_atom(d, h, h.value.clone(), at.clone())),
+                Lit::Compare(..) => match negate(l.clone()) {
+                    Lit::Compare(op, a, b) => BodyLit::Cmp(op, a, b),
+                    Lit::Holds(_) => unreachable!("the negation of a comparison is one"),
+                },
+            });
             stmts.push(Stmt::Rule(Rule {
                 head: Head::None,
                 body,

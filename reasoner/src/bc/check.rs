@@ -896,6 +896,15 @@ impl Checker {
                     ),
                 ));
             }
+            if law.dynamic && c.kind == ConstKind::SdFluent {
+                return Err(self.err(
+                    span,
+                    format!(
+                        "{} is statically determined: only static laws can determine it",
+                        c.name
+                    ),
+                ));
+            }
         }
         if law
             .body
