@@ -32,8 +32,8 @@ fn each_bad_description_gets_its_error_at_its_position() {
                 let at = e.location();
                 let message = e.to_string();
                 let message = message
-                    .splitn(2, ": ")
-                    .nth(1)
+                    .split_once(": ")
+                    .map(|x| x.1)
                     .unwrap_or_default()
                     .to_string();
                 let shown = format!("{}:{}: {}", at.line, at.column, message);
