@@ -86,33 +86,49 @@ impl State {
     }
 
     /// Adds every ground instance of the literals of `conds` (for all values of their
-    /// variables, where their comparisons hold).
+    /// variables, where their comparisons hold). Each literal is expanded over its own
+    /// variables only: a universal conjunction is the conjunction of universals, and the
+    /// product over all of a formula's variables can be huge.
     pub fn extend_with(&mut self, d: &Description, conds: &Conditions) {
-        for binding in bindings(d, conds) {
-            let subst = |v: &str| binding.get(v).cloned();
-            let comparisons_hold = conds.lits.iter().all(|l| match l {
-                Lit::Compare(op, a, b) => compare(
-                    *op,
-                    &eval(&a.substitute(&subst)),
-                    &eval(&b.substitute(&subst)),
-                ),
-                Lit::Holds(_) => true,
-            });
-            if !comparisons_hold {
-                continue;
-            }
-            for l in &conds.lits {
-                if let Lit::Holds(h) = l {
-                    let c = &d.constants[h.constant];
-                    let args: Vec<Term> =
-                        h.args.iter().map(|a| eval(&a.substitute(&subst))).collect();
-                    let fluent = Term::app(c.name.clone(), args);
-                    let value = eval(&h.value.substitute(&subst));
-                    if h.equal {
-                        self.set(fluent, value);
-                    } else {
-                        self.exclude(fluent, value);
-                    }
+        for l in &conds.lits {
+            let Lit::Holds(h) = l else { continue };
+            let mut vars = Vec::new();
+            h.args.iter().for_each(|a| a.vars(&mut vars));
+            h.value.vars(&mut vars);
+            let compares: Vec<&Lit> = conds
+                .lits
+                .iter()
+                .filter(|c| {
+                    let Lit::Compare(_, a, b) = c else {
+                        return false;
+                    };
+                    let mut cv = Vec::new();
+                    a.vars(&mut cv);
+                    b.vars(&mut cv);
+                    cv.iter().all(|v| vars.contains(v))
+                })
+                .collect();
+            let c = &d.constants[h.constant];
+            for binding in bindings(d, conds, &vars) {
+                let subst = |v: &str| binding.get(v).cloned();
+                let holds = compares.iter().all(|l| match l {
+                    Lit::Compare(op, a, b) => compare(
+                        *op,
+                        &eval(&a.substitute(&subst)),
+                        &eval(&b.substitute(&subst)),
+                    ),
+                    Lit::Holds(_) => true,
+                });
+                if !holds {
+                    continue;
+                }
+                let args: Vec<Term> = h.args.iter().map(|a| eval(&a.substitute(&subst))).collect();
+                let fluent = Term::app(c.name.clone(), args);
+                let value = eval(&h.value.substitute(&subst));
+                if h.equal {
+                    self.set(fluent, value);
+                } else {
+                    self.exclude(fluent, value);
                 }
             }
         }
@@ -146,10 +162,10 @@ impl State {
     }
 }
 
-/// Every assignment of objects to the variables of `conds`, respecting their guards.
-fn bindings(d: &Description, conds: &Conditions) -> Vec<BTreeMap<String, Term>> {
+/// Every assignment of objects to `vars`, of their sorts in `conds`, respecting guards.
+fn bindings(d: &Description, conds: &Conditions, vars: &[String]) -> Vec<BTreeMap<String, Term>> {
     let mut out = vec![BTreeMap::new()];
-    for (v, sort) in &conds.vars {
+    for (v, sort) in conds.vars.iter().filter(|(v, _)| vars.contains(v)) {
         let objs: Vec<Term> = d
             .objects(*sort)
             .into_iter()

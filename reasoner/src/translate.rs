@@ -132,13 +132,27 @@ pub fn holds_atom(d: &Description, h: &Holds, value: Term, at: Term) -> Atom {
     }
 }
 
+/// How a literal of a law's body is written.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    /// `c = v` is `h(c,v,i)`; `c \= v` is `h(c,W,i), W != v`: c has some other value,
+    /// as BC reads it, positively.
+    Positive,
+    /// Under `ifcons`: `c = v` is `not not h(c,v,i)`; `c \= v` is `not h(c,v,i)`.
+    Consistent,
+    /// Where no loop can pass through the literal (in constraints, and at the step
+    /// before): `c \= v` is `not h(c,v,i)`, which grounds to far fewer rules and means the
+    /// same once every fluent has exactly one value.
+    Settled,
+}
+
 /// Body literals for a literal at a time. `fresh` numbers the helper variables of
 /// `c \= v`.
 pub fn body_lits(
     d: &Description,
     l: &Lit,
     at: &Term,
-    consistent: bool,
+    mode: Mode,
     fresh: &mut usize,
     out: &mut Vec<BodyLit>,
 ) {
@@ -146,23 +160,23 @@ pub fn body_lits(
         Lit::Compare(op, a, b) => out.push(BodyLit::Cmp(*op, a.clone(), b.clone())),
         Lit::Holds(h) if h.equal => {
             let a = holds_atom(d, h, h.value.clone(), at.clone());
-            out.push(if consistent {
+            out.push(if mode == Mode::Consistent {
                 BodyLit::NotNot(a)
             } else {
                 BodyLit::Pos(a)
             });
         }
-        Lit::Holds(h) => {
-            if consistent {
-                out.push(BodyLit::Not(holds_atom(d, h, h.value.clone(), at.clone())));
-            } else {
-                // `c \= v`: c has some other value w.
+        Lit::Holds(h) => match mode {
+            Mode::Consistent | Mode::Settled => {
+                out.push(BodyLit::Not(holds_atom(d, h, h.value.clone(), at.clone())))
+            }
+            Mode::Positive => {
                 *fresh += 1;
                 let w = Term::var(format!("W_{fresh}"));
                 out.push(BodyLit::Pos(holds_atom(d, h, w.clone(), at.clone())));
                 out.push(BodyLit::Cmp(CompareOp::Ne, w, h.value.clone()));
             }
-        }
+        },
     }
 }
 
@@ -470,14 +484,19 @@ pub fn law_rule(d: &Description, law: &Law, now: When) -> Rule {
     let before_t = time(When::Before);
     let mut fresh = 0;
     let mut body = guards(d, &law.vars, &law.guards);
+    let now_mode = if law.head.is_none() {
+        Mode::Settled
+    } else {
+        Mode::Positive
+    };
     for l in &law.body {
-        body_lits(d, l, &now_t, false, &mut fresh, &mut body);
+        body_lits(d, l, &now_t, now_mode, &mut fresh, &mut body);
     }
     for l in &law.ifcons {
-        body_lits(d, l, &now_t, true, &mut fresh, &mut body);
+        body_lits(d, l, &now_t, Mode::Consistent, &mut fresh, &mut body);
     }
     for l in &law.after {
-        body_lits(d, l, &before_t, false, &mut fresh, &mut body);
+        body_lits(d, l, &before_t, Mode::Settled, &mut fresh, &mut body);
     }
     let head = match &law.head {
         None => Head::None,

@@ -7,6 +7,7 @@ use std::process::ExitCode;
 use std::time::Duration;
 use steward_reasoner::asp::Term;
 use steward_reasoner::cautious::Closer;
+use steward_reasoner::focus::focus;
 use steward_reasoner::goal::{Goal, parse_facts, query_part};
 use steward_reasoner::planner::{Limits, Outcome, Plan, Planner};
 use steward_reasoner::state::{State, show};
@@ -21,6 +22,10 @@ pub struct Args {
     /// A home file; the built-in paper home by default.
     #[arg(long, value_name = "FILE")]
     home: Option<std::path::PathBuf>,
+    /// Plan in the home scaled K times: K copies of its rooms, furniture, kinds of drink
+    /// and people (for measuring how planning grows).
+    #[arg(long, value_name = "K")]
+    scale: Option<usize>,
     /// A BC file of laws instead of the built-in serve-drink domain.
     #[arg(long, value_name = "FILE.bc")]
     domain: Option<std::path::PathBuf>,
@@ -37,6 +42,9 @@ pub struct Args {
     /// The time budget for planning, in milliseconds.
     #[arg(long, value_name = "MS", default_value_t = 10_000)]
     budget_ms: u64,
+    /// Ground every object, not only those the goal and the state are about.
+    #[arg(long)]
+    no_focus: bool,
     /// Print what each action changes.
     #[arg(long)]
     states: bool,
@@ -46,21 +54,29 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
-    let loaded = load_domain(&DomainArgs {
+    let mut loaded = load_domain(&DomainArgs {
         domain: args.domain.clone(),
         home: args.home.clone(),
         home_always: true,
     })?;
+    if let (Some(k), Some(home)) = (args.scale, &loaded.home) {
+        let big = steward_reasoner::homegen::scaled(home, k);
+        loaded.description = steward_reasoner::domain::serve_drink(&big, args.domain.as_deref())?;
+        loaded.home = Some(big);
+    }
     let d = &loaded.description;
     let mut limits = Limits {
         max_steps: args.max_steps,
         budget: Duration::from_millis(args.budget_ms),
         ..Limits::default()
     };
+    let mut goal = None;
     let (check, goal_text) = match (&args.goal, &args.query) {
         (Some(g), _) => {
-            let goal = Goal::parse(g, d).map_err(|e| anyhow::anyhow!("--goal {e}"))?;
-            (goal.check_part(d, "g0"), goal.text.clone())
+            let parsed = Goal::parse(g, d).map_err(|e| anyhow::anyhow!("--goal {e}"))?;
+            let out = (parsed.check_part(d, "g0"), parsed.text.clone());
+            goal = Some(parsed);
+            out
         }
         (None, Some(label)) => {
             let q = d.query(label).with_context(|| {
@@ -98,8 +114,16 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             .update(&state, &told)?
             .context("the facts given with --fact contradict the domain's laws")?;
     }
-    let (mut planner, goal) = Planner::for_goal(d, &program, &check)?;
-    let outcome = planner.plan(goal, &state, &limits)?;
+    let (d, program, state) = match &goal {
+        Some(g) if !args.no_focus => {
+            let f = focus(d, g, &state);
+            let program = translate(&f.description);
+            (f.description, program, f.state)
+        }
+        _ => (d.clone(), program, state),
+    };
+    let (mut planner, goal_id) = Planner::for_goal(&d, &program, &check)?;
+    let outcome = planner.plan(goal_id, &state, &limits)?;
     if args.json {
         println!("{}", serde_json::to_string(&outcome_json(&outcome))?);
     } else {

@@ -22,6 +22,9 @@ pub enum Item {
     Macros(Vec<(Name, Term)>),
     /// `:- initial F; G.` (a steward extension): literals that hold in the initial state.
     Initial(Vec<Formula>),
+    /// `:- focus thing.` (a steward extension): sorts whose objects a plan may leave out
+    /// when neither its goal nor its state mentions them.
+    Focus(Vec<Name>),
     Law(Box<Law>),
 }
 

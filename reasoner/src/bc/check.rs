@@ -53,6 +53,7 @@ pub fn check(items: Vec<Item>, sources: SourceMap) -> Result<Description, BcErro
             queries: vec![],
             initial: vec![],
             noconcurrency: false,
+            focus: vec![],
             boolean: 0,
             sources,
         },
@@ -87,6 +88,12 @@ pub fn check(items: Vec<Item>, sources: SourceMap) -> Result<Description, BcErro
         match item {
             Item::Law(law) => c.law(*law)?,
             Item::Query(q) => c.query(q)?,
+            Item::Focus(names) => {
+                for n in names {
+                    let id = c.sort_ref(&SortRef::Named(n))?;
+                    c.d.focus.push(id);
+                }
+            }
             Item::Initial(formulas) => {
                 for f in formulas {
                     let cond = c.conditions(&f, "the initial state")?;

@@ -143,6 +143,8 @@ pub struct Description {
     /// The literals of `:- initial` (a steward extension), each for all values.
     pub initial: Vec<Conditions>,
     pub noconcurrency: bool,
+    /// The sorts of `:- focus`.
+    pub focus: Vec<SortId>,
     pub boolean: SortId,
     pub sources: SourceMap,
 }

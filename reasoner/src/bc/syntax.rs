@@ -234,7 +234,7 @@ fn directive(i: &str) -> R<'_, Item> {
     let Ok((rest, word)) = ident_raw(i) else {
         return fail(
             i,
-            "expected a directive after ':-' (sorts, objects, constants, variables, query, include, macros or initial)",
+            "expected a directive after ':-' (sorts, objects, constants, variables, query, include, macros, initial or focus)",
         );
     };
     let (rest, item) = match word {
@@ -272,6 +272,13 @@ fn directive(i: &str) -> R<'_, Item> {
             let (r, macros) = list1(rest, macro_def)?;
             (r, Item::Macros(macros))
         }
+        "focus" => {
+            let (r, sorts) = list1(rest, |i| match name(i) {
+                Ok(x) => Ok(x),
+                Err(_) => fail(skip(i)?.0, "expected a sort name"),
+            })?;
+            (r, Item::Focus(sorts))
+        }
         "initial" => {
             let (r, formulas) = list1(rest, |i| {
                 formula(i, "expected a literal of the initial state")
@@ -282,7 +289,7 @@ fn directive(i: &str) -> R<'_, Item> {
             return fail(
                 i,
                 format!(
-                    "unknown directive ':- {other}'; expected sorts, objects, constants, variables, query, include, macros or initial"
+                    "unknown directive ':- {other}'; expected sorts, objects, constants, variables, query, include, macros, initial or focus"
                 ),
             );
         }

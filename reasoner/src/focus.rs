@@ -1,0 +1,151 @@
+//! Focus: planning with only the objects that matter. A domain names sorts under
+//! `:- focus` (the serve-drink domain names `thing`); for a goal and a state, the
+//! objects of those sorts that the goal is about, or that the state knows something of
+//! beyond the domain's initial defaults, are kept, and the others left out of the
+//! grounding. In a home with fifty kinds of drink, a plan for a pepsi grounds one.
+//!
+//! Leaving an object out is safe when nothing about it is known: it then behaves like
+//! every other unknown object, and no plan for the goal needs to touch it.
+
+use crate::asp::Term;
+use crate::bc::model::{Description, SortId};
+use crate::goal::{Goal, GoalLit};
+use crate::state::State;
+use std::collections::BTreeSet;
+
+/// A description narrowed to a goal and a state.
+#[derive(Debug, Clone)]
+pub struct Focused {
+    pub description: Description,
+    pub state: State,
+    /// The objects of the focus sorts that were kept, in order.
+    pub kept: Vec<Term>,
+    /// How many objects were left out.
+    pub dropped: usize,
+}
+
+/// The objects of the focus sorts a plan for `goal` from `state` needs, and the
+/// description and state without the others.
+pub fn focus(d: &Description, goal: &Goal, state: &State) -> Focused {
+    if d.focus.is_empty() {
+        return Focused {
+            description: d.clone(),
+            state: state.clone(),
+            kept: vec![],
+            dropped: 0,
+        };
+    }
+    let subtree: BTreeSet<SortId> = (0..d.sorts.len())
+        .filter(|&s| d.focus.iter().any(|&f| d.is_subsort(s, f)))
+        .collect();
+    let in_focus: BTreeSet<Term> = d.focus.iter().flat_map(|&f| d.objects(f)).collect();
+    let mut keep = BTreeSet::new();
+    // What the goal names: its sorts, and any object it mentions.
+    for r in &goal.rules {
+        for l in &r.body {
+            match l {
+                GoalLit::Sort { sort, .. } if subtree.contains(sort) => {
+                    keep.extend(d.objects(*sort))
+                }
+                GoalLit::Fluent { holds, .. } => {
+                    for t in holds.args.iter().chain(std::iter::once(&holds.value)) {
+                        mentioned(t, &in_focus, &mut keep);
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+    // What the state knows beyond the defaults.
+    let defaults = State::initial(d);
+    for (c, v) in state.values() {
+        if defaults.get(c) != Some(v) {
+            mentioned(c, &in_focus, &mut keep);
+            mentioned(v, &in_focus, &mut keep);
+        }
+    }
+    for (c, v) in state.exclusions() {
+        mentioned(c, &in_focus, &mut keep);
+        mentioned(v, &in_focus, &mut keep);
+    }
+    let mut description = d.clone();
+    for s in &subtree {
+        description.sorts[*s].objects.retain(|o| keep.contains(o));
+    }
+    let dropped = in_focus.len() - keep.len();
+    let mut narrowed = State::new();
+    let drops = |t: &Term| {
+        let mut found = false;
+        visit(t, &mut |x| {
+            found |= in_focus.contains(x) && !keep.contains(x)
+        });
+        found
+    };
+    for (c, v) in state.values() {
+        if !drops(c) && !drops(v) {
+            narrowed.set(c.clone(), v.clone());
+        }
+    }
+    for (c, v) in state.exclusions() {
+        if !drops(c) && !drops(v) {
+            narrowed.exclude(c.clone(), v.clone());
+        }
+    }
+    let kept = d
+        .focus
+        .iter()
+        .flat_map(|&f| d.objects(f))
+        .filter(|o| keep.contains(o))
+        .collect();
+    Focused {
+        description,
+        state: narrowed,
+        kept,
+        dropped,
+    }
+}
+
+fn mentioned(t: &Term, in_focus: &BTreeSet<Term>, keep: &mut BTreeSet<Term>) {
+    visit(t, &mut |x| {
+        if in_focus.contains(x) {
+            keep.insert(x.clone());
+        }
+    });
+}
+
+fn visit(t: &Term, f: &mut dyn FnMut(&Term)) {
+    f(t);
+    for a in t.args() {
+        visit(a, f);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::domain::serve_drink;
+    use crate::home::Home;
+
+    #[test]
+    fn a_pepsi_goal_keeps_the_pepsi_and_what_the_robot_knows() {
+        let d = serve_drink(&Home::paper(), None).unwrap();
+        let goal = Goal::parse("obtained(O,alice), pepsi(O)", &d).unwrap();
+        let mut s = State::initial(&d);
+        s.set(Term::sym("roboloc"), Term::sym("alice"));
+        let f = focus(&d, &goal, &s);
+        assert_eq!(f.kept, vec![Term::sym("pepsi1")]);
+        assert_eq!(f.dropped, 4);
+        // The robot holds a coke in its gripper: the coke matters now.
+        s.set(
+            Term::app("objloc", vec![Term::sym("coke1")]),
+            Term::sym("gripper"),
+        );
+        let f = focus(&d, &goal, &s);
+        assert_eq!(f.kept, vec![Term::sym("pepsi1"), Term::sym("coke1")]);
+        assert!(
+            f.state
+                .values()
+                .all(|(c, _)| !c.to_string().contains("water1"))
+        );
+    }
+}
