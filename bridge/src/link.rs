@@ -1,0 +1,444 @@
+//! The executive's end of the bridge: a [`Link`] to one robot under one key prefix.
+//!
+//! Sending waits (up to the configured robot timeout) until the robot's subscriber is
+//! matched, because Zenoh drops a put made before the remote subscriber is known.
+//! Everything that comes back arrives as [`RobotEvent`]s on one channel, in arrival
+//! order: the robot's arrival and loss (its liveliness token), action results, the
+//! percept stream, recognised speech, and a [`RobotEvent::Skipped`] with a sentence for
+//! every message that could not be used. Nothing from the wire can panic this side.
+
+use crate::config::BridgeConfig;
+use crate::error::BridgeError;
+use crate::keys::Keys;
+use crate::sim::World;
+use crate::wire::convert::{heard_from_wire, percept_from_wire, report_from_wire, request_to_wire};
+use crate::wire::{self, CancelMsg, HeardMsg, PerceptMsg, ResultMsg, SayMsg, WIRE_VERSION};
+use std::collections::{BTreeSet, VecDeque};
+use std::sync::mpsc::{Receiver, RecvTimeoutError, Sender, channel};
+use std::sync::{Arc, Condvar, Mutex, MutexGuard};
+use std::time::{Duration, Instant};
+use steward_reasoner::robot::{ActionId, ActionRequest, RobotEvent};
+use zenoh::pubsub::{Publisher, Subscriber};
+use zenoh::qos::CongestionControl;
+use zenoh::sample::SampleKind;
+use zenoh::{Session, Wait};
+
+/// How many finished action ids are remembered, to tell a duplicate result from one
+/// for an action that was never started.
+const REMEMBERED: usize = 1024;
+
+/// A connection to one robot. Dropping it closes the session.
+pub struct Link {
+    session: Session,
+    out: Arc<Outbox>,
+    events: Receiver<RobotEvent>,
+    _subscribers: Vec<Subscriber<()>>,
+    query_timeout: Duration,
+}
+
+/// A cheap, cloneable handle that sends to the robot from any thread (a background
+/// validator cancelling the current action, say) while the [`Link`] receives.
+#[derive(Clone)]
+pub struct Commander {
+    out: Arc<Outbox>,
+}
+
+struct Outbox {
+    keys: Keys,
+    request: Publisher<'static>,
+    cancel: Publisher<'static>,
+    say: Publisher<'static>,
+    shared: Arc<Shared>,
+    robot_timeout: Duration,
+}
+
+#[derive(Default)]
+struct Shared {
+    state: Mutex<State>,
+    changed: Condvar,
+}
+
+#[derive(Default)]
+struct State {
+    alive: bool,
+    pending: BTreeSet<ActionId>,
+    finished: VecDeque<ActionId>,
+}
+
+impl Shared {
+    fn lock(&self) -> MutexGuard<'_, State> {
+        // A panic elsewhere while holding the lock leaves the state usable as it is.
+        self.state.lock().unwrap_or_else(|e| e.into_inner())
+    }
+}
+
+impl Link {
+    /// Opens a session and subscribes to everything the robot sends. It does not wait
+    /// for the robot: see [`Link::wait_for_robot`], or just send, which waits.
+    pub fn connect(config: &BridgeConfig) -> Result<Link, BridgeError> {
+        let keys = config.keys()?;
+        let session = crate::session::open(config)?;
+        let shared = Arc::new(Shared::default());
+        let (tx, events) = channel();
+        let subscribers = subscribe(&session, &keys, &shared, &tx)?;
+        let publisher = |key: String| -> Result<Publisher<'static>, BridgeError> {
+            session
+                .declare_publisher(key.clone())
+                .congestion_control(CongestionControl::Block)
+                .wait()
+                .map_err(|e| BridgeError::zenoh(format!("declaring a publisher on {key}"), e))
+        };
+        let out = Arc::new(Outbox {
+            request: publisher(keys.request())?,
+            cancel: publisher(keys.cancel())?,
+            say: publisher(keys.say())?,
+            keys,
+            shared,
+            robot_timeout: config.robot_timeout(),
+        });
+        Ok(Link {
+            session,
+            out,
+            events,
+            _subscribers: subscribers,
+            query_timeout: config.query_timeout(),
+        })
+    }
+
+    pub fn prefix(&self) -> &str {
+        self.out.keys.prefix()
+    }
+
+    /// Whether the robot's liveliness token is there now.
+    pub fn robot_present(&self) -> bool {
+        self.out.shared.lock().alive
+    }
+
+    /// Waits until the robot's liveliness token is there, at most `timeout`. It does not
+    /// take the [`RobotEvent::Arrived`] event off the channel.
+    pub fn wait_for_robot(&self, timeout: Duration) -> Result<(), BridgeError> {
+        let deadline = Instant::now() + timeout;
+        let mut state = self.out.shared.lock();
+        while !state.alive {
+            let left = deadline.saturating_duration_since(Instant::now());
+            if left.is_zero() {
+                return Err(BridgeError::NoRobot {
+                    prefix: self.prefix().to_string(),
+                    waited: timeout,
+                });
+            }
+            state = match self.out.shared.changed.wait_timeout(state, left) {
+                Ok((s, _)) => s,
+                Err(e) => e.into_inner().0,
+            };
+        }
+        Ok(())
+    }
+
+    /// Asks the robot to do an action. Its result comes as a [`RobotEvent::Result`].
+    pub fn start(&self, request: &ActionRequest) -> Result<(), BridgeError> {
+        self.out.start(request)
+    }
+
+    /// Asks the robot to stop an action. The robot still answers with a result:
+    /// `Cancelled`, or how the action ended if it ended before the cancel arrived.
+    pub fn cancel(&self, id: ActionId) -> Result<(), BridgeError> {
+        self.out.cancel(id)
+    }
+
+    /// Asks the robot to say `text`, to the person `to` if known.
+    pub fn say(&self, text: &str, to: Option<&str>) -> Result<(), BridgeError> {
+        self.out.say(text, to)
+    }
+
+    /// A handle to send from another thread.
+    pub fn commander(&self) -> Commander {
+        Commander {
+            out: self.out.clone(),
+        }
+    }
+
+    /// The actions started and not yet answered, oldest first.
+    pub fn pending(&self) -> Vec<ActionId> {
+        self.out.shared.lock().pending.iter().copied().collect()
+    }
+
+    /// The channel of everything that comes back from the robot.
+    pub fn events(&self) -> &Receiver<RobotEvent> {
+        &self.events
+    }
+
+    /// The next event, waiting at most `timeout`.
+    pub fn recv_timeout(&self, timeout: Duration) -> Option<RobotEvent> {
+        match self.events.recv_timeout(timeout) {
+            Ok(event) => Some(event),
+            Err(RecvTimeoutError::Timeout | RecvTimeoutError::Disconnected) => None,
+        }
+    }
+
+    /// The next event if one is waiting.
+    pub fn try_recv(&self) -> Option<RobotEvent> {
+        self.events.try_recv().ok()
+    }
+
+    /// The truth of the simulated robot's world, asked over the wire. Only the
+    /// simulator answers this; a real robot leaves it to time out.
+    pub fn sim_world(&self) -> Result<World, BridgeError> {
+        let key = self.out.keys.world();
+        let query_error = |message: String| BridgeError::Query {
+            key: key.clone(),
+            message,
+        };
+        let replies = self
+            .session
+            .get(key.clone())
+            .timeout(self.query_timeout)
+            .wait()
+            .map_err(|e| query_error(crate::error::first_line(&e.to_string())))?;
+        // The query's own timeout ends the reply stream; the margin only guards it.
+        let reply = replies
+            .recv_timeout(self.query_timeout + Duration::from_millis(500))
+            .map_err(|e| query_error(crate::error::first_line(&e.to_string())))?
+            .ok_or_else(|| query_error("no answer: is the robot a steward simulator?".into()))?;
+        let sample = reply
+            .into_result()
+            .map_err(|e| query_error(format!("the robot answered with an error: {e:?}")))?;
+        crate::sim::world_from_wire(&sample.payload().to_bytes())
+            .map_err(|e| query_error(e.to_string()))
+    }
+
+    /// Closes the session; the robot sees this side go.
+    pub fn close(self) -> Result<(), BridgeError> {
+        let Link {
+            session,
+            _subscribers,
+            ..
+        } = self;
+        drop(_subscribers);
+        session
+            .close()
+            .wait()
+            .map_err(|e| BridgeError::zenoh("closing the session", e))
+    }
+}
+
+impl Commander {
+    pub fn start(&self, request: &ActionRequest) -> Result<(), BridgeError> {
+        self.out.start(request)
+    }
+
+    pub fn cancel(&self, id: ActionId) -> Result<(), BridgeError> {
+        self.out.cancel(id)
+    }
+
+    pub fn say(&self, text: &str, to: Option<&str>) -> Result<(), BridgeError> {
+        self.out.say(text, to)
+    }
+}
+
+impl Outbox {
+    fn start(&self, request: &ActionRequest) -> Result<(), BridgeError> {
+        if request.call.name.trim().is_empty() {
+            return Err(BridgeError::Invalid {
+                what: format!("action {}", request.id),
+                message: "the action has no name".into(),
+            });
+        }
+        self.wait_matched(&self.request)?;
+        let payload = wire::encode(&request_to_wire(request));
+        {
+            // Registered before the put: a fast robot may answer before put returns.
+            let mut state = self.shared.lock();
+            if !state.pending.insert(request.id) {
+                return Err(BridgeError::DuplicateAction(request.id));
+            }
+        }
+        if let Err(e) = self.request.put(payload).wait() {
+            self.shared.lock().pending.remove(&request.id);
+            return Err(BridgeError::zenoh(
+                format!("sending action {}", request.id),
+                e,
+            ));
+        }
+        Ok(())
+    }
+
+    fn cancel(&self, id: ActionId) -> Result<(), BridgeError> {
+        if !self.shared.lock().pending.contains(&id) {
+            return Err(BridgeError::NotRunning(id));
+        }
+        self.wait_matched(&self.cancel)?;
+        let payload = wire::encode(&CancelMsg {
+            v: WIRE_VERSION,
+            id: id.0,
+        });
+        self.cancel
+            .put(payload)
+            .wait()
+            .map_err(|e| BridgeError::zenoh(format!("cancelling action {id}"), e))
+    }
+
+    fn say(&self, text: &str, to: Option<&str>) -> Result<(), BridgeError> {
+        if text.trim().is_empty() {
+            return Err(BridgeError::Invalid {
+                what: "speech".into(),
+                message: "there is nothing to say".into(),
+            });
+        }
+        self.wait_matched(&self.say)?;
+        let payload = wire::encode(&SayMsg {
+            v: WIRE_VERSION,
+            text: text.to_string(),
+            to: to.map(str::to_string),
+        });
+        self.say
+            .put(payload)
+            .wait()
+            .map_err(|e| BridgeError::zenoh("sending speech", e))
+    }
+
+    /// Waits until some subscriber (the robot) matches `publisher`, at most the robot
+    /// timeout.
+    fn wait_matched(&self, publisher: &Publisher<'static>) -> Result<(), BridgeError> {
+        let deadline = Instant::now() + self.robot_timeout;
+        loop {
+            let matched = publisher
+                .matching_status()
+                .wait()
+                .map(|s| s.matching())
+                .unwrap_or(false);
+            if matched {
+                return Ok(());
+            }
+            if Instant::now() >= deadline {
+                return Err(BridgeError::NoRobot {
+                    prefix: self.keys.prefix().to_string(),
+                    waited: self.robot_timeout,
+                });
+            }
+            std::thread::sleep(Duration::from_millis(2));
+        }
+    }
+}
+
+/// Declares the subscribers: each decodes at the edge and sends reasoner events.
+fn subscribe(
+    session: &Session,
+    keys: &Keys,
+    shared: &Arc<Shared>,
+    tx: &Sender<RobotEvent>,
+) -> Result<Vec<Subscriber<()>>, BridgeError> {
+    let mut subscribers = Vec::new();
+    let declare_error =
+        |key: &str, e: zenoh::Error| BridgeError::zenoh(format!("subscribing to {key}"), e);
+
+    let key = keys.result();
+    let (t, s, k) = (tx.clone(), shared.clone(), key.clone());
+    subscribers.push(
+        session
+            .declare_subscriber(key.clone())
+            .callback(move |sample| {
+                let payload = sample.payload().to_bytes();
+                let event = match wire::decode::<ResultMsg>(&payload).and_then(report_from_wire) {
+                    Err(e) => skipped(&k, &e.to_string()),
+                    Ok(report) => accept_result(&s, report),
+                };
+                let _ = t.send(event);
+            })
+            .wait()
+            .map_err(|e| declare_error(&key, e))?,
+    );
+
+    let key = keys.percept();
+    let (t, k) = (tx.clone(), key.clone());
+    subscribers.push(
+        session
+            .declare_subscriber(key.clone())
+            .callback(move |sample| {
+                let payload = sample.payload().to_bytes();
+                let event = match wire::decode::<PerceptMsg>(&payload)
+                    .and_then(|m| percept_from_wire(m.body))
+                {
+                    Err(e) => skipped(&k, &e.to_string()),
+                    Ok(percept) => RobotEvent::Percept(percept),
+                };
+                let _ = t.send(event);
+            })
+            .wait()
+            .map_err(|e| declare_error(&key, e))?,
+    );
+
+    let key = keys.heard();
+    let (t, k) = (tx.clone(), key.clone());
+    subscribers.push(
+        session
+            .declare_subscriber(key.clone())
+            .callback(move |sample| {
+                let payload = sample.payload().to_bytes();
+                let event = match wire::decode::<HeardMsg>(&payload).and_then(heard_from_wire) {
+                    Err(e) => skipped(&k, &e.to_string()),
+                    Ok(heard) => RobotEvent::Heard(heard),
+                };
+                let _ = t.send(event);
+            })
+            .wait()
+            .map_err(|e| declare_error(&key, e))?,
+    );
+
+    let key = keys.alive();
+    let (t, s) = (tx.clone(), shared.clone());
+    subscribers.push(
+        session
+            .liveliness()
+            .declare_subscriber(key.clone())
+            .history(true)
+            .callback(move |sample| {
+                let arrived = sample.kind() == SampleKind::Put;
+                let changed = {
+                    let mut state = s.lock();
+                    let changed = state.alive != arrived;
+                    state.alive = arrived;
+                    changed
+                };
+                s.changed.notify_all();
+                if changed {
+                    let _ = t.send(if arrived {
+                        RobotEvent::Arrived
+                    } else {
+                        RobotEvent::Lost
+                    });
+                }
+            })
+            .wait()
+            .map_err(|e| declare_error(&key, e))?,
+    );
+    Ok(subscribers)
+}
+
+/// A result is passed on once, for an action that was started; anything else is said
+/// and skipped.
+fn accept_result(shared: &Shared, report: steward_reasoner::robot::ActionReport) -> RobotEvent {
+    let mut state = shared.lock();
+    let id = report.id;
+    if state.pending.remove(&id) {
+        state.finished.push_back(id);
+        if state.finished.len() > REMEMBERED {
+            state.finished.pop_front();
+        }
+        RobotEvent::Result(report)
+    } else if state.finished.contains(&id) {
+        RobotEvent::Skipped(format!(
+            "a second result for action {id}, which had already ended; skipped"
+        ))
+    } else {
+        RobotEvent::Skipped(format!(
+            "a result for action {id}, which this steward did not start; skipped"
+        ))
+    }
+}
+
+fn skipped(key: &str, why: &str) -> RobotEvent {
+    RobotEvent::Skipped(format!(
+        "a message on {key} could not be read ({why}); skipped"
+    ))
+}

@@ -1,0 +1,471 @@
+//! The simulator's core: a deterministic state machine with no clock and no network.
+//! [`Sim::start`] takes an action, [`Sim::step`] advances simulated time by one tick and
+//! returns what the robot would send (percepts, speech, results). The Zenoh node paces
+//! it against the wall clock; tests drive it directly.
+//!
+//! Determinism: three random streams drawn from the seed (vision, faults, people), each
+//! consumed in an order that depends only on the simulated state, and a clock that runs
+//! only while an action runs, so the same seed and requests give the same run.
+
+use super::SimConfig;
+use super::faults::FaultRates;
+use super::geometry::{self, Body};
+use super::schedule::{AnswerStyle, At, Report, Until};
+use super::script::Script;
+use super::world::{Location, ObjectState, PersonState, RobotTruth, Said, Side, World};
+use nalgebra::{Isometry2, Point3};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use steward_reasoner::home::{Furniture, Home};
+use steward_reasoner::robot::{ActionId, ActionReport, ActionRequest, Heard, Outcome, Percept};
+
+/// What the simulated robot sends, in order.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Output {
+    Percept(Percept),
+    Heard(Heard),
+    Result(ActionReport),
+}
+
+/// The simulated robot.
+pub struct Sim {
+    pub(super) home: Home,
+    pub(super) body: Body,
+    pub(super) rates: FaultRates,
+    pub(super) answers: bool,
+    pub(super) tick: f64,
+    pub(super) world: World,
+    pub(super) rng_vision: ChaCha8Rng,
+    pub(super) rng_faults: ChaCha8Rng,
+    pub(super) rng_people: ChaCha8Rng,
+    pub(super) script: Script,
+    pub(super) armed: Armed,
+    pub(super) seeing: Vec<Seeing>,
+    pub(super) running: Option<Running>,
+    pub(super) out: Vec<Output>,
+    notes: Vec<String>,
+}
+
+/// Scheduled effects waiting for the action they apply to.
+#[derive(Debug, Default)]
+pub(super) struct Armed {
+    pub grasp: Option<(Report, Option<String>)>,
+    pub hit: Option<(Option<String>, bool)>,
+    pub slip: Option<Option<String>>,
+    pub answers: Vec<(Option<String>, Forced)>,
+    pub stand: Vec<(String, Side, bool)>,
+    pub fail: Vec<(String, String)>,
+}
+
+/// A forced answer: its text, or its style (and for `wrong`, the furniture to name).
+#[derive(Debug, Clone)]
+pub(super) enum Forced {
+    Text(String),
+    Style(AnswerStyle, Option<String>),
+}
+
+/// A perception effect in force.
+#[derive(Debug, Clone)]
+pub(super) struct Seeing {
+    pub kind: String,
+    pub on: Option<String>,
+    pub until: Until,
+    pub what: SeeingWhat,
+}
+
+#[derive(Debug, Clone)]
+pub(super) enum SeeingWhat {
+    Misname(String),
+    Miss,
+    Hide(f64),
+}
+
+/// The action in progress.
+pub(super) struct Running {
+    pub request: ActionRequest,
+    pub elapsed: f64,
+    pub duration: f64,
+    /// The base drives along this path from `drive_from` for `drive_time` seconds.
+    pub path: Vec<Isometry2<f64>>,
+    pub drive_from: f64,
+    pub drive_time: f64,
+    /// Things that happen partway, at an elapsed time, in order.
+    pub events: Vec<(f64, Mid)>,
+    pub finish: Finish,
+    /// The camera sweeps the plane (checkdistance, detplane): a wider field of view.
+    pub sweep: bool,
+    pub cancelled: bool,
+}
+
+pub(super) enum Mid {
+    Slip(Option<String>),
+    Heard(Heard),
+    MoveRandom,
+}
+
+/// How the action ends unless cancelled.
+pub(super) enum Finish {
+    Fail(String),
+    Hit { reason: String, stuck: bool },
+    Done(super::actions::Deed),
+}
+
+impl Sim {
+    pub fn new(config: &SimConfig) -> Result<Sim, super::load::LoadError> {
+        config.schedule.check("<schedule>", &config.home)?;
+        let home = config.home.clone();
+        let stream = |n: u64| {
+            let mut rng = ChaCha8Rng::seed_from_u64(config.seed);
+            rng.set_stream(n);
+            rng
+        };
+        let start = geometry::iso(&home.robot.pose);
+        let world = World {
+            time: 0.0,
+            robot: RobotTruth {
+                pose: geometry::pose(&start),
+                place: home.robot.start.clone(),
+                side: None,
+                lifter: None,
+                holding: None,
+                gripper_closed: false,
+                lifted: false,
+                stepped_back: false,
+                arm_extended: false,
+                arm_stuck: false,
+                basket: Vec::new(),
+            },
+            objects: home
+                .objects
+                .iter()
+                .map(|o| ObjectState {
+                    id: o.id.clone(),
+                    kind: o.kind.clone(),
+                    location: Location::On {
+                        furniture: o.on.clone(),
+                        plane: o.plane.unwrap_or_else(|| {
+                            home.furniture(&o.on)
+                                .map_or(0, |f| f.planes.len().saturating_sub(1))
+                        }),
+                        offset: o.offset,
+                    },
+                    called: None,
+                })
+                .collect(),
+            people: home
+                .people
+                .iter()
+                .map(|p| PersonState {
+                    id: p.id.clone(),
+                    pose: p.pose,
+                })
+                .collect(),
+            deliveries: Vec::new(),
+            actions: 0,
+            said: Vec::new(),
+            running: None,
+        };
+        Ok(Sim {
+            script: Script::new(config.schedule.rules.clone()),
+            home,
+            body: Body::default(),
+            rates: config.faults.clone(),
+            answers: config.answers,
+            tick: config.tick,
+            world,
+            rng_vision: stream(1),
+            rng_faults: stream(2),
+            rng_people: stream(3),
+            armed: Armed::default(),
+            seeing: Vec::new(),
+            running: None,
+            out: Vec::new(),
+            notes: Vec::new(),
+        })
+    }
+
+    /// The truth of the world now.
+    pub fn world(&self) -> World {
+        self.world.clone()
+    }
+
+    pub fn home(&self) -> &Home {
+        &self.home
+    }
+
+    pub fn busy(&self) -> bool {
+        self.running.is_some()
+    }
+
+    /// The id of the action running now.
+    pub fn running(&self) -> Option<ActionId> {
+        self.running.as_ref().map(|r| r.request.id)
+    }
+
+    /// Simulated seconds since start.
+    pub fn time(&self) -> f64 {
+        self.world.time
+    }
+
+    /// Lines worth a log: cancels for nothing, effects that found nothing to act on.
+    pub fn take_notes(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.notes)
+    }
+
+    pub(super) fn note(&mut self, text: String) {
+        self.notes.push(text);
+    }
+
+    /// Starts an action. A robot does one thing at a time: a request while another runs
+    /// is answered at once with a failed result.
+    pub fn start(&mut self, request: ActionRequest) -> Vec<Output> {
+        if let Some(r) = &self.running {
+            let reason = format!("busy with {} {}", r.request.id, r.request.call);
+            return vec![Output::Result(ActionReport {
+                id: request.id,
+                outcome: Outcome::Failed { reason },
+                place: Some(self.world.robot.place.clone()),
+                percept: None,
+            })];
+        }
+        self.world.running = Some(format!("{} {}", request.id, request.call));
+        if request.call.name == "moveto" {
+            self.seeing.retain(|s| s.until != Until::Moveto);
+        }
+        let effects = self
+            .script
+            .on_action(At::Start, &request, self.handovers(), &self.home);
+        for effect in effects {
+            self.apply(effect, Some(&request.call.name));
+        }
+        let mut running = super::actions::plan(self, request);
+        if self.rates.move_during_order > 0.0 && self.chance_fault(self.rates.move_during_order) {
+            running
+                .events
+                .push((running.duration * 0.5, Mid::MoveRandom));
+        }
+        running.events.sort_by(|a, b| a.0.total_cmp(&b.0));
+        self.running = Some(running);
+        std::mem::take(&mut self.out)
+    }
+
+    /// Asks the running action to stop; it ends with the next step.
+    pub fn cancel(&mut self, id: ActionId) {
+        match &mut self.running {
+            Some(r) if r.request.id == id => r.cancelled = true,
+            _ => self.note(format!(
+                "a cancel for {id}, which is not running, was ignored"
+            )),
+        }
+    }
+
+    /// Something the executive asked the robot to say.
+    pub fn say(&mut self, text: String, to: Option<String>) {
+        self.world.said.push(Said { to, text });
+        if self.world.said.len() > 50 {
+            self.world.said.remove(0);
+        }
+    }
+
+    /// Advances simulated time by one tick.
+    pub fn step(&mut self) -> Vec<Output> {
+        let Some(mut r) = self.running.take() else {
+            return Vec::new();
+        };
+        if r.cancelled {
+            self.end(r, None);
+            return std::mem::take(&mut self.out);
+        }
+        r.elapsed += self.tick;
+        self.world.time += self.tick;
+        let moving = self.drive(&r);
+        while r
+            .events
+            .first()
+            .is_some_and(|(t, _)| *t <= r.elapsed + 1e-9)
+        {
+            let (_, mid) = r.events.remove(0);
+            self.happen(mid);
+        }
+        if r.elapsed + 1e-9 >= r.duration {
+            let finish = std::mem::replace(&mut r.finish, Finish::Fail(String::new()));
+            self.end(r, Some(finish));
+        } else {
+            let p = self.perceive(moving, r.sweep);
+            self.out.push(Output::Percept(p));
+            self.running = Some(r);
+        }
+        std::mem::take(&mut self.out)
+    }
+
+    /// Steps until the running action ends, at most `max_steps` ticks.
+    pub fn run_to_end(&mut self, max_steps: usize) -> Vec<Output> {
+        let mut all = Vec::new();
+        for _ in 0..max_steps {
+            if !self.busy() {
+                break;
+            }
+            all.extend(self.step());
+        }
+        all
+    }
+
+    /// Moves the base along the running action's path; whether it is driving now.
+    fn drive(&mut self, r: &Running) -> bool {
+        if r.path.len() < 2 || r.elapsed < r.drive_from {
+            return false;
+        }
+        let t = if r.drive_time > 0.0 {
+            (r.elapsed - r.drive_from) / r.drive_time
+        } else {
+            1.0
+        };
+        let base = geometry::along(&self.body, &r.path, t.min(1.0));
+        self.world.robot.pose = geometry::pose(&base);
+        t < 1.0
+    }
+
+    fn happen(&mut self, mid: Mid) {
+        match mid {
+            Mid::Heard(h) => self.out.push(Output::Heard(h)),
+            Mid::Slip(kind) => self.slip(kind.as_deref()),
+            Mid::MoveRandom => self.move_random(),
+        }
+    }
+
+    /// Ends an action: its deed (or none when cancelled), the end triggers, the final
+    /// percept and the result.
+    fn end(&mut self, r: Running, finish: Option<Finish>) {
+        let request = r.request;
+        let outcome = match finish {
+            None => {
+                if r.path.len() >= 2 && r.elapsed > r.drive_from {
+                    self.settle_place();
+                }
+                Outcome::Cancelled
+            }
+            Some(Finish::Fail(reason)) => Outcome::Failed { reason },
+            Some(Finish::Hit { reason, stuck }) => {
+                self.world.robot.arm_stuck |= stuck;
+                Outcome::Failed { reason }
+            }
+            Some(Finish::Done(deed)) => super::actions::finish(self, &request, deed),
+        };
+        self.world.actions += 1;
+        self.world.running = None;
+        let handed = request.call.name == "handover" && outcome == Outcome::Succeeded;
+        if handed {
+            self.seeing.retain(|s| s.until != Until::Handover);
+        }
+        let effects = self
+            .script
+            .on_action(At::End, &request, self.handovers(), &self.home);
+        for effect in effects {
+            self.apply(effect, Some(&request.call.name));
+        }
+        if handed {
+            let effects = self.script.on_handover(self.handovers());
+            for effect in effects {
+                self.apply(effect, None);
+            }
+            if self.rates.move_between_orders > 0.0
+                && self.chance_fault(self.rates.move_between_orders)
+            {
+                self.move_random();
+            }
+        }
+        let percept = self.perceive(false, r.sweep);
+        let outcome = super::actions::judge(self, &request, outcome, &percept);
+        self.out.push(Output::Result(ActionReport {
+            id: request.id,
+            outcome,
+            place: Some(self.world.robot.place.clone()),
+            percept: Some(percept),
+        }));
+    }
+
+    /// After a drive cut short, the robot is in whatever room it stopped in.
+    fn settle_place(&mut self) {
+        let p = nalgebra::Point2::new(self.world.robot.pose.x, self.world.robot.pose.y);
+        if let Some(room) = geometry::room_at(&self.home, &p) {
+            self.world.robot.place = room.to_string();
+        }
+        self.world.robot.side = None;
+        self.world.robot.arm_extended = false;
+    }
+
+    pub(super) fn handovers(&self) -> u32 {
+        self.world.deliveries.len() as u32
+    }
+
+    pub(super) fn chance_fault(&mut self, p: f64) -> bool {
+        use rand::Rng;
+        p > 0.0 && self.rng_faults.random::<f64>() < p
+    }
+
+    pub(super) fn base(&self) -> Isometry2<f64> {
+        geometry::iso(&self.world.robot.pose)
+    }
+
+    /// The furniture the robot stands at.
+    pub(super) fn at_furniture(&self) -> Option<Furniture> {
+        self.home.furniture(&self.world.robot.place).cloned()
+    }
+
+    pub(super) fn object_index(&self, id: &str) -> Option<usize> {
+        self.world.objects.iter().position(|o| o.id == id)
+    }
+
+    /// Where a thing is on the map, when it is on furniture or the floor.
+    pub(super) fn object_point(&self, o: &ObjectState) -> Option<Point3<f64>> {
+        let h = self.body.object_half_height;
+        match &o.location {
+            Location::On {
+                furniture,
+                plane,
+                offset,
+            } => {
+                let f = self.home.furniture(furniture)?;
+                let p = geometry::on_map(f, offset);
+                let z = f.planes.get(*plane).copied().unwrap_or(0.0);
+                Some(Point3::new(p.x, p.y, z + h))
+            }
+            Location::Floor { x, y } => Some(Point3::new(*x, *y, h)),
+            _ => None,
+        }
+    }
+
+    /// The lifter's height, when set.
+    pub(super) fn lifter_height(&self) -> Option<f64> {
+        let plane = self.world.robot.lifter.as_deref()?;
+        self.home
+            .planes()
+            .find(|(p, _, _)| p == plane)
+            .map(|(_, _, h)| h)
+    }
+
+    /// The gripper's rest point on the map.
+    pub(super) fn gripper_point(&self) -> Point3<f64> {
+        let b = &self.body;
+        let ahead = if self.world.robot.arm_extended {
+            b.gripper_ahead_extended
+        } else {
+            b.gripper_ahead
+        };
+        let lift = if self.world.robot.lifted { 0.1 } else { 0.0 };
+        let height = self
+            .lifter_height()
+            .map_or(b.gripper_rest_height, |h| h + b.object_half_height)
+            + lift;
+        geometry::gripper_point(&self.base(), ahead, height)
+    }
+
+    /// The vision effect in force on a thing of `kind` on `on`, first given first.
+    pub(super) fn seeing_for(&self, kind: &str, on: Option<&str>) -> Vec<SeeingWhat> {
+        self.seeing
+            .iter()
+            .filter(|s| s.kind == kind && (s.on.is_none() || s.on.as_deref() == on))
+            .map(|s| s.what.clone())
+            .collect()
+    }
+}

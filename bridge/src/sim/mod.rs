@@ -1,0 +1,89 @@
+//! The simulated robot: the home of a data file, the serve-drink domain's actions in
+//! simulated time, perception with noise, seeded faults and a fault schedule, behind
+//! the same Zenoh protocol as a real robot.
+//!
+//! [`Sim`] is the deterministic core; [`spawn`] runs it as a Zenoh node (what
+//! `steward sim` does) and [`spawn_embedded`] runs that node in this process on
+//! loopback, for `steward` with no arguments and for tests. Its truth is a [`World`],
+//! from [`SimHandle::world`] in process or [`crate::Link::sim_world`] over the wire.
+
+mod actions;
+pub mod engine;
+pub mod faults;
+pub mod geometry;
+pub mod load;
+mod node;
+mod people;
+mod perception;
+pub mod schedule;
+mod script;
+pub mod world;
+
+pub use engine::{Output, Sim};
+pub use faults::FaultRates;
+pub use load::LoadError;
+pub use node::{SimHandle, spawn, spawn_embedded};
+pub use schedule::Schedule;
+pub use world::World;
+
+use crate::wire::{WIRE_VERSION, WireError};
+use serde::{Deserialize, Serialize};
+use steward_reasoner::home::Home;
+
+/// How the simulated robot behaves.
+#[derive(Debug, Clone)]
+pub struct SimConfig {
+    /// The home: rooms, furniture, people, and where things really are.
+    pub home: Home,
+    /// The seed of every random choice: the same seed, the same run.
+    pub seed: u64,
+    /// Simulated seconds per wall second. At the default (200) an order of a dozen
+    /// actions takes about a third of a second.
+    pub speed: f64,
+    pub faults: FaultRates,
+    pub schedule: Schedule,
+    /// Whether simulated people answer questions; off, a person at the keyboard does.
+    pub answers: bool,
+    /// Simulated seconds per step of the simulation.
+    pub tick: f64,
+    /// The most percepts a wall second the node publishes (it thins the stream at high
+    /// speed; results always carry their own).
+    pub max_percept_rate: f64,
+    /// Whether the node writes what it does to stderr.
+    pub log: bool,
+}
+
+impl Default for SimConfig {
+    fn default() -> SimConfig {
+        SimConfig {
+            home: Home::paper(),
+            seed: 1,
+            speed: 200.0,
+            faults: FaultRates::default(),
+            schedule: Schedule::default(),
+            answers: true,
+            tick: 0.1,
+            max_percept_rate: 50.0,
+            log: false,
+        }
+    }
+}
+
+/// The world as the simulator sends it in answer to `<prefix>/sim/world`.
+#[derive(Serialize, Deserialize)]
+struct WorldMsg {
+    v: u32,
+    #[serde(flatten)]
+    world: World,
+}
+
+pub(crate) fn world_to_wire(world: &World) -> String {
+    crate::wire::encode(&WorldMsg {
+        v: WIRE_VERSION,
+        world: world.clone(),
+    })
+}
+
+pub(crate) fn world_from_wire(payload: &[u8]) -> Result<World, WireError> {
+    crate::wire::decode::<WorldMsg>(payload).map(|m| m.world)
+}

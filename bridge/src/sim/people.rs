@@ -1,0 +1,69 @@
+//! The simulated people's answers to "where is X?": precise ("on the end table"),
+//! vague ("in the dining room"), wrong (another piece of furniture) or "I don't know",
+//! by the configured odds, or as the schedule forces.
+
+use super::engine::{Forced, Sim};
+use super::schedule::AnswerStyle;
+use super::world::Location;
+use rand::Rng;
+
+pub(super) fn answer(sim: &mut Sim, kind: &str, forced: Option<Forced>) -> String {
+    let style = match forced {
+        Some(Forced::Text(text)) => return text,
+        Some(Forced::Style(style, furniture)) => (style, furniture),
+        None => (random_style(sim), None),
+    };
+    let truth = sim.world.objects.iter().find_map(|o| match &o.location {
+        Location::On { furniture, .. } if o.kind == kind => Some(furniture.clone()),
+        _ => None,
+    });
+    let name = |id: &str| {
+        sim.home
+            .furniture(id)
+            .map_or(id.to_string(), |f| f.names[0].clone())
+    };
+    match (style, truth) {
+        ((AnswerStyle::Unknown, _), _) => "I don't know".into(),
+        ((AnswerStyle::Precise, _), Some(f)) => format!("on the {}", name(&f)),
+        ((AnswerStyle::Vague, _), Some(f)) => {
+            let room = sim
+                .home
+                .furniture(&f)
+                .and_then(|f| sim.home.room(&f.room))
+                .map_or(f.clone(), |r| r.names[0].clone());
+            format!("in the {room}")
+        }
+        ((AnswerStyle::Wrong, Some(named)), _) => format!("on the {}", name(&named)),
+        ((AnswerStyle::Wrong, None), truth) => {
+            let others: Vec<String> = sim
+                .home
+                .furniture
+                .iter()
+                .filter(|f| truth.as_deref() != Some(f.id.as_str()))
+                .map(|f| f.id.clone())
+                .collect();
+            if others.is_empty() {
+                return "I don't know".into();
+            }
+            let pick = others[sim.rng_people.random_range(0..others.len())].clone();
+            format!("on the {}", name(&pick))
+        }
+        // Nobody can say where a thing is that is on no furniture.
+        ((AnswerStyle::Precise | AnswerStyle::Vague, _), None) => "I don't know".into(),
+    }
+}
+
+fn random_style(sim: &mut Sim) -> AnswerStyle {
+    let a = &sim.rates.answers;
+    let total = a.precise + a.vague + a.wrong + a.unknown;
+    let roll = sim.rng_people.random::<f64>() * total;
+    if roll < a.precise {
+        AnswerStyle::Precise
+    } else if roll < a.precise + a.vague {
+        AnswerStyle::Vague
+    } else if roll < a.precise + a.vague + a.wrong {
+        AnswerStyle::Wrong
+    } else {
+        AnswerStyle::Unknown
+    }
+}

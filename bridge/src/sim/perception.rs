@@ -1,0 +1,178 @@
+//! What the simulated robot's sensors report: the things and planes in the camera's
+//! view, in the camera frame, with noise that grows with range and while driving; a
+//! recogniser that is sure near and standing still, less so far and moving, and that
+//! the schedule or the fault rates can make misname or miss a thing.
+
+use super::engine::{SeeingWhat, Sim};
+use super::geometry;
+use super::world::Location;
+use nalgebra::{Isometry2, Point3, Vector2};
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+use steward_reasoner::robot::{GripperState, Percept, SeenObject, SeenPlane};
+
+/// Half the field of view while the camera sweeps a plane (checkdistance, detplane).
+const SWEEP_HALF_FOV: f64 = 1.3;
+/// The pressure the gripper's sensor reads on a drink, before noise.
+const GRIP_PRESSURE: f64 = 2.5;
+
+impl Sim {
+    /// One percept of the world as it is now.
+    pub(super) fn perceive(&mut self, moving: bool, sweep: bool) -> Percept {
+        let base = self.base();
+        let camera = self.camera(&base);
+        let vision = self.rates.vision.clone();
+        let half_fov = if sweep && !moving {
+            SWEEP_HALF_FOV
+        } else {
+            vision.half_fov
+        };
+        let kinds: Vec<String> = self.home.kinds.iter().map(|k| k.id.clone()).collect();
+        let mut objects = Vec::new();
+        for i in 0..self.world.objects.len() {
+            let o = &self.world.objects[i];
+            let Some(p) = self.object_point(o) else {
+                continue;
+            };
+            let on = match &o.location {
+                Location::On { furniture, .. } => Some(furniture.clone()),
+                _ => None,
+            };
+            let kind = o.kind.clone();
+            let q = camera.inverse_transform_point(&p);
+            let Some(range) = in_view(&q, half_fov, vision.max_range) else {
+                continue;
+            };
+            let mut label = kind.clone();
+            let mut forced_label = false;
+            let mut hidden = false;
+            for effect in self.seeing_for(&kind, on.as_deref()) {
+                match effect {
+                    SeeingWhat::Miss => hidden = true,
+                    SeeingWhat::Hide(r) => hidden |= range > r,
+                    SeeingWhat::Misname(as_kind) => {
+                        if !forced_label {
+                            label = as_kind;
+                            forced_label = true;
+                        }
+                    }
+                }
+            }
+            let rng = &mut self.rng_vision;
+            let sure = range_factor(range, vision.sure_range, vision.max_range);
+            let detect =
+                sure * if moving { vision.moving_detect } else { 1.0 } * (1.0 - vision.miss);
+            let roll: f64 = rng.random();
+            if hidden || roll >= detect {
+                continue;
+            }
+            let misname = vision.misname * (0.5 + range / vision.sure_range);
+            let roll: f64 = rng.random();
+            if !forced_label && roll < misname && kinds.len() > 1 {
+                let others: Vec<&String> = kinds.iter().filter(|k| **k != kind).collect();
+                label = others[rng.random_range(0..others.len())].clone();
+            }
+            let sigma = vision.noise * range.max(0.3) * if moving { 3.0 } else { 1.0 };
+            let position = Point3::new(
+                q.x + gauss(rng, sigma),
+                q.y + gauss(rng, sigma),
+                q.z + gauss(rng, sigma),
+            );
+            let mut confidence = 0.6 + 0.35 * sure;
+            if moving {
+                confidence *= 0.85;
+            }
+            if label != kind {
+                confidence *= 0.8;
+            }
+            confidence = (confidence + rng.random_range(-0.04..=0.04)).clamp(0.05, 0.99);
+            objects.push(SeenObject {
+                label,
+                position,
+                confidence,
+            });
+        }
+        let mut planes = Vec::new();
+        for f in &self.home.furniture {
+            for h in &f.planes {
+                let q = camera.inverse_transform_point(&Point3::new(f.pose.x, f.pose.y, *h));
+                let Some(range) = in_view(&q, half_fov, vision.max_range) else {
+                    continue;
+                };
+                let rng = &mut self.rng_vision;
+                let roll: f64 = rng.random();
+                if moving && roll >= 0.8 {
+                    continue;
+                }
+                let sigma = vision.noise * range.max(0.3);
+                planes.push(SeenPlane {
+                    centre: Point3::new(
+                        q.x + gauss(rng, sigma),
+                        q.y + gauss(rng, sigma),
+                        q.z + gauss(rng, sigma * 0.3),
+                    ),
+                    height: h + gauss(rng, 0.003),
+                });
+            }
+        }
+        let holding = self.world.robot.holding.is_some();
+        let pressure = if holding {
+            (GRIP_PRESSURE + gauss(&mut self.rng_vision, 0.05)).max(0.0)
+        } else {
+            0.0
+        };
+        let gripper = geometry::gripper_pose(&base, &self.gripper_point());
+        Percept {
+            time: self.world.time,
+            moving,
+            base: Isometry2::new(
+                Vector2::new(base.translation.x, base.translation.y),
+                base.rotation.angle(),
+            ),
+            camera,
+            gripper,
+            objects,
+            planes,
+            hand: Some(GripperState {
+                closed: self.world.robot.gripper_closed,
+                pressure,
+            }),
+            basket: Some(self.world.robot.basket.len() as u32),
+        }
+    }
+
+    /// The camera's pose: above the plane the lifter is set to, looking down at it; or
+    /// at its resting height, looking ahead and a little down.
+    pub(super) fn camera(&self, base: &Isometry2<f64>) -> nalgebra::Isometry3<f64> {
+        let b = &self.body;
+        match self.lifter_height() {
+            Some(h) => geometry::camera_pose(base, b.camera_ahead, h + b.camera_above_plane, 0.5),
+            None => geometry::camera_pose(base, b.camera_ahead, b.camera_height, 0.35),
+        }
+    }
+}
+
+/// The planar range of a point in the camera frame if it is in the field of view.
+fn in_view(q: &Point3<f64>, half_fov: f64, max_range: f64) -> Option<f64> {
+    let range = (q.x * q.x + q.y * q.y).sqrt();
+    (q.x > 0.05 && q.y.atan2(q.x).abs() <= half_fov && range <= max_range).then_some(range)
+}
+
+/// 1 within the sure range, falling linearly to 0 at the maximum range.
+fn range_factor(range: f64, sure: f64, max: f64) -> f64 {
+    if range <= sure {
+        1.0
+    } else {
+        ((max - range) / (max - sure)).clamp(0.0, 1.0)
+    }
+}
+
+/// A normal deviate with standard deviation `sigma` (Box-Muller).
+pub(super) fn gauss(rng: &mut ChaCha8Rng, sigma: f64) -> f64 {
+    if sigma <= 0.0 {
+        return 0.0;
+    }
+    let u1: f64 = rng.random::<f64>().max(f64::MIN_POSITIVE);
+    let u2: f64 = rng.random();
+    sigma * (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+}

@@ -1,0 +1,293 @@
+//! The messages on the wire: versioned JSON, one serde type per key of [`crate::Keys`].
+//!
+//! Every message carries `"v": 1`, and every action message the id that ties a result
+//! to its request. Receivers ignore fields they do not know, so a robot may send more
+//! than this page asks; a known field of the wrong type, a missing one, another
+//! version or plain garbage is a [`WireError`], which the receiving side reports and
+//! skips. [`convert`] translates these types to and from the reasoner's own.
+
+pub mod convert;
+
+use serde::de::DeserializeOwned;
+use serde::{Deserialize, Serialize};
+
+/// The protocol version this build speaks.
+pub const WIRE_VERSION: u32 = 1;
+
+/// Out, on `<prefix>/action/request`: do this action.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RequestMsg {
+    pub v: u32,
+    pub id: u64,
+    pub action: CallMsg,
+    /// What to say while doing it: the question of `askobjloc`, the line of `askorder`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub say: Option<String>,
+    /// The thing the action is about, as the robot can recognise it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub target: Option<TargetMsg>,
+}
+
+/// A ground action: `{"name": "moveto", "args": ["diningtable1"]}`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CallMsg {
+    pub name: String,
+    #[serde(default)]
+    pub args: Vec<String>,
+}
+
+/// The kind a recogniser knows (`pepsi`) and the last known map position `[x, y, z]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TargetMsg {
+    pub kind: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub position: Option<[f64; 3]>,
+}
+
+/// Out, on `<prefix>/action/cancel`: stop the action with this id.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CancelMsg {
+    pub v: u32,
+    pub id: u64,
+}
+
+/// Out, on `<prefix>/speech/say`: say this, to this person if known.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SayMsg {
+    pub v: u32,
+    pub text: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub to: Option<String>,
+}
+
+/// How an action ended, as a lower-case word.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Status {
+    Succeeded,
+    Failed,
+    Cancelled,
+}
+
+/// In, on `<prefix>/action/result`: how the action with this id ended.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ResultMsg {
+    pub v: u32,
+    pub id: u64,
+    pub outcome: Status,
+    /// Why it failed, in the robot's words; expected with `"failed"`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reason: Option<String>,
+    /// The place symbol the robot stands at (room, furniture or person of the home).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub place: Option<String>,
+    /// What the robot sensed when the action ended.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub percept: Option<PerceptBody>,
+}
+
+/// In, on `<prefix>/percept`: one snapshot of the percept stream.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PerceptMsg {
+    pub v: u32,
+    #[serde(flatten)]
+    pub body: PerceptBody,
+}
+
+/// What the robot senses at one moment. Positions of objects and planes are in the
+/// camera frame (x forward, y left, z up, metres); the poses are in the map frame.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PerceptBody {
+    pub time: f64,
+    #[serde(default)]
+    pub moving: bool,
+    pub base: Pose2Msg,
+    pub camera: Pose3Msg,
+    pub gripper: Pose3Msg,
+    #[serde(default)]
+    pub objects: Vec<ObjectMsg>,
+    #[serde(default)]
+    pub planes: Vec<PlaneMsg>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hand: Option<HandMsg>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub basket: Option<u32>,
+}
+
+/// The base's pose on the map: position and heading (radians, counter-clockwise from x).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Pose2Msg {
+    pub x: f64,
+    pub y: f64,
+    pub theta: f64,
+}
+
+/// A pose in space: position `[x, y, z]` and orientation as a unit quaternion
+/// `[qx, qy, qz, qw]`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Pose3Msg {
+    pub position: [f64; 3],
+    pub orientation: [f64; 4],
+}
+
+/// A recognised object: its label, its centre in the camera frame, a confidence 0..1.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ObjectMsg {
+    pub label: String,
+    pub position: [f64; 3],
+    pub confidence: f64,
+}
+
+/// A horizontal plane: its centre in the camera frame, its height above the floor.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct PlaneMsg {
+    pub centre: [f64; 3],
+    pub height: f64,
+}
+
+/// The gripper: closed or open, and its pressure sensor (0 with nothing held).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct HandMsg {
+    pub closed: bool,
+    pub pressure: f64,
+}
+
+/// In, on `<prefix>/speech/heard`: what the speech recogniser heard, and who said it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct HeardMsg {
+    pub v: u32,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub speaker: Option<String>,
+    pub text: String,
+}
+
+/// Why a message from the wire could not be used.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum WireError {
+    /// The payload is not UTF-8 text.
+    #[error("the payload is not UTF-8 text")]
+    NotText,
+    /// Not JSON, or JSON of the wrong shape for this key; serde's message, with the
+    /// line and column in the payload.
+    #[error("line {line}, column {column}: {message}")]
+    Syntax {
+        line: usize,
+        column: usize,
+        message: String,
+    },
+    /// A JSON object without its `"v"` field.
+    #[error("no \"v\" field: every message carries the protocol version")]
+    NoVersion,
+    /// Another version of the protocol.
+    #[error("protocol version {found}, but this steward speaks version {WIRE_VERSION}")]
+    Version { found: String },
+    /// Well-formed, but its values cannot stand (a NaN-free but zero quaternion, a
+    /// confidence of 3, an action without a name).
+    #[error("{0}")]
+    Invalid(String),
+}
+
+/// Encodes a message as its JSON text.
+pub fn encode<T: Serialize>(message: &T) -> String {
+    // The wire types hold only strings, numbers, booleans and sequences of them, so
+    // serialising cannot fail; a failure would still not panic here.
+    serde_json::to_string(message).unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}"))
+}
+
+/// Decodes a message: UTF-8, then the version, then the shape, so that a message of
+/// another version gets a version error rather than a complaint about some field.
+pub fn decode<T: DeserializeOwned>(payload: &[u8]) -> Result<T, WireError> {
+    let text = std::str::from_utf8(payload).map_err(|_| WireError::NotText)?;
+    check_version(text)?;
+    serde_json::from_str(text).map_err(syntax)
+}
+
+/// The `id` of a message that could not be decoded as a whole, if it has a readable
+/// one: the robot then answers a broken request with a failed result.
+pub fn salvage_id(payload: &[u8]) -> Option<u64> {
+    let value: serde_json::Value = serde_json::from_slice(payload).ok()?;
+    value.get("id")?.as_u64()
+}
+
+fn check_version(text: &str) -> Result<(), WireError> {
+    let value: serde_json::Value = serde_json::from_str(text).map_err(syntax)?;
+    let Some(object) = value.as_object() else {
+        // Let the typed parse say what shape was expected.
+        return Ok(());
+    };
+    match object.get("v") {
+        None => Err(WireError::NoVersion),
+        Some(v) if v.as_u64() == Some(u64::from(WIRE_VERSION)) => Ok(()),
+        Some(v) => Err(WireError::Version {
+            found: v.to_string(),
+        }),
+    }
+}
+
+fn syntax(e: serde_json::Error) -> WireError {
+    WireError::Syntax {
+        line: e.line(),
+        column: e.column(),
+        message: strip_position(&e.to_string()),
+    }
+}
+
+/// serde_json appends " at line L column C" to its messages; the error carries both.
+fn strip_position(message: &str) -> String {
+    match message.rfind(" at line ") {
+        Some(i) => message[..i].to_string(),
+        None => message.to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_request_decodes_from_its_documented_form() {
+        let text = r#"{"v":1,"id":7,"action":{"name":"askobjloc","args":["pepsi1","alice"]},
+            "say":"Alice, where is the pepsi?","target":{"kind":"pepsi"}}"#;
+        let msg: RequestMsg = decode(text.as_bytes()).unwrap();
+        assert_eq!(msg.id, 7);
+        assert_eq!(msg.action.args, ["pepsi1", "alice"]);
+        assert_eq!(msg.target.unwrap().position, None);
+    }
+
+    #[test]
+    fn garbage_is_a_syntax_error_with_its_position() {
+        let err = decode::<CancelMsg>(b"{\"v\":1,\n \"id\": }").unwrap_err();
+        assert!(matches!(err, WireError::Syntax { line: 2, .. }), "{err}");
+    }
+
+    #[test]
+    fn another_version_is_named_as_such() {
+        let err = decode::<CancelMsg>(br#"{"v":2,"id":1}"#).unwrap_err();
+        assert_eq!(err, WireError::Version { found: "2".into() });
+        let err = decode::<CancelMsg>(br#"{"id":1}"#).unwrap_err();
+        assert_eq!(err, WireError::NoVersion);
+    }
+
+    #[test]
+    fn a_known_field_of_the_wrong_type_is_refused_and_unknown_fields_are_not() {
+        let err = decode::<CancelMsg>(br#"{"v":1,"id":"seven"}"#).unwrap_err();
+        assert!(err.to_string().contains("invalid type"), "{err}");
+        let ok: CancelMsg = decode(br#"{"v":1,"id":7,"extra":[1,2]}"#).unwrap();
+        assert_eq!(ok.id, 7);
+    }
+
+    #[test]
+    fn bytes_that_are_not_text_are_refused() {
+        assert_eq!(
+            decode::<CancelMsg>(&[0xff, 0xfe]).unwrap_err(),
+            WireError::NotText
+        );
+    }
+
+    #[test]
+    fn a_broken_request_still_gives_its_id() {
+        assert_eq!(salvage_id(br#"{"v":1,"id":9,"action":3}"#), Some(9));
+        assert_eq!(salvage_id(b"nonsense"), None);
+    }
+}
