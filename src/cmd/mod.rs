@@ -4,3 +4,4 @@ pub mod compile;
 pub mod domain;
 pub mod parse;
 pub mod plan;
+pub mod sim;
