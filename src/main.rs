@@ -33,7 +33,7 @@ enum Command {
     /// The interpretation of a sentence, or of each line of stdin.
     Parse(cmd::parse::Args),
     /// The simulated robot as a Zenoh node of its own.
-    Sim(cmd::sim::Args),
+    Sim(Box<cmd::sim::Args>),
 }
 
 fn main() -> ExitCode {
@@ -42,7 +42,7 @@ fn main() -> ExitCode {
         Some(Command::Compile(args)) => cmd::compile::run(args),
         Some(Command::Plan(args)) => cmd::plan::run(args),
         Some(Command::Parse(args)) => cmd::parse::run(args),
-        Some(Command::Sim(args)) => cmd::sim::run(args),
+        Some(Command::Sim(args)) => cmd::sim::run(*args),
         None => Err(anyhow::anyhow!(
             "the conversation is not built yet; try 'steward plan --goal \"obtained(O,alice), pepsi(O)\"'"
         )),

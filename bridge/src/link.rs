@@ -14,7 +14,7 @@ use crate::sim::World;
 use crate::wire::convert::{heard_from_wire, percept_from_wire, report_from_wire, request_to_wire};
 use crate::wire::{self, CancelMsg, HeardMsg, PerceptMsg, ResultMsg, SayMsg, WIRE_VERSION};
 use std::collections::{BTreeSet, VecDeque};
-use std::sync::mpsc::{Receiver, RecvTimeoutError, Sender, channel};
+use std::sync::mpsc::{Receiver, Sender, channel};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
 use steward_reasoner::robot::{ActionId, ActionRequest, RobotEvent};
@@ -170,10 +170,7 @@ impl Link {
 
     /// The next event, waiting at most `timeout`.
     pub fn recv_timeout(&self, timeout: Duration) -> Option<RobotEvent> {
-        match self.events.recv_timeout(timeout) {
-            Ok(event) => Some(event),
-            Err(RecvTimeoutError::Timeout | RecvTimeoutError::Disconnected) => None,
-        }
+        self.events.recv_timeout(timeout).ok()
     }
 
     /// The next event if one is waiting.

@@ -15,8 +15,7 @@ use steward_bridge::wire::convert::{
 use steward_bridge::wire::{self, CancelMsg, PerceptMsg, RequestMsg, SayMsg, WIRE_VERSION};
 use steward_bridge::{BridgeConfig, BridgeError, Keys, Link};
 use steward_reasoner::robot::{
-    ActionId, ActionReport, GripperState, Heard, Outcome, Percept, RobotEvent, SeenObject,
-    SeenPlane,
+    ActionReport, GripperState, Heard, Outcome, Percept, RobotEvent, SeenObject, SeenPlane,
 };
 use zenoh::pubsub::Publisher;
 use zenoh::{Session, Wait};
