@@ -113,6 +113,14 @@ pub(super) enum Finish {
 impl Sim {
     pub fn new(config: &SimConfig) -> Result<Sim, super::load::LoadError> {
         config.schedule.check("<schedule>", &config.home)?;
+        config.faults.check("<faults>")?;
+        if !(config.tick > 0.0 && config.tick <= 1.0) {
+            return Err(super::load::LoadError::Invalid {
+                file: "<simulator>".into(),
+                at: "tick".into(),
+                message: format!("{} s: a tick is above 0 and at most 1 s", config.tick),
+            });
+        }
         let home = config.home.clone();
         let stream = |n: u64| {
             let mut rng = ChaCha8Rng::seed_from_u64(config.seed);
@@ -349,7 +357,7 @@ impl Sim {
                 self.world.robot.arm_stuck |= stuck;
                 Outcome::Failed { reason }
             }
-            Some(Finish::Done(deed)) => super::actions::finish(self, &request, deed),
+            Some(Finish::Done(deed)) => super::deeds::finish(self, &request, deed),
         };
         self.world.actions += 1;
         self.world.running = None;
@@ -375,7 +383,7 @@ impl Sim {
             }
         }
         let percept = self.perceive(false, r.sweep);
-        let outcome = super::actions::judge(self, &request, outcome, &percept);
+        let outcome = super::deeds::judge(self, &request, outcome, &percept);
         self.out.push(Output::Result(ActionReport {
             id: request.id,
             outcome,

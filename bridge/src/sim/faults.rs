@@ -124,7 +124,8 @@ impl FaultRates {
         Ok(rates)
     }
 
-    fn check(&self, file: &str) -> Result<(), LoadError> {
+    /// Checks every rate and range; `file` names the source in errors.
+    pub fn check(&self, file: &str) -> Result<(), LoadError> {
         let c = Checker { file };
         let v = &self.vision;
         c.rate("vision.misname", v.misname)?;

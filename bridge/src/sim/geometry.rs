@@ -106,7 +106,7 @@ pub fn nearer_side(f: &Furniture, from: &P2<f64>) -> Side {
 /// The lateral place along a side that lines the gripper up with a thing at `offset`,
 /// kept within the side's length.
 pub fn lateral_for(f: &Furniture, offset: &Point2) -> f64 {
-    let half = f.size.x / 2.0;
+    let half = (f.size.x / 2.0).abs();
     offset.x.clamp(-half, half)
 }
 

@@ -8,10 +8,12 @@
 //! from [`SimHandle::world`] in process or [`crate::Link::sim_world`] over the wire.
 
 mod actions;
+mod deeds;
 pub mod engine;
 pub mod faults;
 pub mod geometry;
 pub mod load;
+mod locate;
 mod node;
 mod people;
 mod perception;

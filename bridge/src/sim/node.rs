@@ -22,6 +22,9 @@ use zenoh::qos::CongestionControl;
 use zenoh::query::Queryable;
 use zenoh::{Session, Wait};
 
+/// The longest the node waits between two steps, whatever the speed.
+const MAX_WAIT: Duration = Duration::from_secs(3600);
+
 /// A running simulator node. Dropping it shuts the node down.
 pub struct SimHandle {
     stop: Arc<AtomicBool>,
@@ -311,9 +314,16 @@ impl Node {
             let (wall0, sim0) = *anchor.get_or_insert((Instant::now(), now_sim));
             self.publish(outputs);
             self.log_all(notes);
-            let due = wall0 + Duration::from_secs_f64(((now_sim - sim0) / self.speed).max(0.0));
-            loop {
-                let left = due.saturating_duration_since(Instant::now());
+            // Capped, so that an absurdly slow speed cannot overflow the clock.
+            let ahead = Duration::try_from_secs_f64(((now_sim - sim0) / self.speed).max(0.0))
+                .unwrap_or(MAX_WAIT)
+                .min(MAX_WAIT);
+            let due = wall0.checked_add(ahead).unwrap_or_else(Instant::now);
+            while !self.stop.load(Ordering::SeqCst) {
+                // Short waits, so that a shutdown is seen even at a slow speed.
+                let left = due
+                    .saturating_duration_since(Instant::now())
+                    .min(Duration::from_millis(50));
                 let next = if left.is_zero() {
                     self.rx.try_recv().map_err(|e| match e {
                         std::sync::mpsc::TryRecvError::Empty => RecvTimeoutError::Timeout,
@@ -326,7 +336,8 @@ impl Node {
                 };
                 match next {
                     Ok(incoming) => self.handle(incoming),
-                    Err(RecvTimeoutError::Timeout) => break,
+                    Err(RecvTimeoutError::Timeout) if Instant::now() >= due => break,
+                    Err(RecvTimeoutError::Timeout) => {}
                     Err(RecvTimeoutError::Disconnected) => return,
                 }
             }

@@ -3,6 +3,7 @@
 //! by the configured odds, or as the schedule forces.
 
 use super::engine::{Forced, Sim};
+use super::locate::first;
 use super::schedule::AnswerStyle;
 use super::world::Location;
 use rand::Rng;
@@ -20,7 +21,7 @@ pub(super) fn answer(sim: &mut Sim, kind: &str, forced: Option<Forced>) -> Strin
     let name = |id: &str| {
         sim.home
             .furniture(id)
-            .map_or(id.to_string(), |f| f.names[0].clone())
+            .map_or(id.to_string(), |f| first(&f.names, &f.id))
     };
     match (style, truth) {
         ((AnswerStyle::Unknown, _), _) => "I don't know".into(),
@@ -30,7 +31,7 @@ pub(super) fn answer(sim: &mut Sim, kind: &str, forced: Option<Forced>) -> Strin
                 .home
                 .furniture(&f)
                 .and_then(|f| sim.home.room(&f.room))
-                .map_or(f.clone(), |r| r.names[0].clone());
+                .map_or(f.clone(), |r| first(&r.names, &r.id));
             format!("in the {room}")
         }
         ((AnswerStyle::Wrong, Some(named)), _) => format!("on the {}", name(&named)),

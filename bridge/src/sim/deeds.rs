@@ -1,0 +1,197 @@
+//! What each action of the simulated robot changes at its end, and how its outcome is
+//! judged against the percept it ends with.
+
+use super::actions::Deed;
+use super::engine::Sim;
+use super::geometry;
+use super::locate::*;
+use super::schedule::Report;
+use super::script::thing_kind;
+use super::world::{Delivery, Location};
+use nalgebra::Point2 as P2;
+use steward_reasoner::home::Point2;
+use steward_reasoner::robot::{ActionRequest, Outcome, Percept};
+
+/// Applies a finished action's deed; the outcome, unless something changed meanwhile.
+pub(super) fn finish(sim: &mut Sim, request: &ActionRequest, deed: Deed) -> Outcome {
+    let robot = &mut sim.world.robot;
+    match deed {
+        Deed::Arrive { place, side } => {
+            robot.place = place;
+            robot.side = side;
+            robot.arm_extended = false;
+            robot.stepped_back = false;
+            robot.lifted = false;
+        }
+        Deed::Plane | Deed::Spoken | Deed::Check => {}
+        Deed::Lifter { plane } => robot.lifter = Some(plane),
+        Deed::Adjust { object, side } => {
+            robot.side = Some(side);
+            robot.arm_extended = true;
+            robot.stepped_back = false;
+            let Some(i) = sim.object_index(&object) else {
+                return Outcome::Failed {
+                    reason: "the thing is gone".into(),
+                };
+            };
+            let o = sim.world.objects[i].clone();
+            let d = sim.object_point(&o).map_or(f64::INFINITY, |p| {
+                geometry::planar(&p, &sim.gripper_point())
+            });
+            if d > sim.body.reach {
+                let name = seen_name(sim, &o.kind);
+                return Outcome::Failed {
+                    reason: format!(
+                        "the {name} is still {d:.2} m from the gripper: reach it from the other side"
+                    ),
+                };
+            }
+        }
+        Deed::Fetch { object, grasp } => {
+            let Some(i) = sim.object_index(&object) else {
+                return Outcome::Failed {
+                    reason: "the thing is gone".into(),
+                };
+            };
+            let o = sim.world.objects[i].clone();
+            let near = sim
+                .object_point(&o)
+                .map(|p| geometry::planar(&p, &sim.gripper_point()));
+            if !matches!(o.location, Location::On { .. }) || near.is_none_or(|d| d > sim.body.reach)
+            {
+                sim.world.robot.gripper_closed = true;
+                return Outcome::Failed {
+                    reason: format!(
+                        "the {} was no longer there; the gripper closed on nothing",
+                        seen_name(sim, &o.kind)
+                    ),
+                };
+            }
+            match grasp {
+                Some((Report::Failed, reason)) => {
+                    sim.world.robot.gripper_closed = false;
+                    return Outcome::Failed {
+                        reason: reason.unwrap_or_else(|| "the gripper closed on nothing".into()),
+                    };
+                }
+                // The controller believes it grasped; only the pressure says otherwise.
+                Some((Report::Succeeded, _)) => sim.world.robot.gripper_closed = true,
+                None => {
+                    let called = request.call.args.first().cloned();
+                    let o = &mut sim.world.objects[i];
+                    o.location = Location::Gripper;
+                    o.called = called;
+                    sim.world.robot.holding = Some(object);
+                    sim.world.robot.gripper_closed = true;
+                }
+            }
+        }
+        Deed::Lift => robot.lifted = true,
+        Deed::StepBack => {
+            robot.stepped_back = true;
+            robot.arm_extended = false;
+        }
+        Deed::Basket { called } => {
+            let Some(id) = robot.holding.take() else {
+                return Outcome::Failed {
+                    reason: "there is nothing in the gripper".into(),
+                };
+            };
+            robot.basket.push(id.clone());
+            robot.gripper_closed = false;
+            robot.lifted = false;
+            if let Some(i) = sim.object_index(&id) {
+                sim.world.objects[i].location = Location::Basket;
+                sim.world.objects[i].called = Some(called);
+            }
+        }
+        Deed::PutDown { called } => {
+            let Ok(i) = carried(sim, &called) else {
+                return Outcome::Failed {
+                    reason: format!("{called} is no longer in the basket"),
+                };
+            };
+            let Some(f) = sim.at_furniture() else {
+                return Outcome::Failed {
+                    reason: "the robot is not at any furniture".into(),
+                };
+            };
+            let id = sim.world.objects[i].id.clone();
+            sim.world.robot.basket.retain(|b| *b != id);
+            if sim.world.robot.holding.as_deref() == Some(id.as_str()) {
+                sim.world.robot.holding = None;
+                sim.world.robot.gripper_closed = false;
+            }
+            let g = sim.gripper_point();
+            let local = geometry::in_furniture(&f, &P2::new(g.x, g.y));
+            let (hx, hy) = (
+                (f.size.x / 2.0 - 0.05).max(0.0),
+                (f.size.y / 2.0 - 0.05).max(0.0),
+            );
+            let offset = Point2 {
+                x: local.x.clamp(-hx, hx),
+                y: local.y.clamp(-hy, hy),
+            };
+            sim.place_object(i, &f.id, Some(offset), None);
+        }
+        Deed::Handover {
+            called,
+            person,
+            wanted,
+        } => {
+            let Ok(i) = carried(sim, &called) else {
+                return Outcome::Failed {
+                    reason: format!("{called} is no longer in the basket"),
+                };
+            };
+            let id = sim.world.objects[i].id.clone();
+            sim.world.robot.basket.retain(|b| *b != id);
+            if sim.world.robot.holding.as_deref() == Some(id.as_str()) {
+                sim.world.robot.holding = None;
+                sim.world.robot.gripper_closed = false;
+            }
+            sim.world.objects[i].location = Location::Person {
+                person: person.clone(),
+            };
+            let kind = sim.world.objects[i].kind.clone();
+            sim.world.deliveries.push(Delivery {
+                person,
+                object: id,
+                kind,
+                called,
+                wanted,
+            });
+        }
+    }
+    Outcome::Succeeded
+}
+
+/// The outcome in the light of the final percept: a checkdistance that does not see its
+/// thing fails (its percept is the evidence).
+pub(super) fn judge(
+    sim: &Sim,
+    request: &ActionRequest,
+    outcome: Outcome,
+    percept: &Percept,
+) -> Outcome {
+    if request.call.name != "checkdistance" || outcome != Outcome::Succeeded {
+        return outcome;
+    }
+    let kind = thing_kind(
+        request,
+        request.call.args.first().map_or("", |s| s.as_str()),
+        &sim.home,
+    )
+    .unwrap_or_default();
+    if percept.objects.iter().any(|o| o.label == kind) {
+        outcome
+    } else {
+        let name = sim
+            .home
+            .kind(&kind)
+            .map_or(kind.clone(), |k| first(&k.names, &k.id));
+        Outcome::Failed {
+            reason: format!("no {name} in view"),
+        }
+    }
+}

@@ -1,0 +1,218 @@
+//! Checking a schedule against the home: every kind, furniture, person, action and
+//! number it names, with the path to a bad one.
+
+use super::{ACTIONS, Effect, Rule, Sort, Trigger, signature};
+use crate::sim::load::{Checker, LoadError};
+use steward_reasoner::home::Home;
+
+pub(super) fn rules(rules: &[Rule], file: &str, home: &Home) -> Result<(), LoadError> {
+    let c = Checker { file };
+    for (i, rule) in rules.iter().enumerate() {
+        check_trigger(&c, &format!("rules[{i}].when"), &rule.when, home)?;
+        if rule.then.is_empty() {
+            return Err(c.invalid(
+                format!("rules[{i}].then"),
+                "a rule needs at least one effect",
+            ));
+        }
+        for (j, effect) in rule.then.iter().enumerate() {
+            check_effect(&c, &format!("rules[{i}].then[{j}]"), effect, home)?;
+        }
+    }
+    Ok(())
+}
+
+fn check_trigger(c: &Checker, at: &str, t: &Trigger, home: &Home) -> Result<(), LoadError> {
+    match (&t.action, t.handovers) {
+        (Some(_), Some(_)) => {
+            return Err(c.invalid(at, "give either \"action\" or \"handovers\", not both"));
+        }
+        (None, None) => return Err(c.invalid(at, "give \"action\" or \"handovers\"")),
+        (None, Some(0)) => return Err(c.invalid(format!("{at}.handovers"), "counts from 1")),
+        (None, Some(_)) => {
+            if !t.args.is_empty() {
+                return Err(c.invalid(format!("{at}.args"), "a handover trigger takes no args"));
+            }
+        }
+        (Some(action), None) => {
+            let Some(sorts) = signature(action) else {
+                let known: Vec<&str> = ACTIONS.iter().map(|(n, _)| *n).collect();
+                return Err(c.invalid(
+                    format!("{at}.action"),
+                    format!(
+                        "unknown action '{action}'; the domain's are {}",
+                        known.join(", ")
+                    ),
+                ));
+            };
+            if t.args.len() > sorts.len() {
+                return Err(c.invalid(
+                    format!("{at}.args"),
+                    format!("{action} takes {} argument(s)", sorts.len()),
+                ));
+            }
+            for (k, (pattern, sort)) in t.args.iter().zip(sorts.iter()).enumerate() {
+                if pattern != "*" && !pattern_fits(pattern, *sort, home) {
+                    return Err(c.invalid(
+                        format!("{at}.args[{k}]"),
+                        format!("'{pattern}' is not a {sort:?} of the home (or '*')")
+                            .to_lowercase(),
+                    ));
+                }
+            }
+        }
+    }
+    if t.nth == 0 {
+        return Err(c.invalid(format!("{at}.nth"), "counts from 1"));
+    }
+    Ok(())
+}
+
+fn pattern_fits(pattern: &str, sort: Sort, home: &Home) -> bool {
+    let place =
+        |p: &str| home.room(p).is_some() || home.furniture(p).is_some() || home.person(p).is_some();
+    match sort {
+        // A thing is named by its kind, or by a symbol the reasoner may give it.
+        Sort::Thing => home.kind(pattern).is_some() || steward_reasoner::home::is_symbol(pattern),
+        Sort::Person => home.person(pattern).is_some(),
+        Sort::Place => place(pattern),
+        Sort::Plane => home.planes().any(|(p, _, _)| p == pattern),
+    }
+}
+
+fn check_effect(c: &Checker, at: &str, e: &Effect, home: &Home) -> Result<(), LoadError> {
+    let kind = |field: &str, k: &str| -> Result<(), LoadError> {
+        if home.kind(k).is_some() {
+            Ok(())
+        } else {
+            Err(c.invalid(format!("{at}.{field}"), format!("unknown kind '{k}'")))
+        }
+    };
+    let furniture = |field: &str, f: &str| -> Result<(), LoadError> {
+        if home.furniture(f).is_some() {
+            Ok(())
+        } else {
+            Err(c.invalid(format!("{at}.{field}"), format!("unknown furniture '{f}'")))
+        }
+    };
+    let person = |field: &str, p: &str| -> Result<(), LoadError> {
+        if home.person(p).is_some() {
+            Ok(())
+        } else {
+            Err(c.invalid(format!("{at}.{field}"), format!("unknown person '{p}'")))
+        }
+    };
+    match e {
+        Effect::Misname {
+            kind: k,
+            as_kind,
+            on,
+            ..
+        } => {
+            kind("misname.kind", k)?;
+            kind("misname.as", as_kind)?;
+            on.iter().try_for_each(|f| furniture("misname.on", f))?;
+        }
+        Effect::Miss { kind: k, on, .. } => {
+            kind("miss.kind", k)?;
+            on.iter().try_for_each(|f| furniture("miss.on", f))?;
+        }
+        Effect::Hide {
+            kind: k, range, on, ..
+        } => {
+            kind("hide.kind", k)?;
+            c.length(&format!("{at}.hide.range"), *range)?;
+            on.iter().try_for_each(|f| furniture("hide.on", f))?;
+        }
+        Effect::FailGrasp { .. } | Effect::Hit { .. } | Effect::Unstick {} => {}
+        Effect::Slip { kind: k } => k.iter().try_for_each(|k| kind("slip.kind", k))?,
+        Effect::Move {
+            object,
+            kind: k,
+            from,
+            to,
+            offset,
+            plane,
+        } => {
+            match (object, k) {
+                (Some(o), None) => {
+                    if !home.objects.iter().any(|x| &x.id == o) {
+                        return Err(c.invalid(
+                            format!("{at}.move.object"),
+                            format!("unknown object '{o}'"),
+                        ));
+                    }
+                }
+                (None, Some(k)) => kind("move.kind", k)?,
+                _ => {
+                    return Err(
+                        c.invalid(format!("{at}.move"), "name either \"object\" or \"kind\"")
+                    );
+                }
+            }
+            from.iter().try_for_each(|f| furniture("move.from", f))?;
+            furniture("move.to", to)?;
+            let f = home
+                .furniture(to)
+                .ok_or_else(|| c.invalid(format!("{at}.move.to"), "unknown furniture"))?;
+            if let Some(o) = offset
+                && (o.x.abs() > f.size.x / 2.0 || o.y.abs() > f.size.y / 2.0)
+            {
+                return Err(c.invalid(
+                    format!("{at}.move.offset"),
+                    format!(
+                        "({}, {}) is off the {} ({} x {} m)",
+                        o.x, o.y, to, f.size.x, f.size.y
+                    ),
+                ));
+            }
+            if let Some(p) = plane
+                && *p >= f.planes.len()
+            {
+                return Err(c.invalid(
+                    format!("{at}.move.plane"),
+                    format!("{to} has {} plane(s), counted from 0", f.planes.len()),
+                ));
+            }
+        }
+        Effect::Answer {
+            person: p,
+            text,
+            style,
+            furniture: f,
+        } => {
+            p.iter().try_for_each(|p| person("answer.person", p))?;
+            f.iter()
+                .try_for_each(|f| furniture("answer.furniture", f))?;
+            match (text, style) {
+                (Some(t), None) if !t.trim().is_empty() => {}
+                (None, Some(_)) => {}
+                _ => {
+                    return Err(c.invalid(
+                        format!("{at}.answer"),
+                        "give either a \"text\" or a \"style\"",
+                    ));
+                }
+            }
+        }
+        Effect::Stand { at: f, .. } => furniture("stand.at", f)?,
+        Effect::Fail { reason, action } => {
+            if reason.trim().is_empty() {
+                return Err(c.invalid(format!("{at}.fail.reason"), "say why it fails"));
+            }
+            if let Some(a) = action
+                && signature(a).is_none()
+            {
+                return Err(c.invalid(format!("{at}.fail.action"), format!("unknown action '{a}'")));
+            }
+        }
+        Effect::Say { person: p, text } => {
+            person("say.person", p)?;
+            if text.trim().is_empty() {
+                return Err(c.invalid(format!("{at}.say.text"), "say something"));
+            }
+        }
+        Effect::MovePerson { person: p, .. } => person("move_person.person", p)?,
+    }
+    Ok(())
+}
