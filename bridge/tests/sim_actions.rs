@@ -197,6 +197,8 @@ fn fetching_out_of_reach_fails_and_says_how_far() {
 #[test]
 fn each_action_refuses_what_it_cannot_do_and_says_why() {
     let mut sim = sim();
+    // Away from everyone and everything first, wherever the home starts the robot.
+    succeeded(&mut sim, request("moveto", &["kitchen1"]));
     let cases: Vec<(steward_reasoner::robot::ActionRequest, &str)> = vec![
         (request("fly", &["kitchen1"]), "cannot 'fly'"),
         (request("moveto", &[]), "takes 1 argument"),

@@ -40,11 +40,14 @@ fn heard(outputs: &[Output]) -> Vec<Heard> {
         .collect()
 }
 
+/// The labels of the things seen near the camera (on the furniture the robot stands
+/// at, not across the room), sorted.
 fn labels(report: &steward_reasoner::robot::ActionReport) -> Vec<String> {
+    let near = |o: &&steward_reasoner::robot::SeenObject| o.position.x.hypot(o.position.y) < 1.5;
     let mut l: Vec<String> = report
         .percept
         .iter()
-        .flat_map(|p| p.objects.iter().map(|o| o.label.clone()))
+        .flat_map(|p| p.objects.iter().filter(near).map(|o| o.label.clone()))
         .collect();
     l.sort();
     l
