@@ -6,6 +6,10 @@
 //! order: the robot's arrival and loss (its liveliness token), action results, the
 //! percept stream, recognised speech, and a [`RobotEvent::Skipped`] with a sentence for
 //! every message that could not be used. Nothing from the wire can panic this side.
+//!
+//! After [`RobotEvent::Lost`] the actions still [`Link::pending`] get no result from
+//! that robot; what to make of them (abort, or wait for it to come back) is the
+//! executive's decision.
 
 use crate::config::BridgeConfig;
 use crate::error::BridgeError;

@@ -379,3 +379,32 @@ fn bad_settings_fail_at_connect_with_the_reason() {
         "{err}"
     );
 }
+
+#[test]
+fn a_zenoh_config_file_named_in_a_bridge_file_is_read_relative_to_it() {
+    let dir = std::env::temp_dir().join(format!("steward-bridge-config-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let ep = endpoint();
+    // The Zenoh file says where to listen; the bridge file names it and the prefix.
+    std::fs::write(
+        dir.join("zenoh.json5"),
+        format!("{{ mode: \"peer\", listen: {{ endpoints: [\"{ep}\"] }}, scouting: {{ multicast: {{ enabled: false }} }} }}"),
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("robot.json"),
+        r#"{"zenoh_config": "zenoh.json5", "prefix": "lab/kejia"}"#,
+    )
+    .unwrap();
+    let config = BridgeConfig::load(&dir.join("robot.json")).unwrap();
+    assert_eq!(
+        config.zenoh_config.as_deref(),
+        Some(dir.join("zenoh.json5").as_path())
+    );
+    let robot =
+        steward_bridge::sim::spawn(&config, steward_bridge::sim::SimConfig::default()).unwrap();
+    let link = Link::connect(&BridgeConfig::connect_to(&ep).with_prefix("lab/kejia")).unwrap();
+    link.wait_for_robot(WAIT).unwrap();
+    robot.shutdown().unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+}
