@@ -1,0 +1,196 @@
+//! No input panics the bridge or the simulator: mutated and random messages through
+//! every decoder, and long random runs of requests and cancels through the simulator's
+//! core, whose world stays consistent and which answers every request exactly once.
+
+mod common;
+
+use common::*;
+use nalgebra::Point3;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use steward_bridge::sim::world::Location;
+use steward_bridge::sim::{FaultRates, Output, Sim, SimConfig};
+use steward_bridge::wire::convert::{
+    heard_from_wire, percept_from_wire, report_from_wire, request_from_wire,
+};
+use steward_bridge::wire::{self, CancelMsg, HeardMsg, PerceptMsg, RequestMsg, ResultMsg, SayMsg};
+use steward_reasoner::robot::{ActionId, Outcome};
+
+const EXAMPLES: &[&str] = &[
+    r#"{"v":1,"id":7,"action":{"name":"askobjloc","args":["pepsi1","alice"]},"say":"Alice, where is the pepsi?","target":{"kind":"pepsi","position":[8.35,3.5,0.61]}}"#,
+    r#"{"v":1,"id":7}"#,
+    r#"{"v":1,"text":"Here is your pepsi, Alice.","to":"alice"}"#,
+    r#"{"v":1,"id":7,"outcome":"failed","reason":"stuck","place":"diningtable1","percept":{"time":1,"base":{"x":0,"y":0,"theta":0},"camera":{"position":[0,0,1],"orientation":[0,0,0,1]},"gripper":{"position":[0,0,1],"orientation":[0,0,0,1]}}}"#,
+    r#"{"v":1,"time":12.3,"moving":false,"base":{"x":6.5,"y":2.9,"theta":-1.5708},"camera":{"position":[6.5,2.8,1.2],"orientation":[0.1749,0.1749,-0.6851,0.6851]},"gripper":{"position":[6.5,2.5,0.81],"orientation":[0.0,0.0,-0.7071,0.7071]},"objects":[{"label":"pepsi","position":[0.71,-0.02,-0.31],"confidence":0.93}],"planes":[{"centre":[0.8,0.0,-0.4],"height":0.751}],"hand":{"closed":true,"pressure":2.47},"basket":1}"#,
+    r#"{"v":1,"speaker":"alice","text":"on the end table"}"#,
+];
+
+/// Every decoder and translation on one payload; none may panic.
+fn decode_all(payload: &[u8]) {
+    let _ = wire::decode::<RequestMsg>(payload).and_then(request_from_wire);
+    let _ = wire::decode::<CancelMsg>(payload);
+    let _ = wire::decode::<SayMsg>(payload);
+    let _ = wire::decode::<ResultMsg>(payload).and_then(report_from_wire);
+    let _ = wire::decode::<PerceptMsg>(payload).and_then(|m| percept_from_wire(m.body));
+    let _ = wire::decode::<HeardMsg>(payload).and_then(heard_from_wire);
+    let _ = wire::salvage_id(payload);
+}
+
+#[test]
+fn mutated_messages_are_refused_or_read_but_never_panic() {
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    let junk: &[&[u8]] = &[
+        b"",
+        b"null",
+        b"[]",
+        b"{}",
+        b"\"v\"",
+        b"1e999",
+        b"{\"v\":1e400}",
+        b"{\"v\":-1}",
+        b"\xff\xfe",
+    ];
+    for j in junk {
+        decode_all(j);
+    }
+    for example in EXAMPLES {
+        decode_all(example.as_bytes());
+        for _ in 0..400 {
+            let mut bytes = example.as_bytes().to_vec();
+            for _ in 0..rng.random_range(1..4) {
+                let i = rng.random_range(0..bytes.len());
+                match rng.random_range(0..3) {
+                    0 => bytes[i] = rng.random(),
+                    1 => {
+                        bytes.remove(i);
+                    }
+                    _ => bytes.insert(i, b"{}[]\",:0-e.1nt"[rng.random_range(0..14)]),
+                }
+            }
+            decode_all(&bytes);
+        }
+    }
+}
+
+/// Where each thing is must agree with what the robot says it holds and carries.
+fn assert_consistent(sim: &Sim) {
+    let world = sim.world();
+    for o in &world.objects {
+        let in_basket = world.robot.basket.contains(&o.id);
+        let held = world.robot.holding.as_deref() == Some(o.id.as_str());
+        assert_eq!(
+            matches!(o.location, Location::Basket),
+            in_basket,
+            "{}",
+            world.describe()
+        );
+        assert_eq!(
+            matches!(o.location, Location::Gripper),
+            held,
+            "{}",
+            world.describe()
+        );
+    }
+    assert!(world.robot.pose.x.is_finite() && world.robot.pose.y.is_finite());
+}
+
+#[test]
+fn long_random_runs_answer_every_request_once_and_keep_the_world_consistent() {
+    let names = [
+        "askorder",
+        "askobjloc",
+        "moveto",
+        "detplane",
+        "setlifterheight",
+        "checkdistance",
+        "adjustpose",
+        "adjustgotopose",
+        "fetch",
+        "liftup",
+        "stepback",
+        "putinbasket",
+        "putdown",
+        "handover",
+        "fly",
+        "",
+    ];
+    let symbols = [
+        "alice",
+        "bob",
+        "kitchen1",
+        "diningroom1",
+        "livingroom1",
+        "diningtable1",
+        "endtable1",
+        "sidetable1",
+        "sideboard1",
+        "cabinet1",
+        "diningtable1_plane1",
+        "endtable1_plane1",
+        "cabinet1_plane2",
+        "pepsi1",
+        "water1",
+        "coke1",
+        "vitamin1",
+        "applejuice1",
+        "nothing",
+        "",
+        "ünïcödé",
+    ];
+    let kinds = ["pepsi", "water", "coke", "vitamin", "applejuice", "unicorn"];
+    let faults = FaultRates::load(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/faults_paper.json"),
+    )
+    .unwrap();
+    for seed in 0..6 {
+        let mut sim = Sim::new(&SimConfig {
+            seed,
+            faults: faults.clone(),
+            ..SimConfig::default()
+        })
+        .unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(100 + seed);
+        for _ in 0..250 {
+            let name = names[rng.random_range(0..names.len())];
+            let args: Vec<&str> = (0..rng.random_range(0..3))
+                .map(|_| symbols[rng.random_range(0..symbols.len())])
+                .collect();
+            let mut r = request(name, &args);
+            if rng.random_bool(0.7) {
+                let position = rng.random_bool(0.5).then(|| {
+                    Point3::new(
+                        rng.random_range(-1.0..10.0),
+                        rng.random_range(-1.0..9.0),
+                        rng.random_range(0.0..1.5),
+                    )
+                });
+                r = about(r, kinds[rng.random_range(0..kinds.len())], position);
+            }
+            let id = r.id;
+            let mut outputs = sim.start(r);
+            if rng.random_bool(0.1) {
+                outputs.extend(sim.step());
+                sim.cancel(if rng.random_bool(0.8) {
+                    id
+                } else {
+                    ActionId(u64::MAX)
+                });
+            }
+            outputs.extend(sim.run_to_end(100_000));
+            let results: Vec<_> = outputs
+                .iter()
+                .filter_map(|o| match o {
+                    Output::Result(r) => Some(r),
+                    _ => None,
+                })
+                .collect();
+            assert_eq!(results.len(), 1, "one result for {id}");
+            assert_eq!(results[0].id, id);
+            if let Outcome::Failed { reason } = &results[0].outcome {
+                assert!(!reason.trim().is_empty());
+            }
+            assert!(!sim.busy());
+            assert_consistent(&sim);
+        }
+    }
+}
