@@ -480,3 +480,34 @@ fn the_same_seed_gives_the_same_percepts_and_outcomes() {
     assert_eq!(a, b);
     assert_ne!(a, one_order(8), "another seed, other noise");
 }
+
+#[test]
+fn effects_at_the_middle_of_a_drive_happen_on_the_way() {
+    let mut sim = scheduled(
+        r#"{"when": {"action": "moveto", "args": ["endtable1"], "at": "middle"},
+            "then": [{"move": {"kind": "pepsi", "to": "sidetable1"}}]},
+           {"when": {"action": "moveto", "args": ["alice"], "at": "middle"}, "then": [{"slip": {}}]}"#,
+    );
+    let on = |sim: &Sim| match &sim.world().object("pepsi_can").unwrap().location {
+        Location::On { furniture, .. } => furniture.clone(),
+        other => format!("{other:?}"),
+    };
+    sim.start(request("moveto", &["endtable1"]));
+    sim.step();
+    assert_eq!(on(&sim), "endtable1", "not yet at the start of the drive");
+    sim.run_to_end(10_000);
+    assert_eq!(on(&sim), "sidetable1");
+    let report = look(&mut sim, "endtable1", "pepsi");
+    assert_eq!(
+        report.outcome,
+        Outcome::Failed {
+            reason: "no pepsi in view".into()
+        }
+    );
+    pick(&mut sim, "endtable1", "water");
+    succeeded(&mut sim, request("moveto", &["alice"]));
+    assert!(
+        sim.world().robot.basket.is_empty(),
+        "the water slipped out on the way"
+    );
+}

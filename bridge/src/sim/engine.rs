@@ -101,6 +101,8 @@ pub(super) enum Mid {
     Slip(Option<String>),
     Heard(Heard),
     MoveRandom,
+    /// Scheduled effects that fire halfway through the action.
+    Effects(Vec<super::schedule::Effect>),
 }
 
 /// How the action ends unless cancelled.
@@ -252,6 +254,14 @@ impl Sim {
                 .events
                 .push((running.duration * 0.5, Mid::MoveRandom));
         }
+        let middle =
+            self.script
+                .on_action(At::Middle, &running.request, self.handovers(), &self.home);
+        if !middle.is_empty() {
+            running
+                .events
+                .push((running.duration * 0.5, Mid::Effects(middle)));
+        }
         running.events.sort_by(|a, b| a.0.total_cmp(&b.0));
         self.running = Some(running);
         std::mem::take(&mut self.out)
@@ -293,7 +303,7 @@ impl Sim {
             .is_some_and(|(t, _)| *t <= r.elapsed + 1e-9)
         {
             let (_, mid) = r.events.remove(0);
-            self.happen(mid);
+            self.happen(mid, &r.request.call.name);
         }
         if r.elapsed + 1e-9 >= r.duration {
             let finish = std::mem::replace(&mut r.finish, Finish::Fail(String::new()));
@@ -333,11 +343,22 @@ impl Sim {
         t < 1.0
     }
 
-    fn happen(&mut self, mid: Mid) {
+    fn happen(&mut self, mid: Mid, action: &str) {
         match mid {
             Mid::Heard(h) => self.out.push(Output::Heard(h)),
             Mid::Slip(kind) => self.slip(kind.as_deref()),
             Mid::MoveRandom => self.move_random(),
+            Mid::Effects(effects) => {
+                for effect in effects {
+                    match effect {
+                        // Halfway through a drive, a slip happens now.
+                        super::schedule::Effect::Slip { kind } if action == "moveto" => {
+                            self.slip(kind.as_deref())
+                        }
+                        other => self.apply(other, Some(action)),
+                    }
+                }
+            }
         }
     }
 

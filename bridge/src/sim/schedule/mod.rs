@@ -65,13 +65,15 @@ fn yes() -> bool {
     true
 }
 
-/// The moment of an action a trigger fires at. `end` is after the action's effect and
+/// The moment of an action a trigger fires at. `middle` is halfway through it (a person
+/// moves a thing while the robot drives to it); `end` is after the action's effect and
 /// before its result is sent.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum At {
     #[default]
     Start,
+    Middle,
     End,
 }
 
