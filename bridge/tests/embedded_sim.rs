@@ -250,3 +250,16 @@ fn a_simulator_under_another_prefix_on_a_chosen_endpoint_is_reached_there() {
     let report = ok(&link, request("moveto", &["kitchen1"]));
     assert_eq!(report.place.as_deref(), Some("kitchen1"));
 }
+
+#[test]
+fn a_link_in_client_mode_reaches_a_listening_simulator() {
+    let (robot, _) = start(SimConfig::default());
+    let client = BridgeConfig {
+        mode: Some(steward_bridge::Mode::Client),
+        ..robot.link_config()
+    };
+    let link = Link::connect(&client).unwrap();
+    link.wait_for_robot(WAIT).unwrap();
+    let report = ok(&link, request("moveto", &["bob"]));
+    assert_eq!(report.place.as_deref(), Some("bob"));
+}
