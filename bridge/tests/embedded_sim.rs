@@ -111,7 +111,11 @@ fn a_whole_order_runs_through_the_link_and_the_world_agrees() {
     let deadline = Instant::now() + WAIT;
     let world = loop {
         let world = link.sim_world().unwrap();
-        if !world.said.is_empty() || Instant::now() > deadline {
+        let spoken = world
+            .said
+            .last()
+            .is_some_and(|s| s.text.starts_with("Here is"));
+        if spoken || Instant::now() > deadline {
             break world;
         }
         std::thread::sleep(Duration::from_millis(10));
