@@ -1,0 +1,154 @@
+//! `docs/protocol.md` is data too: every JSON example on the page reads as the message
+//! or file it shows, so the page cannot drift from the code.
+
+use steward_bridge::BridgeConfig;
+use steward_bridge::sim::{FaultRates, Schedule, World};
+use steward_bridge::wire::convert::{
+    heard_from_wire, percept_from_wire, report_from_wire, request_from_wire,
+};
+use steward_bridge::wire::{self, CancelMsg, HeardMsg, PerceptMsg, RequestMsg, ResultMsg, SayMsg};
+use steward_reasoner::home::Home;
+
+fn page() -> String {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/protocol.md");
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// The ```json blocks of the page that hold one JSON value each.
+fn examples(page: &str) -> Vec<String> {
+    let mut blocks = Vec::new();
+    let mut current: Option<String> = None;
+    for line in page.lines() {
+        match (&mut current, line.trim_start()) {
+            (None, "```json") => current = Some(String::new()),
+            (Some(block), "```") => {
+                if serde_json::from_str::<serde_json::Value>(block).is_ok() {
+                    blocks.push(block.clone());
+                }
+                current = None;
+            }
+            (Some(block), _) => {
+                block.push_str(line);
+                block.push('\n');
+            }
+            (None, _) => {}
+        }
+    }
+    blocks
+}
+
+/// What an example reads as, if anything.
+fn reads_as(text: &str) -> Option<&'static str> {
+    let b = text.as_bytes();
+    let home = Home::paper();
+    let value: serde_json::Value = serde_json::from_str(text).ok()?;
+    if value.get("v").is_some() {
+        if value.get("action").is_some() {
+            return wire::decode::<RequestMsg>(b)
+                .ok()
+                .and_then(|m| request_from_wire(m).ok())
+                .map(|_| "request");
+        }
+        if value.get("outcome").is_some() {
+            return wire::decode::<ResultMsg>(b)
+                .ok()
+                .and_then(|m| report_from_wire(m).ok())
+                .map(|_| "result");
+        }
+        if value.get("robot").is_some() {
+            #[derive(serde::Deserialize)]
+            struct WorldMsg {
+                #[serde(flatten)]
+                _world: World,
+            }
+            return serde_json::from_str::<WorldMsg>(text).ok().map(|_| "world");
+        }
+        if value.get("camera").is_some() {
+            return wire::decode::<PerceptMsg>(b)
+                .ok()
+                .and_then(|m| percept_from_wire(m.body).ok())
+                .map(|_| "percept");
+        }
+        if value.get("speaker").is_some() {
+            return wire::decode::<HeardMsg>(b)
+                .ok()
+                .and_then(|m| heard_from_wire(m).ok())
+                .map(|_| "heard");
+        }
+        if value.get("text").is_some() {
+            return wire::decode::<SayMsg>(b).ok().map(|_| "say");
+        }
+        return wire::decode::<CancelMsg>(b).ok().map(|_| "cancel");
+    }
+    if value.get("rules").is_some() {
+        return Schedule::parse(text, "protocol.md", &home)
+            .ok()
+            .map(|_| "schedule");
+    }
+    if value.get("version").is_some() {
+        return FaultRates::parse(text, "protocol.md")
+            .ok()
+            .map(|_| "faults");
+    }
+    if value.get("prefix").is_some() {
+        return BridgeConfig::parse(text, "protocol.md")
+            .ok()
+            .map(|_| "bridge configuration");
+    }
+    None
+}
+
+#[test]
+fn every_json_example_of_the_protocol_page_reads_as_what_it_shows() {
+    let page = page();
+    let mut kinds = std::collections::BTreeSet::new();
+    for example in examples(&page) {
+        match reads_as(&example) {
+            Some(kind) => {
+                kinds.insert(kind);
+            }
+            None => panic!("an example of docs/protocol.md does not read:\n{example}"),
+        }
+    }
+    for kind in [
+        "request",
+        "cancel",
+        "say",
+        "result",
+        "percept",
+        "heard",
+        "world",
+        "faults",
+        "schedule",
+        "bridge configuration",
+    ] {
+        assert!(kinds.contains(kind), "docs/protocol.md shows no {kind}");
+    }
+}
+
+#[test]
+fn every_effect_in_the_effects_table_reads_as_a_schedule_effect() {
+    let page = page();
+    let table = page
+        .split("**Effects.**")
+        .nth(1)
+        .expect("the page has an Effects paragraph");
+    let mut seen = 0;
+    for line in table.lines().filter(|l| l.starts_with("| `")) {
+        let cells: Vec<&str> = line.split(" | ").collect();
+        let Some(example) = cells.get(1).map(|c| c.trim().trim_matches('`')) else {
+            continue;
+        };
+        if !example.starts_with('{') {
+            continue;
+        }
+        let text = format!(
+            r#"{{"version": 1, "rules": [{{"when": {{"handovers": 1}}, "then": [{example}]}}]}}"#
+        );
+        if let Err(e) = Schedule::parse(&text, "protocol.md", &Home::paper()) {
+            panic!("the effect example {example} does not read: {e}");
+        }
+        seen += 1;
+    }
+    assert!(seen >= 13, "only {seen} effect examples found");
+}
