@@ -5,7 +5,8 @@
 
 use crate::asp::Term;
 use crate::bc::model::{ConstKind, Description};
-use crate::planner::{PlanError, externals, new_control};
+use crate::planner::{PlanError, action_term, externals, new_control};
+use crate::robot::ActionCall;
 use crate::state::State;
 use crate::translate::Program;
 use clingo::{Control, Part, ShowType, SolveMode, SolverLiteral, TruthValue};
@@ -86,46 +87,161 @@ impl Closer {
     /// answer sets at step 0, given what `state` says. `None` when no answer set exists:
     /// the state contradicts the laws.
     pub fn close(&mut self, state: &State) -> Result<Option<State>, PlanError> {
-        let mut want = Vec::new();
-        for (c, v) in state.values() {
-            let lit = self.init.get(&(c.clone(), v.clone())).copied();
-            want.push(lit.ok_or_else(|| PlanError::UnknownFluent(crate::state::show(c, v)))?);
-        }
-        for (c, v) in state.exclusions() {
-            if let Some(l) = self.initnot.get(&(c.clone(), v.clone())) {
-                want.push(*l);
-            }
-        }
         let mut ctl = self
             .ctl
             .take()
             .ok_or_else(|| PlanError::Clingo("an earlier solve failed".into()))?;
-        for l in std::mem::take(&mut self.assigned) {
-            ctl.assign_external(l, TruthValue::False)?;
+        let result = assign_state(
+            &mut ctl,
+            &self.init,
+            &self.initnot,
+            state,
+            &mut self.assigned,
+        )
+        .and_then(|()| cautious(ctl));
+        let (atoms, ctl) = result?;
+        self.ctl = Some(ctl);
+        Ok(atoms.map(|atoms| {
+            let mut s = state.clone();
+            for (c, v) in values_at(&atoms, 0) {
+                s.set(c, v);
+            }
+            s
+        }))
+    }
+}
+
+/// Sets the `init`/`initnot` externals to a state, switching off those set before.
+fn assign_state(
+    ctl: &mut Control,
+    init: &HashMap<(Term, Term), SolverLiteral>,
+    initnot: &HashMap<(Term, Term), SolverLiteral>,
+    state: &State,
+    assigned: &mut Vec<SolverLiteral>,
+) -> Result<(), PlanError> {
+    let mut want = Vec::new();
+    for (c, v) in state.values() {
+        let lit = init.get(&(c.clone(), v.clone())).copied();
+        want.push(lit.ok_or_else(|| PlanError::UnknownFluent(crate::state::show(c, v)))?);
+    }
+    for (c, v) in state.exclusions() {
+        if let Some(l) = initnot.get(&(c.clone(), v.clone())) {
+            want.push(*l);
         }
-        for l in &want {
+    }
+    for l in std::mem::take(assigned) {
+        ctl.assign_external(l, TruthValue::False)?;
+    }
+    for l in &want {
+        ctl.assign_external(*l, TruthValue::True)?;
+    }
+    *assigned = want;
+    Ok(())
+}
+
+/// Enumerates cautiously; the last model is the intersection of all answer sets.
+#[allow(clippy::type_complexity)]
+fn cautious(ctl: Control) -> Result<(Option<Vec<clingo::Symbol>>, Control), PlanError> {
+    let mut handle = ctl.solve(SolveMode::YIELD, &[])?;
+    let mut last = None;
+    loop {
+        handle.resume()?;
+        match handle.model()? {
+            Some(m) => last = Some(m.symbols(ShowType::SHOWN)?),
+            None => break,
+        }
+    }
+    Ok((last, handle.close()?))
+}
+
+/// The `h(C,V,step)` atoms of a model, as fluent and value.
+fn values_at(atoms: &[clingo::Symbol], step: i64) -> Vec<(Term, Term)> {
+    atoms
+        .iter()
+        .filter_map(|a| match Term::from_symbol(*a) {
+            Some(Term::Fn(p, args)) if p == "h" => match args.as_slice() {
+                [c, v, Term::Int(k)] if *k == step => Some((c.clone(), v.clone())),
+                _ => None,
+            },
+            _ => None,
+        })
+        .collect()
+}
+
+/// One step of the domain grounded once, for progressing a state through an action:
+/// the values after it that hold in every possible world where it can be done.
+pub struct Progressor {
+    ctl: Option<Control>,
+    init: HashMap<(Term, Term), SolverLiteral>,
+    initnot: HashMap<(Term, Term), SolverLiteral>,
+    planned: HashMap<Term, SolverLiteral>,
+    fixing: SolverLiteral,
+    assigned: Vec<SolverLiteral>,
+}
+
+impl Progressor {
+    pub fn new(program: &Program) -> Result<Progressor, PlanError> {
+        let mut ctl = new_control(&["--enum-mode=cautious", "0"])?;
+        ctl.add("base", &[], &program.text())?;
+        let one = clingo::Symbol::create_number(1);
+        ctl.ground(&[Part::new("base", vec![])?, Part::new("step", vec![one])?])?;
+        let init = externals(&ctl, "init")?;
+        let initnot = externals(&ctl, "initnot")?;
+        let planned = externals(&ctl, "planned")?
+            .into_iter()
+            .map(|((a, _), l)| (a, l))
+            .collect();
+        let fixing =
+            crate::planner::atom_literal(&ctl, clingo::Symbol::create_id("fixing", true)?)?
+                .ok_or_else(|| PlanError::Clingo("fixing was not grounded".into()))?;
+        ctl.assign_external(fixing, TruthValue::True)?;
+        Ok(Progressor {
+            ctl: Some(ctl),
+            init,
+            initnot,
+            planned,
+            fixing,
+            assigned: Vec::new(),
+        })
+    }
+
+    /// The fluent values after `action` (or after doing nothing, for `None`) from
+    /// `state` that hold in every possible world; `None` when the action cannot be done
+    /// in any.
+    pub fn after(
+        &mut self,
+        state: &State,
+        action: Option<&ActionCall>,
+    ) -> Result<Option<State>, PlanError> {
+        let mut ctl = self
+            .ctl
+            .take()
+            .ok_or_else(|| PlanError::Clingo("an earlier solve failed".into()))?;
+        let mut lits = Vec::new();
+        if let Some(a) = action {
+            let lit = self.planned.get(&action_term(a)).copied();
+            lits.push(lit.ok_or_else(|| PlanError::UnknownFluent(format!("the action {a}")))?);
+        }
+        assign_state(
+            &mut ctl,
+            &self.init,
+            &self.initnot,
+            state,
+            &mut self.assigned,
+        )?;
+        ctl.assign_external(self.fixing, TruthValue::True)?;
+        for l in &lits {
             ctl.assign_external(*l, TruthValue::True)?;
         }
-        self.assigned = want;
-        let mut handle = ctl.solve(SolveMode::YIELD, &[])?;
-        let mut last = None;
-        loop {
-            handle.resume()?;
-            match handle.model()? {
-                Some(m) => last = Some(m.symbols(ShowType::SHOWN)?),
-                None => break,
-            }
+        let (atoms, mut ctl) = cautious(ctl)?;
+        for l in &lits {
+            ctl.assign_external(*l, TruthValue::False)?;
         }
-        self.ctl = Some(handle.close()?);
-        Ok(last.map(|atoms| {
-            let mut s = state.clone();
-            for a in atoms {
-                if let Some(Term::Fn(p, args)) = Term::from_symbol(a)
-                    && p == "h"
-                    && let [c, v, Term::Int(0)] = args.as_slice()
-                {
-                    s.set(c.clone(), v.clone());
-                }
+        self.ctl = Some(ctl);
+        Ok(atoms.map(|atoms| {
+            let mut s = State::new();
+            for (c, v) in values_at(&atoms, 1) {
+                s.set(c, v);
             }
             s
         }))

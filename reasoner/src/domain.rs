@@ -67,10 +67,51 @@ pub fn home_bc(home: &Home) -> String {
     out
 }
 
+/// Symbols made beyond the home's, declared after it: things (symbol, kind) and planes
+/// (symbol, furniture) the robot perceived.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Extra {
+    pub things: Vec<(String, String)>,
+    pub planes: Vec<(String, String)>,
+}
+
+impl Extra {
+    fn bc(&self) -> String {
+        let mut out = String::new();
+        if self.things.is_empty() && self.planes.is_empty() {
+            return out;
+        }
+        let mut objects: Vec<String> = self
+            .things
+            .iter()
+            .map(|(s, k)| format!("{s} :: {k}"))
+            .collect();
+        objects.extend(self.planes.iter().map(|(s, _)| format!("{s} :: plane")));
+        let _ = writeln!(
+            out,
+            "% Symbols the robot made for what it perceived.\n:- objects\n  {}.",
+            objects.join(";\n  ")
+        );
+        for (s, f) in &self.planes {
+            let _ = writeln!(out, "planeof({s}) = {f}.");
+        }
+        out
+    }
+}
+
 /// The serve-drink laws with a home. `laws` replaces the built-in laws when given
 /// (a path to read, for `--domain`).
 pub fn serve_drink(home: &Home, laws: Option<&Path>) -> Result<Description, BcError> {
-    let home_text = home_bc(home);
+    serve_drink_with(home, laws, &Extra::default())
+}
+
+/// The serve-drink laws with a home and the symbols made since.
+pub fn serve_drink_with(
+    home: &Home,
+    laws: Option<&Path>,
+    extra: &Extra,
+) -> Result<Description, BcError> {
+    let home_text = home_bc(home) + &extra.bc();
     match laws {
         None => bc::parse_sources(&[
             (SERVE_DRINK_NAME, SERVE_DRINK),

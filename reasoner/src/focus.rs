@@ -68,11 +68,56 @@ pub fn focus(d: &Description, goal: &Goal, state: &State) -> Focused {
         mentioned(c, &in_focus, &mut keep);
         mentioned(v, &in_focus, &mut keep);
     }
+    narrow(d, &keep, state)
+}
+
+/// The objects of the focus sorts a goal and a state are about: what [`focus`] keeps.
+pub fn needed(d: &Description, goal: &Goal, state: &State) -> BTreeSet<Term> {
+    focus(d, goal, state).kept.into_iter().collect()
+}
+
+/// The objects of the focus sorts that a state knows something of beyond the defaults,
+/// or that `terms` mention.
+pub fn mentioned_in(d: &Description, state: &State, terms: &[&Term]) -> BTreeSet<Term> {
+    let in_focus: BTreeSet<Term> = d.focus.iter().flat_map(|&f| d.objects(f)).collect();
+    let mut keep = BTreeSet::new();
+    let defaults = State::initial(d);
+    for (c, v) in state.values() {
+        if defaults.get(c) != Some(v) {
+            mentioned(c, &in_focus, &mut keep);
+            mentioned(v, &in_focus, &mut keep);
+        }
+    }
+    for (c, v) in state.exclusions() {
+        mentioned(c, &in_focus, &mut keep);
+        mentioned(v, &in_focus, &mut keep);
+    }
+    for t in terms {
+        mentioned(t, &in_focus, &mut keep);
+    }
+    keep
+}
+
+/// The description keeping only `keep` of the objects of its focus sorts, and the state
+/// without what mentions the others.
+pub fn narrow(d: &Description, keep: &BTreeSet<Term>, state: &State) -> Focused {
+    if d.focus.is_empty() {
+        return Focused {
+            description: d.clone(),
+            state: state.clone(),
+            kept: vec![],
+            dropped: 0,
+        };
+    }
+    let subtree: BTreeSet<SortId> = (0..d.sorts.len())
+        .filter(|&s| d.focus.iter().any(|&f| d.is_subsort(s, f)))
+        .collect();
+    let in_focus: BTreeSet<Term> = d.focus.iter().flat_map(|&f| d.objects(f)).collect();
     let mut description = d.clone();
     for s in &subtree {
         description.sorts[*s].objects.retain(|o| keep.contains(o));
     }
-    let dropped = in_focus.len() - keep.len();
+    let dropped = in_focus.iter().filter(|o| !keep.contains(*o)).count();
     let mut narrowed = State::new();
     let drops = |t: &Term| {
         let mut found = false;

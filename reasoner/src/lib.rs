@@ -9,6 +9,7 @@ pub mod asp;
 pub mod bc;
 pub mod cautious;
 pub mod domain;
+pub mod executive;
 pub mod focus;
 pub mod goal;
 pub mod home;

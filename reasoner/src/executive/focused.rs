@@ -1,0 +1,89 @@
+//! The domain narrowed to a set of things, with what reasons over it: a planner whose
+//! grounding serves every goal and replan on those things, a closer and a progressor.
+//! The executive keeps a few, by the set of things they keep.
+
+use crate::asp::Term;
+use crate::bc::Description;
+use crate::cautious::{Closer, Progressor};
+use crate::focus::narrow;
+use crate::planner::{GoalId, PlanError, Planner};
+use crate::state::State;
+use crate::translate::{Program, translate};
+use std::collections::{BTreeSet, HashMap};
+use std::sync::Arc;
+
+pub struct Focused {
+    pub kept: BTreeSet<Term>,
+    pub description: Arc<Description>,
+    pub program: Arc<Program>,
+    pub planner: Planner,
+    pub closer: Closer,
+    pub progressor: Progressor,
+    /// The goal of each order added to the planner, by order id.
+    pub goals: HashMap<u64, GoalId>,
+}
+
+impl Focused {
+    pub fn new(d: &Description, kept: BTreeSet<Term>) -> Result<Focused, PlanError> {
+        let narrowed = narrow(d, &kept, &State::new()).description;
+        let program = translate(&narrowed);
+        Ok(Focused {
+            planner: Planner::new(&narrowed, &program)?,
+            closer: Closer::new(&narrowed, &program)?,
+            progressor: Progressor::new(&program)?,
+            kept,
+            description: Arc::new(narrowed),
+            program: Arc::new(program),
+            goals: HashMap::new(),
+        })
+    }
+
+    /// A key naming the kept things, for the validator.
+    pub fn key(&self) -> String {
+        self.kept
+            .iter()
+            .map(ToString::to_string)
+            .collect::<Vec<_>>()
+            .join(",")
+    }
+}
+
+/// A few focused domains, the most recently used kept.
+pub struct Cache {
+    entries: Vec<Focused>,
+    capacity: usize,
+}
+
+impl Cache {
+    pub fn new(capacity: usize) -> Cache {
+        Cache {
+            entries: Vec::new(),
+            capacity: capacity.max(1),
+        }
+    }
+
+    pub fn clear(&mut self) {
+        self.entries.clear();
+    }
+
+    /// The focused domain keeping exactly `kept`, made if need be.
+    pub fn get(
+        &mut self,
+        d: &Description,
+        kept: &BTreeSet<Term>,
+    ) -> Result<&mut Focused, PlanError> {
+        let pos = match self.entries.iter().position(|e| &e.kept == kept) {
+            Some(p) => p,
+            None => {
+                if self.entries.len() >= self.capacity {
+                    self.entries.remove(0);
+                }
+                self.entries.push(Focused::new(d, kept.clone())?);
+                self.entries.len() - 1
+            }
+        };
+        let e = self.entries.remove(pos);
+        self.entries.push(e);
+        Ok(self.entries.last_mut().expect("just pushed"))
+    }
+}

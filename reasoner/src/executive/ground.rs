@@ -1,0 +1,208 @@
+//! Symbol grounding: what the robot's sensors report, in numbers and frames, turned into
+//! symbols. Objects and planes arrive in the camera frame; the camera's pose in the map
+//! frame moves them onto the map, where they are matched to furniture and to the symbols
+//! already made; an object's position in the gripper frame gives its distance class.
+
+use super::symbols::{Symbols, furniture_at};
+use crate::home::Home;
+use crate::robot::Percept;
+use nalgebra::{Isometry3, Point3};
+
+/// The intervals and thresholds of grounding.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GroundConfig {
+    /// Up to this planar distance from the gripper (metres) a thing can be grasped.
+    pub prefetch_max: f64,
+    /// Up to this distance the robot moves closer; beyond it, it goes to the other side.
+    pub adjust_max: f64,
+    /// Recognitions below this confidence are ignored.
+    pub min_confidence: f64,
+    /// How far outside a furniture's footprint a thing may be and still be on it.
+    pub footprint_margin: f64,
+}
+
+impl Default for GroundConfig {
+    fn default() -> GroundConfig {
+        GroundConfig {
+            prefetch_max: 0.45,
+            adjust_max: 0.9,
+            min_confidence: 0.5,
+            footprint_margin: 0.12,
+        }
+    }
+}
+
+/// The distance class of a thing at map point `at` seen from a gripper at `gripper`:
+/// `prefetch`, `distadjust` or `distgoto`, by its planar distance in the gripper frame.
+pub fn distance_class(
+    gripper: &Isometry3<f64>,
+    at: &Point3<f64>,
+    cfg: &GroundConfig,
+) -> &'static str {
+    let local = gripper.inverse() * at;
+    let d = (local.x * local.x + local.y * local.y).sqrt();
+    if d <= cfg.prefetch_max {
+        "prefetch"
+    } else if d <= cfg.adjust_max {
+        "distadjust"
+    } else {
+        "distgoto"
+    }
+}
+
+/// A recognised object, grounded.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sighting {
+    pub symbol: String,
+    pub kind: String,
+    /// The furniture it stands on, if it stands on one.
+    pub furniture: Option<String>,
+    pub position: Point3<f64>,
+    pub distance: &'static str,
+}
+
+/// The objects of a percept, on the map and matched to symbols. Labels that are not
+/// kinds of the home, and recognitions too unsure, are left out. `held` names the
+/// things the robot carries: what is seen on furniture is none of them.
+pub fn sightings(
+    p: &Percept,
+    home: &Home,
+    symbols: &mut Symbols,
+    held: &[String],
+    cfg: &GroundConfig,
+) -> Vec<Sighting> {
+    let mut out = Vec::new();
+    for o in &p.objects {
+        if o.confidence < cfg.min_confidence
+            || home.kind(&o.label).is_none()
+            || !o.position.coords.iter().all(|c| c.is_finite())
+        {
+            continue;
+        }
+        let at = p.camera * o.position;
+        let furniture = furniture_at(home, &at, cfg.footprint_margin).map(|f| f.id.clone());
+        // A thing seen away from any furniture is not one the robot could fetch.
+        if furniture.is_none() {
+            continue;
+        }
+        let symbol = symbols.sighting(&o.label, at, held);
+        out.push(Sighting {
+            symbol,
+            kind: o.label.clone(),
+            furniture,
+            position: at,
+            distance: distance_class(&p.gripper, &at, cfg),
+        });
+    }
+    out
+}
+
+/// The planes of a percept: each with its furniture and its symbol.
+pub fn planes(
+    p: &Percept,
+    home: &Home,
+    symbols: &mut Symbols,
+    cfg: &GroundConfig,
+) -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    for pl in &p.planes {
+        if !pl.height.is_finite() || !pl.centre.coords.iter().all(|c| c.is_finite()) {
+            continue;
+        }
+        let mut at = p.camera * pl.centre;
+        at.z = pl.height;
+        let Some(f) = furniture_at(home, &at, cfg.footprint_margin) else {
+            continue;
+        };
+        let symbol = symbols.plane(&f.id, pl.height);
+        out.push((symbol, f.id.clone()));
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robot::{SeenObject, SeenPlane};
+    use nalgebra::{Isometry2, Translation3, UnitQuaternion, Vector3};
+
+    fn percept_at(camera: Isometry3<f64>, gripper: Isometry3<f64>) -> Percept {
+        Percept {
+            time: 0.0,
+            moving: false,
+            base: Isometry2::identity(),
+            camera,
+            gripper,
+            objects: vec![],
+            planes: vec![],
+            hand: None,
+            basket: None,
+        }
+    }
+
+    #[test]
+    fn an_object_in_the_camera_frame_lands_on_the_table_with_its_distance() {
+        let home = Home::paper();
+        let mut symbols = Symbols::from_home(&home);
+        // A camera south of the dining table, 1.2 m up, looking north (+y).
+        let yaw = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::FRAC_PI_2);
+        let camera = Isometry3::from_parts(Translation3::new(6.5, 1.0, 1.2), yaw);
+        let gripper = Isometry3::from_parts(Translation3::new(6.5, 1.3, 0.8), yaw);
+        let mut p = percept_at(camera, gripper);
+        // 1.3 m ahead, 0.4 m down: map (6.5, 2.3, 0.8), on the table, 1.0 m from the gripper.
+        p.objects.push(SeenObject {
+            label: "pepsi".into(),
+            position: Point3::new(1.3, 0.0, -0.4),
+            confidence: 0.9,
+        });
+        p.objects.push(SeenObject {
+            label: "pepsi".into(),
+            position: Point3::new(0.5, 0.0, -0.4),
+            confidence: 0.2,
+        });
+        p.objects.push(SeenObject {
+            label: "teapot".into(),
+            position: Point3::new(1.0, 0.0, -0.4),
+            confidence: 0.9,
+        });
+        p.planes.push(SeenPlane {
+            centre: Point3::new(1.0, 0.0, -0.45),
+            height: 0.751,
+        });
+        let seen = sightings(&p, &home, &mut symbols, &[], &GroundConfig::default());
+        assert_eq!(
+            seen.len(),
+            1,
+            "the unsure pepsi and the unknown teapot are left out"
+        );
+        assert_eq!(seen[0].symbol, "pepsi1");
+        assert_eq!(seen[0].furniture.as_deref(), Some("diningtable1"));
+        assert_eq!(seen[0].distance, "distgoto");
+        assert!((seen[0].position - Point3::new(6.5, 2.3, 0.8)).norm() < 1e-9);
+        assert_eq!(
+            planes(&p, &home, &mut symbols, &GroundConfig::default()),
+            vec![(
+                "diningtable1_plane1".to_string(),
+                "diningtable1".to_string()
+            )]
+        );
+    }
+
+    #[test]
+    fn distance_classes_follow_the_intervals() {
+        let cfg = GroundConfig::default();
+        let g = Isometry3::translation(1.0, 1.0, 0.8);
+        assert_eq!(
+            distance_class(&g, &Point3::new(1.3, 1.2, 0.8), &cfg),
+            "prefetch"
+        );
+        assert_eq!(
+            distance_class(&g, &Point3::new(1.6, 1.3, 0.8), &cfg),
+            "distadjust"
+        );
+        assert_eq!(
+            distance_class(&g, &Point3::new(2.5, 1.0, 0.8), &cfg),
+            "distgoto"
+        );
+    }
+}

@@ -1,0 +1,421 @@
+//! The executive: the paper's plan-execute-monitor-replan loop (its Figure 1, sections
+//! 3.2, 4 and 5).
+//!
+//! It holds the belief state S, takes goals (orders, in the parser's ASP) and facts
+//! (answers), plans with the planner, sends each action to the robot, grounds the
+//! result into fluents, progresses S by the action's effects that hold in every world
+//! and what was observed, closes it under the static laws, and compares it with the
+//! state the plan expected: equal, it goes on; different, it replans; out of plans or
+//! of patience, it gives up and says why. Percepts that arrive while an action runs
+//! update S too, and each update has the rest of the plan checked in the background.
+//!
+//! It knows no parser and no Zenoh. The caller feeds it what people say, already parsed
+//! into ASP, and the robot is reached through [`Robot`]; what happens comes back as
+//! [`Note`]s for the caller to print or say.
+
+mod focused;
+pub mod ground;
+mod lifecycle;
+pub mod observe;
+pub mod speech;
+pub mod symbols;
+pub mod validate;
+
+use crate::bc::{BcError, Description};
+use crate::domain::{Extra, serve_drink_with};
+use crate::goal::{Goal, GoalError, parse_facts};
+use crate::home::Home;
+use crate::planner::{Limits, Plan, PlanError};
+use crate::robot::{ActionCall, ActionId, ActionReport, RobotEvent};
+use crate::state::{State, show};
+use ground::GroundConfig;
+use std::collections::VecDeque;
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+use symbols::Symbols;
+
+/// How the executive reaches the robot. The bridge's link implements it for a robot
+/// over Zenoh.
+pub trait Robot {
+    fn start(&mut self, request: &crate::robot::ActionRequest) -> Result<(), String>;
+    fn cancel(&mut self, id: ActionId) -> Result<(), String>;
+    fn say(&mut self, text: &str, to: Option<&str>) -> Result<(), String>;
+    /// The next event from the robot, waiting at most `timeout`.
+    fn next_event(&mut self, timeout: Duration) -> Option<RobotEvent>;
+}
+
+/// The executive's settings.
+#[derive(Debug, Clone)]
+pub struct ExecConfig {
+    pub limits: Limits,
+    /// Replans an order may take before the robot gives up on it.
+    pub max_replans: u32,
+    pub ground: GroundConfig,
+    /// Check the rest of the plan in the background when percepts change the state.
+    pub validate: bool,
+    /// How long an action may run before it is cancelled as failed.
+    pub action_timeout: Duration,
+}
+
+impl Default for ExecConfig {
+    fn default() -> ExecConfig {
+        ExecConfig {
+            limits: Limits::default(),
+            max_replans: 12,
+            ground: GroundConfig::default(),
+            validate: true,
+            action_timeout: Duration::from_secs(300),
+        }
+    }
+}
+
+/// What happened, for the person at the terminal and the log.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Note {
+    /// The robot says this (to this person).
+    Said {
+        to: Option<String>,
+        text: String,
+    },
+    /// The robot asked a person where a thing is, and waits for the answer.
+    Asking {
+        person: String,
+        thing: String,
+        kind: String,
+    },
+    /// A plan was made for an order.
+    Planned {
+        order: u64,
+        actions: Vec<String>,
+        assumed: Vec<String>,
+        millis: f64,
+    },
+    Started {
+        id: ActionId,
+        action: ActionCall,
+    },
+    /// An action ended: "succeeded", or "failed: why".
+    Ended {
+        id: ActionId,
+        action: ActionCall,
+        outcome: String,
+    },
+    /// What a percept or result taught the robot.
+    Learned(Vec<String>),
+    Replanning {
+        order: u64,
+        reason: String,
+    },
+    Queued {
+        order: u64,
+        ahead: usize,
+    },
+    Finished {
+        order: u64,
+        sentence: String,
+    },
+    GaveUp {
+        order: u64,
+        sentence: String,
+    },
+    /// Something a person said that the robot's microphone heard: the caller parses it.
+    Heard {
+        speaker: Option<String>,
+        text: String,
+    },
+    RobotLost,
+    RobotBack,
+    /// A message from the robot that could not be used, or a fault worth logging.
+    Problem(String),
+}
+
+/// What can go wrong with what the executive is given.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ExecError {
+    #[error("the goal does not fit the domain: {0}")]
+    Goal(GoalError),
+    #[error("the facts do not fit the domain: {0}")]
+    Facts(GoalError),
+    #[error("{0}")]
+    Domain(BcError),
+    #[error("{0}")]
+    Plan(PlanError),
+}
+
+impl From<PlanError> for ExecError {
+    fn from(e: PlanError) -> Self {
+        ExecError::Plan(e)
+    }
+}
+
+/// An order: who asked, what they said, and the goal it became.
+#[derive(Debug, Clone)]
+pub struct Order {
+    pub id: u64,
+    pub speaker: String,
+    pub text: String,
+    pub goal_text: String,
+    goal: Goal,
+    replans: u32,
+    reasons: Vec<String>,
+}
+
+/// An action the robot is doing.
+#[derive(Debug, Clone)]
+struct Running {
+    id: ActionId,
+    call: ActionCall,
+    started: Instant,
+    report: Option<ActionReport>,
+    /// For `askobjloc`: the person asked, the answer once given.
+    asked: Option<(String, String)>,
+    answer: Option<State>,
+    /// Where the robot stood when it began.
+    from: Option<String>,
+    /// Why the executive cancelled it, when it did.
+    cancelled_because: Option<String>,
+}
+
+/// The order being served, its plan, and where in the plan the robot is.
+struct Current {
+    order: Order,
+    plan: Plan,
+    step: usize,
+    kept: std::collections::BTreeSet<crate::asp::Term>,
+    running: Option<Running>,
+}
+
+pub struct Executive {
+    home: Home,
+    laws: Option<PathBuf>,
+    config: ExecConfig,
+    robot: Box<dyn Robot>,
+    symbols: Symbols,
+    made: usize,
+    description: Description,
+    state: State,
+    cache: focused::Cache,
+    orders: VecDeque<Order>,
+    current: Option<Current>,
+    next_action: u64,
+    next_order: u64,
+    validator: Option<validate::Validator>,
+    generation: u64,
+    robot_present: bool,
+    notes: Vec<Note>,
+}
+
+impl Executive {
+    /// An executive for the serve-drink domain in `home` (with the laws of `laws`, or
+    /// the built-in ones), driving `robot`.
+    pub fn new(
+        home: Home,
+        laws: Option<PathBuf>,
+        robot: Box<dyn Robot>,
+        config: ExecConfig,
+    ) -> Result<Executive, ExecError> {
+        let symbols = Symbols::from_home(&home);
+        let description = serve_drink_with(&home, laws.as_deref(), &Extra::default())
+            .map_err(ExecError::Domain)?;
+        let mut state = State::initial(&description);
+        if description.constant("roboloc", 0).is_some() {
+            state.set(
+                crate::asp::Term::sym("roboloc"),
+                crate::asp::Term::sym(home.robot.start.clone()),
+            );
+        }
+        let validator = config.validate.then(validate::Validator::start);
+        Ok(Executive {
+            home,
+            laws,
+            config,
+            robot,
+            symbols,
+            made: 0,
+            description,
+            state,
+            cache: focused::Cache::new(6),
+            orders: VecDeque::new(),
+            current: None,
+            next_action: 1,
+            next_order: 1,
+            validator,
+            generation: 0,
+            robot_present: true,
+            notes: Vec::new(),
+        })
+    }
+
+    /// Takes an order: the goal in the parser's ASP, who gave it, and what they said. It
+    /// is served now, or after the orders before it.
+    pub fn order(&mut self, goal_asp: &str, speaker: &str, text: &str) -> Result<u64, ExecError> {
+        let goal = Goal::parse(goal_asp, &self.description).map_err(ExecError::Goal)?;
+        let id = self.next_order;
+        self.next_order += 1;
+        let order = Order {
+            id,
+            speaker: speaker.to_string(),
+            text: text.to_string(),
+            goal_text: goal.text.clone(),
+            goal,
+            replans: 0,
+            reasons: Vec::new(),
+        };
+        let ahead = self.orders.len() + usize::from(self.current.is_some());
+        self.orders.push_back(order);
+        if ahead > 0 {
+            self.notes.push(Note::Queued { order: id, ahead });
+        }
+        self.advance();
+        Ok(id)
+    }
+
+    /// Takes what a person told the robot, as facts in ASP. When the robot waits for
+    /// this person's answer, this is the answer; otherwise it is news.
+    pub fn tell(&mut self, facts_asp: &str, speaker: &str) -> Result<(), ExecError> {
+        let facts = parse_facts(facts_asp, &self.description).map_err(ExecError::Facts)?;
+        let mut told = State::new();
+        for f in &facts {
+            told.apply(&self.description, f);
+        }
+        let waiting = self
+            .current
+            .as_mut()
+            .and_then(|c| c.running.as_mut())
+            .filter(|r| r.answer.is_none() && r.asked.as_ref().is_some_and(|(p, _)| p == speaker));
+        match waiting {
+            Some(r) => {
+                r.answer = Some(told);
+                if r.report.is_some() {
+                    self.complete_step();
+                }
+            }
+            None => {
+                let learned = told.values().map(|(c, v)| show(c, v)).collect();
+                self.learn(&told, learned);
+            }
+        }
+        self.advance();
+        Ok(())
+    }
+
+    /// Handles what the robot sent, waiting up to `wait` for the first event, and
+    /// returns what happened since the last call.
+    pub fn poll(&mut self, wait: Duration) -> Vec<Note> {
+        let mut first = true;
+        loop {
+            let timeout = if first { wait } else { Duration::ZERO };
+            first = false;
+            match self.robot.next_event(timeout) {
+                Some(e) => self.event(e),
+                None => break,
+            }
+        }
+        self.verdicts();
+        self.check_timeout();
+        self.advance();
+        std::mem::take(&mut self.notes)
+    }
+
+    /// What happened since the last call, without waiting for the robot.
+    pub fn notes(&mut self) -> Vec<Note> {
+        std::mem::take(&mut self.notes)
+    }
+
+    /// Who the robot waits for, and about what: (person, thing).
+    pub fn question(&self) -> Option<(String, String)> {
+        let r = self.current.as_ref()?.running.as_ref()?;
+        if r.answer.is_some() {
+            return None;
+        }
+        r.asked.clone()
+    }
+
+    /// Whether an order is being served or waits.
+    pub fn busy(&self) -> bool {
+        self.current.is_some() || !self.orders.is_empty()
+    }
+
+    /// The belief state.
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+
+    pub fn description(&self) -> &Description {
+        &self.description
+    }
+
+    pub fn home(&self) -> &Home {
+        &self.home
+    }
+
+    /// The thing symbols of a kind the robot has made or may make first.
+    pub fn things_of(&self, kind: &str) -> Vec<String> {
+        self.symbols
+            .of_kind(kind)
+            .map(|t| t.symbol.clone())
+            .collect()
+    }
+
+    /// What the robot believes, one line a fact: where things are, which planes are
+    /// where, what it still has to search.
+    pub fn beliefs(&self) -> Vec<String> {
+        let names = speech::Names { home: &self.home };
+        let mut out = Vec::new();
+        for (c, v) in self.state.values() {
+            let args: Vec<String> = c.args().iter().map(ToString::to_string).collect();
+            let is_true = v.name() == Some("true");
+            match (c.name(), args.as_slice()) {
+                (Some("believeobjloc"), [o, l]) if is_true && self.home.room(l).is_none() => {
+                    out.push(format!("{o} is {}", names.at(l)))
+                }
+                (Some("believeobjloc"), [o, l]) if is_true => {
+                    out.push(format!("{o} is {} (not sure where)", names.at(l)))
+                }
+                (Some("believeplat"), [p, f]) if is_true => {
+                    out.push(format!("{p} is a plane of {}", names.place(f)))
+                }
+                (Some("believedistance"), [o, d]) if is_true => {
+                    out.push(format!("{o} is at distance {d}"))
+                }
+                (Some("needsearch"), [o]) if is_true => {
+                    out.push(format!("{o} must be searched for"))
+                }
+                (Some("searched"), [o, f]) if is_true => {
+                    out.push(format!("{o} is not {}", names.at(f)))
+                }
+                (Some("roboloc"), []) => {
+                    out.push(format!("I am at {}", names.place(&v.to_string())))
+                }
+                _ => {}
+            }
+        }
+        out
+    }
+
+    /// The plan being carried out, one action a line, the current one marked.
+    pub fn plan_lines(&self) -> Vec<String> {
+        let Some(c) = &self.current else {
+            return vec![];
+        };
+        let mut out = vec![format!(
+            "order {} ({}): {}",
+            c.order.id, c.order.speaker, c.order.text
+        )];
+        for (i, a) in c.plan.steps() {
+            let mark = if i == c.step {
+                "->"
+            } else if i < c.step {
+                "ok"
+            } else {
+                "  "
+            };
+            out.push(format!("{mark} {i:>2}  {a}"));
+        }
+        for o in &self.orders {
+            out.push(format!("then order {} ({}): {}", o.id, o.speaker, o.text));
+        }
+        out
+    }
+}

@@ -1,0 +1,240 @@
+//! What an action's result and a percept say about the world, as facts of the
+//! serve-drink domain: the controllers' symbol grounding of the paper's section 5, and
+//! the continuous observation of its section 4.
+//!
+//! Seeing a thing is evidence that it is there, moving or not. Not seeing a thing is
+//! evidence that it is not there only when the robot stands and looks for it
+//! (`checkdistance`); while it drives, or merely glances, it is no evidence at all.
+
+use super::ground::{GroundConfig, Sighting, planes, sightings};
+use super::symbols::Symbols;
+use crate::asp::Term;
+use crate::home::Home;
+use crate::robot::{ActionCall, ActionReport, Outcome, Percept};
+use crate::state::State;
+
+fn t(s: &str) -> Term {
+    Term::sym(s)
+}
+
+fn f(name: &str, args: &[&str]) -> Term {
+    Term::app(name, args.iter().map(|a| t(a)).collect())
+}
+
+const TRUE: &str = "true";
+const FALSE: &str = "false";
+const DISTANCES: [&str; 3] = ["prefetch", "distadjust", "distgoto"];
+
+/// Facts observed, and a line for people on what was seen.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Observed {
+    pub facts: State,
+    pub seen: Vec<String>,
+    /// Whether the action failed, in fact if not in its report (a grasp that closed on
+    /// nothing), with the reason.
+    pub failed: Option<String>,
+}
+
+/// The things the robot carries, by what `state` says.
+pub fn held(state: &State) -> Vec<String> {
+    state
+        .values()
+        .filter(|(c, v)| {
+            c.name() == Some("objloc") && matches!(v.name(), Some("gripper" | "basket"))
+        })
+        .filter_map(|(c, _)| c.args().first().map(ToString::to_string))
+        .collect()
+}
+
+/// The things `state` says are in the basket.
+pub fn in_basket(state: &State) -> Vec<String> {
+    state
+        .values()
+        .filter(|(c, v)| c.name() == Some("objloc") && v.name() == Some("basket"))
+        .filter_map(|(c, _)| c.args().first().map(ToString::to_string))
+        .collect()
+}
+
+fn saw(o: &mut Observed, s: &Sighting, names: &super::speech::Names) {
+    if let Some(fu) = &s.furniture {
+        o.facts.set(f("believeobjloc", &[&s.symbol, fu]), t(TRUE));
+        o.facts.set(f("objloc", &[&s.symbol]), t(fu));
+        o.seen
+            .push(format!("{} {} ({})", s.symbol, names.at(fu), s.distance));
+    }
+}
+
+/// The facts of an action's result. `at` is where the robot stood before the action.
+pub fn result(
+    call: &ActionCall,
+    report: &ActionReport,
+    state: &State,
+    at: Option<&str>,
+    home: &Home,
+    symbols: &mut Symbols,
+    cfg: &GroundConfig,
+) -> Observed {
+    let names = super::speech::Names { home };
+    let mut o = Observed::default();
+    if let Outcome::Failed { reason } = &report.outcome {
+        o.failed = Some(reason.clone());
+    }
+    if let Some(place) = &report.place
+        && (home.room(place).is_some()
+            || home.furniture(place).is_some()
+            || home.person(place).is_some())
+    {
+        o.facts.set(t("roboloc"), t(place));
+    }
+    let held = held(state);
+    let Some(p) = &report.percept else { return o };
+    let seen = sightings(p, home, symbols, &held, cfg);
+    for s in &seen {
+        saw(&mut o, s, &names);
+    }
+    if let Some(hand) = &p.hand {
+        // What the hand says outweighs what the action claims.
+        let holding = hand.closed && hand.pressure > 0.05;
+        let in_gripper: Vec<&String> = held
+            .iter()
+            .filter(|h| state.get(&f("objloc", &[h])) == Some(&t("gripper")))
+            .collect();
+        if call.name == "fetch" && report.outcome == Outcome::Succeeded && !holding {
+            o.failed = Some("the gripper closed on nothing".into());
+        }
+        if !holding && call.name != "fetch" {
+            for h in in_gripper {
+                o.facts.set(f("believeobjloc", &[h, "gripper"]), t(FALSE));
+                o.facts.set(t("gripperempty"), t(TRUE));
+            }
+        }
+    }
+    let arg = |i: usize| call.args.get(i).map(String::as_str).unwrap_or_default();
+    match call.name.as_str() {
+        "checkdistance" | "adjustpose" | "adjustgotopose" => {
+            let thing = arg(0);
+            let kind = symbols
+                .thing(thing)
+                .map(|x| x.kind.clone())
+                .unwrap_or_default();
+            match seen.iter().find(|s| s.symbol == thing) {
+                Some(s) => {
+                    for d in DISTANCES {
+                        o.facts.set(
+                            f("believedistance", &[thing, d]),
+                            t(if d == s.distance { TRUE } else { FALSE }),
+                        );
+                    }
+                    o.facts.set(f("distance", &[thing]), t(s.distance));
+                }
+                None if report.outcome == Outcome::Succeeded || call.name == "checkdistance" => {
+                    // Standing and looking for it, and it is not there.
+                    if let Some(fu) = at.filter(|a| home.furniture(a).is_some()) {
+                        o.facts.set(f("believeobjloc", &[thing, fu]), t(FALSE));
+                        o.facts.set(f("searched", &[thing, fu]), t(TRUE));
+                        o.facts.exclude(f("objloc", &[thing]), t(fu));
+                        o.seen
+                            .push(format!("no {} {}", names.kind(&kind), names.at(fu)));
+                    }
+                    for d in DISTANCES {
+                        o.facts.set(f("believedistance", &[thing, d]), t(FALSE));
+                    }
+                    if o.failed.is_none() {
+                        o.failed = Some(format!("I do not see the {} here", names.kind(&kind)));
+                    }
+                }
+                None => {}
+            }
+        }
+        "detplane" => {
+            let plane = arg(0);
+            let found = planes(p, home, symbols, cfg);
+            for (sym, fu) in &found {
+                o.facts.set(f("believeplat", &[sym, fu]), t(TRUE));
+                o.facts.set(f("at", &[sym]), t(TRUE));
+            }
+            if !found.iter().any(|(s, _)| s == plane)
+                && let Some(pl) = symbols.plane_of(plane)
+            {
+                o.facts
+                    .set(f("believeplat", &[plane, &pl.furniture.clone()]), t(FALSE));
+                o.facts.set(f("at", &[plane]), t(FALSE));
+                o.failed
+                    .get_or_insert_with(|| "I do not see that plane".into());
+            }
+        }
+        "putinbasket" | "handover" => {
+            let before = in_basket(state).len() as i64;
+            let want = if call.name == "putinbasket" {
+                before + 1
+            } else {
+                before - 1
+            };
+            if let Some(n) = p.basket
+                && (n as i64) < want
+                && o.failed.is_none()
+            {
+                o.failed = Some(format!("the basket holds {n}, not {want}"));
+            }
+        }
+        _ => {}
+    }
+    o
+}
+
+/// The facts of a percept that arrives while an action runs: things seen (evidence they
+/// are there, never that others are not), a grasp lost, a thing gone from the basket.
+pub fn percept(
+    p: &Percept,
+    running: Option<&ActionCall>,
+    state: &State,
+    home: &Home,
+    symbols: &mut Symbols,
+    cfg: &GroundConfig,
+) -> Observed {
+    let names = super::speech::Names { home };
+    let mut o = Observed::default();
+    let held = held(state);
+    for s in sightings(p, home, symbols, &held, cfg) {
+        // Only news: what the state already says is not worth an update.
+        let known = s
+            .furniture
+            .as_ref()
+            .is_some_and(|fu| state.is_true(&f("believeobjloc", &[&s.symbol, fu])));
+        if !known {
+            saw(&mut o, &s, &names);
+        }
+    }
+    let busy_with_hand = running.is_some_and(|a| {
+        matches!(
+            a.name.as_str(),
+            "fetch" | "putinbasket" | "handover" | "putdown"
+        )
+    });
+    if let Some(hand) = &p.hand
+        && !busy_with_hand
+        && !(hand.closed && hand.pressure > 0.05)
+    {
+        for h in held
+            .iter()
+            .filter(|h| state.get(&f("objloc", &[h])) == Some(&t("gripper")))
+        {
+            o.facts.set(f("believeobjloc", &[h, "gripper"]), t(FALSE));
+            o.facts.set(t("gripperempty"), t(TRUE));
+            o.seen.push(format!("{h} is no longer in my gripper"));
+        }
+    }
+    if let Some(n) = p.basket
+        && !busy_with_hand
+    {
+        let basket = in_basket(state);
+        if (n as usize) < basket.len() {
+            // The last ones put in are the ones that fell out.
+            for h in basket.iter().skip(n as usize) {
+                o.facts.set(f("believeobjloc", &[h, "basket"]), t(FALSE));
+                o.seen.push(format!("{h} is no longer in my basket"));
+            }
+        }
+    }
+    o
+}

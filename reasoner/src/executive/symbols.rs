@@ -1,0 +1,206 @@
+//! The symbols the robot made for what it perceives: things (`pepsi1`, `water2`) and
+//! planes (`diningtable1_plane1`), each with where it was last seen, so that a percept
+//! of the same thing or plane again is matched to its symbol and no duplicate is made.
+
+use crate::home::{Furniture, Home, plane_symbol};
+use nalgebra::{Isometry2, Point2, Point3, Vector2};
+
+/// A thing the reasoner has a symbol for.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Thing {
+    pub symbol: String,
+    pub kind: String,
+    /// Where it was last seen, in the map frame; `None` for a thing not seen yet (the
+    /// hypothetical first of its kind, which the first sighting binds).
+    pub position: Option<Point3<f64>>,
+}
+
+/// A plane the reasoner has a symbol for.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plane {
+    pub symbol: String,
+    pub furniture: String,
+    pub height: f64,
+    /// Seen by the robot (rather than known from the map only).
+    pub seen: bool,
+}
+
+/// Every thing and plane symbol, and the tolerances that decide when a percept is one
+/// already known.
+#[derive(Debug, Clone)]
+pub struct Symbols {
+    pub things: Vec<Thing>,
+    pub planes: Vec<Plane>,
+    /// Two sightings of a kind this close (metres, in the plane) are one thing.
+    pub thing_tolerance: f64,
+    /// Two planes of one furniture this close in height (metres) are one plane.
+    pub plane_tolerance: f64,
+    /// How many symbols were made beyond the home's: the domain must be remade.
+    pub made: usize,
+}
+
+impl Symbols {
+    /// One hypothetical thing of each kind of the home, and the planes of its map.
+    pub fn from_home(home: &Home) -> Symbols {
+        Symbols {
+            things: home
+                .kinds
+                .iter()
+                .map(|k| Thing {
+                    symbol: k.instance(),
+                    kind: k.id.clone(),
+                    position: None,
+                })
+                .collect(),
+            planes: home
+                .planes()
+                .map(|(symbol, f, height)| Plane {
+                    symbol,
+                    furniture: f.id.clone(),
+                    height,
+                    seen: false,
+                })
+                .collect(),
+            thing_tolerance: 0.15,
+            plane_tolerance: 0.05,
+            made: 0,
+        }
+    }
+
+    pub fn thing(&self, symbol: &str) -> Option<&Thing> {
+        self.things.iter().find(|t| t.symbol == symbol)
+    }
+
+    pub fn thing_mut(&mut self, symbol: &str) -> Option<&mut Thing> {
+        self.things.iter_mut().find(|t| t.symbol == symbol)
+    }
+
+    /// The things of a kind, in the order their symbols were made.
+    pub fn of_kind<'a>(&'a self, kind: &'a str) -> impl Iterator<Item = &'a Thing> + 'a {
+        self.things.iter().filter(move |t| t.kind == kind)
+    }
+
+    /// The symbol for a thing of `kind` seen at `at`: a known thing of that kind seen
+    /// near there, else the first of that kind not seen yet, else a new symbol. `held`
+    /// lists symbols the robot carries, which a sighting elsewhere cannot be.
+    pub fn sighting(&mut self, kind: &str, at: Point3<f64>, held: &[String]) -> String {
+        let near = |p: &Point3<f64>| {
+            (Vector2::new(p.x - at.x, p.y - at.y)).norm() <= self.thing_tolerance
+                && (p.z - at.z).abs() <= 0.3
+        };
+        if let Some(t) = self
+            .things
+            .iter_mut()
+            .filter(|t| t.kind == kind && !held.contains(&t.symbol))
+            .find(|t| t.position.as_ref().is_some_and(near))
+        {
+            t.position = Some(at);
+            return t.symbol.clone();
+        }
+        if let Some(t) = self
+            .things
+            .iter_mut()
+            .find(|t| t.kind == kind && t.position.is_none() && !held.contains(&t.symbol))
+        {
+            t.position = Some(at);
+            return t.symbol.clone();
+        }
+        let n = self.of_kind(kind).count() + 1;
+        let symbol = format!("{kind}{n}");
+        self.things.push(Thing {
+            symbol: symbol.clone(),
+            kind: kind.to_string(),
+            position: Some(at),
+        });
+        self.made += 1;
+        symbol
+    }
+
+    /// The symbol of a plane of `furniture` at `height`: a known one within tolerance,
+    /// else a new one.
+    pub fn plane(&mut self, furniture: &str, height: f64) -> String {
+        if let Some(p) = self
+            .planes
+            .iter_mut()
+            .filter(|p| p.furniture == furniture)
+            .min_by(|a, b| {
+                (a.height - height)
+                    .abs()
+                    .total_cmp(&(b.height - height).abs())
+            })
+            .filter(|p| (p.height - height).abs() <= self.plane_tolerance)
+        {
+            p.seen = true;
+            return p.symbol.clone();
+        }
+        let n = self
+            .planes
+            .iter()
+            .filter(|p| p.furniture == furniture)
+            .count();
+        let symbol = plane_symbol(furniture, n);
+        self.planes.push(Plane {
+            symbol: symbol.clone(),
+            furniture: furniture.to_string(),
+            height,
+            seen: true,
+        });
+        self.made += 1;
+        symbol
+    }
+
+    pub fn plane_of(&self, symbol: &str) -> Option<&Plane> {
+        self.planes.iter().find(|p| p.symbol == symbol)
+    }
+}
+
+/// The furniture whose top a map point lies on: inside its footprint (with a margin)
+/// and near one of its planes' heights.
+pub fn furniture_at<'h>(home: &'h Home, at: &Point3<f64>, margin: f64) -> Option<&'h Furniture> {
+    home.furniture.iter().find(|f| {
+        let pose = Isometry2::new(Vector2::new(f.pose.x, f.pose.y), f.pose.theta);
+        let local = pose.inverse() * Point2::new(at.x, at.y);
+        local.x.abs() <= f.size.x / 2.0 + margin
+            && local.y.abs() <= f.size.y / 2.0 + margin
+            && f.planes.iter().any(|h| (at.z - h).abs() <= 0.25)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_second_sighting_nearby_is_the_same_thing_and_one_elsewhere_is_another() {
+        let mut s = Symbols::from_home(&Home::paper());
+        let a = s.sighting("water", Point3::new(8.2, 3.35, 0.6), &[]);
+        assert_eq!(a, "water1");
+        assert_eq!(
+            s.sighting("water", Point3::new(8.25, 3.4, 0.6), &[]),
+            "water1"
+        );
+        assert_eq!(
+            s.sighting("water", Point3::new(6.0, 2.0, 0.8), &[]),
+            "water2"
+        );
+        assert_eq!(s.made, 1);
+    }
+
+    #[test]
+    fn planes_match_by_furniture_and_height() {
+        let mut s = Symbols::from_home(&Home::paper());
+        assert_eq!(s.plane("cabinet1", 1.12), "cabinet1_plane2");
+        assert_eq!(s.plane("cabinet1", 0.44), "cabinet1_plane1");
+        assert_eq!(s.plane("cabinet1", 0.8), "cabinet1_plane3");
+    }
+
+    #[test]
+    fn a_point_on_the_dining_table_is_on_the_dining_table() {
+        let home = Home::paper();
+        assert_eq!(
+            furniture_at(&home, &Point3::new(6.9, 2.3, 0.8), 0.1).map(|f| f.id.as_str()),
+            Some("diningtable1")
+        );
+        assert_eq!(furniture_at(&home, &Point3::new(4.0, 6.0, 0.8), 0.1), None);
+    }
+}
