@@ -297,6 +297,27 @@ pub struct Rules<S: Semantics + 'static> {
     pub raising: Vec<TypeRaising>,
 }
 
+impl<S: Semantics + 'static> Clone for Rules<S> {
+    fn clone(&self) -> Rules<S> {
+        Rules {
+            binary: self.binary.clone(),
+            coordination: self.coordination,
+            raising: self.raising.clone(),
+        }
+    }
+}
+
+impl<S: Semantics + 'static> fmt::Debug for Rules<S> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let names: Vec<&str> = self.binary.iter().map(|r| r.name()).collect();
+        f.debug_struct("Rules")
+            .field("binary", &names)
+            .field("coordination", &self.coordination.is_some())
+            .field("raising", &self.raising)
+            .finish()
+    }
+}
+
 impl<S: Semantics + 'static> Rules<S> {
     /// Application only: the smallest useful grammar.
     pub fn application() -> Rules<S> {

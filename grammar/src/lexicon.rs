@@ -6,15 +6,16 @@
 //!
 //! ```text
 //! # Double-object "bring me a pepsi".
-//! bring | give | hand | get me := (S[imp]/NP)/NP : \r x. bring(x, r)
+//! bring | give | hand          := (S[imp]/NP)/NP : \r x. bring(x, r)
 //! look for | search for        := S[imp]/NP      : \x. find(x)
 //! <kind>                       := N[sg]          : $        @ 0
 //! ```
 //!
-//! A phrase is one or more lower-case words (letters, digits, `'` and `-`); a phrase in
-//! angle brackets, `<kind>`, names a class of words that comes from elsewhere (the
-//! home's names): such a *template* entry stands for one entry per word of the class,
-//! with `$` in its term replaced by the word's symbol.
+//! A phrase is one or more lower-case words (letters, digits, `'`, `-`, and `,` for the
+//! comma a tokenizer may keep as a word); a phrase in angle brackets, `<kind>`, names a
+//! class of words that comes from elsewhere (the home's names): such a *template* entry
+//! stands for one entry per word of the class, with `$` in its term replaced by the
+//! word's symbol.
 
 use crate::category::Category;
 use crate::error::{TextError, TextErrors};
@@ -77,7 +78,7 @@ fn replace_placeholder(t: &Term, symbol: &str) -> Term {
 }
 
 fn is_word_char(c: char) -> bool {
-    c.is_ascii_lowercase() || c.is_ascii_digit() || c == '\'' || c == '-'
+    c.is_ascii_lowercase() || c.is_ascii_digit() || matches!(c, '\'' | '-' | ',')
 }
 
 fn word(i: &str) -> Res<'_, String> {

@@ -1,0 +1,43 @@
+# The verbs of service commands and their GPSR synonyms. A command is S[imp]; its
+# meaning is one action term (parser/src/lf.rs); docs/parser.md gives the goal each
+# action becomes.
+
+# Delivery: a person gets a thing. "bring X to P", "bring P X", and "bring X", which
+# is to the speaker.
+bring | give | deliver | hand | serve | get | fetch | take | carry | pass | offer | return := (S[imp]/PP[to])/NP : \x r. bring(x, r)
+bring | give | hand | serve | get | fetch | pass | offer | deliver := (S[imp]/NP)/NP : \r x. bring(x, r)
+bring | deliver | serve | hand | give | pass | carry | bring back | fetch me | get me := S[imp]/NP : \x. bring(x, me)
+# Wanting something is asking for it.
+i want | i would like | i need | i would love | i will have | i will take | can i have | could i have | can i get | could i get | may i have | i would like to have | i want to have | i am looking for := S[imp]/NP : \x. bring(x, me)
+
+# Grasping: the robot holds a thing.
+take | grasp | grab | pick up | get | fetch | collect | retrieve | lift | hold | seize | catch := S[imp]/NP : \x. take(x)
+pick | take                                 := (S[imp]/Prt)/NP : \x u. take(x)
+up                                          := Prt : up
+
+# Finding: the robot sees a thing and knows where it is.
+find | locate | look for | search for | spot | detect | identify | seek | search | find out where is | look around for := S[imp]/NP : \x. find(x)
+
+# Going: the robot goes to a room, a piece of furniture or a person.
+go | navigate | move | drive | head | proceed | walk | come | return | go back | get back | come back | run | get | travel | roll := S[imp]/PP[to] : \p. go(p)
+enter | visit | approach | reach | go into | move into | head into := S[imp]/NP : \p. go(p)
+come here | come over here | come over | come back | come back here := S[imp] : go(me)
+
+# Placing: the robot puts a thing on a piece of furniture.
+put | place | set | leave | drop | deposit | lay | put down | place down | set down | drop off | store | position := (S[imp]/PP[loc])/NP : \x l. put(x, l)
+
+# Commands the reasoner cannot act on yet: parsed, so the robot can say so.
+follow | accompany | go after | come after | track := S[imp]/NP : \p. follow(p)
+follow | go after                           := (S[imp]/PP[to])/NP : \p l. follow(p, l)
+guide | escort | lead | conduct | accompany | show the way to := (S[imp]/PP[to])/NP : \p l. guide(p, l)
+guide | escort | lead | conduct             := S[imp]/NP : \p. guide(p)
+meet | contact | find and meet | wait for   := S[imp]/NP : \p. meet(p)
+greet | salute | welcome | say hello to | say hi to | wave to | wave at := S[imp]/NP : \p. greet(p)
+introduce yourself to | present yourself to := S[imp]/NP : \p. introduce(p)
+introduce yourself | present yourself       := S[imp] : introduce(me)
+count                                       := S[imp]/NP : \x. count(x)
+tell | say to | ask | inform                := (S[imp]/S[emb])/NP : \p s. tell(p, s)
+tell | say to | ask                         := (S[imp]/NP)/NP : \p x. tell(p, x)
+tell | say                                  := S[imp]/NP : \x. tell(me, x)
+say | tell                                  := (S[imp]/PP[to])/NP : \x p. tell(p, x)
+answer | respond to | reply to              := S[imp]/NP : \q. answer(q)

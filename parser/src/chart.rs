@@ -1,0 +1,311 @@
+//! The CKY chart: every analysis of every span of the words, built bottom-up with the
+//! grammar's enabled combinators, each analysis scored (see [`score`]), equal
+//! analyses of a span merged, and each span's analyses cut to a beam.
+//!
+//! An analysis of a span is an [`Edge`]: a sign (category and beta-normal meaning), its
+//! score and how it was made, so that the derivation can be shown.
+
+use crate::lexicon::Lexicon;
+use std::collections::HashMap;
+use steward_grammar::{Category, Rules, Sign, Term};
+
+/// How many analyses a span keeps: the best by score. Bounds the work on any input.
+pub const BEAM: usize = 48;
+
+/// The cost of each rule in an analysis's score. Every lexical entry costs 1 plus its
+/// own cost, so a multi-word entry beats the same words taken one by one; composition
+/// and type raising cost 1 each, so the plainest derivation of a meaning wins.
+/// Coordination costs the arity of what it coordinates (see [`coordination_cost`]).
+pub fn rule_cost(rule: &str) -> u32 {
+    match rule {
+        ">" | "<" | "<&>" => 0,
+        _ => 1,
+    }
+}
+
+/// Coordination of complete constituents is free; of functors, it costs one for each
+/// argument they share, so "fetch a pepsi and deliver it to Alice" coordinates two
+/// commands rather than two verbs waiting for "to Alice".
+pub fn coordination_cost(result: &Category) -> u32 {
+    u32::try_from(result.arity()).unwrap_or(u32::MAX)
+}
+
+/// Where an edge is in the chart.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct EdgeId {
+    pub start: usize,
+    pub end: usize,
+    pub index: usize,
+}
+
+/// How an edge was made.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Origin {
+    /// From the lexicon entry with this index.
+    Lexical {
+        entry: usize,
+    },
+    Binary {
+        rule: &'static str,
+        left: EdgeId,
+        right: EdgeId,
+    },
+    Coordination {
+        left: EdgeId,
+        conj: EdgeId,
+        right: EdgeId,
+    },
+    Raised {
+        rule: &'static str,
+        from: EdgeId,
+    },
+}
+
+/// One analysis of a span.
+#[derive(Clone, Debug)]
+pub struct Edge {
+    pub sign: Sign<Term>,
+    /// The meaning up to renaming of bound variables: analyses with the same category
+    /// and key are one analysis.
+    pub key: String,
+    /// Lower is better.
+    pub score: u32,
+    pub origin: Origin,
+}
+
+/// The analyses of every span.
+#[derive(Clone, Debug)]
+pub struct Chart {
+    len: usize,
+    cells: Vec<Vec<Edge>>,
+}
+
+/// The analyses of one span while it is being filled.
+struct Cell {
+    edges: Vec<Edge>,
+    seen: HashMap<(Category, String), usize>,
+}
+
+impl Cell {
+    fn new() -> Cell {
+        Cell {
+            edges: Vec::new(),
+            seen: HashMap::new(),
+        }
+    }
+
+    /// Adds an analysis, or improves the score of the equal one already there.
+    fn add(&mut self, sign: Sign<Term>, score: u32, origin: Origin) {
+        let key = sign.semantics.alpha_key();
+        let id = (sign.category.clone(), key.clone());
+        match self.seen.get(&id) {
+            Some(&i) => {
+                if let Some(e) = self.edges.get_mut(i)
+                    && score < e.score
+                {
+                    e.score = score;
+                    e.origin = origin;
+                }
+            }
+            None => {
+                self.seen.insert(id, self.edges.len());
+                self.edges.push(Edge {
+                    sign,
+                    key,
+                    score,
+                    origin,
+                });
+            }
+        }
+    }
+
+    /// Keeps the best `beam` analyses, in a deterministic order.
+    fn prune(&mut self, beam: usize) {
+        self.edges.sort_by(|a, b| {
+            (a.score, a.sign.category.to_string(), &a.key).cmp(&(
+                b.score,
+                b.sign.category.to_string(),
+                &b.key,
+            ))
+        });
+        self.edges.truncate(beam);
+        self.seen = self
+            .edges
+            .iter()
+            .enumerate()
+            .map(|(i, e)| ((e.sign.category.clone(), e.key.clone()), i))
+            .collect();
+    }
+}
+
+impl Chart {
+    /// Parses the words. Spans are filled shortest first; in each, lexical entries,
+    /// then binary rules over every split, then coordination, then (after the beam
+    /// cut) the enabled type raisings.
+    pub fn parse(lexicon: &Lexicon, rules: &Rules<Term>, words: &[&str], beam: usize) -> Chart {
+        let len = words.len();
+        let mut chart = Chart {
+            len,
+            cells: vec![Vec::new(); len * (len + 1) / 2 + 1],
+        };
+        for span in 1..=len {
+            for start in 0..=len - span {
+                let end = start + span;
+                let mut cell = Cell::new();
+                for (n, entry_index) in lexicon.lookup_indices(words, start) {
+                    if n == span
+                        && let Some(e) = lexicon.entries().get(entry_index)
+                    {
+                        cell.add(
+                            e.sign.clone(),
+                            1 + e.cost,
+                            Origin::Lexical { entry: entry_index },
+                        );
+                    }
+                }
+                chart.binary(rules, start, end, &mut cell);
+                if rules.coordination.is_some() {
+                    chart.coordinate(rules, start, end, &mut cell);
+                }
+                cell.prune(beam);
+                let raised: Vec<(Sign<Term>, u32, Origin)> = cell
+                    .edges
+                    .iter()
+                    .enumerate()
+                    .flat_map(|(index, e)| {
+                        rules.raise(&e.sign).into_iter().map(move |(rule, sign)| {
+                            let from = EdgeId { start, end, index };
+                            (
+                                sign,
+                                e.score + rule_cost(rule),
+                                Origin::Raised { rule, from },
+                            )
+                        })
+                    })
+                    .collect();
+                for (sign, score, origin) in raised {
+                    cell.add(sign, score, origin);
+                }
+                let i = chart.index(start, end);
+                if let Some(slot) = chart.cells.get_mut(i) {
+                    *slot = cell.edges;
+                }
+            }
+        }
+        chart
+    }
+
+    fn binary(&self, rules: &Rules<Term>, start: usize, end: usize, cell: &mut Cell) {
+        for mid in start + 1..end {
+            let (left, right) = (self.cell(start, mid), self.cell(mid, end));
+            for (li, l) in left.iter().enumerate() {
+                for (ri, r) in right.iter().enumerate() {
+                    for (rule, sign) in rules.combine(&l.sign, &r.sign) {
+                        let origin = Origin::Binary {
+                            rule,
+                            left: EdgeId {
+                                start,
+                                end: mid,
+                                index: li,
+                            },
+                            right: EdgeId {
+                                start: mid,
+                                end,
+                                index: ri,
+                            },
+                        };
+                        cell.add(sign, l.score + r.score + rule_cost(rule), origin);
+                    }
+                }
+            }
+        }
+    }
+
+    fn coordinate(&self, rules: &Rules<Term>, start: usize, end: usize, cell: &mut Cell) {
+        let Some(coordination) = rules.coordination else {
+            return;
+        };
+        for k1 in start + 1..end {
+            for k2 in k1 + 1..end {
+                for (ci, c) in self.cell(k1, k2).iter().enumerate() {
+                    if !c.sign.category.is_conj() {
+                        continue;
+                    }
+                    for (li, l) in self.cell(start, k1).iter().enumerate() {
+                        if l.sign.category.is_conj() {
+                            continue;
+                        }
+                        for (ri, r) in self.cell(k2, end).iter().enumerate() {
+                            if let Some(sign) = coordination.combine(&l.sign, &c.sign, &r.sign) {
+                                let origin = Origin::Coordination {
+                                    left: EdgeId {
+                                        start,
+                                        end: k1,
+                                        index: li,
+                                    },
+                                    conj: EdgeId {
+                                        start: k1,
+                                        end: k2,
+                                        index: ci,
+                                    },
+                                    right: EdgeId {
+                                        start: k2,
+                                        end,
+                                        index: ri,
+                                    },
+                                };
+                                let score =
+                                    l.score + c.score + r.score + coordination_cost(&sign.category);
+                                cell.add(sign, score, origin);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// The number of words.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether there are no words.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Spans (start, end) with start < end <= len, laid out by start then end.
+    fn index(&self, start: usize, end: usize) -> usize {
+        // Row `start` holds the spans (start, start+1..=len): len - start of them.
+        let before: usize = (0..start).map(|s| self.len - s).sum();
+        before + (end - start - 1)
+    }
+
+    /// The analyses of the span `start..end` (empty for a span that does not exist).
+    pub fn cell(&self, start: usize, end: usize) -> &[Edge] {
+        if start >= end || end > self.len {
+            return &[];
+        }
+        self.cells
+            .get(self.index(start, end))
+            .map_or(&[], Vec::as_slice)
+    }
+
+    /// The edge with this id.
+    pub fn edge(&self, id: EdgeId) -> Option<&Edge> {
+        self.cell(id.start, id.end).get(id.index)
+    }
+
+    /// Every edge with its id, spans in order.
+    pub fn edges(&self) -> impl Iterator<Item = (EdgeId, &Edge)> {
+        (0..self.len).flat_map(move |start| {
+            (start + 1..=self.len).flat_map(move |end| {
+                self.cell(start, end)
+                    .iter()
+                    .enumerate()
+                    .map(move |(index, e)| (EdgeId { start, end, index }, e))
+            })
+        })
+    }
+}

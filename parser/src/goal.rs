@@ -1,0 +1,281 @@
+//! A command's goal, typed: the parts of a chain in order, each part's conditions on
+//! fluents at its step, and the sorts of the variables; printed as the reasoner's goal
+//! rules, the paper's rule (2):
+//!
+//! ```text
+//! goal(1) :- obtained(O,alice,maxstep), pepsi(O).
+//! :- not goal(1).
+//! ```
+//!
+//! One part holds at `maxstep`; a chain of n parts puts parts 1..n-1 at step variables
+//! `T1`..`T(n-1)`, ordered `T1 < T2 < ...`, and the last part at `maxstep`.
+
+use crate::asp::{Atom, Literal, Rule, Term};
+use crate::domain::{self, Fluent};
+
+/// An argument of a condition: a variable of the goal or a symbol of the home.
+#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Arg {
+    /// `O`, `P1`.
+    Var(String),
+    /// `alice`, `pepsi1`.
+    Sym(String),
+}
+
+impl Arg {
+    fn term(&self) -> Term {
+        match self {
+            Arg::Var(v) => Term::Var(v.clone()),
+            Arg::Sym(s) => Term::Const(s.clone()),
+        }
+    }
+}
+
+/// A condition on the domain's fluents, at the step of its part.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum Condition {
+    /// `obtained(Thing,Person)`: the person got the thing from the robot.
+    Obtained { thing: Arg, person: Arg },
+    /// `holding(Thing)`: the robot carries the thing.
+    Holding { thing: Arg },
+    /// `found(Thing)`: the robot saw the thing and measured it.
+    Found { thing: Arg },
+    /// `roboloc = Place`: the robot is at a room, a piece of furniture or a person.
+    RobotAt { place: Arg },
+    /// `objloc(Thing) = Furniture`: the thing is on the furniture.
+    ObjectAt { thing: Arg, furniture: Arg },
+    /// `believeobjloc(Thing,Location)`: the robot believes the thing is there.
+    BelievedAt { thing: Arg, place: Arg },
+    /// `fetchedfrom(Thing,Place)`: the robot fetched the thing from there.
+    FetchedFrom { thing: Arg, place: Arg },
+}
+
+impl Condition {
+    /// The fluent, its parameters and its value (for a non-Boolean fluent).
+    fn parts(&self) -> (Fluent, Vec<&Arg>, Option<&Arg>) {
+        match self {
+            Condition::Obtained { thing, person } => (domain::OBTAINED, vec![thing, person], None),
+            Condition::Holding { thing } => (domain::HOLDING, vec![thing], None),
+            Condition::Found { thing } => (domain::FOUND, vec![thing], None),
+            Condition::RobotAt { place } => (domain::ROBOLOC, vec![], Some(place)),
+            Condition::ObjectAt { thing, furniture } => {
+                (domain::OBJLOC, vec![thing], Some(furniture))
+            }
+            Condition::BelievedAt { thing, place } => {
+                (domain::BELIEVEOBJLOC, vec![thing, place], None)
+            }
+            Condition::FetchedFrom { thing, place } => {
+                (domain::FETCHEDFROM, vec![thing, place], None)
+            }
+        }
+    }
+
+    /// The body atom: the fluent's arguments, its value if it is not Boolean, the step.
+    pub fn atom(&self, step: &Step) -> Atom {
+        let (fluent, params, value) = self.parts();
+        let mut args: Vec<Term> = params.into_iter().map(Arg::term).collect();
+        args.extend(value.map(Arg::term));
+        args.push(step.term());
+        Atom::new(fluent.name, args)
+    }
+}
+
+/// The step a part holds at.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum Step {
+    /// The step variable `T{n}`, n from 1.
+    Var(usize),
+    /// The end of the plan.
+    Max,
+}
+
+impl Step {
+    fn term(&self) -> Term {
+        match self {
+            Step::Var(n) => Term::Var(format!("T{n}")),
+            Step::Max => Term::Const(domain::MAXSTEP.to_string()),
+        }
+    }
+}
+
+/// One part of a chain: what holds at its step.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Part {
+    pub step: Step,
+    pub conditions: Vec<Condition>,
+}
+
+/// A sort atom naming the sort of a variable, `pepsi(O)`, or excluding one,
+/// `not coke(O)`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SortAtom {
+    /// A kind, a category, or one of the sorts `room`, `furniture`, `person`.
+    pub sort: String,
+    pub var: String,
+    pub negated: bool,
+}
+
+/// The goal of a command.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Goal {
+    /// The goal's number, `goal(1)`.
+    pub id: u32,
+    /// In order; the last at `maxstep`.
+    pub parts: Vec<Part>,
+    pub sorts: Vec<SortAtom>,
+}
+
+impl Goal {
+    /// A goal of parts in chain order: each part but the last gets the next step
+    /// variable, the last `maxstep`.
+    pub fn chain(id: u32, parts: Vec<Vec<Condition>>, sorts: Vec<SortAtom>) -> Goal {
+        let n = parts.len();
+        let parts = parts
+            .into_iter()
+            .enumerate()
+            .map(|(i, conditions)| Part {
+                step: if i + 1 == n {
+                    Step::Max
+                } else {
+                    Step::Var(i + 1)
+                },
+                conditions,
+            })
+            .collect();
+        Goal { id, parts, sorts }
+    }
+
+    /// `goal(N) :- conditions, order, sorts.` and `:- not goal(N).`
+    pub fn rules(&self) -> Vec<Rule> {
+        let head = Atom::new(domain::GOAL, vec![Term::Const(self.id.to_string())]);
+        let mut body: Vec<Literal> = Vec::new();
+        for part in &self.parts {
+            body.extend(
+                part.conditions
+                    .iter()
+                    .map(|c| Literal::Pos(c.atom(&part.step))),
+            );
+        }
+        let vars: Vec<&Step> = self
+            .parts
+            .iter()
+            .map(|p| &p.step)
+            .filter(|s| matches!(s, Step::Var(_)))
+            .collect();
+        for pair in vars.windows(2) {
+            if let [a, b] = pair {
+                body.push(Literal::Less(a.term(), b.term()));
+            }
+        }
+        for s in &self.sorts {
+            let atom = Atom::new(&s.sort, vec![Term::Var(s.var.clone())]);
+            body.push(if s.negated {
+                Literal::Not(atom)
+            } else {
+                Literal::Pos(atom)
+            });
+        }
+        vec![
+            Rule {
+                head: Some(head.clone()),
+                body,
+            },
+            Rule {
+                head: None,
+                body: vec![Literal::Not(head)],
+            },
+        ]
+    }
+
+    /// The rules as text, one a line.
+    pub fn asp(&self) -> Vec<String> {
+        self.rules().iter().map(ToString::to_string).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn var(s: &str) -> Arg {
+        Arg::Var(s.into())
+    }
+    fn sym(s: &str) -> Arg {
+        Arg::Sym(s.into())
+    }
+    fn sort(sort: &str, var: &str) -> SortAtom {
+        SortAtom {
+            sort: sort.into(),
+            var: var.into(),
+            negated: false,
+        }
+    }
+
+    #[test]
+    fn the_papers_goal_prints_as_rule_2() {
+        let g = Goal::chain(
+            1,
+            vec![vec![Condition::Obtained {
+                thing: var("O"),
+                person: sym("alice"),
+            }]],
+            vec![sort("pepsi", "O")],
+        );
+        assert_eq!(
+            g.asp(),
+            [
+                "goal(1) :- obtained(O,alice,maxstep), pepsi(O).",
+                ":- not goal(1)."
+            ]
+        );
+    }
+
+    #[test]
+    fn a_chain_orders_its_parts_by_step_variables() {
+        let o = var("O");
+        let g = Goal::chain(
+            1,
+            vec![
+                vec![
+                    Condition::Found { thing: o.clone() },
+                    Condition::BelievedAt {
+                        thing: o.clone(),
+                        place: sym("kitchen1"),
+                    },
+                ],
+                vec![Condition::Holding { thing: o.clone() }],
+                vec![Condition::Obtained {
+                    thing: o,
+                    person: sym("bob"),
+                }],
+            ],
+            vec![sort("coke", "O")],
+        );
+        assert_eq!(
+            g.asp()[0],
+            "goal(1) :- found(O,T1), believeobjloc(O,kitchen1,T1), holding(O,T2), \
+             obtained(O,bob,maxstep), T1 < T2, coke(O)."
+        );
+    }
+
+    #[test]
+    fn non_boolean_fluents_take_their_value_before_the_step() {
+        let g = Goal::chain(
+            1,
+            vec![
+                vec![Condition::RobotAt {
+                    place: sym("kitchen1"),
+                }],
+                vec![Condition::ObjectAt {
+                    thing: var("O"),
+                    furniture: sym("diningtable1"),
+                }],
+            ],
+            vec![],
+        );
+        assert_eq!(
+            g.asp()[0],
+            "goal(1) :- roboloc(kitchen1,T1), objloc(O,diningtable1,maxstep)."
+        );
+    }
+}

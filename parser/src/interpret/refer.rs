@@ -1,0 +1,253 @@
+//! Reading noun phrases and places in a logical form: `a(pepsi)`, `the(kitchen1)`,
+//! `loc(a(coke), from(the(sidetable1)))`, `me`, `it`, `and(a(coke), a(pepsi))`,
+//! `on(the(diningtable1))`, `not(in(kitchen1))`.
+
+use super::Problem;
+use crate::lf;
+use crate::utterance::{Place, PlaceSort, Unsupported};
+use crate::vocabulary::{Class, Vocabulary};
+use steward_grammar::Term;
+
+/// A pronoun.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Pronoun {
+    /// "it": the last thing mentioned.
+    It,
+    /// "them": the last things mentioned.
+    Them,
+    /// "him", "her": the last person mentioned.
+    Person,
+}
+
+impl Pronoun {
+    pub(crate) fn word(self) -> &'static str {
+        match self {
+            Pronoun::It => "it",
+            Pronoun::Them => "them",
+            Pronoun::Person => "him or her",
+        }
+    }
+}
+
+/// A description of things: of a kind or a category, maybe excluding some.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub(crate) struct Description {
+    /// A kind or category symbol.
+    pub class: String,
+    /// Kinds or categories excluded ("a drink other than coke").
+    pub except: Vec<String>,
+    pub definite: bool,
+    pub plural: bool,
+}
+
+/// The sorts a variable may range over.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Sort {
+    Person,
+    Room,
+    Furniture,
+}
+
+impl Sort {
+    pub(crate) fn predicate(self) -> &'static str {
+        match self {
+            Sort::Person => crate::domain::SORT_PERSON,
+            Sort::Room => crate::domain::SORT_ROOM,
+            Sort::Furniture => crate::domain::SORT_FURNITURE,
+        }
+    }
+}
+
+/// What a noun phrase refers to.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub(crate) enum Head {
+    /// "me", "I".
+    Speaker,
+    /// "you".
+    Robot,
+    Pronoun(Pronoun),
+    Person(String),
+    Place(Place),
+    Things(Description),
+    /// "someone", "a room": any of a sort.
+    Any(Sort),
+    /// "and(x, y)".
+    Many(Vec<Np>),
+    /// Something to talk about: "a joke", "the time".
+    Topic(String),
+}
+
+/// A restriction on where a thing is: "from the side table".
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub(crate) struct Restriction {
+    pub preposition: String,
+    pub place: Place,
+}
+
+/// A noun phrase read: what it refers to, and where.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub(crate) struct Np {
+    pub head: Head,
+    pub restrictions: Vec<Restriction>,
+    /// The logical form it was read from, for identity of descriptions.
+    pub term: Term,
+}
+
+/// A place expression read: `on(the(diningtable1))`, maybe negated.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub(crate) struct PlaceExpr {
+    pub preposition: String,
+    pub place: Np,
+    pub negated: bool,
+}
+
+fn meaningless(t: &Term) -> Problem {
+    Problem::Meaningless(t.to_string())
+}
+
+fn place_of(symbol: &str, vocab: &Vocabulary) -> Option<Place> {
+    let sort = match vocab.class_of(symbol)? {
+        Class::Room => PlaceSort::Room,
+        Class::Furniture { .. } => PlaceSort::Furniture,
+        Class::Person => PlaceSort::Person,
+        _ => return None,
+    };
+    Some(Place {
+        symbol: symbol.to_string(),
+        sort,
+    })
+}
+
+/// Reads a noun phrase.
+pub(crate) fn np(t: &Term, vocab: &Vocabulary) -> Result<Np, Problem> {
+    let simple = |head| {
+        Ok(Np {
+            head,
+            restrictions: Vec::new(),
+            term: t.clone(),
+        })
+    };
+    let Some((name, args)) = t.as_predicate() else {
+        return Err(meaningless(t));
+    };
+    match (name, args.as_slice()) {
+        (lf::ME | lf::I, []) => simple(Head::Speaker),
+        (lf::YOU, []) => simple(Head::Robot),
+        (lf::IT, []) => simple(Head::Pronoun(Pronoun::It)),
+        (lf::THEM, []) => simple(Head::Pronoun(Pronoun::Them)),
+        (lf::HIM | lf::HER, []) => simple(Head::Pronoun(Pronoun::Person)),
+        (topic, _) if lf::TOPICS.contains(&topic) => simple(Head::Topic(topic.to_string())),
+        (lf::HELLO, []) => simple(Head::Topic(lf::HELLO.to_string())),
+        (symbol, []) => match vocab.class_of(symbol) {
+            Some(Class::Person) => simple(Head::Person(symbol.to_string())),
+            Some(Class::Room | Class::Furniture { .. }) => match place_of(symbol, vocab) {
+                Some(p) => simple(Head::Place(p)),
+                None => Err(meaningless(t)),
+            },
+            _ => Err(meaningless(t)),
+        },
+        (det @ (lf::A | lf::THE | lf::ALL), [noun]) => {
+            let head = noun_head(noun, det, vocab)?;
+            simple(head)
+        }
+        (lf::LOC, [inner, place]) => {
+            let mut base = np(inner, vocab)?;
+            let p = place_expr(place, vocab)?;
+            if p.negated {
+                return Err(Problem::Unsupported(Unsupported::Statement));
+            }
+            let place = resolve_place(&p.place).ok_or_else(|| Problem::place(&p.place))?;
+            base.restrictions.push(Restriction {
+                preposition: p.preposition,
+                place,
+            });
+            base.term = t.clone();
+            Ok(base)
+        }
+        (lf::AND, [l, r]) => {
+            let mut all = Vec::new();
+            for side in [l, r] {
+                let n = np(side, vocab)?;
+                match n.head {
+                    Head::Many(items) if n.restrictions.is_empty() => all.extend(items),
+                    _ => all.push(n),
+                }
+            }
+            simple(Head::Many(all))
+        }
+        _ => Err(meaningless(t)),
+    }
+}
+
+/// The head of `a(noun)`, `the(noun)` or `all(noun)`.
+fn noun_head(noun: &Term, det: &str, vocab: &Vocabulary) -> Result<Head, Problem> {
+    let Some((name, args)) = noun.as_predicate() else {
+        return Err(meaningless(noun));
+    };
+    let plural = det == lf::ALL;
+    match (name, args.as_slice()) {
+        (lf::PERSON, []) => Ok(Head::Any(Sort::Person)),
+        (lf::ROOM, []) => Ok(Head::Any(Sort::Room)),
+        (lf::FURNITURE, []) => Ok(Head::Any(Sort::Furniture)),
+        (lf::EXCEPT, [base, excluded]) => {
+            let Head::Things(mut d) = noun_head(base, det, vocab)? else {
+                return Err(meaningless(noun));
+            };
+            let ex = np(excluded, vocab)?;
+            match ex.head {
+                Head::Things(e) if e.except.is_empty() => d.except.push(e.class),
+                _ => return Err(meaningless(noun)),
+            }
+            Ok(Head::Things(d))
+        }
+        (topic, []) if lf::TOPICS.contains(&topic) => Ok(Head::Topic(topic.to_string())),
+        (symbol, []) => match vocab.class_of(symbol) {
+            Some(Class::Kind { .. } | Class::Category) => Ok(Head::Things(Description {
+                class: symbol.to_string(),
+                except: Vec::new(),
+                definite: det != lf::A,
+                plural,
+            })),
+            Some(Class::Room | Class::Furniture { .. }) if !plural => place_of(symbol, vocab)
+                .map(Head::Place)
+                .ok_or_else(|| meaningless(noun)),
+            _ => Err(meaningless(noun)),
+        },
+        _ => Err(meaningless(noun)),
+    }
+}
+
+/// Reads a place expression: `on(np)`, `in(np)`, `at(np)`, `from(np)`, `with(np)`,
+/// `not(...)`; a bare noun phrase is a place `at` it.
+pub(crate) fn place_expr(t: &Term, vocab: &Vocabulary) -> Result<PlaceExpr, Problem> {
+    match super::shape(&t.as_predicate()) {
+        Some((lf::NOT, [inner])) => {
+            let mut p = place_expr(inner, vocab)?;
+            p.negated = !p.negated;
+            Ok(p)
+        }
+        Some((prep @ (lf::ON | lf::IN | lf::AT | lf::FROM | lf::WITH), [inner])) => Ok(PlaceExpr {
+            preposition: prep.to_string(),
+            place: np(inner, vocab)?,
+            negated: false,
+        }),
+        _ => Ok(PlaceExpr {
+            preposition: lf::AT.to_string(),
+            place: np(t, vocab)?,
+            negated: false,
+        }),
+    }
+}
+
+/// The place a noun phrase names, when it names one symbol: a room, a piece of
+/// furniture or a person.
+pub(crate) fn resolve_place(n: &Np) -> Option<Place> {
+    match &n.head {
+        Head::Place(p) => Some(p.clone()),
+        Head::Person(p) => Some(Place {
+            symbol: p.clone(),
+            sort: PlaceSort::Person,
+        }),
+        _ => None,
+    }
+}

@@ -1,0 +1,108 @@
+//! The constants of the logical form: every name the lexicon's meanings use and the
+//! interpreter reads, in one list, so that a lexicon entry with a misspelt constant
+//! fails a test instead of failing to mean anything.
+//!
+//! A logical form is a beta-normal [`Term`](steward_grammar::Term) built from these
+//! constants and the home's symbols (`pepsi`, `kitchen1`, `alice`). The forms are
+//! documented with examples in `docs/parser.md`.
+
+/// Noun phrases: descriptions and pronouns.
+pub const A: &str = "a";
+pub const THE: &str = "the";
+pub const ALL: &str = "all";
+pub const ME: &str = "me";
+pub const I: &str = "i";
+pub const YOU: &str = "you";
+pub const IT: &str = "it";
+pub const THEM: &str = "them";
+pub const HIM: &str = "him";
+pub const HER: &str = "her";
+pub const LOC: &str = "loc";
+pub const EXCEPT: &str = "except";
+
+/// Nouns of the domain's sorts ("a person", "a room", "a piece of furniture").
+pub const PERSON: &str = "person";
+pub const ROOM: &str = "room";
+pub const FURNITURE: &str = "furniture";
+
+/// Prepositions of place, wrapping a noun phrase: `on(the(diningtable1))`.
+pub const ON: &str = "on";
+pub const IN: &str = "in";
+pub const AT: &str = "at";
+pub const FROM: &str = "from";
+pub const WITH: &str = "with";
+/// Negation of a place: `not(on(the(cabinet1)))`.
+pub const NOT: &str = "not";
+
+/// Conjunctions: `and` and `then` both order the parts of a command.
+pub const AND: &str = "and";
+pub const THEN: &str = "then";
+
+/// Commands the reasoner can act on.
+pub const BRING: &str = "bring";
+pub const TAKE: &str = "take";
+pub const FIND: &str = "find";
+pub const GO: &str = "go";
+pub const PUT: &str = "put";
+/// Commands it cannot act on yet.
+pub const FOLLOW: &str = "follow";
+pub const GUIDE: &str = "guide";
+pub const MEET: &str = "meet";
+pub const GREET: &str = "greet";
+pub const INTRODUCE: &str = "introduce";
+pub const COUNT: &str = "count";
+pub const TELL: &str = "tell";
+pub const ANSWER: &str = "answer";
+
+/// Statements.
+pub const IS: &str = "is";
+pub const BE: &str = "be";
+pub const HAS: &str = "has";
+pub const DONTKNOW: &str = "dontknow";
+
+/// Interjections.
+pub const YES: &str = "yes";
+pub const NO: &str = "no";
+pub const HELLO: &str = "hello";
+pub const THANKS: &str = "thanks";
+pub const BYE: &str = "bye";
+
+/// Questions to the robot.
+pub const WHEREIS: &str = "whereis";
+pub const DOING: &str = "doing";
+pub const KNOWLEDGE: &str = "knowledge";
+pub const ABILITIES: &str = "abilities";
+pub const IDENTITY: &str = "identity";
+pub const HAVE: &str = "have";
+pub const SEEN: &str = "seen";
+pub const ISAT: &str = "isat";
+pub const HOWMANY: &str = "howmany";
+
+/// Things to talk about, the objects of `tell` and `answer` ("a joke", "the time").
+pub const TOPICS: &[&str] = &[
+    "question", "joke", "time", "date", "day", "weather", "name", "yourname", "nameof", "yourself",
+    "news",
+];
+
+/// Every constant above.
+pub const CONSTANTS: &[&str] = &[
+    A, THE, ALL, ME, I, YOU, IT, THEM, HIM, HER, LOC, EXCEPT, PERSON, ROOM, FURNITURE, ON, IN, AT,
+    FROM, WITH, NOT, AND, THEN, BRING, TAKE, FIND, GO, PUT, FOLLOW, GUIDE, MEET, GREET, INTRODUCE,
+    COUNT, TELL, ANSWER, IS, BE, HAS, DONTKNOW, YES, NO, HELLO, THANKS, BYE, WHEREIS, DOING,
+    KNOWLEDGE, ABILITIES, IDENTITY, HAVE, SEEN, ISAT, HOWMANY,
+];
+
+/// Whether `name` is a constant of the logical form.
+pub fn is_constant(name: &str) -> bool {
+    CONSTANTS.contains(&name) || TOPICS.contains(&name)
+}
+
+/// Names a home may not use as symbols: they would read as a pronoun or a sort noun
+/// where the home's symbol stands in a logical form.
+pub fn is_reserved(symbol: &str) -> bool {
+    [
+        A, THE, ALL, ME, I, YOU, IT, THEM, HIM, HER, PERSON, ROOM, FURNITURE,
+    ]
+    .contains(&symbol)
+        || TOPICS.contains(&symbol)
+}

@@ -1,0 +1,252 @@
+//! The parser: tokens, the chart, the ranking of whole-sentence analyses, and the
+//! reading of the best one as an [`Interpretation`].
+//!
+//! **Ranking.** An analysis's score is the sum of its lexical entries' costs (1 each,
+//! plus the entry's own `@` cost) and its rules' costs (application 0, composition and
+//! type raising 1, coordination the number of arguments the conjuncts still take):
+//! lower is better. Whole-sentence analyses are
+//! ordered by score, then by logical form, then by category (as text), so ties break
+//! the same way every time. The reading chosen is that of the first analysis the robot
+//! can act on (not unsupported, not meaningless); failing that, the first analysis.
+
+use crate::chart::{BEAM, Chart};
+use crate::context::Context;
+use crate::error::LexiconError;
+use crate::interpret::{self, Top};
+use crate::lexicon::Lexicon;
+use crate::token::tokenize;
+use crate::unknown;
+use crate::utterance::{NotUnderstood, Reason, Utterance, UtteranceKind};
+use crate::vocabulary::Vocabulary;
+use steward_grammar::{Category, Rules, Term, TypeRaising, parse_category};
+
+/// The most words one utterance may have: the chart's work grows with the cube of it.
+pub const MAX_WORDS: usize = 40;
+
+/// How many whole-sentence analyses are read before one is chosen.
+const READ_AT_MOST: usize = 12;
+
+/// The interpretation of one utterance.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Interpretation {
+    /// The text, as given.
+    pub text: String,
+    pub kind: UtteranceKind,
+    /// The logical form of the chosen analysis (`bring(a(pepsi), me)`), `None` when
+    /// there was no analysis.
+    pub logical_form: Option<String>,
+    /// The ASP for the reasoner: goal rules or belief facts.
+    pub asp: Vec<String>,
+    /// The words not understood (lower case), for the robot to ask about.
+    pub unknown_words: Vec<String>,
+    pub utterance: Utterance,
+    /// The category of the chosen analysis (`S[imp]`).
+    pub category: Option<String>,
+    /// Its score (lower is better).
+    pub score: Option<u32>,
+    /// How many distinct whole-sentence analyses there were.
+    pub analyses: usize,
+    /// What the reading left out of the goal, and why.
+    pub notes: Vec<String>,
+}
+
+/// An analysis of a whole sentence.
+#[derive(Clone, Debug)]
+pub struct Analysis {
+    pub category: Category,
+    pub logical_form: Term,
+    pub score: u32,
+    pub top: Top,
+}
+
+/// Turns English into commands, answers and the rest, over one home's vocabulary.
+#[derive(Clone)]
+pub struct Parser {
+    vocab: Vocabulary,
+    lexicon: Lexicon,
+    rules: Rules<Term>,
+}
+
+impl std::fmt::Debug for Parser {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Parser")
+            .field("entries", &self.lexicon.entries().len())
+            .finish_non_exhaustive()
+    }
+}
+
+/// The combinators enabled: application, composition and coordination, and type
+/// raising of noun phrases and place phrases to the arguments of the command verbs, so
+/// that "give Alice a coke and Bob a pepsi" and "bring a coke to Alice and a pepsi to
+/// Bob" parse.
+pub fn rules() -> Rules<Term> {
+    let cat = |s: &str| parse_category(s).unwrap_or_else(|_| Category::atom(s));
+    let mut rules = Rules::standard();
+    for target in ["S[imp]", "S[imp]/NP", "S[imp]/PP[to]", "S[imp]/PP[loc]"] {
+        rules = rules.with_raising(TypeRaising::backward(cat("NP"), cat(target)));
+    }
+    for pp in ["PP[to]", "PP[loc]"] {
+        rules = rules.with_raising(TypeRaising::backward(cat(pp), cat("S[imp]")));
+    }
+    rules
+}
+
+impl Parser {
+    /// A parser with the built-in lexicon over a home's vocabulary.
+    pub fn new(vocab: Vocabulary) -> Result<Parser, LexiconError> {
+        let lexicon = Lexicon::builtin(&vocab)?;
+        Ok(Parser {
+            vocab,
+            lexicon,
+            rules: rules(),
+        })
+    }
+
+    /// A parser with other lexicon files (name, text).
+    pub fn with_lexicon(vocab: Vocabulary, files: &[(&str, &str)]) -> Result<Parser, LexiconError> {
+        let lexicon = Lexicon::build(files, &vocab)?;
+        Ok(Parser {
+            vocab,
+            lexicon,
+            rules: rules(),
+        })
+    }
+
+    /// A parser for the paper's home.
+    pub fn default_home() -> Result<Parser, LexiconError> {
+        Parser::new(Vocabulary::default_home()?)
+    }
+
+    /// A parser for the home in a home file's text.
+    pub fn from_home_json(text: &str) -> Result<Parser, LexiconError> {
+        Parser::new(Vocabulary::from_json(text)?)
+    }
+
+    pub fn vocabulary(&self) -> &Vocabulary {
+        &self.vocab
+    }
+
+    pub fn lexicon(&self) -> &Lexicon {
+        &self.lexicon
+    }
+
+    /// The whole-sentence analyses of a text, best first (none for an empty or
+    /// over-long text).
+    pub fn analyses(&self, text: &str) -> Vec<Analysis> {
+        let tokens = tokenize(text);
+        if tokens.words.is_empty() || tokens.words.len() > MAX_WORDS {
+            return Vec::new();
+        }
+        let words = tokens.texts();
+        let chart = Chart::parse(&self.lexicon, &self.rules, &words, BEAM);
+        ranked(&chart)
+    }
+
+    /// The interpretation of an utterance in its context. Never fails: a sentence
+    /// not understood is an [`Utterance::Unknown`] that says which words.
+    pub fn parse(&self, text: &str, ctx: &Context) -> Interpretation {
+        let tokens = tokenize(text);
+        let unknown = |nu: NotUnderstood| {
+            let words = nu.words.iter().map(|w| w.word.clone()).collect();
+            finish(text, Utterance::Unknown(nu), None, Vec::new(), 0, words)
+        };
+        if tokens.words.is_empty() {
+            return unknown(NotUnderstood {
+                reason: Reason::Empty,
+                words: Vec::new(),
+            });
+        }
+        if tokens.words.len() > MAX_WORDS {
+            return unknown(NotUnderstood {
+                reason: Reason::TooLong {
+                    words: tokens.words.len(),
+                    limit: MAX_WORDS,
+                },
+                words: Vec::new(),
+            });
+        }
+        let words = tokens.texts();
+        let chart = Chart::parse(&self.lexicon, &self.rules, &words, BEAM);
+        let analyses = ranked(&chart);
+        if analyses.is_empty() {
+            return unknown(unknown::diagnose(&chart, &tokens, &self.lexicon));
+        }
+        let readings: Vec<(&Analysis, interpret::Reading)> = analyses
+            .iter()
+            .take(READ_AT_MOST)
+            .map(|a| {
+                (
+                    a,
+                    interpret::interpret(a.top, &a.logical_form, ctx, &self.vocab),
+                )
+            })
+            .collect();
+        let actionable =
+            |u: &Utterance| !matches!(u, Utterance::Unsupported(_) | Utterance::Unknown(_));
+        let chosen = readings
+            .iter()
+            .find(|(_, r)| actionable(&r.utterance))
+            .or_else(|| {
+                readings
+                    .iter()
+                    .find(|(_, r)| matches!(r.utterance, Utterance::Unsupported(_)))
+            })
+            .or_else(|| readings.first());
+        let Some((analysis, reading)) = chosen else {
+            return unknown(NotUnderstood {
+                reason: Reason::NoAnalysis,
+                words: Vec::new(),
+            });
+        };
+        finish(
+            text,
+            reading.utterance.clone(),
+            Some(analysis),
+            reading.notes.clone(),
+            analyses.len(),
+            Vec::new(),
+        )
+    }
+}
+
+/// The whole-sentence analyses, best first.
+fn ranked(chart: &Chart) -> Vec<Analysis> {
+    let mut out: Vec<(Analysis, String, String)> = chart
+        .cell(0, chart.len())
+        .iter()
+        .filter_map(|e| {
+            let top = Top::of(&e.sign.category)?;
+            let a = Analysis {
+                category: e.sign.category.clone(),
+                logical_form: e.sign.semantics.clone(),
+                score: e.score,
+                top,
+            };
+            Some((a, e.sign.semantics.to_string(), e.sign.category.to_string()))
+        })
+        .collect();
+    out.sort_by(|(a, af, ac), (b, bf, bc)| (a.score, af, ac).cmp(&(b.score, bf, bc)));
+    out.into_iter().map(|(a, _, _)| a).collect()
+}
+
+fn finish(
+    text: &str,
+    utterance: Utterance,
+    analysis: Option<&Analysis>,
+    notes: Vec<String>,
+    analyses: usize,
+    unknown_words: Vec<String>,
+) -> Interpretation {
+    Interpretation {
+        text: text.to_string(),
+        kind: utterance.kind(),
+        logical_form: analysis.map(|a| a.logical_form.to_string()),
+        asp: utterance.asp(),
+        unknown_words,
+        category: analysis.map(|a| a.category.to_string()),
+        score: analysis.map(|a| a.score),
+        analyses,
+        notes,
+        utterance,
+    }
+}
