@@ -10,7 +10,7 @@ has | took | is holding | has got | is carrying | carries | holds := (S[dcl]\NP)
 # Hedges mean nothing more: the robot checks anyway.
 i think | i believe | i guess | i suppose | maybe | perhaps | probably | possibly | i am pretty sure | i am sure | i remember | as far as i know | i think that | i believe that | yes | no | well | hmm | um | uh | okay | let me think := S[dcl]/S[dcl] : \s. s  @ 1
 maybe | perhaps | probably | possibly | try | check | look | somewhere | try looking | have a look | look somewhere | i think | i believe | i guess := PP[loc]/PP[loc] : \l. l  @ 1
-try | check | try the | check the          := PP[loc]/NP : \x. at(x)  @ 2
+try | check                                := PP[loc]/NP : \x. at(x)  @ 2
 
 # Not knowing where a thing is: the robot must search.
 i do not know | do not know | i have no idea | no idea | i have no clue | no clue | not sure | i am not sure | i do not remember | i can not remember | no one knows | nobody knows | who knows | i forgot | i have forgotten | i have not seen it | i did not see it | beats me | i could not tell you | i can not tell you | i do not have a clue | i really do not know | sorry i do not know | i am afraid i do not know | no i do not know | i have no idea where it is | i do not know where it is | not a clue | i have not got a clue | i have not a clue := S[dcl] : dontknow
@@ -25,6 +25,6 @@ no | nope | nah | no way | not really | that is wrong | that is not right | that
 
 # Social words: the robot can answer in kind, but there is nothing to do.
 hello | hi | hey | good morning | good afternoon | good evening | greetings | hello there | hi there | hey there | howdy := S[intj] : hello
-hello | hi | hey | good morning | good afternoon | good evening | hello there | hi there := S[X]/S[X] : \s. s  @ 1
+hello | hi | hey | good morning | good afternoon | good evening | hello there | hi there | sorry | excuse me | well | oh := S[X]/S[X] : \s. s  @ 1
 thanks | thank you | thank you very much | thanks a lot | cheers | many thanks | great thanks | thank you robot := S[intj] : thanks
 goodbye | bye | see you | good night | bye bye | see you later | farewell := S[intj] : bye

@@ -261,7 +261,7 @@ impl fmt::Display for Unsupported {
                 };
                 write!(f, "I cannot {what} yet")
             }
-            Unsupported::Argument { verb, problem } => write!(f, "I cannot {verb} that: {problem}"),
+            Unsupported::Argument { problem, .. } => f.write_str(problem),
             Unsupported::Plural { verb } => write!(f, "I can {verb} only one thing at a time"),
             Unsupported::Place { what } => write!(
                 f,

@@ -69,6 +69,10 @@ pub(super) fn read(r: &mut Reader<'_>, t: &Term) -> Result<Utterance, Problem> {
     for a in actions {
         parts.push(b.action(a)?);
     }
+    // Sort atoms of things first, then of people, rooms and furniture: each group in
+    // the order its variables were made.
+    let group = |v: &str| "OPRF".find(v.chars().next().unwrap_or('O')).unwrap_or(0);
+    b.sorts.sort_by_key(|s| group(&s.var));
     Ok(Utterance::Command {
         goal: Goal::chain(1, parts, b.sorts),
     })
@@ -131,9 +135,9 @@ impl Builder<'_, '_> {
             (lf::TAKE, [x]) => {
                 let x = self.np(x)?;
                 if is_person(&x.head) {
-                    return Err(Problem::argument("take", "I take things, not people"));
+                    return Err(Problem::argument(lf::TAKE, "I take things, not people"));
                 }
-                let things = self.things(&x, "take")?;
+                let things = self.things(&x, lf::TAKE)?;
                 let mut out = Vec::new();
                 for (thing, restrictions) in things {
                     out.push(Condition::Holding {
@@ -147,10 +151,10 @@ impl Builder<'_, '_> {
                 let x = self.np(x)?;
                 if is_person(&x.head) || matches!(x.head, Head::Place(_) | Head::Any(_)) {
                     // Finding a person or a place is being there.
-                    let place = self.place(&x, "find")?;
+                    let place = self.place(&x, lf::FIND)?;
                     return Ok(vec![Condition::RobotAt { place }]);
                 }
-                let things = self.things(&x, "find")?;
+                let things = self.things(&x, lf::FIND)?;
                 let mut out = Vec::new();
                 for (thing, restrictions) in things {
                     out.push(Condition::Found {
@@ -162,7 +166,7 @@ impl Builder<'_, '_> {
             }
             (lf::GO, [p]) => {
                 let p = self.np(p)?;
-                let place = self.place(&p, "go")?;
+                let place = self.place(&p, lf::GO)?;
                 Ok(vec![Condition::RobotAt { place }])
             }
             (lf::PUT, [x, l]) => self.put(x, l),
@@ -173,7 +177,12 @@ impl Builder<'_, '_> {
     fn bring(&mut self, x: &Term, to: &Term) -> Result<Vec<Condition>, Problem> {
         let x = self.np(x)?;
         let to = self.np(to)?;
+        if x.head == Head::Speaker && to.head == Head::Speaker {
+            // "Bring me": to the speaker, but nothing to bring.
+            return Err(Problem::argument(lf::BRING, "what shall I bring you?"));
+        }
         if is_person(&x.head) {
+            // "Take Bob to the kitchen": people are guided, not carried.
             return Err(Unsupported::Action {
                 verb: lf::GUIDE.to_string(),
             }
@@ -186,7 +195,7 @@ impl Builder<'_, '_> {
             Room(Arg),
         }
         let target = match &to.head {
-            h if is_person(h) => To::Person(self.person(&to, "bring")?),
+            h if is_person(h) => To::Person(self.person(&to, lf::BRING)?),
             Head::Place(p) if p.sort == PlaceSort::Furniture => {
                 To::Furniture(Arg::Sym(p.symbol.clone()))
             }
@@ -203,12 +212,12 @@ impl Builder<'_, '_> {
             }
             _ => {
                 return Err(Problem::argument(
-                    "bring things there",
-                    "things go to a person, a piece of furniture or a room",
+                    lf::BRING,
+                    "I bring things to a person, a piece of furniture or a room",
                 ));
             }
         };
-        let things = self.things(&x, "bring")?;
+        let things = self.things(&x, lf::BRING)?;
         let mut out = Vec::new();
         for (thing, restrictions) in things {
             match &target {
@@ -238,8 +247,8 @@ impl Builder<'_, '_> {
         let l = refer::place_expr(l, self.r.vocab)?;
         if l.negated {
             return Err(Problem::argument(
-                "put things",
-                "say where to put it, not where not to",
+                lf::PUT,
+                "tell me where to put it, not where not to",
             ));
         }
         let furniture = match &l.place.head {
@@ -251,21 +260,21 @@ impl Builder<'_, '_> {
             }
             Head::Place(_) => {
                 return Err(Problem::argument(
-                    "put things",
-                    "I put things on furniture, not in a room",
+                    lf::PUT,
+                    "I put things on a piece of furniture, not in a room",
                 ));
             }
             _ => {
                 return Err(Problem::argument(
-                    "put things",
+                    lf::PUT,
                     "I put things on a piece of furniture",
                 ));
             }
         };
         if is_person(&x.head) {
-            return Err(Problem::argument("put", "I put things, not people"));
+            return Err(Problem::argument(lf::PUT, "I put things, not people"));
         }
-        let things = self.things(&x, "put")?;
+        let things = self.things(&x, lf::PUT)?;
         let mut out = Vec::new();
         for (thing, restrictions) in things {
             out.push(Condition::ObjectAt {
@@ -342,9 +351,10 @@ impl Builder<'_, '_> {
                 all
             }
             _ => {
+                let what = refer::describe(n, self.r.vocab);
                 return Err(Problem::argument(
                     verb,
-                    &format!("{} is not a thing I can {verb}", n.term),
+                    &format!("I can {verb} things, and {what} is not one"),
                 ));
             }
         };
@@ -390,18 +400,17 @@ impl Builder<'_, '_> {
                 self.sort(Sort::Person.predicate(), &v, false);
                 Arg::Var(v)
             }
-            Head::Many(_) => return Err(Problem::argument(verb, "one person at a time")),
+            Head::Many(_) => return Err(Problem::argument(verb, "I serve one person at a time")),
             _ => {
-                return Err(Problem::argument(
-                    verb,
-                    &format!("{} is not a person", n.term),
-                ));
+                let what = refer::describe(n, self.r.vocab);
+                return Err(Problem::argument(verb, &format!("{what} is not a person")));
             }
         };
         for rs in &n.restrictions {
+            let who = refer::describe(n, self.r.vocab);
             self.r.notes.push(format!(
-                "the goal leaves out where {} is ({} {}): I find people myself",
-                n.term, rs.preposition, rs.place.symbol
+                "the goal leaves out where {who} is ({} {}): the robot finds people itself",
+                rs.preposition, rs.place.symbol
             ));
         }
         self.last_person = Some(arg.clone());
@@ -426,14 +435,16 @@ impl Builder<'_, '_> {
                 self.sort(sort.predicate(), &v, false);
                 Ok(Arg::Var(v))
             }
-            _ => Err(Problem::argument(
-                verb,
-                &format!("{} is not a room, a piece of furniture or a person", n.term),
-            )),
+            _ => {
+                let what = refer::describe(n, self.r.vocab);
+                Err(Problem::argument(
+                    verb,
+                    &format!("I can go to a room, a piece of furniture or a person, not to {what}"),
+                ))
+            }
         }
     }
 }
-
 fn is_person(h: &Head) -> bool {
     matches!(
         h,

@@ -251,3 +251,40 @@ pub(crate) fn resolve_place(n: &Np) -> Option<Place> {
         _ => None,
     }
 }
+
+/// A noun phrase in words, for what the robot says back: "the pepsi", "Alice".
+pub(crate) fn describe(n: &Np, vocab: &Vocabulary) -> String {
+    let name = |s: &str| vocab.get(s).map_or(s.to_string(), |n| n.name().to_string());
+    match &n.head {
+        Head::Speaker => "you".to_string(),
+        Head::Robot => "me".to_string(),
+        Head::Pronoun(p) => p.word().to_string(),
+        Head::Person(p) => name(p),
+        Head::Place(p) => format!("the {}", name(&p.symbol)),
+        Head::Things(d) => {
+            let noun = if d.plural {
+                vocab
+                    .get(&d.class)
+                    .and_then(|n| n.plurals.first().cloned())
+                    .unwrap_or_else(|| name(&d.class))
+            } else {
+                name(&d.class)
+            };
+            let det = if d.definite || d.plural { "the" } else { "a" };
+            let mut s = format!("{det} {noun}");
+            for e in &d.except {
+                s.push_str(&format!(" other than {}", name(e)));
+            }
+            s
+        }
+        Head::Any(Sort::Person) => "someone".to_string(),
+        Head::Any(Sort::Room) => "a room".to_string(),
+        Head::Any(Sort::Furniture) => "a piece of furniture".to_string(),
+        Head::Many(items) => items
+            .iter()
+            .map(|i| describe(i, vocab))
+            .collect::<Vec<_>>()
+            .join(" and "),
+        Head::Topic(t) => t.clone(),
+    }
+}

@@ -54,9 +54,12 @@ fn identity(r: &Reader<'_>, who: &Term) -> Result<Utterance, Problem> {
 fn belief(r: &mut Reader<'_>, t: &Term) -> Result<Vec<Belief>, Problem> {
     match super::shape(&t.as_predicate()) {
         Some((lf::IS, [subject, where_])) => {
+            // "It is not in the kitchen but in the dining room": places conjoined.
             let object = subject_object(r, subject)?;
-            let p = refer::place_expr(where_, r.vocab)?;
-            Ok(vec![located(&object, &p)?])
+            conjuncts(where_)
+                .into_iter()
+                .map(|w| located(&object, &refer::place_expr(w, r.vocab)?))
+                .collect()
         }
         Some((lf::HAS, [who, thing])) => {
             let object = subject_object(r, thing)?;
@@ -122,7 +125,7 @@ fn subject_object(r: &Reader<'_>, subject: &Term) -> Result<String, Problem> {
                 Some(Class::Kind { .. }) => Ok(r.ctx.instance_of(&d.class)),
                 // "The drink is in the kitchen" with no drink asked about: which one?
                 _ => Err(Unsupported::NoReferent {
-                    word: n.term.to_string(),
+                    word: refer::describe(&n, r.vocab),
                 }
                 .into()),
             }
