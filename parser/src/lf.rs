@@ -25,6 +25,9 @@ pub const PERSON: &str = "person";
 pub const ROOM: &str = "room";
 pub const FURNITURE: &str = "furniture";
 
+/// The particle of "pick it up".
+pub const UP: &str = "up";
+
 /// Prepositions of place, wrapping a noun phrase: `on(the(diningtable1))`.
 pub const ON: &str = "on";
 pub const IN: &str = "in";
@@ -89,7 +92,7 @@ pub const CONSTANTS: &[&str] = &[
     A, THE, ALL, ME, I, YOU, IT, THEM, HIM, HER, LOC, EXCEPT, PERSON, ROOM, FURNITURE, ON, IN, AT,
     FROM, WITH, NOT, AND, THEN, BRING, TAKE, FIND, GO, PUT, FOLLOW, GUIDE, MEET, GREET, INTRODUCE,
     COUNT, TELL, ANSWER, IS, BE, HAS, DONTKNOW, YES, NO, HELLO, THANKS, BYE, WHEREIS, DOING,
-    KNOWLEDGE, ABILITIES, IDENTITY, HAVE, SEEN, ISAT, HOWMANY,
+    KNOWLEDGE, ABILITIES, IDENTITY, HAVE, SEEN, ISAT, HOWMANY, UP,
 ];
 
 /// Whether `name` is a constant of the logical form.

@@ -1,0 +1,72 @@
+//! No input breaks the parser: any text gets an interpretation, the same one every
+//! time, and a text that is not understood names words that are in it, where they are.
+
+use proptest::prelude::*;
+use steward_parser::{Context, Parser, Question, Utterance};
+
+fn parser() -> &'static Parser {
+    static P: std::sync::OnceLock<Parser> = std::sync::OnceLock::new();
+    P.get_or_init(|| Parser::default_home().expect("builds"))
+}
+
+/// Words the lexicon knows, so that random sentences get deep into the chart.
+const WORDS: &[&str] = &[
+    "bring", "me", "a", "the", "pepsi", "coke", "to", "bob", "alice", "and", "then", "it", "find",
+    "in", "kitchen", "on", "dining", "table", "from", "put", "go", "not", "is", "i", "don't",
+    "know", "please", "drink", "drinks", "give", "take", "grasp", "side", "room", "where", "yes",
+    "no", "how", "many", "there", "are", ",", "?", "other", "than", "him",
+];
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 300, .. ProptestConfig::default() })]
+
+    #[test]
+    fn any_text_gets_an_interpretation(text in "\\PC{0,80}") {
+        let ctx = Context::new().speaker("alice").asked(Question::where_is("pepsi1"));
+        let i = parser().parse(&text, &ctx);
+        prop_assert_eq!(&i.text, &text);
+        if let Utterance::Unknown(nu) = &i.utterance {
+            let words = steward_parser::token::tokenize(&text);
+            for w in &nu.words {
+                prop_assert!(words.words.iter().any(|t| t.text == w.word && t.column == w.column),
+                    "{:?} is not a word of {:?}", w.word, text);
+            }
+        }
+    }
+
+    #[test]
+    fn known_words_in_any_order_parse_the_same_twice(words in prop::collection::vec(prop::sample::select(WORDS), 0..14)) {
+        let text = words.join(" ");
+        let ctx = Context::new().speaker("alice");
+        let a = parser().parse(&text, &ctx);
+        let b = parser().parse(&text, &ctx);
+        prop_assert_eq!(a, b);
+    }
+}
+
+/// Guards the length limit: a very long text is refused at once, not parsed for ever.
+#[test]
+fn a_text_past_the_limit_is_refused_with_the_reason() {
+    let long = "bring me a coke and ".repeat(20);
+    let i = parser().parse(&long, &Context::new());
+    let Utterance::Unknown(nu) = &i.utterance else {
+        panic!("{:?}", i.utterance);
+    };
+    assert!(nu.to_string().contains("too many"), "{nu}");
+}
+
+/// Guards the chart's cost on the longest sentences allowed: a 40-word chain parses
+/// well within a turn-taking gap, even in a debug build.
+#[test]
+fn the_longest_sentence_allowed_parses_in_time() {
+    let text = "go to the kitchen , find the coke , grasp it and bring it to bob then go to the dining room , find the pepsi and bring it to me and then go to the side table";
+    let start = std::time::Instant::now();
+    let i = parser().parse(text, &Context::new().speaker("alice"));
+    let took = start.elapsed();
+    assert!(
+        matches!(i.utterance, Utterance::Command { .. }),
+        "{:?}",
+        i.utterance
+    );
+    assert!(took.as_secs_f64() < 5.0, "took {took:?}");
+}
