@@ -7,6 +7,7 @@
 
 use crate::lexicon::Lexicon;
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 use steward_grammar::{Category, Rules, Sign, Term};
 
 /// How many analyses a span keeps: the best by score. Bounds the work on any input.
@@ -80,17 +81,40 @@ pub struct Chart {
     cells: Vec<Vec<Edge>>,
 }
 
+/// FNV-1a: the merge map hashes a category and a key for every analysis tried, and
+/// needs no defence against crafted collisions (SipHash's cost was a tenth of a parse).
+#[derive(Default)]
+struct Fnv(u64);
+
+impl Hasher for Fnv {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        let mut h = if self.0 == 0 {
+            0xcbf2_9ce4_8422_2325
+        } else {
+            self.0
+        };
+        for b in bytes {
+            h ^= u64::from(*b);
+            h = h.wrapping_mul(0x0100_0000_01b3);
+        }
+        self.0 = h;
+    }
+}
+
 /// The analyses of one span while it is being filled.
 struct Cell {
     edges: Vec<Edge>,
-    seen: HashMap<(Category, String), usize>,
+    seen: HashMap<(Category, String), usize, BuildHasherDefault<Fnv>>,
 }
 
 impl Cell {
     fn new() -> Cell {
         Cell {
             edges: Vec::new(),
-            seen: HashMap::new(),
+            seen: HashMap::default(),
         }
     }
 
@@ -121,13 +145,8 @@ impl Cell {
 
     /// Keeps the best `beam` analyses, in a deterministic order.
     fn prune(&mut self, beam: usize) {
-        self.edges.sort_by(|a, b| {
-            (a.score, a.sign.category.to_string(), &a.key).cmp(&(
-                b.score,
-                b.sign.category.to_string(),
-                &b.key,
-            ))
-        });
+        self.edges
+            .sort_by_cached_key(|e| (e.score, e.sign.category.to_string(), e.key.clone()));
         self.edges.truncate(beam);
         self.seen = self
             .edges
@@ -142,7 +161,20 @@ impl Chart {
     /// Parses the words. Spans are filled shortest first; in each, lexical entries,
     /// then binary rules over every split, then coordination, then (after the beam
     /// cut) the enabled type raisings.
+    ///
+    /// Type raising is tried only in a sentence with a conjunction: a raised argument
+    /// that is not coordinated meets its functor by composition or application and
+    /// means what plain application means, so without a conjunction it only doubles
+    /// the work (the corpus test holds either way).
     pub fn parse(lexicon: &Lexicon, rules: &Rules<Term>, words: &[&str], beam: usize) -> Chart {
+        let has_conj = (0..words.len()).any(|start| {
+            lexicon.lookup_indices(words, start).any(|(_, i)| {
+                lexicon
+                    .entries()
+                    .get(i)
+                    .is_some_and(|e| e.sign.category.is_conj())
+            })
+        });
         let len = words.len();
         let mut chart = Chart {
             len,
@@ -168,9 +200,11 @@ impl Chart {
                     chart.coordinate(rules, start, end, &mut cell);
                 }
                 cell.prune(beam);
+                let raise_from = if has_conj { cell.edges.len() } else { 0 };
                 let raised: Vec<(Sign<Term>, u32, Origin)> = cell
                     .edges
                     .iter()
+                    .take(raise_from)
                     .enumerate()
                     .flat_map(|(index, e)| {
                         rules.raise(&e.sign).into_iter().map(move |(rule, sign)| {

@@ -227,7 +227,7 @@ pub enum Unsupported {
     Plural {
         verb: String,
     },
-    /// A place that is not one named place ("a coke in a room").
+    /// A place that is not one named place ("a coke in a room"): it could be any.
     Place {
         what: String,
     },

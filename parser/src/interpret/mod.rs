@@ -63,9 +63,9 @@ pub(crate) enum Problem {
 }
 
 impl Problem {
-    pub(crate) fn place(n: &Np) -> Problem {
+    pub(crate) fn place(n: &Np, vocab: &Vocabulary) -> Problem {
         Problem::Unsupported(Unsupported::Place {
-            what: n.term.to_string(),
+            what: refer::describe(n, vocab),
         })
     }
 

@@ -38,7 +38,8 @@ pub(super) fn read(r: &Reader<'_>, t: &Term) -> Result<Utterance, Problem> {
         (lf::ISAT, [x, l]) => {
             let what = referent(r, &refer::np(x, r.vocab)?)?;
             let p = refer::place_expr(l, r.vocab)?;
-            let place = refer::resolve_place(&p.place).ok_or_else(|| Problem::place(&p.place))?;
+            let place =
+                refer::resolve_place(&p.place).ok_or_else(|| Problem::place(&p.place, r.vocab))?;
             Query::IsAt {
                 what,
                 place,
@@ -51,7 +52,10 @@ pub(super) fn read(r: &Reader<'_>, t: &Term) -> Result<Utterance, Problem> {
                 [] => None,
                 [l] => {
                     let p = refer::place_expr(l, r.vocab)?;
-                    Some(refer::resolve_place(&p.place).ok_or_else(|| Problem::place(&p.place))?)
+                    Some(
+                        refer::resolve_place(&p.place)
+                            .ok_or_else(|| Problem::place(&p.place, r.vocab))?,
+                    )
                 }
                 _ => return Err(Problem::Meaningless(t.to_string())),
             };

@@ -156,7 +156,7 @@ pub(crate) fn np(t: &Term, vocab: &Vocabulary) -> Result<Np, Problem> {
             if p.negated {
                 return Err(Problem::Unsupported(Unsupported::Statement));
             }
-            let place = resolve_place(&p.place).ok_or_else(|| Problem::place(&p.place))?;
+            let place = resolve_place(&p.place).ok_or_else(|| Problem::place(&p.place, vocab))?;
             base.restrictions.push(Restriction {
                 preposition: p.preposition,
                 place,

@@ -11,7 +11,7 @@ use super::{Problem, Reader};
 use crate::context::Question;
 use crate::lf;
 use crate::utterance::{Belief, Place, PlaceSort, Unsupported, Utterance};
-use crate::vocabulary::Class;
+use crate::vocabulary::{Class, Vocabulary};
 use steward_grammar::Term;
 
 /// The statements of a conjunction, in order.
@@ -58,7 +58,7 @@ fn belief(r: &mut Reader<'_>, t: &Term) -> Result<Vec<Belief>, Problem> {
             let object = subject_object(r, subject)?;
             conjuncts(where_)
                 .into_iter()
-                .map(|w| located(&object, &refer::place_expr(w, r.vocab)?))
+                .map(|w| located(&object, &refer::place_expr(w, r.vocab)?, r.vocab))
                 .collect()
         }
         Some((lf::HAS, [who, thing])) => {
@@ -89,8 +89,8 @@ fn belief(r: &mut Reader<'_>, t: &Term) -> Result<Vec<Belief>, Problem> {
 }
 
 /// The belief that `object` is (or is not) at a place.
-fn located(object: &str, p: &PlaceExpr) -> Result<Belief, Problem> {
-    let place = refer::resolve_place(&p.place).ok_or_else(|| Problem::place(&p.place))?;
+fn located(object: &str, p: &PlaceExpr, vocab: &Vocabulary) -> Result<Belief, Problem> {
+    let place = refer::resolve_place(&p.place).ok_or_else(|| Problem::place(&p.place, vocab))?;
     let object = object.to_string();
     Ok(if p.negated {
         Belief::NotAt { object, place }
@@ -150,7 +150,7 @@ pub(super) fn place_fragment(r: &mut Reader<'_>, t: &Term) -> Result<Utterance, 
         let Some(object) = asked_object(r) else {
             return Err(Unsupported::NothingAsked.into());
         };
-        facts.push(located(&object, &p)?);
+        facts.push(located(&object, &p, r.vocab)?);
     }
     Ok(Utterance::Answer { facts })
 }
@@ -169,7 +169,7 @@ pub(super) fn np_fragment(r: &mut Reader<'_>, t: &Term) -> Result<Utterance, Pro
                 negated: false,
             };
             Ok(Utterance::Answer {
-                facts: vec![located(&object, &p)?],
+                facts: vec![located(&object, &p, r.vocab)?],
             })
         }
         (Head::Person(person), None) => Ok(Utterance::Identity {
