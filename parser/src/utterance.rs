@@ -263,10 +263,7 @@ impl fmt::Display for Unsupported {
             }
             Unsupported::Argument { problem, .. } => f.write_str(problem),
             Unsupported::Plural { verb } => write!(f, "I can {verb} only one thing at a time"),
-            Unsupported::Place { what } => write!(
-                f,
-                "I need a room, a piece of furniture or a person, not {what}"
-            ),
+            Unsupported::Place { what } => write!(f, "name the place: {what} could be any"),
             Unsupported::Greeting => f.write_str("a greeting"),
             Unsupported::Thanks => f.write_str("thanks"),
             Unsupported::Farewell => f.write_str("a farewell"),
