@@ -30,6 +30,7 @@
 pub mod asp;
 pub mod chart;
 pub mod context;
+pub mod derivation;
 pub mod domain;
 mod error;
 pub mod goal;

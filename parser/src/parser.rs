@@ -9,7 +9,7 @@
 //! the same way every time. The reading chosen is that of the first analysis the robot
 //! can act on (not unsupported, not meaningless); failing that, the first analysis.
 
-use crate::chart::{BEAM, Chart};
+use crate::chart::{BEAM, Chart, EdgeId};
 use crate::context::Context;
 use crate::error::LexiconError;
 use crate::interpret::{self, Top};
@@ -57,6 +57,8 @@ pub struct Analysis {
     pub logical_form: Term,
     pub score: u32,
     pub top: Top,
+    /// Where it is in the chart.
+    pub edge: EdgeId,
 }
 
 /// Turns English into commands, answers and the rest, over one home's vocabulary.
@@ -142,6 +144,24 @@ impl Parser {
         ranked(&chart)
     }
 
+    /// Every whole-sentence analysis of a text, best first, each with its derivation
+    /// (see [`derivation`](crate::derivation)).
+    pub fn derivations(&self, text: &str) -> Vec<(Analysis, Vec<String>)> {
+        let tokens = tokenize(text);
+        if tokens.words.is_empty() || tokens.words.len() > MAX_WORDS {
+            return Vec::new();
+        }
+        let words = tokens.texts();
+        let chart = Chart::parse(&self.lexicon, &self.rules, &words, BEAM);
+        ranked(&chart)
+            .into_iter()
+            .map(|a| {
+                let d = crate::derivation::derivation(&chart, &self.lexicon, &words, a.edge);
+                (a, d)
+            })
+            .collect()
+    }
+
     /// The interpretation of an utterance in its context. Never fails: a sentence
     /// not understood is an [`Utterance::Unknown`] that says which words.
     pub fn parse(&self, text: &str, ctx: &Context) -> Interpretation {
@@ -214,13 +234,19 @@ fn ranked(chart: &Chart) -> Vec<Analysis> {
     let mut out: Vec<(Analysis, String, String)> = chart
         .cell(0, chart.len())
         .iter()
-        .filter_map(|e| {
+        .enumerate()
+        .filter_map(|(index, e)| {
             let top = Top::of(&e.sign.category)?;
             let a = Analysis {
                 category: e.sign.category.clone(),
                 logical_form: e.sign.semantics.clone(),
                 score: e.score,
                 top,
+                edge: EdgeId {
+                    start: 0,
+                    end: chart.len(),
+                    index,
+                },
             };
             Some((a, e.sign.semantics.to_string(), e.sign.category.to_string()))
         })

@@ -38,7 +38,7 @@ pub struct Args {
     /// A known thing of a kind, for statements no question is about (coke=coke2).
     #[arg(long = "instance", value_name = "KIND=SYMBOL")]
     instances: Vec<String>,
-    /// Also list every whole-sentence analysis, best first.
+    /// Also list every whole-sentence analysis, best first, with its derivation.
     #[arg(long)]
     analyses: bool,
 }
@@ -64,12 +64,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         } else {
             human(&i, out)?;
             if args.analyses {
-                for a in parser.analyses(text) {
-                    writeln!(
-                        out,
-                        "  analysis  {}  {}  score {}",
-                        a.category, a.logical_form, a.score
-                    )?;
+                for (a, derivation) in parser.derivations(text) {
+                    let (cat, lf, score) = (&a.category, &a.logical_form, a.score);
+                    writeln!(out, "  analysis  {cat}  {lf}  score {score}")?;
+                    for line in derivation {
+                        writeln!(out, "            {line}")?;
+                    }
                 }
             }
         }
