@@ -1,10 +1,11 @@
 //! Commands: the actions of an `S[imp]` logical form, in order, become the parts of one
 //! goal. Each verb's goal form is in `docs/parser.md`:
 //!
-//! - `bring(x, person)` -> `obtained(O,P)`; to furniture -> `objloc(O)=F`; to a room
+//! - `bring(x, person)` -> `obtained(O,P)`; to furniture as `put`; to a room
 //!   -> `holding(O)` and `roboloc=R`;
 //! - `take(x)` -> `holding(O)`; `find(x)` -> `found(O)` (a person: `roboloc=P`);
-//!   `go(p)` -> `roboloc=p`; `put(x, on(f))` -> `objloc(O)=F`;
+//!   `go(p)` -> `roboloc=p`; `put(x, on(f))` -> `objloc(O)=F` and
+//!   `believeobjloc(O,F)`;
 //! - a restriction on a thing ("from the side table") at its first mention:
 //!   `fetchedfrom(O,F)` for bring, take and put, `believeobjloc(O,F)` for find.
 //!
@@ -225,10 +226,7 @@ impl Builder<'_, '_> {
                     thing: thing.clone(),
                     person: p.clone(),
                 }),
-                To::Furniture(f) => out.push(Condition::ObjectAt {
-                    thing: thing.clone(),
-                    furniture: f.clone(),
-                }),
+                To::Furniture(f) => out.extend(placed(&thing, f)),
                 To::Room(r) => {
                     out.push(Condition::Holding {
                         thing: thing.clone(),
@@ -277,10 +275,7 @@ impl Builder<'_, '_> {
         let things = self.things(&x, lf::PUT)?;
         let mut out = Vec::new();
         for (thing, restrictions) in things {
-            out.push(Condition::ObjectAt {
-                thing: thing.clone(),
-                furniture: furniture.clone(),
-            });
+            out.extend(placed(&thing, &furniture));
             out.extend(self.restrict(&thing, &restrictions, Sought::Fetched));
         }
         Ok(out)
@@ -445,6 +440,24 @@ impl Builder<'_, '_> {
         }
     }
 }
+/// A thing put on furniture: it is there, and the robot believes it is. Where a thing
+/// is (`objloc`) is a possible-world fluent, left open: alone, it would let a plan
+/// assume the thing is there already and do nothing. The belief holds only once the
+/// robot has put it there, or seen it there, or been told so (and then a replan
+/// follows if it is not).
+fn placed(thing: &Arg, furniture: &Arg) -> [Condition; 2] {
+    [
+        Condition::ObjectAt {
+            thing: thing.clone(),
+            furniture: furniture.clone(),
+        },
+        Condition::BelievedAt {
+            thing: thing.clone(),
+            place: furniture.clone(),
+        },
+    ]
+}
+
 fn is_person(h: &Head) -> bool {
     matches!(
         h,
