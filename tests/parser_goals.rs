@@ -38,13 +38,12 @@ fn recorded(path: &Path) -> (Option<String>, Vec<String>, Vec<String>) {
         } else if line.starts_with("goal(") {
             let next = lines.get(k + 1).copied().unwrap_or_default();
             goals.push(format!("{line}\n{next}"));
-        } else if line.starts_with("believeobjloc(")
+        } else if (line.starts_with("believeobjloc(")
             || line.starts_with("-believeobjloc(")
-            || line.starts_with("needsearch(")
+            || line.starts_with("needsearch("))
+            && !instances.iter().any(|i| line.contains(i.as_str()))
         {
-            if !instances.iter().any(|i| line.contains(i.as_str())) {
-                facts.push(line.to_string());
-            }
+            facts.push(line.to_string());
         }
     }
     (home, goals, facts)
