@@ -1,5 +1,5 @@
 //! The CKY chart: every analysis of every span of the words, built bottom-up with the
-//! grammar's enabled combinators, each analysis scored (see [`score`]), equal
+//! grammar's enabled combinators, each analysis scored (see [`rule_cost`]), equal
 //! analyses of a span merged, and each span's analyses cut to a beam.
 //!
 //! An analysis of a span is an [`Edge`]: a sign (category and beta-normal meaning), its

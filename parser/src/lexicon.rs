@@ -210,13 +210,4 @@ impl Lexicon {
     pub fn entries(&self) -> &[LexEntry] {
         &self.entries
     }
-
-    /// Whether some entry has this word as one of its words.
-    pub fn knows_word(&self, word: &str) -> bool {
-        self.by_first.contains_key(word)
-            || self
-                .entries
-                .iter()
-                .any(|e| e.words.iter().any(|w| w == word))
-    }
 }

@@ -135,14 +135,25 @@ fn context(args: &Args, vocab: &Vocabulary) -> anyhow::Result<Context> {
     Ok(ctx)
 }
 
-fn json(i: &Interpretation) -> serde_json::Value {
-    serde_json::json!({
-        "text": i.text,
-        "kind": i.kind.as_str(),
-        "logical_form": i.logical_form,
-        "asp": i.asp,
-        "unknown_words": i.unknown_words,
-    })
+/// One line of `--json`, its fields in this order.
+#[derive(serde::Serialize)]
+struct JsonLine<'a> {
+    text: &'a str,
+    kind: &'a str,
+    logical_form: Option<&'a str>,
+    asp: &'a [String],
+    unknown_words: &'a [String],
+}
+
+fn json(i: &Interpretation) -> String {
+    let line = JsonLine {
+        text: &i.text,
+        kind: i.kind.as_str(),
+        logical_form: i.logical_form.as_deref(),
+        asp: &i.asp,
+        unknown_words: &i.unknown_words,
+    };
+    serde_json::to_string(&line).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
 }
 
 fn human(i: &Interpretation, out: &mut dyn Write) -> std::io::Result<()> {
