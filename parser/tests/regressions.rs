@@ -1,0 +1,68 @@
+//! Regressions, each named after what broke, with what it guards.
+
+use steward_parser::{Context, Parser, Unsupported, Utterance};
+
+fn parse(text: &str) -> steward_parser::Interpretation {
+    let parser = Parser::default_home().expect("parser");
+    parser.parse(text, &Context::new().speaker("alice"))
+}
+
+/// "Fetch X and deliver it to Alice" once read as two verbs coordinated under a shared
+/// "to Alice" (fetching to Alice, then delivering to Alice): coordination of functors
+/// now costs their arity, so the two commands are coordinated.
+#[test]
+fn fetch_and_deliver_it_to_alice_is_two_commands() {
+    let i = parse("Fetch a pepsi from the dining table and deliver it to Alice");
+    assert_eq!(
+        i.logical_form.as_deref(),
+        Some("and(take(loc(a(pepsi), from(the(diningtable1)))), bring(it, alice))")
+    );
+}
+
+/// "Hello" once read as the noun phrase of "say hello" (a topic), not as a greeting.
+#[test]
+fn hello_on_its_own_is_a_greeting() {
+    assert_eq!(
+        parse("hello").utterance,
+        Utterance::Unsupported(Unsupported::Greeting)
+    );
+}
+
+/// "Put the coke on the dining table" once gave `objloc(O,diningtable1,maxstep)` alone,
+/// which the planner met with an empty plan by assuming the coke was there already.
+#[test]
+fn a_thing_put_somewhere_must_be_believed_there() {
+    let i = parse("put the coke on the dining table");
+    assert_eq!(
+        i.asp[0],
+        "goal(1) :- objloc(O,diningtable1,maxstep), believeobjloc(O,diningtable1,maxstep), coke(O)."
+    );
+}
+
+/// "Bring me" once read as bringing the speaker to the speaker, which the robot would
+/// have taken for guiding.
+#[test]
+fn bring_me_alone_asks_what() {
+    let i = parse("bring me");
+    assert!(
+        matches!(&i.utterance, Utterance::Unsupported(Unsupported::Argument { problem, .. }) if problem.contains("what")),
+        "{:?}",
+        i.utterance
+    );
+}
+
+/// "It is not in the kitchen but in the dining room" once failed as meaningless: the
+/// conjunction of places under "is" was not read.
+#[test]
+fn places_conjoined_under_is_give_a_fact_each() {
+    let parser = Parser::default_home().expect("parser");
+    let ctx = Context::new().asked(steward_parser::Question::where_is("pepsi1"));
+    let i = parser.parse("it is not in the kitchen but in the dining room", &ctx);
+    assert_eq!(
+        i.asp,
+        [
+            "-believeobjloc(pepsi1,kitchen1).",
+            "believeobjloc(pepsi1,diningroom1)."
+        ]
+    );
+}
