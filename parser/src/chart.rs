@@ -31,6 +31,13 @@ pub fn coordination_cost(result: &Category) -> u32 {
     u32::try_from(result.arity()).unwrap_or(u32::MAX)
 }
 
+/// Whether a category is a modifier, `X/X` or `X\X`. Modifiers are not coordinated:
+/// the lexicon's modifiers ("please", "robot", a comma) mean nothing, and "robot,
+/// could you" coordinated would say the command twice.
+pub fn is_modifier(c: &Category) -> bool {
+    matches!(c, Category::Functor { result, arg, .. } if result == arg)
+}
+
 /// Where an edge is in the chart.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct EdgeId {
@@ -266,7 +273,7 @@ impl Chart {
                         continue;
                     }
                     for (li, l) in self.cell(start, k1).iter().enumerate() {
-                        if l.sign.category.is_conj() {
+                        if l.sign.category.is_conj() || is_modifier(&l.sign.category) {
                             continue;
                         }
                         for (ri, r) in self.cell(k2, end).iter().enumerate() {

@@ -66,3 +66,16 @@ fn places_conjoined_under_is_give_a_fact_each() {
         ]
     );
 }
+
+/// "Robot, could you please take X and bring it to me" once coordinated "robot" and
+/// "could you please" (two modifiers that mean nothing), which said the command twice.
+#[test]
+fn politeness_is_not_coordinated_into_a_second_command() {
+    let i = parse(
+        "Robot, could you please take the apple juice from the dining table and bring it to me?",
+    );
+    assert_eq!(
+        i.asp[0],
+        "goal(1) :- holding(O,T1), fetchedfrom(O,diningtable1,T1), obtained(O,alice,maxstep), applejuice(O)."
+    );
+}

@@ -21,7 +21,6 @@ Exit status: 0 when every sentence was understood (including ones understood but
 supported), 1 when some sentence was not understood, 2 on an error.")]
 pub struct Args {
     /// The sentence; without it, each non-blank line of stdin is one.
-    #[arg(trailing_var_arg = true)]
     text: Vec<String>,
     /// One JSON object a line: text, kind, logical_form, asp, unknown_words.
     #[arg(long)]

@@ -150,7 +150,7 @@ impl Builder<'_, '_> {
             }
             (lf::FIND, [x]) => {
                 let x = self.np(x)?;
-                if is_person(&x.head) || matches!(x.head, Head::Place(_) | Head::Any(_)) {
+                if self.names_person(&x.head) || matches!(x.head, Head::Place(_) | Head::Any(_)) {
                     // Finding a person or a place is being there.
                     let place = self.place(&x, lf::FIND)?;
                     return Ok(vec![Condition::RobotAt { place }]);
@@ -196,7 +196,7 @@ impl Builder<'_, '_> {
             Room(Arg),
         }
         let target = match &to.head {
-            h if is_person(h) => To::Person(self.person(&to, lf::BRING)?),
+            h if self.names_person(h) => To::Person(self.person(&to, lf::BRING)?),
             Head::Place(p) if p.sort == PlaceSort::Furniture => {
                 To::Furniture(Arg::Sym(p.symbol.clone()))
             }
@@ -376,12 +376,18 @@ impl Builder<'_, '_> {
         Arg::Var(v)
     }
 
+    /// Whether a noun phrase, where a person or a place is wanted, names a person:
+    /// "them" does when a person was mentioned (GPSR says "them" of people).
+    fn names_person(&self, h: &Head) -> bool {
+        is_person(h) || (*h == Head::Pronoun(Pronoun::Them) && self.last_person.is_some())
+    }
+
     /// The person a noun phrase refers to.
     fn person(&mut self, n: &Np, verb: &str) -> Result<Arg, Problem> {
         let arg = match &n.head {
             Head::Speaker => Arg::Sym(self.r.speaker()?),
             Head::Person(p) => Arg::Sym(p.clone()),
-            Head::Pronoun(Pronoun::Person) => match &self.last_person {
+            Head::Pronoun(Pronoun::Person | Pronoun::Them) => match &self.last_person {
                 Some(a) => a.clone(),
                 None => {
                     return Err(Unsupported::NoReferent {
@@ -415,7 +421,7 @@ impl Builder<'_, '_> {
     /// The place a noun phrase refers to, for going there: a room, furniture, a person.
     fn place(&mut self, n: &Np, verb: &str) -> Result<Arg, Problem> {
         match &n.head {
-            h if is_person(h) => self.person(n, verb),
+            h if self.names_person(h) => self.person(n, verb),
             Head::Place(p) => {
                 for rs in &n.restrictions {
                     self.r.notes.push(format!(
