@@ -11,6 +11,15 @@ has | took | is holding | has got | is carrying | carries | holds := (S[dcl]\NP)
 i think | i believe | i guess | i suppose | maybe | perhaps | probably | possibly | i am pretty sure | i am sure | i remember | as far as i know | i think that | i believe that | yes | no | well | hmm | um | uh | okay | let me think := S[dcl]/S[dcl] : \s. s  @ 1
 maybe | perhaps | probably | possibly | try | check | look | somewhere | try looking | have a look | look somewhere | i think | i believe | i guess := PP[loc]/PP[loc] : \l. l  @ 1
 try | check                                := PP[loc]/NP : \x. at(x)  @ 2
+# Hedges before a place ("maybe the cabinet"), and after a place or a statement ("on the
+# table, I guess"); "yes" before a place confirms it.
+maybe | perhaps | probably | possibly | i think | i guess := NP[X]/NP[X] : \x. x  @ 1
+i think | i guess | i believe | i suppose | maybe | probably | perhaps | i think so | right := PP[loc]\PP[loc] : \l. l  @ 1
+i think | i guess | i believe | i suppose | maybe | probably | perhaps := S[dcl]\S[dcl] : \s. s  @ 1
+i think | i guess | i believe | i suppose | maybe | probably | perhaps := NP[X]\NP[X] : \x. x  @ 1
+yes | yeah | yes it is | well | hmm | um | uh | okay | oh | sure := PP[loc]/PP[loc] : \l. l  @ 1
+,                                           := PP[loc]/PP[loc] : \l. l  @ 1
+,                                           := PP[loc]\PP[loc] : \l. l  @ 1
 
 # Not knowing where a thing is: the robot must search.
 i do not know | do not know | i have no idea | no idea | i have no clue | no clue | not sure | i am not sure | i do not remember | i can not remember | no one knows | nobody knows | who knows | i forgot | i have forgotten | i have not seen it | i did not see it | beats me | i could not tell you | i can not tell you | i do not have a clue | i really do not know | sorry i do not know | i am afraid i do not know | no i do not know | i have no idea where it is | i do not know where it is | not a clue | i have not got a clue | i have not a clue := S[dcl] : dontknow
