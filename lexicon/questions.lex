@@ -1,5 +1,7 @@
 # Questions to the robot: S[wh] (where, what, how many) and S[q] (yes or no).
 
+do you know where | tell me where | can you tell me where | could you tell me where | i wonder where := (S[wh]/Cop)/NP : \x c. whereis(x)
+is | are | was | were                       := Cop : is
 where is | where are | where can i find | where do i find | where could i find | where should i look for | do you know where is | tell me where is := S[wh]/NP : \x. whereis(x)
 what are you doing | what is going on | what are you up to | what are you working on | what is your task | what is your current task | what are you busy with := S[wh] : doing
 what do you know | what have you learned | what do you know so far | what have you learnt | what do you believe | what did you learn | what have you found out := S[wh] : knowledge

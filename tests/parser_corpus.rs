@@ -28,7 +28,11 @@ fn render(i: &Interpretation) -> Vec<String> {
     }];
     out.extend(i.asp.iter().cloned());
     match &i.utterance {
-        Utterance::Identity { person } => out.push(format!("person {person}")),
+        Utterance::Identity { person }
+        | Utterance::Command {
+            speaker: Some(person),
+            ..
+        } => out.push(format!("person {person}")),
         Utterance::Question(q) => out.push(format!("query {q:?}")),
         Utterance::Unsupported(u) => out.push(format!("why {u}")),
         Utterance::Unknown(nu) => {

@@ -57,6 +57,10 @@ pub const COUNT: &str = "count";
 pub const TELL: &str = "tell";
 pub const ANSWER: &str = "answer";
 
+/// A command said as someone: `as(alice, bring(a(coke), me))`, "I am Alice, bring me a
+/// coke".
+pub const AS: &str = "as";
+
 /// Statements.
 pub const IS: &str = "is";
 pub const BE: &str = "be";
@@ -92,7 +96,7 @@ pub const CONSTANTS: &[&str] = &[
     A, THE, ALL, ME, I, YOU, IT, THEM, HIM, HER, LOC, EXCEPT, PERSON, ROOM, FURNITURE, ON, IN, AT,
     FROM, WITH, NOT, AND, THEN, BRING, TAKE, FIND, GO, PUT, FOLLOW, GUIDE, MEET, GREET, INTRODUCE,
     COUNT, TELL, ANSWER, IS, BE, HAS, DONTKNOW, YES, NO, HELLO, THANKS, BYE, WHEREIS, DOING,
-    KNOWLEDGE, ABILITIES, IDENTITY, HAVE, SEEN, ISAT, HOWMANY, UP,
+    KNOWLEDGE, ABILITIES, IDENTITY, HAVE, SEEN, ISAT, HOWMANY, UP, AS,
 ];
 
 /// Whether `name` is a constant of the logical form.

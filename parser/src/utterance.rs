@@ -46,9 +46,12 @@ impl fmt::Display for UtteranceKind {
 /// What the utterance means.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Utterance {
-    /// Do something: the goal, printed by [`Goal::asp`].
+    /// Do something: the goal, printed by [`Goal::asp`]. `speaker` is the person the
+    /// utterance itself says is speaking ("I am Alice, bring me a coke"), whom "me"
+    /// then is; `None` when it says nothing of it.
     Command {
         goal: Goal,
+        speaker: Option<String>,
     },
     /// An answer to the robot's question (or a statement of where a thing is): what the
     /// robot now believes.
@@ -87,7 +90,7 @@ impl Utterance {
     /// for the others.
     pub fn asp(&self) -> Vec<String> {
         match self {
-            Utterance::Command { goal } => goal.asp(),
+            Utterance::Command { goal, .. } => goal.asp(),
             Utterance::Answer { facts } => facts.iter().map(|f| f.fact().to_string()).collect(),
             _ => Vec::new(),
         }

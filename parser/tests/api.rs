@@ -16,10 +16,11 @@ fn a_command_carries_its_typed_goal() {
         "find a coke in the kitchen then grasp it and bring it to Bob",
         &Context::new(),
     );
-    let Utterance::Command { goal } = &i.utterance else {
+    let Utterance::Command { goal, speaker } = &i.utterance else {
         panic!("{:?}", i.utterance);
     };
     assert_eq!(goal.id, 1);
+    assert_eq!(*speaker, None);
     let steps: Vec<&Step> = goal.parts.iter().map(|p| &p.step).collect();
     assert_eq!(steps, [&Step::Var(1), &Step::Var(2), &Step::Max]);
     let o = Arg::Var("O".into());
@@ -118,4 +119,17 @@ fn derivations_name_their_rules_and_entries() {
 fn a_speaker_that_is_not_a_symbol_is_no_speaker() {
     let i = parser().parse("bring me a coke", &Context::new().speaker("Dr. Who"));
     assert_eq!(i.utterance, Utterance::Unsupported(Unsupported::NoSpeaker));
+}
+
+#[test]
+fn a_command_can_say_who_is_speaking() {
+    let i = parser().parse(
+        "I am Bob, bring me a coke",
+        &Context::new().speaker("alice"),
+    );
+    let Utterance::Command { speaker, .. } = &i.utterance else {
+        panic!("{:?}", i.utterance);
+    };
+    assert_eq!(speaker.as_deref(), Some("bob"));
+    assert_eq!(i.asp[0], "goal(1) :- obtained(O,bob,maxstep), coke(O).");
 }

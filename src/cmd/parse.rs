@@ -174,7 +174,11 @@ fn human(i: &Interpretation, out: &mut dyn Write) -> std::io::Result<()> {
         )?;
     }
     match &i.utterance {
-        Utterance::Identity { person } => writeln!(out, "  person    {person}")?,
+        Utterance::Identity { person }
+        | Utterance::Command {
+            speaker: Some(person),
+            ..
+        } => writeln!(out, "  person    {person}")?,
         Utterance::Question(q) => writeln!(out, "  question  {q:?}")?,
         Utterance::Unsupported(u) => writeln!(out, "  why       {u}")?,
         Utterance::Unknown(nu) => writeln!(out, "  why       {nu}")?,

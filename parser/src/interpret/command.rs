@@ -75,6 +75,7 @@ pub(super) fn read(r: &mut Reader<'_>, t: &Term) -> Result<Utterance, Problem> {
     let group = |v: &str| "OPRF".find(v.chars().next().unwrap_or('O')).unwrap_or(0);
     b.sorts.sort_by_key(|s| group(&s.var));
     Ok(Utterance::Command {
+        speaker: None,
         goal: Goal::chain(1, parts, b.sorts),
     })
 }

@@ -8,6 +8,7 @@ pub(crate) mod refer;
 mod statement;
 
 use crate::context::Context;
+use crate::lf;
 use crate::utterance::{NotUnderstood, Reason, Unsupported, Utterance};
 use crate::vocabulary::Vocabulary;
 use refer::Np;
@@ -108,6 +109,28 @@ impl Reader<'_> {
     }
 }
 
+/// A command read with the person it names as the speaker.
+fn as_speaker(who: &Term, command: &Term, ctx: &Context, vocab: &Vocabulary) -> Reading {
+    let person = match refer::np(who, vocab).map(|n| n.head) {
+        Ok(refer::Head::Person(p)) => p,
+        _ => {
+            return Reading {
+                utterance: Utterance::Unsupported(Unsupported::Statement),
+                notes: Vec::new(),
+            };
+        }
+    };
+    let ctx = Context {
+        speaker: Some(person.clone()),
+        ..ctx.clone()
+    };
+    let mut reading = interpret(Top::Command, command, &ctx, vocab);
+    if let Utterance::Command { speaker, .. } = &mut reading.utterance {
+        *speaker = Some(person);
+    }
+    reading
+}
+
 /// Reads a logical form as the utterance its category calls for.
 pub(crate) fn interpret(top: Top, t: &Term, ctx: &Context, vocab: &Vocabulary) -> Reading {
     let mut reader = Reader {
@@ -115,6 +138,12 @@ pub(crate) fn interpret(top: Top, t: &Term, ctx: &Context, vocab: &Vocabulary) -
         vocab,
         notes: Vec::new(),
     };
+    // "I am Alice, bring me a coke": the command, with Alice as the speaker.
+    if top == Top::Command
+        && let Some((lf::AS, [who, command])) = shape(&t.as_predicate())
+    {
+        return as_speaker(who, command, ctx, vocab);
+    }
     let result = match top {
         Top::Command => command::read(&mut reader, t),
         Top::Statement => statement::read(&mut reader, t),
