@@ -9,6 +9,8 @@
 //! binary knows how the crates are wired together.
 
 mod cmd;
+mod conversation;
+mod robot_link;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -17,11 +19,15 @@ use std::process::ExitCode;
 #[command(name = "steward", version, about, long_about = None)]
 #[command(
     after_help = "With no subcommand, steward starts a conversation with the \
-built-in simulated robot in the paper's home. Type ':help' at the prompt."
+built-in simulated robot in the paper's home (the options above are those of \
+'steward chat'). Type ':help' at the prompt.",
+    args_conflicts_with_subcommands = true
 )]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+    #[command(flatten)]
+    chat: Box<cmd::chat::Args>,
 }
 
 #[derive(Subcommand)]
@@ -34,6 +40,9 @@ enum Command {
     Parse(cmd::parse::Args),
     /// The simulated robot as a Zenoh node of its own.
     Sim(Box<cmd::sim::Args>),
+    /// The conversation, with the built-in simulated robot or (--connect) a robot over
+    /// Zenoh.
+    Chat(Box<cmd::chat::Args>),
 }
 
 fn main() -> ExitCode {
@@ -43,9 +52,8 @@ fn main() -> ExitCode {
         Some(Command::Plan(args)) => cmd::plan::run(args),
         Some(Command::Parse(args)) => cmd::parse::run(args),
         Some(Command::Sim(args)) => cmd::sim::run(*args),
-        None => Err(anyhow::anyhow!(
-            "the conversation is not built yet; try 'steward plan --goal \"obtained(O,alice), pepsi(O)\"'"
-        )),
+        Some(Command::Chat(args)) => cmd::chat::run(*args),
+        None => cmd::chat::run(*cli.chat),
     };
     match result {
         Ok(code) => code,

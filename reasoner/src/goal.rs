@@ -68,6 +68,9 @@ pub enum GoalLit {
 pub struct GoalRule {
     pub head: Option<Term>,
     pub body: Vec<GoalLit>,
+    /// For a weak constraint (`:~ body. [W@P]`): its weight and priority. A plan of the
+    /// shortest length that violates the fewest (by weight) is preferred.
+    pub weak: Option<(i64, i64)>,
 }
 
 /// A checked goal.
@@ -123,6 +126,22 @@ impl Goal {
             for l in &r.body {
                 body.push(goal_lit(d, l, &names));
             }
+            if let Some((weight, priority)) = r.weak {
+                let mut vars = Vec::new();
+                for l in &r.body {
+                    lit_vars(l, &mut vars);
+                }
+                // Only while this goal is the one planned for.
+                let mut guarded = vec![query.clone()];
+                guarded.extend(body);
+                stmts.push(Stmt::Weak {
+                    body: guarded,
+                    weight,
+                    priority,
+                    terms: vars.into_iter().map(Term::var).collect(),
+                });
+                continue;
+            }
             match &r.head {
                 Some(label) => stmts.push(Stmt::Rule(Rule {
                     head: Head::Atom(Atom::new(
@@ -172,7 +191,7 @@ impl Goal {
     pub fn required(&self) -> Vec<Term> {
         self.rules
             .iter()
-            .filter(|r| r.head.is_none())
+            .filter(|r| r.head.is_none() && r.weak.is_none())
             .flat_map(|r| r.body.iter())
             .filter_map(|l| match l {
                 GoalLit::Goal {
@@ -190,6 +209,26 @@ fn step_term(s: &Step) -> Term {
         Step::End => Term::sym("t"),
         Step::At(n) => Term::Int(*n),
         Step::Var(v) => Term::var(v.clone()),
+    }
+}
+
+fn lit_vars(l: &GoalLit, out: &mut Vec<String>) {
+    match l {
+        GoalLit::Fluent { holds, step, .. } => {
+            holds.args.iter().for_each(|a| a.vars(out));
+            holds.value.vars(out);
+            if let Step::Var(v) = step
+                && !out.contains(v)
+            {
+                out.push(v.clone());
+            }
+        }
+        GoalLit::Sort { term, .. } => term.vars(out),
+        GoalLit::Compare(_, a, b) => {
+            a.vars(out);
+            b.vars(out);
+        }
+        GoalLit::Goal { .. } => {}
     }
 }
 
@@ -365,6 +404,7 @@ impl<'a> GoalParser<'a> {
                 GoalRule {
                     head: Some(Term::Int(1)),
                     body,
+                    weak: None,
                 },
                 GoalRule {
                     head: None,
@@ -372,6 +412,7 @@ impl<'a> GoalParser<'a> {
                         label: Term::Int(1),
                         negated: true,
                     }],
+                    weak: None,
                 },
             ]);
         }
@@ -389,7 +430,7 @@ impl<'a> GoalParser<'a> {
         if rules.is_empty() {
             return Err(self.error(self.text, "the goal is empty"));
         }
-        if !rules.iter().any(|r| r.head.is_none()) {
+        if !rules.iter().any(|r| r.head.is_none() && r.weak.is_none()) {
             return Err(self.error(
                 self.text,
                 "the goal never requires itself: add ':- not goal(1).'",
@@ -399,6 +440,9 @@ impl<'a> GoalParser<'a> {
     }
 
     fn rule(&self, i: &'a str) -> Result<(&'a str, GoalRule), GoalError> {
+        if let Some(r) = i.strip_prefix(":~") {
+            return self.weak(r);
+        }
         let (i, head) = if let Some(r) = i.strip_prefix(":-") {
             (r, None)
         } else {
@@ -423,7 +467,50 @@ impl<'a> GoalParser<'a> {
             return Err(self.error(i, "expected ',' or '.' after a literal"));
         };
         let body = self.resolve(lits, true)?;
-        Ok((i, GoalRule { head, body }))
+        Ok((
+            i,
+            GoalRule {
+                head,
+                body,
+                weak: None,
+            },
+        ))
+    }
+
+    /// `:~ body. [W]` or `[W@P]`.
+    fn weak(&self, i: &'a str) -> Result<(&'a str, GoalRule), GoalError> {
+        let (i, lits) = self.body(i, true).map_err(|e| self.syntax_error(e))?;
+        let (i, ()) = syntax::skip(i).map_err(|e| self.syntax_error(e))?;
+        let Some(i) = i.strip_prefix('.') else {
+            return Err(self.error(i, "expected ',' or '.' after a literal"));
+        };
+        let (i, ()) = syntax::skip(i).map_err(|e| self.syntax_error(e))?;
+        let Some(inner) = i.strip_prefix('[') else {
+            return Err(self.error(
+                i,
+                "expected the weight of the weak constraint: [W] or [W@P]",
+            ));
+        };
+        let Some(end) = inner.find(']') else {
+            return Err(self.error(i, "expected ']' after the weight"));
+        };
+        let spec = inner[..end].split(',').next().unwrap_or_default().trim();
+        let (w, p) = spec.split_once('@').unwrap_or((spec, "0"));
+        let (Ok(w), Ok(p)) = (w.trim().parse::<i64>(), p.trim().parse::<i64>()) else {
+            return Err(self.error(
+                inner,
+                "a weight is a number, with @ and a number for its priority",
+            ));
+        };
+        let body = self.resolve(lits, true)?;
+        Ok((
+            &inner[end + 1..],
+            GoalRule {
+                head: None,
+                body,
+                weak: Some((w, p)),
+            },
+        ))
     }
 
     /// Literals separated by ',' (or '&'), each possibly under `not`.
@@ -843,6 +930,21 @@ mod tests {
         )
         .unwrap_err();
         assert!(e.message.contains("variable O"), "{e}");
+    }
+
+    #[test]
+    fn a_weak_constraint_reads_as_a_preference() {
+        let d = domain();
+        let g = Goal::parse(
+            "goal(1) :- obtained(O,alice,maxstep), pepsi(O).\n:- not goal(1).\n:~ obtained(O,P,T), P != alice. [1@2]",
+            &d,
+        )
+        .unwrap();
+        let text = crate::translate::render_blocks(&g.check_part(&d, ""));
+        assert!(
+            text.contains(":~ query(t), h(obtained(O,P),true,T), P!=alice. [1@2,O,P,T]"),
+            "{text}"
+        );
     }
 
     #[test]

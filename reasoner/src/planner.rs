@@ -192,6 +192,9 @@ struct GoalSlot {
     /// The literal of `refute(t)` for each grounded step (goals only, not BC queries).
     refutes: Vec<Option<SolverLiteral>>,
     retired: bool,
+    /// The goal has preferences (weak constraints): among the shortest plans, find the
+    /// best.
+    optimize: bool,
 }
 
 /// Planning on one clingo control for a domain: the steps are grounded once and kept,
@@ -275,6 +278,10 @@ impl Planner {
             queries: Vec::new(),
             refutes: Vec::new(),
             retired: false,
+            optimize: check
+                .iter()
+                .flat_map(|b| &b.stmts)
+                .any(|s| matches!(s, crate::translate::Stmt::Weak { .. })),
         });
         if let Some(k) = self.grounded {
             let part_name = self.goals[id.0].part.clone();
@@ -558,7 +565,9 @@ impl Planner {
             stats.ground += g.elapsed();
             self.set_query(Some(goal), t)?;
             let s = Instant::now();
-            let solved = self.solve(limits.budget.saturating_sub(start.elapsed()))?;
+            let optimize = self.goals[goal.0].optimize;
+            let solved =
+                self.solve_best(limits.budget.saturating_sub(start.elapsed()), optimize)?;
             stats.solve += s.elapsed();
             stats.horizons += 1;
             match solved {
@@ -587,6 +596,40 @@ impl Planner {
         Ok(Outcome::NoPlan {
             max_steps: limits.max_steps,
             stats,
+        })
+    }
+
+    /// One solve within the time left; with `optimize`, the best model found in that
+    /// time (clingo yields better and better ones until it proves the last optimal).
+    fn solve_best(&mut self, left: Duration, optimize: bool) -> Result<Solved, PlanError> {
+        if !optimize {
+            return self.solve(left);
+        }
+        let start = Instant::now();
+        let ctl = self
+            .ctl
+            .take()
+            .ok_or_else(|| PlanError::Clingo("no control".into()))?;
+        let mut handle = ctl.solve(SolveMode::ASYNC | SolveMode::YIELD, &[])?;
+        let mut best = None;
+        loop {
+            if !handle.wait(left.saturating_sub(start.elapsed())) {
+                handle.cancel()?;
+                break;
+            }
+            match handle.model()? {
+                Some(m) => {
+                    best = Some(m.symbols(ShowType::SHOWN)?);
+                    handle.resume()?;
+                }
+                None => break,
+            }
+        }
+        self.ctl = Some(handle.close()?);
+        Ok(match best {
+            Some(atoms) => Solved::Model(atoms),
+            None if start.elapsed() >= left => Solved::Timeout,
+            None => Solved::Unsat,
         })
     }
 

@@ -32,6 +32,13 @@ pub enum Stmt {
         pred: &'static str,
         arity: usize,
     },
+    /// `:~ body. [weight@priority, terms]`: a preference among answer sets.
+    Weak {
+        body: Vec<BodyLit>,
+        weight: i64,
+        priority: i64,
+        terms: Vec<Term>,
+    },
 }
 
 impl fmt::Display for Stmt {
@@ -44,6 +51,16 @@ impl fmt::Display for Stmt {
                 write!(f, "#external {atom} : {}.", cond.join(", "))
             }
             Stmt::Show { pred, arity } => write!(f, "#show {pred}/{arity}."),
+            Stmt::Weak {
+                body,
+                weight,
+                priority,
+                terms,
+            } => {
+                let body: Vec<String> = body.iter().map(ToString::to_string).collect();
+                let terms: String = terms.iter().map(|t| format!(",{t}")).collect();
+                write!(f, ":~ {}. [{weight}@{priority}{terms}]", body.join(", "))
+            }
         }
     }
 }

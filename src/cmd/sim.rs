@@ -46,7 +46,7 @@ pub struct Args {
 
 /// How to reach the Zenoh network: the flags every Zenoh subcommand shares. A flag
 /// given wins over the same setting in `--config`.
-#[derive(clap::Args)]
+#[derive(clap::Args, Default)]
 pub struct ZenohArgs {
     /// Listen on this Zenoh endpoint, such as tcp/127.0.0.1:7447 (may be repeated).
     #[arg(long, value_name = "EP")]

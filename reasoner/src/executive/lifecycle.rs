@@ -521,11 +521,7 @@ impl Executive {
             for (k, v) in answer.exclusions() {
                 obs.facts.exclude(k.clone(), v.clone());
             }
-            obs.seen.extend(
-                answer
-                    .values()
-                    .map(|(k, v)| format!("told: {}", show(k, v))),
-            );
+            obs.told.extend(answer.values().map(|(k, v)| show(k, v)));
         }
         let failure = match &report.outcome {
             ActOutcome::Succeeded => obs.failed.clone(),
@@ -566,6 +562,9 @@ impl Executive {
         if !obs.seen.is_empty() {
             self.notes.push(Note::Learned(obs.seen.clone()));
         }
+        if !obs.told.is_empty() {
+            self.notes.push(Note::Told(obs.told.clone()));
+        }
         if let Some(why) = failure {
             self.replan(why);
             return;
@@ -590,13 +589,10 @@ impl Executive {
         }
         // A difference matters only if the rest of the plan no longer reaches the goal.
         if self.rest_still_works() {
-            self.notes.push(Note::Learned(vec![format!(
-                "unexpected but harmless: {}",
-                differs.join(", ")
-            )]));
+            self.notes.push(Note::Harmless(differs));
             return;
         }
-        self.replan(format!("not as expected: {}", differs.join(", ")));
+        self.replan(format!("not as I assumed: {}", differs.join(", ")));
     }
 
     /// Whether the rest of the current plan reaches the goal from the current state.

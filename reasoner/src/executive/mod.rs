@@ -102,6 +102,10 @@ pub enum Note {
     },
     /// What a percept or result taught the robot.
     Learned(Vec<String>),
+    /// What a person's answer told it.
+    Told(Vec<String>),
+    /// Observations other than the plan expected, which do not stop it.
+    Harmless(Vec<String>),
     Replanning {
         order: u64,
         reason: String,
@@ -250,7 +254,16 @@ impl Executive {
     /// Takes an order: the goal in the parser's ASP, who gave it, and what they said. It
     /// is served now, or after the orders before it.
     pub fn order(&mut self, goal_asp: &str, speaker: &str, text: &str) -> Result<u64, ExecError> {
-        let goal = Goal::parse(goal_asp, &self.description).map_err(ExecError::Goal)?;
+        Goal::parse(goal_asp, &self.description).map_err(ExecError::Goal)?;
+        // As in the paper, the robot asks the person it serves where things are; when
+        // they do not know, it searches.
+        let mut served = goal_asp.trim().to_string();
+        if self.description.constant("askobjloc", 2).is_some()
+            && self.home.person(speaker).is_some()
+        {
+            served.push_str(&format!("\n:- askobjloc(O,P,T), P != {speaker}."));
+        }
+        let goal = Goal::parse(&served, &self.description).map_err(ExecError::Goal)?;
         let id = self.next_order;
         self.next_order += 1;
         let order = Order {

@@ -30,6 +30,8 @@ const DISTANCES: [&str; 3] = ["prefetch", "distadjust", "distgoto"];
 pub struct Observed {
     pub facts: State,
     pub seen: Vec<String>,
+    /// What a person said, as facts for people to read.
+    pub told: Vec<String>,
     /// Whether the action failed, in fact if not in its report (a grasp that closed on
     /// nothing), with the reason.
     pub failed: Option<String>,
@@ -55,12 +57,15 @@ pub fn in_basket(state: &State) -> Vec<String> {
         .collect()
 }
 
-fn saw(o: &mut Observed, s: &Sighting, names: &super::speech::Names) {
+/// Records a sighting; says so only when it is news to `state`.
+fn saw(o: &mut Observed, s: &Sighting, names: &super::speech::Names, state: &State) {
     if let Some(fu) = &s.furniture {
+        let known = state.is_true(&f("believeobjloc", &[&s.symbol, fu]));
         o.facts.set(f("believeobjloc", &[&s.symbol, fu]), t(TRUE));
         o.facts.set(f("objloc", &[&s.symbol]), t(fu));
-        o.seen
-            .push(format!("{} {} ({})", s.symbol, names.at(fu), s.distance));
+        if !known {
+            o.seen.push(format!("{} {}", s.symbol, names.at(fu)));
+        }
     }
 }
 
@@ -90,7 +95,7 @@ pub fn result(
     let Some(p) = &report.percept else { return o };
     let seen = sightings(p, home, symbols, &held, cfg);
     for s in &seen {
-        saw(&mut o, s, &names);
+        saw(&mut o, s, &names, state);
     }
     if let Some(hand) = &p.hand {
         // What the hand says outweighs what the action claims.
@@ -119,6 +124,8 @@ pub fn result(
                 .unwrap_or_default();
             match seen.iter().find(|s| s.symbol == thing) {
                 Some(s) => {
+                    o.seen
+                        .push(format!("{} is at distance {}", s.symbol, s.distance));
                     for d in DISTANCES {
                         o.facts.set(
                             f("believedistance", &[thing, d]),
@@ -202,7 +209,7 @@ pub fn percept(
             .as_ref()
             .is_some_and(|fu| state.is_true(&f("believeobjloc", &[&s.symbol, fu])));
         if !known {
-            saw(&mut o, &s, &names);
+            saw(&mut o, &s, &names, state);
         }
     }
     let busy_with_hand = running.is_some_and(|a| {

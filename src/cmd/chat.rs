@@ -1,0 +1,171 @@
+//! `steward` and `steward chat`: the conversation. With no connection flags the robot is
+//! the simulated one, started in this process behind the same Zenoh protocol; with
+//! `--connect` (or `--listen`, or `--config`) it is whatever robot answers there.
+
+use super::sim::ZenohArgs;
+use crate::conversation::{Conversation, Options};
+use crate::robot_link::LinkRobot;
+use anyhow::Context;
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::rc::Rc;
+use std::time::Duration;
+use steward_bridge::Link;
+use steward_bridge::sim::{FaultRates, Schedule, SimConfig, spawn_embedded};
+use steward_parser::Parser;
+use steward_reasoner::executive::{ExecConfig, Executive};
+use steward_reasoner::home::Home;
+
+#[derive(clap::Args, Default)]
+pub struct Args {
+    #[command(flatten)]
+    pub zenoh: ZenohArgs,
+    /// The home (JSON): its rooms, furniture, people and kinds of drink; the paper's home
+    /// if not given. The simulated robot takes where things really are from it too.
+    #[arg(long, value_name = "FILE")]
+    pub home: Option<PathBuf>,
+    /// Who speaks first (a person of the home; ':as NAME' changes it).
+    #[arg(long, value_name = "NAME")]
+    pub speaker: Option<String>,
+    /// Print every action as it starts, and the world each plan assumes.
+    #[arg(long, short)]
+    pub verbose: bool,
+    /// Replans an order may take before the robot gives up on it (default 12).
+    #[arg(long, value_name = "N")]
+    pub max_replans: Option<u32>,
+    /// The time budget of one plan search, in milliseconds (default 10000).
+    #[arg(long, value_name = "MS")]
+    pub budget_ms: Option<u64>,
+    /// Do not check the rest of the plan in the background when percepts arrive.
+    #[arg(long)]
+    pub no_validation: bool,
+    /// Simulated robot: the seed of its random choices.
+    #[arg(long, value_name = "N")]
+    pub seed: Option<u64>,
+    /// Simulated robot: simulated seconds per wall second (default 200).
+    #[arg(long, value_name = "X")]
+    pub speed: Option<f64>,
+    /// Simulated robot: fault rates (JSON), e.g. bridge/data/faults_paper.json.
+    #[arg(long, value_name = "FILE")]
+    pub faults: Option<PathBuf>,
+    /// Simulated robot: a fault schedule (JSON) that scripts a scenario.
+    #[arg(long, value_name = "FILE")]
+    pub schedule: Option<PathBuf>,
+    /// Simulated robot: its people answer the robot's questions themselves (by default
+    /// the person at the keyboard answers).
+    #[arg(long)]
+    pub sim_answers: bool,
+}
+
+pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    let home = match &args.home {
+        Some(path) => Home::load(path)?,
+        None => Home::paper(),
+    };
+    let remote = !args.zenoh.connect.is_empty()
+        || !args.zenoh.listen.is_empty()
+        || args.zenoh.config.is_some();
+    // The embedded robot lives as long as the conversation.
+    let mut _sim = None;
+    let bridge = if remote {
+        for (flag, given) in [
+            ("--seed", args.seed.is_some()),
+            ("--speed", args.speed.is_some()),
+            ("--faults", args.faults.is_some()),
+            ("--schedule", args.schedule.is_some()),
+            ("--sim-answers", args.sim_answers),
+        ] {
+            anyhow::ensure!(
+                !given,
+                "{flag} is for the built-in simulated robot; with --connect, configure the robot itself"
+            );
+        }
+        args.zenoh.bridge_config()?
+    } else {
+        let mut config = SimConfig {
+            home: home.clone(),
+            answers: args.sim_answers,
+            ..SimConfig::default()
+        };
+        if let Some(seed) = args.seed {
+            config.seed = seed;
+        }
+        if let Some(speed) = args.speed {
+            anyhow::ensure!(
+                speed.is_finite() && speed > 0.0,
+                "--speed {speed}: give a number above 0"
+            );
+            config.speed = speed;
+        }
+        if let Some(path) = &args.faults {
+            config.faults = FaultRates::load(path)?;
+        }
+        if let Some(path) = &args.schedule {
+            config.schedule = Schedule::load(path, &home)?;
+        }
+        let sim = spawn_embedded(config).context("starting the simulated robot")?;
+        let mut link = sim.link_config();
+        if let Some(prefix) = &args.zenoh.prefix {
+            link = link.with_prefix(prefix);
+        }
+        _sim = Some(sim);
+        link
+    };
+    let link = Rc::new(Link::connect(&bridge).context("connecting to the robot")?);
+    if remote {
+        eprintln!(
+            "steward: waiting for the robot under '{}' ...",
+            link.prefix()
+        );
+    }
+    link.wait_for_robot(if remote {
+        bridge.robot_timeout()
+    } else {
+        Duration::from_secs(10)
+    })
+    .context("the robot did not appear")?;
+    let mut config = ExecConfig {
+        validate: !args.no_validation,
+        ..ExecConfig::default()
+    };
+    if let Some(n) = args.max_replans {
+        config.max_replans = n;
+    }
+    if let Some(ms) = args.budget_ms {
+        config.limits.budget = Duration::from_millis(ms);
+    }
+    let parser = match &args.home {
+        Some(path) => {
+            let text = std::fs::read_to_string(path)
+                .with_context(|| format!("reading {}", path.display()))?;
+            Parser::from_home_json(&text)?
+        }
+        None => Parser::default_home()?,
+    };
+    let exec = Executive::new(
+        home.clone(),
+        None,
+        Box::new(LinkRobot(Rc::clone(&link))),
+        config,
+    )?;
+    let speaker = match &args.speaker {
+        Some(s) => home
+            .people
+            .iter()
+            .find(|p| &p.id == s || p.names.iter().any(|n| n.eq_ignore_ascii_case(s)))
+            .map(|p| p.id.clone())
+            .with_context(|| format!("--speaker {s}: no such person in the home"))?,
+        None => home
+            .people
+            .first()
+            .map(|p| p.id.clone())
+            .unwrap_or_else(|| "someone".into()),
+    };
+    let conversation = Conversation::new(exec, parser, Rc::clone(&link), &speaker, args.verbose);
+    conversation.run(&Options {
+        interactive: std::io::stdin().is_terminal(),
+        drain: Duration::from_secs(120),
+    })?;
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,395 @@
+//! The conversation: what people type (or what the robot hears) is parsed, orders go to
+//! the executive, answers become its facts, questions to the robot are answered from its
+//! beliefs; what the robot does and says is printed as it happens.
+
+mod input;
+mod reply;
+
+use input::{Line, Printer};
+use std::rc::Rc;
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+use steward_bridge::Link;
+use steward_parser::{Context, Parser, Question, Utterance, UtteranceKind};
+use steward_reasoner::executive::{Executive, Note};
+
+/// How the conversation runs.
+pub struct Options {
+    /// Read from a terminal with a prompt (else lines from stdin, as a script).
+    pub interactive: bool,
+    /// How long a script may wait for the robot at its end before giving up.
+    pub drain: Duration,
+}
+
+pub struct Conversation {
+    exec: Executive,
+    parser: Parser,
+    link: Rc<Link>,
+    speaker: Arc<Mutex<String>>,
+    printer: Printer,
+    verbose: bool,
+    /// Set by `:quit`.
+    quit: bool,
+}
+
+impl Conversation {
+    pub fn new(
+        exec: Executive,
+        parser: Parser,
+        link: Rc<Link>,
+        speaker: &str,
+        verbose: bool,
+    ) -> Conversation {
+        Conversation {
+            exec,
+            parser,
+            link,
+            speaker: Arc::new(Mutex::new(speaker.to_string())),
+            printer: Arc::new(Mutex::new(None)),
+            verbose,
+            quit: false,
+        }
+    }
+
+    fn say(&self, text: &str) {
+        input::print(&self.printer, text);
+    }
+
+    fn speaker(&self) -> String {
+        self.speaker
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .clone()
+    }
+
+    /// Runs the conversation until `:quit` or the end of input (and, for a script,
+    /// until the robot has finished what it was asked).
+    pub fn run(mut self, options: &Options) -> anyhow::Result<()> {
+        if options.interactive {
+            let (lines, printer) = input::terminal(
+                Arc::clone(&self.speaker),
+                self.words(),
+                input::history_file(),
+            )?;
+            self.printer = printer;
+            self.say("steward: the robot is ready. Say what you want (':help' for commands).");
+            let mut ended = false;
+            while !self.quit {
+                self.pump(Duration::from_millis(30));
+                match lines.try_recv() {
+                    Ok(Line::Text(l)) => self.line(&l),
+                    Ok(Line::End) | Err(std::sync::mpsc::TryRecvError::Disconnected) => {
+                        ended = true;
+                        break;
+                    }
+                    Err(std::sync::mpsc::TryRecvError::Empty) => {}
+                }
+            }
+            if ended && self.exec.busy() {
+                self.say("steward: stopping with an order unfinished.");
+            }
+            return Ok(());
+        }
+        let (lines, ready) = input::script();
+        let _ = ready.send(());
+        loop {
+            self.pump(Duration::from_millis(20));
+            match lines.try_recv() {
+                Ok(Line::Text(l)) => {
+                    self.line(&l);
+                    if self.quit {
+                        break;
+                    }
+                    self.wait_until_ready(options.drain);
+                    let _ = ready.send(());
+                }
+                Ok(Line::End) | Err(std::sync::mpsc::TryRecvError::Disconnected) => break,
+                Err(std::sync::mpsc::TryRecvError::Empty) => {}
+            }
+        }
+        self.wait_until_idle(options.drain);
+        Ok(())
+    }
+
+    /// For a script: the robot is ready for the next line when it serves no order, or
+    /// waits for an answer.
+    fn wait_until_ready(&mut self, limit: Duration) {
+        let start = Instant::now();
+        while self.exec.busy() && self.exec.question().is_none() && start.elapsed() < limit {
+            self.pump(Duration::from_millis(20));
+        }
+    }
+
+    fn wait_until_idle(&mut self, limit: Duration) {
+        let start = Instant::now();
+        while self.exec.busy() && start.elapsed() < limit {
+            if self.exec.question().is_some() {
+                let (person, _) = self.exec.question().unwrap_or_default();
+                self.say(&format!(
+                    "steward: the script ended while the robot waits for {person}'s answer."
+                ));
+                return;
+            }
+            self.pump(Duration::from_millis(20));
+        }
+        if self.exec.busy() {
+            self.say("steward: the script ended before the robot finished.");
+        }
+    }
+
+    /// Lets the executive handle what the robot sent, and prints what happened.
+    fn pump(&mut self, wait: Duration) {
+        for note in self.exec.poll(wait) {
+            self.note(note);
+        }
+    }
+
+    fn note(&mut self, note: Note) {
+        match note {
+            Note::Said { text, .. } => self.say(&format!("robot: {text}")),
+            Note::Asking { person, .. } => {
+                if person != self.speaker() {
+                    self.say(&format!("  (the robot waits for {person}'s answer: ':as {person}' to answer for them)"));
+                }
+            }
+            Note::Planned {
+                order,
+                actions,
+                assumed,
+                millis,
+            } => {
+                if self.verbose {
+                    self.say(&format!(
+                        "  plan for order {order} ({} actions, {millis:.0} ms): {}",
+                        actions.len(),
+                        actions.join(", ")
+                    ));
+                    if !assumed.is_empty() {
+                        self.say(&format!("  assuming: {}", assumed.join(" ")));
+                    }
+                } else {
+                    self.say(&format!(
+                        "  plan ({} actions, {millis:.0} ms): {}",
+                        actions.len(),
+                        actions.join(" ")
+                    ));
+                }
+            }
+            Note::Started { id, action } => {
+                if self.verbose {
+                    self.say(&format!("  [{id}] {action} ..."));
+                }
+            }
+            Note::Ended {
+                id,
+                action,
+                outcome,
+            } => self.say(&format!("  [{id}] {action}: {outcome}")),
+            Note::Learned(lines) => {
+                for l in lines {
+                    self.say(&format!("  seen: {l}"));
+                }
+            }
+            Note::Told(facts) => self.say(&format!("  told: {}", facts.join(" "))),
+            Note::Harmless(diffs) => {
+                if self.verbose {
+                    self.say(&format!(
+                        "  not as expected, but harmless: {}",
+                        diffs.join(", ")
+                    ));
+                }
+            }
+            Note::Replanning { reason, .. } => self.say(&format!("  replanning: {reason}")),
+            Note::Queued { order, ahead } => {
+                self.say(&format!("  order {order} queued, {ahead} before it"))
+            }
+            Note::Finished { order, .. } => self.say(&format!("  order {order} done")),
+            Note::GaveUp { order, .. } => self.say(&format!("  order {order} abandoned")),
+            Note::Heard { speaker, text } => {
+                let who = speaker.unwrap_or_else(|| self.speaker());
+                self.say(&format!("{who} (heard): {text}"));
+                self.utterance(&who, &text);
+            }
+            Note::RobotLost => self.say("  the robot is gone: the order waits until it is back"),
+            Note::RobotBack => self.say("  the robot is back"),
+            Note::Problem(p) => self.say(&format!("  warning: {p}")),
+        }
+    }
+
+    fn line(&mut self, line: &str) {
+        let line = line.trim();
+        if line.is_empty() {
+            return;
+        }
+        if !std::io::IsTerminal::is_terminal(&std::io::stdin()) {
+            // Echo a script's lines, so that a transcript reads as a conversation.
+            self.say(&format!("{}> {line}", self.speaker()));
+        }
+        if let Some(command) = line.strip_prefix(':') {
+            self.command(command.trim());
+            return;
+        }
+        let speaker = self.speaker();
+        self.utterance(&speaker, line);
+    }
+
+    fn command(&mut self, command: &str) {
+        let (name, arg) = command
+            .split_once(char::is_whitespace)
+            .map_or((command, ""), |(a, b)| (a, b.trim()));
+        match name {
+            "as" => match self.person(arg) {
+                Some(p) => *self.speaker.lock().unwrap_or_else(|e| e.into_inner()) = p,
+                None => {
+                    let people: Vec<String> = self
+                        .exec
+                        .home()
+                        .people
+                        .iter()
+                        .map(|p| p.id.clone())
+                        .collect();
+                    self.say(&format!(
+                        "steward: no person '{arg}' in this home; the people are {}",
+                        people.join(", ")
+                    ));
+                }
+            },
+            "beliefs" => {
+                let b = self.exec.beliefs();
+                if b.is_empty() {
+                    self.say("  (no beliefs yet)");
+                }
+                for l in b {
+                    self.say(&format!("  {l}"));
+                }
+            }
+            "plan" => {
+                let p = self.exec.plan_lines();
+                if p.is_empty() {
+                    self.say("  (no plan: the robot is idle)");
+                }
+                for l in p {
+                    self.say(&format!("  {l}"));
+                }
+            }
+            "world" => match self.link.sim_world() {
+                Ok(w) => self.say(&w.describe()),
+                Err(e) => self.say(&format!("steward: no world to show: {e}")),
+            },
+            "help" => self.say(HELP),
+            "quit" | "exit" | "q" => self.quit = true,
+            other => self.say(&format!(
+                "steward: unknown command ':{other}'; ':help' lists them"
+            )),
+        }
+    }
+
+    /// A person of the home by id or name.
+    fn person(&self, name: &str) -> Option<String> {
+        let name = name.trim().to_lowercase();
+        self.exec
+            .home()
+            .people
+            .iter()
+            .find(|p| p.id == name || p.names.iter().any(|n| n.to_lowercase() == name))
+            .map(|p| p.id.clone())
+    }
+
+    fn context(&self, speaker: &str) -> Context {
+        let mut ctx = Context::new().speaker(speaker);
+        if let Some((person, thing)) = self.exec.question()
+            && person == speaker
+        {
+            ctx = ctx.asked(Question::where_is(&thing));
+        }
+        for k in &self.exec.home().kinds {
+            if let Some(t) = self.exec.things_of(&k.id).first() {
+                ctx = ctx.instance(&k.id, t);
+            }
+        }
+        ctx
+    }
+
+    fn utterance(&mut self, speaker: &str, text: &str) {
+        let ctx = self.context(speaker);
+        let interp = self.parser.parse(text, &ctx);
+        match (&interp.kind, &interp.utterance) {
+            (UtteranceKind::Command, _) => {
+                if let Err(e) = self.exec.order(&interp.asp.join("\n"), speaker, text) {
+                    self.say(&format!(
+                        "robot: I understood that, but I cannot plan it: {e}"
+                    ));
+                }
+            }
+            (UtteranceKind::Answer, _) => {
+                if let Err(e) = self.exec.tell(&interp.asp.join("\n"), speaker) {
+                    self.say(&format!(
+                        "robot: I understood that, but it does not fit what I know: {e}"
+                    ));
+                }
+            }
+            (_, Utterance::Identity { person }) => {
+                *self.speaker.lock().unwrap_or_else(|e| e.into_inner()) = person.clone();
+                let name = self
+                    .exec
+                    .home()
+                    .person(person)
+                    .map_or(person.clone(), |p| p.names[0].clone());
+                self.say(&format!("robot: Hello, {name}."));
+            }
+            (_, Utterance::Question(q)) => {
+                let answer = reply::answer(q, &self.exec, speaker);
+                self.say(&format!("robot: {answer}"));
+            }
+            (_, Utterance::Affirm | Utterance::Deny) => self.say("robot: OK."),
+            (_, Utterance::Unsupported(u)) => {
+                let s = u.to_string();
+                let s = steward_reasoner::executive::speech::sentence(&s);
+                self.say(&format!("robot: {s}."));
+            }
+            (_, Utterance::Unknown(why)) => {
+                self.say(&format!("robot: I did not understand that: {why}."));
+                if let Some((person, thing)) = self.exec.question()
+                    && person == speaker
+                {
+                    let names = steward_reasoner::executive::speech::Names {
+                        home: self.exec.home(),
+                    };
+                    self.say(&format!("robot: {}", names.ask_where(&thing, &person)));
+                }
+            }
+            (_, other) => self.say(&format!(
+                "robot: I do not know what to do with that ({:?}).",
+                other.kind()
+            )),
+        }
+    }
+
+    /// The words tab completion offers: commands, the lexicon's and the home's.
+    fn words(&self) -> Vec<String> {
+        let mut w: Vec<String> = [":as", ":beliefs", ":plan", ":world", ":help", ":quit"]
+            .map(String::from)
+            .to_vec();
+        w.extend(
+            self.parser
+                .lexicon()
+                .entries()
+                .iter()
+                .flat_map(|e| e.words.iter().cloned()),
+        );
+        w.sort();
+        w.dedup();
+        w
+    }
+}
+
+const HELP: &str = "\
+Say what you want, as you would to a robot: \"bring me a pepsi\", \"go to the kitchen\",
+\"find the water in the dining room\". When the robot asks where something is, answer:
+\"on the side table\", \"in the kitchen\", \"I don't know\". Commands:
+  :as NAME    speak as another person of the home (the prompt shows who speaks)
+  :beliefs    what the robot believes: where things are, what it searched
+  :plan       the plan being carried out, and the orders waiting
+  :world      the simulated world as it really is
+  :help       this text
+  :quit       leave (Ctrl-D too)";
