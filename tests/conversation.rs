@@ -1,0 +1,333 @@
+//! Scripted conversations end to end: the `steward` binary, its executive, the Zenoh
+//! bridge and the simulated robot in the same process, driven by lines on stdin as a
+//! person would type them. Each test asserts the actions taken and the outcome, from the
+//! transcript and from the simulator's truth (`:world`).
+
+use std::io::{Read, Write};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data");
+
+/// Runs a conversation and returns its transcript. Every line is an utterance or a
+/// `:` command; `:world` at the end shows what really happened.
+fn converse(args: &[&str], script: &str) -> String {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_steward"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("steward starts");
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(script.as_bytes())
+        .unwrap();
+    let mut stdout = child.stdout.take().unwrap();
+    let reader = std::thread::spawn(move || {
+        let mut s = String::new();
+        let _ = stdout.read_to_string(&mut s);
+        s
+    });
+    let deadline = Instant::now() + Duration::from_secs(240);
+    loop {
+        if child.try_wait().unwrap().is_some() {
+            break;
+        }
+        if Instant::now() > deadline {
+            let _ = child.kill();
+            panic!("the conversation did not end within four minutes");
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let mut err = String::new();
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut err)
+        .unwrap();
+    let out = reader.join().unwrap();
+    assert!(
+        child.wait().unwrap().success(),
+        "steward failed:\n{out}\n{err}"
+    );
+    out
+}
+
+/// The actions that ended as they should, in order: `moveto(endtable1)`, ...
+fn done(transcript: &str) -> Vec<String> {
+    transcript
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix('['))
+        .filter_map(|l| l.split_once("] "))
+        .filter_map(|(_, rest)| rest.strip_suffix(": succeeded"))
+        .map(str::to_string)
+        .collect()
+}
+
+fn failed(transcript: &str) -> Vec<String> {
+    transcript
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix('['))
+        .filter_map(|l| l.split_once("] "))
+        .filter(|(_, rest)| rest.contains(": failed"))
+        .map(|(_, rest)| rest.to_string())
+        .collect()
+}
+
+fn home(name: &str) -> String {
+    format!("{DATA}/homes/{name}.json")
+}
+
+fn schedule(name: &str) -> String {
+    format!("{DATA}/scenarios/{name}.json")
+}
+
+#[test]
+fn scenario_1_a_vague_answer_searches_the_rooms_furniture() {
+    let t = converse(&[], "bring me a water\nin the dining room\n:world\n");
+    assert!(t.contains("robot: Alice, where is the water?"), "{t}");
+    assert!(t.contains("told: believeobjloc(water1,diningroom1)"), "{t}");
+    let actions = done(&t);
+    let fetch = actions
+        .iter()
+        .position(|a| a.starts_with("fetch("))
+        .unwrap_or_else(|| panic!("no fetch:\n{t}"));
+    // Between the answer and the grasp the robot only visits the dining room's furniture.
+    for a in &actions[1..fetch] {
+        if let Some(place) = a.strip_prefix("moveto(") {
+            assert!(
+                place.starts_with("diningtable1") || place.starts_with("endtable1"),
+                "went to {a}:\n{t}"
+            );
+        }
+    }
+    assert!(t.contains("robot: Here is your water, Alice."), "{t}");
+    assert!(t.contains("alice got water_bottle (water)"), "{t}");
+}
+
+#[test]
+fn scenario_2_an_answer_made_wrong_is_abandoned_and_the_pepsi_found_elsewhere() {
+    let t = converse(
+        &["--schedule", &schedule("moved_pepsi")],
+        ":as bob\nbring me a pepsi\non the end table\n:world\n",
+    );
+    assert!(t.contains("robot: Bob, where is the pepsi?"), "{t}");
+    assert!(
+        t.contains("no pepsi on the end table"),
+        "the robot looked and did not find it:\n{t}"
+    );
+    assert!(
+        failed(&t)
+            .iter()
+            .any(|a| a.starts_with("checkdistance(pepsi")),
+        "{t}"
+    );
+    assert!(t.contains("replanning"), "{t}");
+    // Abandoning Bob's answer, it searched and found the pepsi on the side table.
+    let actions = done(&t);
+    let fetch = actions
+        .iter()
+        .position(|a| a.starts_with("fetch(pepsi"))
+        .expect("a fetch");
+    assert_eq!(
+        actions[..fetch]
+            .iter()
+            .filter(|a| a.starts_with("moveto("))
+            .last()
+            .map(String::as_str),
+        Some("moveto(sidetable1)"),
+        "{t}"
+    );
+    assert!(t.contains("bob got pepsi_can (pepsi)"), "{t}");
+}
+
+#[test]
+fn scenario_4_a_belief_from_a_vision_error_is_corrected_and_an_alternative_found() {
+    let t = converse(
+        &[
+            "--home",
+            &home("scenario4"),
+            "--schedule",
+            &schedule("misnamed_pepsi"),
+        ],
+        "bring me the apple juice\non the end table\n:as bob\nbring me a water\n:beliefs\n:world\n",
+    );
+    // The first order: at the end table vision took the pepsi for water.
+    assert!(t.contains("alice got applejuice_box (applejuice)"), "{t}");
+    let second = t
+        .split("bob> bring me a water")
+        .nth(1)
+        .unwrap_or_else(|| panic!("no second order:\n{t}"));
+    // The second order goes straight to where the water was wrongly seen, asking nothing.
+    assert!(!second.contains("where is the water?"), "{second}");
+    let actions = done(second);
+    assert!(actions.iter().any(|a| a == "moveto(endtable1)"), "{second}");
+    assert!(
+        second.contains("no water on the end table"),
+        "vision now sees there is no water:\n{second}"
+    );
+    // The belief is dropped, and an alternative found: the water on the dining table.
+    let fetch = actions
+        .iter()
+        .position(|a| a.starts_with("fetch(water"))
+        .unwrap_or_else(|| panic!("no fetch:\n{second}"));
+    assert_eq!(
+        actions[..fetch]
+            .iter()
+            .filter(|a| a.starts_with("moveto("))
+            .last()
+            .map(String::as_str),
+        Some("moveto(diningtable1)"),
+        "{second}"
+    );
+    assert!(second.contains("bob got water_bottle (water)"), "{second}");
+}
+
+#[test]
+fn scenario_6_the_other_side_a_failed_grasp_caught_at_once_and_a_new_plan() {
+    let t = converse(
+        &[
+            "--home",
+            &home("deep_dining_table"),
+            "--schedule",
+            &schedule("far_vitamin"),
+        ],
+        "bring me the vitamin drink\non the dining table\n:world\n",
+    );
+    assert!(t.contains("vitamin1 is at distance distgoto"), "{t}");
+    let actions = done(&t);
+    assert!(
+        actions.iter().any(|a| a == "adjustgotopose(vitamin1)"),
+        "{t}"
+    );
+    // The grasp reported success; the pressure sensor said otherwise, at once.
+    assert!(
+        failed(&t)
+            .iter()
+            .any(|a| a.starts_with("fetch(vitamin1): failed: the gripper closed on nothing")),
+        "{t}"
+    );
+    assert!(
+        t.contains("replanning: the gripper closed on nothing"),
+        "{t}"
+    );
+    assert_eq!(
+        actions.iter().filter(|a| a.starts_with("fetch(")).count(),
+        1,
+        "the second grasp succeeded:\n{t}"
+    );
+    assert!(t.contains("alice got vitamin_bottle (vitamin)"), "{t}");
+}
+
+#[test]
+fn i_dont_know_makes_the_robot_search_every_furniture() {
+    let t = converse(
+        &["--home", &home("coke_in_kitchen")],
+        "bring me a coke\nI don't know\n:world\n",
+    );
+    assert!(t.contains("told: needsearch(coke1)"), "{t}");
+    assert_eq!(
+        t.matches("where is the coke?").count(),
+        1,
+        "asked once, then searched:\n{t}"
+    );
+    let looked = done(&t)
+        .iter()
+        .filter(|a| a.starts_with("checkdistance("))
+        .count()
+        + failed(&t)
+            .iter()
+            .filter(|a| a.starts_with("checkdistance("))
+            .count();
+    assert!(looked >= 1, "{t}");
+    assert!(t.contains("alice got coke_can (coke)"), "{t}");
+}
+
+#[test]
+fn two_orders_in_a_row_the_second_asks_nothing() {
+    let t = converse(
+        &[],
+        "bring me a pepsi\non the end table\nbring me a water\n:world\n",
+    );
+    let (first, second) = t
+        .split_once("alice> bring me a water")
+        .unwrap_or_else(|| panic!("{t}"));
+    assert!(first.contains("where is the pepsi?"), "{first}");
+    assert!(
+        first.contains("robot: Here is your pepsi, Alice."),
+        "{first}"
+    );
+    // The robot saw the water on the end table while it fetched the pepsi.
+    assert!(!second.contains("where is"), "{second}");
+    assert!(
+        done(second).iter().any(|a| a == "moveto(endtable1)"),
+        "{second}"
+    );
+    assert!(
+        second.contains("robot: Here is your water, Alice."),
+        "{second}"
+    );
+    assert!(
+        second.contains("alice got water_bottle (water)"),
+        "{second}"
+    );
+}
+
+#[test]
+fn an_order_given_while_another_runs_is_served_next() {
+    let t = converse(
+        &[],
+        "bring me a pepsi\non the end table\n:as bob\nbring me a water\n:as alice\n:plan\n:world\n",
+    );
+    assert!(t.contains("robot: Here is your pepsi, Alice."), "{t}");
+    assert!(t.contains("robot: Here is your water, Bob."), "{t}");
+    let pepsi = t.find("Here is your pepsi").unwrap();
+    let water = t.find("Here is your water").unwrap();
+    assert!(pepsi < water, "served in order:\n{t}");
+}
+
+#[test]
+fn the_repl_commands_answer() {
+    let t = converse(
+        &[],
+        ":help\n:as carol\n:as Bob\n:beliefs\n:plan\n:nonsense\nwhere is the pepsi?\nwhat are you doing?\n:quit\nbring me a pepsi\n",
+    );
+    assert!(t.contains(":beliefs"), "help lists the commands:\n{t}");
+    assert!(
+        t.contains("no person 'carol' in this home; the people are alice, bob"),
+        "{t}"
+    );
+    assert!(
+        t.contains("bob> :beliefs"),
+        "the prompt shows who speaks:\n{t}"
+    );
+    assert!(t.contains("I am at Alice"), "{t}");
+    assert!(t.contains("(no plan: the robot is idle)"), "{t}");
+    assert!(t.contains("unknown command ':nonsense'"), "{t}");
+    assert!(
+        t.contains("robot: I do not know where the pepsi is."),
+        "{t}"
+    );
+    assert!(t.contains("robot: Nothing. What can I do for you?"), "{t}");
+    assert!(
+        !t.contains("bob> bring me a pepsi"),
+        "nothing is read after :quit:\n{t}"
+    );
+}
+
+#[test]
+fn what_is_not_understood_is_said_and_the_conversation_goes_on() {
+    let t = converse(
+        &[],
+        "blorp the flibber\nfollow alice\nbring me a pepsi\non the frobnicator\non the end table\n:world\n",
+    );
+    assert!(t.contains("robot: I did not understand that"), "{t}");
+    assert!(t.contains("robot: I cannot follow people yet."), "{t}");
+    // A bad answer: the robot says so and asks again.
+    assert!(t.matches("Alice, where is the pepsi?").count() >= 2, "{t}");
+    assert!(t.contains("alice got pepsi_can (pepsi)"), "{t}");
+}
