@@ -136,8 +136,7 @@ fn scenario_2_an_answer_made_wrong_is_abandoned_and_the_pepsi_found_elsewhere() 
     assert_eq!(
         actions[..fetch]
             .iter()
-            .filter(|a| a.starts_with("moveto("))
-            .last()
+            .rfind(|a| a.starts_with("moveto("))
             .map(String::as_str),
         Some("moveto(sidetable1)"),
         "{t}"
@@ -178,8 +177,7 @@ fn scenario_4_a_belief_from_a_vision_error_is_corrected_and_an_alternative_found
     assert_eq!(
         actions[..fetch]
             .iter()
-            .filter(|a| a.starts_with("moveto("))
-            .last()
+            .rfind(|a| a.starts_with("moveto("))
             .map(String::as_str),
         Some("moveto(diningtable1)"),
         "{second}"
