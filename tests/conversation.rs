@@ -329,3 +329,50 @@ fn what_is_not_understood_is_said_and_the_conversation_goes_on() {
     assert!(t.matches("Alice, where is the pepsi?").count() >= 2, "{t}");
     assert!(t.contains("alice got pepsi_can (pepsi)"), "{t}");
 }
+
+/// `steward sim --listen EP` in one process and `steward chat --connect EP` in another
+/// hold the same conversation as `steward` alone.
+#[test]
+fn chat_drives_a_simulator_in_another_process() {
+    let port = std::net::TcpListener::bind("127.0.0.1:0")
+        .and_then(|l| l.local_addr())
+        .map(|a| a.port())
+        .unwrap();
+    let ep = format!("tcp/127.0.0.1:{port}");
+    let mut sim = Command::new(env!("CARGO_BIN_EXE_steward"))
+        .args(["sim", "--listen", &ep, "--quiet", "--no-answers"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("steward sim starts");
+    let mut first = String::new();
+    let mut out = std::io::BufReader::new(sim.stdout.take().unwrap());
+    std::io::BufRead::read_line(&mut out, &mut first).unwrap();
+    assert!(first.contains("ready"), "{first}");
+    let t = converse(
+        &["chat", "--connect", &ep],
+        "bring me a pepsi\non the end table\n:world\n",
+    );
+    drop(sim.stdin.take());
+    let _ = sim.wait();
+    assert!(t.contains("robot: Alice, where is the pepsi?"), "{t}");
+    assert!(t.contains("robot: Here is your pepsi, Alice."), "{t}");
+    assert!(t.contains("alice got pepsi_can (pepsi)"), "{t}");
+}
+
+/// A connection flag is not mixed with the built-in simulator's settings.
+#[test]
+fn chat_refuses_simulator_settings_for_a_remote_robot() {
+    let out = Command::new(env!("CARGO_BIN_EXE_steward"))
+        .args(["chat", "--connect", "tcp/127.0.0.1:9", "--seed", "3"])
+        .stdin(Stdio::null())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--seed is for the built-in simulated robot"),
+        "{err}"
+    );
+}

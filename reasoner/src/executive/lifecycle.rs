@@ -592,7 +592,15 @@ impl Executive {
             self.notes.push(Note::Harmless(differs));
             return;
         }
-        self.replan(format!("not as I assumed: {}", differs.join(", ")));
+        let reason = match &r.asked {
+            Some((person, _)) => format!(
+                "{}'s answer is not what I assumed ({})",
+                Names { home: &self.home }.person(person),
+                differs.join(", ")
+            ),
+            None => format!("not as I assumed: {}", differs.join(", ")),
+        };
+        self.replan(reason);
     }
 
     /// Whether the rest of the current plan reaches the goal from the current state.
