@@ -178,15 +178,19 @@ mod tests {
         let mut s = State::initial(&d);
         s.set(Term::sym("roboloc"), Term::sym("alice"));
         let f = focus(&d, &goal, &s);
-        assert_eq!(f.kept, vec![Term::sym("pepsi1")]);
-        assert_eq!(f.dropped, 4);
+        // The pepsi, and Alice: Bob is no part of it.
+        assert_eq!(f.kept, vec![Term::sym("pepsi1"), Term::sym("alice")]);
+        assert_eq!(f.dropped, 5);
         // The robot holds a coke in its gripper: the coke matters now.
         s.set(
             Term::app("objloc", vec![Term::sym("coke1")]),
             Term::sym("gripper"),
         );
         let f = focus(&d, &goal, &s);
-        assert_eq!(f.kept, vec![Term::sym("pepsi1"), Term::sym("coke1")]);
+        assert_eq!(
+            f.kept,
+            vec![Term::sym("pepsi1"), Term::sym("coke1"), Term::sym("alice")]
+        );
         assert!(
             f.state
                 .values()

@@ -386,8 +386,13 @@ impl Executive {
                 (Some("believeobjloc"), [o, l]) if is_true => {
                     out.push(format!("{o} is {} (not sure where)", names.at(l)))
                 }
-                (Some("believeplat"), [p, f]) if is_true => {
-                    out.push(format!("{p} is a plane of {}", names.place(f)))
+                (Some("believeplat"), [p]) if is_true => {
+                    let on = self
+                        .symbols
+                        .plane_of(p)
+                        .map(|x| names.place(&x.furniture))
+                        .unwrap_or_default();
+                    out.push(format!("{p} is a plane of {on}"))
                 }
                 (Some("believedistance"), [o, d]) if is_true => {
                     out.push(format!("{o} is at distance {d}"))

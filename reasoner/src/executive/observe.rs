@@ -156,15 +156,12 @@ pub fn result(
         "detplane" => {
             let plane = arg(0);
             let found = planes(p, home, symbols, cfg);
-            for (sym, fu) in &found {
-                o.facts.set(f("believeplat", &[sym, fu]), t(TRUE));
+            for (sym, _) in &found {
+                o.facts.set(f("believeplat", &[sym]), t(TRUE));
                 o.facts.set(f("at", &[sym]), t(TRUE));
             }
-            if !found.iter().any(|(s, _)| s == plane)
-                && let Some(pl) = symbols.plane_of(plane)
-            {
-                o.facts
-                    .set(f("believeplat", &[plane, &pl.furniture.clone()]), t(FALSE));
+            if !found.iter().any(|(s, _)| s == plane) && symbols.plane_of(plane).is_some() {
+                o.facts.set(f("believeplat", &[plane]), t(FALSE));
                 o.facts.set(f("at", &[plane]), t(FALSE));
                 o.failed
                     .get_or_insert_with(|| "I do not see that plane".into());
