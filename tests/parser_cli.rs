@@ -138,7 +138,7 @@ fn the_text_output_shows_form_and_asp() {
     assert!(text.contains("kind      command"), "{text}");
     assert!(
         text.contains(
-            "form      and(then(find(loc(a(coke), in(the(kitchen1)))), take(it)), bring(it, bob))"
+            "form      then(find(loc(a(coke), in(the(kitchen1)))), and(take(it), bring(it, bob)))"
         ),
         "{text}"
     );

@@ -6,6 +6,7 @@
 //! score and how it was made, so that the derivation can be shown.
 
 use crate::lexicon::Lexicon;
+use crate::lf;
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 use steward_grammar::{Category, Rules, Sign, Term};
@@ -31,12 +32,74 @@ pub fn coordination_cost(result: &Category) -> u32 {
     u32::try_from(result.arity()).unwrap_or(u32::MAX)
 }
 
-/// Whether a category is a modifier, `X/X` or `X\X`. Modifiers are not coordinated:
-/// the lexicon's modifiers ("please", "robot", a comma) mean nothing, and "robot,
-/// could you" coordinated would say the command twice.
+/// Whether a category is a modifier, `X/X` or `X\X`.
 pub fn is_modifier(c: &Category) -> bool {
     matches!(c, Category::Functor { result, arg, .. } if result == arg)
 }
+
+/// Whether an edge may be a conjunct. Not a conjunction; not a modifier (the
+/// lexicon's modifiers, "please", "robot", a comma, mean nothing, and "robot, could
+/// you" coordinated would say the command twice); not a noun phrase raised on its own
+/// (coordinating "Alice" raised and "Bob" raised means what coordinating the noun
+/// phrases means, and multiplies the chart). A raised place phrase may be: "go to the
+/// kitchen and then to the dining room" is two goings. Coordinations are not raised
+/// either: raising serves argument clusters ("Alice a coke and Bob a pepsi"), which are
+/// composed.
+fn coordinable(e: &Edge) -> bool {
+    !e.sign.category.is_conj()
+        && !is_modifier(&e.sign.category)
+        && !(matches!(e.origin, Origin::Raised { .. })
+            && raised_from(&e.sign.category) == Some("NP"))
+}
+
+/// The base of `X` in a raised category `T\(T/X)` or `T/(T\X)`.
+fn raised_from(c: &Category) -> Option<&str> {
+    match c {
+        Category::Functor { arg, .. } => match &**arg {
+            Category::Functor { arg: x, .. } => x.base(),
+            Category::Atom { .. } => None,
+        },
+        Category::Atom { .. } => None,
+    }
+}
+
+/// The key under which analyses of a span merge: the meaning up to renaming of bound
+/// variables, with chains of `and` and `then` flattened. "A and b and c" bracketed
+/// either way is then one analysis, not a Catalan number of them (the reading of a
+/// chain flattens it too, and both conjunctions mean "in this order").
+pub fn merge_key(t: &Term) -> String {
+    flatten(t).alpha_key()
+}
+
+fn flatten(t: &Term) -> Term {
+    fn conjuncts(t: &Term, out: &mut Vec<Term>) {
+        match t.as_predicate() {
+            Some((lf::AND | lf::THEN, args)) if args.len() == 2 => {
+                for a in args {
+                    conjuncts(a, out);
+                }
+            }
+            _ => out.push(flatten(t)),
+        }
+    }
+    match t {
+        Term::App(f, a) => match t.as_predicate() {
+            Some((lf::AND | lf::THEN, args)) if args.len() == 2 => {
+                let mut all = Vec::new();
+                conjuncts(t, &mut all);
+                Term::apply_all(Term::constant(lf::AND), all)
+            }
+            _ => Term::app(flatten(f), flatten(a)),
+        },
+        Term::Lam(x, b) => Term::Lam(x.clone(), flatten(b).into()),
+        _ => t.clone(),
+    }
+}
+
+/// How many combinations a parse may try: past it, the chart stops growing and the
+/// sentence is refused as too complex, so that no input takes long. The longest
+/// corpus sentence needs a few percent of it.
+pub const WORK_LIMIT: usize = 400_000;
 
 /// Where an edge is in the chart.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -86,6 +149,8 @@ pub struct Edge {
 pub struct Chart {
     len: usize,
     cells: Vec<Vec<Edge>>,
+    /// Combinations tried.
+    work: usize,
 }
 
 /// FNV-1a: the merge map hashes a category and a key for every analysis tried, and
@@ -127,7 +192,7 @@ impl Cell {
 
     /// Adds an analysis, or improves the score of the equal one already there.
     fn add(&mut self, sign: Sign<Term>, score: u32, origin: Origin) {
-        let key = sign.semantics.alpha_key();
+        let key = merge_key(&sign.semantics);
         let id = (sign.category.clone(), key.clone());
         match self.seen.get(&id) {
             Some(&i) => {
@@ -186,8 +251,12 @@ impl Chart {
         let mut chart = Chart {
             len,
             cells: vec![Vec::new(); len * (len + 1) / 2 + 1],
+            work: 0,
         };
         for span in 1..=len {
+            if chart.exhausted() {
+                break;
+            }
             for start in 0..=len - span {
                 let end = start + span;
                 let mut cell = Cell::new();
@@ -213,6 +282,7 @@ impl Chart {
                     .iter()
                     .take(raise_from)
                     .enumerate()
+                    .filter(|(_, e)| !matches!(e.origin, Origin::Coordination { .. }))
                     .flat_map(|(index, e)| {
                         rules.raise(&e.sign).into_iter().map(move |(rule, sign)| {
                             let from = EdgeId { start, end, index };
@@ -236,8 +306,13 @@ impl Chart {
         chart
     }
 
-    fn binary(&self, rules: &Rules<Term>, start: usize, end: usize, cell: &mut Cell) {
+    fn binary(&mut self, rules: &Rules<Term>, start: usize, end: usize, cell: &mut Cell) {
         for mid in start + 1..end {
+            let pairs = self.cell(start, mid).len() * self.cell(mid, end).len();
+            self.work += pairs;
+            if self.exhausted() {
+                return;
+            }
             let (left, right) = (self.cell(start, mid), self.cell(mid, end));
             for (li, l) in left.iter().enumerate() {
                 for (ri, r) in right.iter().enumerate() {
@@ -262,21 +337,33 @@ impl Chart {
         }
     }
 
-    fn coordinate(&self, rules: &Rules<Term>, start: usize, end: usize, cell: &mut Cell) {
+    fn coordinate(&mut self, rules: &Rules<Term>, start: usize, end: usize, cell: &mut Cell) {
         let Some(coordination) = rules.coordination else {
             return;
         };
         for k1 in start + 1..end {
             for k2 in k1 + 1..end {
+                let conjs = self
+                    .cell(k1, k2)
+                    .iter()
+                    .filter(|c| c.sign.category.is_conj())
+                    .count();
+                self.work += conjs * self.cell(start, k1).len() * self.cell(k2, end).len();
+                if self.exhausted() {
+                    return;
+                }
                 for (ci, c) in self.cell(k1, k2).iter().enumerate() {
                     if !c.sign.category.is_conj() {
                         continue;
                     }
                     for (li, l) in self.cell(start, k1).iter().enumerate() {
-                        if l.sign.category.is_conj() || is_modifier(&l.sign.category) {
+                        if !coordinable(l) {
                             continue;
                         }
                         for (ri, r) in self.cell(k2, end).iter().enumerate() {
+                            if !coordinable(r) {
+                                continue;
+                            }
                             if let Some(sign) = coordination.combine(&l.sign, &c.sign, &r.sign) {
                                 let origin = Origin::Coordination {
                                     left: EdgeId {
@@ -304,6 +391,12 @@ impl Chart {
                 }
             }
         }
+    }
+
+    /// Whether the parse hit [`WORK_LIMIT`] and stopped: spans after that point have no
+    /// analyses.
+    pub fn exhausted(&self) -> bool {
+        self.work > WORK_LIMIT
     }
 
     /// The number of words.

@@ -188,6 +188,12 @@ impl Parser {
         let words = tokens.texts();
         let chart = Chart::parse(&self.lexicon, &self.rules, &words, BEAM);
         let analyses = ranked(&chart);
+        if analyses.is_empty() && chart.exhausted() {
+            return unknown(NotUnderstood {
+                reason: Reason::TooComplex,
+                words: Vec::new(),
+            });
+        }
         if analyses.is_empty() {
             return unknown(unknown::diagnose(&chart, &tokens, &self.lexicon));
         }

@@ -298,6 +298,9 @@ pub enum Reason {
     Empty,
     /// More words than the parser takes at once.
     TooLong { words: usize, limit: usize },
+    /// So ambiguous that the chart's work limit was reached before an analysis of the
+    /// whole sentence was found.
+    TooComplex,
     /// Words not in the lexicon.
     UnknownWords,
     /// Every word is known, but no analysis spans the sentence.
@@ -330,6 +333,7 @@ impl fmt::Display for NotUnderstood {
                     "{words} words are too many: say it in parts of at most {limit}"
                 )
             }
+            Reason::TooComplex => f.write_str("too complex to take in at once: say it in parts"),
             Reason::UnknownWords => write!(f, "unknown words: {}", list()),
             Reason::NoAnalysis if self.words.is_empty() => {
                 f.write_str("no analysis of the whole sentence")

@@ -70,3 +70,26 @@ fn the_longest_sentence_allowed_parses_in_time() {
     );
     assert!(took.as_secs_f64() < 5.0, "took {took:?}");
 }
+
+/// Guards the chart's work limit: coordinations of many noun phrases once took 14 s
+/// in a release build (every bracketing was an analysis of its own). They merge now,
+/// and no sentence may take long, whatever it is.
+#[test]
+fn the_most_ambiguous_sentences_end_quickly() {
+    let texts = [
+        "bring me a coke and a pepsi and a water and a coke and a pepsi and a water and a coke and a pepsi and a water and a coke and a pepsi and a water and a coke",
+        "coke , coke , coke , coke , coke , coke , coke , coke , coke , coke , coke , coke , coke , coke , coke , coke , coke , coke , coke , coke",
+        "give Alice a coke and Bob a pepsi and Alice a water and Bob a coke and Alice a pepsi and Bob a water and Alice a coke and Bob a pepsi and Alice a water and Bob",
+        "on the dining table and on the end table and on the side table and on the cabinet and in the kitchen and in the dining room and on the side board and in the living room",
+    ];
+    for text in texts {
+        let start = std::time::Instant::now();
+        let i = parser().parse(text, &Context::new().speaker("alice"));
+        let took = start.elapsed();
+        assert!(
+            took.as_secs_f64() < 10.0,
+            "{took:?} for {text}: {:?}",
+            i.kind
+        );
+    }
+}
