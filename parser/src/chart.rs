@@ -46,10 +46,9 @@ pub fn is_modifier(c: &Category) -> bool {
 /// either: raising serves argument clusters ("Alice a coke and Bob a pepsi"), which are
 /// composed.
 fn coordinable(e: &Edge) -> bool {
-    !e.sign.category.is_conj()
-        && !is_modifier(&e.sign.category)
-        && !(matches!(e.origin, Origin::Raised { .. })
-            && raised_from(&e.sign.category) == Some("NP"))
+    let raised_noun_phrase =
+        matches!(e.origin, Origin::Raised { .. }) && raised_from(&e.sign.category) == Some("NP");
+    !(e.sign.category.is_conj() || is_modifier(&e.sign.category) || raised_noun_phrase)
 }
 
 /// The base of `X` in a raised category `T\(T/X)` or `T/(T\X)`.
