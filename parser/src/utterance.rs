@@ -250,7 +250,8 @@ pub enum Unsupported {
 }
 
 impl fmt::Display for Unsupported {
-    /// What the robot could say back.
+    /// What the robot could say back: why it cannot, or for social words, the reply in
+    /// kind.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Unsupported::Action { verb } => {
@@ -267,9 +268,9 @@ impl fmt::Display for Unsupported {
             Unsupported::Argument { problem, .. } => f.write_str(problem),
             Unsupported::Plural { verb } => write!(f, "I can {verb} only one thing at a time"),
             Unsupported::Place { what } => write!(f, "name the place: {what} could be any"),
-            Unsupported::Greeting => f.write_str("a greeting"),
-            Unsupported::Thanks => f.write_str("thanks"),
-            Unsupported::Farewell => f.write_str("a farewell"),
+            Unsupported::Greeting => f.write_str("hello"),
+            Unsupported::Thanks => f.write_str("you are welcome"),
+            Unsupported::Farewell => f.write_str("goodbye"),
             Unsupported::NoSpeaker => f.write_str("I do not know who you are"),
             Unsupported::NoReferent { word } => write!(f, "I do not know what '{word}' is"),
             Unsupported::NothingAsked => f.write_str("I did not ask anything that this answers"),
