@@ -1,37 +1,16 @@
 //! `steward parse` end to end: the real binary, its JSON and text output, stdin, the
 //! context options, another home, and its exit statuses.
 
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
-use std::sync::mpsc;
+mod parser_support;
+
+use std::process::Output;
 use std::time::Duration;
 
 /// Runs `steward parse ARGS` with `stdin`, failing the test if it takes over 60 s.
 fn steward_parse(args: &[&str], stdin: &str) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_steward"))
-        .arg("parse")
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("steward runs");
-    if let Some(mut input) = child.stdin.take() {
-        input.write_all(stdin.as_bytes()).expect("stdin");
-    }
-    let id = child.id();
-    let (tx, rx) = mpsc::channel();
-    std::thread::spawn(move || {
-        let _ = tx.send(child.wait_with_output());
-    });
-    match rx.recv_timeout(Duration::from_secs(60)) {
-        Ok(out) => out.expect("steward finishes"),
-        Err(_) => {
-            let _ = Command::new("kill").arg(id.to_string()).status();
-            panic!("steward parse {args:?} took over 60 s");
-        }
-    }
+    let mut all = vec!["parse"];
+    all.extend_from_slice(args);
+    parser_support::steward(&all, stdin, Duration::from_secs(60))
 }
 
 fn stdout(o: &Output) -> String {

@@ -3,10 +3,9 @@
 //! read by the reasoner's goal and fact readers over the same home; and commands
 //! parsed from English plan, end to end, with the real clingo.
 
-use std::io::Write;
+mod parser_support;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
-use std::sync::mpsc;
 use std::time::Duration;
 use steward_parser::{Context, Parser, Utterance};
 use steward_reasoner::domain::serve_drink;
@@ -87,26 +86,7 @@ fn plan(goal: &str, facts: &[&str]) -> serde_json::Value {
     for f in facts {
         args.extend(["--fact", f]);
     }
-    let mut child = Command::new(env!("CARGO_BIN_EXE_steward"))
-        .args(args)
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("steward runs");
-    let _ = child.stdin.take().map(|mut s| s.flush());
-    let id = child.id();
-    let (tx, rx) = mpsc::channel();
-    std::thread::spawn(move || {
-        let _ = tx.send(child.wait_with_output());
-    });
-    let out = match rx.recv_timeout(Duration::from_secs(120)) {
-        Ok(out) => out.expect("steward finishes"),
-        Err(_) => {
-            let _ = Command::new("kill").arg(id.to_string()).status();
-            panic!("steward plan took over 120 s for {goal}");
-        }
-    };
+    let out = parser_support::steward(&args, "", Duration::from_secs(120));
     let stdout = String::from_utf8_lossy(&out.stdout);
     serde_json::from_str(&stdout).unwrap_or_else(|e| {
         panic!(
