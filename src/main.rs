@@ -10,6 +10,7 @@
 
 mod cmd;
 mod conversation;
+mod eval;
 mod robot_link;
 
 use clap::{Parser, Subcommand};
@@ -43,6 +44,8 @@ enum Command {
     /// The conversation, with the built-in simulated robot or (--connect) a robot over
     /// Zenoh.
     Chat(Box<cmd::chat::Args>),
+    /// The paper's evaluation in simulation: its seven scenarios, or its experiment.
+    Eval(cmd::eval::Args),
 }
 
 fn main() -> ExitCode {
@@ -53,6 +56,7 @@ fn main() -> ExitCode {
         Some(Command::Parse(args)) => cmd::parse::run(args),
         Some(Command::Sim(args)) => cmd::sim::run(*args),
         Some(Command::Chat(args)) => cmd::chat::run(*args),
+        Some(Command::Eval(args)) => cmd::eval::run(args),
         None => cmd::chat::run(*cli.chat),
     };
     match result {

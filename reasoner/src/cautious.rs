@@ -15,6 +15,7 @@ use std::collections::HashMap;
 /// The base part of a domain grounded once, for closing one state after another.
 pub struct Closer {
     derivable: std::collections::BTreeSet<(String, usize)>,
+    regular: std::collections::BTreeSet<(String, usize)>,
     ctl: Option<Control>,
     init: HashMap<(Term, Term), SolverLiteral>,
     initnot: HashMap<(Term, Term), SolverLiteral>,
@@ -38,8 +39,17 @@ impl Closer {
             .filter(|c| c.kind != ConstKind::Rigid)
             .map(|c| (c.name.clone(), c.args.len()))
             .collect();
+        // Of those, the regular ones keep their value when nothing decides it; the
+        // statically determined ones always follow from the rest.
+        let regular = d
+            .constants
+            .iter()
+            .filter(|c| c.kind.is_regular())
+            .map(|c| (c.name.clone(), c.args.len()))
+            .collect();
         Ok(Closer {
             derivable,
+            regular,
             ctl: Some(ctl),
             init,
             initnot,
@@ -73,7 +83,8 @@ impl Closer {
         };
         let mut restored = closed.clone();
         for (c, v) in &reopened {
-            if closed.get(c).is_none() {
+            let key = (c.name().unwrap_or_default().to_string(), c.args().len());
+            if closed.get(c).is_none() && self.regular.contains(&key) {
                 restored.set(c.clone(), v.clone());
             }
         }

@@ -15,6 +15,9 @@ use std::collections::HashMap;
 use std::fmt;
 use std::time::{Duration, Instant};
 
+/// How many steps the planner grounds at once when it needs more.
+const GROUND_AHEAD: u32 = 6;
+
 /// How far and how long the planner may search.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Limits {
@@ -343,16 +346,23 @@ impl Planner {
             self.grounded = Some(0);
             self.collect_queries(0)?;
         }
-        while self.grounded.unwrap_or(0) < t {
-            let k = self.grounded.unwrap_or(0) + 1;
-            let n = Symbol::create_number(k as i32);
-            let mut parts = vec![Part::new("step", vec![n])?];
-            for g in self.goals.iter().filter(|g| !g.retired) {
-                parts.push(Part::new(&g.part, vec![n])?);
+        let from = self.grounded.unwrap_or(0) + 1;
+        if from <= t {
+            // All the new steps in one call: grounding between solves is slow, grounding
+            // several steps at once much less so.
+            let mut parts = Vec::new();
+            for k in from..=t {
+                let n = Symbol::create_number(k as i32);
+                parts.push(Part::new("step", vec![n])?);
+                for g in self.goals.iter().filter(|g| !g.retired) {
+                    parts.push(Part::new(&g.part, vec![n])?);
+                }
             }
             self.ctl()?.ground(&parts)?;
-            self.grounded = Some(k);
-            self.collect_queries(k)?;
+            for k in from..=t {
+                self.grounded = Some(k);
+                self.collect_queries(k)?;
+            }
             let planned = {
                 let ctl = self.ctl()?;
                 externals(ctl, "planned")?
@@ -561,7 +571,10 @@ impl Planner {
                 });
             }
             let g = Instant::now();
-            self.ground_to(t)?;
+            if self.grounded.is_none_or(|k| k < t) {
+                // A few steps ahead at a time; the horizons are still tried in order.
+                self.ground_to((t + GROUND_AHEAD - 1).min(limits.max_steps).max(t))?;
+            }
             stats.ground += g.elapsed();
             self.set_query(Some(goal), t)?;
             let s = Instant::now();

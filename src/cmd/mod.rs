@@ -3,6 +3,7 @@
 pub mod chat;
 pub mod compile;
 pub mod domain;
+pub mod eval;
 pub mod parse;
 pub mod plan;
 pub mod sim;

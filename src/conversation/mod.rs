@@ -2,15 +2,18 @@
 //! the executive, answers become its facts, questions to the robot are answered from its
 //! beliefs; what the robot does and says is printed as it happens.
 
+pub mod format;
 mod input;
 mod reply;
+
+pub use format::context;
 
 use input::{Line, Printer};
 use std::rc::Rc;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 use steward_bridge::Link;
-use steward_parser::{Context, Parser, Question, Utterance, UtteranceKind};
+use steward_parser::{Parser, Utterance, UtteranceKind};
 use steward_reasoner::executive::{Executive, Note};
 
 /// How the conversation runs.
@@ -145,74 +148,14 @@ impl Conversation {
     }
 
     fn note(&mut self, note: Note) {
-        match note {
-            Note::Said { text, .. } => self.say(&format!("robot: {text}")),
-            Note::Asking { person, .. } => {
-                if person != self.speaker() {
-                    self.say(&format!("  (the robot waits for {person}'s answer: ':as {person}' to answer for them)"));
-                }
-            }
-            Note::Planned {
-                order,
-                actions,
-                assumed,
-                millis,
-            } => {
-                if self.verbose {
-                    self.say(&format!(
-                        "  plan for order {order} ({} actions, {millis:.0} ms): {}",
-                        actions.len(),
-                        actions.join(", ")
-                    ));
-                    if !assumed.is_empty() {
-                        self.say(&format!("  assuming: {}", assumed.join(" ")));
-                    }
-                } else {
-                    self.say(&format!(
-                        "  plan ({} actions, {millis:.0} ms): {}",
-                        actions.len(),
-                        actions.join(" ")
-                    ));
-                }
-            }
-            Note::Started { id, action } => {
-                if self.verbose {
-                    self.say(&format!("  [{id}] {action} ..."));
-                }
-            }
-            Note::Ended {
-                id,
-                action,
-                outcome,
-            } => self.say(&format!("  [{id}] {action}: {outcome}")),
-            Note::Learned(lines) => {
-                for l in lines {
-                    self.say(&format!("  seen: {l}"));
-                }
-            }
-            Note::Told(facts) => self.say(&format!("  told: {}", facts.join(" "))),
-            Note::Harmless(diffs) => {
-                if self.verbose {
-                    self.say(&format!(
-                        "  not as expected, but harmless: {}",
-                        diffs.join(", ")
-                    ));
-                }
-            }
-            Note::Replanning { reason, .. } => self.say(&format!("  replanning: {reason}")),
-            Note::Queued { order, ahead } => {
-                self.say(&format!("  order {order} queued, {ahead} before it"))
-            }
-            Note::Finished { order, .. } => self.say(&format!("  order {order} done")),
-            Note::GaveUp { order, .. } => self.say(&format!("  order {order} abandoned")),
-            Note::Heard { speaker, text } => {
-                let who = speaker.unwrap_or_else(|| self.speaker());
-                self.say(&format!("{who} (heard): {text}"));
-                self.utterance(&who, &text);
-            }
-            Note::RobotLost => self.say("  the robot is gone: the order waits until it is back"),
-            Note::RobotBack => self.say("  the robot is back"),
-            Note::Problem(p) => self.say(&format!("  warning: {p}")),
+        if let Note::Heard { speaker, text } = &note {
+            let who = speaker.clone().unwrap_or_else(|| self.speaker());
+            self.say(&format!("{who} (heard): {text}"));
+            self.utterance(&who, text);
+            return;
+        }
+        for line in format::note(&note, self.verbose, &self.speaker()) {
+            self.say(&line);
         }
     }
 
@@ -295,27 +238,22 @@ impl Conversation {
             .map(|p| p.id.clone())
     }
 
-    fn context(&self, speaker: &str) -> Context {
-        let mut ctx = Context::new().speaker(speaker);
-        if let Some((person, thing)) = self.exec.question()
-            && person == speaker
-        {
-            ctx = ctx.asked(Question::where_is(&thing));
-        }
-        for k in &self.exec.home().kinds {
-            if let Some(t) = self.exec.things_of(&k.id).first() {
-                ctx = ctx.instance(&k.id, t);
-            }
-        }
-        ctx
-    }
-
     fn utterance(&mut self, speaker: &str, text: &str) {
-        let ctx = self.context(speaker);
+        let ctx = context(&self.exec, speaker);
         let interp = self.parser.parse(text, &ctx);
         match (&interp.kind, &interp.utterance) {
-            (UtteranceKind::Command, _) => {
-                if let Err(e) = self.exec.order(&interp.asp.join("\n"), speaker, text) {
+            (UtteranceKind::Command, utterance) => {
+                // "I am Bob, bring me a coke": the order is Bob's, and Bob speaks now.
+                let speaker = match utterance {
+                    Utterance::Command {
+                        speaker: Some(s), ..
+                    } => {
+                        *self.speaker.lock().unwrap_or_else(|e| e.into_inner()) = s.clone();
+                        s.clone()
+                    }
+                    _ => speaker.to_string(),
+                };
+                if let Err(e) = self.exec.order(&interp.asp.join("\n"), &speaker, text) {
                     self.say(&format!(
                         "robot: I understood that, but I cannot plan it: {e}"
                     ));

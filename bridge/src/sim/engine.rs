@@ -384,7 +384,10 @@ impl Sim {
         self.world.running = None;
         let handed = request.call.name == "handover" && outcome == Outcome::Succeeded;
         if handed {
-            self.seeing.retain(|s| s.until != Until::Handover);
+            let done = self.handovers();
+            self.seeing.retain(|s| {
+                s.until != Until::Handover && !matches!(s.until, Until::Handovers(n) if done >= n)
+            });
         }
         let effects = self
             .script

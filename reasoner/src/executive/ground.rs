@@ -11,7 +11,8 @@ use nalgebra::{Isometry3, Point3};
 /// The intervals and thresholds of grounding.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GroundConfig {
-    /// Up to this planar distance from the gripper (metres) a thing can be grasped.
+    /// Up to this planar distance from the gripper (metres) a thing can be grasped: a
+    /// little short of the arm's reach (0.45 m), for the noise of the camera.
     pub prefetch_max: f64,
     /// Up to this distance the robot moves closer; beyond it, it goes to the other side.
     pub adjust_max: f64,
@@ -24,7 +25,7 @@ pub struct GroundConfig {
 impl Default for GroundConfig {
     fn default() -> GroundConfig {
         GroundConfig {
-            prefetch_max: 0.45,
+            prefetch_max: 0.40,
             adjust_max: 0.9,
             min_confidence: 0.5,
             footprint_margin: 0.12,

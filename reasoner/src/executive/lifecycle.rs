@@ -110,7 +110,24 @@ impl Executive {
                         .filter_map(|(c, _)| c.args().get(1).map(ToString::to_string))
                         .collect();
                     searched.dedup();
-                    names.not_found(kind, &searched)
+                    let slipped = order
+                        .reasons
+                        .iter()
+                        .any(|r| r.contains("slipped out of my basket"));
+                    let sentence = names.not_found(kind, &searched);
+                    if slipped {
+                        format!(
+                            "The {} slipped out of my basket, and {}",
+                            names.kind(kind),
+                            sentence.replacen(
+                                "I could not find the",
+                                "I could not find another",
+                                1
+                            )
+                        )
+                    } else {
+                        sentence
+                    }
                 } else {
                     format!("I found no way to do that within {max_steps} steps.")
                 }
@@ -291,7 +308,7 @@ impl Executive {
     }
 
     /// Remakes the domain when the robot made symbols for things or planes it saw.
-    fn remake_domain(&mut self) {
+    pub(super) fn remake_domain(&mut self) {
         if self.symbols.made == self.made {
             return;
         }
@@ -403,6 +420,7 @@ impl Executive {
             return;
         }
         if !lines.is_empty() {
+            self.last_learned = lines.clone();
             self.notes.push(Note::Learned(lines));
         }
         self.validate();
@@ -444,12 +462,18 @@ impl Executive {
         while let Some(verdict) = v.verdict() {
             latest = Some(verdict);
         }
+        let seen = self.last_learned.join("; ");
         let reason = match latest {
+            Some(Verdict::GoalLost { generation })
+                if generation == self.generation && !seen.is_empty() =>
+            {
+                format!("{seen}: my plan cannot work now")
+            }
             Some(Verdict::GoalLost { generation }) if generation == self.generation => {
-                "what I see means my plan cannot work"
+                "what I see means my plan cannot work".to_string()
             }
             Some(Verdict::Shorter { generation, .. }) if generation == self.generation => {
-                "I see a shorter way"
+                "I see a shorter way".to_string()
             }
             Some(Verdict::Error { message, .. }) => {
                 self.notes.push(Note::Problem(format!(
@@ -459,7 +483,7 @@ impl Executive {
             }
             _ => return,
         };
-        self.interrupt(reason.to_string());
+        self.interrupt(reason);
     }
 
     /// Stops the current action to replan.
@@ -566,6 +590,40 @@ impl Executive {
             self.notes.push(Note::Told(obs.told.clone()));
         }
         if let Some(why) = failure {
+            // The same action failing the same way again: the robot cannot get past it.
+            let c = self.current.as_mut().expect("current");
+            // (An action at another place, as a search goes on, is not the same failure.)
+            let mut key = r.call.clone();
+            key.args.push(r.from.clone().unwrap_or_default());
+            let again = c
+                .order
+                .last_failure
+                .as_ref()
+                .is_some_and(|(a, w)| *a == key && *w == why);
+            c.order.last_failure = Some((key, why.clone()));
+            if c.order.failures.last() != Some(&why) {
+                c.order.failures.push(why.clone());
+            }
+            if again && r.cancelled_because.is_none() {
+                let c = self.current.take().expect("current");
+                let names = Names { home: &self.home };
+                let what = goal_kinds(&c.order.goal, &self.description)
+                    .first()
+                    .map(|k| names.kind(k));
+                // What went wrong, from the first of the failures that led here.
+                let n = c.order.failures.len();
+                let story = c.order.failures[n.saturating_sub(2)..].join("; then ");
+                let sentence = match what {
+                    Some(k) => format!("I could not bring you the {k}: {story}."),
+                    None => format!("I could not do that: {story}."),
+                };
+                self.notes.push(Note::Replanning {
+                    order: c.order.id,
+                    reason: format!("{why}, again"),
+                });
+                self.give_up(&c.order, sentence);
+                return;
+            }
             self.replan(why);
             return;
         }

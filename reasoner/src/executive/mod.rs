@@ -163,6 +163,10 @@ pub struct Order {
     goal: Goal,
     replans: u32,
     reasons: Vec<String>,
+    /// The last action that failed, and why: the same failure twice means giving up.
+    last_failure: Option<(ActionCall, String)>,
+    /// Why actions failed, in order, for the sentence that gives up.
+    failures: Vec<String>,
 }
 
 /// An action the robot is doing.
@@ -206,6 +210,8 @@ pub struct Executive {
     next_order: u64,
     validator: Option<validate::Validator>,
     generation: u64,
+    /// What the last percepts taught, for the reason of an interruption.
+    last_learned: Vec<String>,
     robot_present: bool,
     notes: Vec<Note>,
 }
@@ -246,6 +252,7 @@ impl Executive {
             next_order: 1,
             validator,
             generation: 0,
+            last_learned: Vec::new(),
             robot_present: true,
             notes: Vec::new(),
         })
@@ -264,6 +271,7 @@ impl Executive {
             served.push_str(&format!("\n:- askobjloc(O,P,T), P != {speaker}."));
         }
         let goal = Goal::parse(&served, &self.description).map_err(ExecError::Goal)?;
+        self.ensure_instances(&goal);
         let id = self.next_order;
         self.next_order += 1;
         let order = Order {
@@ -274,6 +282,8 @@ impl Executive {
             goal,
             replans: 0,
             reasons: Vec::new(),
+            last_failure: None,
+            failures: Vec::new(),
         };
         let ahead = self.orders.len() + usize::from(self.current.is_some());
         self.orders.push_back(order);
@@ -282,6 +292,44 @@ impl Executive {
         }
         self.advance();
         Ok(id)
+    }
+
+    /// Makes sure every kind the goal asks for has a thing that was not handed over
+    /// already: if each was, a new one, not seen yet, which the robot can ask about or
+    /// search for.
+    fn ensure_instances(&mut self, goal: &Goal) {
+        let mut kinds = Vec::new();
+        for s in goal.sorts() {
+            let name = self.description.sorts[s].name.clone();
+            if self.home.kind(&name).is_some() {
+                kinds.push(name);
+            } else {
+                kinds.extend(
+                    self.home
+                        .kinds
+                        .iter()
+                        .filter(|k| k.category == name)
+                        .map(|k| k.id.clone()),
+                );
+            }
+        }
+        let mut made = false;
+        for kind in kinds {
+            let given = |t: &str| {
+                self.state.values().any(|(c, v)| {
+                    c.name() == Some("objloc")
+                        && c.args().first().is_some_and(|a| a.to_string() == t)
+                        && self.home.person(&v.to_string()).is_some()
+                })
+            };
+            if self.symbols.of_kind(&kind).all(|t| given(&t.symbol)) {
+                self.symbols.fresh(&kind);
+                made = true;
+            }
+        }
+        if made {
+            self.remake_domain();
+        }
     }
 
     /// Takes what a person told the robot, as facts in ASP. When the robot waits for

@@ -110,12 +110,27 @@ pub fn result(
         if !holding && call.name != "fetch" {
             for h in in_gripper {
                 o.facts.set(f("believeobjloc", &[h, "gripper"]), t(FALSE));
+                o.facts.exclude(f("objloc", &[h]), t("gripper"));
                 o.facts.set(t("gripperempty"), t(TRUE));
             }
         }
     }
     let arg = |i: usize| call.args.get(i).map(String::as_str).unwrap_or_default();
     match call.name.as_str() {
+        "fetch" if o.failed.is_some() => {
+            // Out of reach, or closed on nothing: what the camera shows now is the
+            // distance to plan the next grasp with.
+            let thing = arg(0);
+            if let Some(s) = seen.iter().find(|s| s.symbol == thing) {
+                for d in DISTANCES {
+                    o.facts.set(
+                        f("believedistance", &[thing, d]),
+                        t(if d == s.distance { TRUE } else { FALSE }),
+                    );
+                }
+                o.facts.set(f("distance", &[thing]), t(s.distance));
+            }
+        }
         "checkdistance" | "adjustpose" | "adjustgotopose" => {
             let thing = arg(0);
             let kind = symbols
@@ -167,21 +182,35 @@ pub fn result(
                     .get_or_insert_with(|| "I do not see that plane".into());
             }
         }
-        "putinbasket" | "handover" => {
-            let before = in_basket(state).len() as i64;
-            let want = if call.name == "putinbasket" {
-                before + 1
-            } else {
-                before - 1
-            };
-            if let Some(n) = p.basket
-                && (n as i64) < want
-                && o.failed.is_none()
-            {
-                o.failed = Some(format!("the basket holds {n}, not {want}"));
+        "putinbasket" => {
+            // The basket counts one more than before the action if the thing went in; if
+            // it counts fewer than the robot believes, something fell out before.
+            let mut before = in_basket(state);
+            before.retain(|h| h != arg(0));
+            if let Some(n) = p.basket {
+                if report.outcome == Outcome::Succeeded && n == 0 && o.failed.is_none() {
+                    o.failed = Some("the basket is still empty".into());
+                }
+                let kept = (n as usize).saturating_sub(1);
+                lost_from_basket(&mut o, &before, kept, &names);
             }
         }
-        _ => {}
+        "handover" => {
+            if let Some(n) = p.basket {
+                let before = in_basket(state);
+                let given = arg(0);
+                let rest: Vec<String> = before.into_iter().filter(|h| h != given).collect();
+                lost_from_basket(&mut o, &rest, n as usize, &names);
+                if report.outcome != Outcome::Succeeded && !rest.iter().any(|h| h == given) {
+                    lost_from_basket(&mut o, &[given.to_string()], 0, &names);
+                }
+            }
+        }
+        _ => {
+            if let Some(n) = p.basket {
+                lost_from_basket(&mut o, &in_basket(state), n as usize, &names);
+            }
+        }
     }
     o
 }
@@ -224,21 +253,31 @@ pub fn percept(
             .filter(|h| state.get(&f("objloc", &[h])) == Some(&t("gripper")))
         {
             o.facts.set(f("believeobjloc", &[h, "gripper"]), t(FALSE));
+            o.facts.exclude(f("objloc", &[h]), t("gripper"));
             o.facts.set(t("gripperempty"), t(TRUE));
-            o.seen.push(format!("{h} is no longer in my gripper"));
+            o.seen.push(format!(
+                "the {} ({h}) dropped from my gripper",
+                names.kind(h)
+            ));
         }
     }
     if let Some(n) = p.basket
         && !busy_with_hand
     {
-        let basket = in_basket(state);
-        if (n as usize) < basket.len() {
-            // The last ones put in are the ones that fell out.
-            for h in basket.iter().skip(n as usize) {
-                o.facts.set(f("believeobjloc", &[h, "basket"]), t(FALSE));
-                o.seen.push(format!("{h} is no longer in my basket"));
-            }
-        }
+        lost_from_basket(&mut o, &in_basket(state), n as usize, &names);
     }
     o
+}
+
+/// The basket counts `n` of the things the state says are in it: the others (the last
+/// put in) fell out, and where they are now nobody knows.
+fn lost_from_basket(o: &mut Observed, basket: &[String], n: usize, names: &super::speech::Names) {
+    for h in basket.iter().skip(n) {
+        o.facts.set(f("believeobjloc", &[h, "basket"]), t(FALSE));
+        o.facts.exclude(f("objloc", &[h]), t("basket"));
+        o.seen.push(format!(
+            "the {} ({h}) slipped out of my basket",
+            names.kind(h)
+        ));
+    }
 }

@@ -116,6 +116,20 @@ impl Symbols {
         symbol
     }
 
+    /// A new thing of `kind` not seen yet: a hypothetical one, for a goal whose kind has
+    /// no thing left to plan with.
+    pub fn fresh(&mut self, kind: &str) -> String {
+        let n = self.of_kind(kind).count() + 1;
+        let symbol = format!("{kind}{n}");
+        self.things.push(Thing {
+            symbol: symbol.clone(),
+            kind: kind.to_string(),
+            position: None,
+        });
+        self.made += 1;
+        symbol
+    }
+
     /// The symbol of a plane of `furniture` at `height`: a known one within tolerance,
     /// else a new one.
     pub fn plane(&mut self, furniture: &str, height: f64) -> String {

@@ -86,6 +86,9 @@ pub enum Until {
     Moveto,
     /// Until the next handover ends: one order.
     Handover,
+    /// Until the robot has handed over this many things in all (`{"handovers": 3}`):
+    /// a fault that lasts some orders of a scenario.
+    Handovers(u32),
     Never,
 }
 

@@ -1,0 +1,144 @@
+//! `steward eval`: the paper's evaluation in simulation. `--scenario K` replays its
+//! demonstration trial up to scenario K (the scenarios build on each other: what the
+//! robot learns in one serves the next); `--trials N` runs its experiment.
+
+use crate::eval::{self, Profile, stats};
+use anyhow::Context;
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Instant;
+use steward_reasoner::home::Home;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Replay the paper's seven scenarios up to this one (1 to 7), printing every
+    /// utterance, action, percept-driven update and replan.
+    #[arg(long, value_name = "K", conflicts_with = "trials", value_parser = clap::value_parser!(u32).range(1..=7))]
+    scenario: Option<u32>,
+    /// Run the experiment: this many trials of consecutive orders, each until an order
+    /// is not served or the profile's cap.
+    #[arg(long, value_name = "N")]
+    trials: Option<usize>,
+    /// The seed of the experiment: the same seed, the same trials.
+    #[arg(long, value_name = "S", default_value_t = 1)]
+    seed: u64,
+    /// The experiment's profile (JSON): fault rates, answer odds, the cap on orders a
+    /// trial; scenarios/profile.json by default, which says how each rate was chosen.
+    #[arg(long, value_name = "FILE")]
+    profile: Option<PathBuf>,
+    /// The home of the experiment; the paper's by default.
+    #[arg(long, value_name = "FILE")]
+    home: Option<PathBuf>,
+    /// Print the figures as JSON (and the orders of every trial).
+    #[arg(long)]
+    json: bool,
+    /// Where to write the histogram of orders served per trial (SVG).
+    #[arg(
+        long,
+        value_name = "FILE",
+        default_value = "steward-eval-histogram.svg"
+    )]
+    histogram: PathBuf,
+    /// Print every trial's conversation.
+    #[arg(long, short)]
+    verbose: bool,
+}
+
+pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    if let Some(k) = args.scenario {
+        return scenarios(k, args.seed, args.json);
+    }
+    let n = args.trials.unwrap_or(45);
+    anyhow::ensure!(n >= 1, "--trials must be at least 1");
+    let profile = match &args.profile {
+        Some(p) => {
+            let text =
+                std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
+            Profile::parse(&text, &p.display().to_string())?
+        }
+        None => Profile::parse(eval::PAPER_PROFILE, "scenarios/profile.json")?,
+    };
+    let (home, home_json) = match &args.home {
+        Some(p) => {
+            let text =
+                std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
+            (Home::parse(&text, &p.display().to_string())?, text)
+        }
+        None => (
+            Home::paper(),
+            steward_reasoner::home::DEFAULT_HOME.to_string(),
+        ),
+    };
+    let start = Instant::now();
+    let mut trials = Vec::new();
+    for i in 0..n {
+        let t = eval::trial(&home, &home_json, &profile, args.seed, i as u64)?;
+        let served = t.iter().filter(|o| o.served).count();
+        eprint!("\rtrial {:>3}/{n}: {served} served{:20}", i + 1, "");
+        if args.verbose {
+            eprintln!();
+            for o in &t {
+                for l in &o.transcript {
+                    eprintln!("    {l}");
+                }
+            }
+        }
+        std::io::stderr().flush().ok();
+        trials.push(t);
+    }
+    eprintln!();
+    let summary = stats::summarise(&trials, start.elapsed().as_secs_f64());
+    let title = format!("orders served per trial ({n} trials, seed {})", args.seed);
+    let plotted = crate::eval::plot::histogram(&summary.histogram, &title, &args.histogram);
+    if args.json {
+        let v = serde_json::json!({ "seed": args.seed, "summary": summary, "trials": trials });
+        println!("{}", serde_json::to_string_pretty(&v)?);
+    } else {
+        print!("{}", summary.text());
+    }
+    match plotted {
+        Ok(()) => eprintln!("histogram written to {}", args.histogram.display()),
+        Err(e) => eprintln!("steward: could not write the histogram: {e}"),
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn scenarios(upto: u32, seed: u64, json: bool) -> anyhow::Result<ExitCode> {
+    let mut printed = Vec::new();
+    let records = eval::scenarios(upto, seed, &mut |o, rec| {
+        if !json {
+            println!("== scenario {}: {}", o.scenario, o.story);
+            for l in &rec.transcript {
+                println!("{l}");
+            }
+            let outcome = if rec.served {
+                format!("served: {} got the {}", o.speaker, o.wants)
+            } else {
+                format!(
+                    "not served: {}",
+                    rec.gave_up
+                        .clone()
+                        .unwrap_or_else(|| "the wrong drink".into())
+                )
+            };
+            println!(
+                "-> {outcome} ({} question(s), {} replan(s))\n",
+                rec.questions, rec.replans
+            );
+        }
+        printed.push(o.scenario);
+    })?;
+    let served = records.iter().filter(|r| r.served).count();
+    if json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(
+                &serde_json::json!({ "scenarios": records, "served": served })
+            )?
+        );
+    } else {
+        println!("{served} of {} orders served.", records.len());
+    }
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,113 @@
+//! Serving one order to the end, as a person would have it served: the order is parsed
+//! and given to the executive, what the robot's people answer (heard over the bridge) is
+//! parsed and told, and what happened is recorded, with the simulator's truth to say
+//! whether the right drink reached the right hand.
+
+use crate::conversation::{context, format};
+use std::rc::Rc;
+use std::time::{Duration, Instant};
+use steward_bridge::Link;
+use steward_parser::{Parser, UtteranceKind};
+use steward_reasoner::executive::{Executive, Note};
+
+/// What became of one order.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct OrderRecord {
+    pub speaker: String,
+    pub text: String,
+    /// The kind of drink asked for.
+    pub wants: String,
+    /// The right kind reached the person who asked.
+    pub served: bool,
+    /// What was handed over, to whom, of what true kind.
+    pub delivered: Option<(String, String)>,
+    pub questions: usize,
+    pub replans: usize,
+    /// Why the robot gave up, in its words.
+    pub gave_up: Option<String>,
+    /// Simulated seconds the order took.
+    pub sim_seconds: f64,
+    pub wall_ms: f64,
+    #[serde(skip)]
+    pub transcript: Vec<String>,
+}
+
+/// Serves one order and waits until the robot is idle again (or `limit` passes).
+pub fn serve(
+    exec: &mut Executive,
+    parser: &Parser,
+    link: &Rc<Link>,
+    speaker: &str,
+    text: &str,
+    wants: &str,
+    limit: Duration,
+) -> OrderRecord {
+    let start = Instant::now();
+    let world_before = link.sim_world().ok();
+    let mut rec = OrderRecord {
+        speaker: speaker.to_string(),
+        text: text.to_string(),
+        wants: wants.to_string(),
+        served: false,
+        delivered: None,
+        questions: 0,
+        replans: 0,
+        gave_up: None,
+        sim_seconds: 0.0,
+        wall_ms: 0.0,
+        transcript: vec![format!("{speaker}> {text}")],
+    };
+    let interp = parser.parse(text, &context(exec, speaker));
+    let accepted = interp.kind == UtteranceKind::Command
+        && exec.order(&interp.asp.join("\n"), speaker, text).is_ok();
+    if !accepted {
+        rec.gave_up = Some(format!("the order was not understood: {:?}", interp.kind));
+        return rec;
+    }
+    let mut first = true;
+    while (first || exec.busy()) && start.elapsed() < limit {
+        let notes = if first {
+            exec.notes()
+        } else {
+            exec.poll(Duration::from_millis(20))
+        };
+        first = false;
+        for note in notes {
+            match &note {
+                Note::Asking { .. } => rec.questions += 1,
+                Note::Replanning { .. } => rec.replans += 1,
+                Note::GaveUp { sentence, .. } => rec.gave_up = Some(sentence.clone()),
+                Note::Heard { speaker: who, text } => {
+                    let who = who.clone().unwrap_or_else(|| speaker.to_string());
+                    rec.transcript.push(format!("{who} (heard): {text}"));
+                    let answer = parser.parse(text, &context(exec, &who));
+                    if answer.kind == UtteranceKind::Answer
+                        && exec.tell(&answer.asp.join("\n"), &who).is_err()
+                    {
+                        rec.transcript
+                            .push("  warning: the answer did not fit".into());
+                    }
+                }
+                _ => {}
+            }
+            rec.transcript.extend(format::note(&note, false, speaker));
+        }
+    }
+    if exec.busy() {
+        rec.gave_up
+            .get_or_insert_with(|| format!("the order was not done within {} s", limit.as_secs()));
+    }
+    if let (Some(before), Ok(after)) = (world_before, link.sim_world()) {
+        rec.sim_seconds = after.time - before.time;
+        if let Some(d) = after
+            .deliveries
+            .get(before.deliveries.len()..)
+            .and_then(|new| new.last())
+        {
+            rec.delivered = Some((d.person.clone(), d.kind.clone()));
+            rec.served = d.person == speaker && d.kind == wants;
+        }
+    }
+    rec.wall_ms = start.elapsed().as_secs_f64() * 1000.0;
+    rec
+}

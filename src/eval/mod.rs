@@ -1,0 +1,192 @@
+//! The paper's evaluation in simulation: its seven consecutive scenarios (section 6),
+//! each a fault schedule, and its experiment of trials of consecutive orders until an
+//! unrecoverable fault (Figure 4), with the statistics and the histogram.
+
+pub mod driver;
+pub mod plot;
+pub mod stats;
+
+use crate::robot_link::LinkRobot;
+use anyhow::Context;
+use driver::{OrderRecord, serve};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::rc::Rc;
+use std::time::Duration;
+use steward_bridge::Link;
+use steward_bridge::sim::{FaultRates, Schedule, SimConfig, SimHandle, spawn_embedded};
+use steward_parser::Parser;
+use steward_reasoner::executive::{ExecConfig, Executive};
+use steward_reasoner::home::Home;
+
+/// The paper's home as its scenarios find it, their faults, and their orders.
+pub const PAPER_HOME: &str = include_str!("../../scenarios/paper/home.json");
+pub const PAPER_SCHEDULE: &str = include_str!("../../scenarios/paper/schedule.json");
+pub const PAPER_ORDERS: &str = include_str!("../../scenarios/paper/orders.json");
+/// The default profile of the experiment: fault rates and answer odds.
+pub const PAPER_PROFILE: &str = include_str!("../../scenarios/profile.json");
+
+/// How long one order may take before it counts as not served.
+const ORDER_LIMIT: Duration = Duration::from_secs(120);
+
+/// A robot, its executive, and a parser for its home.
+pub struct Bench {
+    pub sim: SimHandle,
+    pub link: Rc<Link>,
+    pub exec: Executive,
+    pub parser: Parser,
+}
+
+impl Bench {
+    pub fn start(home: &Home, home_json: &str, sim: SimConfig) -> anyhow::Result<Bench> {
+        let handle = spawn_embedded(sim).context("starting the simulated robot")?;
+        let link = Rc::new(Link::connect(&handle.link_config())?);
+        link.wait_for_robot(Duration::from_secs(10))
+            .context("the simulated robot did not appear")?;
+        let exec = Executive::new(
+            home.clone(),
+            None,
+            Box::new(LinkRobot(Rc::clone(&link))),
+            ExecConfig::default(),
+        )?;
+        let parser = Parser::from_home_json(home_json)?;
+        Ok(Bench {
+            sim: handle,
+            link,
+            exec,
+            parser,
+        })
+    }
+
+    pub fn serve(&mut self, speaker: &str, text: &str, wants: &str) -> OrderRecord {
+        serve(
+            &mut self.exec,
+            &self.parser,
+            &self.link,
+            speaker,
+            text,
+            wants,
+            ORDER_LIMIT,
+        )
+    }
+}
+
+#[derive(serde::Deserialize)]
+struct Orders {
+    orders: Vec<ScriptedOrder>,
+}
+
+/// One order of the paper's demonstration, in its words.
+#[derive(serde::Deserialize, Clone)]
+pub struct ScriptedOrder {
+    pub scenario: u32,
+    pub speaker: String,
+    pub text: String,
+    pub wants: String,
+    pub story: String,
+}
+
+pub fn paper_orders() -> anyhow::Result<Vec<ScriptedOrder>> {
+    let o: Orders = serde_json::from_str(PAPER_ORDERS).context("scenarios/paper/orders.json")?;
+    Ok(o.orders)
+}
+
+/// Runs the paper's scenarios 1 to `upto` in one trial, as the paper did: what the robot
+/// learns in one serves the next. `each` sees every order as it ends.
+pub fn scenarios(
+    upto: u32,
+    seed: u64,
+    each: &mut dyn FnMut(&ScriptedOrder, &OrderRecord),
+) -> anyhow::Result<Vec<OrderRecord>> {
+    let home = Home::parse(PAPER_HOME, "scenarios/paper/home.json")?;
+    let schedule = Schedule::parse(PAPER_SCHEDULE, "scenarios/paper/schedule.json", &home)?;
+    let sim = SimConfig {
+        home: home.clone(),
+        seed,
+        schedule,
+        speed: 2000.0,
+        answers: true,
+        ..SimConfig::default()
+    };
+    let mut bench = Bench::start(&home, PAPER_HOME, sim)?;
+    let mut out = Vec::new();
+    for o in paper_orders()?.into_iter().filter(|o| o.scenario <= upto) {
+        let rec = bench.serve(&o.speaker, &o.text, &o.wants);
+        each(&o, &rec);
+        out.push(rec);
+    }
+    let _ = bench.sim.shutdown();
+    Ok(out)
+}
+
+/// The experiment's settings.
+#[derive(Debug, Clone)]
+pub struct Profile {
+    pub faults: FaultRates,
+    /// A trial ends after this many orders even without a fault.
+    pub max_orders: usize,
+}
+
+impl Profile {
+    /// Reads a profile: `{"version": 1, "max_orders": N, "faults": {fault rates},
+    /// "why": {...}}`, the fault rates in the simulator's format (docs/protocol.md).
+    pub fn parse(text: &str, file: &str) -> anyhow::Result<Profile> {
+        #[derive(serde::Deserialize)]
+        #[serde(deny_unknown_fields)]
+        struct Raw {
+            version: u32,
+            max_orders: usize,
+            faults: serde_json::Value,
+            #[serde(default)]
+            #[allow(dead_code)]
+            why: serde_json::Value,
+        }
+        let raw: Raw = serde_json::from_str(text)
+            .map_err(|e| anyhow::anyhow!("{file}:{}:{}: {e}", e.line(), e.column()))?;
+        anyhow::ensure!(
+            raw.version == 1,
+            "{file}: profile version {}, but this steward reads version 1",
+            raw.version
+        );
+        anyhow::ensure!(raw.max_orders >= 1, "{file}: max_orders must be at least 1");
+        let faults = FaultRates::parse(&raw.faults.to_string(), &format!("{file}: faults"))?;
+        Ok(Profile {
+            faults,
+            max_orders: raw.max_orders,
+        })
+    }
+}
+
+/// The orders of one trial: served until one is not, or the cap.
+pub fn trial(
+    home: &Home,
+    home_json: &str,
+    profile: &Profile,
+    seed: u64,
+    index: u64,
+) -> anyhow::Result<Vec<OrderRecord>> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed.wrapping_mul(1_000_003).wrapping_add(index));
+    let sim = SimConfig {
+        home: home.clone(),
+        seed: rng.random(),
+        faults: profile.faults.clone(),
+        speed: 2000.0,
+        answers: true,
+        ..SimConfig::default()
+    };
+    let mut bench = Bench::start(home, home_json, sim)?;
+    let mut out = Vec::new();
+    for _ in 0..profile.max_orders {
+        let person = &home.people[rng.random_range(0..home.people.len())];
+        let kind = &home.kinds[rng.random_range(0..home.kinds.len())];
+        let text = format!("bring me the {}", kind.names[0]);
+        let rec = bench.serve(&person.id, &text, &kind.id);
+        let served = rec.served;
+        out.push(rec);
+        if !served {
+            break;
+        }
+    }
+    let _ = bench.sim.shutdown();
+    Ok(out)
+}

@@ -1,0 +1,111 @@
+//! `steward eval`: the paper's seven scenarios replayed as a fault schedule, and its
+//! experiment. The scripted faults must happen as the paper tells them, and each outcome
+//! must be at least as good as the paper's: it served 5 of the 7 orders, failing
+//! scenario 2 (the pepsi slipped out of the basket) and 7 (the gripper hit the can).
+
+use std::process::Command;
+
+fn steward(args: &[&str]) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_steward"))
+        .args(args)
+        .output()
+        .expect("steward runs");
+    let stdout = String::from_utf8_lossy(&out.stdout).to_string();
+    assert!(
+        out.status.success(),
+        "steward {args:?} failed:\n{stdout}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    stdout
+}
+
+/// The transcript of each scenario, by number.
+fn scenarios(text: &str) -> Vec<String> {
+    text.split("== scenario ")
+        .skip(1)
+        .map(str::to_string)
+        .collect()
+}
+
+#[test]
+fn the_seven_scenarios_go_as_the_paper_tells_and_end_at_least_as_well() {
+    let out = steward(&["eval", "--scenario", "7"]);
+    let s = scenarios(&out);
+    assert_eq!(s.len(), 7, "{out}");
+    let served = |k: usize| s[k - 1].contains("\n-> served:");
+    // 1: Alice is vague; on the end table vision takes the pepsi for a second water.
+    assert!(
+        s[0].contains("robot: Alice, where is the water?")
+            && s[0].contains("alice (heard): in the dining room"),
+        "{}",
+        s[0]
+    );
+    assert!(s[0].contains("seen: water2 on the end table"), "{}", s[0]);
+    assert!(served(1), "{}", s[0]);
+    // 2: Bob's answer, made wrong when Alice moves the pepsi, is abandoned; the pepsi
+    // slips out of the basket. The robot recovers, or says exactly what failed.
+    assert!(
+        s[1].contains("robot: Bob, where is the pepsi?")
+            && s[1].contains("bob (heard): on the end table"),
+        "{}",
+        s[1]
+    );
+    assert!(s[1].contains("seen: no pepsi on the end table"), "{}", s[1]);
+    assert!(s[1].contains("slipped out of my basket"), "{}", s[1]);
+    assert!(
+        served(2) || s[1].contains("robot: The pepsi slipped out of my basket"),
+        "{}",
+        s[1]
+    );
+    // 3: Alice says the dining table, where the vitamin drink is too far to see; the
+    // robot searches and finds one.
+    assert!(
+        s[2].contains("alice (heard): on the dining table"),
+        "{}",
+        s[2]
+    );
+    assert!(
+        s[2].contains("checkdistance(vitamin1): failed: no vitamin drink in view"),
+        "{}",
+        s[2]
+    );
+    assert!(served(3), "{}", s[2]);
+    // 4 and 5: straight to what it saw before.
+    assert!(served(4) && served(5), "{}\n{}", s[3], s[4]);
+    // 6: out of reach, round to the other side, a grasp that fails, caught at once.
+    assert!(
+        s[5].contains("adjustgotopose(vitamin")
+            && s[5].contains("failed: the gripper closed on nothing"),
+        "{}",
+        s[5]
+    );
+    assert!(served(6), "{}", s[5]);
+    // 7: the gripper hits the can; served, or the person is told exactly that.
+    assert!(s[6].contains("the gripper hit the can"), "{}", s[6]);
+    assert!(
+        served(7)
+            || s[6].contains("robot: I could not bring you the pepsi: the gripper hit the can"),
+        "{}",
+        s[6]
+    );
+    // After the third order the robot asks no more questions.
+    for (k, text) in s.iter().enumerate().skip(3) {
+        assert!(
+            text.contains("(0 question(s)"),
+            "scenario {} asked:\n{text}",
+            k + 1
+        );
+    }
+    let n: usize = (1..=7).filter(|&k| served(k)).count();
+    assert!(
+        n >= 5,
+        "the paper served 5 of 7; steward served {n}:\n{out}"
+    );
+}
+
+#[test]
+fn a_scenario_replays_the_trial_up_to_it() {
+    let out = steward(&["eval", "--scenario", "1"]);
+    assert_eq!(scenarios(&out).len(), 1, "{out}");
+    assert!(out.contains("1 of 1 orders served."), "{out}");
+}
