@@ -109,3 +109,88 @@ fn a_scenario_replays_the_trial_up_to_it() {
     assert_eq!(scenarios(&out).len(), 1, "{out}");
     assert!(out.contains("1 of 1 orders served."), "{out}");
 }
+
+/// The experiment: a few trials under a fixed seed, their figures as JSON, the
+/// histogram as SVG, and the same seed giving the same trials.
+#[test]
+fn the_experiment_reports_its_figures_and_draws_the_histogram() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("hist.svg");
+    let run = || {
+        let out = steward(&[
+            "eval",
+            "--trials",
+            "2",
+            "--seed",
+            "7",
+            "--json",
+            "--histogram",
+            svg.to_str().unwrap(),
+        ]);
+        serde_json::from_str::<serde_json::Value>(&out).unwrap_or_else(|e| panic!("{e}:\n{out}"))
+    };
+    let v = run();
+    let s = &v["summary"];
+    assert_eq!(s["trials"], 2);
+    let orders = s["orders"].as_u64().unwrap();
+    let served = s["served"].as_u64().unwrap();
+    assert!(orders >= 2 && served <= orders, "{s}");
+    let per_trial: Vec<u64> = s["served_per_trial"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_u64().unwrap())
+        .collect();
+    assert_eq!(per_trial.iter().sum::<u64>(), served);
+    assert_eq!(
+        s["histogram"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_u64().unwrap())
+            .sum::<u64>(),
+        2
+    );
+    assert!(
+        s["questions_by_order_index"]
+            .as_array()
+            .is_some_and(|q| !q.is_empty()),
+        "{s}"
+    );
+    assert!(
+        s["wall_seconds"].as_f64().unwrap() > 0.0 && s["sim_seconds"].as_f64().unwrap() > 0.0,
+        "{s}"
+    );
+    // Each trial ends with its first order not served, unless it reached the cap.
+    for t in v["trials"].as_array().unwrap() {
+        let t = t.as_array().unwrap();
+        assert!(
+            t[..t.len() - 1].iter().all(|o| o["served"] == true),
+            "{t:?}"
+        );
+    }
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        text.starts_with("<svg") && text.contains("orders served"),
+        "{text}"
+    );
+    // The same seed, the same trials.
+    assert_eq!(run()["summary"]["served_per_trial"], s["served_per_trial"]);
+}
+
+#[test]
+fn a_bad_profile_is_refused_with_its_position() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("p.json");
+    std::fs::write(&p, "{ \"version\": 1, \"max_orders\": 5,\n  \"faults\": { \"version\": 1, \"grasp_fail\": \"often\" } }").unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_steward"))
+        .args(["eval", "--trials", "1", "--profile", p.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("p.json:2:"),
+        "the line of the wrong rate:\n{err}"
+    );
+}

@@ -57,6 +57,15 @@ impl Closer {
         })
     }
 
+    /// Whether a fluent is regular (inertial or simple): one that keeps or takes a
+    /// value by itself, not one that static laws determine.
+    pub fn is_regular(&self, fluent: &Term) -> bool {
+        self.regular.contains(&(
+            fluent.name().unwrap_or_default().to_string(),
+            fluent.args().len(),
+        ))
+    }
+
     /// `state` with `facts` applied and closed under the static laws. Values a static
     /// law could derive are reopened first, so that a new fact may change them (told
     /// the pepsi is on the dining table, the robot stops believing it is not in the

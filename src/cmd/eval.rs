@@ -27,7 +27,8 @@ pub struct Args {
     /// trial; scenarios/profile.json by default, which says how each rate was chosen.
     #[arg(long, value_name = "FILE")]
     profile: Option<PathBuf>,
-    /// The home of the experiment; the paper's by default.
+    /// The home of the experiment; by default the paper's, stocked with three of each
+    /// drink (scenarios/experiment_home.json), so that a trial's orders can be served.
     #[arg(long, value_name = "FILE")]
     home: Option<PathBuf>,
     /// Print the figures as JSON (and the orders of every trial).
@@ -66,8 +67,8 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             (Home::parse(&text, &p.display().to_string())?, text)
         }
         None => (
-            Home::paper(),
-            steward_reasoner::home::DEFAULT_HOME.to_string(),
+            Home::parse(eval::EXPERIMENT_HOME, "scenarios/experiment_home.json")?,
+            eval::EXPERIMENT_HOME.to_string(),
         ),
     };
     let start = Instant::now();

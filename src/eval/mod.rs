@@ -23,6 +23,8 @@ use steward_reasoner::home::Home;
 pub const PAPER_HOME: &str = include_str!("../../scenarios/paper/home.json");
 pub const PAPER_SCHEDULE: &str = include_str!("../../scenarios/paper/schedule.json");
 pub const PAPER_ORDERS: &str = include_str!("../../scenarios/paper/orders.json");
+/// The home of the experiment: the paper's, stocked with three of each drink.
+pub const EXPERIMENT_HOME: &str = include_str!("../../scenarios/experiment_home.json");
 /// The default profile of the experiment: fault rates and answer odds.
 pub const PAPER_PROFILE: &str = include_str!("../../scenarios/profile.json");
 
@@ -136,7 +138,7 @@ impl Profile {
         struct Raw {
             version: u32,
             max_orders: usize,
-            faults: serde_json::Value,
+            faults: FaultRates,
             #[serde(default)]
             #[allow(dead_code)]
             why: serde_json::Value,
@@ -149,7 +151,12 @@ impl Profile {
             raw.version
         );
         anyhow::ensure!(raw.max_orders >= 1, "{file}: max_orders must be at least 1");
-        let faults = FaultRates::parse(&raw.faults.to_string(), &format!("{file}: faults"))?;
+        // Read in place, so that serde's line and column are the file's; the simulator's
+        // own reader then checks the values.
+        let faults = FaultRates::parse(
+            &serde_json::to_string(&raw.faults)?,
+            &format!("{file}: faults"),
+        )?;
         Ok(Profile {
             faults,
             max_orders: raw.max_orders,

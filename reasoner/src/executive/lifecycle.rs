@@ -33,6 +33,17 @@ impl Executive {
             let Some(order) = self.orders.pop_front() else {
                 return;
             };
+            // Whom the robot asked about what is bookkeeping of one order: a new order
+            // may ask again.
+            let asked: Vec<Term> = self
+                .state
+                .values()
+                .filter(|(c, v)| c.name() == Some("asked") && v.name() == Some("true"))
+                .map(|(c, _)| c.clone())
+                .collect();
+            for c in asked {
+                self.state.set(c, Term::sym("false"));
+            }
             if let Some((plan, kept)) = self.plan_for(&order) {
                 self.current = Some(Current {
                     order,
@@ -109,7 +120,8 @@ impl Executive {
                         })
                         .filter_map(|(c, _)| c.args().get(1).map(ToString::to_string))
                         .collect();
-                    searched.dedup();
+                    let mut seen = std::collections::BTreeSet::new();
+                    searched.retain(|f| seen.insert(f.clone()));
                     let slipped = order
                         .reasons
                         .iter()
@@ -367,14 +379,23 @@ impl Executive {
             .get(&self.description, &keep)
             .map_err(|e| e.to_string())?;
         let mut all = State::new();
-        if let Some(action) = effects_of
-            && let Some(effects) = f
+        if let Some(action) = effects_of {
+            match f
                 .progressor
                 .after(&before, action)
                 .map_err(|e| e.to_string())?
-        {
-            for (c, v) in effects.values() {
-                all.set(c.clone(), v.clone());
+            {
+                Some(effects) => {
+                    // The action's effects are what it changes; the values it leaves as
+                    // they were would only fight what was observed with them.
+                    // (Statically determined fluents follow again from the rest.)
+                    for (c, v) in effects.values() {
+                        if before.get(c) != Some(v) && f.closer.is_regular(c) {
+                            all.set(c.clone(), v.clone());
+                        }
+                    }
+                }
+                None => {}
             }
         }
         for (c, v) in facts.values() {

@@ -216,6 +216,33 @@ pub struct Executive {
     notes: Vec<Note>,
 }
 
+/// An order for a drink wants a new one: what the person obtained before does not count.
+/// Every `obtained(O,P)` the goal asks for at the end must not have held at the start.
+fn new_deliveries(goal: &mut Goal, d: &Description) {
+    use crate::goal::{GoalLit, Step};
+    for rule in goal.rules.iter_mut().filter(|r| r.head.is_some()) {
+        let extra: Vec<GoalLit> = rule
+            .body
+            .iter()
+            .filter_map(|l| match l {
+                GoalLit::Fluent {
+                    holds,
+                    step: Step::End,
+                    negated: false,
+                } if d.constants[holds.constant].name == "obtained" && holds.equal => {
+                    Some(GoalLit::Fluent {
+                        holds: holds.clone(),
+                        step: Step::At(0),
+                        negated: true,
+                    })
+                }
+                _ => None,
+            })
+            .collect();
+        rule.body.extend(extra);
+    }
+}
+
 impl Executive {
     /// An executive for the serve-drink domain in `home` (with the laws of `laws`, or
     /// the built-in ones), driving `robot`.
@@ -270,7 +297,8 @@ impl Executive {
         {
             served.push_str(&format!("\n:- askobjloc(O,P,T), P != {speaker}."));
         }
-        let goal = Goal::parse(&served, &self.description).map_err(ExecError::Goal)?;
+        let mut goal = Goal::parse(&served, &self.description).map_err(ExecError::Goal)?;
+        new_deliveries(&mut goal, &self.description);
         self.ensure_instances(&goal);
         let id = self.next_order;
         self.next_order += 1;
