@@ -379,23 +379,19 @@ impl Executive {
             .get(&self.description, &keep)
             .map_err(|e| e.to_string())?;
         let mut all = State::new();
-        if let Some(action) = effects_of {
-            match f
+        // The action's effects are what it changes in regular fluents; the values it
+        // leaves as they were would only fight what was observed with them, and the
+        // statically determined ones follow again from the rest.
+        if let Some(action) = effects_of
+            && let Some(effects) = f
                 .progressor
                 .after(&before, action)
                 .map_err(|e| e.to_string())?
-            {
-                Some(effects) => {
-                    // The action's effects are what it changes; the values it leaves as
-                    // they were would only fight what was observed with them.
-                    // (Statically determined fluents follow again from the rest.)
-                    for (c, v) in effects.values() {
-                        if before.get(c) != Some(v) && f.closer.is_regular(c) {
-                            all.set(c.clone(), v.clone());
-                        }
-                    }
+        {
+            for (c, v) in effects.values() {
+                if before.get(c) != Some(v) && f.closer.is_regular(c) {
+                    all.set(c.clone(), v.clone());
                 }
-                None => {}
             }
         }
         for (c, v) in facts.values() {
