@@ -30,13 +30,20 @@ fn bench(c: &mut Criterion) {
         other => panic!("{}", other.sentence()),
     };
     let mut group = c.benchmark_group("utterance_to_first_action");
-    group.sample_size(50).measurement_time(Duration::from_secs(10));
+    group
+        .sample_size(50)
+        .measurement_time(Duration::from_secs(10));
     group.bench_function("cold", |b| {
         b.iter(|| {
             let i = parser.parse("bring me a pepsi", &ctx);
             let goal = Goal::parse(&i.asp.join("\n"), &d).unwrap();
             let f = focus(&d, &goal, &s);
-            let (mut p, g) = Planner::for_goal(&f.description, &translate(&f.description), &goal.check_part(&f.description, "g0")).unwrap();
+            let (mut p, g) = Planner::for_goal(
+                &f.description,
+                &translate(&f.description),
+                &goal.check_part(&f.description, "g0"),
+            )
+            .unwrap();
             first_action(&mut p, g, &f.state)
         })
     });
@@ -45,14 +52,18 @@ fn bench(c: &mut Criterion) {
     let goal = Goal::parse(&i.asp.join("\n"), &d).unwrap();
     let f = focus(&d, &goal, &s);
     let mut p = Planner::new(&f.description, &translate(&f.description)).unwrap();
-    let g0 = p.add_goal_part(&goal.check_part(&f.description, &p.next_tag())).unwrap();
+    let g0 = p
+        .add_goal_part(&goal.check_part(&f.description, &p.next_tag()))
+        .unwrap();
     first_action(&mut p, g0, &f.state);
     group.bench_function("warm", |b| {
         b.iter(|| {
             let i = parser.parse("bring me a pepsi", &ctx);
             let goal = Goal::parse(&i.asp.join("\n"), &d).unwrap();
             let f = focus(&d, &goal, &s);
-            let g = p.add_goal_part(&goal.check_part(&f.description, &p.next_tag())).unwrap();
+            let g = p
+                .add_goal_part(&goal.check_part(&f.description, &p.next_tag()))
+                .unwrap();
             let a = first_action(&mut p, g, &f.state);
             p.retire(g).unwrap();
             a
@@ -67,7 +78,12 @@ fn bench(c: &mut Criterion) {
             let i = parser.parse("bring me a pepsi", &ctx);
             let goal = Goal::parse(&i.asp.join("\n"), &d).unwrap();
             let f = focus(&d, &goal, &s);
-            let (mut p, g) = Planner::for_goal(&f.description, &translate(&f.description), &goal.check_part(&f.description, "g0")).unwrap();
+            let (mut p, g) = Planner::for_goal(
+                &f.description,
+                &translate(&f.description),
+                &goal.check_part(&f.description, "g0"),
+            )
+            .unwrap();
             first_action(&mut p, g, &f.state);
             t.elapsed().as_secs_f64() * 1000.0
         })

@@ -13,6 +13,7 @@
 //! into ASP, and the robot is reached through [`Robot`]; what happens comes back as
 //! [`Note`]s for the caller to print or say.
 
+mod complete;
 mod focused;
 pub mod ground;
 mod lifecycle;

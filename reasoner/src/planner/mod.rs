@@ -7,158 +7,22 @@
 
 use crate::asp::Term;
 use crate::bc::model::{ConstKind, Description};
-use crate::robot::ActionCall;
 use crate::state::{State, show};
 use crate::translate::{Block, Program, render_part};
-use clingo::{Control, Part, ShowType, Signature, SolveMode, SolverLiteral, Symbol, TruthValue};
+use clingo::{Control, Part, ShowType, SolveMode, SolverLiteral, Symbol, TruthValue};
 use std::collections::HashMap;
-use std::fmt;
 use std::time::{Duration, Instant};
 
+mod clingo_io;
+mod outcome;
+mod project;
+
+pub use clingo_io::{action_term, externals};
+pub(crate) use clingo_io::{atom_literal, query_literal, read_plan};
+pub use outcome::{Limits, Outcome, Plan, PlanError, Stats};
+pub use project::Projection;
 /// How many steps the planner grounds at once when it needs more.
 const GROUND_AHEAD: u32 = 6;
-
-/// How far and how long the planner may search.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Limits {
-    /// The shortest horizon to try.
-    pub min_steps: u32,
-    /// The longest horizon to try.
-    pub max_steps: u32,
-    /// Wall time for the whole search, grounding included.
-    pub budget: Duration,
-}
-
-impl Default for Limits {
-    fn default() -> Limits {
-        Limits {
-            min_steps: 0,
-            max_steps: 25,
-            budget: Duration::from_secs(10),
-        }
-    }
-}
-
-/// A plan: the actions at each step, the complete state before and after each, and the
-/// values of the initial state the plan assumed (chosen in some possible world).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Plan {
-    pub actions: Vec<Vec<ActionCall>>,
-    pub states: Vec<State>,
-    pub assumed: Vec<(Term, Term)>,
-    pub stats: Stats,
-}
-
-impl Plan {
-    /// The number of steps.
-    pub fn len(&self) -> usize {
-        self.actions.len()
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.actions.is_empty()
-    }
-
-    /// The actions in order, with the step of each.
-    pub fn steps(&self) -> impl Iterator<Item = (usize, &ActionCall)> {
-        self.actions
-            .iter()
-            .enumerate()
-            .flat_map(|(i, a)| a.iter().map(move |a| (i, a)))
-    }
-}
-
-/// Where the time went.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Stats {
-    pub ground: Duration,
-    pub solve: Duration,
-    pub total: Duration,
-    /// Horizons solved, from the shortest tried.
-    pub horizons: u32,
-}
-
-/// How a search for a plan ended.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Outcome {
-    Plan(Plan),
-    /// No plan of at most this many steps exists.
-    NoPlan {
-        max_steps: u32,
-        stats: Stats,
-    },
-    /// The budget ran out while trying this horizon.
-    Timeout {
-        budget: Duration,
-        horizon: u32,
-        stats: Stats,
-    },
-    /// Not even the initial state is possible: the laws contradict the state.
-    Inconsistent {
-        stats: Stats,
-    },
-}
-
-impl Outcome {
-    /// The outcome in one sentence, for people.
-    pub fn sentence(&self) -> String {
-        match self {
-            Outcome::Plan(p) => match p.len() {
-                0 => "The goal holds already.".to_string(),
-                1 => "A plan of 1 step.".to_string(),
-                n => format!("A plan of {n} steps."),
-            },
-            Outcome::NoPlan { max_steps, .. } => {
-                format!("There is no plan within {max_steps} steps.")
-            }
-            Outcome::Timeout {
-                budget, horizon, ..
-            } => format!(
-                "Planning timed out after {:.1} s while trying plans of {horizon} steps.",
-                budget.as_secs_f64()
-            ),
-            Outcome::Inconsistent { .. } => {
-                "The domain is inconsistent with what is known: no state satisfies its laws."
-                    .to_string()
-            }
-        }
-    }
-
-    pub fn status(&self) -> &'static str {
-        match self {
-            Outcome::Plan(_) => "plan",
-            Outcome::NoPlan { .. } => "no_plan",
-            Outcome::Timeout { .. } => "timeout",
-            Outcome::Inconsistent { .. } => "inconsistent",
-        }
-    }
-
-    pub fn stats(&self) -> Stats {
-        match self {
-            Outcome::Plan(p) => p.stats,
-            Outcome::NoPlan { stats, .. }
-            | Outcome::Timeout { stats, .. }
-            | Outcome::Inconsistent { stats } => *stats,
-        }
-    }
-}
-
-/// A failure of the machinery, not of the search: clingo refused the program, or a
-/// state names what the domain does not have.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[non_exhaustive]
-pub enum PlanError {
-    #[error("clingo: {0}")]
-    Clingo(String),
-    #[error("the state says {0}, which the domain does not have")]
-    UnknownFluent(String),
-}
-
-impl From<clingo::ClingoError> for PlanError {
-    fn from(e: clingo::ClingoError) -> Self {
-        PlanError::Clingo(e.to_string())
-    }
-}
 
 /// The whole program text for a problem: the domain and a `check(t)` part.
 pub fn program_text(program: &Program, check: &[Block]) -> String {
@@ -215,22 +79,6 @@ pub struct Planner {
     fixing: Option<SolverLiteral>,
     planned: HashMap<(Term, u32), SolverLiteral>,
 }
-
-/// What temporal projection found: whether a fixed sequence of actions can be done
-/// from a state, and whether the goal then holds.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Projection {
-    /// In some possible world, every action can be done in turn.
-    pub executable: bool,
-    /// In some possible world, the actions can be done and the goal holds after them.
-    pub goal_in_some_world: bool,
-    /// In every possible world in which the actions can be done, the goal holds after
-    /// them.
-    pub goal_in_every_world: bool,
-    /// The states of one execution, when there is one.
-    pub states: Option<Vec<State>>,
-}
-
 impl Planner {
     /// A planner for a domain, with nothing grounded yet.
     pub fn new(d: &Description, program: &Program) -> Result<Planner, PlanError> {
@@ -442,89 +290,6 @@ impl Planner {
         }
         Ok(())
     }
-
-    /// Temporal projection: from `state`, do the actions (one list a step) stay
-    /// executable, and does the goal hold after them?
-    pub fn project(
-        &mut self,
-        goal: GoalId,
-        state: &State,
-        actions: &[Vec<ActionCall>],
-    ) -> Result<Projection, PlanError> {
-        if self.goals.get(goal.0).is_none_or(|g| g.retired) {
-            return Err(PlanError::Clingo("that goal was retired".into()));
-        }
-        let k = actions.len() as u32;
-        self.ground_to(k)?;
-        self.set_state(state)?;
-        let mut on = Vec::new();
-        for (i, step) in actions.iter().enumerate() {
-            for a in step {
-                let term = action_term(a);
-                let lit = self.planned.get(&(term, i as u32)).copied();
-                on.push(lit.ok_or_else(|| PlanError::UnknownFluent(format!("the action {a}")))?);
-            }
-        }
-        let fixing = self
-            .fixing
-            .ok_or_else(|| PlanError::Clingo("fixing was not grounded".into()))?;
-        let refute = self.goals[goal.0]
-            .refutes
-            .get(k as usize)
-            .copied()
-            .flatten();
-        {
-            let ctl = self.ctl()?;
-            ctl.assign_external(fixing, TruthValue::True)?;
-            for l in &on {
-                ctl.assign_external(*l, TruthValue::True)?;
-            }
-        }
-        let result = self.project_solves(goal, k, refute);
-        let ctl = self.ctl()?;
-        ctl.assign_external(fixing, TruthValue::False)?;
-        for l in &on {
-            ctl.assign_external(*l, TruthValue::False)?;
-        }
-        if let Some(r) = refute {
-            ctl.assign_external(r, TruthValue::False)?;
-        }
-        let (executable, some, every, atoms) = result?;
-        let states = atoms.map(|a| read_plan(&a, k, state, &self.kinds, Stats::default()).states);
-        Ok(Projection {
-            executable,
-            goal_in_some_world: some,
-            goal_in_every_world: every,
-            states,
-        })
-    }
-
-    #[allow(clippy::type_complexity)]
-    fn project_solves(
-        &mut self,
-        goal: GoalId,
-        k: u32,
-        refute: Option<SolverLiteral>,
-    ) -> Result<(bool, bool, bool, Option<Vec<Symbol>>), PlanError> {
-        let forever = Duration::from_secs(3600);
-        self.set_query(None, 0)?;
-        let atoms = match self.solve(forever)? {
-            Solved::Model(a) => a,
-            _ => return Ok((false, false, false, None)),
-        };
-        self.set_query(Some(goal), k)?;
-        let some = matches!(self.solve(forever)?, Solved::Model(_));
-        self.set_query(None, 0)?;
-        let every = match refute {
-            Some(r) => {
-                self.ctl()?.assign_external(r, TruthValue::True)?;
-                matches!(self.solve(forever)?, Solved::Unsat)
-            }
-            None => false,
-        };
-        Ok((true, some, every, Some(atoms)))
-    }
-
     /// Searches for a shortest plan for `goal` from `state`.
     pub fn plan(
         &mut self,
@@ -671,127 +436,4 @@ enum Solved {
     Model(Vec<Symbol>),
     Unsat,
     Timeout,
-}
-
-/// Reads the actions and states of a model of horizon `horizon`.
-pub(crate) fn read_plan(
-    atoms: &[Symbol],
-    horizon: u32,
-    initial: &State,
-    kinds: &HashMap<(String, usize), ConstKind>,
-    stats: Stats,
-) -> Plan {
-    let n = horizon as usize;
-    let mut actions: Vec<Vec<ActionCall>> = vec![Vec::new(); n];
-    let mut states = vec![State::new(); n + 1];
-    for s in atoms {
-        let Some(Term::Fn(pred, args)) = Term::from_symbol(*s) else {
-            continue;
-        };
-        let step = match args.last() {
-            Some(Term::Int(k)) if *k >= 0 => *k as usize,
-            _ => continue,
-        };
-        match (pred.as_str(), args.as_slice()) {
-            ("h", [c, v, _]) if step <= n => states[step].set(c.clone(), v.clone()),
-            ("occ", [a, v, _]) if step < n && v == &Term::sym("true") => {
-                let args = a.args().iter().map(ToString::to_string).collect::<Vec<_>>();
-                actions[step].push(ActionCall::new(a.name().unwrap_or_default(), args));
-            }
-            _ => {}
-        }
-    }
-    for a in &mut actions {
-        a.sort();
-    }
-    let assumed = states[0]
-        .values()
-        .filter(|(c, _)| initial.get(c).is_none())
-        .filter(|(c, _)| {
-            let key = (c.name().unwrap_or_default().to_string(), c.args().len());
-            kinds.get(&key).is_some_and(|k| k.is_regular())
-        })
-        .map(|(c, v)| (c.clone(), v.clone()))
-        .collect();
-    Plan {
-        actions,
-        states,
-        assumed,
-        stats,
-    }
-}
-
-/// The literals of the externals `name(C,V)`, by their arguments.
-pub fn externals(
-    ctl: &Control,
-    name: &str,
-) -> Result<HashMap<(Term, Term), SolverLiteral>, PlanError> {
-    let mut out = HashMap::new();
-    let atoms = ctl.symbolic_atoms()?;
-    for a in atoms.iter_with_signature(Signature::new(name, 2, true)?)? {
-        if let Some(Term::Fn(_, args)) = Term::from_symbol(a.symbol()?)
-            && let [c, v] = args.as_slice()
-        {
-            out.insert((c.clone(), v.clone()), a.literal()?);
-        }
-    }
-    Ok(out)
-}
-
-/// The term of a ground action.
-pub fn action_term(a: &ActionCall) -> Term {
-    Term::app(
-        a.name.clone(),
-        a.args.iter().map(|s| parse_symbol(s)).collect(),
-    )
-}
-
-/// A symbol as the reasoner writes it: a number, a name, or a function term.
-fn parse_symbol(s: &str) -> Term {
-    if let Ok(n) = s.parse::<i64>() {
-        return Term::Int(n);
-    }
-    if s.contains('(')
-        && let Ok(sym) = clingo::parse_term(s)
-        && let Some(t) = Term::from_symbol(sym)
-    {
-        return t;
-    }
-    Term::sym(s)
-}
-
-/// The literal of a ground atom, if it was grounded.
-pub(crate) fn atom_literal(
-    ctl: &Control,
-    atom: Symbol,
-) -> Result<Option<SolverLiteral>, PlanError> {
-    let atoms = ctl.symbolic_atoms()?;
-    let sig = Signature::new(atom.name()?, atom.arguments()?.len() as u32, true)?;
-    for a in atoms.iter_with_signature(sig)? {
-        if a.symbol()? == atom {
-            return Ok(Some(a.literal()?));
-        }
-    }
-    Ok(None)
-}
-
-/// The literal of `name(t)`, a query external.
-pub(crate) fn query_literal(ctl: &Control, name: &str, t: u32) -> Result<SolverLiteral, PlanError> {
-    let atoms = ctl.symbolic_atoms()?;
-    let want = Symbol::create_function(name, &[Symbol::create_number(t as i32)], true)?;
-    for a in atoms.iter_with_signature(Signature::new(name, 1, true)?)? {
-        if a.symbol()? == want {
-            return Ok(a.literal()?);
-        }
-    }
-    Err(PlanError::Clingo(format!("{name}({t}) was not grounded")))
-}
-
-impl fmt::Display for Plan {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        for (i, a) in self.steps() {
-            writeln!(f, "{i:>3}  {a}")?;
-        }
-        Ok(())
-    }
 }

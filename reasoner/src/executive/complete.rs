@@ -1,0 +1,368 @@
+//! Completing a step: the result (and, for a question, the answer) grounded into facts,
+//! the state progressed by what the action changes and closed under the static laws, and
+//! compared with what the plan expected; and what percepts teach while an action runs,
+//! with the rest of the plan checked in the background.
+
+use super::lifecycle::goal_kinds;
+use super::speech::Names;
+use super::validate::{Request, Verdict};
+use super::{Executive, Note};
+use crate::asp::Term;
+use crate::focus::{mentioned_in, narrow};
+use crate::robot::{ActionCall, Outcome as ActOutcome};
+use crate::state::{State, show};
+use std::collections::BTreeSet;
+use std::sync::Arc;
+
+impl Executive {
+    /// Applies facts to the state, closed under the static laws; `kept` adds things to
+    /// reason about beyond those the facts mention.
+    pub(super) fn apply(
+        &mut self,
+        facts: &State,
+        kept: &BTreeSet<Term>,
+        effects_of: Option<Option<&ActionCall>>,
+    ) -> Result<(), String> {
+        let terms: Vec<&Term> = facts
+            .values()
+            .flat_map(|(c, v)| [c, v])
+            .chain(facts.exclusions().flat_map(|(c, v)| [c, v]))
+            .collect();
+        let mut keep = mentioned_in(&self.description, &State::new(), &terms);
+        keep.extend(kept.iter().cloned());
+        let before = narrow(&self.description, &keep, &self.state).state;
+        let f = self
+            .cache
+            .get(&self.description, &keep)
+            .map_err(|e| e.to_string())?;
+        let mut all = State::new();
+        // The action's effects are what it changes in regular fluents; the values it
+        // leaves as they were would only fight what was observed with them, and the
+        // statically determined ones follow again from the rest.
+        if let Some(action) = effects_of
+            && let Some(effects) = f
+                .progressor
+                .after(&before, action)
+                .map_err(|e| e.to_string())?
+        {
+            for (c, v) in effects.values() {
+                if before.get(c) != Some(v) && f.closer.is_regular(c) {
+                    all.set(c.clone(), v.clone());
+                }
+            }
+        }
+        for (c, v) in facts.values() {
+            all.set(c.clone(), v.clone());
+        }
+        for (c, v) in facts.exclusions() {
+            all.exclude(c.clone(), v.clone());
+        }
+        let after = match f.closer.update(&before, &all).map_err(|e| e.to_string())? {
+            Some(s) => s,
+            // The effects and what was seen disagree: what was seen wins.
+            None => f
+                .closer
+                .update(&before, facts)
+                .map_err(|e| e.to_string())?
+                .ok_or_else(|| format!("what I observed contradicts what I know: {facts}"))?,
+        };
+        for (c, _) in before.values() {
+            if after.get(c).is_none() {
+                self.state.forget(c);
+            }
+        }
+        for (c, v) in after.values() {
+            self.state.set(c.clone(), v.clone());
+        }
+        for (c, v) in after.exclusions() {
+            self.state.exclude(c.clone(), v.clone());
+        }
+        Ok(())
+    }
+
+    /// What percepts or people told the robot: into the state, and the rest of the plan
+    /// checked in the background.
+    pub(super) fn learn(&mut self, facts: &State, lines: Vec<String>) {
+        self.remake_domain();
+        let kept = self
+            .current
+            .as_ref()
+            .map(|c| c.kept.clone())
+            .unwrap_or_default();
+        if let Err(e) = self.apply(facts, &kept, None) {
+            self.notes.push(Note::Problem(e));
+            return;
+        }
+        if !lines.is_empty() {
+            self.last_learned = lines.clone();
+            self.notes.push(Note::Learned(lines));
+        }
+        self.validate();
+    }
+
+    /// Asks the validator about the rest of the current plan from the current state.
+    pub(super) fn validate(&mut self) {
+        let Some(c) = &self.current else { return };
+        if self.validator.is_none() || c.step >= c.plan.len() {
+            return;
+        }
+        let kept = c.kept.clone();
+        let remaining = c.plan.actions[c.step..].to_vec();
+        let order_id = c.order.id;
+        let goal = c.order.goal.clone();
+        let state = narrow(&self.description, &kept, &self.state).state;
+        let Ok(f) = self.cache.get(&self.description, &kept) else {
+            return;
+        };
+        self.generation += 1;
+        let request = Request {
+            generation: self.generation,
+            key: format!("{}#{order_id}#{}", f.key(), self.made),
+            description: Arc::clone(&f.description),
+            program: Arc::clone(&f.program),
+            check: Arc::new(goal.check_part(&f.description, "g0")),
+            state,
+            remaining,
+            limits: self.config.limits,
+        };
+        if let Some(v) = &self.validator {
+            v.check(request);
+        }
+    }
+
+    pub(super) fn verdicts(&mut self) {
+        let Some(v) = &self.validator else { return };
+        let mut latest = None;
+        while let Some(verdict) = v.verdict() {
+            latest = Some(verdict);
+        }
+        let seen = self.last_learned.join("; ");
+        let reason = match latest {
+            Some(Verdict::GoalLost { generation })
+                if generation == self.generation && !seen.is_empty() =>
+            {
+                format!("{seen}: my plan cannot work now")
+            }
+            Some(Verdict::GoalLost { generation }) if generation == self.generation => {
+                "what I see means my plan cannot work".to_string()
+            }
+            Some(Verdict::Shorter { generation, .. }) if generation == self.generation => {
+                "I see a shorter way".to_string()
+            }
+            Some(Verdict::Error { message, .. }) => {
+                self.notes.push(Note::Problem(format!(
+                    "checking the plan failed: {message}"
+                )));
+                return;
+            }
+            _ => return,
+        };
+        self.interrupt(reason);
+    }
+
+    /// Stops the current action to replan.
+    pub(super) fn interrupt(&mut self, reason: String) {
+        let Some(c) = self.current.as_mut() else {
+            return;
+        };
+        match c.running.as_mut() {
+            Some(r) if r.cancelled_because.is_none() => {
+                r.cancelled_because = Some(reason);
+                let id = r.id;
+                if let Err(e) = self.robot.cancel(id) {
+                    self.notes
+                        .push(Note::Problem(format!("could not cancel {id}: {e}")));
+                }
+            }
+            Some(_) => {}
+            None => self.replan(reason),
+        }
+    }
+
+    pub(super) fn check_timeout(&mut self) {
+        let timeout = self.config.action_timeout;
+        let late = self
+            .current
+            .as_ref()
+            .and_then(|c| c.running.as_ref())
+            .is_some_and(|r| r.report.is_none() && r.started.elapsed() > timeout);
+        if late {
+            self.interrupt(format!(
+                "the robot took longer than {} s",
+                timeout.as_secs()
+            ));
+        }
+    }
+
+    /// The current action's result (and answer) are in: ground, progress, compare.
+    pub(super) fn complete_step(&mut self) {
+        let Some(c) = self.current.as_mut() else {
+            return;
+        };
+        let Some(r) = c.running.take() else { return };
+        let Some(report) = r.report.clone() else {
+            return;
+        };
+        let mut obs = super::observe::result(
+            &r.call,
+            &report,
+            &self.state,
+            r.from.as_deref(),
+            &self.home,
+            &mut self.symbols,
+            &self.config.ground,
+        );
+        if let Some(answer) = &r.answer {
+            for (k, v) in answer.values() {
+                obs.facts.set(k.clone(), v.clone());
+            }
+            for (k, v) in answer.exclusions() {
+                obs.facts.exclude(k.clone(), v.clone());
+            }
+            obs.told.extend(answer.values().map(|(k, v)| show(k, v)));
+        }
+        let failure = match &report.outcome {
+            ActOutcome::Succeeded => obs.failed.clone(),
+            ActOutcome::Failed { reason } => Some(reason.clone()),
+            ActOutcome::Cancelled => Some(
+                r.cancelled_because
+                    .clone()
+                    .unwrap_or_else(|| "it was cancelled".into()),
+            ),
+        };
+        let outcome_text = match (&report.outcome, &failure) {
+            (ActOutcome::Succeeded, None) => "succeeded".to_string(),
+            (ActOutcome::Cancelled, Some(why)) => format!("cancelled: {why}"),
+            (_, Some(why)) => format!("failed: {why}"),
+            (_, None) => "succeeded".to_string(),
+        };
+        self.notes.push(Note::Ended {
+            id: r.id,
+            action: r.call.clone(),
+            outcome: outcome_text,
+        });
+        self.remake_domain();
+        let (kept, expected) = {
+            let c = self.current.as_ref().expect("current");
+            (
+                c.kept.clone(),
+                c.plan.states.get(c.step + 1).cloned().unwrap_or_default(),
+            )
+        };
+        let effects = if failure.is_some() {
+            None
+        } else {
+            Some(&r.call)
+        };
+        if let Err(e) = self.apply(&obs.facts, &kept, Some(effects)) {
+            self.notes.push(Note::Problem(e));
+        }
+        if !obs.seen.is_empty() {
+            self.notes.push(Note::Learned(obs.seen.clone()));
+        }
+        if !obs.told.is_empty() {
+            self.notes.push(Note::Told(obs.told.clone()));
+        }
+        if let Some(why) = failure {
+            // The same action failing the same way again: the robot cannot get past it.
+            let c = self.current.as_mut().expect("current");
+            // (An action at another place, as a search goes on, is not the same failure.)
+            let mut key = r.call.clone();
+            key.args.push(r.from.clone().unwrap_or_default());
+            let again = c
+                .order
+                .last_failure
+                .as_ref()
+                .is_some_and(|(a, w)| *a == key && *w == why);
+            c.order.last_failure = Some((key, why.clone()));
+            if c.order.failures.last() != Some(&why) {
+                c.order.failures.push(why.clone());
+            }
+            if again && r.cancelled_because.is_none() {
+                let c = self.current.take().expect("current");
+                let names = Names { home: &self.home };
+                let what = goal_kinds(&c.order.goal, &self.description)
+                    .first()
+                    .map(|k| names.kind(k));
+                // What went wrong, from the first of the failures that led here.
+                let n = c.order.failures.len();
+                let story = c.order.failures[n.saturating_sub(2)..].join("; then ");
+                let sentence = match what {
+                    Some(k) => format!("I could not bring you the {k}: {story}."),
+                    None => format!("I could not do that: {story}."),
+                };
+                self.notes.push(Note::Replanning {
+                    order: c.order.id,
+                    reason: format!("{why}, again"),
+                });
+                self.give_up(&c.order, sentence);
+                return;
+            }
+            self.replan(why);
+            return;
+        }
+        let c = self.current.as_mut().expect("current");
+        c.step += 1;
+        // What was observed against what the plan expected.
+        let differs: Vec<String> = obs
+            .facts
+            .values()
+            .filter(|(k, v)| expected.get(k).is_some_and(|e| e != *v))
+            .map(|(k, v)| {
+                format!(
+                    "{} (I expected {})",
+                    show(k, v),
+                    show(k, expected.get(k).expect("filtered"))
+                )
+            })
+            .collect();
+        if differs.is_empty() {
+            return;
+        }
+        // A difference matters only if the rest of the plan no longer reaches the goal.
+        if self.rest_still_works() {
+            self.notes.push(Note::Harmless(differs));
+            return;
+        }
+        let reason = match &r.asked {
+            Some((person, _)) => format!(
+                "{}'s answer is not what I assumed ({})",
+                Names { home: &self.home }.person(person),
+                differs.join(", ")
+            ),
+            None => format!("not as I assumed: {}", differs.join(", ")),
+        };
+        self.replan(reason);
+    }
+
+    /// Whether the rest of the current plan reaches the goal from the current state.
+    pub(super) fn rest_still_works(&mut self) -> bool {
+        let Some(c) = &self.current else { return false };
+        let (kept, order_id, rest) = (
+            c.kept.clone(),
+            c.order.id,
+            c.plan.actions[c.step..].to_vec(),
+        );
+        let goal = c.order.goal.clone();
+        let state = narrow(&self.description, &kept, &self.state).state;
+        let Ok(f) = self.cache.get(&self.description, &kept) else {
+            return false;
+        };
+        let g = match f.goals.get(&order_id) {
+            Some(g) => *g,
+            None => {
+                let part = goal.check_part(&f.description, &f.planner.next_tag());
+                match f.planner.add_goal_part(&part) {
+                    Ok(g) => {
+                        f.goals.insert(order_id, g);
+                        g
+                    }
+                    Err(_) => return false,
+                }
+            }
+        };
+        f.planner
+            .project(g, &state, &rest)
+            .is_ok_and(|p| p.goal_in_some_world)
+    }
+}
