@@ -1,0 +1,389 @@
+//! The directives of a BC file: `:- sorts`, `:- objects`, `:- constants`, `:- variables`,
+//! `:- query`, `:- include`, `:- macros`, and steward's `:- initial` and `:- focus`.
+
+use super::formula::{expr, formula};
+use super::*;
+use crate::bc::ast::*;
+use nom::Parser;
+use nom::branch::alt;
+use nom::bytes::complete::tag;
+use nom::character::complete::digit1;
+use nom::sequence::pair;
+
+pub(super) fn directive(i: &str) -> R<'_, Item> {
+    let (i, ()) = skip(i)?;
+    let Ok((rest, word)) = ident_raw(i) else {
+        return fail(
+            i,
+            "expected a directive after ':-' (sorts, objects, constants, variables, query, include, macros, initial or focus)",
+        );
+    };
+    let (rest, item) = match word {
+        "sorts" => {
+            let (r, chains) = list1(rest, sort_chain)?;
+            (r, Item::Sorts(chains))
+        }
+        "objects" => {
+            let (r, groups) = list1(rest, object_group)?;
+            (r, Item::Objects(groups))
+        }
+        "constants" => {
+            let (r, groups) = list1(rest, constant_group)?;
+            (r, Item::Constants(groups))
+        }
+        "variables" => {
+            let (r, groups) = list1(rest, variable_group)?;
+            (r, Item::Variables(groups))
+        }
+        "query" => {
+            let (r, items) = list1(rest, query_item)?;
+            (
+                r,
+                Item::Query(Query {
+                    items,
+                    span: span(i, r),
+                }),
+            )
+        }
+        "include" => {
+            let (r, files) = list1(rest, quoted)?;
+            (r, Item::Include(files))
+        }
+        "macros" => {
+            let (r, macros) = list1(rest, macro_def)?;
+            (r, Item::Macros(macros))
+        }
+        "focus" => {
+            let (r, sorts) = list1(rest, |i| match name(i) {
+                Ok(x) => Ok(x),
+                Err(_) => fail(skip(i)?.0, "expected a sort name"),
+            })?;
+            (r, Item::Focus(sorts))
+        }
+        "initial" => {
+            let (r, formulas) = list1(rest, |i| {
+                formula(i, "expected a literal of the initial state")
+            })?;
+            (r, Item::Initial(formulas))
+        }
+        other => {
+            return fail(
+                i,
+                format!(
+                    "unknown directive ':- {other}'; expected sorts, objects, constants, variables, query, include, macros, initial or focus"
+                ),
+            );
+        }
+    };
+    let (rest, ()) = end_of_statement("expected ';' or '.' to end the declaration")(rest)?;
+    Ok((rest, item))
+}
+
+pub(super) fn sort_chain(i: &str) -> R<'_, Vec<Name>> {
+    let Ok((mut i, first)) = name(i) else {
+        return fail(skip(i)?.0, "expected a sort name (lower case)");
+    };
+    let mut chain = vec![first];
+    while let Ok((rest, _)) = tok(">>")(i) {
+        let Ok((rest, next)) = name(rest) else {
+            return fail(skip(rest)?.0, "expected a sort name after '>>'");
+        };
+        chain.push(next);
+        i = rest;
+    }
+    Ok((i, chain))
+}
+
+pub(super) fn object_group(i: &str) -> R<'_, ObjectGroup> {
+    let (mut i, first) = object_term(i)?;
+    let mut objects = vec![first];
+    while let Ok((rest, _)) = tok(",")(i) {
+        let (rest, next) = object_term(rest)?;
+        objects.push(next);
+        i = rest;
+    }
+    let (i, _) = expect("::", "expected '::' and the sort of these objects")(i)?;
+    let (i, sort) = sort_ref(i)?;
+    Ok((i, ObjectGroup { objects, sort }))
+}
+
+pub(super) fn object_term(i: &str) -> R<'_, Term> {
+    let (i, ()) = skip(i)?;
+    if let Ok((rest, n)) = digit_int(i) {
+        return Ok((rest, n));
+    }
+    let Ok((rest, n)) = name(i) else {
+        return fail(i, "expected an object name (lower case)");
+    };
+    let mut args = Vec::new();
+    let mut rest = rest;
+    if let Ok((r, _)) = tag::<_, _, SyntaxError>("(").parse(rest) {
+        let (r, list) = comma_list(r, |i| {
+            let (i, low) = expr(i)?;
+            if let Ok((r, _)) = tok("..")(i) {
+                let (r, high) = expr(r)?;
+                let s = low.span.to(high.span);
+                return Ok((
+                    r,
+                    Term {
+                        kind: TermKind::Range(Box::new(low), Box::new(high)),
+                        span: s,
+                    },
+                ));
+            }
+            Ok((i, low))
+        })?;
+        let (r, _) = expect(")", "expected ')' to close the object's arguments")(r)?;
+        args = list;
+        rest = r;
+    }
+    Ok((
+        rest,
+        Term {
+            kind: TermKind::App(n.text, args),
+            span: span(i, rest),
+        },
+    ))
+}
+
+pub(super) fn constant_group(i: &str) -> R<'_, ConstantGroup> {
+    let (mut i, first) = signature(i)?;
+    let mut constants = vec![first];
+    while let Ok((rest, _)) = tok(",")(i) {
+        let (rest, next) = signature(rest)?;
+        constants.push(next);
+        i = rest;
+    }
+    let (i, _) = expect(
+        "::",
+        "expected '::' and the kind of these constants (inertialFluent, sdFluent, action, ...)",
+    )(i)?;
+    let (i, kind) = constant_kind(i)?;
+    Ok((i, ConstantGroup { constants, kind }))
+}
+
+pub(super) fn signature(i: &str) -> R<'_, Signature> {
+    let Ok((rest, n)) = name(i) else {
+        return fail(skip(i)?.0, "expected a constant name (lower case)");
+    };
+    if let Ok((r, _)) = tag::<_, _, SyntaxError>("(").parse(rest) {
+        let (r, args) = comma_list(r, sort_ref)?;
+        let (r, _) = expect(")", "expected ')' to close the constant's argument sorts")(r)?;
+        return Ok((r, Signature { name: n, args }));
+    }
+    Ok((
+        rest,
+        Signature {
+            name: n,
+            args: vec![],
+        },
+    ))
+}
+
+pub(super) const KINDS: &[&str] = &[
+    "inertialFluent",
+    "sdFluent",
+    "simpleFluent",
+    "rigid",
+    "exogenousAction",
+    "action",
+];
+
+pub(super) fn constant_kind(i: &str) -> R<'_, ConstantKind> {
+    let (i, ()) = skip(i)?;
+    if let Ok((rest, n)) = name(i)
+        && KINDS.contains(&n.text.as_str())
+    {
+        if let Ok((r, _)) = tag::<_, _, SyntaxError>("(").parse(rest) {
+            let (r, value) = sort_ref(r)?;
+            let (r, _) = expect(")", "expected ')' after the value sort")(r)?;
+            return Ok((
+                r,
+                ConstantKind::Kind {
+                    kind: n,
+                    value: Some(value),
+                },
+            ));
+        }
+        return Ok((
+            rest,
+            ConstantKind::Kind {
+                kind: n,
+                value: None,
+            },
+        ));
+    }
+    let (rest, sort) = sort_ref(i)?;
+    Ok((rest, ConstantKind::Sort(sort)))
+}
+
+pub(super) fn sort_ref(i: &str) -> R<'_, SortRef> {
+    let (i, ()) = skip(i)?;
+    let start = i;
+    let (mut rest, mut sort) = if let Ok((r, n)) = name(i) {
+        (r, SortRef::Named(n))
+    } else if let Ok((r, low)) = expr(i) {
+        let (r, _) = expect("..", "expected '..' in an integer range such as 0..5")(r)?;
+        let (r, high) = expr(r)?;
+        (
+            r,
+            SortRef::Range {
+                low,
+                high,
+                span: span(start, r),
+            },
+        )
+    } else {
+        return fail(
+            i,
+            "expected a sort: a name, or an integer range such as 0..5",
+        );
+    };
+    loop {
+        if let Ok((r, _)) = tag::<_, _, SyntaxError>("*").parse(rest) {
+            sort = SortRef::WithNone(Box::new(sort), span(start, r));
+            rest = r;
+        } else if let Ok((r, _)) = pair(tok("+"), keyword("none")).parse(rest) {
+            sort = SortRef::WithNone(Box::new(sort), span(start, r));
+            rest = r;
+        } else {
+            return Ok((rest, sort));
+        }
+    }
+}
+
+pub(super) fn variable_group(i: &str) -> R<'_, VariableGroup> {
+    let var = |i| match var_name(i) {
+        Ok(r) => Ok(r),
+        Err(_) => fail(skip(i)?.0, "expected a variable name (upper case)"),
+    };
+    let (i, variables) = comma_list(i, var)?;
+    let (i, _) = expect("::", "expected '::' and the sort of these variables")(i)?;
+    let (i, sort) = sort_ref(i)?;
+    Ok((i, VariableGroup { variables, sort }))
+}
+
+pub(super) fn query_item(i: &str) -> R<'_, QueryItem> {
+    let (i, ()) = skip(i)?;
+    let start = i;
+    if let Ok((rest, _)) = keyword("label")(i) {
+        let (rest, _) = expect("::", "expected '::' after 'label'")(rest)?;
+        let (rest, ()) = skip(rest)?;
+        let (r, text) = match alt((ident_raw, digit1)).parse(rest) {
+            Ok(x) => x,
+            Err(_) => return fail(rest, "expected the query's label"),
+        };
+        return Ok((
+            r,
+            QueryItem::Label(Name {
+                text: text.to_string(),
+                span: span(rest, r),
+            }),
+        ));
+    }
+    if let Ok((rest, _)) = keyword("maxstep")(i) {
+        if let Ok((rest, _)) = tok("::")(rest) {
+            let (rest, low) = expr(rest)?;
+            if let Ok((r, _)) = tok("..")(rest) {
+                let (r, high) = expr(r)?;
+                return Ok((
+                    r,
+                    QueryItem::MaxStep {
+                        low,
+                        high: Some(high),
+                        span: span(start, r),
+                    },
+                ));
+            }
+            return Ok((
+                rest,
+                QueryItem::MaxStep {
+                    low,
+                    high: None,
+                    span: span(start, rest),
+                },
+            ));
+        }
+        let (rest, _) = expect(":", "expected ':' or '::' after 'maxstep'")(rest)?;
+        let (rest, f) = formula(rest, "expected a formula after 'maxstep:'")?;
+        return Ok((
+            rest,
+            QueryItem::Condition {
+                step: QueryStep::MaxStep,
+                formula: f,
+            },
+        ));
+    }
+    if let Ok((rest, n)) = expr(i)
+        && let Ok((rest, _)) = tok(":")(rest)
+    {
+        let (rest, f) = formula(rest, "expected a formula after the step")?;
+        return Ok((
+            rest,
+            QueryItem::Condition {
+                step: QueryStep::At(n),
+                formula: f,
+            },
+        ));
+    }
+    fail(
+        i,
+        "expected 'label :: L', 'maxstep :: N' or 'STEP: formula' in the query",
+    )
+}
+
+pub(super) fn quoted(i: &str) -> R<'_, Name> {
+    let (i, ()) = skip(i)?;
+    for q in ['\'', '"'] {
+        if let Some(rest) = i.strip_prefix(q) {
+            let Some(end) = rest.find(q) else {
+                return fail(i, "unterminated file name");
+            };
+            let r = &rest[end + 1..];
+            return Ok((
+                r,
+                Name {
+                    text: rest[..end].to_string(),
+                    span: span(i, r),
+                },
+            ));
+        }
+    }
+    // A bare file name, up to whitespace, ';' or the final '.'.
+    let mut end = 0;
+    let b = i.as_bytes();
+    while end < b.len() {
+        let c = b[end] as char;
+        if c.is_whitespace() || c == ';' || c == ',' {
+            break;
+        }
+        if c == '.' && (end + 1 >= b.len() || (b[end + 1] as char).is_whitespace()) {
+            break;
+        }
+        end += 1;
+    }
+    if end == 0 {
+        return fail(i, "expected a file name to include");
+    }
+    let r = &i[end..];
+    Ok((
+        r,
+        Name {
+            text: i[..end].to_string(),
+            span: span(i, r),
+        },
+    ))
+}
+
+pub(super) fn macro_def(i: &str) -> R<'_, (Name, Term)> {
+    let (i, ()) = skip(i)?;
+    let (rest, n) = match alt((var_name, name)).parse(i) {
+        Ok(x) => x,
+        Err(_) => return fail(i, "expected a macro name"),
+    };
+    let (rest, _) = expect("->", "expected '->' after the macro name")(rest)?;
+    let (rest, t) = expr(rest)?;
+    Ok((rest, (n, t)))
+}
+
+// ---- formulas and terms ----

@@ -1,0 +1,192 @@
+//! Laws: every form BC has, with their `if`, `ifcons`, `after` and `where` clauses.
+
+use super::formula::{expr, formula, literal};
+use super::*;
+use crate::bc::ast::*;
+use crate::bc::source::Span;
+pub(super) fn law(i: &str) -> R<'_, Law> {
+    let (i, ()) = skip(i)?;
+    let start = i;
+    let (rest, form) = law_form(i)?;
+    let (rest, where_) = if let Ok((r, _)) = keyword("where")(rest) {
+        let (r, f) = formula(r, "expected comparisons after 'where'")?;
+        (r, Some(f))
+    } else {
+        (rest, None)
+    };
+    let (rest, ()) = end_of_statement("expected '.' after law")(rest)?;
+    Ok((
+        rest,
+        Law {
+            form,
+            where_,
+            span: span(start, rest),
+        },
+    ))
+}
+
+/// The clauses `if`, `ifcons` and `after` that may follow a head, in any order.
+#[derive(Default)]
+pub(super) struct Clauses {
+    if_: Option<Formula>,
+    ifcons: Option<Formula>,
+    after: Option<Formula>,
+}
+
+pub(super) fn clauses<'a>(mut i: &'a str, allowed: &[&'static str]) -> R<'a, Clauses> {
+    let mut c = Clauses::default();
+    loop {
+        let (r, ()) = skip(i)?;
+        let Ok((rest, word)) = ident_raw(r) else {
+            return Ok((i, c));
+        };
+        let slot = match word {
+            "if" => &mut c.if_,
+            "ifcons" => &mut c.ifcons,
+            "after" => &mut c.after,
+            _ => return Ok((i, c)),
+        };
+        if !allowed.contains(&word) {
+            return fail(r, format!("'{word}' is not allowed in this kind of law"));
+        }
+        if slot.is_some() {
+            return fail(r, format!("'{word}' given twice in one law"));
+        }
+        let (rest, f) = formula(
+            rest,
+            match word {
+                "if" => "expected a formula after 'if'",
+                "ifcons" => "expected a formula after 'ifcons'",
+                _ => "expected a formula after 'after'",
+            },
+        )?;
+        *slot = Some(f);
+        i = rest;
+    }
+}
+
+pub(super) fn law_form(i: &str) -> R<'_, LawForm> {
+    let (i, ()) = skip(i)?;
+    let start = i;
+    if let Ok((rest, word)) = ident_raw(i) {
+        match word {
+            "default" => {
+                let (rest, head) = match literal(rest) {
+                    Ok(x) => x,
+                    Err(_) => return fail(skip(rest)?.0, "expected a literal after 'default'"),
+                };
+                let (rest, c) = clauses(rest, &["if", "after"])?;
+                return Ok((
+                    rest,
+                    LawForm::Default {
+                        head,
+                        if_: c.if_,
+                        after: c.after,
+                    },
+                ));
+            }
+            "inertial" | "exogenous" => {
+                let (rest, terms) = comma_list(rest, |i| match expr(i) {
+                    Ok(x) => Ok(x),
+                    Err(_) => fail(skip(i)?.0, "expected a constant"),
+                })?;
+                let form = if word == "inertial" {
+                    LawForm::Inertial(terms)
+                } else {
+                    LawForm::Exogenous(terms)
+                };
+                return Ok((rest, form));
+            }
+            "noconcurrency" => return Ok((rest, LawForm::NoConcurrency)),
+            "nonexecutable" => {
+                let (rest, action) = formula(rest, "expected an action after 'nonexecutable'")?;
+                let (rest, c) = clauses(rest, &["if"])?;
+                return Ok((rest, LawForm::Nonexecutable { action, if_: c.if_ }));
+            }
+            "impossible" | "constraint" => {
+                let (rest, body) = formula(rest, "expected a formula")?;
+                let (rest, c) = clauses(rest, &["after"])?;
+                let form = if word == "impossible" {
+                    LawForm::Impossible {
+                        body,
+                        after: c.after,
+                    }
+                } else {
+                    LawForm::Constraint {
+                        body,
+                        after: c.after,
+                    }
+                };
+                return Ok((rest, form));
+            }
+            "false" if !peek_is_operator(rest) => {
+                let head = Head::False(span(start, rest));
+                let (rest, c) = clauses(rest, &["if", "ifcons", "after"])?;
+                return Ok((
+                    rest,
+                    LawForm::Basic {
+                        head,
+                        if_: c.if_,
+                        ifcons: c.ifcons,
+                        after: c.after,
+                    },
+                ));
+            }
+            _ => {}
+        }
+    }
+    let (rest, first) = formula(i, "expected a law or a directive (':- ...')")?;
+    if let Ok((rest, _)) = keyword("causes")(rest) {
+        let (rest, heads) = formula(rest, "expected what the action causes")?;
+        let (rest, c) = clauses(rest, &["if", "ifcons"])?;
+        return Ok((
+            rest,
+            LawForm::Causes {
+                action: first,
+                heads,
+                if_: c.if_,
+                ifcons: c.ifcons,
+            },
+        ));
+    }
+    if first.literals.len() > 1 {
+        return fail(
+            first.literals[1].span().start_str(i),
+            "the head of a law is one literal; expected 'if', 'after' or '.'",
+        );
+    }
+    let head = match first.literals.into_iter().next() {
+        Some(Literal::False(s)) => Head::False(s),
+        Some(l) => Head::Literal(l),
+        None => return fail(i, "expected a law"),
+    };
+    let (rest, c) = clauses(rest, &["if", "ifcons", "after"])?;
+    Ok((
+        rest,
+        LawForm::Basic {
+            head,
+            if_: c.if_,
+            ifcons: c.ifcons,
+            after: c.after,
+        },
+    ))
+}
+
+pub(super) fn peek_is_operator(i: &str) -> bool {
+    let i = i.trim_start();
+    i.starts_with('=') || i.starts_with("\\=")
+}
+
+pub(super) trait SpanStart {
+    fn start_str<'a>(&self, within: &'a str) -> &'a str;
+}
+
+impl SpanStart for Span {
+    /// The input at this span's start, for error positions, given a slice of the same file
+    /// that begins at or before it.
+    fn start_str<'a>(&self, within: &'a str) -> &'a str {
+        let here = offset(within);
+        let skip = (self.start as usize).saturating_sub(here).min(within.len());
+        &within[skip..]
+    }
+}
