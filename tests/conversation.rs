@@ -372,7 +372,7 @@ fn chat_refuses_simulator_settings_for_a_remote_robot() {
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
-        err.contains("--seed is for the built-in simulated robot"),
+        err.contains("are for the built-in simulated robot"),
         "{err}"
     );
 }

@@ -57,17 +57,7 @@ pub fn focus(d: &Description, goal: &Goal, state: &State) -> Focused {
         }
     }
     // What the state knows beyond the defaults.
-    let defaults = State::initial(d);
-    for (c, v) in state.values() {
-        if defaults.get(c) != Some(v) {
-            mentioned(c, &in_focus, &mut keep);
-            mentioned(v, &in_focus, &mut keep);
-        }
-    }
-    for (c, v) in state.exclusions() {
-        mentioned(c, &in_focus, &mut keep);
-        mentioned(v, &in_focus, &mut keep);
-    }
+    keep.extend(mentioned_in(d, state, &[]));
     narrow(d, &keep, state)
 }
 

@@ -2,7 +2,7 @@
 //! the simulated one, started in this process behind the same Zenoh protocol; with
 //! `--connect` (or `--listen`, or `--config`) it is whatever robot answers there.
 
-use super::sim::ZenohArgs;
+use super::sim::{SimOptions, ZenohArgs};
 use crate::conversation::{Conversation, Options};
 use crate::robot_link::LinkRobot;
 use anyhow::Context;
@@ -12,7 +12,7 @@ use std::process::ExitCode;
 use std::rc::Rc;
 use std::time::Duration;
 use steward_bridge::Link;
-use steward_bridge::sim::{FaultRates, Schedule, SimConfig, spawn_embedded};
+use steward_bridge::sim::{SimConfig, spawn_embedded};
 use steward_parser::Parser;
 use steward_reasoner::executive::{ExecConfig, Executive};
 use steward_reasoner::home::Home;
@@ -40,18 +40,9 @@ pub struct Args {
     /// Do not check the rest of the plan in the background when percepts arrive.
     #[arg(long)]
     pub no_validation: bool,
-    /// Simulated robot: the seed of its random choices.
-    #[arg(long, value_name = "N")]
-    pub seed: Option<u64>,
-    /// Simulated robot: simulated seconds per wall second (default 200).
-    #[arg(long, value_name = "X")]
-    pub speed: Option<f64>,
-    /// Simulated robot: fault rates (JSON), e.g. bridge/data/faults_paper.json.
-    #[arg(long, value_name = "FILE")]
-    pub faults: Option<PathBuf>,
-    /// Simulated robot: a fault schedule (JSON) that scripts a scenario.
-    #[arg(long, value_name = "FILE")]
-    pub schedule: Option<PathBuf>,
+    /// The built-in simulated robot's settings.
+    #[command(flatten)]
+    pub sim: SimOptions,
     /// Simulated robot: its people answer the robot's questions themselves (by default
     /// the person at the keyboard answers).
     #[arg(long)]
@@ -69,18 +60,10 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     // The embedded robot lives as long as the conversation.
     let mut _sim = None;
     let bridge = if remote {
-        for (flag, given) in [
-            ("--seed", args.seed.is_some()),
-            ("--speed", args.speed.is_some()),
-            ("--faults", args.faults.is_some()),
-            ("--schedule", args.schedule.is_some()),
-            ("--sim-answers", args.sim_answers),
-        ] {
-            anyhow::ensure!(
-                !given,
-                "{flag} is for the built-in simulated robot; with --connect, configure the robot itself"
-            );
-        }
+        anyhow::ensure!(
+            !args.sim.any() && !args.sim_answers,
+            "--seed, --speed, --faults, --schedule and --sim-answers are for the built-in simulated robot; with --connect, configure the robot itself"
+        );
         args.zenoh.bridge_config()?
     } else {
         let mut config = SimConfig {
@@ -88,22 +71,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             answers: args.sim_answers,
             ..SimConfig::default()
         };
-        if let Some(seed) = args.seed {
-            config.seed = seed;
-        }
-        if let Some(speed) = args.speed {
-            anyhow::ensure!(
-                speed.is_finite() && speed > 0.0,
-                "--speed {speed}: give a number above 0"
-            );
-            config.speed = speed;
-        }
-        if let Some(path) = &args.faults {
-            config.faults = FaultRates::load(path)?;
-        }
-        if let Some(path) = &args.schedule {
-            config.schedule = Schedule::load(path, &home)?;
-        }
+        args.sim.apply(&mut config)?;
         let sim = spawn_embedded(config).context("starting the simulated robot")?;
         let mut link = sim.link_config();
         if let Some(prefix) = &args.zenoh.prefix {

@@ -24,6 +24,20 @@ pub struct Args {
     /// home if not given.
     #[arg(long, value_name = "FILE")]
     pub home: Option<PathBuf>,
+    #[command(flatten)]
+    pub sim: SimOptions,
+    /// Simulated people do not answer questions; a person at the keyboard does.
+    #[arg(long)]
+    pub no_answers: bool,
+    /// Do not log each action to stderr.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// How the simulated robot behaves: the flags `steward sim` and the built-in robot of
+/// `steward` share.
+#[derive(clap::Args, Default)]
+pub struct SimOptions {
     /// The seed of every random choice: the same seed, the same run.
     #[arg(long, value_name = "N")]
     pub seed: Option<u64>,
@@ -36,12 +50,37 @@ pub struct Args {
     /// A fault schedule (JSON) that scripts a scenario; see docs/protocol.md.
     #[arg(long, value_name = "FILE")]
     pub schedule: Option<PathBuf>,
-    /// Simulated people do not answer questions; a person at the keyboard does.
-    #[arg(long)]
-    pub no_answers: bool,
-    /// Do not log each action to stderr.
-    #[arg(long)]
-    pub quiet: bool,
+}
+
+impl SimOptions {
+    /// Whether any of these flags was given.
+    pub fn any(&self) -> bool {
+        self.seed.is_some()
+            || self.speed.is_some()
+            || self.faults.is_some()
+            || self.schedule.is_some()
+    }
+
+    /// Sets what the flags say in a simulator's configuration, whose home is already set.
+    pub fn apply(&self, config: &mut SimConfig) -> anyhow::Result<()> {
+        if let Some(seed) = self.seed {
+            config.seed = seed;
+        }
+        if let Some(speed) = self.speed {
+            anyhow::ensure!(
+                speed.is_finite() && speed > 0.0,
+                "--speed {speed}: give a number above 0"
+            );
+            config.speed = speed;
+        }
+        if let Some(path) = &self.faults {
+            config.faults = FaultRates::load(path)?;
+        }
+        if let Some(path) = &self.schedule {
+            config.schedule = Schedule::load(path, &config.home)?;
+        }
+        Ok(())
+    }
 }
 
 /// How to reach the Zenoh network: the flags every Zenoh subcommand shares. A flag
@@ -103,23 +142,8 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         log: !args.quiet,
         ..SimConfig::default()
     };
-    if let Some(seed) = args.seed {
-        config.seed = seed;
-    }
-    if let Some(speed) = args.speed {
-        anyhow::ensure!(
-            speed.is_finite() && speed > 0.0,
-            "--speed {speed}: give a number above 0"
-        );
-        config.speed = speed;
-    }
-    if let Some(path) = &args.faults {
-        config.faults = FaultRates::load(path)?;
-    }
-    if let Some(path) = &args.schedule {
-        config.schedule = Schedule::load(path, &home)?;
-    }
     config.home = home;
+    args.sim.apply(&mut config)?;
     let (seed, speed) = (config.seed, config.speed);
     let robot =
         steward_bridge::sim::spawn(&bridge, config).context("starting the simulated robot")?;
