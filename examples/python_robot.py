@@ -59,6 +59,7 @@ class Robot:
             "planes": [{"centre": [0.7, 0.0, -0.45], "height": self.lifter_height}] if self.lifter else [],
             "hand": {"closed": self.holding is not None, "pressure": 2.5 if self.holding else 0.0},
             "basket": len(self.basket),
+            "place": self.place,
         }
 
     def act(self, msg, say):
@@ -180,6 +181,14 @@ def main():
 
     robot = Robot(opts.answer)
 
+    # Whoever starts to listen (steward connecting, or coming back after the network
+    # dropped) hears at once where the robot stands and what it holds.
+    def on_matching(status):
+        if status.matching:
+            percepts.put(json.dumps(dict(robot.percept(), v=VERSION)))
+
+    matching = percepts.declare_matching_listener(on_matching)
+
     def worker():
         while True:
             payload = work.get()
@@ -232,6 +241,7 @@ def main():
     work.put(None)
     thread.join(timeout=2.0)
     token.undeclare()
+    matching.undeclare()
     for s in subscribers:
         s.undeclare()
     session.close()

@@ -234,10 +234,28 @@ fn shutting_the_simulator_down_is_seen_as_the_robots_loss() {
     let (robot, link) = start(SimConfig::default());
     assert_eq!(link.recv_timeout(WAIT), Some(RobotEvent::Arrived));
     robot.shutdown().unwrap();
-    assert_eq!(
-        link.recv_timeout(Duration::from_secs(1)),
-        Some(RobotEvent::Lost)
-    );
+    // The percept a robot sends when someone starts to listen may come first.
+    let next = std::iter::from_fn(|| link.recv_timeout(Duration::from_secs(1)))
+        .find(|e| !matches!(e, RobotEvent::Percept(_)));
+    assert_eq!(next, Some(RobotEvent::Lost));
+}
+
+/// A reasoner that connects hears at once where the idle robot stands and what it
+/// holds, with nothing seen (so a seeded run stays the same).
+#[test]
+fn a_link_that_connects_gets_the_idle_robots_whereabouts() {
+    let (_robot, link) = start(SimConfig::default());
+    let status = std::iter::from_fn(|| link.recv_timeout(WAIT))
+        .find_map(|e| match e {
+            RobotEvent::Percept(p) => Some(p),
+            _ => None,
+        })
+        .expect("a percept while idle");
+    assert_eq!(status.place.as_deref(), Some("alice"));
+    assert!(!status.moving);
+    assert!(status.objects.is_empty() && status.planes.is_empty());
+    assert_eq!(status.basket, Some(0));
+    assert!(status.hand.is_some_and(|h| h.pressure == 0.0));
 }
 
 #[test]

@@ -133,6 +133,7 @@ fn percept() -> Percept {
             pressure: 2.47,
         }),
         basket: Some(1),
+        place: Some("diningtable1".into()),
     }
 }
 

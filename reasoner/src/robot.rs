@@ -106,6 +106,9 @@ pub struct Percept {
     pub hand: Option<GripperState>,
     /// How many things the basket's load cell says are in the basket.
     pub basket: Option<u32>,
+    /// The place symbol the robot stands at (a room, furniture or person of the home),
+    /// when it stands still and knows it.
+    pub place: Option<String>,
 }
 
 /// An object the recogniser reports: the label it gave (a kind of the home, such as

@@ -42,6 +42,8 @@ enum Incoming {
     Request(ActionRequest),
     Cancel(ActionId),
     Say(String, Option<String>),
+    /// Someone began to listen to the percepts: a reasoner that (re)connected.
+    Listened,
     Broken {
         key: String,
         id: Option<u64>,
@@ -83,6 +85,22 @@ pub fn spawn(bridge: &BridgeConfig, config: SimConfig) -> Result<SimHandle, Brid
         percept: publisher(keys.percept(), false)?,
         heard: publisher(keys.heard(), true)?,
     };
+    // A reasoner that connects, or comes back after the network dropped, learns at once
+    // where the robot stands and what it carries, even while the robot is idle.
+    let listened = tx.clone();
+    outlets
+        .percept
+        .matching_listener()
+        .callback(move |status| {
+            if status.matching() {
+                let _ = listened.send(Incoming::Listened);
+            }
+        })
+        .background()
+        .wait()
+        .map_err(|e| {
+            BridgeError::zenoh(format!("watching who listens to {}", keys.percept()), e)
+        })?;
     let world_sim = sim.clone();
     let queryable = session
         .declare_queryable(keys.world())
@@ -370,6 +388,14 @@ impl Node {
                     to.as_ref().map(|t| format!(" to {t}")).unwrap_or_default()
                 ));
                 lock(&self.sim).say(text, to);
+            }
+            Incoming::Listened => {
+                let status = lock(&self.sim).status();
+                let msg = PerceptMsg {
+                    v: WIRE_VERSION,
+                    body: percept_to_wire(&status),
+                };
+                let _ = self.out.percept.put(wire::encode(&msg)).wait();
             }
             Incoming::Broken { key, id, why } => {
                 self.log(format!("could not read a message on {key}: {why}"));

@@ -138,6 +138,36 @@ impl Sim {
                 pressure,
             }),
             basket: Some(self.world.robot.basket.len() as u32),
+            place: (!moving).then(|| self.world.robot.place.clone()),
+        }
+    }
+
+    /// What the robot's body says of itself, with nothing seen: where it stands, its
+    /// gripper and its basket. It draws no random number, so sending it does not change
+    /// a seeded run; it tells a reasoner that has just (re)connected where the robot is.
+    pub fn status(&self) -> Percept {
+        let base = self.base();
+        Percept {
+            time: self.world.time,
+            moving: self.busy(),
+            base: Isometry2::new(
+                Vector2::new(base.translation.x, base.translation.y),
+                base.rotation.angle(),
+            ),
+            camera: self.camera(&base),
+            gripper: geometry::gripper_pose(&base, &self.gripper_point()),
+            objects: vec![],
+            planes: vec![],
+            hand: Some(GripperState {
+                closed: self.world.robot.gripper_closed,
+                pressure: if self.world.robot.holding.is_some() {
+                    GRIP_PRESSURE
+                } else {
+                    0.0
+                },
+            }),
+            basket: Some(self.world.robot.basket.len() as u32),
+            place: (!self.busy()).then(|| self.world.robot.place.clone()),
         }
     }
 

@@ -125,6 +125,7 @@ pub fn percept_to_wire(p: &Percept) -> PerceptBody {
             pressure: h.pressure,
         }),
         basket: p.basket,
+        place: p.place.clone(),
     }
 }
 
@@ -186,6 +187,7 @@ pub fn percept_from_wire(body: PerceptBody) -> Result<Percept, WireError> {
         planes,
         hand,
         basket: body.basket,
+        place: body.place.filter(|p| !p.trim().is_empty()),
     })
 }
 

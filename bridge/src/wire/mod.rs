@@ -112,6 +112,9 @@ pub struct PerceptBody {
     pub hand: Option<HandMsg>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub basket: Option<u32>,
+    /// The place symbol the robot stands at, when it stands still and knows it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub place: Option<String>,
 }
 
 /// The base's pose on the map: position and heading (radians, counter-clockwise from x).

@@ -103,7 +103,7 @@ impl Executive {
     /// Asks the validator about the rest of the current plan from the current state.
     pub(super) fn validate(&mut self) {
         let Some(c) = &self.current else { return };
-        if self.validator.is_none() || c.step >= c.plan.len() {
+        if self.validator.is_none() || self.resync.is_some() || c.step >= c.plan.len() {
             return;
         }
         let kept = c.kept.clone();
@@ -180,6 +180,9 @@ impl Executive {
     }
 
     pub(super) fn check_timeout(&mut self) {
+        if !self.robot_present || self.resync.is_some() {
+            return;
+        }
         let timeout = self.config.action_timeout;
         let late = self
             .current

@@ -20,6 +20,11 @@ pub struct GroundConfig {
     pub min_confidence: f64,
     /// How far outside a furniture's footprint a thing may be and still be on it.
     pub footprint_margin: f64,
+    /// How unsure a recognised position is, in metres per metre of range from the
+    /// camera, standing still.
+    pub spread_per_metre: f64,
+    /// How much less sure it is while the base drives.
+    pub moving_spread: f64,
 }
 
 impl Default for GroundConfig {
@@ -29,6 +34,8 @@ impl Default for GroundConfig {
             adjust_max: 0.9,
             min_confidence: 0.5,
             footprint_margin: 0.12,
+            spread_per_metre: 0.04,
+            moving_spread: 3.0,
         }
     }
 }
@@ -86,7 +93,9 @@ pub fn sightings(
         if furniture.is_none() {
             continue;
         }
-        let symbol = symbols.sighting(&o.label, at, held);
+        let range = (o.position.x.powi(2) + o.position.y.powi(2)).sqrt();
+        let spread = cfg.spread_per_metre * range * if p.moving { cfg.moving_spread } else { 1.0 };
+        let symbol = symbols.sighting(&o.label, at, spread, held);
         out.push(Sighting {
             symbol,
             kind: o.label.clone(),
@@ -138,6 +147,7 @@ mod tests {
             planes: vec![],
             hand: None,
             basket: None,
+            place: None,
         }
     }
 

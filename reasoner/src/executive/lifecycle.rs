@@ -20,7 +20,7 @@ impl Executive {
     /// Starts what can be started: the next order when none is served, the next action
     /// when none runs.
     pub(super) fn advance(&mut self) {
-        while self.robot_present {
+        while self.robot_present && self.resync.is_none() {
             if let Some(c) = &self.current {
                 if c.running.is_none() {
                     self.start_step();
@@ -260,22 +260,8 @@ impl Executive {
 
     pub(super) fn event(&mut self, e: RobotEvent) {
         match e {
-            RobotEvent::Arrived => {
-                if !self.robot_present {
-                    self.robot_present = true;
-                    self.notes.push(Note::RobotBack);
-                    if let Some(c) = self.current.as_mut() {
-                        c.running = None;
-                        self.replan("the robot came back; I plan again from what I know".into());
-                    }
-                }
-            }
-            RobotEvent::Lost => {
-                if self.robot_present {
-                    self.robot_present = false;
-                    self.notes.push(Note::RobotLost);
-                }
-            }
+            RobotEvent::Arrived => self.robot_arrived(),
+            RobotEvent::Lost => self.robot_lost(),
             RobotEvent::Result(report) => {
                 let Some(r) = self
                     .current
@@ -309,6 +295,9 @@ impl Executive {
                 );
                 if !obs.facts.is_empty() {
                     self.learn(&obs.facts, obs.seen);
+                }
+                if self.resync.is_some() {
+                    self.resynced(&p);
                 }
             }
             RobotEvent::Heard(h) => self.notes.push(Note::Heard {
@@ -365,6 +354,8 @@ impl Executive {
         };
         c.order.replans += 1;
         c.order.reasons.push(reason.clone());
+        // A verdict on the old plan, still on its way, must not stop the new one.
+        self.generation += 1;
         self.notes.push(Note::Replanning {
             order: c.order.id,
             reason: reason.clone(),

@@ -18,6 +18,7 @@ mod focused;
 pub mod ground;
 mod lifecycle;
 pub mod observe;
+mod presence;
 pub mod speech;
 pub mod symbols;
 pub mod validate;
@@ -214,6 +215,9 @@ pub struct Executive {
     /// What the last percepts taught, for the reason of an interruption.
     last_learned: Vec<String>,
     robot_present: bool,
+    /// Until when the executive waits for the robot to say where it stands, before it
+    /// plans again: after the robot came back, or after starting from a memory.
+    resync: Option<Instant>,
     notes: Vec<Note>,
 }
 
@@ -282,6 +286,7 @@ impl Executive {
             generation: 0,
             last_learned: Vec::new(),
             robot_present: true,
+            resync: None,
             notes: Vec::new(),
         })
     }
@@ -404,6 +409,7 @@ impl Executive {
         }
         self.verdicts();
         self.check_timeout();
+        self.check_resync();
         self.advance();
         std::mem::take(&mut self.notes)
     }

@@ -281,3 +281,32 @@ fn lost_from_basket(o: &mut Observed, basket: &[String], n: usize, names: &super
         ));
     }
 }
+
+/// Where a percept says the robot stands: the place it names, else the room its base is
+/// in. Distances measured from elsewhere no longer hold when that is news.
+pub fn whereabouts(p: &Percept, state: &State, home: &Home) -> Observed {
+    let names = super::speech::Names { home };
+    let mut o = Observed::default();
+    let named = p.place.clone().filter(|pl| {
+        home.room(pl).is_some() || home.furniture(pl).is_some() || home.person(pl).is_some()
+    });
+    let (x, y) = (p.base.translation.x, p.base.translation.y);
+    let place = named.or_else(|| {
+        home.rooms
+            .iter()
+            .find(|r| (r.min.x..=r.max.x).contains(&x) && (r.min.y..=r.max.y).contains(&y))
+            .map(|r| r.id.clone())
+    });
+    let Some(place) = place else { return o };
+    if state.get(&t("roboloc")) == Some(&t(&place)) {
+        return o;
+    }
+    o.facts.set(t("roboloc"), t(&place));
+    o.seen.push(format!("I am at {}", names.place(&place)));
+    for (c, v) in state.values() {
+        if c.name() == Some("believedistance") && v.name() == Some(TRUE) {
+            o.facts.set(c.clone(), t(FALSE));
+        }
+    }
+    o
+}

@@ -13,6 +13,9 @@ pub struct Thing {
     /// Where it was last seen, in the map frame; `None` for a thing not seen yet (the
     /// hypothetical first of its kind, which the first sighting binds).
     pub position: Option<Point3<f64>>,
+    /// How far off that position may be (metres): what the sighting it came from was
+    /// sure of. A less sure sighting matches the thing but does not move it.
+    pub spread: f64,
 }
 
 /// A plane the reasoner has a symbol for.
@@ -50,6 +53,7 @@ impl Symbols {
                     symbol: k.instance(),
                     kind: k.id.clone(),
                     position: None,
+                    spread: f64::INFINITY,
                 })
                 .collect(),
             planes: home
@@ -80,21 +84,37 @@ impl Symbols {
         self.things.iter().filter(move |t| t.kind == kind)
     }
 
-    /// The symbol for a thing of `kind` seen at `at`: a known thing of that kind seen
-    /// near there, else the first of that kind not seen yet, else a new symbol. `held`
-    /// lists symbols the robot carries, which a sighting elsewhere cannot be.
-    pub fn sighting(&mut self, kind: &str, at: Point3<f64>, held: &[String]) -> String {
-        let near = |p: &Point3<f64>| {
-            (Vector2::new(p.x - at.x, p.y - at.y)).norm() <= self.thing_tolerance
-                && (p.z - at.z).abs() <= 0.3
-        };
+    /// The symbol for a thing of `kind` seen at `at`, give or take `spread` metres: the
+    /// nearest known thing of that kind within the tolerance and both spreads, else the
+    /// first of that kind not seen yet, else a new symbol. `held` lists symbols the robot
+    /// carries, which a sighting elsewhere cannot be.
+    pub fn sighting(
+        &mut self,
+        kind: &str,
+        at: Point3<f64>,
+        spread: f64,
+        held: &[String],
+    ) -> String {
+        let tolerance = self.thing_tolerance;
+        let off = |p: &Point3<f64>| (Vector2::new(p.x - at.x, p.y - at.y)).norm();
         if let Some(t) = self
             .things
             .iter_mut()
             .filter(|t| t.kind == kind && !held.contains(&t.symbol))
-            .find(|t| t.position.as_ref().is_some_and(near))
+            .filter(|t| {
+                t.position.as_ref().is_some_and(|p| {
+                    off(p) <= tolerance + spread + t.spread && (p.z - at.z).abs() <= 0.3
+                })
+            })
+            .min_by(|a, b| {
+                let d = |t: &Thing| t.position.as_ref().map_or(f64::INFINITY, off);
+                d(a).total_cmp(&d(b))
+            })
         {
-            t.position = Some(at);
+            if spread <= t.spread {
+                t.position = Some(at);
+                t.spread = spread;
+            }
             return t.symbol.clone();
         }
         if let Some(t) = self
@@ -103,6 +123,7 @@ impl Symbols {
             .find(|t| t.kind == kind && t.position.is_none() && !held.contains(&t.symbol))
         {
             t.position = Some(at);
+            t.spread = spread;
             return t.symbol.clone();
         }
         let n = self.of_kind(kind).count() + 1;
@@ -111,6 +132,7 @@ impl Symbols {
             symbol: symbol.clone(),
             kind: kind.to_string(),
             position: Some(at),
+            spread,
         });
         self.made += 1;
         symbol
@@ -125,6 +147,7 @@ impl Symbols {
             symbol: symbol.clone(),
             kind: kind.to_string(),
             position: None,
+            spread: f64::INFINITY,
         });
         self.made += 1;
         symbol
@@ -187,17 +210,34 @@ mod tests {
     #[test]
     fn a_second_sighting_nearby_is_the_same_thing_and_one_elsewhere_is_another() {
         let mut s = Symbols::from_home(&Home::paper());
-        let a = s.sighting("water", Point3::new(8.2, 3.35, 0.6), &[]);
+        let a = s.sighting("water", Point3::new(8.2, 3.35, 0.6), 0.02, &[]);
         assert_eq!(a, "water1");
         assert_eq!(
-            s.sighting("water", Point3::new(8.25, 3.4, 0.6), &[]),
+            s.sighting("water", Point3::new(8.25, 3.4, 0.6), 0.02, &[]),
             "water1"
         );
         assert_eq!(
-            s.sighting("water", Point3::new(6.0, 2.0, 0.8), &[]),
+            s.sighting("water", Point3::new(6.0, 2.0, 0.8), 0.02, &[]),
             "water2"
         );
         assert_eq!(s.made, 1);
+    }
+
+    /// Guards against a thing seen from afar while driving becoming a second thing,
+    /// and against such a sighting moving a thing seen well before (the apple juice of
+    /// the paper's dining table became four symbols in one order).
+    #[test]
+    fn an_unsure_sighting_far_off_is_the_thing_seen_well_and_does_not_move_it() {
+        let mut s = Symbols::from_home(&Home::paper());
+        let well = Point3::new(6.5, 2.5, 0.8);
+        assert_eq!(s.sighting("applejuice", well, 0.02, &[]), "applejuice1");
+        let blurred = Point3::new(6.8, 2.3, 0.8);
+        assert_eq!(s.sighting("applejuice", blurred, 0.6, &[]), "applejuice1");
+        assert_eq!(s.thing("applejuice1").and_then(|t| t.position), Some(well));
+        assert_eq!(s.made, 0);
+        // Seen well, 0.4 m away, it is another one.
+        let other = Point3::new(6.1, 2.5, 0.8);
+        assert_eq!(s.sighting("applejuice", other, 0.02, &[]), "applejuice2");
     }
 
     #[test]

@@ -1,0 +1,71 @@
+//! The robot going away and coming back. While it is gone the order waits; when it
+//! returns, what it was doing is cancelled and the executive waits (briefly) for a
+//! percept that says where the robot stands and what it carries, then plans again from
+//! that: a robot that was restarted, or carried elsewhere, is not assumed to be where it
+//! was.
+
+use super::{Executive, Note};
+use crate::robot::Percept;
+use std::time::{Duration, Instant};
+
+/// How long the executive waits, after the robot came back, for it to say where it is.
+const RESYNC_WAIT: Duration = Duration::from_secs(3);
+
+impl Executive {
+    pub(super) fn robot_lost(&mut self) {
+        if self.robot_present {
+            self.robot_present = false;
+            self.notes.push(Note::RobotLost);
+        }
+    }
+
+    pub(super) fn robot_arrived(&mut self) {
+        if self.robot_present {
+            return;
+        }
+        self.robot_present = true;
+        self.notes.push(Note::RobotBack);
+        // What ran when the robot went away has no result coming, or one nobody can
+        // trust: stop it, if it still runs, and plan again once the robot said where it is.
+        if let Some(r) = self.current.as_mut().and_then(|c| c.running.take()) {
+            let _ = self.robot.cancel(r.id);
+        }
+        self.await_whereabouts();
+    }
+
+    /// Holds planning until a percept says where the robot stands (or until a short
+    /// wait runs out).
+    pub(super) fn await_whereabouts(&mut self) {
+        self.resync = Some(Instant::now() + RESYNC_WAIT);
+    }
+
+    /// A percept arrived while waiting for one: where the robot is, and on with the order.
+    pub(super) fn resynced(&mut self, p: &Percept) {
+        let obs = super::observe::whereabouts(p, &self.state, &self.home);
+        if !obs.facts.is_empty() {
+            self.learn(&obs.facts, obs.seen);
+        }
+        self.resync = None;
+        self.resume("the robot is back; I plan again from where it is");
+    }
+
+    /// The robot said nothing of where it is in time: plan from where it was last known.
+    pub(super) fn check_resync(&mut self) {
+        if self
+            .resync
+            .is_some_and(|deadline| Instant::now() >= deadline)
+        {
+            self.resync = None;
+            self.notes.push(Note::Problem(
+                "the robot sent no percept on its return; I take it to be where it was".into(),
+            ));
+            self.resume("the robot is back; I plan again from what I know");
+        }
+    }
+
+    fn resume(&mut self, reason: &str) {
+        if self.current.is_some() {
+            self.replan(reason.to_string());
+        }
+    }
+}

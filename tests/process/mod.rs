@@ -1,0 +1,154 @@
+//! `steward` processes driven line by line: what they print is read on a thread, so that
+//! every wait has a timeout, and a test can act in the middle of a run (kill a robot,
+//! kill steward itself) when a line shows the moment has come.
+
+#![allow(dead_code)]
+
+use std::io::{BufRead, BufReader, Write};
+use std::process::{Child, ChildStdin, Command, Stdio};
+use std::sync::mpsc::{Receiver, RecvTimeoutError, channel};
+use std::time::{Duration, Instant};
+
+pub fn free_endpoint() -> String {
+    let port = std::net::TcpListener::bind("127.0.0.1:0")
+        .and_then(|l| l.local_addr())
+        .map(|a| a.port())
+        .expect("a free loopback port");
+    format!("tcp/127.0.0.1:{port}")
+}
+
+/// A running `steward`, its stdout and stderr merged line by line into one transcript.
+pub struct Steward {
+    child: Child,
+    stdin: Option<ChildStdin>,
+    lines: Receiver<String>,
+    pub transcript: Vec<String>,
+}
+
+impl Steward {
+    pub fn start(args: &[&str]) -> Steward {
+        Steward::start_with_env(args, &[])
+    }
+
+    pub fn start_with_env(args: &[&str], env: &[(&str, &str)]) -> Steward {
+        let mut command = Command::new(env!("CARGO_BIN_EXE_steward"));
+        command
+            .args(args)
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped());
+        for (k, v) in env {
+            command.env(k, v);
+        }
+        let mut child = command.spawn().expect("steward starts");
+        let (tx, lines) = channel();
+        let out = child.stdout.take().expect("stdout is piped");
+        let err = child.stderr.take().expect("stderr is piped");
+        let tx2 = tx.clone();
+        std::thread::spawn(move || {
+            for line in BufReader::new(out).lines().map_while(Result::ok) {
+                if tx.send(line).is_err() {
+                    break;
+                }
+            }
+        });
+        std::thread::spawn(move || {
+            for line in BufReader::new(err).lines().map_while(Result::ok) {
+                if tx2.send(line).is_err() {
+                    break;
+                }
+            }
+        });
+        let stdin = child.stdin.take();
+        Steward {
+            child,
+            stdin,
+            lines,
+            transcript: Vec::new(),
+        }
+    }
+
+    /// Types a line.
+    pub fn send(&mut self, line: &str) {
+        let stdin = self.stdin.as_mut().expect("stdin still open");
+        writeln!(stdin, "{line}").expect("steward reads its input");
+        stdin.flush().expect("steward reads its input");
+    }
+
+    /// Ends the input, as Ctrl-D would.
+    pub fn close_input(&mut self) {
+        drop(self.stdin.take());
+    }
+
+    /// Reads lines until one contains `text`; panics with the transcript after `limit`.
+    pub fn wait_for(&mut self, text: &str, limit: Duration) -> String {
+        let deadline = Instant::now() + limit;
+        loop {
+            let left = deadline.saturating_duration_since(Instant::now());
+            match self.lines.recv_timeout(left) {
+                Ok(line) => {
+                    self.transcript.push(line.clone());
+                    if line.contains(text) {
+                        return line;
+                    }
+                }
+                Err(RecvTimeoutError::Timeout) => panic!(
+                    "no line with {text:?} within {limit:?}:\n{}",
+                    self.transcript.join("\n")
+                ),
+                Err(RecvTimeoutError::Disconnected) => panic!(
+                    "steward ended before a line with {text:?}:\n{}",
+                    self.transcript.join("\n")
+                ),
+            }
+        }
+    }
+
+    /// Waits for the process to end by itself and reads what it printed to the end.
+    pub fn wait_exit(&mut self, limit: Duration) -> std::process::ExitStatus {
+        let deadline = Instant::now() + limit;
+        loop {
+            if let Some(status) = self.child.try_wait().expect("steward can be waited for") {
+                while let Ok(line) = self.lines.recv_timeout(Duration::from_millis(200)) {
+                    self.transcript.push(line);
+                }
+                return status;
+            }
+            if Instant::now() > deadline {
+                let _ = self.child.kill();
+                let _ = self.child.wait();
+                panic!(
+                    "steward did not end within {limit:?}:\n{}",
+                    self.transcript.join("\n")
+                );
+            }
+            while let Ok(line) = self.lines.try_recv() {
+                self.transcript.push(line);
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+    }
+
+    /// SIGKILL: the process ends at once, with no chance to tidy up.
+    pub fn kill(&mut self) {
+        self.child.kill().expect("steward can be killed");
+        let _ = self.child.wait();
+        while let Ok(line) = self.lines.recv_timeout(Duration::from_millis(100)) {
+            self.transcript.push(line);
+        }
+    }
+
+    /// The transcript as one text.
+    pub fn text(&self) -> String {
+        self.transcript.join("\n")
+    }
+}
+
+impl Drop for Steward {
+    fn drop(&mut self) {
+        if let Ok(None) = self.child.try_wait() {
+            let _ = self.child.kill();
+            let _ = self.child.wait();
+        }
+    }
+}

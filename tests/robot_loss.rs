@@ -1,0 +1,55 @@
+//! The robot lost in the middle of an order: `steward sim` killed (SIGKILL) while it
+//! drives to the pepsi, and started again on the same endpoint. The conversation says the
+//! robot is gone, waits, takes the restarted robot's own account of where it stands (not
+//! where it was), plans again, and still hands the pepsi over: no order is lost.
+
+mod process;
+
+use process::{Steward, free_endpoint};
+use std::time::Duration;
+
+const WAIT: Duration = Duration::from_secs(60);
+
+fn sim(ep: &str) -> Steward {
+    let mut s = Steward::start(&["sim", "--listen", ep, "--no-answers", "--speed", "10"]);
+    s.wait_for("ready under", WAIT);
+    s
+}
+
+#[test]
+fn a_robot_killed_mid_order_and_restarted_still_serves_the_order() {
+    let ep = free_endpoint();
+    let mut robot = sim(&ep);
+    let mut chat = Steward::start(&["chat", "--connect", &ep, "-v"]);
+    chat.send("bring me a pepsi");
+    chat.wait_for("robot: Alice, where is the pepsi?", WAIT);
+    chat.send("on the end table");
+    chat.close_input();
+    chat.wait_for("moveto(endtable1): succeeded", WAIT);
+    // At the end table, working at the pepsi: the robot dies.
+    robot.kill();
+    chat.wait_for("the robot is gone: the order waits until it is back", WAIT);
+    let _robot = sim(&ep);
+    chat.wait_for("the robot is back", WAIT);
+    chat.wait_for("robot: Here is your pepsi, Alice.", WAIT);
+    chat.wait_exit(WAIT);
+    let t = chat.text();
+    let back = t.find("the robot is back").expect("seen above");
+    let after = &t[back..];
+    // The restarted robot stands where it starts, beside Alice, not at the end table,
+    // and the executive plans from there: to the end table first, and nothing fails.
+    assert!(after.contains("seen: I am at Alice"), "{t}");
+    let plan = after
+        .lines()
+        .find(|l| l.contains("plan for order 1"))
+        .expect("a plan after the robot came back");
+    assert!(plan.contains(": moveto(endtable1), "), "{plan}");
+    assert!(!after.contains(": failed"), "{t}");
+    assert_eq!(
+        after.matches("replanning:").count(),
+        1,
+        "one replan for the return, none for a stale check of the old plan:\n{t}"
+    );
+    // Alice was asked once: what she said survived the robot's loss.
+    assert_eq!(t.matches("where is the pepsi?").count(), 1, "{t}");
+}
