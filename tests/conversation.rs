@@ -351,7 +351,7 @@ fn chat_drives_a_simulator_in_another_process() {
     std::io::BufRead::read_line(&mut out, &mut first).unwrap();
     assert!(first.contains("ready"), "{first}");
     let t = converse(
-        &["chat", "--connect", &ep],
+        &["chat", "--connect", &ep, "--no-memory"],
         "bring me a pepsi\non the end table\n:world\n",
     );
     drop(sim.stdin.take());

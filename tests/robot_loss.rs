@@ -20,7 +20,7 @@ fn sim(ep: &str) -> Steward {
 fn a_robot_killed_mid_order_and_restarted_still_serves_the_order() {
     let ep = free_endpoint();
     let mut robot = sim(&ep);
-    let mut chat = Steward::start(&["chat", "--connect", &ep, "-v"]);
+    let mut chat = Steward::start(&["chat", "--connect", &ep, "--no-memory", "-v"]);
     chat.send("bring me a pepsi");
     chat.wait_for("robot: Alice, where is the pepsi?", WAIT);
     chat.send("on the end table");

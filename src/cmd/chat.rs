@@ -47,6 +47,35 @@ pub struct Args {
     /// the person at the keyboard answers).
     #[arg(long)]
     pub sim_answers: bool,
+    /// Keep what the robot learns (where things are, the planes and symbols it made, the
+    /// orders it still owes) in FILE, saved after every change and restored at start.
+    /// By default a real robot (--connect, --listen, --config) remembers in
+    /// $XDG_STATE_HOME/steward/PREFIX.json; the built-in simulated robot, which starts
+    /// afresh each time, remembers nothing.
+    #[arg(long, value_name = "FILE", conflicts_with = "no_memory")]
+    pub memory: Option<PathBuf>,
+    /// Remember nothing across runs, even with a real robot.
+    #[arg(long)]
+    pub no_memory: bool,
+}
+
+/// Where a real robot's memory is kept by default: one file for each key prefix.
+fn default_memory(prefix: &str) -> Option<PathBuf> {
+    let base = std::env::var_os("XDG_STATE_HOME")
+        .filter(|p| !p.is_empty())
+        .map(PathBuf::from)
+        .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".local/state")))?;
+    let name: String = prefix
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    Some(base.join("steward").join(format!("{name}.json")))
 }
 
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
@@ -130,7 +159,16 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             .map(|p| p.id.clone())
             .unwrap_or_else(|| "someone".into()),
     };
-    let conversation = Conversation::new(exec, parser, Rc::clone(&link), &speaker, args.verbose);
+    let memory = match (&args.memory, args.no_memory, remote) {
+        (Some(path), _, _) => Some(path.clone()),
+        (None, false, true) => default_memory(link.prefix()),
+        _ => None,
+    };
+    let mut conversation =
+        Conversation::new(exec, parser, Rc::clone(&link), &speaker, args.verbose);
+    if let Some(path) = &memory {
+        conversation.remember_in(path)?;
+    }
     conversation.run(&Options {
         interactive: std::io::stdin().is_terminal(),
         drain: Duration::from_secs(120),

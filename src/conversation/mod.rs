@@ -4,11 +4,14 @@
 
 pub mod format;
 mod input;
+mod keep;
 mod reply;
 
 pub use format::context;
 
 use input::{Line, Printer};
+use keep::Keeper;
+use std::path::Path;
 use std::rc::Rc;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
@@ -33,6 +36,10 @@ pub struct Conversation {
     verbose: bool,
     /// Set by `:quit`.
     quit: bool,
+    /// Where what the robot learned is kept, if anywhere.
+    memory: Option<Keeper>,
+    /// What to say before the conversation starts.
+    preface: Vec<String>,
 }
 
 impl Conversation {
@@ -51,6 +58,24 @@ impl Conversation {
             printer: Arc::new(Mutex::new(None)),
             verbose,
             quit: false,
+            memory: None,
+            preface: Vec::new(),
+        }
+    }
+
+    /// Keeps what the robot learns in `path`: restores what is there now, and saves
+    /// after every change.
+    pub fn remember_in(&mut self, path: &Path) -> anyhow::Result<()> {
+        let (keeper, told) = Keeper::open(path, &mut self.exec)?;
+        self.memory = Some(keeper);
+        self.preface.extend(told);
+        Ok(())
+    }
+
+    /// Saves the memory if it changed.
+    fn keep(&mut self) {
+        if let Some(line) = self.memory.as_mut().and_then(|k| k.keep(&self.exec)) {
+            self.say(&line);
         }
     }
 
@@ -75,6 +100,9 @@ impl Conversation {
                 input::history_file(),
             )?;
             self.printer = printer;
+            for line in std::mem::take(&mut self.preface) {
+                self.say(&line);
+            }
             self.say("steward: the robot is ready. Say what you want (':help' for commands).");
             let mut ended = false;
             while !self.quit {
@@ -92,6 +120,9 @@ impl Conversation {
                 self.say("steward: stopping with an order unfinished.");
             }
             return Ok(());
+        }
+        for line in std::mem::take(&mut self.preface) {
+            self.say(&line);
         }
         let (lines, ready) = input::script();
         let _ = ready.send(());
@@ -145,6 +176,7 @@ impl Conversation {
         for note in self.exec.poll(wait) {
             self.note(note);
         }
+        self.keep();
     }
 
     fn note(&mut self, note: Note) {
@@ -174,6 +206,7 @@ impl Conversation {
         }
         let speaker = self.speaker();
         self.utterance(&speaker, line);
+        self.keep();
     }
 
     fn command(&mut self, command: &str) {

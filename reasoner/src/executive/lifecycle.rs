@@ -6,7 +6,7 @@ use super::speech::Names;
 
 use super::{Current, Executive, Note, Order, Running};
 use crate::asp::Term;
-use crate::domain::{Extra, serve_drink_with};
+use crate::domain::serve_drink_with;
 use crate::focus::{narrow, needed};
 use crate::goal::GoalLit;
 use crate::planner::{Outcome, Plan};
@@ -313,23 +313,7 @@ impl Executive {
         if self.symbols.made == self.made {
             return;
         }
-        let base = super::symbols::Symbols::from_home(&self.home);
-        let extra = Extra {
-            things: self
-                .symbols
-                .things
-                .iter()
-                .filter(|t| base.thing(&t.symbol).is_none())
-                .map(|t| (t.symbol.clone(), t.kind.clone()))
-                .collect(),
-            planes: self
-                .symbols
-                .planes
-                .iter()
-                .filter(|p| base.plane_of(&p.symbol).is_none())
-                .map(|p| (p.symbol.clone(), p.furniture.clone()))
-                .collect(),
-        };
+        let extra = self.symbols.beyond(&self.home);
         match serve_drink_with(&self.home, self.laws.as_deref(), &extra) {
             Ok(d) => {
                 for (c, v) in State::initial(&d).values() {

@@ -19,6 +19,8 @@ pub mod ground;
 mod lifecycle;
 pub mod observe;
 mod presence;
+mod remember;
+pub use remember::Restored;
 pub mod speech;
 pub mod symbols;
 pub mod validate;
@@ -147,6 +149,9 @@ pub enum ExecError {
     Domain(BcError),
     #[error("{0}")]
     Plan(PlanError),
+    /// A memory that does not fit this home or these laws.
+    #[error("the memory does not fit: {0}")]
+    Memory(String),
 }
 
 impl From<PlanError> for ExecError {
@@ -161,6 +166,9 @@ pub struct Order {
     pub id: u64,
     pub speaker: String,
     pub text: String,
+    /// The goal as the parser gave it.
+    pub asked_for: String,
+    /// The goal with what the executive adds to every order.
     pub goal_text: String,
     goal: Goal,
     replans: u32,
@@ -294,6 +302,27 @@ impl Executive {
     /// Takes an order: the goal in the parser's ASP, who gave it, and what they said. It
     /// is served now, or after the orders before it.
     pub fn order(&mut self, goal_asp: &str, speaker: &str, text: &str) -> Result<u64, ExecError> {
+        let id = self.next_order;
+        let order = self.make_order(id, goal_asp, speaker, text)?;
+        self.next_order += 1;
+        let ahead = self.orders.len() + usize::from(self.current.is_some());
+        self.orders.push_back(order);
+        if ahead > 0 {
+            self.notes.push(Note::Queued { order: id, ahead });
+        }
+        self.advance();
+        Ok(id)
+    }
+
+    /// The order `id` for a goal in the parser's ASP, with what the executive adds to
+    /// every order, and the things it needs.
+    fn make_order(
+        &mut self,
+        id: u64,
+        goal_asp: &str,
+        speaker: &str,
+        text: &str,
+    ) -> Result<Order, ExecError> {
         Goal::parse(goal_asp, &self.description).map_err(ExecError::Goal)?;
         // As in the paper, the robot asks the person it serves where things are; when
         // they do not know, it searches.
@@ -306,26 +335,18 @@ impl Executive {
         let mut goal = Goal::parse(&served, &self.description).map_err(ExecError::Goal)?;
         new_deliveries(&mut goal, &self.description);
         self.ensure_instances(&goal);
-        let id = self.next_order;
-        self.next_order += 1;
-        let order = Order {
+        Ok(Order {
             id,
             speaker: speaker.to_string(),
             text: text.to_string(),
+            asked_for: goal_asp.trim().to_string(),
             goal_text: goal.text.clone(),
             goal,
             replans: 0,
             reasons: Vec::new(),
             last_failure: None,
             failures: Vec::new(),
-        };
-        let ahead = self.orders.len() + usize::from(self.current.is_some());
-        self.orders.push_back(order);
-        if ahead > 0 {
-            self.notes.push(Note::Queued { order: id, ahead });
-        }
-        self.advance();
-        Ok(id)
+        })
     }
 
     /// Makes sure every kind the goal asks for has a thing that was not handed over

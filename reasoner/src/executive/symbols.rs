@@ -2,6 +2,7 @@
 //! planes (`diningtable1_plane1`), each with where it was last seen, so that a percept
 //! of the same thing or plane again is matched to its symbol and no duplicate is made.
 
+use crate::domain::Extra;
 use crate::home::{Furniture, Home, plane_symbol};
 use nalgebra::{Isometry2, Point2, Point3, Vector2};
 
@@ -188,6 +189,25 @@ impl Symbols {
 
     pub fn plane_of(&self, symbol: &str) -> Option<&Plane> {
         self.planes.iter().find(|p| p.symbol == symbol)
+    }
+
+    /// The symbols made beyond the home's own, for the domain to declare.
+    pub fn beyond(&self, home: &Home) -> Extra {
+        let base = Symbols::from_home(home);
+        Extra {
+            things: self
+                .things
+                .iter()
+                .filter(|t| base.thing(&t.symbol).is_none())
+                .map(|t| (t.symbol.clone(), t.kind.clone()))
+                .collect(),
+            planes: self
+                .planes
+                .iter()
+                .filter(|p| base.plane_of(&p.symbol).is_none())
+                .map(|p| (p.symbol.clone(), p.furniture.clone()))
+                .collect(),
+        }
     }
 }
 

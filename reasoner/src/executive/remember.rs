@@ -1,0 +1,388 @@
+//! The executive's memory: a snapshot of what it learned and still owes, and the
+//! restoring of one at start. A memory is checked whole against the home and the laws
+//! before any of it is taken, so a memory that does not fit changes nothing.
+
+use super::symbols::{Plane, Symbols, Thing};
+use super::{ExecError, Executive, Note};
+use crate::asp::Term;
+use crate::bc::Description;
+use crate::domain::serve_drink_with;
+use crate::goal::{Goal, parse_facts};
+use crate::memory::{FORM, Memory, OrderMemory, PlaneMemory, ThingMemory};
+use crate::state::State;
+use nalgebra::Point3;
+
+/// What a restored memory brought back, for the person told at start.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Restored {
+    pub beliefs: usize,
+    pub symbols: usize,
+    /// The orders still owed: (id, speaker, what they said).
+    pub orders: Vec<(u64, String, String)>,
+}
+
+impl Executive {
+    /// A snapshot of what the robot learned and the orders it still owes.
+    pub fn memory(&self) -> Memory {
+        let mut beliefs: Vec<String> = self
+            .state
+            .values()
+            .map(|(c, v)| fact(&self.description, c, v, true))
+            .collect();
+        beliefs.extend(
+            self.state
+                .exclusions()
+                .map(|(c, v)| fact(&self.description, c, v, false)),
+        );
+        let orders = self
+            .current
+            .iter()
+            .map(|c| &c.order)
+            .chain(self.orders.iter())
+            .map(|o| OrderMemory {
+                id: o.id,
+                speaker: o.speaker.clone(),
+                text: o.text.clone(),
+                goal: o.asked_for.clone(),
+            })
+            .collect();
+        Memory {
+            steward_memory: FORM,
+            home: self.home.name.clone(),
+            beliefs,
+            things: self
+                .symbols
+                .things
+                .iter()
+                .map(|t| ThingMemory {
+                    symbol: t.symbol.clone(),
+                    kind: t.kind.clone(),
+                    position: t.position.map(|p| [p.x, p.y, p.z]),
+                    spread: t.spread.is_finite().then_some(t.spread),
+                })
+                .collect(),
+            planes: self
+                .symbols
+                .planes
+                .iter()
+                .map(|p| PlaneMemory {
+                    symbol: p.symbol.clone(),
+                    furniture: p.furniture.clone(),
+                    height: p.height,
+                    seen: p.seen,
+                })
+                .collect(),
+            orders,
+            next_order: self.next_order,
+            next_action: self.next_action,
+        }
+    }
+
+    /// Takes back what a memory holds, in place of what the executive knows: its
+    /// symbols, beliefs and open orders. The orders wait until the robot said where it
+    /// stands, then are served in turn. A memory that does not fit this home or these
+    /// laws is refused whole, saying what does not fit, and nothing changes.
+    pub fn restore(&mut self, m: &Memory) -> Result<Restored, ExecError> {
+        let unfit = |why: String| ExecError::Memory(why);
+        if m.home != self.home.name {
+            return Err(unfit(format!(
+                "it was learned in the home '{}', and this is '{}'",
+                m.home, self.home.name
+            )));
+        }
+        let symbols = self.symbols_of(m).map_err(unfit)?;
+        let extra = symbols.beyond(&self.home);
+        let description = serve_drink_with(&self.home, self.laws.as_deref(), &extra)
+            .map_err(|e| unfit(format!("its symbols do not fit the laws: {e}")))?;
+        let state = beliefs_of(m, &description, &self.home.robot.start).map_err(unfit)?;
+        for o in &m.orders {
+            Goal::parse(&o.goal, &description)
+                .map_err(|e| unfit(format!("order {} ({:?}): {e}", o.id, o.text)))?;
+            if self.home.person(&o.speaker).is_none() {
+                return Err(unfit(format!(
+                    "order {} was given by '{}', who is not of this home",
+                    o.id, o.speaker
+                )));
+            }
+        }
+
+        // All of it fits: take it.
+        if let Some(r) = self.current.take().and_then(|c| c.running) {
+            let _ = self.robot.cancel(r.id);
+        }
+        self.orders.clear();
+        self.made = symbols.made;
+        self.symbols = symbols;
+        self.description = description;
+        self.state = state;
+        self.cache.clear();
+        self.generation += 1;
+        self.last_learned.clear();
+        let mut restored = Restored {
+            beliefs: m.beliefs.len(),
+            symbols: self.symbols.made,
+            orders: Vec::new(),
+        };
+        for o in &m.orders {
+            match self.make_order(o.id, &o.goal, &o.speaker, &o.text) {
+                Ok(order) => {
+                    restored
+                        .orders
+                        .push((o.id, o.speaker.clone(), o.text.clone()));
+                    self.orders.push_back(order);
+                }
+                Err(e) => self.notes.push(Note::Problem(format!(
+                    "order {} ({:?}) could not be taken back: {e}",
+                    o.id, o.text
+                ))),
+            }
+        }
+        // A fresh symbol an order needed changes the domain once more.
+        self.remake_domain();
+        let highest = m.orders.iter().map(|o| o.id + 1).max().unwrap_or(1);
+        self.next_order = m.next_order.max(highest).max(1);
+        self.next_action = self.next_action.max(m.next_action);
+        // The robot may have moved, or been restarted, while the executive was down.
+        self.await_whereabouts();
+        Ok(restored)
+    }
+
+    /// The symbols of a memory, each checked against the home.
+    fn symbols_of(&self, m: &Memory) -> Result<Symbols, String> {
+        let mut symbols = Symbols::from_home(&self.home);
+        let base = symbols.clone();
+        let mut things = Vec::new();
+        for t in &m.things {
+            if self.home.kind(&t.kind).is_none() {
+                return Err(format!(
+                    "{} is of a kind '{}' this home has not",
+                    t.symbol, t.kind
+                ));
+            }
+            check_symbol(&t.symbol)?;
+            let position = match t.position {
+                Some(p) if p.iter().all(|x| x.is_finite()) => Some(Point3::new(p[0], p[1], p[2])),
+                Some(p) => return Err(format!("{} is at {p:?}, which is not a place", t.symbol)),
+                None => None,
+            };
+            let spread = match t.spread {
+                Some(s) if s.is_finite() && s >= 0.0 => s,
+                Some(s) => return Err(format!("{} has a spread of {s}", t.symbol)),
+                None => f64::INFINITY,
+            };
+            if things.iter().any(|x: &Thing| x.symbol == t.symbol) {
+                return Err(format!("{} is in it twice", t.symbol));
+            }
+            things.push(Thing {
+                symbol: t.symbol.clone(),
+                kind: t.kind.clone(),
+                position,
+                spread,
+            });
+        }
+        let mut planes = Vec::new();
+        for p in &m.planes {
+            if self.home.furniture(&p.furniture).is_none() {
+                return Err(format!(
+                    "{} is a plane of '{}', which this home has not",
+                    p.symbol, p.furniture
+                ));
+            }
+            check_symbol(&p.symbol)?;
+            if !p.height.is_finite() {
+                return Err(format!("{} has a height of {}", p.symbol, p.height));
+            }
+            if planes.iter().any(|x: &Plane| x.symbol == p.symbol) {
+                return Err(format!("{} is in it twice", p.symbol));
+            }
+            planes.push(Plane {
+                symbol: p.symbol.clone(),
+                furniture: p.furniture.clone(),
+                height: p.height,
+                seen: p.seen,
+            });
+        }
+        // The home's own symbols stay, whatever the memory says of them.
+        for t in &base.things {
+            if !things.iter().any(|x| x.symbol == t.symbol) {
+                things.push(t.clone());
+            }
+        }
+        for p in &base.planes {
+            if !planes.iter().any(|x| x.symbol == p.symbol) {
+                planes.push(p.clone());
+            }
+        }
+        symbols.made = things
+            .iter()
+            .filter(|t| base.thing(&t.symbol).is_none())
+            .count()
+            + planes
+                .iter()
+                .filter(|p| base.plane_of(&p.symbol).is_none())
+                .count();
+        symbols.things = things;
+        symbols.planes = planes;
+        Ok(symbols)
+    }
+}
+
+/// A symbol steward could have made: a lower-case ASP constant.
+fn check_symbol(s: &str) -> Result<(), String> {
+    let mut chars = s.chars();
+    let ok = chars.next().is_some_and(|c| c.is_ascii_lowercase())
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_');
+    if ok {
+        Ok(())
+    } else {
+        Err(format!("{s:?} is not a symbol steward makes"))
+    }
+}
+
+/// A fluent's value as a fact the goal reader reads back: `gripperempty.`,
+/// `-gripperempty.`, `roboloc(kitchen1).`, and for an excluded value
+/// `-objloc(pepsi1,gripper).`.
+fn fact(d: &Description, fluent: &Term, value: &Term, holds: bool) -> String {
+    let name = fluent.name().unwrap_or_default();
+    let boolean = d
+        .constant(name, fluent.args().len())
+        .is_some_and(|c| c.is_boolean(d));
+    if boolean {
+        let is_true = (value.name() == Some("true")) == holds;
+        return format!("{}{fluent}.", if is_true { "" } else { "-" });
+    }
+    let mut args = fluent.args().to_vec();
+    args.push(value.clone());
+    format!(
+        "{}{}.",
+        if holds { "" } else { "-" },
+        Term::app(name.to_string(), args)
+    )
+}
+
+/// The belief state of a memory: the domain's initial state, where the robot starts, and
+/// then every belief, each read against the laws.
+fn beliefs_of(m: &Memory, d: &Description, start: &str) -> Result<State, String> {
+    let mut state = State::initial(d);
+    if d.constant("roboloc", 0).is_some() {
+        state.set(Term::sym("roboloc"), Term::sym(start.to_string()));
+    }
+    for (i, b) in m.beliefs.iter().enumerate() {
+        let facts =
+            parse_facts(b, d).map_err(|e| format!("belief {} ({b:?}): {}", i + 1, e.message))?;
+        if facts.len() != 1 {
+            return Err(format!("belief {} ({b:?}) is not one fact", i + 1));
+        }
+        state.apply(d, &facts[0]);
+    }
+    Ok(state)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::executive::{ExecConfig, Robot};
+    use crate::home::Home;
+    use crate::robot::{ActionId, ActionRequest, RobotEvent};
+    use std::time::Duration;
+
+    /// A robot that takes every request and never answers: what is under test here is
+    /// the executive's memory, not its acting.
+    struct Still;
+
+    impl Robot for Still {
+        fn start(&mut self, _: &ActionRequest) -> Result<(), String> {
+            Ok(())
+        }
+        fn cancel(&mut self, _: ActionId) -> Result<(), String> {
+            Ok(())
+        }
+        fn say(&mut self, _: &str, _: Option<&str>) -> Result<(), String> {
+            Ok(())
+        }
+        fn next_event(&mut self, _: Duration) -> Option<RobotEvent> {
+            None
+        }
+    }
+
+    fn executive() -> Executive {
+        let config = ExecConfig {
+            validate: false,
+            ..ExecConfig::default()
+        };
+        Executive::new(Home::paper(), None, Box::new(Still), config).expect("the paper's domain")
+    }
+
+    #[test]
+    fn a_memory_restored_is_the_memory_taken() {
+        let mut a = executive();
+        a.order(
+            "goal(1) :- obtained(O,alice,maxstep), pepsi(O).\n:- not goal(1).",
+            "alice",
+            "bring me a pepsi",
+        )
+        .unwrap();
+        a.order(
+            "goal(1) :- obtained(O,bob,maxstep), coke(O).\n:- not goal(1).",
+            "bob",
+            "bring me a coke",
+        )
+        .unwrap();
+        a.symbols
+            .sighting("water", Point3::new(8.2, 3.3, 0.6), 0.02, &[]);
+        a.symbols
+            .sighting("water", Point3::new(6.0, 2.0, 0.8), 0.05, &[]);
+        a.symbols.plane("cabinet1", 0.8);
+        a.remake_domain();
+        a.tell("believeobjloc(water2,diningtable1).", "alice")
+            .unwrap();
+        let m = a.memory();
+        assert_eq!(m.orders.len(), 2);
+        assert!(m.things.iter().any(|t| t.symbol == "water2"));
+
+        let mut b = executive();
+        let r = b.restore(&m).unwrap();
+        assert_eq!(r.orders.len(), 2);
+        assert_eq!(r.symbols, 2);
+        assert_eq!(b.memory(), m);
+        assert!(b.busy());
+        // The next order gets a number of its own.
+        assert_eq!(
+            b.order(
+                "goal(1) :- obtained(O,alice,maxstep), water(O).\n:- not goal(1).",
+                "alice",
+                "water"
+            )
+            .unwrap(),
+            3
+        );
+    }
+
+    #[test]
+    fn a_memory_that_does_not_fit_changes_nothing() {
+        let mut a = executive();
+        a.order(
+            "goal(1) :- obtained(O,alice,maxstep), pepsi(O).\n:- not goal(1).",
+            "alice",
+            "bring me a pepsi",
+        )
+        .unwrap();
+        let before = a.memory();
+        let mut m = before.clone();
+        m.orders[0].goal =
+            "goal(1) :- obtained(O,carol,maxstep), pepsi(O).\n:- not goal(1).".into();
+        m.beliefs.push("believeobjloc(pepsi1,endtable1).".into());
+        let e = a.restore(&m).unwrap_err();
+        assert!(e.to_string().contains("order 1"), "{e}");
+        let mut m = before.clone();
+        m.things.push(ThingMemory {
+            symbol: "Pepsi 9".into(),
+            kind: "pepsi".into(),
+            position: None,
+            spread: None,
+        });
+        let e = a.restore(&m).unwrap_err();
+        assert!(e.to_string().contains("not a symbol"), "{e}");
+        assert_eq!(a.memory(), before);
+    }
+}

@@ -1,0 +1,301 @@
+//! What the robot learned, on disk: where things are, which planes exist, the symbols
+//! it made, the orders it still owes. The executive takes a [`Memory`] of itself after
+//! every change and restores one at start; this module is the file: its form, an atomic
+//! save, and a load that tells a missing file from a broken or foreign one.
+//!
+//! A save writes a new file next to the old one, flushes it to the disk, and renames it
+//! over the old one, so that a crash at any moment leaves either the old memory or the
+//! new one, never half of each.
+
+use serde::{Deserialize, Serialize};
+use std::fs::{self, File};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// The version of the file's form this steward writes and reads.
+pub const FORM: u32 = 1;
+
+/// A snapshot of what the robot learned.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Memory {
+    /// Marks the file as steward's memory, and of which form.
+    pub steward_memory: u32,
+    /// The home it was learned in: a memory of another home does not apply.
+    pub home: String,
+    /// The belief state, as facts in the reasoner's ASP (`believeobjloc(pepsi1,endtable1).`,
+    /// `-gripperempty.`, `roboloc(alice).`).
+    pub beliefs: Vec<String>,
+    pub things: Vec<ThingMemory>,
+    pub planes: Vec<PlaneMemory>,
+    /// The orders not yet served, the one being served first.
+    pub orders: Vec<OrderMemory>,
+    /// The numbers the next order and action get, so that none is given twice.
+    pub next_order: u64,
+    pub next_action: u64,
+}
+
+/// A thing symbol and where it was last seen.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ThingMemory {
+    pub symbol: String,
+    pub kind: String,
+    /// In the map frame; absent for a thing not seen yet.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub position: Option<[f64; 3]>,
+    /// How far off that position may be (metres); absent when not seen.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spread: Option<f64>,
+}
+
+/// A plane symbol.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlaneMemory {
+    pub symbol: String,
+    pub furniture: String,
+    pub height: f64,
+    pub seen: bool,
+}
+
+/// An order still owed: who gave it, what they said, and the goal the parser made of it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OrderMemory {
+    pub id: u64,
+    pub speaker: String,
+    pub text: String,
+    pub goal: String,
+}
+
+/// What can be wrong with a memory file.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum MemoryError {
+    #[error("{path}: {source}")]
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error("{path}:{line}:{column}: not a memory steward can read: {message}")]
+    Unreadable {
+        path: PathBuf,
+        line: usize,
+        column: usize,
+        message: String,
+    },
+    #[error("{path}: {why}")]
+    Foreign { path: PathBuf, why: String },
+}
+
+impl MemoryError {
+    /// Whether the file is there but cannot be used (rather than out of reach): such a
+    /// file is kept aside, and the robot starts afresh.
+    pub fn is_unusable(&self) -> bool {
+        !matches!(self, MemoryError::Io { .. })
+    }
+}
+
+impl Memory {
+    /// The memory in `path`; `None` when there is no such file.
+    pub fn load(path: &Path) -> Result<Option<Memory>, MemoryError> {
+        let text = match fs::read(path) {
+            Ok(bytes) => bytes,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+            Err(source) => {
+                return Err(MemoryError::Io {
+                    path: path.to_path_buf(),
+                    source,
+                });
+            }
+        };
+        Memory::read(&text, path).map(Some)
+    }
+
+    /// Reads a memory from the bytes of the file at `path` (named in errors).
+    pub fn read(bytes: &[u8], path: &Path) -> Result<Memory, MemoryError> {
+        let unreadable = |e: serde_json::Error| MemoryError::Unreadable {
+            path: path.to_path_buf(),
+            line: e.line(),
+            column: e.column(),
+            message: e.to_string(),
+        };
+        // Whether the file claims to be a memory at all, before its fields are checked,
+        // so that another program's JSON is called foreign rather than broken.
+        let value: serde_json::Value = serde_json::from_slice(bytes).map_err(unreadable)?;
+        match value
+            .get("steward_memory")
+            .and_then(serde_json::Value::as_u64)
+        {
+            None => {
+                return Err(MemoryError::Foreign {
+                    path: path.to_path_buf(),
+                    why: "not a steward memory (it has no \"steward_memory\" field)".into(),
+                });
+            }
+            Some(v) if v != u64::from(FORM) => {
+                return Err(MemoryError::Foreign {
+                    path: path.to_path_buf(),
+                    why: format!("a steward memory of form {v}; this steward reads form {FORM}"),
+                });
+            }
+            Some(_) => {}
+        }
+        serde_json::from_slice(bytes).map_err(unreadable)
+    }
+
+    /// The file's text.
+    pub fn to_json(&self) -> String {
+        // A memory is plain data: numbers, strings and lists, which always serialize.
+        let mut s = serde_json::to_string_pretty(self).unwrap_or_default();
+        s.push('\n');
+        s
+    }
+
+    /// Saves the memory to `path` atomically: a new file beside it, flushed, renamed over
+    /// the old one, and the directory flushed so that the rename itself survives a crash.
+    pub fn save(&self, path: &Path) -> Result<(), MemoryError> {
+        save_atomically(path, self.to_json().as_bytes())
+    }
+}
+
+/// Writes `bytes` to `path` so that a crash leaves the old file or the new one.
+pub fn save_atomically(path: &Path, bytes: &[u8]) -> Result<(), MemoryError> {
+    let io = |source| MemoryError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    fs::create_dir_all(&dir).map_err(io)?;
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "memory".into());
+    let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+    let written = (|| {
+        let mut f = File::create(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+        fs::rename(&tmp, path)?;
+        // The rename is in the directory: flush it too (where directories can be opened).
+        if let Ok(d) = File::open(&dir) {
+            let _ = d.sync_all();
+        }
+        Ok(())
+    })();
+    if written.is_err() {
+        let _ = fs::remove_file(&tmp);
+    }
+    written.map_err(io)
+}
+
+/// Moves an unusable memory file out of the way, to `FILE.bad` (or `FILE.bad.2`, …, so
+/// that no earlier one is overwritten), and says where it went.
+pub fn keep_aside(path: &Path) -> Result<PathBuf, MemoryError> {
+    let io = |source| MemoryError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let base = path.as_os_str().to_string_lossy().into_owned();
+    let mut aside = PathBuf::from(format!("{base}.bad"));
+    let mut n = 1;
+    while aside.exists() {
+        n += 1;
+        aside = PathBuf::from(format!("{base}.bad.{n}"));
+    }
+    fs::rename(path, &aside).map_err(io)?;
+    Ok(aside)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn memory() -> Memory {
+        Memory {
+            steward_memory: FORM,
+            home: "paper".into(),
+            beliefs: vec!["believeobjloc(pepsi1,endtable1).".into()],
+            things: vec![ThingMemory {
+                symbol: "pepsi1".into(),
+                kind: "pepsi".into(),
+                position: Some([1.0, 2.0, 0.6]),
+                spread: Some(0.02),
+            }],
+            planes: vec![],
+            orders: vec![OrderMemory {
+                id: 1,
+                speaker: "alice".into(),
+                text: "bring me a pepsi".into(),
+                goal: "obtained(O,alice), pepsi(O)".into(),
+            }],
+            next_order: 2,
+            next_action: 5,
+        }
+    }
+
+    fn dir(name: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("steward-memory-{name}-{}", std::process::id()));
+        let _ = fs::remove_dir_all(&d);
+        fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    #[test]
+    fn a_saved_memory_loads_as_it_was_and_leaves_no_temporary_file() {
+        let d = dir("roundtrip");
+        let path = d.join("m.json");
+        assert!(Memory::load(&path).unwrap().is_none());
+        memory().save(&path).unwrap();
+        let mut second = memory();
+        second.next_action = 9;
+        second.save(&path).unwrap();
+        assert_eq!(Memory::load(&path).unwrap(), Some(second));
+        let names: Vec<_> = fs::read_dir(&d)
+            .unwrap()
+            .flatten()
+            .map(|e| e.file_name())
+            .collect();
+        assert_eq!(names, vec![std::ffi::OsString::from("m.json")]);
+        fs::remove_dir_all(&d).unwrap();
+    }
+
+    #[test]
+    fn broken_and_foreign_files_are_told_apart() {
+        let p = Path::new("m.json");
+        let broken = Memory::read(b"{\"steward_memory\": 1, \"home\": ", p).unwrap_err();
+        assert!(
+            matches!(broken, MemoryError::Unreadable { line: 1, .. }),
+            "{broken}"
+        );
+        let foreign = Memory::read(b"{\"name\": \"a home\"}", p).unwrap_err();
+        assert!(
+            foreign.to_string().contains("not a steward memory"),
+            "{foreign}"
+        );
+        let later = Memory::read(b"{\"steward_memory\": 7}", p).unwrap_err();
+        assert!(later.to_string().contains("form 7"), "{later}");
+        let mut text = memory().to_json();
+        text = text.replace("\"next_order\"", "\"nxt_order\"");
+        let wrong = Memory::read(text.as_bytes(), p).unwrap_err();
+        assert!(wrong.to_string().contains("nxt_order"), "{wrong}");
+        assert!(broken.is_unusable() && foreign.is_unusable());
+    }
+
+    #[test]
+    fn a_file_kept_aside_never_overwrites_one_kept_before() {
+        let d = dir("aside");
+        let path = d.join("m.json");
+        fs::write(&path, "first").unwrap();
+        assert_eq!(keep_aside(&path).unwrap(), d.join("m.json.bad"));
+        fs::write(&path, "second").unwrap();
+        assert_eq!(keep_aside(&path).unwrap(), d.join("m.json.bad.2"));
+        assert_eq!(fs::read_to_string(d.join("m.json.bad")).unwrap(), "first");
+        assert!(!path.exists());
+        fs::remove_dir_all(&d).unwrap();
+    }
+}
