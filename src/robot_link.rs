@@ -18,6 +18,10 @@ impl Robot for LinkRobot {
         self.0.cancel(id).map_err(|e| e.to_string())
     }
 
+    fn cancel_left(&mut self, id: ActionId) -> Result<(), String> {
+        self.0.cancel_left(id).map_err(|e| e.to_string())
+    }
+
     fn say(&mut self, text: &str, to: Option<&str>) -> Result<(), String> {
         self.0.say(text, to).map_err(|e| e.to_string())
     }

@@ -150,6 +150,14 @@ impl Link {
         self.out.cancel(id)
     }
 
+    /// Cancels an action that an earlier steward started under this prefix (one that
+    /// died and left a memory): it is taken as this link's own, so that its result ends
+    /// it quietly rather than as a stranger's.
+    pub fn cancel_left(&self, id: ActionId) -> Result<(), BridgeError> {
+        self.out.shared.lock().pending.insert(id);
+        self.out.cancel(id)
+    }
+
     /// Asks the robot to say `text`, to the person `to` if known.
     pub fn say(&self, text: &str, to: Option<&str>) -> Result<(), BridgeError> {
         self.out.say(text, to)

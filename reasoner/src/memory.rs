@@ -33,6 +33,10 @@ pub struct Memory {
     /// The numbers the next order and action get, so that none is given twice.
     pub next_order: u64,
     pub next_action: u64,
+    /// The action the robot was doing, which a steward that starts again cancels: its
+    /// result would come to no one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub running: Option<u64>,
 }
 
 /// A thing symbol and where it was last seen.
@@ -235,6 +239,7 @@ mod tests {
             }],
             next_order: 2,
             next_action: 5,
+            running: Some(4),
         }
     }
 

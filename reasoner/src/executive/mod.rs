@@ -43,6 +43,11 @@ use symbols::Symbols;
 pub trait Robot {
     fn start(&mut self, request: &crate::robot::ActionRequest) -> Result<(), String>;
     fn cancel(&mut self, id: ActionId) -> Result<(), String>;
+    /// Cancels an action an earlier executive started (one that saved a memory and
+    /// died); by default, as any other.
+    fn cancel_left(&mut self, id: ActionId) -> Result<(), String> {
+        self.cancel(id)
+    }
     fn say(&mut self, text: &str, to: Option<&str>) -> Result<(), String>;
     /// The next event from the robot, waiting at most `timeout`.
     fn next_event(&mut self, timeout: Duration) -> Option<RobotEvent>;

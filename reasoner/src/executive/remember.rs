@@ -75,6 +75,11 @@ impl Executive {
             orders,
             next_order: self.next_order,
             next_action: self.next_action,
+            running: self
+                .current
+                .as_ref()
+                .and_then(|c| c.running.as_ref())
+                .map(|r| r.id.0),
         }
     }
 
@@ -109,6 +114,10 @@ impl Executive {
         // All of it fits: take it.
         if let Some(r) = self.current.take().and_then(|c| c.running) {
             let _ = self.robot.cancel(r.id);
+        }
+        // What the robot was doing for the steward that saved this memory.
+        if let Some(id) = m.running {
+            let _ = self.robot.cancel_left(crate::robot::ActionId(id));
         }
         self.orders.clear();
         self.made = symbols.made;
