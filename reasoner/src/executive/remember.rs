@@ -353,6 +353,10 @@ mod tests {
         let r = b.restore(&m).unwrap();
         assert_eq!(r.orders.len(), 2);
         assert_eq!(r.symbols, 2);
+        // The first order's first action was started, and is cancelled, not taken back:
+        // the restored executive starts it again once the robot said where it is.
+        assert_eq!(m.running, Some(1));
+        let m = Memory { running: None, ..m };
         assert_eq!(b.memory(), m);
         assert!(b.busy());
         // The next order gets a number of its own.
