@@ -12,6 +12,7 @@ mod cmd;
 mod conversation;
 mod eval;
 mod robot_link;
+mod soak;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -46,6 +47,9 @@ enum Command {
     Chat(Box<cmd::chat::Args>),
     /// The paper's evaluation in simulation: its seven scenarios, or its experiment.
     Eval(cmd::eval::Args),
+    /// The experiment's trials under a flood of percepts (1000 a second by default):
+    /// memory and plan latency, against a baseline without it.
+    Soak(cmd::soak::Args),
 }
 
 fn main() -> ExitCode {
@@ -57,6 +61,7 @@ fn main() -> ExitCode {
         Some(Command::Sim(args)) => cmd::sim::run(*args),
         Some(Command::Chat(args)) => cmd::chat::run(*args),
         Some(Command::Eval(args)) => cmd::eval::run(args),
+        Some(Command::Soak(args)) => cmd::soak::run(args),
         None => cmd::chat::run(*cli.chat),
     };
     match result {

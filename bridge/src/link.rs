@@ -60,6 +60,9 @@ struct Outbox {
 struct Shared {
     state: Mutex<State>,
     changed: Condvar,
+    /// Percepts that arrived, read or not: with what the executive took off the channel,
+    /// how far behind it is.
+    percepts: std::sync::atomic::AtomicU64,
 }
 
 #[derive(Default)]
@@ -168,6 +171,15 @@ impl Link {
         Commander {
             out: self.out.clone(),
         }
+    }
+
+    /// How many percept messages arrived so far, readable or not, taken off the channel
+    /// or still waiting there.
+    pub fn percepts_received(&self) -> u64 {
+        self.out
+            .shared
+            .percepts
+            .load(std::sync::atomic::Ordering::Relaxed)
     }
 
     /// The actions started and not yet answered, oldest first.
@@ -359,11 +371,13 @@ fn subscribe(
     );
 
     let key = keys.percept();
-    let (t, k) = (tx.clone(), key.clone());
+    let (t, s, k) = (tx.clone(), shared.clone(), key.clone());
     subscribers.push(
         session
             .declare_subscriber(key.clone())
             .callback(move |sample| {
+                s.percepts
+                    .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
                 let payload = sample.payload().to_bytes();
                 let event = match wire::decode::<PerceptMsg>(&payload)
                     .and_then(|m| percept_from_wire(m.body))

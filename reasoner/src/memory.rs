@@ -51,6 +51,9 @@ pub struct ThingMemory {
     /// How far off that position may be (metres); absent when not seen.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub spread: Option<f64>,
+    /// How often it was recognised as its kind.
+    #[serde(default)]
+    pub votes: u32,
 }
 
 /// A plane symbol.
@@ -229,6 +232,7 @@ mod tests {
                 kind: "pepsi".into(),
                 position: Some([1.0, 2.0, 0.6]),
                 spread: Some(0.02),
+                votes: 12,
             }],
             planes: vec![],
             orders: vec![OrderMemory {

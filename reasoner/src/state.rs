@@ -143,6 +143,26 @@ impl State {
         s
     }
 
+    /// What of this state `known` does not say already: the values it lacks or has
+    /// otherwise, and the exclusions it lacks.
+    pub fn news(&self, known: &State) -> State {
+        State {
+            values: self
+                .values
+                .iter()
+                .filter(|(c, v)| known.values.get(*c) != Some(*v))
+                .map(|(c, v)| (c.clone(), v.clone()))
+                .collect(),
+            excluded: self
+                .excluded
+                .iter()
+                .filter(|(c, v)| !known.excluded.contains(&(c.clone(), v.clone())))
+                .filter(|(c, v)| known.values.get(c).is_none_or(|k| k == v))
+                .cloned()
+                .collect(),
+        }
+    }
+
     /// Whether every fluent this state assigns has the same value in `other`.
     pub fn agrees_with(&self, other: &State) -> bool {
         self.values

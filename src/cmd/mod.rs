@@ -7,3 +7,4 @@ pub mod eval;
 pub mod parse;
 pub mod plan;
 pub mod sim;
+pub mod soak;

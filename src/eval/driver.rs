@@ -28,6 +28,11 @@ pub struct OrderRecord {
     /// Simulated seconds the order took.
     pub sim_seconds: f64,
     pub wall_ms: f64,
+    /// How long each first plan of the order took (ms), and each plan made again.
+    #[serde(skip)]
+    pub plan_ms: Vec<f64>,
+    #[serde(skip)]
+    pub replan_ms: Vec<f64>,
     #[serde(skip)]
     pub transcript: Vec<String>,
 }
@@ -55,6 +60,8 @@ pub fn serve(
         gave_up: None,
         sim_seconds: 0.0,
         wall_ms: 0.0,
+        plan_ms: Vec::new(),
+        replan_ms: Vec::new(),
         transcript: vec![format!("{speaker}> {text}")],
     };
     let interp = parser.parse(text, &context(exec, speaker));
@@ -65,6 +72,7 @@ pub fn serve(
         return rec;
     }
     let mut first = true;
+    let mut replanning = false;
     while (first || exec.busy()) && start.elapsed() < limit {
         let notes = if first {
             exec.notes()
@@ -75,7 +83,17 @@ pub fn serve(
         for note in notes {
             match &note {
                 Note::Asking { .. } => rec.questions += 1,
-                Note::Replanning { .. } => rec.replans += 1,
+                Note::Replanning { .. } => {
+                    rec.replans += 1;
+                    replanning = true;
+                }
+                Note::Planned { millis, .. } => {
+                    if std::mem::take(&mut replanning) {
+                        rec.replan_ms.push(*millis);
+                    } else {
+                        rec.plan_ms.push(*millis);
+                    }
+                }
                 Note::GaveUp { sentence, .. } => rec.gave_up = Some(sentence.clone()),
                 Note::Heard { speaker: who, text } => {
                     let who = who.clone().unwrap_or_else(|| speaker.to_string());

@@ -16,7 +16,7 @@ use std::time::Duration;
 use steward_bridge::Link;
 use steward_bridge::sim::{FaultRates, Schedule, SimConfig, SimHandle, spawn_embedded};
 use steward_parser::Parser;
-use steward_reasoner::executive::{ExecConfig, Executive};
+use steward_reasoner::executive::{ExecConfig, Executive, Robot};
 use steward_reasoner::home::Home;
 
 /// The paper's home as its scenarios find it, their faults, and their orders.
@@ -41,6 +41,16 @@ pub struct Bench {
 
 impl Bench {
     pub fn start(home: &Home, home_json: &str, sim: SimConfig) -> anyhow::Result<Bench> {
+        Bench::start_with(home, home_json, sim, |robot| Box::new(robot))
+    }
+
+    /// A bench whose executive reaches the robot through what `wrap` makes of the link.
+    pub fn start_with(
+        home: &Home,
+        home_json: &str,
+        sim: SimConfig,
+        wrap: impl FnOnce(LinkRobot) -> Box<dyn Robot>,
+    ) -> anyhow::Result<Bench> {
         let handle = spawn_embedded(sim).context("starting the simulated robot")?;
         let link = Rc::new(Link::connect(&handle.link_config())?);
         link.wait_for_robot(Duration::from_secs(10))
@@ -48,7 +58,7 @@ impl Bench {
         let exec = Executive::new(
             home.clone(),
             None,
-            Box::new(LinkRobot(Rc::clone(&link))),
+            wrap(LinkRobot(Rc::clone(&link))),
             ExecConfig::default(),
         )?;
         let parser = Parser::from_home_json(home_json)?;
@@ -172,6 +182,21 @@ pub fn trial(
     seed: u64,
     index: u64,
 ) -> anyhow::Result<Vec<OrderRecord>> {
+    let (sim, mut rng) = trial_setup(home, profile, seed, index);
+    let mut bench = Bench::start(home, home_json, sim)?;
+    let out = trial_orders(&mut bench, profile, &mut rng, &mut |_| true);
+    let _ = bench.sim.shutdown();
+    Ok(out)
+}
+
+/// The simulated robot of trial `index` of the experiment with `seed`, and the random
+/// numbers that choose its orders.
+pub fn trial_setup(
+    home: &Home,
+    profile: &Profile,
+    seed: u64,
+    index: u64,
+) -> (SimConfig, ChaCha8Rng) {
     let mut rng = ChaCha8Rng::seed_from_u64(seed.wrapping_mul(1_000_003).wrapping_add(index));
     let sim = SimConfig {
         home: home.clone(),
@@ -181,19 +206,30 @@ pub fn trial(
         answers: true,
         ..SimConfig::default()
     };
-    let mut bench = Bench::start(home, home_json, sim)?;
+    (sim, rng)
+}
+
+/// Serves a trial's orders on `bench`, each a random person asking for a random drink,
+/// until one is not served, the profile's cap, or `more` (seeing each order as it ends)
+/// says to stop.
+pub fn trial_orders(
+    bench: &mut Bench,
+    profile: &Profile,
+    rng: &mut ChaCha8Rng,
+    more: &mut dyn FnMut(&OrderRecord) -> bool,
+) -> Vec<OrderRecord> {
+    let home = bench.exec.home().clone();
     let mut out = Vec::new();
     for _ in 0..profile.max_orders {
         let person = &home.people[rng.random_range(0..home.people.len())];
         let kind = &home.kinds[rng.random_range(0..home.kinds.len())];
         let text = format!("bring me the {}", kind.names[0]);
         let rec = bench.serve(&person.id, &text, &kind.id);
-        let served = rec.served;
+        let go_on = rec.served && more(&rec);
         out.push(rec);
-        if !served {
+        if !go_on {
             break;
         }
     }
-    let _ = bench.sim.shutdown();
-    Ok(out)
+    out
 }

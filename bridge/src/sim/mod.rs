@@ -8,6 +8,7 @@
 //! from [`SimHandle::world`] in process or [`crate::Link::sim_world`] over the wire.
 
 mod actions;
+mod camera;
 mod deeds;
 pub mod engine;
 pub mod faults;
@@ -21,6 +22,7 @@ pub mod schedule;
 mod script;
 pub mod world;
 
+pub use camera::{FastCamera, Stream};
 pub use engine::{Output, Sim};
 pub use faults::FaultRates;
 pub use load::LoadError;

@@ -3,6 +3,7 @@
 //! the liveliness token. One thread steps the simulation, paced to `speed` times the
 //! wall clock, and reads what arrives between steps.
 
+use super::camera::{FastCamera, Stream};
 use super::engine::{Output, Sim};
 use super::{SimConfig, world_to_wire};
 use crate::config::BridgeConfig;
@@ -200,6 +201,27 @@ impl SimHandle {
         lock(&self.sim).world()
     }
 
+    /// A camera on the simulated robot faster than the simulator's steps, for load tests
+    /// that publish a stream of percepts of their own: see [`FastCamera::glimpse`].
+    pub fn fast_camera(&self) -> FastCamera {
+        FastCamera::new(Arc::clone(&self.sim))
+    }
+
+    /// Publishes the fast camera's pictures `rate` times a second on the robot's percept
+    /// key, from the node's own session (so that whoever hears the node hears them),
+    /// until the stream is stopped; see [`FastCamera::stream`].
+    pub fn stream_percepts(&self, rate: f64) -> Result<Stream, BridgeError> {
+        let session = self.session.as_ref().ok_or_else(|| BridgeError::Invalid {
+            what: "the simulator".into(),
+            message: "it was shut down".into(),
+        })?;
+        let keys = Keys::new(&self.prefix).map_err(|message| BridgeError::Invalid {
+            what: "the simulator's prefix".into(),
+            message,
+        })?;
+        self.fast_camera().stream(session, &keys.percept(), rate)
+    }
+
     /// Whether the node's thread still runs.
     pub fn is_running(&self) -> bool {
         self.thread.as_ref().is_some_and(|t| !t.is_finished())
@@ -234,7 +256,7 @@ impl Drop for SimHandle {
     }
 }
 
-fn lock(sim: &Mutex<Sim>) -> MutexGuard<'_, Sim> {
+pub(super) fn lock(sim: &Mutex<Sim>) -> MutexGuard<'_, Sim> {
     sim.lock().unwrap_or_else(|e| e.into_inner())
 }
 

@@ -142,6 +142,19 @@ impl Sim {
         }
     }
 
+    /// What a camera faster than the simulator's own steps would see now: a percept
+    /// between steps, with the same noise and recogniser, moving while the base drives.
+    /// It draws from the vision's random numbers, so a seeded run that glimpses is not
+    /// the run that does not.
+    pub fn glimpse(&mut self) -> Percept {
+        let moving = self.running.as_ref().is_some_and(|r| {
+            r.path.len() >= 2
+                && r.elapsed >= r.drive_from
+                && r.elapsed < r.drive_from + r.drive_time
+        });
+        self.perceive(moving, false)
+    }
+
     /// What the robot's body says of itself, with nothing seen: where it stands, its
     /// gripper and its basket. It draws no random number, so sending it does not change
     /// a seeded run; it tells a reasoner that has just (re)connected where the robot is.

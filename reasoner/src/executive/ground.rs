@@ -3,7 +3,7 @@
 //! frame moves them onto the map, where they are matched to furniture and to the symbols
 //! already made; an object's position in the gripper frame gives its distance class.
 
-use super::symbols::{Symbols, furniture_at};
+use super::symbols::{Look, Symbols, furniture_at};
 use crate::home::Home;
 use crate::robot::Percept;
 use nalgebra::{Isometry3, Point3};
@@ -78,6 +78,7 @@ pub fn sightings(
     symbols: &mut Symbols,
     held: &[String],
     cfg: &GroundConfig,
+    look: Look,
 ) -> Vec<Sighting> {
     let mut out = Vec::new();
     for o in &p.objects {
@@ -95,7 +96,9 @@ pub fn sightings(
         }
         let range = (o.position.x.powi(2) + o.position.y.powi(2)).sqrt();
         let spread = cfg.spread_per_metre * range * if p.moving { cfg.moving_spread } else { 1.0 };
-        let symbol = symbols.sighting(&o.label, at, spread, held);
+        let Some(symbol) = symbols.sighting(&o.label, at, spread, held, look) else {
+            continue;
+        };
         out.push(Sighting {
             symbol,
             kind: o.label.clone(),
@@ -180,7 +183,14 @@ mod tests {
             centre: Point3::new(1.0, 0.0, -0.45),
             height: 0.751,
         });
-        let seen = sightings(&p, &home, &mut symbols, &[], &GroundConfig::default());
+        let seen = sightings(
+            &p,
+            &home,
+            &mut symbols,
+            &[],
+            &GroundConfig::default(),
+            Look::Deliberate,
+        );
         assert_eq!(
             seen.len(),
             1,

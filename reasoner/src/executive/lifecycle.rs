@@ -293,8 +293,11 @@ impl Executive {
                     &mut self.symbols,
                     &self.config.ground,
                 );
-                if !obs.facts.is_empty() {
-                    self.learn(&obs.facts, obs.seen);
+                // A stream of percepts mostly says again what is known: only news is
+                // worth the reasoning (and a stream at a kilohertz allows no more).
+                let news = obs.facts.news(&self.state);
+                if !news.is_empty() {
+                    self.learn(&news, obs.seen);
                 }
                 if self.resync.is_some() {
                     self.resynced(&p);

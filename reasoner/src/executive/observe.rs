@@ -7,7 +7,7 @@
 //! (`checkdistance`); while it drives, or merely glances, it is no evidence at all.
 
 use super::ground::{GroundConfig, Sighting, planes, sightings};
-use super::symbols::Symbols;
+use super::symbols::{Look, Symbols};
 use crate::asp::Term;
 use crate::home::Home;
 use crate::robot::{ActionCall, ActionReport, Outcome, Percept};
@@ -93,7 +93,7 @@ pub fn result(
     }
     let held = held(state);
     let Some(p) = &report.percept else { return o };
-    let seen = sightings(p, home, symbols, &held, cfg);
+    let seen = sightings(p, home, symbols, &held, cfg, Look::Deliberate);
     for s in &seen {
         saw(&mut o, s, &names, state);
     }
@@ -228,7 +228,7 @@ pub fn percept(
     let names = super::speech::Names { home };
     let mut o = Observed::default();
     let held = held(state);
-    for s in sightings(p, home, symbols, &held, cfg) {
+    for s in sightings(p, home, symbols, &held, cfg, Look::Passing) {
         // Only news: what the state already says is not worth an update.
         let known = s
             .furniture

@@ -59,6 +59,7 @@ impl Executive {
                     kind: t.kind.clone(),
                     position: t.position.map(|p| [p.x, p.y, p.z]),
                     spread: t.spread.is_finite().then_some(t.spread),
+                    votes: t.votes,
                 })
                 .collect(),
             planes: self
@@ -187,6 +188,8 @@ impl Executive {
                 kind: t.kind.clone(),
                 position,
                 spread,
+                votes: t.votes,
+                misnamed: Default::default(),
             });
         }
         let mut planes = Vec::new();
@@ -337,10 +340,20 @@ mod tests {
             "bring me a coke",
         )
         .unwrap();
-        a.symbols
-            .sighting("water", Point3::new(8.2, 3.3, 0.6), 0.02, &[]);
-        a.symbols
-            .sighting("water", Point3::new(6.0, 2.0, 0.8), 0.05, &[]);
+        a.symbols.sighting(
+            "water",
+            Point3::new(8.2, 3.3, 0.6),
+            0.02,
+            &[],
+            crate::executive::symbols::Look::Deliberate,
+        );
+        a.symbols.sighting(
+            "water",
+            Point3::new(6.0, 2.0, 0.8),
+            0.05,
+            &[],
+            crate::executive::symbols::Look::Deliberate,
+        );
         a.symbols.plane("cabinet1", 0.8);
         a.remake_domain();
         a.tell("believeobjloc(water2,diningtable1).", "alice")
@@ -393,6 +406,7 @@ mod tests {
             kind: "pepsi".into(),
             position: None,
             spread: None,
+            votes: 0,
         });
         let e = a.restore(&m).unwrap_err();
         assert!(e.to_string().contains("not a symbol"), "{e}");

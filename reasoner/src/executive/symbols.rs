@@ -5,6 +5,7 @@
 use crate::domain::Extra;
 use crate::home::{Furniture, Home, plane_symbol};
 use nalgebra::{Isometry2, Point2, Point3, Vector2};
+use std::collections::BTreeMap;
 
 /// A thing the reasoner has a symbol for.
 #[derive(Debug, Clone, PartialEq)]
@@ -17,6 +18,25 @@ pub struct Thing {
     /// How far off that position may be (metres): what the sighting it came from was
     /// sure of. A less sure sighting matches the thing but does not move it.
     pub spread: f64,
+    /// How often it was recognised as its kind, and as each other kind, where it stands:
+    /// a recogniser that misnames now and then must not make a thing of every kind.
+    pub votes: u32,
+    pub misnamed: BTreeMap<String, u32>,
+}
+
+/// A thing of one kind glimpsed where a thing of another kind stands is that thing,
+/// misnamed, until it has been glimpsed so this many times, and more often than as
+/// itself.
+pub const MISNAME_VOTES: u32 = 3;
+
+/// How a sighting was made.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Look {
+    /// On purpose, as the result of an action that looks: the robot believes it.
+    Deliberate,
+    /// In passing, in the stream of percepts while an action runs: it must agree with
+    /// what was seen at that spot before, or say otherwise again and again.
+    Passing,
 }
 
 /// A plane the reasoner has a symbol for.
@@ -55,6 +75,8 @@ impl Symbols {
                     kind: k.id.clone(),
                     position: None,
                     spread: f64::INFINITY,
+                    votes: 0,
+                    misnamed: BTreeMap::new(),
                 })
                 .collect(),
             planes: home
@@ -88,35 +110,58 @@ impl Symbols {
     /// The symbol for a thing of `kind` seen at `at`, give or take `spread` metres: the
     /// nearest known thing of that kind within the tolerance and both spreads, else the
     /// first of that kind not seen yet, else a new symbol. `held` lists symbols the robot
-    /// carries, which a sighting elsewhere cannot be.
+    /// carries, which a sighting elsewhere cannot be. `None` for a passing sighting where
+    /// a thing of another kind stands: the recogniser misnamed it (unless it keeps saying
+    /// so, see [`MISNAME_VOTES`]).
     pub fn sighting(
         &mut self,
         kind: &str,
         at: Point3<f64>,
         spread: f64,
         held: &[String],
-    ) -> String {
+        look: Look,
+    ) -> Option<String> {
         let tolerance = self.thing_tolerance;
         let off = |p: &Point3<f64>| (Vector2::new(p.x - at.x, p.y - at.y)).norm();
+        let near = |t: &Thing| {
+            !held.contains(&t.symbol)
+                && t.position.as_ref().is_some_and(|p| {
+                    off(p) <= tolerance + spread + t.spread && (p.z - at.z).abs() <= 0.3
+                })
+        };
+        let distance = |t: &Thing| t.position.as_ref().map_or(f64::INFINITY, off);
         if let Some(t) = self
             .things
             .iter_mut()
-            .filter(|t| t.kind == kind && !held.contains(&t.symbol))
-            .filter(|t| {
-                t.position.as_ref().is_some_and(|p| {
-                    off(p) <= tolerance + spread + t.spread && (p.z - at.z).abs() <= 0.3
-                })
-            })
-            .min_by(|a, b| {
-                let d = |t: &Thing| t.position.as_ref().map_or(f64::INFINITY, off);
-                d(a).total_cmp(&d(b))
-            })
+            .filter(|t| t.kind == kind && near(t))
+            .min_by(|a, b| distance(a).total_cmp(&distance(b)))
         {
             if spread <= t.spread {
                 t.position = Some(at);
                 t.spread = spread;
             }
-            return t.symbol.clone();
+            t.votes = t.votes.saturating_add(1);
+            return Some(t.symbol.clone());
+        }
+        // The same spot, for a thing of another kind: within the tolerance and its own
+        // spread only (two drinks may stand a hand apart).
+        let same_spot = |t: &Thing| {
+            !held.contains(&t.symbol)
+                && t.position
+                    .as_ref()
+                    .is_some_and(|p| off(p) <= tolerance + t.spread && (p.z - at.z).abs() <= 0.3)
+        };
+        if let Some(t) = self
+            .things
+            .iter_mut()
+            .filter(|t| look == Look::Passing && t.kind != kind && same_spot(t))
+            .min_by(|a, b| distance(a).total_cmp(&distance(b)))
+        {
+            let votes = t.misnamed.entry(kind.to_string()).or_insert(0);
+            *votes = votes.saturating_add(1);
+            if *votes < MISNAME_VOTES || *votes <= t.votes {
+                return None;
+            }
         }
         if let Some(t) = self
             .things
@@ -125,7 +170,8 @@ impl Symbols {
         {
             t.position = Some(at);
             t.spread = spread;
-            return t.symbol.clone();
+            t.votes = 1;
+            return Some(t.symbol.clone());
         }
         let n = self.of_kind(kind).count() + 1;
         let symbol = format!("{kind}{n}");
@@ -134,9 +180,11 @@ impl Symbols {
             kind: kind.to_string(),
             position: Some(at),
             spread,
+            votes: 1,
+            misnamed: BTreeMap::new(),
         });
         self.made += 1;
-        symbol
+        Some(symbol)
     }
 
     /// A new thing of `kind` not seen yet: a hypothetical one, for a goal whose kind has
@@ -149,6 +197,8 @@ impl Symbols {
             kind: kind.to_string(),
             position: None,
             spread: f64::INFINITY,
+            votes: 0,
+            misnamed: BTreeMap::new(),
         });
         self.made += 1;
         symbol
@@ -230,15 +280,35 @@ mod tests {
     #[test]
     fn a_second_sighting_nearby_is_the_same_thing_and_one_elsewhere_is_another() {
         let mut s = Symbols::from_home(&Home::paper());
-        let a = s.sighting("water", Point3::new(8.2, 3.35, 0.6), 0.02, &[]);
-        assert_eq!(a, "water1");
+        let a = s.sighting(
+            "water",
+            Point3::new(8.2, 3.35, 0.6),
+            0.02,
+            &[],
+            Look::Deliberate,
+        );
+        assert_eq!(a.as_deref(), Some("water1"));
         assert_eq!(
-            s.sighting("water", Point3::new(8.25, 3.4, 0.6), 0.02, &[]),
-            "water1"
+            s.sighting(
+                "water",
+                Point3::new(8.25, 3.4, 0.6),
+                0.02,
+                &[],
+                Look::Deliberate
+            )
+            .as_deref(),
+            Some("water1")
         );
         assert_eq!(
-            s.sighting("water", Point3::new(6.0, 2.0, 0.8), 0.02, &[]),
-            "water2"
+            s.sighting(
+                "water",
+                Point3::new(6.0, 2.0, 0.8),
+                0.02,
+                &[],
+                Look::Deliberate
+            )
+            .as_deref(),
+            Some("water2")
         );
         assert_eq!(s.made, 1);
     }
@@ -250,14 +320,59 @@ mod tests {
     fn an_unsure_sighting_far_off_is_the_thing_seen_well_and_does_not_move_it() {
         let mut s = Symbols::from_home(&Home::paper());
         let well = Point3::new(6.5, 2.5, 0.8);
-        assert_eq!(s.sighting("applejuice", well, 0.02, &[]), "applejuice1");
+        assert_eq!(
+            s.sighting("applejuice", well, 0.02, &[], Look::Deliberate)
+                .as_deref(),
+            Some("applejuice1")
+        );
         let blurred = Point3::new(6.8, 2.3, 0.8);
-        assert_eq!(s.sighting("applejuice", blurred, 0.6, &[]), "applejuice1");
+        assert_eq!(
+            s.sighting("applejuice", blurred, 0.6, &[], Look::Deliberate)
+                .as_deref(),
+            Some("applejuice1")
+        );
         assert_eq!(s.thing("applejuice1").and_then(|t| t.position), Some(well));
         assert_eq!(s.made, 0);
         // Seen well, 0.4 m away, it is another one.
         let other = Point3::new(6.1, 2.5, 0.8);
-        assert_eq!(s.sighting("applejuice", other, 0.02, &[]), "applejuice2");
+        assert_eq!(
+            s.sighting("applejuice", other, 0.02, &[], Look::Deliberate)
+                .as_deref(),
+            Some("applejuice2")
+        );
+    }
+
+    /// Guards against a recogniser that misnames one time in twenty making, over a
+    /// stream of percepts, a thing of every kind where one pepsi stands.
+    #[test]
+    fn a_thing_now_and_then_misnamed_stays_one_thing() {
+        let mut s = Symbols::from_home(&Home::paper());
+        let at = Point3::new(6.5, 2.5, 0.8);
+        for i in 0..200 {
+            let kind = if i % 20 == 19 { "coke" } else { "pepsi" };
+            let got = s.sighting(kind, at, 0.02, &[], Look::Passing);
+            assert_eq!(got.as_deref(), (kind == "pepsi").then_some("pepsi1"));
+        }
+        assert_eq!(s.made, 0);
+        assert_eq!(s.thing("coke1").and_then(|t| t.position), None);
+        // Seen again and again as a coke, and more often than as a pepsi, it is a coke
+        // standing there too.
+        let mut s = Symbols::from_home(&Home::paper());
+        assert_eq!(
+            s.sighting("pepsi", at, 0.02, &[], Look::Deliberate)
+                .as_deref(),
+            Some("pepsi1")
+        );
+        let cokes: Vec<_> = (0..3)
+            .map(|_| s.sighting("coke", at, 0.02, &[], Look::Passing))
+            .collect();
+        assert_eq!(cokes, vec![None, None, Some("coke1".to_string())]);
+        // A deliberate look is believed at once.
+        let mut s = Symbols::from_home(&Home::paper());
+        let pepsi = s.sighting("pepsi", at, 0.02, &[], Look::Passing);
+        assert_eq!(pepsi.as_deref(), Some("pepsi1"));
+        let coke = s.sighting("coke", at, 0.02, &[], Look::Deliberate);
+        assert_eq!(coke.as_deref(), Some("coke1"));
     }
 
     #[test]

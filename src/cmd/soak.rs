@@ -1,0 +1,79 @@
+//! `steward soak`: the experiment's trials back to back, first as they are (the
+//! baseline), then with a fast camera publishing percepts at `--rate` a second for
+//! `--seconds`; the figures say whether the stream grew memory or delayed plans.
+
+use crate::eval::{self, Profile};
+use crate::soak::{self, PhaseSpec, SoakSpec};
+use std::process::ExitCode;
+use steward_reasoner::home::Home;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Percepts a second the fast camera publishes in the loaded phase.
+    #[arg(long, value_name = "HZ", default_value_t = 1000.0)]
+    rate: f64,
+    /// How long the loaded phase runs, in seconds.
+    #[arg(long, value_name = "S", default_value_t = 60.0)]
+    seconds: f64,
+    /// How long the baseline phase, without the camera, runs first (0 for none).
+    #[arg(long, value_name = "S", default_value_t = 20.0)]
+    baseline: f64,
+    /// Simulated seconds per wall second: at 100, an order takes about a second.
+    #[arg(long, value_name = "X", default_value_t = 100.0)]
+    speed: f64,
+    /// The seed of the trials (the same seed, the same orders and faults).
+    #[arg(long, value_name = "S", default_value_t = 1)]
+    seed: u64,
+    /// Print the figures as JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    anyhow::ensure!(
+        args.rate.is_finite() && args.rate > 0.0 && args.rate <= 100_000.0,
+        "--rate must be above 0 and at most 100000 percepts a second (it is {})",
+        args.rate
+    );
+    for (flag, s) in [("--seconds", args.seconds), ("--baseline", args.baseline)] {
+        anyhow::ensure!(
+            s.is_finite() && (0.0..=86_400.0).contains(&s),
+            "{flag} must be between 0 and 86400 seconds (it is {s})"
+        );
+    }
+    anyhow::ensure!(args.seconds > 0.0, "--seconds must be above 0");
+    anyhow::ensure!(
+        args.speed.is_finite() && args.speed > 0.0,
+        "--speed must be above 0 (it is {})",
+        args.speed
+    );
+    let home = Home::parse(eval::EXPERIMENT_HOME, "scenarios/experiment_home.json")?;
+    let mut phases = Vec::new();
+    if args.baseline > 0.0 {
+        phases.push(PhaseSpec {
+            seconds: args.baseline,
+            rate: 0.0,
+        });
+    }
+    phases.push(PhaseSpec {
+        seconds: args.seconds,
+        rate: args.rate,
+    });
+    let spec = SoakSpec {
+        phases,
+        speed: args.speed,
+        seed: args.seed,
+        profile: Profile::parse(eval::PAPER_PROFILE, "scenarios/profile.json")?,
+    };
+    let figures = soak::run(&spec, &home, eval::EXPERIMENT_HOME, &mut |line| {
+        eprintln!("{line}")
+    })?;
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&figures)?);
+    } else {
+        for f in &figures {
+            println!("{}", f.text());
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
