@@ -1,5 +1,5 @@
 //! How what the robot does reads at the terminal: one line or a few for each note of
-//! the executive; and the context in which what a person says is parsed.
+//! the executive, and the log's lines; and the context in which what a person says is parsed.
 
 use steward_parser::{Context, Question};
 use steward_reasoner::executive::{Executive, Note};
@@ -61,6 +61,18 @@ pub fn note(note: &Note, verbose: bool, speaker: &str) -> Vec<String> {
         Note::RobotLost => vec!["  the robot is gone: the order waits until it is back".into()],
         Note::RobotBack => vec!["  the robot is back".into()],
         Note::Problem(p) => vec![format!("  warning: {p}")],
+        // The log's, not the conversation's: see `log_line`.
+        Note::Skipped(_) => vec![],
+    }
+}
+
+/// The line a note writes to the log (stderr), if it is one for the log: a message from
+/// the robot that was not used. A misbehaving robot can send many, and they are for
+/// whoever integrates it, not for the person the robot serves.
+pub fn log_line(note: &Note) -> Option<String> {
+    match note {
+        Note::Skipped(why) => Some(format!("steward: {why}")),
+        _ => None,
     }
 }
 

@@ -35,6 +35,21 @@ pub fn print(printer: &Printer, text: &str) {
     }
 }
 
+/// Writes a line to the log, stderr. When the prompt is on the same terminal, the line
+/// goes above the prompt, as the conversation's do, so as not to break the line being
+/// typed.
+pub fn log(printer: &Printer, text: &str) {
+    let mut guard = printer.lock().unwrap_or_else(|e| e.into_inner());
+    match guard.as_mut() {
+        Some(p) if std::io::IsTerminal::is_terminal(&std::io::stderr()) => {
+            if p.print(format!("{text}\n")).is_err() {
+                eprintln!("{text}");
+            }
+        }
+        _ => eprintln!("{text}"),
+    }
+}
+
 /// The words tab completion offers.
 struct Words {
     words: Vec<String>,

@@ -154,6 +154,9 @@ impl Conversation {
             self.utterance(&who, text);
             return;
         }
+        if let Some(line) = format::log_line(&note) {
+            input::log(&self.printer, &line);
+        }
         for line in format::note(&note, self.verbose, &self.speaker()) {
             self.say(&line);
         }

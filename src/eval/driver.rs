@@ -90,6 +90,7 @@ pub fn serve(
                 }
                 _ => {}
             }
+            rec.transcript.extend(format::log_line(&note));
             rec.transcript.extend(format::note(&note, false, speaker));
         }
     }

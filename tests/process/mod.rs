@@ -17,12 +17,20 @@ pub fn free_endpoint() -> String {
     format!("tcp/127.0.0.1:{port}")
 }
 
-/// A running `steward`, its stdout and stderr merged line by line into one transcript.
+/// A running `steward`, its stdout and stderr merged line by line into one transcript;
+/// the lines of stderr (its log) are also kept apart.
 pub struct Steward {
     child: Child,
     stdin: Option<ChildStdin>,
-    lines: Receiver<String>,
+    lines: Receiver<(Stream, String)>,
     pub transcript: Vec<String>,
+    pub log: Vec<String>,
+}
+
+#[derive(Clone, Copy, PartialEq)]
+enum Stream {
+    Out,
+    Err,
 }
 
 impl Steward {
@@ -47,14 +55,14 @@ impl Steward {
         let tx2 = tx.clone();
         std::thread::spawn(move || {
             for line in BufReader::new(out).lines().map_while(Result::ok) {
-                if tx.send(line).is_err() {
+                if tx.send((Stream::Out, line)).is_err() {
                     break;
                 }
             }
         });
         std::thread::spawn(move || {
             for line in BufReader::new(err).lines().map_while(Result::ok) {
-                if tx2.send(line).is_err() {
+                if tx2.send((Stream::Err, line)).is_err() {
                     break;
                 }
             }
@@ -65,7 +73,16 @@ impl Steward {
             stdin,
             lines,
             transcript: Vec::new(),
+            log: Vec::new(),
         }
+    }
+
+    fn keep(&mut self, (stream, line): (Stream, String)) -> String {
+        if stream == Stream::Err {
+            self.log.push(line.clone());
+        }
+        self.transcript.push(line.clone());
+        line
     }
 
     /// Types a line.
@@ -86,8 +103,8 @@ impl Steward {
         loop {
             let left = deadline.saturating_duration_since(Instant::now());
             match self.lines.recv_timeout(left) {
-                Ok(line) => {
-                    self.transcript.push(line.clone());
+                Ok(received) => {
+                    let line = self.keep(received);
                     if line.contains(text) {
                         return line;
                     }
@@ -109,8 +126,8 @@ impl Steward {
         let deadline = Instant::now() + limit;
         loop {
             if let Some(status) = self.child.try_wait().expect("steward can be waited for") {
-                while let Ok(line) = self.lines.recv_timeout(Duration::from_millis(200)) {
-                    self.transcript.push(line);
+                while let Ok(received) = self.lines.recv_timeout(Duration::from_millis(200)) {
+                    self.keep(received);
                 }
                 return status;
             }
@@ -122,8 +139,8 @@ impl Steward {
                     self.transcript.join("\n")
                 );
             }
-            while let Ok(line) = self.lines.try_recv() {
-                self.transcript.push(line);
+            while let Ok(received) = self.lines.try_recv() {
+                self.keep(received);
             }
             std::thread::sleep(Duration::from_millis(20));
         }
@@ -133,8 +150,8 @@ impl Steward {
     pub fn kill(&mut self) {
         self.child.kill().expect("steward can be killed");
         let _ = self.child.wait();
-        while let Ok(line) = self.lines.recv_timeout(Duration::from_millis(100)) {
-            self.transcript.push(line);
+        while let Ok(received) = self.lines.recv_timeout(Duration::from_millis(100)) {
+            self.keep(received);
         }
     }
 

@@ -269,6 +269,14 @@ impl Executive {
                     .and_then(|c| c.running.as_mut())
                     .filter(|r| r.id == report.id)
                 else {
+                    // The bridge passes on a result for any action it sent and had no
+                    // answer to; one the executive stopped waiting for (cut off when
+                    // the robot was lost and came back) must not count as the current
+                    // action's.
+                    self.notes.push(Note::Skipped(format!(
+                        "a result for action {}, which I no longer wait for (it was cut off and cancelled); skipped",
+                        report.id
+                    )));
                     return;
                 };
                 let waits = r.asked.is_some()
@@ -304,7 +312,7 @@ impl Executive {
                 speaker: h.speaker,
                 text: h.text,
             }),
-            RobotEvent::Skipped(why) => self.notes.push(Note::Problem(why)),
+            RobotEvent::Skipped(why) => self.notes.push(Note::Skipped(why)),
         }
     }
 

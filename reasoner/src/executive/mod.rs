@@ -131,8 +131,13 @@ pub enum Note {
     },
     RobotLost,
     RobotBack,
-    /// A message from the robot that could not be used, or a fault worth logging.
+    /// A fault worth a warning: planning that failed inside, a cancel that could not be
+    /// sent.
     Problem(String),
+    /// A message from the robot that was not used, and why: one the bridge could not
+    /// read, or a result for an action the executive no longer waits for. For the log,
+    /// not for the person.
+    Skipped(String),
 }
 
 /// What can go wrong with what the executive is given.
