@@ -2,6 +2,7 @@
 //! the simulated one, started in this process behind the same Zenoh protocol; with
 //! `--connect` (or `--listen`, or `--config`) it is whatever robot answers there.
 
+use super::reasoning::Reasoning;
 use super::sim::{SimOptions, ZenohArgs};
 use crate::conversation::{Conversation, Options};
 use crate::robot_link::LinkRobot;
@@ -34,9 +35,8 @@ pub struct Args {
     /// Replans an order may take before the robot gives up on it (default 12).
     #[arg(long, value_name = "N")]
     pub max_replans: Option<u32>,
-    /// The time budget of one plan search, in milliseconds (default 10000).
-    #[arg(long, value_name = "MS")]
-    pub budget_ms: Option<u64>,
+    #[command(flatten)]
+    pub reasoning: Reasoning,
     /// Do not check the rest of the plan in the background when percepts arrive.
     #[arg(long)]
     pub no_validation: bool,
@@ -100,9 +100,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     if let Some(n) = args.max_replans {
         config.max_replans = n;
     }
-    if let Some(ms) = args.budget_ms {
-        config.limits.budget = Duration::from_millis(ms);
-    }
+    config.limits.budget = args.reasoning.budget();
     let parser = match &args.home {
         Some(path) => {
             let text = std::fs::read_to_string(path)
@@ -113,7 +111,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     };
     let exec = Executive::new(
         home.clone(),
-        None,
+        args.reasoning.laws.clone(),
         Box::new(LinkRobot(Rc::clone(&link))),
         config,
     )?;

@@ -2,7 +2,8 @@
 //! demonstration trial up to scenario K (the scenarios build on each other: what the
 //! robot learns in one serves the next); `--trials N` runs its experiment.
 
-use crate::eval::{self, Profile, stats};
+use super::reasoning::Reasoning;
+use crate::eval::{self, Profile, Reasoner, stats};
 use anyhow::Context;
 use std::io::Write;
 use std::path::PathBuf;
@@ -44,11 +45,18 @@ pub struct Args {
     /// Print every trial's conversation.
     #[arg(long, short)]
     verbose: bool,
+    #[command(flatten)]
+    reasoning: Reasoning,
 }
 
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    let mut reasoner = Reasoner {
+        laws: args.reasoning.laws.clone(),
+        ..Reasoner::default()
+    };
+    reasoner.config.limits.budget = args.reasoning.budget();
     if let Some(k) = args.scenario {
-        return scenarios(k, args.seed, args.json);
+        return scenarios(k, args.seed, &reasoner, args.json);
     }
     let n = args.trials.unwrap_or(45);
     anyhow::ensure!(n >= 1, "--trials must be at least 1");
@@ -74,7 +82,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let start = Instant::now();
     let mut trials = Vec::new();
     for i in 0..n {
-        let t = eval::trial(&home, &home_json, &profile, args.seed, i as u64)?;
+        let t = eval::trial(&home, &home_json, &profile, args.seed, i as u64, &reasoner)?;
         let served = t.iter().filter(|o| o.served).count();
         eprint!("\rtrial {:>3}/{n}: {served} served{:20}", i + 1, "");
         if args.verbose {
@@ -105,9 +113,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-fn scenarios(upto: u32, seed: u64, json: bool) -> anyhow::Result<ExitCode> {
+fn scenarios(upto: u32, seed: u64, reasoner: &Reasoner, json: bool) -> anyhow::Result<ExitCode> {
     let mut printed = Vec::new();
-    let records = eval::scenarios(upto, seed, &mut |o, rec| {
+    let records = eval::scenarios(upto, seed, reasoner, &mut |o, rec| {
         if !json {
             println!("== scenario {}: {}", o.scenario, o.story);
             for l in &rec.transcript {

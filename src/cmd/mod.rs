@@ -6,4 +6,5 @@ pub mod domain;
 pub mod eval;
 pub mod parse;
 pub mod plan;
+pub mod reasoning;
 pub mod sim;

@@ -1,6 +1,7 @@
 //! `steward plan`: a shortest plan for a goal from the robot's initial state.
 
 use super::domain::{DomainArgs, load_domain};
+use super::reasoning::{DEFAULT_BUDGET_MS, budget_ms};
 use anyhow::Context;
 use serde_json::json;
 use std::process::ExitCode;
@@ -39,8 +40,9 @@ pub struct Args {
     /// The longest plan to look for.
     #[arg(long, value_name = "N", default_value_t = 25)]
     max_steps: u32,
-    /// The time budget for planning, in milliseconds.
-    #[arg(long, value_name = "MS", default_value_t = 10_000)]
+    /// The time budget of the plan search, grounding and solving, in milliseconds (1 to
+    /// 3600000).
+    #[arg(long, value_name = "MS", default_value_t = DEFAULT_BUDGET_MS, value_parser = budget_ms)]
     budget_ms: u64,
     /// Ground every object, not only those the goal and the state are about.
     #[arg(long)]

@@ -11,6 +11,7 @@ use anyhow::Context;
 use driver::{OrderRecord, serve};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use std::path::PathBuf;
 use std::rc::Rc;
 use std::time::Duration;
 use steward_bridge::Link;
@@ -31,6 +32,13 @@ pub const PAPER_PROFILE: &str = include_str!("../../scenarios/profile.json");
 /// How long one order may take before it counts as not served.
 const ORDER_LIMIT: Duration = Duration::from_secs(120);
 
+/// How the executive reasons: its settings, and the laws (the built-in ones if `None`).
+#[derive(Debug, Clone, Default)]
+pub struct Reasoner {
+    pub config: ExecConfig,
+    pub laws: Option<PathBuf>,
+}
+
 /// A robot, its executive, and a parser for its home.
 pub struct Bench {
     pub sim: SimHandle,
@@ -40,16 +48,21 @@ pub struct Bench {
 }
 
 impl Bench {
-    pub fn start(home: &Home, home_json: &str, sim: SimConfig) -> anyhow::Result<Bench> {
+    pub fn start(
+        home: &Home,
+        home_json: &str,
+        sim: SimConfig,
+        reasoner: &Reasoner,
+    ) -> anyhow::Result<Bench> {
         let handle = spawn_embedded(sim).context("starting the simulated robot")?;
         let link = Rc::new(Link::connect(&handle.link_config())?);
         link.wait_for_robot(Duration::from_secs(10))
             .context("the simulated robot did not appear")?;
         let exec = Executive::new(
             home.clone(),
-            None,
+            reasoner.laws.clone(),
             Box::new(LinkRobot(Rc::clone(&link))),
-            ExecConfig::default(),
+            reasoner.config.clone(),
         )?;
         let parser = Parser::from_home_json(home_json)?;
         Ok(Bench {
@@ -98,6 +111,7 @@ pub fn paper_orders() -> anyhow::Result<Vec<ScriptedOrder>> {
 pub fn scenarios(
     upto: u32,
     seed: u64,
+    reasoner: &Reasoner,
     each: &mut dyn FnMut(&ScriptedOrder, &OrderRecord),
 ) -> anyhow::Result<Vec<OrderRecord>> {
     let home = Home::parse(PAPER_HOME, "scenarios/paper/home.json")?;
@@ -110,7 +124,7 @@ pub fn scenarios(
         answers: true,
         ..SimConfig::default()
     };
-    let mut bench = Bench::start(&home, PAPER_HOME, sim)?;
+    let mut bench = Bench::start(&home, PAPER_HOME, sim, reasoner)?;
     let mut out = Vec::new();
     for o in paper_orders()?.into_iter().filter(|o| o.scenario <= upto) {
         let rec = bench.serve(&o.speaker, &o.text, &o.wants);
@@ -171,6 +185,7 @@ pub fn trial(
     profile: &Profile,
     seed: u64,
     index: u64,
+    reasoner: &Reasoner,
 ) -> anyhow::Result<Vec<OrderRecord>> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed.wrapping_mul(1_000_003).wrapping_add(index));
     let sim = SimConfig {
@@ -181,7 +196,7 @@ pub fn trial(
         answers: true,
         ..SimConfig::default()
     };
-    let mut bench = Bench::start(home, home_json, sim)?;
+    let mut bench = Bench::start(home, home_json, sim, reasoner)?;
     let mut out = Vec::new();
     for _ in 0..profile.max_orders {
         let person = &home.people[rng.random_range(0..home.people.len())];

@@ -1,0 +1,86 @@
+//! The reasoning flags of the commands that plan: the time budget of one plan search,
+//! and the laws to reason with.
+
+use std::path::PathBuf;
+use std::time::Duration;
+
+/// The budget of one plan search when none is given.
+pub const DEFAULT_BUDGET_MS: u64 = 10_000;
+
+/// The longest budget taken: an hour. A person waits for a sentence after each order,
+/// so a longer one is a mistake (a budget given in microseconds, say), not a wish.
+pub const MAX_BUDGET_MS: u64 = 3_600_000;
+
+/// `--budget-ms` and `--laws`, for the commands that serve orders (`chat`, `eval`).
+#[derive(clap::Args)]
+pub struct Reasoning {
+    /// The time budget of one plan search, grounding and solving, in milliseconds (1 to
+    /// 3600000). A search that runs past it ends the order with a sentence that says so.
+    #[arg(long, value_name = "MS", default_value_t = DEFAULT_BUDGET_MS, value_parser = budget_ms)]
+    pub budget_ms: u64,
+    /// The serve-drink laws (BC) to reason with instead of the built-in ones
+    /// (reasoner/domains/serve_drink.bc); the home's rooms, furniture, people and kinds
+    /// are declared beside them. Laws that contradict themselves are refused at start.
+    #[arg(long, value_name = "FILE.bc")]
+    pub laws: Option<PathBuf>,
+}
+
+impl Default for Reasoning {
+    fn default() -> Reasoning {
+        Reasoning {
+            budget_ms: DEFAULT_BUDGET_MS,
+            laws: None,
+        }
+    }
+}
+
+impl Reasoning {
+    pub fn budget(&self) -> Duration {
+        Duration::from_millis(self.budget_ms)
+    }
+}
+
+/// Reads a budget in milliseconds: a whole number from 1 to [`MAX_BUDGET_MS`].
+pub fn budget_ms(text: &str) -> Result<u64, String> {
+    let digits = text.trim();
+    let too_long = || format!("{digits} ms is more than an hour; give at most {MAX_BUDGET_MS}");
+    let ms: u64 = match digits.parse() {
+        Ok(ms) => ms,
+        Err(_) if !digits.is_empty() && digits.bytes().all(|b| b.is_ascii_digit()) => {
+            return Err(too_long());
+        }
+        Err(_) => return Err(format!("'{text}' is not a whole number of milliseconds")),
+    };
+    if ms == 0 {
+        return Err("a budget of 0 ms leaves no time to plan; give at least 1".into());
+    }
+    if ms > MAX_BUDGET_MS {
+        return Err(too_long());
+    }
+    Ok(ms)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_budget_is_a_whole_number_of_milliseconds_up_to_an_hour() {
+        assert_eq!(budget_ms("1"), Ok(1));
+        assert_eq!(budget_ms("10000"), Ok(10_000));
+        assert_eq!(budget_ms("3600000"), Ok(MAX_BUDGET_MS));
+        assert!(budget_ms("0").unwrap_err().contains("no time to plan"));
+        assert!(
+            budget_ms("3600001")
+                .unwrap_err()
+                .contains("more than an hour")
+        );
+        assert!(budget_ms("1.5").unwrap_err().contains("not a whole number"));
+        assert!(budget_ms("-3").unwrap_err().contains("not a whole number"));
+        assert!(
+            budget_ms("99999999999999999999")
+                .unwrap_err()
+                .contains("more than an hour")
+        );
+    }
+}
