@@ -117,21 +117,8 @@ pub fn serve_drink_with(
             (SERVE_DRINK_NAME, SERVE_DRINK),
             ("<home declarations>", &home_text),
         ]),
-        Some(path) => {
-            let text = std::fs::read_to_string(path).map_err(|e| BcError::Io {
-                at: bc::Location {
-                    file: path.display().to_string(),
-                    line: 0,
-                    column: 0,
-                },
-                path: path.display().to_string(),
-                message: e.to_string(),
-            })?;
-            bc::parse_sources(&[
-                (&path.display().to_string(), &text),
-                ("<home declarations>", &home_text),
-            ])
-        }
+        // Read as a file, so that what it includes is found beside it.
+        Some(path) => bc::load_with(path, &[("<home declarations>", &home_text)]),
     }
 }
 

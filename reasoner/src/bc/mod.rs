@@ -34,6 +34,21 @@ pub fn load(path: &Path) -> Result<Description, BcError> {
     check::check(items, sources)
 }
 
+/// Reads a BC file and the files it includes (relative to it), then `texts` after it,
+/// and checks them all as one description: laws of one's own and a home's
+/// declarations, say.
+pub fn load_with(path: &Path, texts: &[(&str, &str)]) -> Result<Description, BcError> {
+    let mut sources = SourceMap::default();
+    let mut items = Vec::new();
+    let mut stack = Vec::new();
+    read_file(path, None, &mut sources, &mut items, &mut stack)?;
+    for (name, text) in texts {
+        let file = sources.add(*name, *text);
+        parse_into(file, Path::new("."), &mut sources, &mut items, &mut stack)?;
+    }
+    check::check(items, sources)
+}
+
 /// Checks BC text given in memory; `name` names it in errors. `:- include` is resolved
 /// against the current directory.
 pub fn parse_str(text: &str, name: &str) -> Result<Description, BcError> {
