@@ -215,17 +215,40 @@ impl Executive {
             &mut self.symbols,
             &self.config.ground,
         );
+        let kept = self
+            .current
+            .as_ref()
+            .map(|c| c.kept.clone())
+            .unwrap_or_default();
+        let mut rejected = None;
         if let Some(answer) = &r.answer {
+            let mut with = obs.facts.clone();
             for (k, v) in answer.values() {
-                obs.facts.set(k.clone(), v.clone());
+                with.set(k.clone(), v.clone());
             }
             for (k, v) in answer.exclusions() {
-                obs.facts.exclude(k.clone(), v.clone());
+                with.exclude(k.clone(), v.clone());
             }
-            obs.told.extend(answer.values().map(|(k, v)| show(k, v)));
+            // An answer that contradicts what the robot knows is set aside (unless what
+            // the robot saw does too: then the answer is not to blame).
+            let blame = !self.fits(&with, &kept).unwrap_or(true)
+                && self.fits(&obs.facts, &kept).unwrap_or(false);
+            match (&r.asked, blame) {
+                (Some((person, _)), true) => {
+                    self.set_aside(person, answer);
+                    rejected = Some(format!(
+                        "{}'s answer contradicts what I know",
+                        Names { home: &self.home }.person(person)
+                    ));
+                }
+                _ => {
+                    obs.facts = with;
+                    obs.told.extend(answer.values().map(|(k, v)| show(k, v)));
+                }
+            }
         }
         let failure = match &report.outcome {
-            ActOutcome::Succeeded => obs.failed.clone(),
+            ActOutcome::Succeeded => obs.failed.clone().or(rejected),
             ActOutcome::Failed { reason } => Some(reason.clone()),
             ActOutcome::Cancelled => Some(
                 r.cancelled_because

@@ -14,6 +14,7 @@
 //! [`Note`]s for the caller to print or say.
 
 mod complete;
+mod contradiction;
 mod focused;
 pub mod ground;
 mod lifecycle;
@@ -31,7 +32,7 @@ use crate::planner::{Limits, Plan, PlanError};
 use crate::robot::{ActionCall, ActionId, ActionReport, RobotEvent};
 use crate::state::{State, show};
 use ground::GroundConfig;
-use std::collections::VecDeque;
+use std::collections::{BTreeSet, VecDeque};
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 use symbols::Symbols;
@@ -150,6 +151,11 @@ pub enum ExecError {
     Facts(GoalError),
     #[error("{0}")]
     Domain(BcError),
+    /// No state satisfies the laws with the home and the robot's starting state.
+    #[error(
+        "{file}: the laws contradict themselves: no state satisfies them with the home and the robot's starting state"
+    )]
+    Inconsistent { file: String },
     #[error("{0}")]
     Plan(PlanError),
 }
@@ -272,6 +278,7 @@ impl Executive {
                 crate::asp::Term::sym(home.robot.start.clone()),
             );
         }
+        contradiction::check_laws(&description, &home, &state, laws.as_deref())?;
         let validator = config.validate.then(validate::Validator::start);
         Ok(Executive {
             home,
@@ -391,10 +398,13 @@ impl Executive {
                     self.complete_step();
                 }
             }
-            None => {
-                let learned = told.values().map(|(c, v)| show(c, v)).collect();
-                self.learn(&told, learned);
-            }
+            None => match self.fits(&told, &BTreeSet::new()) {
+                Ok(false) => self.set_aside(speaker, &told),
+                _ => {
+                    let learned = told.values().map(|(c, v)| show(c, v)).collect();
+                    self.learn(&told, learned);
+                }
+            },
         }
         self.advance();
         Ok(())

@@ -1,0 +1,106 @@
+//! What does not fit the laws. Laws that no state satisfies, with the home and the
+//! robot's starting state, are refused when the executive is made: there is nothing to
+//! reason with, and the file is to blame. What a person says that contradicts what the
+//! robot knows under the laws is set aside with a sentence to that person, and the
+//! conversation goes on.
+
+use super::speech::Names;
+use super::{ExecError, Executive, Note};
+use crate::asp::Term;
+use crate::bc::Description;
+use crate::cautious::Closer;
+use crate::focus::{mentioned_in, narrow};
+use crate::home::Home;
+use crate::state::{State, show};
+use crate::translate::translate;
+use std::collections::BTreeSet;
+use std::path::Path;
+
+/// Checks that some state satisfies the laws of `d` given `state`; `laws` names the
+/// file for the error (the built-in laws when `None`).
+///
+/// The check grounds the domain narrowed to one thing and one person (and what `state`
+/// mentions), as planning does: laws that contradict themselves do so there too, and
+/// grounding every thing of a big home would take seconds (three at ten times the
+/// paper's home). A law that only some thing breaks shows when an order is about it:
+/// its plan search finds no state, and the robot says so.
+pub(super) fn check_laws(
+    d: &Description,
+    home: &Home,
+    state: &State,
+    laws: Option<&Path>,
+) -> Result<(), ExecError> {
+    let file = laws.map_or_else(
+        || crate::domain::SERVE_DRINK_NAME.to_string(),
+        |p| p.display().to_string(),
+    );
+    let mut keep = mentioned_in(d, state, &[]);
+    keep.extend(home.kinds.first().map(|k| Term::sym(k.instance())));
+    keep.extend(home.people.first().map(|p| Term::sym(p.id.clone())));
+    let narrowed = narrow(d, &keep, state);
+    let closed = Closer::new(&narrowed.description, &translate(&narrowed.description))
+        .and_then(|mut closer| closer.close(&narrowed.state))
+        .map_err(ExecError::Plan)?;
+    match closed {
+        Some(_) => Ok(()),
+        None => Err(ExecError::Inconsistent { file }),
+    }
+}
+
+impl Executive {
+    /// Whether `facts` fit what the robot knows, under the static laws; `kept` adds
+    /// things to reason about beyond those the facts mention.
+    pub(super) fn fits(&mut self, facts: &State, kept: &BTreeSet<Term>) -> Result<bool, String> {
+        let terms: Vec<&Term> = facts
+            .values()
+            .flat_map(|(c, v)| [c, v])
+            .chain(facts.exclusions().flat_map(|(c, v)| [c, v]))
+            .collect();
+        let mut keep = mentioned_in(&self.description, &State::new(), &terms);
+        keep.extend(kept.iter().cloned());
+        let before = narrow(&self.description, &keep, &self.state).state;
+        let f = self
+            .cache
+            .get(&self.description, &keep)
+            .map_err(|e| e.to_string())?;
+        let after = f.closer.update(&before, facts).map_err(|e| e.to_string())?;
+        Ok(after.is_some())
+    }
+
+    /// Tells `person` that what they said cannot be taken: it contradicts what the robot
+    /// knows.
+    pub(super) fn set_aside(&mut self, person: &str, told: &State) {
+        let names = Names { home: &self.home };
+        let what: Vec<String> = told.values().map(|(c, v)| self.in_words(c, v)).collect();
+        let sentence = format!(
+            "{}, {} contradicts what I know, so I leave it aside.",
+            names.person(person),
+            if what.is_empty() {
+                "that".to_string()
+            } else {
+                what.join(" and ")
+            }
+        );
+        let _ = self.robot.say(&sentence, Some(person));
+        self.notes.push(Note::Said {
+            to: Some(person.to_string()),
+            text: sentence,
+        });
+    }
+
+    /// A fact as a person would say it: "the pepsi in the kitchen".
+    fn in_words(&self, c: &Term, v: &Term) -> String {
+        let names = Names { home: &self.home };
+        let args: Vec<String> = c.args().iter().map(ToString::to_string).collect();
+        let is_true = v.name() == Some("true");
+        match (c.name(), args.as_slice()) {
+            (Some("believeobjloc"), [o, l]) if is_true => {
+                format!("the {} {}", names.kind(o), names.at(l))
+            }
+            (Some("needsearch"), [o]) if is_true => {
+                format!("nobody knowing where the {} is", names.kind(o))
+            }
+            _ => show(c, v),
+        }
+    }
+}
