@@ -107,54 +107,68 @@ impl Executive {
         match outcome {
             Outcome::NoPlan { max_steps, .. } => {
                 let kinds = goal_kinds(&order.goal, &self.description);
-                if let Some(kind) = kinds.first() {
-                    let things = self.things_of(kind);
-                    let mut searched: Vec<String> = self
-                        .state
-                        .values()
-                        .filter(|(c, v)| c.name() == Some("searched") && v.name() == Some("true"))
-                        .filter(|(c, _)| {
-                            c.args()
-                                .first()
-                                .is_some_and(|o| things.contains(&o.to_string()))
-                        })
-                        .filter_map(|(c, _)| c.args().get(1).map(ToString::to_string))
-                        .collect();
-                    let mut seen = std::collections::BTreeSet::new();
-                    searched.retain(|f| seen.insert(f.clone()));
-                    let slipped = order
-                        .reasons
-                        .iter()
-                        .any(|r| r.contains("slipped out of my basket"));
-                    let sentence = names.not_found(kind, &searched);
-                    if slipped {
-                        format!(
-                            "The {} slipped out of my basket, and {}",
-                            names.kind(kind),
-                            sentence.replacen(
-                                "I could not find the",
-                                "I could not find another",
-                                1
+                let searched = kinds
+                    .first()
+                    .map(|k| self.searched_for(k))
+                    .unwrap_or_default();
+                // "I could not find it" only once the robot has asked or looked: an
+                // order with no plan from the start ("take the pepsi from Bob") asks for
+                // what no action does.
+                let tried = order.replans > 0 || !searched.is_empty();
+                match kinds.first() {
+                    Some(kind) if tried => {
+                        let slipped = order
+                            .reasons
+                            .iter()
+                            .any(|r| r.contains("slipped out of my basket"));
+                        let sentence = names.not_found(kind, &searched);
+                        if slipped {
+                            format!(
+                                "The {} slipped out of my basket, and {}",
+                                names.kind(kind),
+                                sentence.replacen(
+                                    "I could not find the",
+                                    "I could not find another",
+                                    1
+                                )
                             )
-                        )
-                    } else {
-                        sentence
+                        } else {
+                            sentence
+                        }
                     }
-                } else {
-                    format!("I found no way to do that within {max_steps} steps.")
+                    _ => format!(
+                        "I know no way to do that: no plan of up to {max_steps} actions does it."
+                    ),
                 }
             }
-            Outcome::Timeout { budget, .. } => {
-                format!(
-                    "I could not work out how to do that in {:.0} seconds.",
-                    budget.as_secs_f64()
-                )
-            }
+            Outcome::Timeout { budget, .. } => format!(
+                "I could not work out how to do that in {}.",
+                super::speech::duration(*budget)
+            ),
             Outcome::Inconsistent { .. } => {
-                "What I know contradicts itself, so I cannot plan that.".into()
+                "What I know contradicts the laws I reason with, so I cannot plan that.".into()
             }
             Outcome::Plan(_) => String::new(),
         }
+    }
+
+    /// The furniture searched for things of `kind`, each once.
+    fn searched_for(&self, kind: &str) -> Vec<String> {
+        let things = self.things_of(kind);
+        let mut searched: Vec<String> = self
+            .state
+            .values()
+            .filter(|(c, v)| c.name() == Some("searched") && v.name() == Some("true"))
+            .filter(|(c, _)| {
+                c.args()
+                    .first()
+                    .is_some_and(|o| things.contains(&o.to_string()))
+            })
+            .filter_map(|(c, _)| c.args().get(1).map(ToString::to_string))
+            .collect();
+        let mut seen = std::collections::BTreeSet::new();
+        searched.retain(|f| seen.insert(f.clone()));
+        searched
     }
 
     pub(super) fn give_up(&mut self, order: &Order, sentence: String) {

@@ -105,6 +105,22 @@ fn on_list(places: &[String]) -> String {
     }
 }
 
+/// A span of time as a person says it: "250 milliseconds" under a second, "10 seconds",
+/// "2.5 seconds".
+pub fn duration(d: std::time::Duration) -> String {
+    let plural = |n: u128, unit: &str| format!("{n} {unit}{}", if n == 1 { "" } else { "s" });
+    if d < std::time::Duration::from_secs(1) {
+        return match d.as_millis() {
+            0 => "less than a millisecond".to_string(),
+            ms => plural(ms, "millisecond"),
+        };
+    }
+    if d.subsec_millis() == 0 {
+        return plural(u128::from(d.as_secs()), "second");
+    }
+    format!("{:.1} seconds", d.as_secs_f64())
+}
+
 /// Capitalises the first letter of a sentence.
 pub fn sentence(s: &str) -> String {
     let mut c = s.chars();
@@ -133,5 +149,20 @@ mod tests {
             "I could not find the pepsi: I looked on the dining table, the end table and the side table."
         );
         assert_eq!(n.at("diningroom1"), "in the dining room");
+    }
+
+    /// Guards the timeout sentence, which said "in 0 seconds" for a budget under one.
+    #[test]
+    fn short_spans_are_said_in_milliseconds() {
+        use std::time::Duration;
+        assert_eq!(duration(Duration::from_millis(1)), "1 millisecond");
+        assert_eq!(duration(Duration::from_millis(250)), "250 milliseconds");
+        assert_eq!(
+            duration(Duration::from_micros(300)),
+            "less than a millisecond"
+        );
+        assert_eq!(duration(Duration::from_secs(1)), "1 second");
+        assert_eq!(duration(Duration::from_secs(10)), "10 seconds");
+        assert_eq!(duration(Duration::from_millis(2500)), "2.5 seconds");
     }
 }

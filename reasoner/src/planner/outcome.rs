@@ -102,8 +102,8 @@ impl Outcome {
             Outcome::Timeout {
                 budget, horizon, ..
             } => format!(
-                "Planning timed out after {:.1} s while trying plans of {horizon} steps.",
-                budget.as_secs_f64()
+                "Planning timed out after {} while trying plans of {horizon} steps.",
+                short(*budget)
             ),
             Outcome::Inconsistent { .. } => {
                 "The domain is inconsistent with what is known: no state satisfies its laws."
@@ -128,6 +128,15 @@ impl Outcome {
             | Outcome::Timeout { stats, .. }
             | Outcome::Inconsistent { stats } => *stats,
         }
+    }
+}
+
+/// A span of time in a unit that shows it: "5 ms" under a second, else "2.5 s".
+fn short(d: Duration) -> String {
+    if d < Duration::from_secs(1) {
+        format!("{} ms", d.as_millis())
+    } else {
+        format!("{:.1} s", d.as_secs_f64())
     }
 }
 
