@@ -97,6 +97,8 @@ fn an_answer_that_contradicts_the_laws_is_set_aside_and_the_conversation_goes_on
     let chat = converse(
         &["--laws", &laws("no_pepsi_in_the_kitchen")],
         &[
+            "the pepsi is in the kitchen",
+            "the coke is in the kitchen",
             "bring me a pepsi",
             "in the kitchen",
             ":beliefs",
@@ -105,6 +107,22 @@ fn an_answer_that_contradicts_the_laws_is_set_aside_and_the_conversation_goes_on
         ],
     );
     let t = chat.text();
+    // News, when the robot asked nothing: set aside too, and what fits is taken.
+    let news = after(&t, "alice> the pepsi is in the kitchen");
+    let (pepsi, coke) = news
+        .split_once("alice> the coke is in the kitchen")
+        .unwrap_or_else(|| panic!("{t}"));
+    assert!(
+        pepsi.contains(
+            "robot: Alice, the pepsi in the kitchen contradicts what I know, so I leave it aside."
+        ),
+        "{t}"
+    );
+    let coke = coke
+        .split("alice> bring me a pepsi")
+        .next()
+        .unwrap_or_default();
+    assert!(!coke.contains("contradicts"), "{t}");
     let answered = after(&t, "alice> in the kitchen");
     let (rejected, rest) = answered
         .split_once("alice> :beliefs")
@@ -124,7 +142,8 @@ fn an_answer_that_contradicts_the_laws_is_set_aside_and_the_conversation_goes_on
         .split_once("alice> on the end table")
         .unwrap_or_else(|| panic!("{t}"));
     assert!(beliefs.contains("I am at Alice"), "{t}");
-    assert!(!beliefs.contains("kitchen"), "{t}");
+    assert!(beliefs.contains("coke1 is in the kitchen"), "{t}");
+    assert!(!beliefs.contains("pepsi1 is in the kitchen"), "{t}");
     assert!(
         rest.contains("told: believeobjloc(pepsi1,endtable1)"),
         "{t}"
