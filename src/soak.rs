@@ -8,7 +8,7 @@
 //! robot whose perception runs faster than its simulator would.
 
 use crate::eval::driver::OrderRecord;
-use crate::eval::{Bench, Profile, trial_orders, trial_setup};
+use crate::eval::{Bench, Profile, Reasoner, trial_orders, trial_setup};
 use crate::robot_link::LinkRobot;
 use anyhow::Context;
 use std::sync::Arc;
@@ -33,6 +33,7 @@ pub struct SoakSpec {
     pub speed: f64,
     pub seed: u64,
     pub profile: Profile,
+    pub reasoner: Reasoner,
 }
 
 /// What one phase measured.
@@ -200,7 +201,7 @@ fn run_phase(
         *trial_index += 1;
         sim.speed = spec.speed;
         let c = Arc::clone(&counters);
-        let mut bench = Bench::start_with(home, home_json, sim, move |link| {
+        let mut bench = Bench::start_with(home, home_json, sim, &spec.reasoner, move |link| {
             Box::new(Counting { link, counters: c })
         })?;
         let flood = if phase.rate > 0.0 {

@@ -6,5 +6,6 @@ pub mod domain;
 pub mod eval;
 pub mod parse;
 pub mod plan;
+pub mod reasoning;
 pub mod sim;
 pub mod soak;

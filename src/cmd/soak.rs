@@ -2,6 +2,7 @@
 //! baseline), then with a fast camera publishing percepts at `--rate` a second for
 //! `--seconds`; the figures say whether the stream grew memory or delayed plans.
 
+use super::reasoning::Reasoning;
 use crate::eval::{self, Profile};
 use crate::soak::{self, PhaseSpec, SoakSpec};
 use std::process::ExitCode;
@@ -27,6 +28,8 @@ pub struct Args {
     /// Print the figures as JSON.
     #[arg(long)]
     json: bool,
+    #[command(flatten)]
+    reasoning: Reasoning,
 }
 
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
@@ -64,6 +67,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         speed: args.speed,
         seed: args.seed,
         profile: Profile::parse(eval::PAPER_PROFILE, "scenarios/profile.json")?,
+        reasoner: args.reasoning.reasoner(),
     };
     let figures = soak::run(&spec, &home, eval::EXPERIMENT_HOME, &mut |line| {
         eprintln!("{line}")

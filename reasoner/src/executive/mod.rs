@@ -14,6 +14,7 @@
 //! [`Note`]s for the caller to print or say.
 
 mod complete;
+mod contradiction;
 mod focused;
 pub mod ground;
 mod lifecycle;
@@ -33,7 +34,7 @@ use crate::planner::{Limits, Plan, PlanError};
 use crate::robot::{ActionCall, ActionId, ActionReport, RobotEvent};
 use crate::state::{State, show};
 use ground::GroundConfig;
-use std::collections::VecDeque;
+use std::collections::{BTreeSet, VecDeque};
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 use symbols::Symbols;
@@ -138,8 +139,13 @@ pub enum Note {
     },
     RobotLost,
     RobotBack,
-    /// A message from the robot that could not be used, or a fault worth logging.
+    /// A fault worth a warning: planning that failed inside, a cancel that could not be
+    /// sent.
     Problem(String),
+    /// A message from the robot that was not used, and why: one the bridge could not
+    /// read, or a result for an action the executive no longer waits for. For the log,
+    /// not for the person.
+    Skipped(String),
 }
 
 /// What can go wrong with what the executive is given.
@@ -152,6 +158,11 @@ pub enum ExecError {
     Facts(GoalError),
     #[error("{0}")]
     Domain(BcError),
+    /// No state satisfies the laws with the home and the robot's starting state.
+    #[error(
+        "{file}: the laws contradict themselves: no state satisfies them with the home and the robot's starting state"
+    )]
+    Inconsistent { file: String },
     #[error("{0}")]
     Plan(PlanError),
     /// A memory that does not fit this home or these laws.
@@ -280,6 +291,7 @@ impl Executive {
                 crate::asp::Term::sym(home.robot.start.clone()),
             );
         }
+        contradiction::check_laws(&description, &home, &state, laws.as_deref())?;
         let validator = config.validate.then(validate::Validator::start);
         Ok(Executive {
             home,
@@ -412,10 +424,13 @@ impl Executive {
                     self.complete_step();
                 }
             }
-            None => {
-                let learned = told.values().map(|(c, v)| show(c, v)).collect();
-                self.learn(&told, learned);
-            }
+            None => match self.fits(&told, &BTreeSet::new()) {
+                Ok(false) => self.set_aside(speaker, &told),
+                _ => {
+                    let learned = told.values().map(|(c, v)| show(c, v)).collect();
+                    self.learn(&told, learned);
+                }
+            },
         }
         self.advance();
         Ok(())
