@@ -18,12 +18,17 @@ use steward_reasoner::executive::Robot;
 use steward_reasoner::home::Home;
 use steward_reasoner::robot::{ActionId, ActionRequest, RobotEvent};
 
-/// One phase of the soak: how long, and how many percepts a second the camera adds.
+/// One phase of the soak: how long, how many percepts a second the camera adds, and what
+/// the robot is asked.
 #[derive(Debug, Clone, Copy)]
 pub struct PhaseSpec {
     pub seconds: f64,
     /// 0 for none.
     pub rate: f64,
+    /// Errands (go to each furniture and person in turn) for one robot and one executive
+    /// the whole phase, rather than the experiment's trials, each a robot and executive
+    /// of its own: what a long run does to one executive's memory.
+    pub errands: bool,
 }
 
 /// The soak's settings.
@@ -40,6 +45,7 @@ pub struct SoakSpec {
 #[derive(Debug, Clone, Default, serde::Serialize)]
 pub struct PhaseFigures {
     pub rate: f64,
+    pub errands: bool,
     pub seconds: f64,
     pub trials: usize,
     pub orders: usize,
@@ -63,6 +69,9 @@ pub struct PhaseFigures {
     /// Resident memory over the phase: (seconds into it, MiB).
     #[serde(skip)]
     pub rss: Vec<(f64, f64)>,
+    /// Resident memory after each trial, once its robot, link and executive are gone and
+    /// the allocator has returned what is free (MiB): what stays from trial to trial.
+    pub rss_after_trials_mib: Vec<f64>,
 }
 
 /// A latency's distribution.
@@ -140,6 +149,27 @@ impl Robot for Counting {
     }
 }
 
+/// Threads of this process (Linux; 0 elsewhere): a part that leaks its thread shows here.
+pub fn threads() -> usize {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find_map(|l| l.strip_prefix("Threads:"))
+                .and_then(|n| n.trim().parse().ok())
+        })
+        .unwrap_or(0)
+}
+
+/// Gives the memory the allocator holds free back to the system, where it can (glibc).
+fn trim() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: malloc_trim only walks the allocator's own free lists.
+    unsafe {
+        libc::malloc_trim(0);
+    }
+}
+
 /// Resident memory of this process, in MiB (Linux; 0 elsewhere).
 pub fn rss_mib() -> f64 {
     let pages = std::fs::read_to_string("/proc/self/statm")
@@ -185,16 +215,17 @@ fn run_phase(
     let deadline = start + Duration::from_secs_f64(phase.seconds);
     let mut figures = PhaseFigures {
         rate: phase.rate,
+        errands: phase.errands,
         seconds: phase.seconds,
         rss_start_mib: rss_mib(),
         ..PhaseFigures::default()
     };
     let mut records: Vec<OrderRecord> = Vec::new();
     let mut last_report = Instant::now();
-    let label = if phase.rate > 0.0 {
-        format!("{:.0} percepts/s", phase.rate)
-    } else {
-        "baseline".to_string()
+    let label = match (phase.rate > 0.0, phase.errands) {
+        (true, false) => format!("{:.0} percepts/s", phase.rate),
+        (true, true) => format!("{:.0} percepts/s, errands", phase.rate),
+        (false, _) => "baseline".to_string(),
     };
     while Instant::now() < deadline {
         let (mut sim, mut rng) = trial_setup(home, &spec.profile, spec.seed, *trial_index);
@@ -231,14 +262,25 @@ fn run_phase(
             }
             now < deadline
         };
-        let trial = trial_orders(&mut bench, &spec.profile, &mut rng, &mut more);
+        let trial = if phase.errands {
+            errands(&mut bench, &mut more)
+        } else {
+            trial_orders(&mut bench, &spec.profile, &mut rng, &mut more)
+        };
         figures.things_max = figures.things_max.max(bench.exec.memory().things.len());
 
         if let Some(f) = flood {
             let n = f.stop().context("the fast camera")?;
             counters.published.fetch_add(n, Ordering::Relaxed);
         }
-        let _ = bench.sim.shutdown();
+        let crate::eval::Bench {
+            sim, link, exec, ..
+        } = bench;
+        drop(exec);
+        drop(link);
+        let _ = sim.shutdown();
+        trim();
+        figures.rss_after_trials_mib.push(rss_mib());
         figures.trials += 1;
         records.extend(trial);
     }
@@ -262,36 +304,76 @@ fn run_phase(
     Ok(figures)
 }
 
+/// Errands for one robot until `more` says to stop: to each furniture and each person of
+/// the home in turn. An errand is served when the robot did not give up on it.
+fn errands(bench: &mut Bench, more: &mut dyn FnMut(&OrderRecord) -> bool) -> Vec<OrderRecord> {
+    let home = bench.exec.home().clone();
+    let speaker = home
+        .people
+        .first()
+        .map(|p| p.id.clone())
+        .unwrap_or_default();
+    let places: Vec<String> = home
+        .furniture
+        .iter()
+        .filter_map(|f| f.names.first().map(|n| format!("the {n}")))
+        .chain(home.people.iter().filter_map(|p| p.names.first().cloned()))
+        .collect();
+    let mut out = Vec::new();
+    for place in places.iter().cycle() {
+        let mut rec = bench.serve(&speaker, &format!("go to {place}"), "");
+        rec.served = rec.gave_up.is_none();
+        let go_on = more(&rec);
+        out.push(rec);
+        if !go_on {
+            break;
+        }
+    }
+    out
+}
+
 /// A progress line; `live` counts the percepts of the trial under way.
 fn status(label: &str, start: Instant, c: &Counters, live: u64, rss: f64) -> String {
     format!(
-        "soak [{label}] {:>4.0} s: {} percepts published, {} handled (at most {} waiting), {} orders ({} served), {rss:.1} MiB resident",
+        "soak [{label}] {:>4.0} s: {} percepts published, {} handled (at most {} waiting), {} orders ({} served), {rss:.1} MiB resident, {} threads",
         start.elapsed().as_secs_f64(),
         c.published.load(Ordering::Relaxed) + live,
         c.handled.load(Ordering::Relaxed),
         c.backlog_max.load(Ordering::Relaxed),
         c.orders.load(Ordering::Relaxed),
         c.served.load(Ordering::Relaxed),
+        threads(),
     )
 }
 
 impl PhaseFigures {
     /// The phase's figures as lines of text.
     pub fn text(&self) -> String {
-        let name = if self.rate > 0.0 {
-            format!("with {:.0} percepts a second", self.rate)
-        } else {
-            "baseline, the simulator's own percepts only".to_string()
+        let name = match (self.rate > 0.0, self.errands) {
+            (true, false) => format!("trials with {:.0} percepts a second", self.rate),
+            (true, true) => format!(
+                "errands for one executive with {:.0} percepts a second",
+                self.rate
+            ),
+            (false, _) => "baseline: trials, with the simulator's own percepts only".to_string(),
         };
         let achieved = if self.seconds > 0.0 {
             self.percepts_published as f64 / self.seconds
         } else {
             0.0
         };
-        let rss = &self.rss;
-        let slope = slope_mib_per_minute(rss);
+        let slope = slope_mib_per_minute(&self.rss);
+        let after = &self.rss_after_trials_mib;
+        let kept = match (after.first(), after.last()) {
+            (Some(a), Some(b)) => format!(
+                "\n  after each trial, freed memory returned: {a:.1} MiB after the first, {b:.1} after the last, {:.1} at most; {:+.2} MiB a trial",
+                after.iter().copied().fold(0.0, f64::max),
+                slope_per_trial(after)
+            ),
+            _ => String::new(),
+        };
         format!(
-            "{name}: {:.0} s, {} trials\n  orders: {} ({} served), median {:.1} simulated s an order\n  percepts: {} published ({achieved:.0} a second), {} handled; at most {} waiting\n  first plans (ms): {}\n  replans (ms): {}\n  thing symbols at the end of a trial: at most {}\n  resident memory: {:.1} MiB at the start, {:.1} at the end, {:.1} at most; trend {slope:+.2} MiB a minute",
+            "{name}: {:.0} s, {} trials\n  orders: {} ({} served), median {:.1} simulated s an order\n  percepts: {} published ({achieved:.0} a second), {} handled; at most {} waiting\n  first plans (ms): {}\n  replans (ms): {}\n  thing symbols at the end of a trial: at most {}\n  resident memory: {:.1} MiB at the start, {:.1} at the end, {:.1} at most; trend {slope:+.2} MiB a minute{kept}",
             self.seconds,
             self.trials,
             self.orders,
@@ -310,10 +392,25 @@ impl PhaseFigures {
     }
 }
 
+/// The least-squares slope of resident memory after each trial, over the second half of
+/// the trials, in MiB a trial.
+fn slope_per_trial(after: &[f64]) -> f64 {
+    let points: Vec<(f64, f64)> = after
+        .iter()
+        .enumerate()
+        .map(|(i, m)| (i as f64, *m))
+        .collect();
+    slope(&points[points.len() / 2..])
+}
+
 /// The least-squares slope of resident memory over the second half of a phase, in MiB a
 /// minute: the first half holds the warm-up (allocator arenas, clingo's first grounding).
 pub fn slope_mib_per_minute(samples: &[(f64, f64)]) -> f64 {
-    let half = &samples[samples.len() / 2..];
+    slope(&samples[samples.len() / 2..]) * 60.0
+}
+
+/// The least-squares slope of `y` over `x`; 0 for fewer than two points.
+fn slope(half: &[(f64, f64)]) -> f64 {
     if half.len() < 2 {
         return 0.0;
     }
@@ -325,5 +422,5 @@ pub fn slope_mib_per_minute(samples: &[(f64, f64)]) -> f64 {
     let (num, den) = half.iter().fold((0.0, 0.0), |(a, b), (x, y)| {
         (a + (x - mx) * (y - my), b + (x - mx) * (x - mx))
     });
-    if den == 0.0 { 0.0 } else { num / den * 60.0 }
+    if den == 0.0 { 0.0 } else { num / den }
 }

@@ -25,7 +25,15 @@ fn sim(ep: &str) -> Steward {
 /// `steward chat` driving the robot at `robot`, and listening at `own` for the
 /// intruder.
 fn chat(robot: &str, own: &str) -> Steward {
-    Steward::start(&["chat", "--connect", robot, "--listen", own, "-v"])
+    Steward::start(&[
+        "chat",
+        "--connect",
+        robot,
+        "--listen",
+        own,
+        "--no-memory",
+        "-v",
+    ])
 }
 
 /// A Zenoh session of its own that puts raw bytes on the robot's keys.

@@ -1,6 +1,7 @@
 //! `steward soak`: the experiment's trials back to back, first as they are (the
 //! baseline), then with a fast camera publishing percepts at `--rate` a second for
-//! `--seconds`; the figures say whether the stream grew memory or delayed plans.
+//! `--seconds`, and last errands for one robot and one executive under the same camera
+//! for `--errands`; the figures say whether the stream grew memory or delayed plans.
 
 use super::reasoning::Reasoning;
 use crate::eval::{self, Profile};
@@ -19,6 +20,10 @@ pub struct Args {
     /// How long the baseline phase, without the camera, runs first (0 for none).
     #[arg(long, value_name = "S", default_value_t = 20.0)]
     baseline: f64,
+    /// How long the last phase runs: errands for one robot and one executive, with the
+    /// camera (0 for none).
+    #[arg(long, value_name = "S", default_value_t = 60.0)]
+    errands: f64,
     /// Simulated seconds per wall second: at 100, an order takes about a second.
     #[arg(long, value_name = "X", default_value_t = 100.0)]
     speed: f64,
@@ -38,7 +43,11 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         "--rate must be above 0 and at most 100000 percepts a second (it is {})",
         args.rate
     );
-    for (flag, s) in [("--seconds", args.seconds), ("--baseline", args.baseline)] {
+    for (flag, s) in [
+        ("--seconds", args.seconds),
+        ("--baseline", args.baseline),
+        ("--errands", args.errands),
+    ] {
         anyhow::ensure!(
             s.is_finite() && (0.0..=86_400.0).contains(&s),
             "{flag} must be between 0 and 86400 seconds (it is {s})"
@@ -56,12 +65,21 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         phases.push(PhaseSpec {
             seconds: args.baseline,
             rate: 0.0,
+            errands: false,
         });
     }
     phases.push(PhaseSpec {
         seconds: args.seconds,
         rate: args.rate,
+        errands: false,
     });
+    if args.errands > 0.0 {
+        phases.push(PhaseSpec {
+            seconds: args.errands,
+            rate: args.rate,
+            errands: true,
+        });
+    }
     let spec = SoakSpec {
         phases,
         speed: args.speed,

@@ -241,9 +241,10 @@ pub fn trial_orders(
         let kind = &home.kinds[rng.random_range(0..home.kinds.len())];
         let text = format!("bring me the {}", kind.names[0]);
         let rec = bench.serve(&person.id, &text, &kind.id);
-        let go_on = rec.served && more(&rec);
+        let more = more(&rec);
+        let served = rec.served;
         out.push(rec);
-        if !go_on {
+        if !served || !more {
             break;
         }
     }

@@ -93,7 +93,14 @@ pub fn result(
     }
     let held = held(state);
     let Some(p) = &report.percept else { return o };
-    let seen = sightings(p, home, symbols, &held, cfg, Look::Deliberate);
+    // Only a look for a thing, standing still, is believed at once; what the robot sees
+    // on arriving somewhere is a glance like any percept.
+    let look = if call.name == "checkdistance" {
+        Look::Deliberate
+    } else {
+        Look::Passing
+    };
+    let seen = sightings(p, home, symbols, &held, cfg, look);
     for s in &seen {
         saw(&mut o, s, &names, state);
     }

@@ -32,10 +32,12 @@ pub const MISNAME_VOTES: u32 = 3;
 /// How a sighting was made.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Look {
-    /// On purpose, as the result of an action that looks: the robot believes it.
+    /// On purpose, as the result of the action that looks for a thing standing still
+    /// (`checkdistance`): the robot believes it.
     Deliberate,
-    /// In passing, in the stream of percepts while an action runs: it must agree with
-    /// what was seen at that spot before, or say otherwise again and again.
+    /// In passing: the stream of percepts while an action runs, and what the robot sees
+    /// as another action ends. It must agree with what was seen at that spot before, or
+    /// say otherwise again and again.
     Passing,
 }
 
