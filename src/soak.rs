@@ -188,8 +188,10 @@ pub fn run(
     progress: &mut dyn FnMut(&str),
 ) -> anyhow::Result<Vec<PhaseFigures>> {
     let mut out = Vec::new();
-    let mut trial_index = 0;
     for phase in &spec.phases {
+        // Every phase serves the same trials, from the first: the camera is the only
+        // difference between the baseline and the loaded phase.
+        let mut trial_index = 0;
         out.push(run_phase(
             spec,
             *phase,

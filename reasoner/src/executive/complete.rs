@@ -13,6 +13,7 @@ use crate::robot::{ActionCall, Outcome as ActOutcome};
 use crate::state::{State, show};
 use std::collections::BTreeSet;
 use std::sync::Arc;
+use std::time::Instant;
 
 impl Executive {
     /// Applies facts to the state, closed under the static laws; `kept` adds things to
@@ -168,6 +169,7 @@ impl Executive {
         match c.running.as_mut() {
             Some(r) if r.cancelled_because.is_none() => {
                 r.cancelled_because = Some(reason);
+                r.cancelled_at = Some(Instant::now());
                 let id = r.id;
                 if let Err(e) = self.robot.cancel(id) {
                     self.notes
@@ -184,11 +186,28 @@ impl Executive {
             return;
         }
         let timeout = self.config.action_timeout;
-        let late = self
-            .current
-            .as_ref()
-            .and_then(|c| c.running.as_ref())
-            .is_some_and(|r| r.report.is_none() && r.started.elapsed() > timeout);
+        let grace = self.config.cancel_grace;
+        let running = self.current.as_ref().and_then(|c| c.running.as_ref());
+        let late = running.is_some_and(|r| r.report.is_none() && r.started.elapsed() > timeout);
+        let unanswered = running.is_some_and(|r| {
+            r.report.is_none() && r.cancelled_at.is_some_and(|t| t.elapsed() > grace)
+        });
+        if unanswered {
+            // A robot that does not answer a cancel must not hold the order for ever: its
+            // result, if it comes, is skipped as one no longer waited for.
+            let Some(r) = self.current.as_mut().and_then(|c| c.running.take()) else {
+                return;
+            };
+            self.notes.push(Note::Problem(format!(
+                "the robot did not answer the cancel of {} ({}) within {} s; I go on without its result",
+                r.id,
+                r.call,
+                grace.as_secs_f64()
+            )));
+            let reason = r.cancelled_because.unwrap_or_default();
+            self.replan(reason);
+            return;
+        }
         if late {
             self.interrupt(format!(
                 "the robot took longer than {} s",
@@ -390,5 +409,54 @@ impl Executive {
         f.planner
             .project(g, &state, &rest)
             .is_ok_and(|p| p.goal_in_some_world)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::testing::Still;
+    use super::super::{ExecConfig, Executive, Note};
+    use crate::home::Home;
+    use std::time::{Duration, Instant};
+
+    /// Guards against an order held for ever by a robot that takes a cancel and never
+    /// answers it (a robot that hangs, or drops the message).
+    #[test]
+    fn a_cancel_the_robot_never_answers_does_not_hold_the_order() {
+        let config = ExecConfig {
+            validate: false,
+            action_timeout: Duration::from_millis(30),
+            cancel_grace: Duration::from_millis(30),
+            ..ExecConfig::default()
+        };
+        let mut e = Executive::new(Home::paper(), None, Box::new(Still), config).unwrap();
+        let goal = "goal(1) :- roboloc(kitchen1,maxstep).\n:- not goal(1).";
+        e.order(goal, "alice", "go to the kitchen").unwrap();
+        let mut notes = e.notes();
+        let start = Instant::now();
+        while start.elapsed() < Duration::from_secs(5)
+            && notes
+                .iter()
+                .filter(|n| matches!(n, Note::Started { .. }))
+                .count()
+                < 2
+        {
+            notes.extend(e.poll(Duration::from_millis(10)));
+        }
+        let started: Vec<_> = notes
+            .iter()
+            .filter_map(|n| match n {
+                Note::Started { id, .. } => Some(*id),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(started.len(), 2, "{notes:#?}");
+        assert_ne!(started[0], started[1]);
+        assert!(
+            notes.iter().any(|n| matches!(n, Note::Problem(p)
+                if p.contains("did not answer the cancel of a1"))),
+            "{notes:#?}"
+        );
+        assert!(e.busy());
     }
 }

@@ -269,6 +269,7 @@ impl Executive {
             answer: None,
             from,
             cancelled_because: None,
+            cancelled_at: None,
         });
     }
 

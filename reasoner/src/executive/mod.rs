@@ -24,6 +24,8 @@ mod remember;
 pub use remember::Restored;
 pub mod speech;
 pub mod symbols;
+#[cfg(test)]
+mod testing;
 pub mod validate;
 
 use crate::bc::{BcError, Description};
@@ -65,6 +67,9 @@ pub struct ExecConfig {
     pub validate: bool,
     /// How long an action may run before it is cancelled as failed.
     pub action_timeout: Duration,
+    /// How long the robot may take to answer a cancel before the executive stops
+    /// waiting for it and plans on without the action's result.
+    pub cancel_grace: Duration,
 }
 
 impl Default for ExecConfig {
@@ -75,6 +80,7 @@ impl Default for ExecConfig {
             ground: GroundConfig::default(),
             validate: true,
             action_timeout: Duration::from_secs(300),
+            cancel_grace: Duration::from_secs(10),
         }
     }
 }
@@ -207,8 +213,9 @@ struct Running {
     answer: Option<State>,
     /// Where the robot stood when it began.
     from: Option<String>,
-    /// Why the executive cancelled it, when it did.
+    /// Why the executive cancelled it, and when, if it did.
     cancelled_because: Option<String>,
+    cancelled_at: Option<Instant>,
 }
 
 /// The order being served, its plan, and where in the plan the robot is.

@@ -293,29 +293,9 @@ fn beliefs_of(m: &Memory, d: &Description, start: &str) -> Result<State, String>
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::executive::{ExecConfig, Robot};
+    use crate::executive::ExecConfig;
+    use crate::executive::testing::Still;
     use crate::home::Home;
-    use crate::robot::{ActionId, ActionRequest, RobotEvent};
-    use std::time::Duration;
-
-    /// A robot that takes every request and never answers: what is under test here is
-    /// the executive's memory, not its acting.
-    struct Still;
-
-    impl Robot for Still {
-        fn start(&mut self, _: &ActionRequest) -> Result<(), String> {
-            Ok(())
-        }
-        fn cancel(&mut self, _: ActionId) -> Result<(), String> {
-            Ok(())
-        }
-        fn say(&mut self, _: &str, _: Option<&str>) -> Result<(), String> {
-            Ok(())
-        }
-        fn next_event(&mut self, _: Duration) -> Option<RobotEvent> {
-            None
-        }
-    }
 
     fn executive() -> Executive {
         let config = ExecConfig {

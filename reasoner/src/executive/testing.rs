@@ -1,0 +1,25 @@
+//! For the executive's unit tests: a robot that takes every request and never answers,
+//! so that what is under test is the executive's own bookkeeping, not its acting.
+
+use super::Robot;
+use crate::robot::{ActionId, ActionRequest, RobotEvent};
+use std::time::Duration;
+
+/// Takes every request, every cancel and every sentence; sends nothing back.
+pub struct Still;
+
+impl Robot for Still {
+    fn start(&mut self, _: &ActionRequest) -> Result<(), String> {
+        Ok(())
+    }
+    fn cancel(&mut self, _: ActionId) -> Result<(), String> {
+        Ok(())
+    }
+    fn say(&mut self, _: &str, _: Option<&str>) -> Result<(), String> {
+        Ok(())
+    }
+    fn next_event(&mut self, timeout: Duration) -> Option<RobotEvent> {
+        std::thread::sleep(timeout.min(Duration::from_millis(5)));
+        None
+    }
+}
