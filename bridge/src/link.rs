@@ -154,8 +154,9 @@ impl Link {
     }
 
     /// Cancels an action that an earlier steward started under this prefix (one that
-    /// died and left a memory): it is taken as this link's own, so that its result ends
-    /// it quietly rather than as a stranger's.
+    /// died and left a memory): it is taken as one this link sent, so that its result,
+    /// when it comes, reaches the executive (which skips it as no longer waited for)
+    /// rather than being refused as a stranger's.
     pub fn cancel_left(&self, id: ActionId) -> Result<(), BridgeError> {
         self.out.shared.lock().pending.insert(id);
         self.out.cancel(id)

@@ -61,6 +61,11 @@ pub struct Symbols {
     pub thing_tolerance: f64,
     /// Two planes of one furniture this close in height (metres) are one plane.
     pub plane_tolerance: f64,
+    /// A thing of another kind glimpsed this close (metres, in the plane, give or take
+    /// a few centimetres of the known thing's spread) to a known thing is that thing,
+    /// misnamed: less than two drinks standing side by side, so that neighbours stay
+    /// apart.
+    pub misname_radius: f64,
     /// How many symbols were made beyond the home's: the domain must be remade.
     pub made: usize,
 }
@@ -92,6 +97,7 @@ impl Symbols {
                 .collect(),
             thing_tolerance: 0.15,
             plane_tolerance: 0.05,
+            misname_radius: 0.08,
             made: 0,
         }
     }
@@ -145,13 +151,13 @@ impl Symbols {
             t.votes = t.votes.saturating_add(1);
             return Some(t.symbol.clone());
         }
-        // The same spot, for a thing of another kind: within the tolerance and its own
-        // spread only (two drinks may stand a hand apart).
+        // The same spot, for a thing of another kind: closer than two drinks can stand.
+        let radius = self.misname_radius;
         let same_spot = |t: &Thing| {
             !held.contains(&t.symbol)
-                && t.position
-                    .as_ref()
-                    .is_some_and(|p| off(p) <= tolerance + t.spread && (p.z - at.z).abs() <= 0.3)
+                && t.position.as_ref().is_some_and(|p| {
+                    off(p) <= radius + t.spread.min(0.05) && (p.z - at.z).abs() <= 0.3
+                })
         };
         if let Some(t) = self
             .things
@@ -345,7 +351,8 @@ mod tests {
     }
 
     /// Guards against a recogniser that misnames one time in twenty making, over a
-    /// stream of percepts, a thing of every kind where one pepsi stands.
+    /// stream of percepts, a thing of every kind where one pepsi stands, and against
+    /// the guard swallowing a neighbour 16 cm away (the experiment's side table).
     #[test]
     fn a_thing_now_and_then_misnamed_stays_one_thing() {
         let mut s = Symbols::from_home(&Home::paper());
@@ -369,6 +376,15 @@ mod tests {
             .map(|_| s.sighting("coke", at, 0.02, &[], Look::Passing))
             .collect();
         assert_eq!(cokes, vec![None, None, Some("coke1".to_string())]);
+        // A water standing 16 cm from a pepsi is a water.
+        let mut s = Symbols::from_home(&Home::paper());
+        assert_eq!(
+            s.sighting("pepsi", at, 0.02, &[], Look::Passing).as_deref(),
+            Some("pepsi1")
+        );
+        let beside = Point3::new(at.x + 0.158, at.y, at.z);
+        let water = s.sighting("water", beside, 0.02, &[], Look::Passing);
+        assert_eq!(water.as_deref(), Some("water1"));
         // A deliberate look is believed at once.
         let mut s = Symbols::from_home(&Home::paper());
         let pepsi = s.sighting("pepsi", at, 0.02, &[], Look::Passing);
