@@ -25,8 +25,8 @@ pub struct Thing {
 }
 
 /// A thing of one kind glimpsed where a thing of another kind stands is that thing,
-/// misnamed, until it has been glimpsed so this many times, and more often than as
-/// itself.
+/// misnamed, until it has been glimpsed so this many times there, and at least half as
+/// often as that thing as itself.
 pub const MISNAME_VOTES: u32 = 3;
 
 /// How a sighting was made.
@@ -61,11 +61,7 @@ pub struct Symbols {
     pub thing_tolerance: f64,
     /// Two planes of one furniture this close in height (metres) are one plane.
     pub plane_tolerance: f64,
-    /// A thing of another kind glimpsed this close (metres, in the plane, give or take
-    /// a few centimetres of the known thing's spread) to a known thing is that thing,
-    /// misnamed: less than two drinks standing side by side, so that neighbours stay
-    /// apart.
-    pub misname_radius: f64,
+
     /// How many symbols were made beyond the home's: the domain must be remade.
     pub made: usize,
 }
@@ -97,7 +93,6 @@ impl Symbols {
                 .collect(),
             thing_tolerance: 0.15,
             plane_tolerance: 0.05,
-            misname_radius: 0.08,
             made: 0,
         }
     }
@@ -151,23 +146,18 @@ impl Symbols {
             t.votes = t.votes.saturating_add(1);
             return Some(t.symbol.clone());
         }
-        // The same spot, for a thing of another kind: closer than two drinks can stand.
-        let radius = self.misname_radius;
-        let same_spot = |t: &Thing| {
-            !held.contains(&t.symbol)
-                && t.position.as_ref().is_some_and(|p| {
-                    off(p) <= radius + t.spread.min(0.05) && (p.z - at.z).abs() <= 0.3
-                })
-        };
+        // A thing of another kind there: the recogniser misnamed it, unless it names
+        // this kind there about as often as that thing's own (a neighbour, seen in the
+        // same pictures, is; a misnaming, now and then, is not).
         if let Some(t) = self
             .things
             .iter_mut()
-            .filter(|t| look == Look::Passing && t.kind != kind && same_spot(t))
+            .filter(|t| look == Look::Passing && t.kind != kind && near(t))
             .min_by(|a, b| distance(a).total_cmp(&distance(b)))
         {
             let votes = t.misnamed.entry(kind.to_string()).or_insert(0);
             *votes = votes.saturating_add(1);
-            if *votes < MISNAME_VOTES || *votes <= t.votes {
+            if *votes < MISNAME_VOTES || votes.saturating_mul(2) < t.votes {
                 return None;
             }
         }
@@ -364,8 +354,8 @@ mod tests {
         }
         assert_eq!(s.made, 0);
         assert_eq!(s.thing("coke1").and_then(|t| t.position), None);
-        // Seen again and again as a coke, and more often than as a pepsi, it is a coke
-        // standing there too.
+        // Seen again and again as a coke, as often as a pepsi, it is a coke standing
+        // there too.
         let mut s = Symbols::from_home(&Home::paper());
         assert_eq!(
             s.sighting("pepsi", at, 0.02, &[], Look::Deliberate)
@@ -376,15 +366,18 @@ mod tests {
             .map(|_| s.sighting("coke", at, 0.02, &[], Look::Passing))
             .collect();
         assert_eq!(cokes, vec![None, None, Some("coke1".to_string())]);
-        // A water standing 16 cm from a pepsi is a water.
+        // A water standing 16 cm from a pepsi, seen in the same pictures, is a water.
         let mut s = Symbols::from_home(&Home::paper());
-        assert_eq!(
-            s.sighting("pepsi", at, 0.02, &[], Look::Passing).as_deref(),
-            Some("pepsi1")
-        );
         let beside = Point3::new(at.x + 0.158, at.y, at.z);
-        let water = s.sighting("water", beside, 0.02, &[], Look::Passing);
-        assert_eq!(water.as_deref(), Some("water1"));
+        let mut waters = Vec::new();
+        for _ in 0..20 {
+            let pepsi = s.sighting("pepsi", at, 0.02, &[], Look::Passing);
+            assert_eq!(pepsi.as_deref(), Some("pepsi1"));
+            waters.push(s.sighting("water", beside, 0.02, &[], Look::Passing));
+        }
+        assert_eq!(waters[2].as_deref(), Some("water1"), "{waters:?}");
+        assert_eq!(waters[19].as_deref(), Some("water1"), "{waters:?}");
+        assert_eq!(s.made, 0);
         // A deliberate look is believed at once.
         let mut s = Symbols::from_home(&Home::paper());
         let pepsi = s.sighting("pepsi", at, 0.02, &[], Look::Passing);
