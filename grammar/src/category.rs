@@ -104,6 +104,15 @@ impl Category {
         }
     }
 
+    /// How deeply functors nest: 0 for an atom, one more than the deeper of its parts
+    /// for a functor (`(S/NP)/NP` is 2).
+    pub fn depth(&self) -> usize {
+        match self {
+            Category::Atom { .. } => 0,
+            Category::Functor { result, arg, .. } => 1 + result.depth().max(arg.depth()),
+        }
+    }
+
     /// Whether this is the atomic conjunction category `conj`.
     pub fn is_conj(&self) -> bool {
         matches!(self, Category::Atom { base, .. } if &**base == CONJ)

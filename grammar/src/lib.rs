@@ -34,4 +34,4 @@ pub use error::{TextError, TextErrors};
 pub use lexicon::{Entry, PLACEHOLDER, Phrase, parse_entry, parse_lexicon};
 pub use reduce::Reduced;
 pub use term::{Name, Term};
-pub use text::{parse_category, parse_open_term, parse_term};
+pub use text::{MAX_DEPTH, parse_category, parse_open_term, parse_term};

@@ -131,6 +131,16 @@ impl Term {
         }
     }
 
+    /// How deeply applications and abstractions nest: 0 for a variable or a constant
+    /// (`f(a, b)` is 2, `\x. f(x)` is 2).
+    pub fn depth(&self) -> usize {
+        match self {
+            Term::Var(_) | Term::Const(_) => 0,
+            Term::App(f, a) => 1 + f.depth().max(a.depth()),
+            Term::Lam(_, body) => 1 + body.depth(),
+        }
+    }
+
     /// A key equal for exactly the alpha-equivalent terms: bound variables are renamed
     /// by their binding depth.
     pub fn alpha_key(&self) -> String {

@@ -12,6 +12,11 @@
 //! In a term a name is a variable where an enclosing `\` binds it and a constant
 //! elsewhere: in `\x. bring(x, me)`, `x` is a variable, `bring` and `me` constants. `$`
 //! is the placeholder constant of template entries (see [`lexicon`](crate::lexicon)).
+//!
+//! Neither a category nor a term may nest deeper than [`MAX_DEPTH`]: parentheses,
+//! slashes, arguments and abstractions each count a level. The parser and everything
+//! that walks a category or a term recurse once a level, so a line of ten thousand
+//! `(` would otherwise exhaust the stack; the deepest entry of the lexicon nests 4.
 
 use crate::category::{Category, Feature};
 use crate::error::TextError;
@@ -24,7 +29,16 @@ use nom::error::{ErrorKind, ParseError};
 use nom::multi::{many0, many1, separated_list1};
 use nom::sequence::{delimited, pair, preceded, terminated};
 use nom::{IResult, Parser};
+use std::cell::Cell;
 use std::sync::Arc;
+
+/// The deepest a category or a term may nest (see [`Category::depth`] and
+/// [`Term::depth`]), and the most parentheses and abstractions the parser opens inside
+/// one another.
+pub const MAX_DEPTH: usize = 32;
+
+/// What a text nested too deeply is told it should have been.
+const TOO_DEEP: &str = "at most 32 levels of nesting (parentheses, slashes, arguments, abstractions)";
 
 /// A nom error that remembers where it happened and what was expected there.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -67,6 +81,39 @@ pub(crate) fn expect<'a, T>(
             })
         })
     }
+}
+
+thread_local! {
+    /// How many [`deeper`] parsers are running on this thread, one inside another.
+    static NESTING: Cell<usize> = const { Cell::new(0) };
+}
+
+/// `p` one level deeper: past [`MAX_DEPTH`] levels it fails where it stands instead of
+/// recursing on, so that no nesting in a text can exhaust the stack.
+fn deeper<'a, T>(
+    mut p: impl Parser<&'a str, Output = T, Error = Expect<'a>>,
+) -> impl FnMut(&'a str) -> Res<'a, T> {
+    struct Level;
+    impl Drop for Level {
+        fn drop(&mut self) {
+            NESTING.with(|n| n.set(n.get().saturating_sub(1)));
+        }
+    }
+    move |i| {
+        let depth = NESTING.with(|n| {
+            n.set(n.get() + 1);
+            n.get()
+        });
+        let _level = Level;
+        if depth > MAX_DEPTH {
+            return too_deep(i);
+        }
+        p.parse(i)
+    }
+}
+
+fn too_deep<T>(at: &str) -> Res<'_, T> {
+    Err(nom::Err::Failure(Expect { at, what: TOO_DEEP }))
 }
 
 /// `p` with blanks around it.
@@ -112,7 +159,7 @@ fn primary_category(i: &str) -> Res<'_, Category> {
         atom_category,
         delimited(
             ws(char('(')),
-            cut(category),
+            cut(deeper(category)),
             cut(expect(
                 "')' closing the category",
                 preceded(space0, char(')')),
@@ -123,32 +170,41 @@ fn primary_category(i: &str) -> Res<'_, Category> {
 }
 
 pub(crate) fn category(i: &str) -> Res<'_, Category> {
-    let (i, first) = ws(primary_category).parse(i)?;
-    let (i, rest) = many0(pair(
-        ws(alt((char('/'), char('\\')))),
-        cut(expect("a category after the slash", ws(primary_category))),
-    ))
-    .parse(i)?;
-    let category = rest.into_iter().fold(first, |acc, (slash, arg)| {
-        if slash == '/' {
-            Category::forward(acc, arg)
+    let (mut i, mut category) = ws(primary_category).parse(i)?;
+    loop {
+        let Ok((rest, slash)) = ws(alt((char::<_, Expect>('/'), char('\\')))).parse(i) else {
+            return Ok((i, category));
+        };
+        let (rest, arg) =
+            cut(expect("a category after the slash", ws(primary_category))).parse(rest)?;
+        category = if slash == '/' {
+            Category::forward(category, arg)
         } else {
-            Category::backward(acc, arg)
+            Category::backward(category, arg)
+        };
+        if category.depth() > MAX_DEPTH {
+            return too_deep(i);
         }
-    });
-    Ok((i, category))
+        i = rest;
+    }
 }
 
 fn lambda(i: &str) -> Res<'_, Term> {
     let (i, _) = ws(char('\\')).parse(i)?;
     let (i, vars) = cut(expect("a variable after '\\'", many1(ws(name)))).parse(i)?;
+    if vars.len() > MAX_DEPTH {
+        return too_deep(i);
+    }
     let (i, _) = cut(expect("'.' after the variables", ws(char('.')))).parse(i)?;
-    let (i, body) = cut(expect("the body of the abstraction", term)).parse(i)?;
+    let (rest, body) = cut(expect("the body of the abstraction", deeper(term))).parse(i)?;
+    if vars.len() + body.depth() > MAX_DEPTH {
+        return too_deep(i);
+    }
     let t = vars
         .iter()
         .rev()
         .fold(body, |b, v| Term::Lam((*v).into(), Arc::new(b)));
-    Ok((i, t))
+    Ok((rest, t))
 }
 
 fn atom_term(i: &str) -> Res<'_, Term> {
@@ -157,7 +213,7 @@ fn atom_term(i: &str) -> Res<'_, Term> {
         map(char('$'), |_| Term::constant("$")),
         delimited(
             char('('),
-            cut(term),
+            cut(deeper(term)),
             cut(expect("')' closing the term", preceded(space0, char(')')))),
         ),
     ))
@@ -166,17 +222,27 @@ fn atom_term(i: &str) -> Res<'_, Term> {
 
 fn app_term(i: &str) -> Res<'_, Term> {
     let (i, head) = ws(atom_term).parse(i)?;
-    let (i, arg_lists) = many0(delimited(
+    let (rest, arg_lists) = many0(delimited(
         char('('),
-        cut(separated_list1(char(','), cut(expect("an argument", term)))),
+        cut(separated_list1(
+            char(','),
+            cut(expect("an argument", deeper(term))),
+        )),
         cut(expect(
             "')' or ',' in the arguments",
             preceded(space0, char(')')),
         )),
     ))
     .parse(i)?;
+    // Each argument is a level of application: count them before building the term.
+    if arg_lists.iter().map(Vec::len).sum::<usize>() > MAX_DEPTH {
+        return too_deep(i);
+    }
     let t = arg_lists.into_iter().flatten().fold(head, Term::app);
-    Ok((i, t))
+    if t.depth() > MAX_DEPTH {
+        return too_deep(i);
+    }
+    Ok((rest, t))
 }
 
 pub(crate) fn term(i: &str) -> Res<'_, Term> {
