@@ -1,8 +1,11 @@
 //! No input breaks the parser: any text gets an interpretation, the same one every
-//! time, and a text that is not understood names words that are in it, where they are.
+//! time and within a time limit, and a text that is not understood names words that are
+//! in it, where they are. Random texts, soups of known words, and the corpus sentences
+//! mutated.
 
 use proptest::prelude::*;
-use steward_parser::{Context, Parser, Question, Utterance};
+use steward_parser::{Context, Interpretation, Parser, Question, Utterance};
+use steward_testkit::{CASE_LIMIT, config, mutated, seeds, within};
 
 fn parser() -> &'static Parser {
     static P: std::sync::OnceLock<Parser> = std::sync::OnceLock::new();
@@ -17,21 +20,64 @@ const WORDS: &[&str] = &[
     "no", "how", "many", "there", "are", ",", "?", "other", "than", "him",
 ];
 
+/// The contexts a sentence may arrive in.
+fn context() -> impl Strategy<Value = Context> {
+    prop_oneof![
+        Just(Context::new()),
+        Just(Context::new().speaker("alice")),
+        Just(Context::new().speaker("bob").asked(Question::where_is("pepsi1"))),
+        Just(Context::new().speaker("alice").asked(Question::Order)),
+        Just(Context::new().asked(Question::Name)),
+        Just(Context::new().speaker("alice").instance("coke", "coke2")),
+    ]
+}
+
+/// Pieces of sentences to insert: punctuation, contractions, the words that chain and
+/// coordinate, names of the home, and what the tokenizer treats specially.
+const PIECES: &[&str] = &[
+    " and", " then", ",", ".", "?", "!", "'s", "n't", "'", "-", " the", " a", " it", " me",
+    " not", " bring", " coke", " dining table", " alice", " bob", " i", " don't", "\u{2019}",
+    " ", "  ", "\t", "\n", "É", " of", " to", " on", " other than",
+];
+
+/// Parses on a thread of its own, within the time limit of a case.
+fn bounded_parse(text: &str, ctx: &Context) -> Interpretation {
+    let (text, ctx) = (text.to_string(), ctx.clone());
+    within(CASE_LIMIT, "parse", move || parser().parse(&text, &ctx))
+}
+
+/// What any interpretation must be: of the text given, and, when not understood, about
+/// words that are in it at the columns it says.
+fn assert_sound(text: &str, i: &Interpretation) {
+    assert_eq!(i.text, text);
+    assert_eq!(i.kind, i.utterance.kind());
+    if let Utterance::Unknown(nu) = &i.utterance {
+        let words = steward_parser::token::tokenize(text);
+        for w in &nu.words {
+            assert!(
+                words.words.iter().any(|t| t.text == w.word && t.column == w.column),
+                "{:?} at column {} is not a word of {text:?}",
+                w.word,
+                w.column
+            );
+        }
+    }
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 300, .. ProptestConfig::default() })]
+    #![proptest_config(config(300))]
 
     #[test]
-    fn any_text_gets_an_interpretation(text in "\\PC{0,80}") {
-        let ctx = Context::new().speaker("alice").asked(Question::where_is("pepsi1"));
-        let i = parser().parse(&text, &ctx);
-        prop_assert_eq!(&i.text, &text);
-        if let Utterance::Unknown(nu) = &i.utterance {
-            let words = steward_parser::token::tokenize(&text);
-            for w in &nu.words {
-                prop_assert!(words.words.iter().any(|t| t.text == w.word && t.column == w.column),
-                    "{:?} is not a word of {:?}", w.word, text);
-            }
-        }
+    fn any_text_gets_an_interpretation(text in "\\PC{0,80}", ctx in context()) {
+        assert_sound(&text, &bounded_parse(&text, &ctx));
+    }
+
+    #[test]
+    fn mutated_corpus_sentences_get_an_interpretation(
+        text in mutated(seeds::sentences(), PIECES),
+        ctx in context(),
+    ) {
+        assert_sound(&text, &bounded_parse(&text, &ctx));
     }
 
     #[test]
@@ -41,6 +87,19 @@ proptest! {
         let a = parser().parse(&text, &ctx);
         let b = parser().parse(&text, &ctx);
         prop_assert_eq!(a, b);
+    }
+}
+
+proptest! {
+    #![proptest_config(config(24))]
+
+    /// Long soups of known words, up to past the length limit: the chart's work limit,
+    /// not luck, keeps each within its time.
+    #[test]
+    fn long_soups_of_known_words_end_in_time(words in prop::collection::vec(prop::sample::select(WORDS), 25..45)) {
+        let text = words.join(" ");
+        let ctx = Context::new().speaker("alice");
+        assert_sound(&text, &bounded_parse(&text, &ctx));
     }
 }
 
