@@ -196,6 +196,19 @@ pub enum TermKind {
     Range(Box<Term>, Box<Term>),
 }
 
+impl Term {
+    /// How deeply the term nests: 0 for a variable, a number or a name alone, one more
+    /// than its deepest part for an application, an operation or a negative.
+    pub fn depth(&self) -> usize {
+        match &self.kind {
+            TermKind::Var(_) | TermKind::Int(_) => 0,
+            TermKind::App(_, args) => args.iter().map(|a| 1 + a.depth()).max().unwrap_or(0),
+            TermKind::Binary(_, a, b) | TermKind::Range(a, b) => 1 + a.depth().max(b.depth()),
+            TermKind::Minus(a) => 1 + a.depth(),
+        }
+    }
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum ArithOp {
     Add,

@@ -59,19 +59,20 @@ pub fn check(items: Vec<Item>, sources: SourceMap) -> Result<Description, BcErro
         },
         macros: BTreeMap::new(),
         standalone: BTreeMap::new(),
-        edges: BTreeSet::new(),
+        edges: BTreeMap::new(),
+        values: 0,
+        declared: BTreeSet::new(),
     };
+    let mut macros = Vec::new();
     for item in &items {
         match item {
-            Item::Macros(ms) => {
-                for (name, term) in ms {
-                    c.macros.insert(name.text.clone(), term.clone());
-                }
-            }
+            Item::Macros(ms) => macros.extend(ms.iter().cloned()),
             Item::Sorts(chains) => c.sorts(chains)?,
             _ => {}
         }
     }
+    c.acyclic()?;
+    c.macros = super::macros::expand(&macros, &c.d.sources)?;
     for item in &items {
         if let Item::Objects(groups) = item {
             c.objects(groups)?;
@@ -108,11 +109,23 @@ pub fn check(items: Vec<Item>, sources: SourceMap) -> Result<Description, BcErro
 
 struct Checker {
     d: Description,
+    /// Every macro, expanded.
     macros: BTreeMap<String, ast::Term>,
     /// Sorts declared on their own (`:- sorts drink.`), with where.
     standalone: BTreeMap<String, Span>,
-    edges: BTreeSet<(SortId, SortId)>,
+    /// Each link of the sort hierarchy (parent, child), with where the child was named.
+    edges: BTreeMap<(SortId, SortId), Span>,
+    /// How many objects and values of integer ranges are declared so far.
+    values: usize,
+    /// Each object with the sort it was declared in.
+    declared: BTreeSet<(SortId, Term)>,
 }
+
+/// The most objects and values of integer ranges a description may declare in all.
+/// The translation writes a fact for each and clingo grounds every constant over them,
+/// so a range such as `0..9000000000` would never be done; the paper's home declares
+/// some forty, a home ten times larger some hundreds.
+pub const MAX_VALUES: usize = 100_000;
 
 /// The variables a law uses, with their sorts, and the guards it needs.
 #[derive(Default)]
@@ -161,13 +174,7 @@ impl Checker {
             for n in chain {
                 let id = self.declare_sort(n)?;
                 if let Some(p) = prev {
-                    if self.d.is_subsort(p, id) {
-                        return Err(self.err(
-                            n.span,
-                            format!("sort '{}' would be a subsort of itself", n.text),
-                        ));
-                    }
-                    if !self.edges.insert((p, id)) {
+                    if self.edges.insert((p, id), n.span).is_some() {
                         return Err(self.err(
                             n.span,
                             format!(
@@ -180,6 +187,64 @@ impl Checker {
                     self.d.sorts[id].parents.push(p);
                 }
                 prev = Some(id);
+            }
+        }
+        Ok(())
+    }
+
+    /// Refuses a sort below itself (`a >> b; b >> a`), at the link that closes the
+    /// cycle (the last of its links in the files). One walk of the hierarchy after all
+    /// sorts are declared, without recursion: checking each link as it comes would walk
+    /// the hierarchy once a link, and a chain of thousands of sorts for ever.
+    fn acyclic(&self) -> Result<(), BcError> {
+        #[derive(Clone, Copy, PartialEq)]
+        enum Mark {
+            New,
+            Open,
+            Done,
+        }
+        let mut mark = vec![Mark::New; self.d.sorts.len()];
+        for root in 0..self.d.sorts.len() {
+            if mark[root] != Mark::New {
+                continue;
+            }
+            // The path walked from the root, each sort with its next child to visit.
+            mark[root] = Mark::Open;
+            let mut path: Vec<(SortId, usize)> = vec![(root, 0)];
+            while let Some(&(s, next)) = path.last() {
+                let Some(&c) = self.d.sorts[s].children.get(next) else {
+                    mark[s] = Mark::Done;
+                    path.pop();
+                    continue;
+                };
+                if let Some(top) = path.last_mut() {
+                    top.1 += 1;
+                }
+                match mark[c] {
+                    Mark::New => {
+                        mark[c] = Mark::Open;
+                        path.push((c, 0));
+                    }
+                    Mark::Open => {
+                        let from = path.iter().position(|&(x, _)| x == c).unwrap_or(0);
+                        let mut links: Vec<(SortId, SortId)> =
+                            path[from..].windows(2).map(|w| (w[0].0, w[1].0)).collect();
+                        links.push((s, c));
+                        let (link, span) = links
+                            .iter()
+                            .filter_map(|l| self.edges.get(l).map(|span| (*l, *span)))
+                            .max_by_key(|(_, span)| (span.file, span.start))
+                            .unwrap_or(((s, c), Span::default()));
+                        return Err(self.err(
+                            span,
+                            format!(
+                                "sort '{}' would be a subsort of itself",
+                                self.d.sorts[link.1].name
+                            ),
+                        ));
+                    }
+                    Mark::Done => {}
+                }
             }
         }
         Ok(())
@@ -241,6 +306,7 @@ impl Checker {
                 if let Some(&id) = self.d.sort_index.get(&name) {
                     return Ok(id);
                 }
+                self.count_values(*span, i128::from(hi) - i128::from(lo) + 1)?;
                 let pred = format!("range_{}_{}", signed(lo), signed(hi));
                 Ok(self.new_sort(name, pred, Some(Builtin::Range(lo, hi)), Some(*span)))
             }
@@ -289,7 +355,7 @@ impl Checker {
             }
             for o in &g.objects {
                 for obj in self.expand_object(o)? {
-                    if self.d.sorts[sort].objects.contains(&obj) {
+                    if !self.declared.insert((sort, obj.clone())) {
                         return Err(self.err(
                             o.span,
                             format!(
@@ -313,8 +379,54 @@ impl Checker {
         Ok(())
     }
 
+    /// Counts `n` more objects or values of ranges, refusing them at `span` past
+    /// [`MAX_VALUES`] in all.
+    fn count_values(&mut self, span: Span, n: i128) -> Result<(), BcError> {
+        let total = i128::try_from(self.values)
+            .unwrap_or(i128::MAX)
+            .saturating_add(n);
+        match usize::try_from(total) {
+            Ok(total) if total <= MAX_VALUES => {
+                self.values = total;
+                Ok(())
+            }
+            _ => Err(self.err(
+                span,
+                format!(
+                    "this makes {total} objects and values of integer ranges in all; a description may declare at most {MAX_VALUES}"
+                ),
+            )),
+        }
+    }
+
     /// `blk(1..3)` is three objects.
-    fn expand_object(&self, t: &ast::Term) -> Result<Vec<Term>, BcError> {
+    fn expand_object(&mut self, t: &ast::Term) -> Result<Vec<Term>, BcError> {
+        // Count first, so that `blk(1..9000000000)` is refused before it is made.
+        let n = self.object_count(t)?;
+        self.count_values(t.span, n)?;
+        self.expand_counted(t)
+    }
+
+    /// How many objects a declaration makes: the product of its ranges' lengths.
+    fn object_count(&self, t: &ast::Term) -> Result<i128, BcError> {
+        let TermKind::App(_, args) = &t.kind else {
+            return Ok(1);
+        };
+        let mut n: i128 = 1;
+        for a in args {
+            let k = match &a.kind {
+                TermKind::Range(lo, hi) => {
+                    (i128::from(self.int(hi)?) - i128::from(self.int(lo)?) + 1).max(0)
+                }
+                TermKind::App(..) => self.object_count(a)?,
+                _ => 1,
+            };
+            n = n.saturating_mul(k);
+        }
+        Ok(n)
+    }
+
+    fn expand_counted(&self, t: &ast::Term) -> Result<Vec<Term>, BcError> {
         match &t.kind {
             TermKind::Int(n) => Ok(vec![Term::Int(*n)]),
             TermKind::App(name, args) => {
@@ -324,7 +436,7 @@ impl Checker {
                         TermKind::Range(lo, hi) => {
                             (self.int(lo)?..=self.int(hi)?).map(Term::Int).collect()
                         }
-                        TermKind::App(..) => self.expand_object(a)?,
+                        TermKind::App(..) => self.expand_counted(a)?,
                         _ => vec![Term::Int(self.int(a)?)],
                     };
                     out = out
@@ -555,7 +667,7 @@ impl Checker {
     }
 
     fn overlaps(&self, a: SortId, b: SortId) -> bool {
-        let objs = self.d.objects(b);
+        let objs: BTreeSet<Term> = self.d.objects(b).into_iter().collect();
         self.d.objects(a).iter().any(|o| objs.contains(o))
     }
 
@@ -972,14 +1084,23 @@ impl Checker {
                         Some(h) => self.int(h)?,
                         None => lo,
                     };
-                    if lo < 0 || hi < lo {
+                    let (Ok(min), Ok(max)) = (u32::try_from(lo), u32::try_from(hi)) else {
+                        return Err(self.err(
+                            *span,
+                            format!(
+                                "maxstep must be a range of steps from 0 up to {}, not {lo}..{hi}",
+                                u32::MAX
+                            ),
+                        ));
+                    };
+                    if max < min {
                         return Err(self.err(
                             *span,
                             format!("maxstep must be a range of steps from 0 up, not {lo}..{hi}"),
                         ));
                     }
-                    query.min_step = lo as u32;
-                    query.max_step = Some(hi as u32);
+                    query.min_step = min;
+                    query.max_step = Some(max);
                 }
                 ast::QueryItem::Condition { step, formula } => {
                     let cond = self.conditions(formula, "a query condition")?;
@@ -987,10 +1108,13 @@ impl Checker {
                         ast::QueryStep::MaxStep => query.at_end.push(cond),
                         ast::QueryStep::At(t) => {
                             let n = self.int(t)?;
-                            if n < 0 {
-                                return Err(self.err(t.span, "steps count from 0"));
-                            }
-                            query.at.push((n as u32, cond));
+                            let Ok(n) = u32::try_from(n) else {
+                                return Err(self.err(
+                                    t.span,
+                                    format!("steps count from 0 up to {}, not {n}", u32::MAX),
+                                ));
+                            };
+                            query.at.push((n, cond));
                         }
                     }
                 }

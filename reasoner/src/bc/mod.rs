@@ -15,6 +15,7 @@
 
 pub mod ast;
 pub(crate) mod check;
+pub(crate) mod macros;
 pub mod model;
 pub mod source;
 pub(crate) mod syntax;
@@ -81,6 +82,11 @@ fn read_file(
         .map_err(|e| io_error(sources, e.to_string()))?;
     if stack.contains(&canonical) {
         return Err(io_error(sources, "it includes itself".into()));
+    }
+    // An include of a device (`/dev/zero`) would be read for ever; the file given
+    // itself may be a pipe (`steward compile /dev/stdin`).
+    if from.is_some() && !canonical.is_file() {
+        return Err(io_error(sources, "it is not a file".into()));
     }
     let text = std::fs::read_to_string(path).map_err(|e| io_error(sources, e.to_string()))?;
     let file = sources.add(path.display().to_string(), text);

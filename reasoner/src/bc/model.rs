@@ -162,61 +162,70 @@ impl Description {
 
     /// Every object of a sort, its subsorts' included, each once, in declaration order.
     pub fn objects(&self, sort: SortId) -> Vec<Term> {
+        // Depth first without recursion, each sort once: a hierarchy of many levels, or
+        // of many paths to one sort, is walked in linear time on any stack.
+        enum Next {
+            Sort(SortId),
+            Object(Term),
+        }
         let mut out = Vec::new();
         let mut seen = BTreeSet::new();
-        self.collect_objects(sort, &mut out, &mut seen);
+        let mut visited = BTreeSet::new();
+        let mut stack = vec![Next::Sort(sort)];
+        while let Some(next) = stack.pop() {
+            let id = match next {
+                Next::Object(o) => {
+                    if seen.insert(o.clone()) {
+                        out.push(o);
+                    }
+                    continue;
+                }
+                Next::Sort(id) => id,
+            };
+            if !visited.insert(id) {
+                continue;
+            }
+            // What comes first is pushed last: the built-in values, the sort's own
+            // objects, then its subsorts'.
+            let s = &self.sorts[id];
+            stack.extend(s.children.iter().rev().map(|&c| Next::Sort(c)));
+            stack.extend(s.objects.iter().rev().cloned().map(Next::Object));
+            match &s.builtin {
+                Some(Builtin::Boolean) => {
+                    stack.extend(["false", "true"].map(|v| Next::Object(Term::sym(v))));
+                }
+                Some(Builtin::Range(lo, hi)) => {
+                    stack.extend((*lo..=*hi).rev().map(|n| Next::Object(Term::Int(n))));
+                }
+                Some(Builtin::WithNone(base)) => {
+                    stack.push(Next::Object(Term::sym("none")));
+                    stack.push(Next::Sort(*base));
+                }
+                None => {}
+            }
+        }
         out
-    }
-
-    fn collect_objects(&self, sort: SortId, out: &mut Vec<Term>, seen: &mut BTreeSet<Term>) {
-        let s = &self.sorts[sort];
-        match &s.builtin {
-            Some(Builtin::Boolean) => {
-                for v in ["true", "false"] {
-                    if seen.insert(Term::sym(v)) {
-                        out.push(Term::sym(v));
-                    }
-                }
-            }
-            Some(Builtin::Range(lo, hi)) => {
-                for n in *lo..=*hi {
-                    if seen.insert(Term::Int(n)) {
-                        out.push(Term::Int(n));
-                    }
-                }
-            }
-            Some(Builtin::WithNone(base)) => {
-                self.collect_objects(*base, out, seen);
-                if seen.insert(Term::sym("none")) {
-                    out.push(Term::sym("none"));
-                }
-            }
-            None => {}
-        }
-        for o in &s.objects {
-            if seen.insert(o.clone()) {
-                out.push(o.clone());
-            }
-        }
-        for &c in &s.children {
-            self.collect_objects(c, out, seen);
-        }
     }
 
     /// Whether `sub` is `sup` or lies below it.
     pub fn is_subsort(&self, sub: SortId, sup: SortId) -> bool {
-        if sub == sup {
-            return true;
+        // A sort with `none` added holds all that its base holds.
+        let mut targets = vec![sup];
+        if let Some(Builtin::WithNone(base)) = self.sorts[sup].builtin {
+            targets.push(base);
         }
-        if let Some(Builtin::WithNone(base)) = self.sorts[sup].builtin
-            && self.is_subsort(sub, base)
-        {
-            return true;
+        // Upwards from `sub`, each sort once.
+        let mut stack = vec![sub];
+        let mut visited = BTreeSet::new();
+        while let Some(s) = stack.pop() {
+            if targets.contains(&s) {
+                return true;
+            }
+            if visited.insert(s) {
+                stack.extend(&self.sorts[s].parents);
+            }
         }
-        self.sorts[sub]
-            .parents
-            .iter()
-            .any(|&p| self.is_subsort(p, sup))
+        false
     }
 
     /// Whether a ground object belongs to a sort.

@@ -239,17 +239,19 @@ pub(super) fn sort_ref(i: &str) -> R<'_, SortRef> {
             "expected a sort: a name, or an integer range such as 0..5",
         );
     };
-    loop {
-        if let Ok((r, _)) = tag::<_, _, SyntaxError>("*").parse(rest) {
-            sort = SortRef::WithNone(Box::new(sort), span(start, r));
-            rest = r;
-        } else if let Ok((r, _)) = pair(tok("+"), keyword("none")).parse(rest) {
-            sort = SortRef::WithNone(Box::new(sort), span(start, r));
-            rest = r;
-        } else {
-            return Ok((rest, sort));
+    let with_none = tag::<_, _, SyntaxError>("*")
+        .parse(rest)
+        .or_else(|_| pair(tok("+"), keyword("none")).map(|(p, _)| p).parse(rest));
+    if let Ok((r, _)) = with_none {
+        sort = SortRef::WithNone(Box::new(sort), span(start, r));
+        rest = r;
+        // `none` is added once: `plane**` would only name the same sort again.
+        let (at, ()) = skip(rest)?;
+        if at.starts_with('*') || pair(tok("+"), keyword("none")).parse(at).is_ok() {
+            return fail(at, "'none' is already added to this sort");
         }
     }
+    Ok((rest, sort))
 }
 
 pub(super) fn variable_group(i: &str) -> R<'_, VariableGroup> {

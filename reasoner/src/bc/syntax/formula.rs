@@ -49,7 +49,8 @@ pub(super) fn literal(i: &str) -> R<'_, Literal> {
     let (i, ()) = skip(i)?;
     let start = i;
     if let Some(rest) = i.strip_prefix('~') {
-        let (rest, inner) = match literal(rest) {
+        let (rest, inner) = match deeper(rest, literal) {
+            Err(e) if is_too_deep(&e) => return Err(e),
             Ok(x) => x,
             Err(_) => return fail(skip(rest)?.0, "expected a constant after '~'"),
         };
@@ -129,6 +130,7 @@ pub(super) fn literal(i: &str) -> R<'_, Literal> {
             }
             let (after, rhs) = match expr(after) {
                 Ok(x) => x,
+                Err(e) if is_too_deep(&e) => return Err(e),
                 Err(_) => {
                     return fail(
                         skip(after)?.0,
@@ -163,6 +165,7 @@ pub(crate) fn expr(i: &str) -> R<'_, Term> {
     let (mut i, mut lhs) = product(i)?;
     loop {
         let (r, ()) = skip(i)?;
+        let op_at = r;
         let op = if r.starts_with('+') {
             ArithOp::Add
         } else if r.starts_with('-') && !r.starts_with("->") {
@@ -172,13 +175,14 @@ pub(crate) fn expr(i: &str) -> R<'_, Term> {
         };
         let (r, rhs) = match product(&r[1..]) {
             Ok(x) => x,
+            Err(e) if is_too_deep(&e) => return Err(e),
             Err(_) => return soft(r, "expected a term after the operator"),
         };
-        lhs = Term {
+        let t = Term {
             kind: TermKind::Binary(op, Box::new(lhs), Box::new(rhs)),
             span: span(start, r),
         };
-        i = r;
+        (i, lhs) = shallow(op_at, r, t)?;
     }
 }
 
@@ -188,6 +192,7 @@ pub(super) fn product(i: &str) -> R<'_, Term> {
     let (mut i, mut lhs) = factor(i)?;
     loop {
         let (r, ()) = skip(i)?;
+        let op_at = r;
         let (op, len) = if r.starts_with('*') {
             (ArithOp::Mul, 1)
         } else if r.starts_with('/') {
@@ -199,13 +204,14 @@ pub(super) fn product(i: &str) -> R<'_, Term> {
         };
         let (r, rhs) = match factor(&r[len..]) {
             Ok(x) => x,
+            Err(e) if is_too_deep(&e) => return Err(e),
             Err(_) => return soft(r, "expected a term after the operator"),
         };
-        lhs = Term {
+        let t = Term {
             kind: TermKind::Binary(op, Box::new(lhs), Box::new(rhs)),
             span: span(start, r),
         };
-        i = r;
+        (i, lhs) = shallow(op_at, r, t)?;
     }
 }
 
@@ -216,17 +222,15 @@ pub(super) fn factor(i: &str) -> R<'_, Term> {
         return Ok(r);
     }
     if let Some(rest) = i.strip_prefix('-') {
-        let (rest, t) = factor(rest)?;
-        return Ok((
-            rest,
-            Term {
-                kind: TermKind::Minus(Box::new(t)),
-                span: span(start, rest),
-            },
-        ));
+        let (rest, t) = deeper(rest, factor)?;
+        let t = Term {
+            kind: TermKind::Minus(Box::new(t)),
+            span: span(start, rest),
+        };
+        return shallow(start, rest, t);
     }
     if let Some(rest) = i.strip_prefix('(') {
-        let (rest, t) = expr(rest)?;
+        let (rest, t) = deeper(rest, expr)?;
         let (rest, _) = expect(")", "expected ')'")(rest)?;
         return Ok((rest, t));
     }
@@ -243,18 +247,19 @@ pub(super) fn factor(i: &str) -> R<'_, Term> {
         return soft(i, "expected a term");
     };
     if let Ok((r, _)) = peek(tag::<_, _, SyntaxError>("(")).parse(rest) {
-        let (r, args) = comma_list(&r[1..], |i| match expr(i) {
-            Ok(x) => Ok(x),
-            Err(_) => fail(skip(i)?.0, "expected an argument"),
+        let (r, args) = deeper(&r[1..], |i| {
+            comma_list(i, |i| match expr(i) {
+                Ok(x) => Ok(x),
+                Err(e) if is_too_deep(&e) => Err(e),
+                Err(_) => fail(skip(i)?.0, "expected an argument"),
+            })
         })?;
         let (r, _) = expect(")", "expected ',' or ')' in the arguments")(r)?;
-        return Ok((
-            r,
-            Term {
-                kind: TermKind::App(n.to_string(), args),
-                span: span(start, r),
-            },
-        ));
+        let t = Term {
+            kind: TermKind::App(n.to_string(), args),
+            span: span(start, r),
+        };
+        return shallow(start, r, t);
     }
     Ok((
         rest,

@@ -73,6 +73,7 @@ pub(super) fn law_form(i: &str) -> R<'_, LawForm> {
             "default" => {
                 let (rest, head) = match literal(rest) {
                     Ok(x) => x,
+                    Err(e) if is_too_deep(&e) => return Err(e),
                     Err(_) => return fail(skip(rest)?.0, "expected a literal after 'default'"),
                 };
                 let (rest, c) = clauses(rest, &["if", "after"])?;
@@ -88,6 +89,7 @@ pub(super) fn law_form(i: &str) -> R<'_, LawForm> {
             "inertial" | "exogenous" => {
                 let (rest, terms) = comma_list(rest, |i| match expr(i) {
                     Ok(x) => Ok(x),
+                    Err(e) if is_too_deep(&e) => Err(e),
                     Err(_) => fail(skip(i)?.0, "expected a constant"),
                 })?;
                 let form = if word == "inertial" {

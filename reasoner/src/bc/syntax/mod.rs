@@ -3,6 +3,11 @@
 //!
 //! Offsets are taken from pointer differences against the start of the file being
 //! parsed, so every node carries a [`Span`] without threading positions by hand.
+//!
+//! No term nests deeper than [`MAX_DEPTH`] (arguments, operators, `-`), and no text
+//! opens more than [`MAX_DEPTH`] parentheses, argument lists and `~` inside one another:
+//! the parser and everything that walks a term recurse once a level, so a line of ten
+//! thousand `(` would otherwise exhaust the stack. The serve-drink domain nests 2.
 
 mod decl;
 mod formula;
@@ -56,6 +61,50 @@ pub(crate) type R<'a, T> = IResult<&'a str, T, SyntaxError<'a>>;
 
 thread_local! {
     static BASE: Cell<(usize, u32)> = const { Cell::new((0, 0)) };
+    /// How many [`deeper`] parsers are running on this thread, one inside another.
+    static NESTING: Cell<usize> = const { Cell::new(0) };
+}
+
+/// The deepest a term may nest (see [`Term::depth`]), and the most parentheses,
+/// argument lists and `~` the parser opens inside one another.
+pub const MAX_DEPTH: usize = 32;
+
+/// What a text nested too deeply is told.
+pub(super) const TOO_DEEP: &str =
+    "at most 32 levels of nesting (parentheses, arguments, operators, '-' and '~')";
+
+/// `p` one level deeper: past [`MAX_DEPTH`] levels it fails where it stands instead of
+/// recursing on, so that no nesting in a text can exhaust the stack.
+pub(super) fn deeper<'a, T>(i: &'a str, p: impl FnOnce(&'a str) -> R<'a, T>) -> R<'a, T> {
+    struct Level;
+    impl Drop for Level {
+        fn drop(&mut self) {
+            NESTING.with(|n| n.set(n.get().saturating_sub(1)));
+        }
+    }
+    let depth = NESTING.with(|n| {
+        n.set(n.get() + 1);
+        n.get()
+    });
+    let _level = Level;
+    if depth > MAX_DEPTH {
+        return fail(i, TOO_DEEP);
+    }
+    p(i)
+}
+
+/// Whether a failure is that of [`deeper`] or [`shallow`], which no caller may turn
+/// into another message: the text is refused where it went too deep.
+pub(super) fn is_too_deep(e: &nom::Err<SyntaxError<'_>>) -> bool {
+    matches!(e, nom::Err::Failure(e) if e.expected == TOO_DEEP)
+}
+
+/// A term built at `at`, refused there if it nests deeper than [`MAX_DEPTH`].
+pub(super) fn shallow<'a>(at: &'a str, rest: &'a str, t: Term) -> R<'a, Term> {
+    if t.depth() > MAX_DEPTH {
+        return fail(at, TOO_DEEP);
+    }
+    Ok((rest, t))
 }
 
 /// Makes spans of later parses count from the start of `text`, in file `file`.
