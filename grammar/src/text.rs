@@ -38,7 +38,8 @@ use std::sync::Arc;
 pub const MAX_DEPTH: usize = 32;
 
 /// What a text nested too deeply is told it should have been.
-const TOO_DEEP: &str = "at most 32 levels of nesting (parentheses, slashes, arguments, abstractions)";
+const TOO_DEEP: &str =
+    "at most 32 levels of nesting (parentheses, slashes, arguments, abstractions)";
 
 /// A nom error that remembers where it happened and what was expected there.
 #[derive(Debug, Clone, PartialEq, Eq)]

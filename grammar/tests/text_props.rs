@@ -9,9 +9,36 @@ use steward_testkit::{CASE_LIMIT, config, mutated, seeds, token_soup, within};
 
 /// Pieces of the lexicon format, for insertions and soups.
 const TOKENS: &[&str] = &[
-    "(", ")", "[", "]", "/", "\\", ":=", ":", "|", "@", "#", "$", ".", ",", "<kind>",
-    "<nothing>", "NP", "S[imp]", "N[sg]", "PP[to]", "\\x.", "\\x y.", "x", "f(", "bring",
-    "me", "4294967296", " ", "\n", "é",
+    "(",
+    ")",
+    "[",
+    "]",
+    "/",
+    "\\",
+    ":=",
+    ":",
+    "|",
+    "@",
+    "#",
+    "$",
+    ".",
+    ",",
+    "<kind>",
+    "<nothing>",
+    "NP",
+    "S[imp]",
+    "N[sg]",
+    "PP[to]",
+    "\\x.",
+    "\\x y.",
+    "x",
+    "f(",
+    "bring",
+    "me",
+    "4294967296",
+    " ",
+    "\n",
+    "é",
 ];
 
 /// Where a syntax error says it is must be in the text: its line exists, and its
@@ -48,8 +75,8 @@ fn check_lexicon(text: String) {
                 let again = parse_category(&category)
                     .unwrap_or_else(|e| panic!("{category} does not parse again: {e}"));
                 assert_eq!(again.to_string(), category);
-                let again =
-                    parse_term(&term).unwrap_or_else(|e| panic!("{term} does not parse again: {e}"));
+                let again = parse_term(&term)
+                    .unwrap_or_else(|e| panic!("{term} does not parse again: {e}"));
                 assert_eq!(again.to_string(), term);
             }
         }
@@ -126,10 +153,26 @@ fn nesting_past_the_limit_is_refused_where_it_goes_too_deep() {
         ("category slashes", vec!["NP"; 100_000].join("/"), true),
         ("term parentheses", deep("(", "a", ")", 100_000), false),
         ("term applications", deep("f(", "a", ")", 100_000), false),
-        ("term arguments", format!("f({})", vec!["a"; 100_000].join(",")), false),
-        ("term argument lists", format!("f{}", "(a)".repeat(100_000)), false),
-        ("abstraction variables", format!("\\{}. a", vec!["x"; 100_000].join(" ")), false),
-        ("abstractions", format!("{}a", "\\x. ".repeat(100_000)), false),
+        (
+            "term arguments",
+            format!("f({})", vec!["a"; 100_000].join(",")),
+            false,
+        ),
+        (
+            "term argument lists",
+            format!("f{}", "(a)".repeat(100_000)),
+            false,
+        ),
+        (
+            "abstraction variables",
+            format!("\\{}. a", vec!["x"; 100_000].join(" ")),
+            false,
+        ),
+        (
+            "abstractions",
+            format!("{}a", "\\x. ".repeat(100_000)),
+            false,
+        ),
     ];
     for (what, text, is_category) in cases {
         let err = within(CASE_LIMIT, what, move || {
@@ -157,7 +200,9 @@ fn a_lexicon_line_nested_too_deeply_is_an_error_of_its_line() {
         "(".repeat(5000),
         ")".repeat(5000)
     );
-    let errors = within(CASE_LIMIT, "lexicon", move || parse_lexicon(&text).unwrap_err());
+    let errors = within(CASE_LIMIT, "lexicon", move || {
+        parse_lexicon(&text).unwrap_err()
+    });
     assert_eq!(errors.0.len(), 1);
     assert_eq!(errors.0[0].line, 2, "{errors}");
 }

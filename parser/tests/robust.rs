@@ -25,7 +25,11 @@ fn context() -> impl Strategy<Value = Context> {
     prop_oneof![
         Just(Context::new()),
         Just(Context::new().speaker("alice")),
-        Just(Context::new().speaker("bob").asked(Question::where_is("pepsi1"))),
+        Just(
+            Context::new()
+                .speaker("bob")
+                .asked(Question::where_is("pepsi1"))
+        ),
         Just(Context::new().speaker("alice").asked(Question::Order)),
         Just(Context::new().asked(Question::Name)),
         Just(Context::new().speaker("alice").instance("coke", "coke2")),
@@ -35,9 +39,38 @@ fn context() -> impl Strategy<Value = Context> {
 /// Pieces of sentences to insert: punctuation, contractions, the words that chain and
 /// coordinate, names of the home, and what the tokenizer treats specially.
 const PIECES: &[&str] = &[
-    " and", " then", ",", ".", "?", "!", "'s", "n't", "'", "-", " the", " a", " it", " me",
-    " not", " bring", " coke", " dining table", " alice", " bob", " i", " don't", "\u{2019}",
-    " ", "  ", "\t", "\n", "É", " of", " to", " on", " other than",
+    " and",
+    " then",
+    ",",
+    ".",
+    "?",
+    "!",
+    "'s",
+    "n't",
+    "'",
+    "-",
+    " the",
+    " a",
+    " it",
+    " me",
+    " not",
+    " bring",
+    " coke",
+    " dining table",
+    " alice",
+    " bob",
+    " i",
+    " don't",
+    "\u{2019}",
+    " ",
+    "  ",
+    "\t",
+    "\n",
+    "É",
+    " of",
+    " to",
+    " on",
+    " other than",
 ];
 
 /// Parses on a thread of its own, within the time limit of a case.
@@ -55,7 +88,10 @@ fn assert_sound(text: &str, i: &Interpretation) {
         let words = steward_parser::token::tokenize(text);
         for w in &nu.words {
             assert!(
-                words.words.iter().any(|t| t.text == w.word && t.column == w.column),
+                words
+                    .words
+                    .iter()
+                    .any(|t| t.text == w.word && t.column == w.column),
                 "{:?} at column {} is not a word of {text:?}",
                 w.word,
                 w.column

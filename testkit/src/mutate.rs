@@ -95,7 +95,10 @@ fn apply(seed: &str, edits: &[Edit], tokens: &[&str], seeds: &[String]) -> Strin
 
 /// A seed with one to four edits. `tokens` are pieces of the format (`(`, `:-`, `"v"`)
 /// to insert; the seeds are also spliced into each other.
-pub fn mutated(seeds: Vec<String>, tokens: &'static [&'static str]) -> impl Strategy<Value = String> {
+pub fn mutated(
+    seeds: Vec<String>,
+    tokens: &'static [&'static str],
+) -> impl Strategy<Value = String> {
     assert!(!seeds.is_empty(), "mutations need a seed");
     let seeds = Arc::new(seeds);
     (any::<Index>(), prop::collection::vec(edit(), 1..=4)).prop_map(move |(s, edits)| {

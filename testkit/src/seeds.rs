@@ -31,13 +31,8 @@ pub fn files(dir: &str, ext: &str) -> Vec<Seed> {
     paths
         .into_iter()
         .map(|p| Seed {
-            name: p
-                .strip_prefix(root())
-                .unwrap_or(&p)
-                .display()
-                .to_string(),
-            text: std::fs::read_to_string(&p)
-                .unwrap_or_else(|e| panic!("{}: {e}", p.display())),
+            name: p.strip_prefix(root()).unwrap_or(&p).display().to_string(),
+            text: std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display())),
         })
         .collect()
 }
