@@ -130,13 +130,15 @@ impl BridgeConfig {
 
     /// Parses and checks a bridge configuration from its JSON text; `file` names it.
     pub fn parse(text: &str, file: &str) -> Result<BridgeConfig, BridgeError> {
-        let config: BridgeConfig =
-            serde_json::from_str(text).map_err(|e| BridgeError::ConfigSyntax {
+        let config: BridgeConfig = serde_json::from_str(text).map_err(|e| {
+            let (line, column, message) = steward_reasoner::json::position(text, &e);
+            BridgeError::ConfigSyntax {
                 file: file.to_string(),
-                line: e.line(),
-                column: e.column(),
-                message: strip_position(&e.to_string()),
-            })?;
+                line,
+                column,
+                message,
+            }
+        })?;
         config.check().map_err(|e| match e {
             BridgeError::Endpoint { endpoint, message } => BridgeError::ConfigInvalid {
                 file: file.to_string(),
@@ -204,13 +206,6 @@ pub fn check_endpoint(endpoint: &str) -> Result<(), BridgeError> {
         });
     }
     Ok(())
-}
-
-fn strip_position(message: &str) -> String {
-    match message.rfind(" at line ") {
-        Some(i) => message[..i].to_string(),
-        None => message.to_string(),
-    }
 }
 
 #[cfg(test)]

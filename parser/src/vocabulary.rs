@@ -103,11 +103,7 @@ pub struct Vocabulary {
 impl Vocabulary {
     /// Reads the naming fields of a home file.
     pub fn from_json(text: &str) -> Result<Vocabulary, VocabularyError> {
-        let home: HomeNames = serde_json::from_str(text).map_err(|e| VocabularyError::Json {
-            line: e.line(),
-            column: e.column(),
-            message: e.to_string(),
-        })?;
+        let home: HomeNames = serde_json::from_str(text).map_err(|e| json_error(text, &e))?;
         let mut vocab = Vocabulary {
             symbols: Vec::new(),
             index: BTreeMap::new(),
@@ -265,6 +261,39 @@ pub fn plural(name: &str) -> String {
     format!("{head}{pl}")
 }
 
+/// A JSON error where people count it (the reasoner's `json::position` does the same
+/// for the reasoner and the bridge; this crate knows nothing of them): serde_json
+/// counts a column in bytes, and reports a line break inside a string at column 0 of
+/// the next line.
+fn json_error(text: &str, e: &serde_json::Error) -> VocabularyError {
+    let lines: Vec<&str> = text.split('\n').collect();
+    let (line, column) = match (e.line(), e.column()) {
+        (line, 0) if line > 1 => {
+            let before = lines.get(line - 2).map_or(0, |l| l.chars().count());
+            (line - 1, before + 1)
+        }
+        (line, bytes) => {
+            let column = lines.get(line.saturating_sub(1)).map_or(bytes.max(1), |l| {
+                let mut end = bytes.saturating_sub(1).min(l.len());
+                while !l.is_char_boundary(end) {
+                    end -= 1;
+                }
+                l[..end].chars().count() + 1
+            });
+            (line, column)
+        }
+    };
+    let message = e.to_string();
+    VocabularyError::Json {
+        line,
+        column,
+        message: match message.rfind(" at line ") {
+            Some(i) => message[..i].to_string(),
+            None => message,
+        },
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -288,6 +317,36 @@ mod tests {
         assert_eq!(v.category_of("coke"), Some("drink"));
         assert_eq!(v.person("Bob"), Some("bob"));
         assert_eq!(v.person("carol"), None);
+    }
+
+    /// Guards the position of a syntax error: serde_json counts bytes, so an error after
+    /// a non-ASCII name was shown columns too far (found by `tests/robust_data.rs`).
+    #[test]
+    fn a_syntax_error_counts_its_column_in_characters() {
+        let err = Vocabulary::from_json("{\n  \"catégories\": ࠀ}").unwrap_err();
+        let VocabularyError::Json {
+            line,
+            column,
+            message,
+        } = err
+        else {
+            panic!("{err}");
+        };
+        assert_eq!((line, column), (2, 17), "{message}");
+        // A line break in a string is at the end of its line, not on the next.
+        let err =
+            Vocabulary::from_json("{\n  \"categories\": [{\"id\": \"tablé\n\"}]}").unwrap_err();
+        assert!(
+            matches!(
+                err,
+                VocabularyError::Json {
+                    line: 2,
+                    column: 31,
+                    ..
+                }
+            ),
+            "{err}"
+        );
     }
 
     #[test]

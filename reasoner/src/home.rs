@@ -184,11 +184,14 @@ impl Home {
                 found,
             });
         }
-        let home: Home = serde_json::from_str(text).map_err(|e| HomeError::Syntax {
-            file: file.to_string(),
-            line: e.line(),
-            column: e.column(),
-            message: e.to_string(),
+        let home: Home = serde_json::from_str(text).map_err(|e| {
+            let (line, column, message) = crate::json::position(text, &e);
+            HomeError::Syntax {
+                file: file.to_string(),
+                line,
+                column,
+                message,
+            }
         })?;
         home.check(file)?;
         Ok(home)
@@ -447,6 +450,26 @@ mod tests {
     fn bad_json_names_line_and_column() {
         let err = Home::parse("{\n  \"version\": 1,\n  \"name\": }", "h.json").unwrap_err();
         assert!(matches!(err, HomeError::Syntax { line: 3, .. }), "{err}");
+    }
+
+    /// Guards the column of a syntax error: serde_json counts bytes, so an error after
+    /// a non-ASCII name was shown columns too far.
+    #[test]
+    fn a_syntax_error_counts_its_column_in_characters() {
+        let text = "{\n  \"name\": \"tablé\u{800}\u{1}\"}";
+        let err = Home::parse(text, "h.json").unwrap_err();
+        assert!(
+            matches!(
+                err,
+                HomeError::Syntax {
+                    line: 2,
+                    column: 18,
+                    ..
+                }
+            ),
+            "{err}"
+        );
+        assert!(!err.to_string().contains(" at line "), "{err}");
     }
 
     #[test]

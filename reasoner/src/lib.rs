@@ -14,6 +14,7 @@ pub mod focus;
 pub mod goal;
 pub mod home;
 pub mod homegen;
+pub mod json;
 pub mod planner;
 pub mod robot;
 pub mod state;

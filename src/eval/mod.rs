@@ -143,8 +143,10 @@ impl Profile {
             #[allow(dead_code)]
             why: serde_json::Value,
         }
-        let raw: Raw = serde_json::from_str(text)
-            .map_err(|e| anyhow::anyhow!("{file}:{}:{}: {e}", e.line(), e.column()))?;
+        let raw: Raw = serde_json::from_str(text).map_err(|e| {
+            let (line, column, message) = steward_reasoner::json::position(text, &e);
+            anyhow::anyhow!("{file}:{line}:{column}: {message}")
+        })?;
         anyhow::ensure!(
             raw.version == 1,
             "{file}: profile version {}, but this steward reads version 1",

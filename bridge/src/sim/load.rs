@@ -72,14 +72,14 @@ pub fn parse<T: DeserializeOwned>(text: &str, file: &str, what: &str) -> Result<
             Some(_) => {}
         }
     }
-    serde_json::from_str(text).map_err(|e| LoadError::Syntax {
-        file: file.to_string(),
-        line: e.line(),
-        column: e.column(),
-        message: match e.to_string().rfind(" at line ") {
-            Some(i) => e.to_string()[..i].to_string(),
-            None => e.to_string(),
-        },
+    serde_json::from_str(text).map_err(|e| {
+        let (line, column, message) = steward_reasoner::json::position(text, &e);
+        LoadError::Syntax {
+            file: file.to_string(),
+            line,
+            column,
+            message,
+        }
     })
 }
 

@@ -203,7 +203,7 @@ pub fn encode<T: Serialize>(message: &T) -> String {
 pub fn decode<T: DeserializeOwned>(payload: &[u8]) -> Result<T, WireError> {
     let text = std::str::from_utf8(payload).map_err(|_| WireError::NotText)?;
     check_version(text)?;
-    serde_json::from_str(text).map_err(syntax)
+    serde_json::from_str(text).map_err(|e| syntax(text, &e))
 }
 
 /// The `id` of a message that could not be decoded as a whole, if it has a readable
@@ -214,7 +214,7 @@ pub fn salvage_id(payload: &[u8]) -> Option<u64> {
 }
 
 fn check_version(text: &str) -> Result<(), WireError> {
-    let value: serde_json::Value = serde_json::from_str(text).map_err(syntax)?;
+    let value: serde_json::Value = serde_json::from_str(text).map_err(|e| syntax(text, &e))?;
     let Some(object) = value.as_object() else {
         // Let the typed parse say what shape was expected.
         return Ok(());
@@ -228,19 +228,12 @@ fn check_version(text: &str) -> Result<(), WireError> {
     }
 }
 
-fn syntax(e: serde_json::Error) -> WireError {
+fn syntax(text: &str, e: &serde_json::Error) -> WireError {
+    let (line, column, message) = steward_reasoner::json::position(text, e);
     WireError::Syntax {
-        line: e.line(),
-        column: e.column(),
-        message: strip_position(&e.to_string()),
-    }
-}
-
-/// serde_json appends " at line L column C" to its messages; the error carries both.
-fn strip_position(message: &str) -> String {
-    match message.rfind(" at line ") {
-        Some(i) => message[..i].to_string(),
-        None => message.to_string(),
+        line,
+        column,
+        message,
     }
 }
 
