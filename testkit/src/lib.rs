@@ -1,17 +1,20 @@
 //! Support for the property tests that feed every reader of steward bad input: the
 //! repository's real files as seeds ([`seeds`]), mutations of them that keep most of a
-//! file intact so that a case gets deep into its parser ([`mutate`]), a number of cases
-//! that `PROPTEST_CASES` raises ([`config`]), and a time and stack limit on each case
-//! ([`within`]).
+//! file intact so that a case gets deep into its parser ([`mutate`]), mutations of JSON
+//! documents that keep them JSON so that a case gets past the syntax ([`json`]), a
+//! number of cases that `PROPTEST_CASES` raises ([`config`]), and a time and stack limit
+//! on each case ([`within`]).
 //!
 //! A dev-dependency only: no library crate of steward depends on it.
 
+pub mod json;
 pub mod mutate;
 pub mod seeds;
 
 use proptest::test_runner::Config;
 use std::time::Duration;
 
+pub use json::json_mutated;
 pub use mutate::{mutated, token_soup};
 
 /// A property's configuration: `cases` cases, or as many as `PROPTEST_CASES` says, so
