@@ -1,6 +1,8 @@
 //! No input panics the bridge or the simulator: mutated and random messages through
 //! every decoder, and long random runs of requests and cancels through the simulator's
 //! core, whose world stays consistent and which answers every request exactly once.
+//! The examples of `docs/protocol.md`, mutated as documents, go through every decoder
+//! too: what decodes is of finite numbers and rotations, what does not says where.
 
 mod common;
 
@@ -14,7 +16,8 @@ use steward_bridge::wire::convert::{
     heard_from_wire, percept_from_wire, report_from_wire, request_from_wire,
 };
 use steward_bridge::wire::{self, CancelMsg, HeardMsg, PerceptMsg, RequestMsg, ResultMsg, SayMsg};
-use steward_reasoner::robot::{ActionId, Outcome};
+use steward_reasoner::robot::{ActionId, Outcome, Percept};
+use steward_testkit::{CASE_LIMIT, config, json_mutated, seeds, within};
 
 const EXAMPLES: &[&str] = &[
     r#"{"v":1,"id":7,"action":{"name":"askobjloc","args":["pepsi1","alice"]},"say":"Alice, where is the pepsi?","target":{"kind":"pepsi","position":[8.35,3.5,0.61]}}"#,
@@ -34,6 +37,89 @@ fn decode_all(payload: &[u8]) {
     let _ = wire::decode::<PerceptMsg>(payload).and_then(|m| percept_from_wire(m.body));
     let _ = wire::decode::<HeardMsg>(payload).and_then(heard_from_wire);
     let _ = wire::salvage_id(payload);
+}
+
+/// Numbers and strings to put into a message: the edges of a float, of the integer
+/// types the wire uses, and texts of no use.
+const STRINGS: &[&str] = &[
+    "",
+    " ",
+    "succeeded",
+    "failed",
+    "canceled",
+    "pepsi",
+    "\u{0}",
+    "é",
+];
+
+/// What a decoded percept holds: finite numbers, rotations of unit length.
+fn assert_percept_sound(p: &Percept) {
+    let rotations = [p.camera.rotation, p.gripper.rotation];
+    for r in rotations {
+        assert!((r.norm() - 1.0).abs() < 1e-6, "not a rotation: {r:?}");
+    }
+    let numbers = [
+        p.time,
+        p.base.translation.x,
+        p.base.translation.y,
+        p.base.rotation.angle(),
+        p.camera.translation.x,
+        p.gripper.translation.z,
+    ];
+    assert!(numbers.iter().all(|x| x.is_finite()), "{p:?}");
+    for o in &p.objects {
+        assert!(o.position.iter().all(|x| x.is_finite()) && (0.0..=1.0).contains(&o.confidence));
+    }
+}
+
+/// Every decoder on one payload, asserting what each gives.
+fn decode_and_check(text: &str) {
+    let syntax_in_text = |e: &wire::WireError| {
+        if let wire::WireError::Syntax { line, column, .. } = e {
+            let lines: Vec<&str> = text.split('\n').collect();
+            assert!(*line >= 1 && *line <= lines.len(), "{e}");
+            assert!(*column <= lines[line - 1].chars().count() + 1, "{e}");
+        }
+    };
+    let b = text.as_bytes();
+    match wire::decode::<RequestMsg>(b).and_then(request_from_wire) {
+        Ok(r) => assert!(!r.call.name.is_empty()),
+        Err(e) => syntax_in_text(&e),
+    }
+    match wire::decode::<PerceptMsg>(b).and_then(|m| percept_from_wire(m.body)) {
+        Ok(p) => assert_percept_sound(&p),
+        Err(e) => syntax_in_text(&e),
+    }
+    match wire::decode::<ResultMsg>(b).and_then(report_from_wire) {
+        Ok(r) => {
+            if let Some(p) = &r.percept {
+                assert_percept_sound(p);
+            }
+        }
+        Err(e) => syntax_in_text(&e),
+    }
+    match wire::decode::<HeardMsg>(b).and_then(heard_from_wire) {
+        Ok(h) => assert!(!h.text.trim().is_empty()),
+        Err(e) => syntax_in_text(&e),
+    }
+    if let Err(e) = wire::decode::<CancelMsg>(b) {
+        syntax_in_text(&e);
+    }
+    if let Err(e) = wire::decode::<SayMsg>(b) {
+        syntax_in_text(&e);
+    }
+    let _ = wire::salvage_id(b);
+}
+
+proptest::proptest! {
+    #![proptest_config(config(256))]
+
+    #[test]
+    fn mutated_protocol_examples_are_read_soundly_or_refused(
+        text in json_mutated(seeds::protocol_examples(), STRINGS),
+    ) {
+        within(CASE_LIMIT, "decode", move || decode_and_check(&text));
+    }
 }
 
 #[test]

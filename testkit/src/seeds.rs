@@ -101,7 +101,55 @@ pub fn schedules() -> Vec<Seed> {
 
 /// The fault rates files: the simulator's example and the eval profile's.
 pub fn faults() -> Vec<Seed> {
-    vec![file("bridge/data/faults_paper.json")]
+    let profile = file("scenarios/profile.json");
+    let value: serde_json::Value = serde_json::from_str(&profile.text)
+        .unwrap_or_else(|e| panic!("scenarios/profile.json: {e}"));
+    let faults = value
+        .get("faults")
+        .map(|f| serde_json::to_string_pretty(f).unwrap_or_default())
+        .unwrap_or_else(|| panic!("scenarios/profile.json has no faults"));
+    vec![
+        file("bridge/data/faults_paper.json"),
+        Seed {
+            name: "scenarios/profile.json (faults)".into(),
+            text: faults,
+        },
+    ]
+}
+
+/// The eval profiles: the experiment's.
+pub fn profiles() -> Vec<Seed> {
+    vec![file("scenarios/profile.json")]
+}
+
+/// The JSON examples of `docs/protocol.md` (its ```json blocks that hold one value):
+/// every message, the bridge configuration, the fault rates and the schedule.
+pub fn protocol_examples() -> Vec<String> {
+    let page = file("docs/protocol.md").text;
+    let mut blocks = Vec::new();
+    let mut current: Option<String> = None;
+    for line in page.lines() {
+        match (&mut current, line.trim_start()) {
+            (None, "```json") => current = Some(String::new()),
+            (Some(block), "```") => {
+                if serde_json::from_str::<serde_json::Value>(block).is_ok() {
+                    blocks.push(block.clone());
+                }
+                current = None;
+            }
+            (Some(block), _) => {
+                block.push_str(line);
+                block.push('\n');
+            }
+            (None, _) => {}
+        }
+    }
+    assert!(
+        blocks.len() >= 8,
+        "docs/protocol.md has {} JSON examples",
+        blocks.len()
+    );
+    blocks
 }
 
 /// The corpus files, as they are (sentences with their expectations).

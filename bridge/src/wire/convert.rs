@@ -225,7 +225,12 @@ fn pose3_from_wire(msg: Pose3Msg, what: &str) -> Result<Isometry3<f64>, WireErro
         finite(c, &format!("{what}.orientation"))?;
     }
     let q = Quaternion::new(w, x, y, z);
-    let norm = q.norm();
+    // The norm of components near f64::MAX overflows to infinity, and dividing by it
+    // made a zero "rotation"; scaled by its largest component first, a quaternion
+    // normalises to the rotation it stands for however large it is.
+    let largest = msg.orientation.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
+    let scaled = if largest > 0.0 { q / largest } else { q };
+    let norm = largest * scaled.norm();
     if norm < 1e-6 {
         return Err(WireError::Invalid(format!(
             "{what}.orientation is not a rotation: the quaternion is zero"
@@ -236,7 +241,7 @@ fn pose3_from_wire(msg: Pose3Msg, what: &str) -> Result<Isometry3<f64>, WireErro
     let rotation = if (norm - 1.0).abs() < 1e-9 {
         UnitQuaternion::new_unchecked(q)
     } else {
-        UnitQuaternion::new_normalize(q)
+        UnitQuaternion::new_normalize(scaled)
     };
     Ok(Isometry3::from_parts(
         Translation3::new(p.x, p.y, p.z),
@@ -294,6 +299,34 @@ mod tests {
         let msg: PerceptMsg = decode(text.as_bytes()).unwrap();
         let err = percept_from_wire(msg.body).unwrap_err();
         assert!(err.to_string().contains("outside 0..1"), "{err}");
+    }
+
+    /// Guards the normalisation of huge quaternions: `[0, 0, -0.7, -1e308]` once
+    /// became the zero quaternion (its norm overflowed), a pose that rotates nothing
+    /// into nothing. Found by the property test of mutated protocol examples.
+    #[test]
+    fn a_huge_quaternion_is_normalised_to_its_rotation() {
+        let msg = Pose3Msg {
+            position: [0.0, 0.0, 0.0],
+            orientation: [0.0, 0.0, -0.7, -1e308],
+        };
+        let pose = pose3_from_wire(msg, "gripper").unwrap();
+        assert!(
+            (pose.rotation.norm() - 1.0).abs() < 1e-12,
+            "{:?}",
+            pose.rotation
+        );
+        assert!(
+            (pose.rotation.w.abs() - 1.0).abs() < 1e-12,
+            "{:?}",
+            pose.rotation
+        );
+        let msg = Pose3Msg {
+            position: [0.0, 0.0, 0.0],
+            orientation: [1.7e308, 1.7e308, 1.7e308, 1.7e308],
+        };
+        let pose = pose3_from_wire(msg, "gripper").unwrap();
+        assert!((pose.rotation.w - 0.5).abs() < 1e-12, "{:?}", pose.rotation);
     }
 
     #[test]
