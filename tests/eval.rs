@@ -194,3 +194,34 @@ fn a_bad_profile_is_refused_with_its_position() {
         "the line of the wrong rate:\n{err}"
     );
 }
+
+/// Guards the orders of a trial: they are drawn from the home's people and kinds, and
+/// a home without people (or without kinds) once panicked with "cannot sample empty
+/// range". It is refused with the reason now.
+#[test]
+fn a_home_without_people_or_kinds_is_refused_for_the_experiment() {
+    let dir = tempfile::tempdir().unwrap();
+    let home: serde_json::Value =
+        serde_json::from_str(include_str!("../scenarios/experiment_home.json")).unwrap();
+    let mut no_people = home.clone();
+    no_people["people"] = serde_json::json!([]);
+    no_people["robot"]["start"] = home["furniture"][0]["id"].clone();
+    let mut no_kinds = home.clone();
+    no_kinds["kinds"] = serde_json::json!([]);
+    no_kinds["objects"] = serde_json::json!([]);
+    for (name, h, what) in [
+        ("p.json", no_people, "0 people"),
+        ("k.json", no_kinds, "0 kinds"),
+    ] {
+        let p = dir.path().join(name);
+        std::fs::write(&p, serde_json::to_string(&h).unwrap()).unwrap();
+        let out = Command::new(env!("CARGO_BIN_EXE_steward"))
+            .args(["eval", "--trials", "1", "--home", p.to_str().unwrap()])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!err.contains("panicked"), "{name}: {err}");
+        assert_eq!(out.status.code(), Some(2), "{name}: {err}");
+        assert!(err.contains(what), "{name}: {err}");
+    }
+}

@@ -4,6 +4,8 @@
 
 pub mod driver;
 pub mod plot;
+#[cfg(test)]
+mod robust;
 pub mod stats;
 
 use crate::robot_link::LinkRobot;
@@ -174,6 +176,14 @@ pub fn trial(
     seed: u64,
     index: u64,
 ) -> anyhow::Result<Vec<OrderRecord>> {
+    // Each order is a person asking for a kind of drink, both drawn from the home.
+    anyhow::ensure!(
+        !home.people.is_empty() && !home.kinds.is_empty(),
+        "the home \"{}\" has {} people and {} kinds of thing; a trial's orders need at least one of each",
+        home.name,
+        home.people.len(),
+        home.kinds.len()
+    );
     let mut rng = ChaCha8Rng::seed_from_u64(seed.wrapping_mul(1_000_003).wrapping_add(index));
     let sim = SimConfig {
         home: home.clone(),
