@@ -21,7 +21,10 @@ fn domain() -> &'static Description {
 fn assert_in(text: &str, line: usize, column: usize) {
     let lines: Vec<&str> = text.split('\n').collect();
     assert!(line >= 1 && line <= lines.len(), "line {line}");
-    assert!(column >= 1 && column <= lines[line - 1].chars().count() + 1, "column {column}");
+    assert!(
+        column >= 1 && column <= lines[line - 1].chars().count() + 1,
+        "column {column}"
+    );
 }
 
 fuzz_target!(|data: &[u8]| {

@@ -22,7 +22,9 @@ fuzz_target!(|data: &[u8]| {
     let ctx = match which % 5 {
         0 => Context::new(),
         1 => Context::new().speaker("alice"),
-        2 => Context::new().speaker("bob").asked(Question::where_is("pepsi1")),
+        2 => Context::new()
+            .speaker("bob")
+            .asked(Question::where_is("pepsi1")),
         3 => Context::new().speaker("alice").asked(Question::Order),
         _ => Context::new().asked(Question::Name),
     };
@@ -31,7 +33,12 @@ fuzz_target!(|data: &[u8]| {
     if let Utterance::Unknown(nu) = &i.utterance {
         let words = steward_parser::token::tokenize(text);
         for w in &nu.words {
-            assert!(words.words.iter().any(|t| t.text == w.word && t.column == w.column));
+            assert!(
+                words
+                    .words
+                    .iter()
+                    .any(|t| t.text == w.word && t.column == w.column)
+            );
         }
     }
 });
