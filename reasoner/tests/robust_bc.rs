@@ -14,8 +14,8 @@ use steward_reasoner::translate::{render_part, translate};
 use steward_testkit::{CASE_LIMIT, config, mutated, seeds, token_soup, within};
 
 /// Pieces of BC: directives, kinds of constant, law words, operators, names of the
-/// serve-drink domain, numbers at the edge of an `i64`, and what starts a comment or a
-/// string.
+/// serve-drink domain, numbers at the edge of an `i64`, what starts a comment or a
+/// string, and characters whose bytes look like blanks (the last of 'Ѕ' is 0x85).
 const TOKENS: &[&str] = &[
     ":-",
     "sorts",
@@ -96,6 +96,8 @@ const TOKENS: &[&str] = &[
     "'",
     "\"",
     "é",
+    "Ѕ",
+    "\u{a0}",
     " ",
 ];
 
@@ -498,4 +500,25 @@ fn an_include_of_what_is_not_a_file_is_refused() {
         assert!(matches!(e, BcError::Io { .. }), "{path}: {e}");
         assert!(e.to_string().contains("it is not a file"), "{path}: {e}");
     }
+}
+
+/// Guards bare file names of includes: `:- include aЅ.` once panicked, the name read
+/// by bytes and cut inside 'Ѕ' (whose last byte, 0x85, passed for a line break). Found
+/// by the `bc` fuzz target.
+#[test]
+fn a_bare_include_name_is_read_by_characters() {
+    let e = refused("a name", ":- include aЅ.".into());
+    let BcError::Io { path, .. } = &e else {
+        panic!("{e}");
+    };
+    assert!(path.ends_with("aЅ") || path.ends_with("aЅ.bc"), "{e}");
+    // The fuzzer's input itself.
+    let e = refused(
+        "the fuzzer's input",
+        "%\0b (os\n:- include hi\0\0\0\0\0'.\u{14}\0.\u{10cf85}.\n\0\n:-\u{19}c \0..~".into(),
+    );
+    assert!(
+        matches!(e, BcError::Syntax { .. } | BcError::Io { .. }),
+        "{e}"
+    );
 }

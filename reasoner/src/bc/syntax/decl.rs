@@ -351,18 +351,17 @@ pub(super) fn quoted(i: &str) -> R<'_, Name> {
             ));
         }
     }
-    // A bare file name, up to whitespace, ';' or the final '.'.
-    let mut end = 0;
-    let b = i.as_bytes();
-    while end < b.len() {
-        let c = b[end] as char;
-        if c.is_whitespace() || c == ';' || c == ',' {
+    // A bare file name, up to whitespace, ';' or the final '.', read by characters:
+    // read by bytes, the last byte of 'Ѕ' (0x85) passed for a line break and the name
+    // was cut inside the character.
+    let mut end = i.len();
+    let mut chars = i.char_indices().peekable();
+    while let Some((k, c)) = chars.next() {
+        let last_period = c == '.' && chars.peek().is_none_or(|(_, next)| next.is_whitespace());
+        if c.is_whitespace() || c == ';' || c == ',' || last_period {
+            end = k;
             break;
         }
-        if c == '.' && (end + 1 >= b.len() || (b[end + 1] as char).is_whitespace()) {
-            break;
-        }
-        end += 1;
     }
     if end == 0 {
         return fail(i, "expected a file name to include");
