@@ -150,7 +150,7 @@ fn bad_messages_mid_order_are_logged_and_skipped_and_the_pepsi_is_served() {
         (
             k.result(),
             b"",
-            "action/result could not be read (line 1, column 0: EOF while parsing a value)",
+            "action/result could not be read (line 1, column 1: EOF while parsing a value)",
         ),
         (
             k.result(),

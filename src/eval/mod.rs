@@ -4,6 +4,8 @@
 
 pub mod driver;
 pub mod plot;
+#[cfg(test)]
+mod robust;
 pub mod stats;
 
 use crate::robot_link::LinkRobot;
@@ -168,8 +170,10 @@ impl Profile {
             #[allow(dead_code)]
             why: serde_json::Value,
         }
-        let raw: Raw = serde_json::from_str(text)
-            .map_err(|e| anyhow::anyhow!("{file}:{}:{}: {e}", e.line(), e.column()))?;
+        let raw: Raw = serde_json::from_str(text).map_err(|e| {
+            let (line, column, message) = steward_reasoner::json::position(text, &e);
+            anyhow::anyhow!("{file}:{line}:{column}: {message}")
+        })?;
         anyhow::ensure!(
             raw.version == 1,
             "{file}: profile version {}, but this steward reads version 1",
@@ -198,6 +202,14 @@ pub fn trial(
     index: u64,
     reasoner: &Reasoner,
 ) -> anyhow::Result<Vec<OrderRecord>> {
+    // Each order is a person asking for a kind of drink, both drawn from the home.
+    anyhow::ensure!(
+        !home.people.is_empty() && !home.kinds.is_empty(),
+        "the home \"{}\" has {} people and {} kinds of thing; a trial's orders need at least one of each",
+        home.name,
+        home.people.len(),
+        home.kinds.len()
+    );
     let (sim, mut rng) = trial_setup(home, profile, seed, index);
     let mut bench = Bench::start(home, home_json, sim, reasoner)?;
     let out = trial_orders(&mut bench, profile, &mut rng, &mut |_| true);

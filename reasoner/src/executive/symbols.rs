@@ -21,13 +21,19 @@ pub struct Thing {
     /// How often it was recognised as its kind, and as each other kind, where it stands:
     /// a recogniser that misnames now and then must not make a thing of every kind.
     pub votes: u32,
-    pub misnamed: BTreeMap<String, u32>,
+    /// For each other kind it was named as: how often, and how often as itself
+    /// before the first of those.
+    pub misnamed: BTreeMap<String, (u32, u32)>,
 }
 
 /// A thing of one kind glimpsed where a thing of another kind stands is that thing,
-/// misnamed, until it has been glimpsed so this many times there, and at least half as
-/// often as that thing as itself.
+/// misnamed, until it has been glimpsed so this many times there, and, since it was
+/// first, at least half as often as that thing as itself.
 pub const MISNAME_VOTES: u32 = 3;
+
+/// How close (metres, in the plane) a sighting of another kind must be to a known thing
+/// to be taken for that thing misnamed.
+pub const MISNAME_RADIUS: f64 = 0.08;
 
 /// How a sighting was made.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -146,18 +152,29 @@ impl Symbols {
             t.votes = t.votes.saturating_add(1);
             return Some(t.symbol.clone());
         }
+        // The same spot, for a thing of another kind: closer than two drinks stand side
+        // by side (16 cm on the experiment's side table), give or take a few centimetres
+        // of what is known of the thing.
+        let same_spot = |t: &Thing| {
+            !held.contains(&t.symbol)
+                && t.position.as_ref().is_some_and(|p| {
+                    off(p) <= MISNAME_RADIUS + t.spread.min(0.05) && (p.z - at.z).abs() <= 0.3
+                })
+        };
         // A thing of another kind there: the recogniser misnamed it, unless it names
         // this kind there about as often as that thing's own (a neighbour, seen in the
         // same pictures, is; a misnaming, now and then, is not).
         if let Some(t) = self
             .things
             .iter_mut()
-            .filter(|t| look == Look::Passing && t.kind != kind && near(t))
+            .filter(|t| look == Look::Passing && t.kind != kind && same_spot(t))
             .min_by(|a, b| distance(a).total_cmp(&distance(b)))
         {
-            let votes = t.misnamed.entry(kind.to_string()).or_insert(0);
+            let own = t.votes;
+            let (votes, since) = t.misnamed.entry(kind.to_string()).or_insert((0, own));
             *votes = votes.saturating_add(1);
-            if *votes < MISNAME_VOTES || votes.saturating_mul(2) < t.votes {
+            // Counted over the same pictures: since this kind was first named there.
+            if *votes < MISNAME_VOTES || votes.saturating_mul(2) < own.saturating_sub(*since) {
                 return None;
             }
         }
@@ -366,8 +383,12 @@ mod tests {
             .map(|_| s.sighting("coke", at, 0.02, &[], Look::Passing))
             .collect();
         assert_eq!(cokes, vec![None, None, Some("coke1".to_string())]);
-        // A water standing 16 cm from a pepsi, seen in the same pictures, is a water.
+        // A water standing 16 cm from a pepsi seen long before, then seen in the same
+        // pictures, is a water.
         let mut s = Symbols::from_home(&Home::paper());
+        for _ in 0..50 {
+            s.sighting("pepsi", at, 0.02, &[], Look::Passing);
+        }
         let beside = Point3::new(at.x + 0.158, at.y, at.z);
         let mut waters = Vec::new();
         for _ in 0..20 {
