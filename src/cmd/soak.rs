@@ -17,8 +17,9 @@ pub struct Args {
     /// How long the loaded phase runs, in seconds.
     #[arg(long, value_name = "S", default_value_t = 60.0)]
     seconds: f64,
-    /// How long the baseline phase, without the camera, runs first (0 for none).
-    #[arg(long, value_name = "S", default_value_t = 20.0)]
+    /// How long the baseline phase, without the camera, runs first (0 for none); as long
+    /// as the loaded phase, it serves the same mix of trials.
+    #[arg(long, value_name = "S", default_value_t = 60.0)]
     baseline: f64,
     /// How long the last phase runs: errands for one robot and one executive, with the
     /// camera (0 for none).

@@ -25,6 +25,9 @@ pub struct GroundConfig {
     pub spread_per_metre: f64,
     /// How much less sure it is while the base drives.
     pub moving_spread: f64,
+    /// A thing seen in passing becomes a thing of its own only when standing still and
+    /// recognised at least this surely.
+    pub new_thing_confidence: f64,
 }
 
 impl Default for GroundConfig {
@@ -36,6 +39,7 @@ impl Default for GroundConfig {
             footprint_margin: 0.12,
             spread_per_metre: 0.04,
             moving_spread: 3.0,
+            new_thing_confidence: 0.8,
         }
     }
 }
@@ -96,6 +100,13 @@ pub fn sightings(
         }
         let range = (o.position.x.powi(2) + o.position.y.powi(2)).sqrt();
         let spread = cfg.spread_per_metre * range * if p.moving { cfg.moving_spread } else { 1.0 };
+        // An unsure glimpse may be of a thing known, but makes none.
+        let look = if look == Look::Passing && (p.moving || o.confidence < cfg.new_thing_confidence)
+        {
+            Look::Glimpse
+        } else {
+            look
+        };
         let Some(symbol) = symbols.sighting(&o.label, at, spread, held, look) else {
             continue;
         };

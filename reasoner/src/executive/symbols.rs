@@ -45,6 +45,9 @@ pub enum Look {
     /// as another action ends. It must agree with what was seen at that spot before, or
     /// say otherwise again and again.
     Passing,
+    /// In passing and unsure (while driving, or of low confidence): it may be matched
+    /// to a thing known, never make or bind one.
+    Glimpse,
 }
 
 /// A plane the reasoner has a symbol for.
@@ -167,7 +170,7 @@ impl Symbols {
         if let Some(t) = self
             .things
             .iter_mut()
-            .filter(|t| look == Look::Passing && t.kind != kind && same_spot(t))
+            .filter(|t| look != Look::Deliberate && t.kind != kind && same_spot(t))
             .min_by(|a, b| distance(a).total_cmp(&distance(b)))
         {
             let own = t.votes;
@@ -177,6 +180,9 @@ impl Symbols {
             if *votes < MISNAME_VOTES || votes.saturating_mul(2) < own.saturating_sub(*since) {
                 return None;
             }
+        }
+        if look == Look::Glimpse {
+            return None;
         }
         if let Some(t) = self
             .things
@@ -405,6 +411,29 @@ mod tests {
         assert_eq!(pepsi.as_deref(), Some("pepsi1"));
         let coke = s.sighting("coke", at, 0.02, &[], Look::Deliberate);
         assert_eq!(coke.as_deref(), Some("coke1"));
+    }
+
+    /// Guards against phantom things from what the camera glimpses while driving: such a
+    /// glimpse names a known thing, or nothing.
+    #[test]
+    fn an_unsure_glimpse_matches_a_known_thing_and_makes_none() {
+        let mut s = Symbols::from_home(&Home::paper());
+        let at = Point3::new(6.5, 2.5, 0.8);
+        assert_eq!(s.sighting("pepsi", at, 0.3, &[], Look::Glimpse), None);
+        assert_eq!(s.thing("pepsi1").and_then(|t| t.position), None);
+        assert_eq!(
+            s.sighting("pepsi", at, 0.02, &[], Look::Passing).as_deref(),
+            Some("pepsi1")
+        );
+        let near = Point3::new(6.6, 2.5, 0.8);
+        assert_eq!(
+            s.sighting("pepsi", near, 0.3, &[], Look::Glimpse)
+                .as_deref(),
+            Some("pepsi1")
+        );
+        let far = Point3::new(4.0, 6.0, 0.8);
+        assert_eq!(s.sighting("pepsi", far, 0.3, &[], Look::Glimpse), None);
+        assert_eq!(s.made, 0);
     }
 
     #[test]
