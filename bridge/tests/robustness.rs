@@ -76,9 +76,7 @@ fn assert_percept_sound(p: &Percept) {
 fn decode_and_check(text: &str) {
     let syntax_in_text = |e: &wire::WireError| {
         if let wire::WireError::Syntax { line, column, .. } = e {
-            let lines: Vec<&str> = text.split('\n').collect();
-            assert!(*line >= 1 && *line <= lines.len(), "{e}");
-            assert!(*column <= lines[line - 1].chars().count() + 1, "{e}");
+            steward_testkit::assert_in_text(text, *line, *column, e);
         }
     };
     let b = text.as_bytes();

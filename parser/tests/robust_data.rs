@@ -176,15 +176,7 @@ fn check_home(text: String, picks: Vec<Index>) {
             column,
             message,
         })) => {
-            let lines: Vec<&str> = text.split('\n').collect();
-            assert!(
-                line >= 1 && line <= lines.len(),
-                "{line}:{column}: {message}"
-            );
-            assert!(
-                column <= lines[line - 1].chars().count() + 1,
-                "{line}:{column}: {message}"
-            );
+            steward_testkit::assert_in_text(&text, line, column, &message);
         }
         // The home's names as the lexicon reads them: each error names what is wrong.
         Err(e) => assert!(!e.to_string().trim().is_empty()),

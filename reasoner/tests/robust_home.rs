@@ -86,12 +86,7 @@ fn check_home(text: String) -> bool {
             message,
             ..
         }) => {
-            let lines: Vec<&str> = text.split('\n').collect();
-            assert!(line >= 1 && line <= lines.len(), "line {line}: {message}");
-            assert!(
-                column <= lines[line - 1].chars().count() + 1,
-                "{line}:{column}: {message}"
-            );
+            steward_testkit::assert_in_text(&text, line, column, &message);
             false
         }
         Err(HomeError::Invalid { at, message, .. }) => {

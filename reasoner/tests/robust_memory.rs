@@ -109,12 +109,7 @@ fn check_memory(text: String) -> bool {
             false
         }
         Err(MemoryError::Unreadable { line, column, .. }) => {
-            let lines: Vec<&str> = text.split('\n').collect();
-            assert!(line >= 1 && line <= lines.len().max(1), "line {line}");
-            assert!(
-                column <= lines[line - 1].chars().count() + 1,
-                "{line}:{column}"
-            );
+            steward_testkit::assert_in_text(&text, line, column, &"the memory's syntax error");
             false
         }
         Err(e @ MemoryError::Foreign { .. }) => {

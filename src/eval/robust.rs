@@ -30,9 +30,7 @@ fn check(text: String) {
                 line.map(|l| l.trim().parse::<usize>()),
                 column.map(|c| c.trim().parse::<usize>()),
             ) {
-                let lines: Vec<&str> = text.split('\n').collect();
-                assert!(line >= 1 && line <= lines.len(), "{e}");
-                assert!(column <= lines[line - 1].chars().count() + 1, "{e}");
+                steward_testkit::assert_in_text(&text, line, column, &e);
             }
         }
     }

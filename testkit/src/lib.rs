@@ -68,3 +68,15 @@ pub fn within<T: Send + 'static>(
 /// The time limit of one case: generous for a debug build on a busy 2-core machine,
 /// far below what a hang or an exponential blow-up takes.
 pub const CASE_LIMIT: Duration = Duration::from_secs(10);
+
+/// Asserts that an error's `line` and `column` (both from 1, the column in characters;
+/// one past the end of a line is the end) name a place in `text`; `what` is the error,
+/// for the failure's message.
+pub fn assert_in_text(text: &str, line: usize, column: usize, what: &dyn std::fmt::Display) {
+    let lines: Vec<&str> = text.split('\n').collect();
+    assert!(line >= 1 && line <= lines.len(), "line {line}: {what}");
+    assert!(
+        column <= lines[line - 1].chars().count() + 1,
+        "{line}:{column}: {what}"
+    );
+}

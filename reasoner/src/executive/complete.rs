@@ -24,14 +24,7 @@ impl Executive {
         kept: &BTreeSet<Term>,
         effects_of: Option<Option<&ActionCall>>,
     ) -> Result<(), String> {
-        let terms: Vec<&Term> = facts
-            .values()
-            .flat_map(|(c, v)| [c, v])
-            .chain(facts.exclusions().flat_map(|(c, v)| [c, v]))
-            .collect();
-        let mut keep = mentioned_in(&self.description, &State::new(), &terms);
-        keep.extend(kept.iter().cloned());
-        let before = narrow(&self.description, &keep, &self.state).state;
+        let (keep, before) = self.narrowed_to(facts, kept);
         let f = self
             .cache
             .get(&self.description, &keep)
@@ -99,6 +92,24 @@ impl Executive {
             self.notes.push(Note::Learned(lines));
         }
         self.validate();
+    }
+
+    /// The things `facts` mention and `kept`, and the belief state narrowed to them: what
+    /// updating or checking with `facts` reasons about.
+    pub(super) fn narrowed_to(
+        &self,
+        facts: &State,
+        kept: &BTreeSet<Term>,
+    ) -> (BTreeSet<Term>, State) {
+        let terms: Vec<&Term> = facts
+            .values()
+            .flat_map(|(c, v)| [c, v])
+            .chain(facts.exclusions().flat_map(|(c, v)| [c, v]))
+            .collect();
+        let mut keep = mentioned_in(&self.description, &State::new(), &terms);
+        keep.extend(kept.iter().cloned());
+        let before = narrow(&self.description, &keep, &self.state).state;
+        (keep, before)
     }
 
     /// Asks the validator about the rest of the current plan from the current state.

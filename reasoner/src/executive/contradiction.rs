@@ -51,14 +51,7 @@ impl Executive {
     /// Whether `facts` fit what the robot knows, under the static laws; `kept` adds
     /// things to reason about beyond those the facts mention.
     pub(super) fn fits(&mut self, facts: &State, kept: &BTreeSet<Term>) -> Result<bool, String> {
-        let terms: Vec<&Term> = facts
-            .values()
-            .flat_map(|(c, v)| [c, v])
-            .chain(facts.exclusions().flat_map(|(c, v)| [c, v]))
-            .collect();
-        let mut keep = mentioned_in(&self.description, &State::new(), &terms);
-        keep.extend(kept.iter().cloned());
-        let before = narrow(&self.description, &keep, &self.state).state;
+        let (keep, before) = self.narrowed_to(facts, kept);
         let f = self
             .cache
             .get(&self.description, &keep)

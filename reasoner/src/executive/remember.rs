@@ -225,16 +225,10 @@ impl Executive {
                 planes.push(p.clone());
             }
         }
-        symbols.made = things
-            .iter()
-            .filter(|t| base.thing(&t.symbol).is_none())
-            .count()
-            + planes
-                .iter()
-                .filter(|p| base.plane_of(&p.symbol).is_none())
-                .count();
         symbols.things = things;
         symbols.planes = planes;
+        let made = symbols.beyond(&self.home);
+        symbols.made = made.things.len() + made.planes.len();
         Ok(symbols)
     }
 }
