@@ -122,11 +122,15 @@ impl Memory {
 
     /// Reads a memory from the bytes of the file at `path` (named in errors).
     pub fn read(bytes: &[u8], path: &Path) -> Result<Memory, MemoryError> {
-        let unreadable = |e: serde_json::Error| MemoryError::Unreadable {
-            path: path.to_path_buf(),
-            line: e.line(),
-            column: e.column(),
-            message: e.to_string(),
+        let unreadable = |e: serde_json::Error| {
+            let (line, column, message) =
+                crate::json::position(&String::from_utf8_lossy(bytes), &e);
+            MemoryError::Unreadable {
+                path: path.to_path_buf(),
+                line,
+                column,
+                message,
+            }
         };
         // Whether the file claims to be a memory at all, before its fields are checked,
         // so that another program's JSON is called foreign rather than broken.
