@@ -38,12 +38,9 @@ fn bench(c: &mut Criterion) {
             let i = parser.parse("bring me a pepsi", &ctx);
             let goal = Goal::parse(&i.asp.join("\n"), &d).unwrap();
             let f = focus(&d, &goal, &s);
-            let (mut p, g) = Planner::for_goal(
-                &f.description,
-                &translate(&f.description),
-                &goal.check_part(&f.description, "g0"),
-            )
-            .unwrap();
+            let (mut p, g) =
+                Planner::for_target(&f.description, &translate(&f.description), goal.clone())
+                    .unwrap();
             first_action(&mut p, g, &f.state)
         })
     });
@@ -52,18 +49,14 @@ fn bench(c: &mut Criterion) {
     let goal = Goal::parse(&i.asp.join("\n"), &d).unwrap();
     let f = focus(&d, &goal, &s);
     let mut p = Planner::new(&f.description, &translate(&f.description)).unwrap();
-    let g0 = p
-        .add_goal_part(&goal.check_part(&f.description, &p.next_tag()))
-        .unwrap();
+    let g0 = p.add(goal.clone()).unwrap();
     first_action(&mut p, g0, &f.state);
     group.bench_function("warm", |b| {
         b.iter(|| {
             let i = parser.parse("bring me a pepsi", &ctx);
             let goal = Goal::parse(&i.asp.join("\n"), &d).unwrap();
             let f = focus(&d, &goal, &s);
-            let g = p
-                .add_goal_part(&goal.check_part(&f.description, &p.next_tag()))
-                .unwrap();
+            let g = p.add(goal.clone()).unwrap();
             let a = first_action(&mut p, g, &f.state);
             p.retire(g).unwrap();
             a
@@ -78,12 +71,9 @@ fn bench(c: &mut Criterion) {
             let i = parser.parse("bring me a pepsi", &ctx);
             let goal = Goal::parse(&i.asp.join("\n"), &d).unwrap();
             let f = focus(&d, &goal, &s);
-            let (mut p, g) = Planner::for_goal(
-                &f.description,
-                &translate(&f.description),
-                &goal.check_part(&f.description, "g0"),
-            )
-            .unwrap();
+            let (mut p, g) =
+                Planner::for_target(&f.description, &translate(&f.description), goal.clone())
+                    .unwrap();
             first_action(&mut p, g, &f.state);
             t.elapsed().as_secs_f64() * 1000.0
         })

@@ -8,9 +8,14 @@ mod parser_support;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 use steward_parser::{Context, Parser, Utterance};
+use steward_reasoner::asp::Term;
 use steward_reasoner::domain::serve_drink;
+use steward_reasoner::focus::focus;
 use steward_reasoner::goal::{Goal, parse_facts};
 use steward_reasoner::home::Home;
+use steward_reasoner::planner::{Limits, Planner};
+use steward_reasoner::state::State;
+use steward_reasoner::translate::translate;
 
 fn corpus_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/corpus")
@@ -78,6 +83,44 @@ fn the_reasoner_reads_every_goal_and_fact_of_the_corpus() {
     }
     assert!(goals_read >= 150, "only {goals_read} goals");
     assert!(facts_read >= 80, "only {facts_read} facts");
+}
+
+/// Every goal the parser writes for the corpus plans to an outcome, and every plan found
+/// passed its replay: `Planner::plan` checks each plan it finds and returns a
+/// `PlanError::Unsound` for one that does not reach its goal, which fails this test.
+#[test]
+fn every_goal_of_the_corpus_plans_and_every_plan_replays() {
+    let mut planned = 0;
+    let mut files: Vec<PathBuf> = std::fs::read_dir(corpus_dir())
+        .expect("tests/corpus")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "txt"))
+        .collect();
+    files.sort();
+    for file in files {
+        let (home, goals, _) = recorded(&file);
+        let home = match home {
+            Some(h) => Home::load(&corpus_dir().join(h)).expect("the corpus home is a home"),
+            None => Home::paper(),
+        };
+        let d = serve_drink(&home, None).expect("the domain over the home");
+        let mut start = State::initial(&d);
+        start.set(Term::sym("roboloc"), Term::sym(home.robot.start.clone()));
+        for g in goals {
+            let goal = Goal::parse(&g, &d).expect("read by the test above");
+            let f = focus(&d, &goal, &start);
+            let (mut p, id) = Planner::for_target(&f.description, &translate(&f.description), goal)
+                .unwrap_or_else(|e| panic!("{}: {g}: {e}", file.display()));
+            let limits = Limits {
+                budget: Duration::from_secs(60),
+                ..Limits::default()
+            };
+            p.plan(id, &f.state, &limits)
+                .unwrap_or_else(|e| panic!("{}: {g}: {e}", file.display()));
+            planned += 1;
+        }
+    }
+    assert!(planned >= 150, "only {planned} goals planned");
 }
 
 /// `steward plan --json --goal G --fact F...`, failing the test past 120 s.

@@ -37,7 +37,7 @@ fn first_plan(d: &Description, s: &State, with_focus: bool) -> usize {
     } else {
         (d.clone(), s.clone())
     };
-    let (mut p, g) = Planner::for_goal(&d, &translate(&d), &goal.check_part(&d, "g0")).unwrap();
+    let (mut p, g) = Planner::for_target(&d, &translate(&d), goal.clone()).unwrap();
     match p
         .plan(
             g,
@@ -206,12 +206,7 @@ fn bench_replan(c: &mut Criterion) {
     let mut closer = steward_reasoner::cautious::Closer::new(&f.description, &program).unwrap();
     let after = closer.update(&f.state, &told).unwrap().unwrap();
     let limits = Limits::default();
-    let (mut planner, g) = Planner::for_goal(
-        &f.description,
-        &program,
-        &goal.check_part(&f.description, "g0"),
-    )
-    .unwrap();
+    let (mut planner, g) = Planner::for_target(&f.description, &program, goal.clone()).unwrap();
     planner.plan(g, &f.state, &limits).unwrap();
     let mut group = c.benchmark_group("replan");
     group.sample_size(20);
@@ -220,12 +215,7 @@ fn bench_replan(c: &mut Criterion) {
     });
     group.bench_function("from_scratch", |b| {
         b.iter(|| {
-            let (mut p, g) = Planner::for_goal(
-                &f.description,
-                &program,
-                &goal.check_part(&f.description, "g0"),
-            )
-            .unwrap();
+            let (mut p, g) = Planner::for_target(&f.description, &program, goal.clone()).unwrap();
             p.plan(g, &after, &limits).unwrap()
         })
     });

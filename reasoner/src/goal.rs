@@ -24,6 +24,8 @@ use crate::bc::syntax::{self, R};
 use crate::translate::{Block, Stmt, guards, holds_atom};
 use std::collections::BTreeSet;
 
+pub mod holds;
+
 /// What is wrong with a goal or a fact, and at which column (1-based) of which line.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("{line}:{column}: {message}")]
@@ -123,9 +125,10 @@ impl Goal {
         }];
         for r in &self.rules {
             let mut body = Vec::new();
-            for l in &r.body {
-                body.push(goal_lit(d, l, &names));
+            for (i, l) in r.body.iter().enumerate() {
+                body.extend(goal_lit(d, l, &names, i));
             }
+            body.extend(within_horizon(&r.body));
             if let Some((weight, priority)) = r.weak {
                 let mut vars = Vec::new();
                 for l in &r.body {
@@ -204,6 +207,29 @@ impl Goal {
     }
 }
 
+/// `T <= t` for each step variable and fixed step of a rule's literals: a condition is
+/// met within the plan being tried or not at all. (The steps past the horizon hold
+/// nothing anyway; this keeps clingo from grounding conditions there.)
+fn within_horizon(body: &[GoalLit]) -> Vec<BodyLit> {
+    let mut steps: Vec<Term> = Vec::new();
+    for l in body {
+        if let GoalLit::Fluent { step, .. } = l {
+            let term = match step {
+                Step::End => continue,
+                Step::At(n) => Term::Int(*n),
+                Step::Var(v) => Term::var(v.clone()),
+            };
+            if !steps.contains(&term) {
+                steps.push(term);
+            }
+        }
+    }
+    steps
+        .into_iter()
+        .map(|s| BodyLit::Cmp(CompareOp::Le, s, Term::sym("t")))
+        .collect()
+}
+
 fn step_term(s: &Step) -> Term {
     match s {
         Step::End => Term::sym("t"),
@@ -260,41 +286,58 @@ impl Names {
     }
 }
 
-fn goal_lit(d: &Description, l: &GoalLit, names: &Names) -> BodyLit {
+/// The body literals of a goal literal; `index` names the helper variable of `c \= v`.
+fn goal_lit(d: &Description, l: &GoalLit, names: &Names, index: usize) -> Vec<BodyLit> {
+    let sign = |a: Atom, negated: bool| {
+        if negated {
+            BodyLit::Not(a)
+        } else {
+            BodyLit::Pos(a)
+        }
+    };
     match l {
         GoalLit::Fluent {
             holds,
             step,
             negated,
-        } => {
-            let a = holds_atom(d, holds, holds.value.clone(), step_term(step));
+        } if !holds.equal => {
+            // `c \= v`: c has some other value. Not so (`not c \= v`), c has the value v,
+            // since every fluent has exactly one at every step of a plan.
             if *negated {
-                BodyLit::Not(a)
-            } else {
-                BodyLit::Pos(a)
+                return vec![BodyLit::Pos(holds_atom(
+                    d,
+                    holds,
+                    holds.value.clone(),
+                    step_term(step),
+                ))];
             }
+            let w = Term::var(format!("W_goal{index}"));
+            vec![
+                BodyLit::Pos(holds_atom(d, holds, w.clone(), step_term(step))),
+                BodyLit::Cmp(CompareOp::Ne, w, holds.value.clone()),
+            ]
         }
+        GoalLit::Fluent {
+            holds,
+            step,
+            negated,
+        } => vec![sign(
+            holds_atom(d, holds, holds.value.clone(), step_term(step)),
+            *negated,
+        )],
         GoalLit::Sort {
             sort,
             term,
             negated,
-        } => {
-            let a = Atom::new(d.sorts[*sort].pred.clone(), vec![term.clone()]);
-            if *negated {
-                BodyLit::Not(a)
-            } else {
-                BodyLit::Pos(a)
-            }
-        }
-        GoalLit::Goal { label, negated } => {
-            let a = Atom::new(names.goal.clone(), vec![label.clone(), Term::sym("t")]);
-            if *negated {
-                BodyLit::Not(a)
-            } else {
-                BodyLit::Pos(a)
-            }
-        }
-        GoalLit::Compare(op, a, b) => BodyLit::Cmp(*op, a.clone(), b.clone()),
+        } => vec![sign(
+            Atom::new(d.sorts[*sort].pred.clone(), vec![term.clone()]),
+            *negated,
+        )],
+        GoalLit::Goal { label, negated } => vec![sign(
+            Atom::new(names.goal.clone(), vec![label.clone(), Term::sym("t")]),
+            *negated,
+        )],
+        GoalLit::Compare(op, a, b) => vec![BodyLit::Cmp(*op, a.clone(), b.clone())],
     }
 }
 
@@ -333,6 +376,17 @@ pub fn query_part(d: &Description, q: &Query, tag: &str) -> Vec<Block> {
     }
     for cond in &q.at_end {
         add(cond, Term::sym("t"));
+    }
+    // A condition at step n asks for a plan of at least n steps: a shorter one has no
+    // step n at which it could hold.
+    if let Some(last) = q.at.iter().map(|(n, _)| *n).max().filter(|n| *n > 0) {
+        stmts.push(Stmt::Rule(Rule {
+            head: Head::None,
+            body: vec![
+                query.clone(),
+                BodyLit::Cmp(CompareOp::Lt, Term::sym("t"), Term::Int(last as i64)),
+            ],
+        }));
     }
     vec![Block {
         comment: format!("Query {}.", q.label),
@@ -942,7 +996,7 @@ mod tests {
         .unwrap();
         let text = crate::translate::render_blocks(&g.check_part(&d, ""));
         assert!(
-            text.contains(":~ query(t), h(obtained(O,P),true,T), P!=alice. [1@2,O,P,T]"),
+            text.contains(":~ query(t), h(obtained(O,P),true,T), P!=alice, T<=t. [1@2,O,P,T]"),
             "{text}"
         );
     }

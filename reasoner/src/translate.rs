@@ -481,7 +481,44 @@ pub fn translate(d: &Description) -> Program {
             });
         }
     }
+    gate(&mut step);
     Program { base, step }
+}
+
+/// The external that switches a step off: `beyond(t)` is true for every step past the
+/// horizon being tried.
+pub const BEYOND: &str = "beyond";
+
+/// Makes every rule of `step(t)` hold only while step `t` is within the horizon: each
+/// gets `not beyond(t)`. The planner grounds steps ahead of the horizon it tries and
+/// keeps them for later searches; with their `beyond` on, nothing happens there (no
+/// action, no value, no constraint), so no goal condition is met past the end of the
+/// plan and no law that needs a cause at every step makes a short plan impossible.
+/// Left off, as clingo leaves an external it is not told about, the step is an ordinary
+/// one, so the program still reads as a plain incremental program (`#include
+/// <incmode>`).
+fn gate(step: &mut Vec<Block>) {
+    let off = Atom::new(BEYOND, vec![time(When::Now)]);
+    for block in step.iter_mut() {
+        for stmt in &mut block.stmts {
+            match stmt {
+                Stmt::Rule(r) => r.body.push(BodyLit::Not(off.clone())),
+                Stmt::Weak { body, .. } => body.push(BodyLit::Not(off.clone())),
+                Stmt::External { .. } | Stmt::Show { .. } => {}
+            }
+        }
+    }
+    step.insert(
+        0,
+        Block {
+            comment: "On for each step past the horizon being tried: such a step holds nothing."
+                .into(),
+            stmts: vec![Stmt::External {
+                atom: off,
+                cond: vec![],
+            }],
+        },
+    );
 }
 
 fn law_comment(d: &Description, law: &Law) -> String {

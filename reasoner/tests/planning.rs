@@ -7,7 +7,7 @@ use steward_reasoner::asp::Term;
 use steward_reasoner::bc::{self, Description};
 use steward_reasoner::cautious::Closer;
 use steward_reasoner::domain::serve_drink;
-use steward_reasoner::goal::{Goal, query_part};
+use steward_reasoner::goal::Goal;
 use steward_reasoner::home::Home;
 use steward_reasoner::planner::{Limits, Outcome, Plan, Planner};
 use steward_reasoner::state::State;
@@ -27,7 +27,7 @@ fn solve_query(d: &Description, label: &str) -> Outcome {
         max_steps: q.max_step.unwrap_or(20),
         ..Limits::default()
     };
-    let (mut p, g) = Planner::for_goal(d, &translate(d), &query_part(d, q, "g0")).unwrap();
+    let (mut p, g) = Planner::for_target(d, &translate(d), q.clone()).unwrap();
     p.plan(g, &State::initial(d), &limits).unwrap()
 }
 
@@ -91,7 +91,7 @@ fn defaults_and_statically_determined_fluents() {
 fn no_plan_within_the_horizon_is_its_own_outcome() {
     let d = load("blocks.bc");
     let q = d.query("reverse").unwrap();
-    let (mut p, g) = Planner::for_goal(&d, &translate(&d), &query_part(&d, q, "g0")).unwrap();
+    let (mut p, g) = Planner::for_target(&d, &translate(&d), q.clone()).unwrap();
     let out = p
         .plan(
             g,
@@ -114,7 +114,7 @@ fn no_plan_within_the_horizon_is_its_own_outcome() {
 fn a_state_the_laws_forbid_is_inconsistent() {
     let d = load("blocks.bc");
     let q = d.query("sussman").unwrap();
-    let (mut p, g) = Planner::for_goal(&d, &translate(&d), &query_part(&d, q, "g0")).unwrap();
+    let (mut p, g) = Planner::for_target(&d, &translate(&d), q.clone()).unwrap();
     let mut s = State::new();
     // Two blocks on one: the static laws rule it out at step 0.
     s.set(Term::app("on", vec![Term::sym("a")]), Term::sym("c"));
@@ -131,7 +131,7 @@ fn a_state_the_laws_forbid_is_inconsistent() {
 fn an_exhausted_budget_is_a_timeout() {
     let d = load("blocks.bc");
     let q = d.query("reverse").unwrap();
-    let (mut p, g) = Planner::for_goal(&d, &translate(&d), &query_part(&d, q, "g0")).unwrap();
+    let (mut p, g) = Planner::for_target(&d, &translate(&d), q.clone()).unwrap();
     let out = p
         .plan(
             g,
@@ -154,7 +154,7 @@ fn an_exhausted_budget_is_a_timeout() {
 fn a_state_naming_an_unknown_fluent_is_an_error() {
     let d = load("blocks.bc");
     let q = d.query("sussman").unwrap();
-    let (mut p, g) = Planner::for_goal(&d, &translate(&d), &query_part(&d, q, "g0")).unwrap();
+    let (mut p, g) = Planner::for_target(&d, &translate(&d), q.clone()).unwrap();
     let mut s = State::new();
     s.set(Term::app("colour", vec![Term::sym("a")]), Term::sym("red"));
     let e = p.plan(g, &s, &Limits::default()).unwrap_err();
@@ -185,9 +185,7 @@ fn serving_a_pepsi_asks_first_and_hands_over_last() {
         &d,
     )
     .unwrap();
-    let g = p
-        .add_goal_part(&goal.check_part(&d, &p.next_tag()))
-        .unwrap();
+    let g = p.add(goal.clone()).unwrap();
     let plan = plan(p.plan(g, &initial(&d, &home), &Limits::default()).unwrap());
     let steps = names(&plan);
     assert!(
@@ -228,9 +226,7 @@ fn a_replan_from_a_new_state_reuses_the_planner() {
     let home = Home::paper();
     let (d, mut p) = serve(&home);
     let goal = Goal::parse("obtained(O,alice), pepsi(O)", &d).unwrap();
-    let g = p
-        .add_goal_part(&goal.check_part(&d, &p.next_tag()))
-        .unwrap();
+    let g = p.add(goal.clone()).unwrap();
     let first = plan(p.plan(g, &initial(&d, &home), &Limits::default()).unwrap());
     let grounded = p.horizon();
     // After the question, Alice says the pepsi is on the end table.
@@ -263,7 +259,7 @@ fn goals_share_one_planner() {
     let (d, mut p) = serve(&home);
     let s = initial(&d, &home);
     let g1 = Goal::parse("roboloc = kitchen1", &d).unwrap();
-    let g1 = p.add_goal_part(&g1.check_part(&d, &p.next_tag())).unwrap();
+    let g1 = p.add(g1.clone()).unwrap();
     assert_eq!(
         names(&plan(p.plan(g1, &s, &Limits::default()).unwrap())),
         ["moveto(kitchen1)"]
@@ -274,7 +270,7 @@ fn goals_share_one_planner() {
         &d,
     )
     .unwrap();
-    let g2 = p.add_goal_part(&g2.check_part(&d, &p.next_tag())).unwrap();
+    let g2 = p.add(g2.clone()).unwrap();
     let found = plan(p.plan(g2, &s, &Limits::default()).unwrap());
     assert_eq!(names(&found).last().unwrap(), "checkdistance(water1)");
 }
@@ -287,9 +283,7 @@ fn another_home_plans_with_the_same_laws() {
     let home = Home::parse(&text, "carol.json").unwrap();
     let (d, mut p) = serve(&home);
     let goal = Goal::parse("obtained(O,carol), coke(O)", &d).unwrap();
-    let g = p
-        .add_goal_part(&goal.check_part(&d, &p.next_tag()))
-        .unwrap();
+    let g = p.add(goal.clone()).unwrap();
     let plan = plan(p.plan(g, &initial(&d, &home), &Limits::default()).unwrap());
     assert_eq!(names(&plan).last().unwrap(), "handover(coke1,carol)");
 }

@@ -48,7 +48,7 @@ fn actions(list: &[&str]) -> Vec<Vec<ActionCall>> {
 
 fn project(d: &Description, goal: &str, s: &State, acts: &[&str]) -> Projection {
     let goal = Goal::parse(goal, d).unwrap();
-    let (mut p, g) = Planner::for_goal(d, &translate(d), &goal.check_part(d, "g0")).unwrap();
+    let (mut p, g) = Planner::for_target(d, &translate(d), goal.clone()).unwrap();
     p.project(g, s, &actions(acts)).unwrap()
 }
 
@@ -135,7 +135,7 @@ fn the_planners_serve_plan_projects_to_its_goal() {
     let goal = Goal::parse("obtained(O,alice), pepsi(O)", &d).unwrap();
     let mut s = State::initial(&d);
     s.set(t("roboloc"), t("alice"));
-    let (mut p, g) = Planner::for_goal(&d, &translate(&d), &goal.check_part(&d, "g0")).unwrap();
+    let (mut p, g) = Planner::for_target(&d, &translate(&d), goal.clone()).unwrap();
     let Outcome::Plan(plan) = p.plan(g, &s, &Limits::default()).unwrap() else {
         panic!("no plan")
     };

@@ -9,8 +9,8 @@ use std::time::Duration;
 use steward_reasoner::asp::Term;
 use steward_reasoner::cautious::Closer;
 use steward_reasoner::focus::focus;
-use steward_reasoner::goal::{Goal, parse_facts, query_part};
-use steward_reasoner::planner::{Limits, Outcome, Plan, Planner};
+use steward_reasoner::goal::{Goal, parse_facts};
+use steward_reasoner::planner::{Limits, Outcome, Plan, Planner, Target};
 use steward_reasoner::state::{State, show};
 use steward_reasoner::translate::translate;
 
@@ -73,12 +73,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         ..Limits::default()
     };
     let mut goal = None;
-    let (check, goal_text) = match (&args.goal, &args.query) {
+    let (target, goal_text): (Target, String) = match (&args.goal, &args.query) {
         (Some(g), _) => {
             let parsed = Goal::parse(g, d).map_err(|e| anyhow::anyhow!("--goal {e}"))?;
-            let out = (parsed.check_part(d, "g0"), parsed.text.clone());
-            goal = Some(parsed);
-            out
+            let text = parsed.text.clone();
+            goal = Some(parsed.clone());
+            (parsed.into(), text)
         }
         (None, Some(label)) => {
             let q = d.query(label).with_context(|| {
@@ -92,7 +92,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             if let Some(m) = q.max_step {
                 limits.max_steps = m;
             }
-            (query_part(d, q, "g0"), format!("query {label}"))
+            (q.clone().into(), format!("query {label}"))
         }
         (None, None) => unreachable!("clap requires one"),
     };
@@ -124,7 +124,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         }
         _ => (d.clone(), program, state),
     };
-    let (mut planner, goal_id) = Planner::for_goal(&d, &program, &check)?;
+    let (mut planner, goal_id) = Planner::for_target(&d, &program, target)?;
     let outcome = planner.plan(goal_id, &state, &limits)?;
     if args.json {
         println!("{}", serde_json::to_string(&outcome_json(&outcome))?);

@@ -132,7 +132,7 @@ impl Executive {
             key: format!("{}#{order_id}#{}", f.key(), self.made),
             description: Arc::clone(&f.description),
             program: Arc::clone(&f.program),
-            check: Arc::new(goal.check_part(&f.description, "g0")),
+            target: Arc::new(goal.into()),
             state,
             remaining,
             limits: self.config.limits,
@@ -406,16 +406,13 @@ impl Executive {
         };
         let g = match f.goals.get(&order_id) {
             Some(g) => *g,
-            None => {
-                let part = goal.check_part(&f.description, &f.planner.next_tag());
-                match f.planner.add_goal_part(&part) {
-                    Ok(g) => {
-                        f.goals.insert(order_id, g);
-                        g
-                    }
-                    Err(_) => return false,
+            None => match f.planner.add(goal.clone()) {
+                Ok(g) => {
+                    f.goals.insert(order_id, g);
+                    g
                 }
-            }
+                Err(_) => return false,
+            },
         };
         f.planner
             .project(g, &state, &rest)

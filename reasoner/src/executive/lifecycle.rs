@@ -9,7 +9,7 @@ use crate::asp::Term;
 use crate::domain::serve_drink_with;
 use crate::focus::{narrow, needed};
 use crate::goal::GoalLit;
-use crate::planner::{Outcome, Plan};
+use crate::planner::{Outcome, Plan, PlanError};
 use crate::robot::{ActionRequest, Outcome as ActOutcome, RobotEvent, Target};
 use crate::state::{State, show};
 use std::collections::BTreeSet;
@@ -66,8 +66,7 @@ impl Executive {
             let goal = match f.goals.get(&order.id) {
                 Some(g) => *g,
                 None => {
-                    let part = order.goal.check_part(&f.description, &f.planner.next_tag());
-                    let g = f.planner.add_goal_part(&part)?;
+                    let g = f.planner.add(order.goal.clone())?;
                     f.goals.insert(order.id, g);
                     g
                 }
@@ -92,10 +91,14 @@ impl Executive {
             Err(e) => {
                 self.notes
                     .push(Note::Problem(format!("planning failed: {e}")));
-                self.give_up(
-                    order,
-                    "I could not plan that: something went wrong inside me.".into(),
-                );
+                let sentence = match e {
+                    // The plan was checked and found wrong before a single action of it.
+                    PlanError::Unsound { .. } => {
+                        "I worked out a plan that would not do it, which is a fault of mine, so I will not carry it out."
+                    }
+                    _ => "I could not plan that: something went wrong inside me.",
+                };
+                self.give_up(order, sentence.into());
                 None
             }
         }

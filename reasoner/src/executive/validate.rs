@@ -5,10 +5,10 @@
 //! current action and replans.
 
 use crate::bc::Description;
-use crate::planner::{GoalId, Limits, Outcome, Planner};
+use crate::planner::{GoalId, Limits, Outcome, Planner, Target};
 use crate::robot::ActionCall;
 use crate::state::State;
-use crate::translate::{Block, Program};
+use crate::translate::Program;
 use std::sync::Arc;
 use std::sync::mpsc::{Receiver, Sender, channel};
 use std::thread::JoinHandle;
@@ -20,7 +20,7 @@ pub struct Request {
     pub key: String,
     pub description: Arc<Description>,
     pub program: Arc<Program>,
-    pub check: Arc<Vec<Block>>,
+    pub target: Arc<Target>,
     pub state: State,
     pub remaining: Vec<Vec<ActionCall>>,
     pub limits: Limits,
@@ -93,7 +93,8 @@ fn run(requests: Receiver<Request>, verdicts: Sender<Verdict>) {
         let generation = r.generation;
         let verdict = (|| -> Result<Verdict, String> {
             if current.as_ref().is_none_or(|(k, _, _)| *k != r.key) {
-                let (p, g) = Planner::for_goal(&r.description, &r.program, &r.check)
+                let target = Target::clone(&r.target);
+                let (p, g) = Planner::for_target(&r.description, &r.program, target)
                     .map_err(|e| e.to_string())?;
                 current = Some((r.key.clone(), p, g));
             }

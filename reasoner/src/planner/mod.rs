@@ -8,7 +8,7 @@
 use crate::asp::Term;
 use crate::bc::model::{ConstKind, Description};
 use crate::state::{State, show};
-use crate::translate::{Block, Program, render_part};
+use crate::translate::{BEYOND, Block, Program, render_part};
 use clingo::{Control, Part, ShowType, SolveMode, SolverLiteral, Symbol, TruthValue};
 use std::collections::HashMap;
 use std::time::{Duration, Instant};
@@ -16,11 +16,14 @@ use std::time::{Duration, Instant};
 mod clingo_io;
 mod outcome;
 mod project;
+mod replay;
+mod target;
 
 pub use clingo_io::{action_term, externals};
 pub(crate) use clingo_io::{atom_literal, query_literal, read_plan};
 pub use outcome::{Limits, Outcome, Plan, PlanError, Stats};
 pub use project::Projection;
+pub use target::Target;
 /// How many steps the planner grounds at once when it needs more.
 const GROUND_AHEAD: u32 = 6;
 
@@ -51,6 +54,7 @@ pub(crate) fn kinds(d: &Description) -> HashMap<(String, usize), ConstKind> {
 pub struct GoalId(usize);
 
 struct GoalSlot {
+    target: Target,
     part: String,
     query: String,
     refute: String,
@@ -69,6 +73,11 @@ struct GoalSlot {
 /// state through externals. A replan from a new state, or a plan for the next goal,
 /// reuses the grounding.
 pub struct Planner {
+    description: Description,
+    /// The program as clingo reads it, for the replayer's grounding.
+    text: String,
+    /// Checks each plan before it is returned; made at the first plan.
+    replayer: Option<replay::Replayer>,
     ctl: Option<Control>,
     grounded: Option<u32>,
     init: HashMap<(Term, Term), SolverLiteral>,
@@ -78,13 +87,19 @@ pub struct Planner {
     kinds: HashMap<(String, usize), ConstKind>,
     fixing: Option<SolverLiteral>,
     planned: HashMap<(Term, u32), SolverLiteral>,
+    /// The literal of `beyond(k)` for each grounded step `k` from 1 (index `k - 1`).
+    beyond: Vec<SolverLiteral>,
 }
 impl Planner {
     /// A planner for a domain, with nothing grounded yet.
     pub fn new(d: &Description, program: &Program) -> Result<Planner, PlanError> {
+        let text = program.text();
         let mut ctl = new_control(&[])?;
-        ctl.add("base", &[], &program.text())?;
+        ctl.add("base", &[], &text)?;
         Ok(Planner {
+            description: d.clone(),
+            text,
+            replayer: None,
             ctl: Some(ctl),
             grounded: None,
             init: HashMap::new(),
@@ -94,35 +109,34 @@ impl Planner {
             kinds: kinds(d),
             fixing: None,
             planned: HashMap::new(),
+            beyond: Vec::new(),
         })
     }
 
-    /// A planner for one goal: the domain and the goal's `check` part (made with the
-    /// tag "g0").
-    pub fn for_goal(
+    /// A planner for one goal or query.
+    pub fn for_target(
         d: &Description,
         program: &Program,
-        check: &[Block],
+        target: impl Into<Target>,
     ) -> Result<(Planner, GoalId), PlanError> {
         let mut p = Planner::new(d, program)?;
-        let g = p.add_goal_part(check)?;
+        let g = p.add(target)?;
         Ok((p, g))
     }
 
-    /// The tag the next goal's check part must be made with (`Goal::check_part(d, tag)`).
-    pub fn next_tag(&self) -> String {
-        format!("g{}", self.goals.len())
-    }
-
-    /// Adds a goal, given as its check part made with [`Planner::next_tag`].
-    pub fn add_goal_part(&mut self, check: &[Block]) -> Result<GoalId, PlanError> {
-        let tag = self.next_tag();
+    /// Adds a goal or a query, in a `check` part of its own: goals added later share
+    /// the steps grounded for earlier ones.
+    pub fn add(&mut self, target: impl Into<Target>) -> Result<GoalId, PlanError> {
+        let target = target.into();
+        let tag = format!("g{}", self.goals.len());
+        let check = target.check_part(&self.description, &tag);
         let part = format!("check_{tag}");
         let mut text = String::new();
-        render_part(&mut text, &format!("#program {part}(t)."), check);
+        render_part(&mut text, &format!("#program {part}(t)."), &check);
         self.ctl()?.add(&part, &[], &text)?;
         let id = GoalId(self.goals.len());
         self.goals.push(GoalSlot {
+            target,
             part,
             query: format!("query_{tag}"),
             refute: format!("refute_{tag}"),
@@ -210,6 +224,8 @@ impl Planner {
             for k in from..=t {
                 self.grounded = Some(k);
                 self.collect_queries(k)?;
+                let lit = query_literal(self.ctl()?, BEYOND, k)?;
+                self.beyond.push(lit);
             }
             let planned = {
                 let ctl = self.ctl()?;
@@ -268,6 +284,32 @@ impl Planner {
         Ok(())
     }
 
+    /// Makes the steps up to `t` the whole of time: every grounded step past it holds
+    /// nothing (see [`crate::translate::BEYOND`]).
+    fn set_horizon(&mut self, t: u32) -> Result<(), PlanError> {
+        let assignments: Vec<(SolverLiteral, TruthValue)> = self
+            .beyond
+            .iter()
+            .enumerate()
+            .map(|(i, lit)| {
+                let past = i as u32 + 1 > t;
+                (
+                    *lit,
+                    if past {
+                        TruthValue::True
+                    } else {
+                        TruthValue::False
+                    },
+                )
+            })
+            .collect();
+        let ctl = self.ctl()?;
+        for (lit, v) in assignments {
+            ctl.assign_external(lit, v)?;
+        }
+        Ok(())
+    }
+
     /// Switches on the query of `goal` at step `at` (none for `None`), all others off.
     fn set_query(&mut self, goal: Option<GoalId>, at: u32) -> Result<(), PlanError> {
         let mut assignments = Vec::new();
@@ -308,6 +350,7 @@ impl Planner {
         self.set_state(state)?;
         // With no query on, an unsatisfiable program means no initial state exists.
         self.set_query(None, 0)?;
+        self.set_horizon(0)?;
         let s = Instant::now();
         let first = self.solve(limits.budget.saturating_sub(start.elapsed()))?;
         stats.solve += s.elapsed();
@@ -342,6 +385,7 @@ impl Planner {
             }
             stats.ground += g.elapsed();
             self.set_query(Some(goal), t)?;
+            self.set_horizon(t)?;
             let s = Instant::now();
             let optimize = self.goals[goal.0].optimize;
             let solved =
@@ -350,14 +394,12 @@ impl Planner {
             stats.horizons += 1;
             match solved {
                 Solved::Model(atoms) => {
-                    stats.total = start.elapsed();
-                    return Ok(Outcome::Plan(read_plan(
-                        &atoms,
-                        t,
-                        state,
-                        &self.kinds,
-                        stats,
-                    )));
+                    let mut plan = read_plan(&atoms, t, state, &self.kinds, stats);
+                    let r = Instant::now();
+                    self.replay(goal, state, &plan)?;
+                    plan.stats.replay = r.elapsed();
+                    plan.stats.total = start.elapsed();
+                    return Ok(Outcome::Plan(plan));
                 }
                 Solved::Unsat => {}
                 Solved::Timeout => {
@@ -375,6 +417,16 @@ impl Planner {
             max_steps: limits.max_steps,
             stats,
         })
+    }
+
+    /// Replays a plan found for `goal` from `state` on a grounding of its own and checks
+    /// the goal in the replayed states (`replay`): a plan that fails is the planner's bug.
+    fn replay(&mut self, goal: GoalId, state: &State, plan: &Plan) -> Result<(), PlanError> {
+        if self.replayer.is_none() {
+            self.replayer = Some(replay::Replayer::new(&self.text)?);
+        }
+        let replayer = self.replayer.as_mut().expect("made above");
+        replayer.check(&self.description, &self.goals[goal.0].target, state, plan)
     }
 
     /// One solve within the time left; with `optimize`, the best model found in that

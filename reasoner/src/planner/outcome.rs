@@ -61,6 +61,8 @@ impl Plan {
 pub struct Stats {
     pub ground: Duration,
     pub solve: Duration,
+    /// Replaying the plan found, to check it (`planner::replay`).
+    pub replay: Duration,
     pub total: Duration,
     /// Horizons solved, from the shortest tried.
     pub horizons: u32,
@@ -149,6 +151,10 @@ pub enum PlanError {
     Clingo(String),
     #[error("the state says {0}, which the domain does not have")]
     UnknownFluent(String),
+    /// The search returned a plan that does not reach its target when replayed: a bug of
+    /// the planner, never executed.
+    #[error("a bug in the planner: the plan found for {target} fails its replay: {why}")]
+    Unsound { target: String, why: String },
 }
 
 impl From<clingo::ClingoError> for PlanError {

@@ -37,6 +37,7 @@ impl Planner {
         let k = actions.len() as u32;
         self.ground_to(k)?;
         self.set_state(state)?;
+        self.set_horizon(k)?;
         let mut on = Vec::new();
         for (i, step) in actions.iter().enumerate() {
             for a in step {
