@@ -165,6 +165,7 @@ pub fn threads() -> usize {
 fn trim() {
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
     // SAFETY: malloc_trim only walks the allocator's own free lists.
+    #[allow(unsafe_code)]
     unsafe {
         libc::malloc_trim(0);
     }

@@ -211,7 +211,8 @@ fn one_shot_first_horizon(d: &Description, label: &str, max: u32) -> Option<u32>
 #[derive(Debug, Clone)]
 struct Spec {
     simple: Vec<bool>,
-    effects: Vec<(usize, usize, bool, Option<(usize, bool)>)>,
+    /// `a<A> causes <F> if <condition>`: action, fluent, value, and a fluent and value.
+    effects: Vec<Effect>,
     preconditions: Vec<(usize, usize, bool)>,
     statics: Vec<(usize, usize, bool)>,
     counter: bool,
@@ -223,6 +224,8 @@ struct Spec {
     end: Vec<(usize, bool)>,
     upper: u32,
 }
+
+type Effect = (usize, usize, bool, Option<(usize, bool)>);
 
 const FLUENTS: usize = 4;
 const ACTIONS: usize = 3;
