@@ -8,6 +8,7 @@ use std::process::ExitCode;
 use std::time::Duration;
 use steward_reasoner::asp::Term;
 use steward_reasoner::cautious::Closer;
+use steward_reasoner::executive::Roles;
 use steward_reasoner::focus::focus;
 use steward_reasoner::goal::{Goal, parse_facts};
 use steward_reasoner::planner::{Limits, Outcome, Plan, Planner, Target};
@@ -97,10 +98,11 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         (None, None) => unreachable!("clap requires one"),
     };
     let mut state = State::initial(d);
+    // Laws with a fluent of where the robot is start it where the home says.
     if let Some(home) = &loaded.home
-        && d.constant("roboloc", 0).is_some()
+        && let Ok(roles) = Roles::of(d, &[])
     {
-        state.set(Term::sym("roboloc"), Term::sym(home.robot.start.clone()));
+        state.set(roles.robot_at(), Term::sym(home.robot.start.clone()));
     }
     let program = translate(d);
     if !args.fact.is_empty() {

@@ -328,6 +328,7 @@ impl Conversation {
                 {
                     let names = steward_reasoner::executive::speech::Names {
                         home: self.exec.home(),
+                        roles: self.exec.roles(),
                     };
                     self.say(&format!("robot: {}", names.ask_where(&thing, &person)));
                 }

@@ -1,8 +1,8 @@
 //! Answers to questions people ask the robot, from what it believes.
 
 use steward_parser::{Query, Referent};
-use steward_reasoner::executive::Executive;
 use steward_reasoner::executive::speech::Names;
+use steward_reasoner::executive::{Executive, FluentRole};
 
 /// The thing symbols a referent may mean.
 fn things(r: &Referent, exec: &Executive) -> Vec<String> {
@@ -21,7 +21,10 @@ fn things(r: &Referent, exec: &Executive) -> Vec<String> {
 }
 
 fn what(r: &Referent, exec: &Executive) -> String {
-    let names = Names { home: exec.home() };
+    let names = Names {
+        home: exec.home(),
+        roles: exec.roles(),
+    };
     match r {
         Referent::Object(o) | Referent::Kind(o) => format!("the {}", names.kind(o)),
         Referent::Category(c) => format!("a {c}"),
@@ -34,10 +37,13 @@ fn what(r: &Referent, exec: &Executive) -> String {
 
 /// Where the robot believes a thing is: furniture before rooms.
 fn whereabouts(thing: &str, exec: &Executive) -> Option<String> {
-    let names = Names { home: exec.home() };
+    let names = Names {
+        home: exec.home(),
+        roles: exec.roles(),
+    };
     let mut rooms = None;
     for (c, v) in exec.state().values() {
-        if c.name() != Some("believeobjloc") || v.name() != Some("true") {
+        if !exec.roles().plays(c, FluentRole::BelievedAt) || v.name() != Some("true") {
             continue;
         }
         let args = c.args();
@@ -57,7 +63,10 @@ fn whereabouts(thing: &str, exec: &Executive) -> Option<String> {
 }
 
 pub fn answer(q: &Query, exec: &Executive, _speaker: &str) -> String {
-    let names = Names { home: exec.home() };
+    let names = Names {
+        home: exec.home(),
+        roles: exec.roles(),
+    };
     match q {
         Query::WhereIs { what: r } => {
             let found: Vec<String> = things(r, exec).iter().filter_map(|t| whereabouts(t, exec)).collect();
@@ -66,18 +75,18 @@ pub fn answer(q: &Query, exec: &Executive, _speaker: &str) -> String {
                 None => format!("I do not know where {} is.", what(r, exec)),
             }
         }
-        Query::WhereAreYou => match exec.state().get(&steward_reasoner::asp::Term::sym("roboloc")) {
+        Query::WhereAreYou => match exec.state().get(&exec.roles().robot_at()) {
             Some(p) => format!("I am at {}.", names.place(&p.to_string())),
             None => "I do not know where I am.".into(),
         },
-        Query::WhatDoing => {
-            let plan = exec.plan_lines();
-            match plan.iter().find(|l| l.starts_with("->")) {
-                Some(step) => format!("I am serving {}: now {}.", plan[0], step.trim_start_matches("->").trim()),
-                None if exec.busy() => "I am about to start an order.".into(),
-                None => "Nothing. What can I do for you?".into(),
-            }
-        }
+        Query::WhatDoing => match exec.doing() {
+            Some(d) => format!(
+                "I am serving order {} ({}): {}: now {} {}.",
+                d.order, d.speaker, d.text, d.step, d.action
+            ),
+            None if exec.busy() => "I am about to start an order.".into(),
+            None => "Nothing. What can I do for you?".into(),
+        },
         Query::WhatKnow { .. } => {
             let b = exec.beliefs();
             if b.is_empty() { "Nothing yet.".into() } else { format!("I know that {}.", b.join("; ")) }
@@ -89,9 +98,9 @@ pub fn answer(q: &Query, exec: &Executive, _speaker: &str) -> String {
                 .into_iter()
                 .filter(|t| {
                     exec.state().values().any(|(c, v)| {
-                        c.name() == Some("objloc")
+                        exec.roles().plays(c, FluentRole::Located)
                             && c.args().first().map(ToString::to_string).as_deref() == Some(t.as_str())
-                            && matches!(v.name(), Some("gripper" | "basket"))
+                            && v.name().is_some_and(|h| exec.roles().is_carrier(h))
                     })
                 })
                 .collect();

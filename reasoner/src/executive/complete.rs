@@ -236,15 +236,24 @@ impl Executive {
         let Some(report) = r.report.clone() else {
             return;
         };
+        let ctx = super::observe::Context {
+            home: &self.home,
+            roles: &self.roles,
+            cfg: &self.config.ground,
+        };
         let mut obs = super::observe::result(
             &r.call,
             &report,
             &self.state,
             r.from.as_deref(),
-            &self.home,
+            &ctx,
             &mut self.symbols,
-            &self.config.ground,
         );
+        if !obs.slipped.is_empty()
+            && let Some(c) = self.current.as_mut()
+        {
+            c.order.slipped = true;
+        }
         let kept = self
             .current
             .as_ref()
@@ -268,7 +277,11 @@ impl Executive {
                     self.set_aside(person, answer);
                     rejected = Some(format!(
                         "{}'s answer contradicts what I know",
-                        Names { home: &self.home }.person(person)
+                        Names {
+                            home: &self.home,
+                            roles: &self.roles
+                        }
+                        .person(person)
                     ));
                 }
                 _ => {
@@ -336,7 +349,10 @@ impl Executive {
             }
             if again && r.cancelled_because.is_none() {
                 let c = self.current.take().expect("current");
-                let names = Names { home: &self.home };
+                let names = Names {
+                    home: &self.home,
+                    roles: &self.roles,
+                };
                 let what = goal_kinds(&c.order.goal, &self.description)
                     .first()
                     .map(|k| names.kind(k));
@@ -383,7 +399,11 @@ impl Executive {
         let reason = match &r.asked {
             Some((person, _)) => format!(
                 "{}'s answer is not what I assumed ({})",
-                Names { home: &self.home }.person(person),
+                Names {
+                    home: &self.home,
+                    roles: &self.roles
+                }
+                .person(person),
                 differs.join(", ")
             ),
             None => format!("not as I assumed: {}", differs.join(", ")),

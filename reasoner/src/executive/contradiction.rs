@@ -4,6 +4,7 @@
 //! robot knows under the laws is set aside with a sentence to that person, and the
 //! conversation goes on.
 
+use super::roles::FluentRole;
 use super::speech::Names;
 use super::{ExecError, Executive, Note};
 use crate::asp::Term;
@@ -63,7 +64,10 @@ impl Executive {
     /// Tells `person` that what they said cannot be taken: it contradicts what the robot
     /// knows.
     pub(super) fn set_aside(&mut self, person: &str, told: &State) {
-        let names = Names { home: &self.home };
+        let names = Names {
+            home: &self.home,
+            roles: &self.roles,
+        };
         let what: Vec<String> = told.values().map(|(c, v)| self.in_words(c, v)).collect();
         let sentence = format!(
             "{}, {} contradicts what I know, so I leave it aside.",
@@ -83,14 +87,18 @@ impl Executive {
 
     /// A fact as a person would say it: "the pepsi in the kitchen".
     fn in_words(&self, c: &Term, v: &Term) -> String {
-        let names = Names { home: &self.home };
+        let names = Names {
+            home: &self.home,
+            roles: &self.roles,
+        };
         let args: Vec<String> = c.args().iter().map(ToString::to_string).collect();
         let is_true = v.name() == Some("true");
-        match (c.name(), args.as_slice()) {
-            (Some("believeobjloc"), [o, l]) if is_true => {
+        let roles = &self.roles;
+        match args.as_slice() {
+            [o, l] if is_true && roles.plays(c, FluentRole::BelievedAt) => {
                 format!("the {} {}", names.kind(o), names.at(l))
             }
-            (Some("needsearch"), [o]) if is_true => {
+            [o] if is_true && roles.plays(c, FluentRole::NeedsSearch) => {
                 format!("nobody knowing where the {} is", names.kind(o))
             }
             _ => show(c, v),

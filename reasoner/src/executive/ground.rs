@@ -3,6 +3,7 @@
 //! frame moves them onto the map, where they are matched to furniture and to the symbols
 //! already made; an object's position in the gripper frame gives its distance class.
 
+use super::roles::ObjectRole;
 use super::symbols::{Look, Symbols, furniture_at};
 use crate::home::Home;
 use crate::robot::Percept;
@@ -44,21 +45,40 @@ impl Default for GroundConfig {
     }
 }
 
-/// The distance class of a thing at map point `at` seen from a gripper at `gripper`:
-/// `prefetch`, `distadjust` or `distgoto`, by its planar distance in the gripper frame.
-pub fn distance_class(
-    gripper: &Isometry3<f64>,
-    at: &Point3<f64>,
-    cfg: &GroundConfig,
-) -> &'static str {
+/// How far a thing is from the gripper, as the paper's distance classes sort it: within
+/// reach, near enough to move closer, or farther. The laws name each class with an
+/// object (`ObjectRole`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Reach {
+    Within,
+    Near,
+    Far,
+}
+
+impl Reach {
+    pub const ALL: [Reach; 3] = [Reach::Within, Reach::Near, Reach::Far];
+
+    /// The role of the object that names this class in the laws.
+    pub fn role(self) -> ObjectRole {
+        match self {
+            Reach::Within => ObjectRole::WithinReach,
+            Reach::Near => ObjectRole::Near,
+            Reach::Far => ObjectRole::Far,
+        }
+    }
+}
+
+/// The distance class of a thing at map point `at` seen from a gripper at `gripper`,
+/// by its planar distance in the gripper frame.
+pub fn distance_class(gripper: &Isometry3<f64>, at: &Point3<f64>, cfg: &GroundConfig) -> Reach {
     let local = gripper.inverse() * at;
     let d = (local.x * local.x + local.y * local.y).sqrt();
     if d <= cfg.prefetch_max {
-        "prefetch"
+        Reach::Within
     } else if d <= cfg.adjust_max {
-        "distadjust"
+        Reach::Near
     } else {
-        "distgoto"
+        Reach::Far
     }
 }
 
@@ -70,7 +90,7 @@ pub struct Sighting {
     /// The furniture it stands on, if it stands on one.
     pub furniture: Option<String>,
     pub position: Point3<f64>,
-    pub distance: &'static str,
+    pub distance: Reach,
 }
 
 /// The objects of a percept, on the map and matched to symbols. Labels that are not
@@ -209,7 +229,7 @@ mod tests {
         );
         assert_eq!(seen[0].symbol, "pepsi1");
         assert_eq!(seen[0].furniture.as_deref(), Some("diningtable1"));
-        assert_eq!(seen[0].distance, "distgoto");
+        assert_eq!(seen[0].distance, Reach::Far);
         assert!((seen[0].position - Point3::new(6.5, 2.3, 0.8)).norm() < 1e-9);
         assert_eq!(
             planes(&p, &home, &mut symbols, &GroundConfig::default()),
@@ -226,15 +246,15 @@ mod tests {
         let g = Isometry3::translation(1.0, 1.0, 0.8);
         assert_eq!(
             distance_class(&g, &Point3::new(1.3, 1.2, 0.8), &cfg),
-            "prefetch"
+            Reach::Within
         );
         assert_eq!(
             distance_class(&g, &Point3::new(1.6, 1.3, 0.8), &cfg),
-            "distadjust"
+            Reach::Near
         );
         assert_eq!(
             distance_class(&g, &Point3::new(2.5, 1.0, 0.8), &cfg),
-            "distgoto"
+            Reach::Far
         );
     }
 }

@@ -2,6 +2,7 @@
 //! when its result (and, for a question, the answer) is in, progress and compare the
 //! state, replan on a difference that matters, finish or give up.
 
+use super::roles::{ActionRole, FluentRole};
 use super::speech::Names;
 
 use super::{Current, Executive, Note, Order, Running};
@@ -10,7 +11,7 @@ use crate::domain::serve_drink_with;
 use crate::focus::{narrow, needed};
 use crate::goal::GoalLit;
 use crate::planner::{Outcome, Plan, PlanError};
-use crate::robot::{ActionRequest, Outcome as ActOutcome, RobotEvent, Target};
+use crate::robot::{ActionCall, ActionRequest, Outcome as ActOutcome, RobotEvent, Target};
 use crate::state::{State, show};
 use std::collections::BTreeSet;
 
@@ -106,7 +107,10 @@ impl Executive {
 
     /// A sentence for an order that has no plan.
     fn why_not(&self, order: &Order, outcome: &Outcome) -> String {
-        let names = Names { home: &self.home };
+        let names = Names {
+            home: &self.home,
+            roles: &self.roles,
+        };
         match outcome {
             Outcome::NoPlan { max_steps, .. } => {
                 let kinds = goal_kinds(&order.goal, &self.description);
@@ -120,10 +124,7 @@ impl Executive {
                 let tried = order.replans > 0 || !searched.is_empty();
                 match kinds.first() {
                     Some(kind) if tried => {
-                        let slipped = order
-                            .reasons
-                            .iter()
-                            .any(|r| r.contains("slipped out of my basket"));
+                        let slipped = order.slipped;
                         let sentence = names.not_found(kind, &searched);
                         if slipped {
                             format!(
@@ -161,7 +162,7 @@ impl Executive {
         let mut searched: Vec<String> = self
             .state
             .values()
-            .filter(|(c, v)| c.name() == Some("searched") && v.name() == Some("true"))
+            .filter(|(c, v)| self.roles.plays(c, FluentRole::Searched) && v.name() == Some("true"))
             .filter(|(c, _)| {
                 c.args()
                     .first()
@@ -207,11 +208,15 @@ impl Executive {
         }
         let id = crate::robot::ActionId(self.next_action);
         self.next_action += 1;
-        let names = Names { home: &self.home };
+        let names = Names {
+            home: &self.home,
+            roles: &self.roles,
+        };
         let arg = |i: usize| call.args.get(i).cloned().unwrap_or_default();
-        let say = match call.name.as_str() {
-            "askobjloc" => Some(names.ask_where(&arg(0), &arg(1))),
-            "askorder" => Some(names.ask_order(&arg(0))),
+        let role = self.roles.role_of(&call.name);
+        let say = match role {
+            Some(ActionRole::AskWhere) => Some(names.ask_where(&arg(0), &arg(1))),
+            Some(ActionRole::AskOrder) => Some(names.ask_order(&arg(0))),
             _ => None,
         };
         let target = call
@@ -222,9 +227,11 @@ impl Executive {
                 kind: t.kind.clone(),
                 position: t.position,
             });
+        // The robot knows the action by its role's verb, whatever the laws call it.
+        let wire = ActionCall::new(self.roles.verb(&call.name), call.args.clone());
         let request = ActionRequest {
             id,
-            call: call.clone(),
+            call: wire,
             say: say.clone(),
             target,
         };
@@ -237,9 +244,9 @@ impl Executive {
         }
         let from = self
             .state
-            .get(&Term::sym("roboloc"))
+            .get(&self.roles.robot_at())
             .map(ToString::to_string);
-        let asked = (call.name == "askobjloc").then(|| (arg(1), arg(0)));
+        let asked = (role == Some(ActionRole::AskWhere)).then(|| (arg(1), arg(0)));
         self.notes.push(Note::Started {
             id,
             action: call.clone(),
@@ -311,14 +318,23 @@ impl Executive {
                     .as_ref()
                     .and_then(|c| c.running.as_ref())
                     .map(|r| r.call.clone());
+                let ctx = super::observe::Context {
+                    home: &self.home,
+                    roles: &self.roles,
+                    cfg: &self.config.ground,
+                };
                 let obs = super::observe::percept(
                     &p,
                     running.as_ref(),
                     &self.state,
-                    &self.home,
+                    &ctx,
                     &mut self.symbols,
-                    &self.config.ground,
                 );
+                if !obs.slipped.is_empty()
+                    && let Some(c) = self.current.as_mut()
+                {
+                    c.order.slipped = true;
+                }
                 // A stream of percepts mostly says again what is known: only news is
                 // worth the reasoning (and a stream at a kilohertz allows no more).
                 let news = obs.facts.news(&self.state);
@@ -395,11 +411,14 @@ impl Executive {
     /// The order's last action is done.
     fn finish(&mut self) {
         let Some(c) = self.current.take() else { return };
-        let names = Names { home: &self.home };
+        let names = Names {
+            home: &self.home,
+            roles: &self.roles,
+        };
         let handed = c
             .plan
             .steps()
-            .filter(|(_, a)| a.name == "handover")
+            .filter(|(_, a)| self.roles.is(&a.name, ActionRole::HandOver))
             .last()
             .map(|(_, a)| a.clone());
         let sentence = match handed {

@@ -22,6 +22,8 @@ pub mod observe;
 mod presence;
 mod remember;
 pub use remember::Restored;
+pub mod roles;
+pub use roles::{ActionRole, FluentRole, ObjectRole, RoleError, Roles};
 pub mod speech;
 pub mod symbols;
 #[cfg(test)]
@@ -164,6 +166,9 @@ pub enum ExecError {
     Facts(GoalError),
     #[error("{0}")]
     Domain(BcError),
+    /// The laws lack a role the executive needs, or declare one wrongly.
+    #[error("{0}")]
+    Roles(RoleError),
     /// No state satisfies the laws with the home and the robot's starting state.
     #[error(
         "{file}: the laws contradict themselves: no state satisfies them with the home and the robot's starting state"
@@ -195,10 +200,22 @@ pub struct Order {
     goal: Goal,
     replans: u32,
     reasons: Vec<String>,
+    /// Something this order carried slipped out of the basket.
+    slipped: bool,
     /// The last action that failed, and why: the same failure twice means giving up.
     last_failure: Option<(ActionCall, String)>,
     /// Why actions failed, in order, for the sentence that gives up.
     failures: Vec<String>,
+}
+
+/// What the robot is doing: an order, and the action of its plan now.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Doing {
+    pub order: u64,
+    pub speaker: String,
+    pub text: String,
+    pub step: usize,
+    pub action: ActionCall,
 }
 
 /// An action the robot is doing.
@@ -235,6 +252,8 @@ pub struct Executive {
     symbols: Symbols,
     made: usize,
     description: Description,
+    /// Which of the laws' names play the roles the executive knows.
+    roles: Roles,
     state: State,
     cache: focused::Cache,
     orders: VecDeque<Order>,
@@ -254,7 +273,10 @@ pub struct Executive {
 
 /// An order for a drink wants a new one: what the person obtained before does not count.
 /// Every `obtained(O,P)` the goal asks for at the end must not have held at the start.
-fn new_deliveries(goal: &mut Goal, d: &Description) {
+fn new_deliveries(goal: &mut Goal, d: &Description, roles: &Roles) {
+    let Some(obtained) = roles.fluent(FluentRole::Obtained) else {
+        return;
+    };
     use crate::goal::{GoalLit, Step};
     for rule in goal.rules.iter_mut().filter(|r| r.head.is_some()) {
         let extra: Vec<GoalLit> = rule
@@ -265,7 +287,7 @@ fn new_deliveries(goal: &mut Goal, d: &Description) {
                     holds,
                     step: Step::End,
                     negated: false,
-                } if d.constants[holds.constant].name == "obtained" && holds.equal => {
+                } if d.constants[holds.constant].name == obtained && holds.equal => {
                     Some(GoalLit::Fluent {
                         holds: holds.clone(),
                         step: Step::At(0),
@@ -291,13 +313,12 @@ impl Executive {
         let symbols = Symbols::from_home(&home);
         let description = serve_drink_with(&home, laws.as_deref(), &Extra::default())
             .map_err(ExecError::Domain)?;
+        let roles = Roles::of(&description, &[]).map_err(ExecError::Roles)?;
         let mut state = State::initial(&description);
-        if description.constant("roboloc", 0).is_some() {
-            state.set(
-                crate::asp::Term::sym("roboloc"),
-                crate::asp::Term::sym(home.robot.start.clone()),
-            );
-        }
+        state.set(
+            roles.robot_at(),
+            crate::asp::Term::sym(home.robot.start.clone()),
+        );
         contradiction::check_laws(&description, &home, &state, laws.as_deref())?;
         let validator = config.validate.then(validate::Validator::start);
         Ok(Executive {
@@ -308,6 +329,7 @@ impl Executive {
             symbols,
             made: 0,
             description,
+            roles,
             state,
             cache: focused::Cache::new(6),
             orders: VecDeque::new(),
@@ -351,13 +373,13 @@ impl Executive {
         // As in the paper, the robot asks the person it serves where things are; when
         // they do not know, it searches.
         let mut served = goal_asp.trim().to_string();
-        if self.description.constant("askobjloc", 2).is_some()
+        if let Some(ask) = self.roles.action(ActionRole::AskWhere)
             && self.home.person(speaker).is_some()
         {
-            served.push_str(&format!("\n:- askobjloc(O,P,T), P != {speaker}."));
+            served.push_str(&format!("\n:- {ask}(O,P,T), P != {speaker}."));
         }
         let mut goal = Goal::parse(&served, &self.description).map_err(ExecError::Goal)?;
-        new_deliveries(&mut goal, &self.description);
+        new_deliveries(&mut goal, &self.description, &self.roles);
         self.ensure_instances(&goal);
         Ok(Order {
             id,
@@ -368,6 +390,7 @@ impl Executive {
             goal,
             replans: 0,
             reasons: Vec::new(),
+            slipped: false,
             last_failure: None,
             failures: Vec::new(),
         })
@@ -396,7 +419,7 @@ impl Executive {
         for kind in kinds {
             let given = |t: &str| {
                 self.state.values().any(|(c, v)| {
-                    c.name() == Some("objloc")
+                    self.roles.plays(c, FluentRole::Located)
                         && c.args().first().is_some_and(|a| a.to_string() == t)
                         && self.home.person(&v.to_string()).is_some()
                 })
@@ -502,22 +525,37 @@ impl Executive {
             .collect()
     }
 
+    /// Which of the laws' names play the executive's roles.
+    pub fn roles(&self) -> &Roles {
+        &self.roles
+    }
+
     /// What the robot believes, one line a fact: where things are, which planes are
     /// where, what it still has to search.
     pub fn beliefs(&self) -> Vec<String> {
-        let names = speech::Names { home: &self.home };
+        let names = speech::Names {
+            home: &self.home,
+            roles: &self.roles,
+        };
         let mut out = Vec::new();
+        let role = |c: &crate::asp::Term| {
+            FluentRole::ALL
+                .into_iter()
+                .find(|r| self.roles.plays(c, *r))
+        };
         for (c, v) in self.state.values() {
             let args: Vec<String> = c.args().iter().map(ToString::to_string).collect();
             let is_true = v.name() == Some("true");
-            match (c.name(), args.as_slice()) {
-                (Some("believeobjloc"), [o, l]) if is_true && self.home.room(l).is_none() => {
+            match (role(c), args.as_slice()) {
+                (Some(FluentRole::BelievedAt), [o, l])
+                    if is_true && self.home.room(l).is_none() =>
+                {
                     out.push(format!("{o} is {}", names.at(l)))
                 }
-                (Some("believeobjloc"), [o, l]) if is_true => {
+                (Some(FluentRole::BelievedAt), [o, l]) if is_true => {
                     out.push(format!("{o} is {} (not sure where)", names.at(l)))
                 }
-                (Some("believeplat"), [p]) if is_true => {
+                (Some(FluentRole::PlaneBelieved), [p]) if is_true => {
                     let on = self
                         .symbols
                         .plane_of(p)
@@ -525,22 +563,35 @@ impl Executive {
                         .unwrap_or_default();
                     out.push(format!("{p} is a plane of {on}"))
                 }
-                (Some("believedistance"), [o, d]) if is_true => {
+                (Some(FluentRole::BelievedDistance), [o, d]) if is_true => {
                     out.push(format!("{o} is at distance {d}"))
                 }
-                (Some("needsearch"), [o]) if is_true => {
+                (Some(FluentRole::NeedsSearch), [o]) if is_true => {
                     out.push(format!("{o} must be searched for"))
                 }
-                (Some("searched"), [o, f]) if is_true => {
+                (Some(FluentRole::Searched), [o, f]) if is_true => {
                     out.push(format!("{o} is not {}", names.at(f)))
                 }
-                (Some("roboloc"), []) => {
+                (Some(FluentRole::RobotAt), []) => {
                     out.push(format!("I am at {}", names.place(&v.to_string())))
                 }
                 _ => {}
             }
         }
         out
+    }
+
+    /// The order being served and the step of its plan the robot is at, if any.
+    pub fn doing(&self) -> Option<Doing> {
+        let c = self.current.as_ref()?;
+        let (step, action) = c.plan.steps().find(|(i, _)| *i >= c.step)?;
+        Some(Doing {
+            order: c.order.id,
+            speaker: c.order.speaker.clone(),
+            text: c.order.text.clone(),
+            step,
+            action: action.clone(),
+        })
     }
 
     /// The plan being carried out, one action a line, the current one marked.

@@ -1,12 +1,13 @@
-//! What an action's result and a percept say about the world, as facts of the
-//! serve-drink domain: the controllers' symbol grounding of the paper's section 5, and
-//! the continuous observation of its section 4.
+//! What an action's result and a percept say about the world, as facts of the laws'
+//! fluents by the roles they play: the controllers' symbol grounding of the paper's
+//! section 5, and the continuous observation of its section 4.
 //!
 //! Seeing a thing is evidence that it is there, moving or not. Not seeing a thing is
 //! evidence that it is not there only when the robot stands and looks for it
 //! (`checkdistance`); while it drives, or merely glances, it is no evidence at all.
 
-use super::ground::{GroundConfig, Sighting, planes, sightings};
+use super::ground::{GroundConfig, Reach, Sighting, planes, sightings};
+use super::roles::{ActionRole, FluentRole, ObjectRole, Roles};
 use super::symbols::{Look, Symbols};
 use crate::asp::Term;
 use crate::home::Home;
@@ -17,13 +18,70 @@ fn t(s: &str) -> Term {
     Term::sym(s)
 }
 
-fn f(name: &str, args: &[&str]) -> Term {
-    Term::app(name, args.iter().map(|a| t(a)).collect())
-}
-
 const TRUE: &str = "true";
 const FALSE: &str = "false";
-const DISTANCES: [&str; 3] = ["prefetch", "distadjust", "distgoto"];
+
+/// What an observation can say, in the laws' names.
+struct Facts<'a> {
+    roles: &'a Roles,
+    facts: &'a mut State,
+}
+
+impl Facts<'_> {
+    /// Sets a fluent of a role, if the laws have one.
+    fn set(&mut self, role: FluentRole, args: &[&str], value: Term) {
+        if let Some(c) = self.roles.term(role, args) {
+            self.facts.set(c, value);
+        }
+    }
+
+    fn exclude(&mut self, role: FluentRole, args: &[&str], value: Term) {
+        if let Some(c) = self.roles.term(role, args) {
+            self.facts.exclude(c, value);
+        }
+    }
+
+    /// The thing's distance is `reach`: the one class believed, the others not.
+    fn distance(&mut self, thing: &str, reach: Reach) {
+        for r in Reach::ALL {
+            if let Some(d) = self.roles.object(r.role()) {
+                let v = if r == reach { TRUE } else { FALSE };
+                self.set(FluentRole::BelievedDistance, &[thing, d], t(v));
+            }
+        }
+        if let Some(d) = self.roles.object(reach.role()) {
+            self.set(FluentRole::Distance, &[thing], t(d));
+        }
+    }
+
+    /// No distance of the thing is believed.
+    fn no_distance(&mut self, thing: &str) {
+        for r in Reach::ALL {
+            if let Some(d) = self.roles.object(r.role()) {
+                self.set(FluentRole::BelievedDistance, &[thing, d], t(FALSE));
+            }
+        }
+    }
+
+    /// A thing is no longer in one of the robot's holders.
+    fn gone_from(&mut self, thing: &str, holder: ObjectRole) {
+        if let Some(h) = self.roles.object(holder) {
+            self.set(FluentRole::BelievedAt, &[thing, h], t(FALSE));
+            self.exclude(FluentRole::Located, &[thing], t(h));
+        }
+    }
+}
+
+fn is_true(state: &State, roles: &Roles, role: FluentRole, args: &[&str]) -> bool {
+    roles.term(role, args).is_some_and(|c| state.is_true(&c))
+}
+
+/// The name of a thing's distance class, for people.
+fn reach_name(roles: &Roles, reach: Reach) -> String {
+    roles
+        .object(reach.role())
+        .map_or_else(|| format!("{reach:?}").to_lowercase(), str::to_string)
+}
 
 /// Facts observed, and a line for people on what was seen.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -35,36 +93,67 @@ pub struct Observed {
     /// Whether the action failed, in fact if not in its report (a grasp that closed on
     /// nothing), with the reason.
     pub failed: Option<String>,
+    /// The things that slipped out of the basket.
+    pub slipped: Vec<String>,
 }
 
 /// The things the robot carries, by what `state` says.
-pub fn held(state: &State) -> Vec<String> {
+pub fn held(state: &State, roles: &Roles) -> Vec<String> {
     state
         .values()
         .filter(|(c, v)| {
-            c.name() == Some("objloc") && matches!(v.name(), Some("gripper" | "basket"))
+            roles.plays(c, FluentRole::Located) && v.name().is_some_and(|h| roles.is_carrier(h))
         })
         .filter_map(|(c, _)| c.args().first().map(ToString::to_string))
         .collect()
 }
 
-/// The things `state` says are in the basket.
-pub fn in_basket(state: &State) -> Vec<String> {
+/// The things `state` says are in one of the robot's holders.
+fn in_holder(state: &State, roles: &Roles, holder: ObjectRole) -> Vec<String> {
+    let Some(h) = roles.object(holder) else {
+        return Vec::new();
+    };
     state
         .values()
-        .filter(|(c, v)| c.name() == Some("objloc") && v.name() == Some("basket"))
+        .filter(|(c, v)| roles.plays(c, FluentRole::Located) && v.name() == Some(h))
         .filter_map(|(c, _)| c.args().first().map(ToString::to_string))
         .collect()
 }
 
+/// The things `state` says are in the basket.
+pub fn in_basket(state: &State, roles: &Roles) -> Vec<String> {
+    in_holder(state, roles, ObjectRole::Basket)
+}
+
 /// Records a sighting; says so only when it is news to `state`.
-fn saw(o: &mut Observed, s: &Sighting, names: &super::speech::Names, state: &State) {
+fn saw(o: &mut Observed, s: &Sighting, ctx: &Context, state: &State) {
     if let Some(fu) = &s.furniture {
-        let known = state.is_true(&f("believeobjloc", &[&s.symbol, fu]));
-        o.facts.set(f("believeobjloc", &[&s.symbol, fu]), t(TRUE));
-        o.facts.set(f("objloc", &[&s.symbol]), t(fu));
+        let known = is_true(state, ctx.roles, FluentRole::BelievedAt, &[&s.symbol, fu]);
+        let mut f = Facts {
+            roles: ctx.roles,
+            facts: &mut o.facts,
+        };
+        f.set(FluentRole::BelievedAt, &[&s.symbol, fu], t(TRUE));
+        f.set(FluentRole::Located, &[&s.symbol], t(fu));
         if !known {
-            o.seen.push(format!("{} {}", s.symbol, names.at(fu)));
+            o.seen.push(format!("{} {}", s.symbol, ctx.names().at(fu)));
+        }
+    }
+}
+
+/// What observing needs to know: the home's names, the laws' roles, the grounding's
+/// settings.
+pub struct Context<'a> {
+    pub home: &'a Home,
+    pub roles: &'a Roles,
+    pub cfg: &'a GroundConfig,
+}
+
+impl Context<'_> {
+    fn names(&self) -> super::speech::Names<'_> {
+        super::speech::Names {
+            home: self.home,
+            roles: self.roles,
         }
     }
 }
@@ -75,11 +164,11 @@ pub fn result(
     report: &ActionReport,
     state: &State,
     at: Option<&str>,
-    home: &Home,
+    ctx: &Context,
     symbols: &mut Symbols,
-    cfg: &GroundConfig,
 ) -> Observed {
-    let names = super::speech::Names { home };
+    let (home, roles) = (ctx.home, ctx.roles);
+    let role = roles.role_of(&call.name);
     let mut o = Observed::default();
     if let Outcome::Failed { reason } = &report.outcome {
         o.failed = Some(reason.clone());
@@ -89,137 +178,166 @@ pub fn result(
             || home.furniture(place).is_some()
             || home.person(place).is_some())
     {
-        o.facts.set(t("roboloc"), t(place));
+        o.facts.set(roles.robot_at(), t(place));
     }
-    let held = held(state);
+    let held = held(state, roles);
     let Some(p) = &report.percept else { return o };
     // Only a look for a thing, standing still, is believed at once; what the robot sees
     // on arriving somewhere is a glance like any percept.
-    let look = if call.name == "checkdistance" {
+    let look = if role == Some(ActionRole::Look) {
         Look::Deliberate
     } else {
         Look::Passing
     };
-    let seen = sightings(p, home, symbols, &held, cfg, look);
+    let seen = sightings(p, home, symbols, &held, ctx.cfg, look);
     for s in &seen {
-        saw(&mut o, s, &names, state);
+        saw(&mut o, s, ctx, state);
     }
     if let Some(hand) = &p.hand {
-        // What the hand says outweighs what the action claims.
-        let holding = hand.closed && hand.pressure > 0.05;
-        let in_gripper: Vec<&String> = held
-            .iter()
-            .filter(|h| state.get(&f("objloc", &[h])) == Some(&t("gripper")))
-            .collect();
-        if call.name == "fetch" && report.outcome == Outcome::Succeeded && !holding {
-            o.failed = Some("the gripper closed on nothing".into());
-        }
-        if !holding && call.name != "fetch" {
-            for h in in_gripper {
-                o.facts.set(f("believeobjloc", &[h, "gripper"]), t(FALSE));
-                o.facts.exclude(f("objloc", &[h]), t("gripper"));
-                o.facts.set(t("gripperempty"), t(TRUE));
-            }
-        }
+        hand_after(&mut o, hand, role, report, state, roles);
     }
     let arg = |i: usize| call.args.get(i).map(String::as_str).unwrap_or_default();
-    match call.name.as_str() {
-        "fetch" if o.failed.is_some() => {
+    match role {
+        Some(ActionRole::Grasp) if o.failed.is_some() => {
             // Out of reach, or closed on nothing: what the camera shows now is the
             // distance to plan the next grasp with.
             let thing = arg(0);
             if let Some(s) = seen.iter().find(|s| s.symbol == thing) {
-                for d in DISTANCES {
-                    o.facts.set(
-                        f("believedistance", &[thing, d]),
-                        t(if d == s.distance { TRUE } else { FALSE }),
-                    );
+                Facts {
+                    roles,
+                    facts: &mut o.facts,
                 }
-                o.facts.set(f("distance", &[thing]), t(s.distance));
+                .distance(thing, s.distance);
             }
         }
-        "checkdistance" | "adjustpose" | "adjustgotopose" => {
-            let thing = arg(0);
-            let kind = symbols
-                .thing(thing)
-                .map(|x| x.kind.clone())
-                .unwrap_or_default();
-            match seen.iter().find(|s| s.symbol == thing) {
-                Some(s) => {
-                    o.seen
-                        .push(format!("{} is at distance {}", s.symbol, s.distance));
-                    for d in DISTANCES {
-                        o.facts.set(
-                            f("believedistance", &[thing, d]),
-                            t(if d == s.distance { TRUE } else { FALSE }),
-                        );
-                    }
-                    o.facts.set(f("distance", &[thing]), t(s.distance));
-                }
-                None if report.outcome == Outcome::Succeeded || call.name == "checkdistance" => {
-                    // Standing and looking for it, and it is not there.
-                    if let Some(fu) = at.filter(|a| home.furniture(a).is_some()) {
-                        o.facts.set(f("believeobjloc", &[thing, fu]), t(FALSE));
-                        o.facts.set(f("searched", &[thing, fu]), t(TRUE));
-                        o.facts.exclude(f("objloc", &[thing]), t(fu));
-                        o.seen
-                            .push(format!("no {} {}", names.kind(&kind), names.at(fu)));
-                    }
-                    for d in DISTANCES {
-                        o.facts.set(f("believedistance", &[thing, d]), t(FALSE));
-                    }
-                    if o.failed.is_none() {
-                        o.failed = Some(format!("I do not see the {} here", names.kind(&kind)));
-                    }
-                }
-                None => {}
-            }
+        Some(ActionRole::Look | ActionRole::ApproachNear | ActionRole::ApproachFar) => {
+            looked(&mut o, arg(0), &seen, role, report, at, ctx, symbols);
         }
-        "detplane" => {
+        Some(ActionRole::FindPlanes) => {
             let plane = arg(0);
-            let found = planes(p, home, symbols, cfg);
+            let found = planes(p, home, symbols, ctx.cfg);
+            let mut f = Facts {
+                roles,
+                facts: &mut o.facts,
+            };
             for (sym, _) in &found {
-                o.facts.set(f("believeplat", &[sym]), t(TRUE));
-                o.facts.set(f("at", &[sym]), t(TRUE));
+                f.set(FluentRole::PlaneBelieved, &[sym], t(TRUE));
+                f.set(FluentRole::PlaneThere, &[sym], t(TRUE));
             }
             if !found.iter().any(|(s, _)| s == plane) && symbols.plane_of(plane).is_some() {
-                o.facts.set(f("believeplat", &[plane]), t(FALSE));
-                o.facts.set(f("at", &[plane]), t(FALSE));
+                f.set(FluentRole::PlaneBelieved, &[plane], t(FALSE));
+                f.set(FluentRole::PlaneThere, &[plane], t(FALSE));
                 o.failed
                     .get_or_insert_with(|| "I do not see that plane".into());
             }
         }
-        "putinbasket" => {
+        Some(ActionRole::Stow) => {
             // The basket counts one more than before the action if the thing went in; if
             // it counts fewer than the robot believes, something fell out before.
-            let mut before = in_basket(state);
+            let mut before = in_basket(state, roles);
             before.retain(|h| h != arg(0));
             if let Some(n) = p.basket {
                 if report.outcome == Outcome::Succeeded && n == 0 && o.failed.is_none() {
                     o.failed = Some("the basket is still empty".into());
                 }
                 let kept = (n as usize).saturating_sub(1);
-                lost_from_basket(&mut o, &before, kept, &names);
+                lost_from_basket(&mut o, &before, kept, ctx);
             }
         }
-        "handover" => {
+        Some(ActionRole::HandOver) => {
             if let Some(n) = p.basket {
-                let before = in_basket(state);
+                let before = in_basket(state, roles);
                 let given = arg(0);
                 let rest: Vec<String> = before.into_iter().filter(|h| h != given).collect();
-                lost_from_basket(&mut o, &rest, n as usize, &names);
+                lost_from_basket(&mut o, &rest, n as usize, ctx);
                 if report.outcome != Outcome::Succeeded && !rest.iter().any(|h| h == given) {
-                    lost_from_basket(&mut o, &[given.to_string()], 0, &names);
+                    lost_from_basket(&mut o, &[given.to_string()], 0, ctx);
                 }
             }
         }
         _ => {
             if let Some(n) = p.basket {
-                lost_from_basket(&mut o, &in_basket(state), n as usize, &names);
+                lost_from_basket(&mut o, &in_basket(state, roles), n as usize, ctx);
             }
         }
     }
     o
+}
+
+/// What the hand reports after an action: it outweighs what the action claims.
+fn hand_after(
+    o: &mut Observed,
+    hand: &crate::robot::GripperState,
+    role: Option<ActionRole>,
+    report: &ActionReport,
+    state: &State,
+    roles: &Roles,
+) {
+    let holding = hand.closed && hand.pressure > 0.05;
+    let grasp = role == Some(ActionRole::Grasp);
+    if grasp && report.outcome == Outcome::Succeeded && !holding {
+        o.failed = Some("the gripper closed on nothing".into());
+    }
+    if !holding && !grasp {
+        let mut f = Facts {
+            roles,
+            facts: &mut o.facts,
+        };
+        for h in in_holder(state, roles, ObjectRole::Gripper) {
+            f.gone_from(&h, ObjectRole::Gripper);
+            f.set(FluentRole::HandEmpty, &[], t(TRUE));
+        }
+    }
+}
+
+/// What a look for a thing (or a move towards it) showed: its distance, or, standing
+/// and looking, that it is not there.
+#[allow(clippy::too_many_arguments)]
+fn looked(
+    o: &mut Observed,
+    thing: &str,
+    seen: &[Sighting],
+    role: Option<ActionRole>,
+    report: &ActionReport,
+    at: Option<&str>,
+    ctx: &Context,
+    symbols: &Symbols,
+) {
+    let (home, roles) = (ctx.home, ctx.roles);
+    let names = ctx.names();
+    let kind = symbols
+        .thing(thing)
+        .map(|x| x.kind.clone())
+        .unwrap_or_default();
+    let mut f = Facts {
+        roles,
+        facts: &mut o.facts,
+    };
+    match seen.iter().find(|s| s.symbol == thing) {
+        Some(s) => {
+            o.seen.push(format!(
+                "{} is at distance {}",
+                s.symbol,
+                reach_name(roles, s.distance)
+            ));
+            f.distance(thing, s.distance);
+        }
+        None if report.outcome == Outcome::Succeeded || role == Some(ActionRole::Look) => {
+            // Standing and looking for it, and it is not there.
+            if let Some(fu) = at.filter(|a| home.furniture(a).is_some()) {
+                f.set(FluentRole::BelievedAt, &[thing, fu], t(FALSE));
+                f.set(FluentRole::Searched, &[thing, fu], t(TRUE));
+                f.exclude(FluentRole::Located, &[thing], t(fu));
+                o.seen
+                    .push(format!("no {} {}", names.kind(&kind), names.at(fu)));
+            }
+            f.no_distance(thing);
+            if o.failed.is_none() {
+                o.failed = Some(format!("I do not see the {} here", names.kind(&kind)));
+            }
+        }
+        None => {}
+    }
 }
 
 /// The facts of a percept that arrives while an action runs: things seen (evidence they
@@ -228,60 +346,62 @@ pub fn percept(
     p: &Percept,
     running: Option<&ActionCall>,
     state: &State,
-    home: &Home,
+    ctx: &Context,
     symbols: &mut Symbols,
-    cfg: &GroundConfig,
 ) -> Observed {
-    let names = super::speech::Names { home };
+    let roles = ctx.roles;
+    let names = ctx.names();
     let mut o = Observed::default();
-    let held = held(state);
-    for s in sightings(p, home, symbols, &held, cfg, Look::Passing) {
+    let held = held(state, roles);
+    for s in sightings(p, ctx.home, symbols, &held, ctx.cfg, Look::Passing) {
         // Only news: what the state already says is not worth an update.
         let known = s
             .furniture
             .as_ref()
-            .is_some_and(|fu| state.is_true(&f("believeobjloc", &[&s.symbol, fu])));
+            .is_some_and(|fu| is_true(state, roles, FluentRole::BelievedAt, &[&s.symbol, fu]));
         if !known {
-            saw(&mut o, &s, &names, state);
+            saw(&mut o, &s, ctx, state);
         }
     }
-    let busy_with_hand = running.is_some_and(|a| {
-        matches!(
-            a.name.as_str(),
-            "fetch" | "putinbasket" | "handover" | "putdown"
-        )
-    });
+    let busy_with_hand = running
+        .and_then(|a| roles.role_of(&a.name))
+        .is_some_and(ActionRole::uses_hands);
     if let Some(hand) = &p.hand
         && !busy_with_hand
         && !(hand.closed && hand.pressure > 0.05)
     {
-        for h in held
-            .iter()
-            .filter(|h| state.get(&f("objloc", &[h])) == Some(&t("gripper")))
-        {
-            o.facts.set(f("believeobjloc", &[h, "gripper"]), t(FALSE));
-            o.facts.exclude(f("objloc", &[h]), t("gripper"));
-            o.facts.set(t("gripperempty"), t(TRUE));
+        for h in in_holder(state, roles, ObjectRole::Gripper) {
+            let mut f = Facts {
+                roles,
+                facts: &mut o.facts,
+            };
+            f.gone_from(&h, ObjectRole::Gripper);
+            f.set(FluentRole::HandEmpty, &[], t(TRUE));
             o.seen.push(format!(
                 "the {} ({h}) dropped from my gripper",
-                names.kind(h)
+                names.kind(&h)
             ));
         }
     }
     if let Some(n) = p.basket
         && !busy_with_hand
     {
-        lost_from_basket(&mut o, &in_basket(state), n as usize, &names);
+        lost_from_basket(&mut o, &in_basket(state, roles), n as usize, ctx);
     }
     o
 }
 
 /// The basket counts `n` of the things the state says are in it: the others (the last
 /// put in) fell out, and where they are now nobody knows.
-fn lost_from_basket(o: &mut Observed, basket: &[String], n: usize, names: &super::speech::Names) {
+fn lost_from_basket(o: &mut Observed, basket: &[String], n: usize, ctx: &Context) {
+    let names = ctx.names();
     for h in basket.iter().skip(n) {
-        o.facts.set(f("believeobjloc", &[h, "basket"]), t(FALSE));
-        o.facts.exclude(f("objloc", &[h]), t("basket"));
+        Facts {
+            roles: ctx.roles,
+            facts: &mut o.facts,
+        }
+        .gone_from(h, ObjectRole::Basket);
+        o.slipped.push(h.clone());
         o.seen.push(format!(
             "the {} ({h}) slipped out of my basket",
             names.kind(h)
@@ -291,8 +411,8 @@ fn lost_from_basket(o: &mut Observed, basket: &[String], n: usize, names: &super
 
 /// Where a percept says the robot stands: the place it names, else the room its base is
 /// in. Distances measured from elsewhere no longer hold when that is news.
-pub fn whereabouts(p: &Percept, state: &State, home: &Home) -> Observed {
-    let names = super::speech::Names { home };
+pub fn whereabouts(p: &Percept, state: &State, home: &Home, roles: &Roles) -> Observed {
+    let names = super::speech::Names { home, roles };
     let mut o = Observed::default();
     let named = p.place.clone().filter(|pl| {
         home.room(pl).is_some() || home.furniture(pl).is_some() || home.person(pl).is_some()
@@ -305,13 +425,13 @@ pub fn whereabouts(p: &Percept, state: &State, home: &Home) -> Observed {
             .map(|r| r.id.clone())
     });
     let Some(place) = place else { return o };
-    if state.get(&t("roboloc")) == Some(&t(&place)) {
+    if state.get(&roles.robot_at()) == Some(&t(&place)) {
         return o;
     }
-    o.facts.set(t("roboloc"), t(&place));
+    o.facts.set(roles.robot_at(), t(&place));
     o.seen.push(format!("I am at {}", names.place(&place)));
     for (c, v) in state.values() {
-        if c.name() == Some("believedistance") && v.name() == Some(TRUE) {
+        if roles.plays(c, FluentRole::BelievedDistance) && v.name() == Some(TRUE) {
             o.facts.set(c.clone(), t(FALSE));
         }
     }

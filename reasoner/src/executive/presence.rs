@@ -41,7 +41,7 @@ impl Executive {
 
     /// A percept arrived while waiting for one: where the robot is, and on with the order.
     pub(super) fn resynced(&mut self, p: &Percept) {
-        let obs = super::observe::whereabouts(p, &self.state, &self.home);
+        let obs = super::observe::whereabouts(p, &self.state, &self.home, &self.roles);
         if !obs.facts.is_empty() {
             self.learn(&obs.facts, obs.seen);
         }

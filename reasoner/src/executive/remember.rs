@@ -100,7 +100,8 @@ impl Executive {
         let extra = symbols.beyond(&self.home);
         let description = serve_drink_with(&self.home, self.laws.as_deref(), &extra)
             .map_err(|e| unfit(format!("its symbols do not fit the laws: {e}")))?;
-        let state = beliefs_of(m, &description, &self.home.robot.start).map_err(unfit)?;
+        let state =
+            beliefs_of(m, &description, &self.roles, &self.home.robot.start).map_err(unfit)?;
         for o in &m.orders {
             Goal::parse(&o.goal, &description)
                 .map_err(|e| unfit(format!("order {} ({:?}): {e}", o.id, o.text)))?;
@@ -268,11 +269,14 @@ fn fact(d: &Description, fluent: &Term, value: &Term, holds: bool) -> String {
 
 /// The belief state of a memory: the domain's initial state, where the robot starts, and
 /// then every belief, each read against the laws.
-fn beliefs_of(m: &Memory, d: &Description, start: &str) -> Result<State, String> {
+fn beliefs_of(
+    m: &Memory,
+    d: &Description,
+    roles: &super::Roles,
+    start: &str,
+) -> Result<State, String> {
     let mut state = State::initial(d);
-    if d.constant("roboloc", 0).is_some() {
-        state.set(Term::sym("roboloc"), Term::sym(start.to_string()));
-    }
+    state.set(roles.robot_at(), Term::sym(start.to_string()));
     for (i, b) in m.beliefs.iter().enumerate() {
         let facts =
             parse_facts(b, d).map_err(|e| format!("belief {} ({b:?}): {}", i + 1, e.message))?;

@@ -1,11 +1,13 @@
 //! What the robot says, in sentences made from the home's names: its questions, its
 //! deliveries, and why it gave up.
 
+use super::roles::{ObjectRole, Roles};
 use crate::home::Home;
 
 /// Names of symbols for people to read.
 pub struct Names<'a> {
     pub home: &'a Home,
+    pub roles: &'a Roles,
 }
 
 impl Names<'_> {
@@ -41,9 +43,9 @@ impl Names<'_> {
         if self.home.person(p).is_some() {
             return self.person(p);
         }
-        match p {
-            "gripper" => "my gripper".into(),
-            "basket" => "my basket".into(),
+        match self.roles.object_role(p) {
+            Some(ObjectRole::Gripper) => "my gripper".into(),
+            Some(ObjectRole::Basket) => "my basket".into(),
             _ => p.to_string(),
         }
     }
@@ -54,7 +56,7 @@ impl Names<'_> {
             format!("in {}", self.place(p))
         } else if self.home.person(p).is_some() {
             format!("with {}", self.place(p))
-        } else if p == "gripper" || p == "basket" {
+        } else if self.roles.is_carrier(p) {
             format!("in {}", self.place(p))
         } else {
             format!("on {}", self.place(p))
@@ -137,7 +139,12 @@ mod tests {
     #[test]
     fn sentences_use_the_homes_names() {
         let home = Home::paper();
-        let n = Names { home: &home };
+        let d = crate::domain::serve_drink(&home, None).unwrap();
+        let roles = Roles::of(&d, &[]).unwrap();
+        let n = Names {
+            home: &home,
+            roles: &roles,
+        };
         assert_eq!(n.ask_where("pepsi1", "alice"), "Alice, where is the pepsi?");
         assert_eq!(
             n.delivered("vitamin2", "bob"),

@@ -1,0 +1,497 @@
+//! The contract between the executive and its laws: the few names the executive must
+//! know, by the role each plays, checked once against the description when the
+//! executive is made. The executive never spells a name of the serve-drink domain; it
+//! asks its `Roles` for the constant that plays a role ("the action that looks for a
+//! thing", "the fluent of where a thing is").
+//!
+//! A description gives each role a name by declaring it (`:- roles goto :: moveto.`,
+//! see `docs/bc.md`), or by the convention that a constant with the role's own name and
+//! shape plays it. An action's role is also the verb the robot knows it by
+//! (`docs/protocol.md`): a domain's `goto(P)` reaches the robot as `moveto`.
+
+use crate::asp::Term;
+use crate::bc::{ConstKind, Description};
+use std::collections::BTreeMap;
+use std::fmt;
+
+/// What an action does, for the executive: the robot's verbs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum ActionRole {
+    /// HRI: asks a person (argument 2) where a thing (argument 1) is; the answer is
+    /// facts of where it is believed to be.
+    AskWhere,
+    /// HRI: asks a person what it can do for them.
+    AskOrder,
+    /// Sensing: looks for a thing standing still; not seeing it is evidence.
+    Look,
+    /// Sensing and moving: moves closer to a thing, or round to its other side.
+    ApproachNear,
+    ApproachFar,
+    /// Sensing: finds the planes of the furniture in front of the robot.
+    FindPlanes,
+    /// Moves the base to a place.
+    MoveTo,
+    /// Carries: grasps a thing.
+    Grasp,
+    /// Puts the lifter at a plane's height, lifts what the gripper holds, steps back.
+    SetLifter,
+    Lift,
+    StepBack,
+    /// Carries: puts the grasped thing into the basket.
+    Stow,
+    /// Puts a carried thing down where the robot stands.
+    PutDown,
+    /// Hands a carried thing (argument 1) over to a person (argument 2).
+    HandOver,
+}
+
+impl ActionRole {
+    pub const ALL: [ActionRole; 14] = [
+        ActionRole::AskWhere,
+        ActionRole::AskOrder,
+        ActionRole::Look,
+        ActionRole::ApproachNear,
+        ActionRole::ApproachFar,
+        ActionRole::FindPlanes,
+        ActionRole::MoveTo,
+        ActionRole::Grasp,
+        ActionRole::SetLifter,
+        ActionRole::Lift,
+        ActionRole::StepBack,
+        ActionRole::Stow,
+        ActionRole::PutDown,
+        ActionRole::HandOver,
+    ];
+
+    /// The robot's verb for it, which is also the role's name in a declaration and the
+    /// name the convention looks for.
+    pub fn verb(self) -> &'static str {
+        match self {
+            ActionRole::AskWhere => "askobjloc",
+            ActionRole::AskOrder => "askorder",
+            ActionRole::Look => "checkdistance",
+            ActionRole::ApproachNear => "adjustpose",
+            ActionRole::ApproachFar => "adjustgotopose",
+            ActionRole::FindPlanes => "detplane",
+            ActionRole::MoveTo => "moveto",
+            ActionRole::Grasp => "fetch",
+            ActionRole::SetLifter => "setlifterheight",
+            ActionRole::Lift => "liftup",
+            ActionRole::StepBack => "stepback",
+            ActionRole::Stow => "putinbasket",
+            ActionRole::PutDown => "putdown",
+            ActionRole::HandOver => "handover",
+        }
+    }
+
+    pub fn arity(self) -> usize {
+        match self {
+            ActionRole::AskWhere | ActionRole::HandOver => 2,
+            ActionRole::Lift | ActionRole::StepBack => 0,
+            _ => 1,
+        }
+    }
+
+    /// Whether the action works the gripper or the basket: while it runs, what the hand
+    /// and the basket report is its own doing, not news.
+    pub fn uses_hands(self) -> bool {
+        matches!(
+            self,
+            ActionRole::Grasp | ActionRole::Stow | ActionRole::HandOver | ActionRole::PutDown
+        )
+    }
+
+    fn from_verb(verb: &str) -> Option<ActionRole> {
+        ActionRole::ALL.into_iter().find(|r| r.verb() == verb)
+    }
+}
+
+/// What a fluent says, for the executive.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum FluentRole {
+    /// Definite: where the robot is (`roboloc = P`).
+    RobotAt,
+    /// Definite: the gripper holds nothing.
+    HandEmpty,
+    /// Definite: a thing (argument 1) was handed to a person (argument 2).
+    Obtained,
+    /// Possible world: where a thing is (`objloc(O) = H`), open until observed.
+    Located,
+    /// Belief: a thing (1) is believed at a location (2).
+    BelievedAt,
+    /// Possible world: a plane is where the robot stands.
+    PlaneThere,
+    /// Belief: a plane is known there.
+    PlaneBelieved,
+    /// Possible world: how far a thing is from the gripper (`distance(O) = D`).
+    Distance,
+    /// Belief: a thing (1) is believed at a distance class (2).
+    BelievedDistance,
+    /// Belief: nobody knows where a thing is; it must be searched for.
+    NeedsSearch,
+    /// Belief: a thing (1) was looked for at furniture (2) and not found.
+    Searched,
+}
+
+impl FluentRole {
+    pub const ALL: [FluentRole; 11] = [
+        FluentRole::RobotAt,
+        FluentRole::HandEmpty,
+        FluentRole::Obtained,
+        FluentRole::Located,
+        FluentRole::BelievedAt,
+        FluentRole::PlaneThere,
+        FluentRole::PlaneBelieved,
+        FluentRole::Distance,
+        FluentRole::BelievedDistance,
+        FluentRole::NeedsSearch,
+        FluentRole::Searched,
+    ];
+
+    /// The role's name in a declaration, and the name the convention looks for.
+    pub fn word(self) -> &'static str {
+        match self {
+            FluentRole::RobotAt => "roboloc",
+            FluentRole::HandEmpty => "gripperempty",
+            FluentRole::Obtained => "obtained",
+            FluentRole::Located => "objloc",
+            FluentRole::BelievedAt => "believeobjloc",
+            FluentRole::PlaneThere => "at",
+            FluentRole::PlaneBelieved => "believeplat",
+            FluentRole::Distance => "distance",
+            FluentRole::BelievedDistance => "believedistance",
+            FluentRole::NeedsSearch => "needsearch",
+            FluentRole::Searched => "searched",
+        }
+    }
+
+    pub fn arity(self) -> usize {
+        match self {
+            FluentRole::RobotAt | FluentRole::HandEmpty => 0,
+            FluentRole::Obtained
+            | FluentRole::BelievedAt
+            | FluentRole::BelievedDistance
+            | FluentRole::Searched => 2,
+            _ => 1,
+        }
+    }
+
+    /// Whether the fluent is Boolean; the others have a value (a place, a holder, a
+    /// distance class).
+    pub fn boolean(self) -> bool {
+        !matches!(
+            self,
+            FluentRole::RobotAt | FluentRole::Located | FluentRole::Distance
+        )
+    }
+
+    /// Whether the executive cannot work without it.
+    pub fn required(self) -> bool {
+        matches!(
+            self,
+            FluentRole::RobotAt | FluentRole::Located | FluentRole::BelievedAt
+        )
+    }
+}
+
+/// Objects the executive must recognise: where a carried thing is, and the classes of
+/// distance that grounding sorts what it sees into.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum ObjectRole {
+    /// The holder that is the robot's gripper, and the one that is its basket.
+    Gripper,
+    Basket,
+    /// Within the arm's reach; near enough to move closer; farther.
+    WithinReach,
+    Near,
+    Far,
+}
+
+impl ObjectRole {
+    pub const ALL: [ObjectRole; 5] = [
+        ObjectRole::Gripper,
+        ObjectRole::Basket,
+        ObjectRole::WithinReach,
+        ObjectRole::Near,
+        ObjectRole::Far,
+    ];
+
+    pub fn word(self) -> &'static str {
+        match self {
+            ObjectRole::Gripper => "gripper",
+            ObjectRole::Basket => "basket",
+            ObjectRole::WithinReach => "prefetch",
+            ObjectRole::Near => "distadjust",
+            ObjectRole::Far => "distgoto",
+        }
+    }
+}
+
+/// One declaration of a role: `name :: role` in `:- roles`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Declared {
+    pub name: String,
+    pub role: String,
+    /// Where it was declared, for messages (`file:line:column`).
+    pub at: String,
+}
+
+/// Why a description does not fit the executive.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum RoleError {
+    #[error("{at}: there is no role '{role}'; the roles are: {known}")]
+    UnknownRole {
+        at: String,
+        role: String,
+        known: String,
+    },
+    #[error("{at}: {name} cannot play the role {role}: {why}")]
+    Misfit {
+        at: String,
+        name: String,
+        role: String,
+        why: String,
+    },
+    #[error(
+        "the laws have no {what} (the role {role}): declare the constant that plays it with ':- roles NAME :: {role}.'"
+    )]
+    Missing { role: String, what: String },
+}
+
+/// The names of the laws the executive uses, by role.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct Roles {
+    actions: BTreeMap<ActionRole, String>,
+    by_action: BTreeMap<String, ActionRole>,
+    fluents: BTreeMap<FluentRole, String>,
+    objects: BTreeMap<ObjectRole, String>,
+    by_object: BTreeMap<String, ObjectRole>,
+}
+
+impl Roles {
+    /// The roles of a description: those it declares, and by convention those whose own
+    /// name it uses, each checked for its shape; a required role it lacks is an error
+    /// that names it.
+    pub fn of(d: &Description, declared: &[Declared]) -> Result<Roles, RoleError> {
+        let mut r = Roles::default();
+        for decl in declared {
+            r.declare(d, decl)?;
+        }
+        for role in ActionRole::ALL {
+            if !r.actions.contains_key(&role) && fits_action(d, role.verb(), role).is_ok() {
+                r.add_action(role, role.verb());
+            }
+        }
+        for role in FluentRole::ALL {
+            if !r.fluents.contains_key(&role) && fits_fluent(d, role.word(), role).is_ok() {
+                r.fluents.insert(role, role.word().to_string());
+            }
+        }
+        for role in ObjectRole::ALL {
+            if !r.objects.contains_key(&role) && has_object(d, role.word()) {
+                r.add_object(role, role.word());
+            }
+        }
+        for role in FluentRole::ALL.into_iter().filter(|f| f.required()) {
+            if !r.fluents.contains_key(&role) {
+                return Err(RoleError::Missing {
+                    role: role.word().into(),
+                    what: describe_fluent(role).into(),
+                });
+            }
+        }
+        if !r.actions.contains_key(&ActionRole::MoveTo) {
+            return Err(RoleError::Missing {
+                role: ActionRole::MoveTo.verb().into(),
+                what: "action that moves the robot to a place".into(),
+            });
+        }
+        Ok(r)
+    }
+
+    fn declare(&mut self, d: &Description, decl: &Declared) -> Result<(), RoleError> {
+        let misfit = |why: String| RoleError::Misfit {
+            at: decl.at.clone(),
+            name: decl.name.clone(),
+            role: decl.role.clone(),
+            why,
+        };
+        if let Some(role) = ActionRole::from_verb(&decl.role) {
+            fits_action(d, &decl.name, role).map_err(misfit)?;
+            self.add_action(role, &decl.name);
+        } else if let Some(role) = FluentRole::ALL.into_iter().find(|f| f.word() == decl.role) {
+            fits_fluent(d, &decl.name, role).map_err(misfit)?;
+            self.fluents.insert(role, decl.name.clone());
+        } else if let Some(role) = ObjectRole::ALL.into_iter().find(|o| o.word() == decl.role) {
+            if !has_object(d, &decl.name) {
+                return Err(misfit("the laws declare no such object".into()));
+            }
+            self.add_object(role, &decl.name);
+        } else {
+            let known: Vec<&str> = ActionRole::ALL
+                .iter()
+                .map(|r| r.verb())
+                .chain(FluentRole::ALL.iter().map(|r| r.word()))
+                .chain(ObjectRole::ALL.iter().map(|r| r.word()))
+                .collect();
+            return Err(RoleError::UnknownRole {
+                at: decl.at.clone(),
+                role: decl.role.clone(),
+                known: known.join(", "),
+            });
+        }
+        Ok(())
+    }
+
+    fn add_action(&mut self, role: ActionRole, name: &str) {
+        self.actions.insert(role, name.to_string());
+        self.by_action.insert(name.to_string(), role);
+    }
+
+    fn add_object(&mut self, role: ObjectRole, name: &str) {
+        self.objects.insert(role, name.to_string());
+        self.by_object.insert(name.to_string(), role);
+    }
+
+    /// The domain's action that plays a role, if it has one.
+    pub fn action(&self, role: ActionRole) -> Option<&str> {
+        self.actions.get(&role).map(String::as_str)
+    }
+
+    /// The role of a domain action (by its name), if it plays one.
+    pub fn role_of(&self, action: &str) -> Option<ActionRole> {
+        self.by_action.get(action).copied()
+    }
+
+    /// Whether the domain action named `action` plays `role`.
+    pub fn is(&self, action: &str, role: ActionRole) -> bool {
+        self.role_of(action) == Some(role)
+    }
+
+    /// The robot's verb for a domain action: its role's, or its own name for an action
+    /// that plays none.
+    pub fn verb<'a>(&self, action: &'a str) -> &'a str {
+        match self.role_of(action) {
+            Some(role) => role.verb(),
+            None => action,
+        }
+    }
+
+    /// The domain's fluent that plays a role, if it has one (the required ones it
+    /// always has).
+    pub fn fluent(&self, role: FluentRole) -> Option<&str> {
+        self.fluents.get(&role).map(String::as_str)
+    }
+
+    /// The ground fluent of a role with these arguments; `None` when the domain has no
+    /// fluent of that role.
+    pub fn term(&self, role: FluentRole, args: &[&str]) -> Option<Term> {
+        let name = self.fluent(role)?;
+        Some(Term::app(
+            name.to_string(),
+            args.iter().map(|a| Term::sym(*a)).collect(),
+        ))
+    }
+
+    /// The robot's place fluent (`roboloc`): a required role.
+    pub fn robot_at(&self) -> Term {
+        Term::sym(self.fluent(FluentRole::RobotAt).unwrap_or_default())
+    }
+
+    /// Whether a ground fluent plays a role: its name is the role's.
+    pub fn plays(&self, fluent: &Term, role: FluentRole) -> bool {
+        self.fluent(role)
+            .is_some_and(|n| fluent.name() == Some(n) && fluent.args().len() == role.arity())
+    }
+
+    /// The domain's object that plays a role, if it has one.
+    pub fn object(&self, role: ObjectRole) -> Option<&str> {
+        self.objects.get(&role).map(String::as_str)
+    }
+
+    /// The role of an object, if it plays one.
+    pub fn object_role(&self, object: &str) -> Option<ObjectRole> {
+        self.by_object.get(object).copied()
+    }
+
+    /// Whether an object is one of the robot's own holders (gripper, basket).
+    pub fn is_carrier(&self, object: &str) -> bool {
+        matches!(
+            self.object_role(object),
+            Some(ObjectRole::Gripper | ObjectRole::Basket)
+        )
+    }
+}
+
+impl fmt::Display for Roles {
+    /// One line a role: `moveto: goto`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for (r, n) in &self.actions {
+            writeln!(f, "{}: {n}", r.verb())?;
+        }
+        for (r, n) in &self.fluents {
+            writeln!(f, "{}: {n}", r.word())?;
+        }
+        for (r, n) in &self.objects {
+            writeln!(f, "{}: {n}", r.word())?;
+        }
+        Ok(())
+    }
+}
+
+fn describe_fluent(role: FluentRole) -> &'static str {
+    match role {
+        FluentRole::RobotAt => "fluent of where the robot is",
+        FluentRole::Located => "fluent of where a thing is",
+        FluentRole::BelievedAt => "fluent of where a thing is believed to be",
+        _ => "fluent",
+    }
+}
+
+fn fits_action(d: &Description, name: &str, role: ActionRole) -> Result<(), String> {
+    let c = d.constant(name, role.arity()).ok_or_else(|| {
+        match d.constants.iter().find(|c| c.name == name) {
+            Some(c) => format!(
+                "it takes {} arguments, and the role {}",
+                c.args.len(),
+                role.arity()
+            ),
+            None => "the laws declare no such action".to_string(),
+        }
+    })?;
+    if c.kind != ConstKind::Action {
+        return Err(format!("it is a {}, not an action", c.kind.word()));
+    }
+    Ok(())
+}
+
+fn fits_fluent(d: &Description, name: &str, role: FluentRole) -> Result<(), String> {
+    let c = d.constant(name, role.arity()).ok_or_else(|| {
+        match d.constants.iter().find(|c| c.name == name) {
+            Some(c) => format!(
+                "it takes {} arguments, and the role {}",
+                c.args.len(),
+                role.arity()
+            ),
+            None => "the laws declare no such fluent".to_string(),
+        }
+    })?;
+    if !c.kind.is_fluent() {
+        return Err(format!("it is a {}, not a fluent", c.kind.word()));
+    }
+    if c.is_boolean(d) != role.boolean() {
+        let want = if role.boolean() {
+            "Boolean"
+        } else {
+            "one with values"
+        };
+        return Err(format!("the role wants a fluent that is {want}"));
+    }
+    Ok(())
+}
+
+fn has_object(d: &Description, name: &str) -> bool {
+    let t = Term::sym(name);
+    d.sorts.iter().any(|s| s.objects.contains(&t))
+}
