@@ -85,7 +85,18 @@ pub struct Goal {
 impl Goal {
     /// Reads a goal in the paper's form, or the shorthand conjunction.
     pub fn parse(text: &str, d: &Description) -> Result<Goal, GoalError> {
-        let p = GoalParser { text, d };
+        Goal::parse_named(text, d, &|_| None)
+    }
+
+    /// Reads a goal whose fluents and actions are named by another vocabulary:
+    /// `rename` gives the description's name for a name as written (the executive's
+    /// roles, for goals the parser writes in the canonical names), or `None` to keep it.
+    pub fn parse_named(
+        text: &str,
+        d: &Description,
+        rename: &dyn Fn(&str) -> Option<String>,
+    ) -> Result<Goal, GoalError> {
+        let p = GoalParser { text, d, rename };
         let rules = p.rules()?;
         Ok(Goal {
             text: text.trim().to_string(),
@@ -408,13 +419,23 @@ pub struct Fact {
 
 /// Reads facts, one or more, each ending in '.'.
 pub fn parse_facts(text: &str, d: &Description) -> Result<Vec<Fact>, GoalError> {
-    let p = GoalParser { text, d };
+    parse_facts_named(text, d, &|_| None)
+}
+
+/// Reads facts whose fluents are named by another vocabulary (see [`Goal::parse_named`]).
+pub fn parse_facts_named(
+    text: &str,
+    d: &Description,
+    rename: &dyn Fn(&str) -> Option<String>,
+) -> Result<Vec<Fact>, GoalError> {
+    let p = GoalParser { text, d, rename };
     p.facts()
 }
 
 struct GoalParser<'a> {
     text: &'a str,
     d: &'a Description,
+    rename: &'a dyn Fn(&str) -> Option<String>,
 }
 
 impl<'a> GoalParser<'a> {
@@ -718,6 +739,8 @@ impl<'a> GoalParser<'a> {
         with_steps: bool,
     ) -> Result<GoalLit, GoalError> {
         let n = args.len();
+        let renamed = (self.rename)(name);
+        let name = renamed.as_deref().unwrap_or(name);
         let lookup = |arity: usize| self.d.const_index.get(&(name.to_string(), arity)).copied();
         let boolean = |c: usize| self.d.constants[c].is_boolean(self.d);
         // How many arguments are the fluent's own, and whether a value and a step follow.

@@ -32,7 +32,7 @@ pub mod validate;
 
 use crate::bc::{BcError, Description};
 use crate::domain::{Extra, serve_drink_with};
-use crate::goal::{Goal, GoalError, parse_facts};
+use crate::goal::{Goal, GoalError, parse_facts_named};
 use crate::home::Home;
 use crate::planner::{Limits, Plan, PlanError};
 use crate::robot::{ActionCall, ActionId, ActionReport, RobotEvent};
@@ -369,7 +369,8 @@ impl Executive {
         speaker: &str,
         text: &str,
     ) -> Result<Order, ExecError> {
-        Goal::parse(goal_asp, &self.description).map_err(ExecError::Goal)?;
+        let rename = |n: &str| self.roles.rename(n);
+        Goal::parse_named(goal_asp, &self.description, &rename).map_err(ExecError::Goal)?;
         // As in the paper, the robot asks the person it serves where things are; when
         // they do not know, it searches.
         let mut served = goal_asp.trim().to_string();
@@ -378,7 +379,8 @@ impl Executive {
         {
             served.push_str(&format!("\n:- {ask}(O,P,T), P != {speaker}."));
         }
-        let mut goal = Goal::parse(&served, &self.description).map_err(ExecError::Goal)?;
+        let mut goal =
+            Goal::parse_named(&served, &self.description, &rename).map_err(ExecError::Goal)?;
         new_deliveries(&mut goal, &self.description, &self.roles);
         self.ensure_instances(&goal);
         Ok(Order {
@@ -437,7 +439,9 @@ impl Executive {
     /// Takes what a person told the robot, as facts in ASP. When the robot waits for
     /// this person's answer, this is the answer; otherwise it is news.
     pub fn tell(&mut self, facts_asp: &str, speaker: &str) -> Result<(), ExecError> {
-        let facts = parse_facts(facts_asp, &self.description).map_err(ExecError::Facts)?;
+        let rename = |n: &str| self.roles.rename(n);
+        let facts =
+            parse_facts_named(facts_asp, &self.description, &rename).map_err(ExecError::Facts)?;
         let mut told = State::new();
         for f in &facts {
             told.apply(&self.description, f);

@@ -131,10 +131,15 @@ pub enum FluentRole {
     NeedsSearch,
     /// Belief: a thing (1) was looked for at furniture (2) and not found.
     Searched,
+    /// What goals ask for: the robot holds a thing; it has found a thing (seen and
+    /// measured it); it took a thing (1) from a place (2).
+    Holding,
+    Found,
+    FetchedFrom,
 }
 
 impl FluentRole {
-    pub const ALL: [FluentRole; 11] = [
+    pub const ALL: [FluentRole; 14] = [
         FluentRole::RobotAt,
         FluentRole::HandEmpty,
         FluentRole::Obtained,
@@ -146,6 +151,9 @@ impl FluentRole {
         FluentRole::BelievedDistance,
         FluentRole::NeedsSearch,
         FluentRole::Searched,
+        FluentRole::Holding,
+        FluentRole::Found,
+        FluentRole::FetchedFrom,
     ];
 
     /// The role's name in a declaration, and the name the convention looks for.
@@ -162,6 +170,9 @@ impl FluentRole {
             FluentRole::BelievedDistance => "believedistance",
             FluentRole::NeedsSearch => "needsearch",
             FluentRole::Searched => "searched",
+            FluentRole::Holding => "holding",
+            FluentRole::Found => "found",
+            FluentRole::FetchedFrom => "fetchedfrom",
         }
     }
 
@@ -171,7 +182,8 @@ impl FluentRole {
             FluentRole::Obtained
             | FluentRole::BelievedAt
             | FluentRole::BelievedDistance
-            | FluentRole::Searched => 2,
+            | FluentRole::Searched
+            | FluentRole::FetchedFrom => 2,
             _ => 1,
         }
     }
@@ -403,6 +415,17 @@ impl Roles {
     pub fn plays(&self, fluent: &Term, role: FluentRole) -> bool {
         self.fluent(role)
             .is_some_and(|n| fluent.name() == Some(n) && fluent.args().len() == role.arity())
+    }
+
+    /// The description's name for a name written in the roles' own words (as the parser
+    /// writes goals and answers): `roboloc` is the butler's `whereami`. `None` for a
+    /// name that is no role's, or that the description uses itself.
+    pub fn rename(&self, name: &str) -> Option<String> {
+        if let Some(role) = ActionRole::from_verb(name) {
+            return self.action(role).filter(|n| *n != name).map(str::to_string);
+        }
+        let role = FluentRole::ALL.into_iter().find(|r| r.word() == name)?;
+        self.fluent(role).filter(|n| *n != name).map(str::to_string)
     }
 
     /// The domain's object that plays a role, if it has one.
