@@ -18,6 +18,8 @@ pub enum Term {
     Var(String),
     Bin(ArithOp, Box<Term>, Box<Term>),
     Neg(Box<Term>),
+    /// The absolute value, clingo's `|X|`.
+    Abs(Box<Term>),
 }
 
 impl Term {
@@ -42,7 +44,7 @@ impl Term {
         match self {
             Term::Sym(_) | Term::Int(_) => true,
             Term::Fn(_, args) => args.iter().all(Term::is_ground),
-            Term::Var(_) | Term::Bin(..) | Term::Neg(_) => false,
+            Term::Var(_) | Term::Bin(..) | Term::Neg(_) | Term::Abs(_) => false,
         }
     }
 
@@ -74,7 +76,7 @@ impl Term {
                 a.vars(out);
                 b.vars(out);
             }
-            Term::Neg(a) => a.vars(out),
+            Term::Neg(a) | Term::Abs(a) => a.vars(out),
             Term::Sym(_) | Term::Int(_) => {}
         }
     }
@@ -90,6 +92,7 @@ impl Term {
                 Term::Bin(*op, Box::new(a.substitute(f)), Box::new(b.substitute(f)))
             }
             Term::Neg(a) => Term::Neg(Box::new(a.substitute(f))),
+            Term::Abs(a) => Term::Abs(Box::new(a.substitute(f))),
             Term::Sym(_) | Term::Int(_) => self.clone(),
         }
     }
@@ -126,9 +129,11 @@ impl Term {
                     .collect::<Result<Vec<_>, _>>()?;
                 clingo::Symbol::create_function(n, &args, true)
             }
-            Term::Var(_) | Term::Bin(..) | Term::Neg(_) => Err(clingo::ClingoError::FFIError {
-                msg: "a term with variables has no symbol",
-            }),
+            Term::Var(_) | Term::Bin(..) | Term::Neg(_) | Term::Abs(_) => {
+                Err(clingo::ClingoError::FFIError {
+                    msg: "a term with variables has no symbol",
+                })
+            }
         }
     }
 }
@@ -150,6 +155,7 @@ impl fmt::Display for Term {
             }
             Term::Bin(op, a, b) => write!(f, "({a}{}{b})", op.asp()),
             Term::Neg(a) => write!(f, "-({a})"),
+            Term::Abs(a) => write!(f, "|{a}|"),
         }
     }
 }

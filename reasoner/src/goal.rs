@@ -817,6 +817,10 @@ impl<'a> GoalParser<'a> {
                 Box::new(self.term(b, at)?),
             ),
             TermKind::Minus(a) => Term::Neg(Box::new(self.term(a, at)?)),
+            TermKind::Abs(a) => Term::Abs(Box::new(self.term(a, at)?)),
+            TermKind::Param(p) => {
+                return Err(self.error(at, format!("{p} is a macro's parameter; a goal has none")));
+            }
             TermKind::Range(..) => return Err(self.error(at, "a range cannot appear in a goal")),
         })
     }

@@ -119,7 +119,15 @@ impl State {
                     ),
                     Lit::Holds(_) => true,
                 });
-                if !holds {
+                // A guard on a term (`block(blk(I))`) holds of some bindings only.
+                let guarded = conds.guards.iter().all(|(g, sort)| {
+                    let mut gv = Vec::new();
+                    g.vars(&mut gv);
+                    matches!(g, Term::Var(_))
+                        || !gv.iter().all(|v| vars.contains(v))
+                        || d.has_object(*sort, &eval(&g.substitute(&subst)))
+                });
+                if !holds || !guarded {
                     continue;
                 }
                 let args: Vec<Term> = h.args.iter().map(|a| eval(&a.substitute(&subst))).collect();
@@ -193,7 +201,7 @@ fn bindings(d: &Description, conds: &Conditions, vars: &[String]) -> Vec<BTreeMa
                 conds
                     .guards
                     .iter()
-                    .filter(|(g, _)| g == v)
+                    .filter(|(g, _)| matches!(g, Term::Var(x) if x == v))
                     .all(|(_, s)| d.has_object(*s, o))
             })
             .collect();
@@ -228,7 +236,11 @@ pub fn eval(t: &Term) -> Term {
             _ => t.clone(),
         },
         Term::Neg(a) => match eval(a) {
-            Term::Int(x) => Term::Int(-x),
+            Term::Int(x) => x.checked_neg().map_or_else(|| t.clone(), Term::Int),
+            _ => t.clone(),
+        },
+        Term::Abs(a) => match eval(a) {
+            Term::Int(x) => x.checked_abs().map_or_else(|| t.clone(), Term::Int),
             _ => t.clone(),
         },
         Term::Fn(n, args) => Term::Fn(n.clone(), args.iter().map(eval).collect()),

@@ -197,11 +197,12 @@ pub fn body_lits(
     }
 }
 
-/// Sort guards for the variables of a law (or query), in a stable order.
+/// Sort guards for the variables of a law (or query), in a stable order, then the extra
+/// guards of terms (`block(B)`, `block(blk(I))`, `level((C+1))`).
 pub fn guards(
     d: &Description,
     vars: &BTreeMap<String, usize>,
-    extra: &BTreeSet<(String, usize)>,
+    extra: &BTreeSet<(Term, usize)>,
 ) -> Vec<BodyLit> {
     let mut out: Vec<BodyLit> = vars
         .iter()
@@ -212,10 +213,10 @@ pub fn guards(
             ))
         })
         .collect();
-    for (v, s) in extra {
+    for (t, s) in extra {
         out.push(BodyLit::Pos(Atom::new(
             d.sorts[*s].pred.clone(),
-            vec![Term::var(v.clone())],
+            vec![t.clone()],
         )));
     }
     out

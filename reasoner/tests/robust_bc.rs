@@ -387,6 +387,18 @@ fn a_macro_in_terms_of_itself_or_too_large_is_refused() {
         e.to_string().contains("expands into more than 10000 terms"),
         "{e}"
     );
+    // A macro with a parameter that doubles it, used inside itself 30 times, would
+    // make 2^30 terms where it is used; it is refused there.
+    let e = refused(
+        "a doubling use",
+        format!(
+            ":- macros d(#1) -> #1 + #1.\n:- sorts s. :- objects a(1..{}1{}) :: s.",
+            "d(".repeat(30),
+            ")".repeat(30)
+        ),
+    );
+    assert!(e.to_string().contains("more than 10000 terms"), "{e}");
+    assert_eq!(e.location().line, 2, "{e}");
 }
 
 /// Guards the count of objects: `a(1..9000000000000)` once tried to allocate 432 TB

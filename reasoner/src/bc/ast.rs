@@ -19,13 +19,22 @@ pub enum Item {
     Variables(Vec<VariableGroup>),
     Query(Query),
     Include(Vec<Name>),
-    Macros(Vec<(Name, Term)>),
+    Macros(Vec<MacroDef>),
     /// `:- initial F; G.` (a steward extension): literals that hold in the initial state.
     Initial(Vec<Formula>),
     /// `:- focus thing.` (a steward extension): sorts whose objects a plan may leave out
     /// when neither its goal nor its state mentions them.
     Focus(Vec<Name>),
     Law(Box<Law>),
+}
+
+/// `N -> 4` or `max(#1, #2) -> ...`: a macro's name, its parameters and its body.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MacroDef {
+    pub name: Name,
+    /// The parameters, `#1` or `#name`, with their `#`.
+    pub params: Vec<Name>,
+    pub body: Term,
 }
 
 /// `b1, b2 :: block` or `blk(1..N) :: block`.
@@ -192,6 +201,10 @@ pub enum TermKind {
     App(String, Vec<Term>),
     Binary(ArithOp, Box<Term>, Box<Term>),
     Minus(Box<Term>),
+    /// `abs T`, written `abs(T)` too: the absolute value, clingo's `|T|`.
+    Abs(Box<Term>),
+    /// `#1` or `#name`: a parameter, in the definition of a macro with parameters.
+    Param(String),
     /// `1..N` inside an object declaration.
     Range(Box<Term>, Box<Term>),
 }
@@ -201,10 +214,10 @@ impl Term {
     /// than its deepest part for an application, an operation or a negative.
     pub fn depth(&self) -> usize {
         match &self.kind {
-            TermKind::Var(_) | TermKind::Int(_) => 0,
+            TermKind::Var(_) | TermKind::Int(_) | TermKind::Param(_) => 0,
             TermKind::App(_, args) => args.iter().map(|a| 1 + a.depth()).max().unwrap_or(0),
             TermKind::Binary(_, a, b) | TermKind::Range(a, b) => 1 + a.depth().max(b.depth()),
-            TermKind::Minus(a) => 1 + a.depth(),
+            TermKind::Minus(a) | TermKind::Abs(a) => 1 + a.depth(),
         }
     }
 }

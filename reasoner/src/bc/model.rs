@@ -105,8 +105,9 @@ pub struct Law {
     pub choice: bool,
     /// The sort of every variable of the law, declared or implied.
     pub vars: BTreeMap<String, SortId>,
-    /// Extra sort guards a variable needs where it fills a narrower argument sort.
-    pub guards: BTreeSet<(String, SortId)>,
+    /// Extra sort guards: a variable where it fills a narrower argument sort, an object
+    /// term with variables (`blk(I)`), arithmetic in a head's value or arguments.
+    pub guards: BTreeSet<(Term, SortId)>,
     pub span: Span,
 }
 
@@ -128,7 +129,7 @@ pub struct Query {
 pub struct Conditions {
     pub lits: Vec<Lit>,
     pub vars: BTreeMap<String, SortId>,
-    pub guards: BTreeSet<(String, SortId)>,
+    pub guards: BTreeSet<(Term, SortId)>,
 }
 
 #[derive(Debug, Clone)]

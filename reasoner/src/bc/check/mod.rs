@@ -14,6 +14,7 @@ mod sorts;
 mod terms;
 
 use super::ast::{self, CompareOp, ConstantKind, Item, LawForm, Literal, SortRef, TermKind};
+use super::macros::Macros;
 use super::model::*;
 use super::source::{BcError, SourceMap, Span};
 use crate::asp::Term;
@@ -42,6 +43,9 @@ const RESERVED: &[&str] = &[
     "fixing",
     "refute",
     "goal_fails",
+    // Cplus2ASP's keywords of arithmetic.
+    "abs",
+    "mod",
 ];
 
 pub fn check(items: Vec<Item>, sources: SourceMap) -> Result<Description, BcError> {
@@ -68,7 +72,7 @@ pub fn check(items: Vec<Item>, sources: SourceMap) -> Result<Description, BcErro
             boolean: 0,
             sources,
         },
-        macros: BTreeMap::new(),
+        macros: Macros::default(),
         standalone: BTreeMap::new(),
         edges: BTreeMap::new(),
         values: 0,
@@ -83,7 +87,7 @@ pub fn check(items: Vec<Item>, sources: SourceMap) -> Result<Description, BcErro
         }
     }
     c.acyclic()?;
-    c.macros = super::macros::expand(&macros, &c.d.sources)?;
+    c.macros = Macros::expand(&macros, &c.d.sources)?;
     for item in &items {
         if let Item::Objects(groups) = item {
             c.objects(groups)?;
@@ -121,7 +125,7 @@ pub fn check(items: Vec<Item>, sources: SourceMap) -> Result<Description, BcErro
 struct Checker {
     d: Description,
     /// Every macro, expanded.
-    macros: BTreeMap<String, ast::Term>,
+    macros: Macros,
     /// Sorts declared on their own (`:- sorts drink.`), with where.
     standalone: BTreeMap<String, Span>,
     /// Each link of the sort hierarchy (parent, child), with where the child was named.
@@ -142,7 +146,7 @@ pub const MAX_VALUES: usize = 100_000;
 #[derive(Default)]
 struct Scope {
     vars: BTreeMap<String, SortId>,
-    guards: BTreeSet<(String, SortId)>,
+    guards: BTreeSet<(Term, SortId)>,
 }
 
 impl Checker {

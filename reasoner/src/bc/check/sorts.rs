@@ -169,16 +169,21 @@ impl Checker {
         }
     }
 
-    /// An integer, possibly through macros and arithmetic.
+    /// An integer, possibly through macros and arithmetic, computed as clingo computes
+    /// it: `/` truncates towards zero, `mod` takes the sign of the dividend (clingo's
+    /// `\`), `abs` is clingo's `|X|`.
     pub(super) fn int(&self, t: &ast::Term) -> Result<i64, BcError> {
+        let t = self.macros.apply(t, &self.d.sources)?;
+        self.int_of(&t)
+    }
+
+    fn int_of(&self, t: &ast::Term) -> Result<i64, BcError> {
         let v = match &t.kind {
             TermKind::Int(n) => Some(*n),
-            TermKind::Var(v) | TermKind::App(v, _) if self.macros.contains_key(v) => {
-                return self.int(&self.macros[v]);
-            }
-            TermKind::Minus(a) => self.int(a)?.checked_neg(),
+            TermKind::Minus(a) => self.int_of(a)?.checked_neg(),
+            TermKind::Abs(a) => self.int_of(a)?.checked_abs(),
             TermKind::Binary(op, a, b) => {
-                let (a, b) = (self.int(a)?, self.int(b)?);
+                let (a, b) = (self.int_of(a)?, self.int_of(b)?);
                 match op {
                     ast::ArithOp::Add => a.checked_add(b),
                     ast::ArithOp::Sub => a.checked_sub(b),

@@ -4,12 +4,16 @@
 use super::*;
 
 impl Checker {
+    /// A term with its macros expanded and every name resolved.
     pub(super) fn term(&self, t: &ast::Term, scope: &mut Scope) -> Result<Term, BcError> {
+        let t = self.macros.apply(t, &self.d.sources)?;
+        self.resolved(&t, scope)
+    }
+
+    /// A term without macros, resolved.
+    fn resolved(&self, t: &ast::Term, scope: &mut Scope) -> Result<Term, BcError> {
         match &t.kind {
             TermKind::Var(v) => {
-                if let Some(m) = self.macros.get(v) {
-                    return self.term(m, scope);
-                }
                 let Some((sort, _)) = self.d.variables.get(v) else {
                     return Err(match suggest(v, self.d.variables.keys().cloned()) {
                         Some(s) => self.err(t.span, format!("variable {v} has no sort; did you mean {s}, or to declare it under ':- variables'?")),
@@ -20,46 +24,107 @@ impl Checker {
                 Ok(Term::Var(v.clone()))
             }
             TermKind::Int(n) => Ok(Term::Int(*n)),
-            TermKind::App(name, args) => {
-                if args.is_empty()
-                    && let Some(m) = self.macros.get(name)
-                {
-                    return self.term(m, scope);
-                }
-                if self.d.const_index.contains_key(&(name.clone(), args.len())) {
-                    return Err(self.err(
-                        t.span,
-                        format!("the constant {name} stands where a value is expected; compare it instead: {name} = V"),
-                    ));
-                }
-                let args = args
-                    .iter()
-                    .map(|a| self.term(a, scope))
-                    .collect::<Result<Vec<_>, _>>()?;
-                let term = Term::app(name.clone(), args);
-                if term.is_ground() && !self.is_object(&term) {
-                    let mut candidates: Vec<String> =
-                        self.all_objects().iter().map(ToString::to_string).collect();
-                    candidates.extend(self.d.constants.iter().map(|c| c.name.clone()));
-                    return Err(self.unknown(
-                        t.span,
-                        "object or constant",
-                        &term.to_string(),
-                        candidates,
-                    ));
-                }
-                Ok(term)
-            }
+            TermKind::App(name, args) => self.application(t, name, args, scope),
             TermKind::Binary(op, a, b) => Ok(Term::Bin(
                 *op,
-                Box::new(self.term(a, scope)?),
-                Box::new(self.term(b, scope)?),
+                Box::new(self.arithmetic(a, scope)?),
+                Box::new(self.arithmetic(b, scope)?),
             )),
-            TermKind::Minus(a) => Ok(Term::Neg(Box::new(self.term(a, scope)?))),
-            TermKind::Range(..) => {
-                Err(self.err(t.span, "a range is allowed only in object declarations"))
-            }
+            TermKind::Minus(a) => Ok(Term::Neg(Box::new(self.arithmetic(a, scope)?))),
+            TermKind::Abs(a) => Ok(Term::Abs(Box::new(self.arithmetic(a, scope)?))),
+            TermKind::Param(p) => Err(self.err(
+                t.span,
+                format!("{p} is a macro's parameter: it stands only in the definition of a macro with parameters"),
+            )),
+            TermKind::Range(..) => Err(self.err(
+                t.span,
+                "a range is allowed only in declarations (objects, sorts, variables, maxstep)",
+            )),
         }
+    }
+
+    /// `name(args)`: an object, or an object term with variables (`blk(I)`). A name
+    /// that is neither is refused here, so that no unknown function symbol (`sqrt(X)`,
+    /// `max(X, Y)`) reaches clingo, which would read it as a term above every integer.
+    fn application(
+        &self,
+        t: &ast::Term,
+        name: &str,
+        args: &[ast::Term],
+        scope: &mut Scope,
+    ) -> Result<Term, BcError> {
+        if self
+            .d
+            .const_index
+            .contains_key(&(name.to_string(), args.len()))
+        {
+            return Err(self.err(
+                t.span,
+                format!("the constant {name} stands where a value is expected; compare it instead: {name} = V"),
+            ));
+        }
+        let args = args
+            .iter()
+            .map(|a| self.resolved(a, scope))
+            .collect::<Result<Vec<_>, _>>()?;
+        let term = Term::app(name.to_string(), args);
+        if term.is_ground() && !self.is_object(&term) {
+            let mut candidates: Vec<String> =
+                self.all_objects().iter().map(ToString::to_string).collect();
+            candidates.extend(self.d.constants.iter().map(|c| c.name.clone()));
+            return Err(self.unknown(t.span, "object or constant", &term.to_string(), candidates));
+        }
+        if !term.is_ground() && !self.is_functor(name, term.args().len()) {
+            return Err(self.err(
+                t.span,
+                format!(
+                    "{name}/{} is neither a constant nor an object: no object {name}(...) is declared (arithmetic has + - * / mod and abs)",
+                    term.args().len()
+                ),
+            ));
+        }
+        Ok(term)
+    }
+
+    /// An operand of `+ - * / mod abs`: an integer, an integer variable, or arithmetic.
+    /// Anything else clingo would not compute, and the law would silently not apply.
+    fn arithmetic(&self, a: &ast::Term, scope: &mut Scope) -> Result<Term, BcError> {
+        let t = self.resolved(a, scope)?;
+        match &t {
+            Term::Int(_) | Term::Bin(..) | Term::Neg(_) | Term::Abs(_) => Ok(t),
+            Term::Var(v) => {
+                let sort = scope.vars[v];
+                if self
+                    .d
+                    .objects(sort)
+                    .iter()
+                    .all(|o| matches!(o, Term::Int(_)))
+                {
+                    Ok(t)
+                } else {
+                    Err(self.err(
+                        a.span,
+                        format!(
+                            "variable {v} is a {}, not an integer: + - * / mod and abs take integers",
+                            self.d.sorts[sort].name
+                        ),
+                    ))
+                }
+            }
+            other => Err(self.err(
+                a.span,
+                format!("{other} is not an integer: + - * / mod and abs take integers"),
+            )),
+        }
+    }
+
+    /// Whether some object is `name(...)` with `arity` arguments.
+    fn is_functor(&self, name: &str, arity: usize) -> bool {
+        self.d.sorts.iter().any(|s| {
+            s.objects
+                .iter()
+                .any(|o| matches!(o, Term::Fn(n, a) if n == name && a.len() == arity))
+        })
     }
 
     pub(super) fn all_objects(&self) -> Vec<Term> {
@@ -104,7 +169,7 @@ impl Checker {
                 if self.d.is_subsort(vs, sort) {
                     Ok(())
                 } else if self.d.is_subsort(sort, vs) || self.overlaps(vs, sort) {
-                    scope.guards.insert((v.clone(), sort));
+                    scope.guards.insert((term.clone(), sort));
                     Ok(())
                 } else {
                     Err(self.err(
@@ -117,7 +182,19 @@ impl Checker {
                     ))
                 }
             }
-            Term::Bin(..) | Term::Neg(_) => Ok(()),
+            Term::Bin(..) | Term::Neg(_) | Term::Abs(_) => Ok(()),
+            Term::Fn(..) if !term.is_ground() => {
+                // `blk(I)`: a block for those I that make one, which the guard picks.
+                if self.d.objects(sort).iter().any(|o| could_be(term, o)) {
+                    scope.guards.insert((term.clone(), sort));
+                    Ok(())
+                } else {
+                    Err(self.err(
+                        span,
+                        format!("{term} is never a {sort_name}, as {} must be", place()),
+                    ))
+                }
+            }
             ground => {
                 if self.d.has_object(sort, ground) {
                     Ok(())
@@ -260,9 +337,22 @@ impl Checker {
         Ok(out)
     }
 
+    /// The head of a law. Arithmetic in it is guarded by its sort, so that a law whose
+    /// value falls outside the constant's values (`c = I + 1` at the top of a range)
+    /// has no instance there, as in sorted grounding, instead of making a value the
+    /// constant does not have.
     pub(super) fn head(&self, l: &Literal, scope: &mut Scope) -> Result<Holds, BcError> {
         match self.literal(l, scope)? {
-            Some(Lit::Holds(h)) if h.equal => Ok(h),
+            Some(Lit::Holds(h)) if h.equal => {
+                let c = &self.d.constants[h.constant];
+                let places = h.args.iter().zip(&c.args).chain([(&h.value, &c.value)]);
+                for (t, sort) in places {
+                    if matches!(t, Term::Bin(..) | Term::Neg(_) | Term::Abs(_)) {
+                        scope.guards.insert((t.clone(), *sort));
+                    }
+                }
+                Ok(h)
+            }
             Some(Lit::Holds(_)) => Err(self.err(
                 l.span(),
                 "the head of a law cannot be 'c \\= v'; give the value it takes",
@@ -272,5 +362,16 @@ impl Checker {
                 "the head of a law must be a fluent or rigid constant",
             )),
         }
+    }
+}
+
+/// Whether some values of its variables could make `pattern` the ground `object`.
+fn could_be(pattern: &Term, object: &Term) -> bool {
+    match (pattern, object) {
+        (Term::Var(_) | Term::Bin(..) | Term::Neg(_) | Term::Abs(_), _) => true,
+        (Term::Fn(n, a), Term::Fn(m, b)) => {
+            n == m && a.len() == b.len() && a.iter().zip(b).all(|(x, y)| could_be(x, y))
+        }
+        (p, o) => p == o,
     }
 }

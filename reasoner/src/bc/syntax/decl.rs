@@ -376,15 +376,40 @@ pub(super) fn quoted(i: &str) -> R<'_, Name> {
     ))
 }
 
-pub(super) fn macro_def(i: &str) -> R<'_, (Name, Term)> {
+pub(super) fn macro_def(i: &str) -> R<'_, MacroDef> {
     let (i, ()) = skip(i)?;
-    let (rest, n) = match alt((var_name, name)).parse(i) {
+    let (rest, name) = match alt((var_name, name)).parse(i) {
         Ok(x) => x,
         Err(_) => return fail(i, "expected a macro name"),
     };
+    let mut params = Vec::new();
+    let mut rest = rest;
+    if let Some(r) = rest.strip_prefix('(') {
+        let (r, list) = comma_list(r, macro_param)?;
+        let (r, _) = expect(")", "expected ',' or ')' after the macro's parameters")(r)?;
+        params = list;
+        rest = r;
+    }
     let (rest, _) = expect("->", "expected '->' after the macro name")(rest)?;
-    let (rest, t) = expr(rest)?;
-    Ok((rest, (n, t)))
+    let (rest, body) = expr(rest)?;
+    Ok((rest, MacroDef { name, params, body }))
 }
 
-// ---- formulas and terms ----
+/// `#1` or `#name`, with its `#`.
+fn macro_param(i: &str) -> R<'_, Name> {
+    let (i, ()) = skip(i)?;
+    let Some(after) = i.strip_prefix('#') else {
+        return fail(i, "expected a macro parameter such as #1");
+    };
+    let (rest, _) = match alt((digit1, ident_raw)).parse(after) {
+        Ok(x) => x,
+        Err(_) => return fail(i, "expected a macro parameter such as #1"),
+    };
+    Ok((
+        rest,
+        Name {
+            text: i[..i.len() - rest.len()].to_string(),
+            span: span(i, rest),
+        },
+    ))
+}

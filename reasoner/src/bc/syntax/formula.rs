@@ -6,7 +6,11 @@ use crate::bc::ast::*;
 use nom::Parser;
 use nom::branch::alt;
 use nom::bytes::complete::tag;
+use nom::character::complete::digit1;
 use nom::combinator::peek;
+
+/// What a Lua call gets: it is Cplus2ASP's, not BC's.
+pub(super) const LUA_CALL: &str = "'@f(...)' calls a Lua function: that is Cplus2ASP's scripting, not BC; steward runs no embedded code, so compute the value with BC's arithmetic (+ - * / mod abs) or declare it as an object";
 /// A conjunction of literals; `what` is the message if not even one literal is there.
 pub(crate) fn formula<'a>(i: &'a str, what: &'static str) -> R<'a, Formula> {
     let (i, ()) = skip(i)?;
@@ -195,7 +199,10 @@ pub(super) fn product(i: &str) -> R<'_, Term> {
         let op_at = r;
         let (op, len) = if r.starts_with('*') {
             (ArithOp::Mul, 1)
-        } else if r.starts_with('/') {
+        } else if r.starts_with("//") {
+            // Cplus2ASP writes integer division `//`; steward reads `/` too.
+            (ArithOp::Div, 2)
+        } else if r.starts_with('/') && !r.starts_with("/\\") {
             (ArithOp::Div, 1)
         } else if peek_keyword(r, "mod") {
             (ArithOp::Mod, 3)
@@ -234,6 +241,21 @@ pub(super) fn factor(i: &str) -> R<'_, Term> {
         let (rest, _) = expect(")", "expected ')'")(rest)?;
         return Ok((rest, t));
     }
+    if i.starts_with('@') {
+        return fail(i, LUA_CALL);
+    }
+    if let Some(after) = i.strip_prefix('#') {
+        let Ok((rest, _)) = alt((digit1, ident_raw)).parse(after) else {
+            return fail(i, "expected a macro parameter such as #1 after '#'");
+        };
+        return Ok((
+            rest,
+            Term {
+                kind: TermKind::Param(i[..i.len() - rest.len()].to_string()),
+                span: span(start, rest),
+            },
+        ));
+    }
     if let Ok((rest, v)) = var_raw(i) {
         return Ok((
             rest,
@@ -246,6 +268,19 @@ pub(super) fn factor(i: &str) -> R<'_, Term> {
     let Ok((rest, n)) = ident_raw(i) else {
         return soft(i, "expected a term");
     };
+    if n == "abs" {
+        // Cplus2ASP's `abs` is an operator: `abs X`, or `abs(X - 2)`.
+        let (rest, t) = match deeper(rest, factor) {
+            Err(e) if is_too_deep(&e) => return Err(e),
+            Ok(x) => x,
+            Err(_) => return fail(skip(rest)?.0, "expected a term after 'abs'"),
+        };
+        let t = Term {
+            kind: TermKind::Abs(Box::new(t)),
+            span: span(start, rest),
+        };
+        return shallow(start, rest, t);
+    }
     if let Ok((r, _)) = peek(tag::<_, _, SyntaxError>("(")).parse(rest) {
         let (r, args) = deeper(&r[1..], |i| {
             comma_list(i, |i| match expr(i) {
@@ -269,5 +304,3 @@ pub(super) fn factor(i: &str) -> R<'_, Term> {
         },
     ))
 }
-
-// ---- laws ----

@@ -1,0 +1,133 @@
+//! Domains written as Cplus2ASP's BC mode writes them (`tests/data/cplus2asp/`), each
+//! with the construct it is about, planned on a real clingo: the plan's length, and that
+//! its steps and states are those of a valid plan.
+
+use std::path::Path;
+use steward_reasoner::asp::Term;
+use steward_reasoner::bc::{self, Description};
+use steward_reasoner::goal::query_part;
+use steward_reasoner::planner::{Limits, Outcome, Plan, Planner};
+use steward_reasoner::state::State;
+use steward_reasoner::translate::translate;
+
+fn load(name: &str) -> Description {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data/cplus2asp")
+        .join(name);
+    bc::load(&path).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// A shortest plan for a query, searched up to its maxstep (or 20 steps).
+fn plan(d: &Description, label: &str) -> Plan {
+    let q = d.query(label).unwrap_or_else(|| panic!("no query {label}"));
+    let limits = Limits {
+        min_steps: q.min_step,
+        max_steps: q.max_step.unwrap_or(20),
+        ..Limits::default()
+    };
+    let (mut p, g) = Planner::for_goal(d, &translate(d), &query_part(d, q, "g0")).unwrap();
+    match p.plan(g, &State::initial(d), &limits).unwrap() {
+        Outcome::Plan(p) => p,
+        other => panic!("{label}: expected a plan, got: {}", other.sentence()),
+    }
+}
+
+fn actions(p: &Plan) -> Vec<String> {
+    p.steps().map(|(_, a)| a.to_string()).collect()
+}
+
+/// The value of a fluent in each state of a plan.
+fn values(p: &Plan, fluent: &Term) -> Vec<Term> {
+    p.states
+        .iter()
+        .map(|s| {
+            s.get(fluent)
+                .cloned()
+                .unwrap_or_else(|| panic!("{fluent} unknown"))
+        })
+        .collect()
+}
+
+fn int(t: &Term) -> i64 {
+    match t {
+        Term::Int(n) => *n,
+        other => panic!("{other} is not an integer"),
+    }
+}
+
+/// Guards the translation of `abs`: `nonexecutable jump if n = K where abs(K - 2) > 1`
+/// was once written to clingo as the function term `abs((K-2))`, which clingo orders
+/// above every integer, so the condition held of every stone and no jump was ever
+/// allowed. Now it is clingo's `|K-2|`.
+#[test]
+fn abs_in_a_where_is_clingo_arithmetic_not_a_function_term() {
+    let d = load("frog.bc");
+    let text = translate(&d).text();
+    let rules: Vec<&str> = text.lines().filter(|l| !l.starts_with('%')).collect();
+    assert!(rules.iter().any(|r| r.contains("|(K-2)|>1")), "{text}");
+    assert!(!rules.iter().any(|r| r.contains("abs(")), "{text}");
+    let p = plan(&d, "across");
+    assert_eq!(p.len(), 4, "{:?}", actions(&p));
+    // Every move is one the laws allow: a hop one stone on, a jump three, and a jump
+    // only from stone 1, 2 or 3.
+    let stones: Vec<i64> = values(&p, &Term::sym("stone")).iter().map(int).collect();
+    assert_eq!((stones[0], stones[4]), (0, 6));
+    for (i, a) in actions(&p).iter().enumerate() {
+        match a.as_str() {
+            "hop" => assert_eq!(stones[i + 1], stones[i] + 1),
+            "jump" => {
+                assert!((1..=3).contains(&stones[i]), "{stones:?}");
+                assert_eq!(stones[i + 1], stones[i] + 3);
+            }
+            other => panic!("{other}"),
+        }
+    }
+}
+
+/// The reader computes the integers of declarations (ranges, maxstep, macros) itself;
+/// they must be the integers clingo computes from the same arithmetic in a law, or a
+/// range would hold other values than the laws that test them. Cplus2ASP hands its
+/// arithmetic to clingo, so clingo's is the meaning: `/` (and Cplus2ASP's `//`)
+/// rounds towards zero, `mod` is clingo's `\`, `abs` is `|X|`.
+#[test]
+fn the_reader_computes_arithmetic_as_clingo_does() {
+    let cases = [
+        ("7 / 2", "7/2"),
+        ("-7 / 2", "-7/2"),
+        ("7 // -2", "7/(-2)"),
+        ("-7 // -2", "(-7)/(-2)"),
+        ("7 mod 3", "7\\3"),
+        ("-7 mod 3", "(-7)\\3"),
+        ("7 mod -3", "7\\(-3)"),
+        ("-7 mod -3", "(-7)\\(-3)"),
+        ("abs(-4)", "|-4|"),
+        ("abs 3 - 5", "|3|-5"),
+        ("2 * abs(1 - 4) mod 4", "(2*|1-4|)\\4"),
+    ];
+    for (bc_text, asp) in cases {
+        let text = format!(":- variables I :: ({bc_text})..({bc_text}).");
+        let d = bc::parse_str(&text, "int.bc").unwrap_or_else(|e| panic!("{bc_text}: {e}"));
+        let (sort, _) = d.variables["I"];
+        let Some(bc::Builtin::Range(ours, _)) = d.sorts[sort].builtin.clone() else {
+            panic!("{bc_text}: not a range");
+        };
+        let mut ctl = clingo::control(vec![]).unwrap();
+        ctl.add("base", &[], &format!("v({asp}).")).unwrap();
+        ctl.ground(&[clingo::Part::new("base", vec![]).unwrap()])
+            .unwrap();
+        let sig = clingo::Signature::new("v", 1, true).unwrap();
+        let atoms = ctl.symbolic_atoms().unwrap();
+        let theirs: Vec<i64> = atoms
+            .iter_with_signature(sig)
+            .unwrap()
+            .map(|a| {
+                i64::from(
+                    a.symbol().unwrap().arguments().unwrap()[0]
+                        .number()
+                        .unwrap(),
+                )
+            })
+            .collect();
+        assert_eq!(theirs, [ours], "{bc_text} (clingo: {asp})");
+    }
+}
