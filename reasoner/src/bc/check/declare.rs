@@ -58,44 +58,88 @@ impl Checker {
 
     /// `blk(1..3)` is three objects.
     pub(super) fn expand_object(&mut self, t: &ast::Term) -> Result<Vec<Term>, BcError> {
+        let t = self.macros.apply(t, &self.d.sources)?;
         // Count first, so that `blk(1..9000000000)` is refused before it is made.
-        let n = self.object_count(t)?;
+        let n = self.object_count(&t)?;
         self.count_values(t.span, n)?;
-        self.expand_counted(t)
+        self.expand_counted(&t)
     }
 
-    /// How many objects a declaration makes: the product of its ranges' lengths.
-    pub(super) fn object_count(&self, t: &ast::Term) -> Result<i128, BcError> {
-        let TermKind::App(_, args) = &t.kind else {
-            return Ok(1);
-        };
+    /// How many objects a declaration makes: the product of the numbers of values of
+    /// its arguments.
+    fn object_count(&self, t: &ast::Term) -> Result<i128, BcError> {
         let mut n: i128 = 1;
-        for a in args {
-            let k = match &a.kind {
-                TermKind::Range(lo, hi) => {
-                    (i128::from(self.int(hi)?) - i128::from(self.int(lo)?) + 1).max(0)
+        match &t.kind {
+            TermKind::App(_, args) => {
+                for a in args {
+                    n = n.saturating_mul(self.argument_count(a)?);
                 }
-                TermKind::App(..) => self.object_count(a)?,
-                _ => 1,
-            };
-            n = n.saturating_mul(k);
+            }
+            TermKind::Range(..) => n = self.argument_count(t)?,
+            _ => {}
         }
         Ok(n)
     }
 
-    pub(super) fn expand_counted(&self, t: &ast::Term) -> Result<Vec<Term>, BcError> {
+    fn argument_count(&self, a: &ast::Term) -> Result<i128, BcError> {
+        Ok(match &a.kind {
+            TermKind::Range(lo, hi) => {
+                (i128::from(self.int(hi)?) - i128::from(self.int(lo)?) + 1).max(0)
+            }
+            _ => match self.ranging(a)? {
+                Some(values) => values.len() as i128,
+                None if matches!(a.kind, TermKind::App(..)) => self.object_count(a)?,
+                None => 1,
+            },
+        })
+    }
+
+    /// The values an argument of an object declaration ranges over: a sort's objects
+    /// (`pos(block)`, as Cplus2ASP declares), or a variable's (`blk(I)`).
+    fn ranging(&self, a: &ast::Term) -> Result<Option<Vec<Term>>, BcError> {
+        match &a.kind {
+            TermKind::App(name, args) if args.is_empty() => {
+                Ok(self.d.sort(name).map(|s| self.d.objects(s)))
+            }
+            TermKind::Var(v) => match self.pending.get(v) {
+                Some(sort) => self.values_of(sort).map(Some),
+                None => Ok(None),
+            },
+            _ => Ok(None),
+        }
+    }
+
+    /// The values of a sort as a declaration writes it, without making it a sort.
+    fn values_of(&self, s: &SortRef) -> Result<Vec<Term>, BcError> {
+        match s {
+            SortRef::Named(n) => match self.d.sort(&n.text) {
+                Some(id) => Ok(self.d.objects(id)),
+                None => Err(self.err(n.span, format!("unknown sort {}", n.text))),
+            },
+            SortRef::Range { low, high, .. } => {
+                let (lo, hi) = (self.int(low)?, self.int(high)?);
+                if i128::from(hi) - i128::from(lo) >= MAX_VALUES as i128 {
+                    return Err(self.err(
+                        s.span(),
+                        format!("a range of more than {MAX_VALUES} values"),
+                    ));
+                }
+                Ok((lo..=hi).map(Term::Int).collect())
+            }
+            SortRef::WithNone(base, _) => {
+                let mut v = self.values_of(base)?;
+                v.push(Term::sym("none"));
+                Ok(v)
+            }
+        }
+    }
+
+    fn expand_counted(&self, t: &ast::Term) -> Result<Vec<Term>, BcError> {
         match &t.kind {
-            TermKind::Int(n) => Ok(vec![Term::Int(*n)]),
             TermKind::App(name, args) => {
                 let mut out: Vec<Vec<Term>> = vec![vec![]];
                 for a in args {
-                    let values: Vec<Term> = match &a.kind {
-                        TermKind::Range(lo, hi) => {
-                            (self.int(lo)?..=self.int(hi)?).map(Term::Int).collect()
-                        }
-                        TermKind::App(..) => self.expand_counted(a)?,
-                        _ => vec![Term::Int(self.int(a)?)],
-                    };
+                    let values = self.argument_values(a)?;
                     out = out
                         .into_iter()
                         .flat_map(|p| {
@@ -112,7 +156,27 @@ impl Checker {
                     .map(|args| Term::app(name.clone(), args))
                     .collect())
             }
-            _ => Err(self.err(t.span, "expected an object name")),
+            TermKind::Range(..) => self.argument_values(t),
+            TermKind::Int(_) | TermKind::Minus(_) | TermKind::Binary(..) | TermKind::Abs(_) => {
+                Ok(vec![Term::Int(self.int(t)?)])
+            }
+            _ => Err(self.err(
+                t.span,
+                "expected an object: a name (lower case), an integer or a range such as 0..5",
+            )),
+        }
+    }
+
+    fn argument_values(&self, a: &ast::Term) -> Result<Vec<Term>, BcError> {
+        if let TermKind::Range(lo, hi) = &a.kind {
+            return Ok((self.int(lo)?..=self.int(hi)?).map(Term::Int).collect());
+        }
+        if let Some(values) = self.ranging(a)? {
+            return Ok(values);
+        }
+        match &a.kind {
+            TermKind::App(..) => self.expand_counted(a),
+            _ => Ok(vec![Term::Int(self.int(a)?)]),
         }
     }
 

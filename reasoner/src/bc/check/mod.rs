@@ -77,6 +77,7 @@ pub fn check(items: Vec<Item>, sources: SourceMap) -> Result<Description, BcErro
         edges: BTreeMap::new(),
         values: 0,
         declared: BTreeSet::new(),
+        pending: BTreeMap::new(),
     };
     let mut macros = Vec::new();
     for item in &items {
@@ -88,6 +89,19 @@ pub fn check(items: Vec<Item>, sources: SourceMap) -> Result<Description, BcErro
     }
     c.acyclic()?;
     c.macros = Macros::expand(&macros, &c.d.sources)?;
+    // An object may be declared over a variable (`blk(I) :: block`), before the
+    // variables are checked.
+    for item in &items {
+        if let Item::Variables(groups) = item {
+            for g in groups {
+                for v in &g.variables {
+                    c.pending
+                        .entry(v.text.clone())
+                        .or_insert_with(|| g.sort.clone());
+                }
+            }
+        }
+    }
     for item in &items {
         if let Item::Objects(groups) = item {
             c.objects(groups)?;
@@ -134,6 +148,8 @@ struct Checker {
     values: usize,
     /// Each object with the sort it was declared in.
     declared: BTreeSet<(SortId, Term)>,
+    /// The sort of each variable as declared, for objects declared over variables.
+    pending: BTreeMap<String, SortRef>,
 }
 
 /// The most objects and values of integer ranges a description may declare in all.

@@ -107,43 +107,60 @@ pub(super) fn object_group(i: &str) -> R<'_, ObjectGroup> {
     Ok((i, ObjectGroup { objects, sort }))
 }
 
+/// An object of a declaration: `b1`, `blk(1..N)`, `pos(block)` (one a block),
+/// `blk(I)` (one a value of I), an integer, or a range of integers `0..N`.
 pub(super) fn object_term(i: &str) -> R<'_, Term> {
     let (i, ()) = skip(i)?;
-    if let Ok((rest, n)) = digit_int(i) {
-        return Ok((rest, n));
+    if let Ok((rest, n)) = name(i)
+        && !rest.starts_with('(')
+        && tok("..")(rest).is_err()
+    {
+        return Ok((
+            rest,
+            Term {
+                kind: TermKind::App(n.text, vec![]),
+                span: n.span,
+            },
+        ));
     }
-    let Ok((rest, n)) = name(i) else {
-        return fail(i, "expected an object name (lower case)");
-    };
-    let mut args = Vec::new();
-    let mut rest = rest;
-    if let Ok((r, _)) = tag::<_, _, SyntaxError>("(").parse(rest) {
-        let (r, list) = comma_list(r, |i| {
-            let (i, low) = expr(i)?;
-            if let Ok((r, _)) = tok("..")(i) {
-                let (r, high) = expr(r)?;
-                let s = low.span.to(high.span);
-                return Ok((
-                    r,
-                    Term {
-                        kind: TermKind::Range(Box::new(low), Box::new(high)),
-                        span: s,
-                    },
-                ));
-            }
-            Ok((i, low))
-        })?;
+    if let Ok((rest, n)) = name(i)
+        && let Some(r) = rest.strip_prefix('(')
+    {
+        let (r, args) = comma_list(r, range_or_term)?;
         let (r, _) = expect(")", "expected ')' to close the object's arguments")(r)?;
-        args = list;
-        rest = r;
+        return Ok((
+            r,
+            Term {
+                kind: TermKind::App(n.text, args),
+                span: span(i, r),
+            },
+        ));
     }
-    Ok((
-        rest,
-        Term {
-            kind: TermKind::App(n.text, args),
-            span: span(i, rest),
-        },
-    ))
+    match range_or_term(i) {
+        Ok(x) => Ok(x),
+        Err(e) if is_too_deep(&e) => Err(e),
+        Err(_) => fail(
+            i,
+            "expected an object: a name (lower case), an integer or a range such as 0..5",
+        ),
+    }
+}
+
+/// `low..high`, or a term alone.
+fn range_or_term(i: &str) -> R<'_, Term> {
+    let (i, low) = expr(i)?;
+    if let Ok((r, _)) = tok("..")(i) {
+        let (r, high) = expr(r)?;
+        let s = low.span.to(high.span);
+        return Ok((
+            r,
+            Term {
+                kind: TermKind::Range(Box::new(low), Box::new(high)),
+                span: s,
+            },
+        ));
+    }
+    Ok((i, low))
 }
 
 pub(super) fn constant_group(i: &str) -> R<'_, ConstantGroup> {
