@@ -649,6 +649,10 @@ impl<'a> GoalParser<'a> {
             ast::Literal::True(_) | ast::Literal::False(_) => {
                 Err(self.error(at, "expected a fluent, a sort or a comparison"))
             }
+            _ => Err(self.error(
+                at,
+                "a goal takes literals, not formulas of connectives; write each case as a goal of its own",
+            )),
         }
     }
 

@@ -131,3 +131,52 @@ fn the_reader_computes_arithmetic_as_clingo_does() {
         assert_eq!(theirs, [ours], "{bc_text} (clingo: {asp})");
     }
 }
+
+fn up(p: &Plan, step: usize, switch: &str) -> bool {
+    p.states[step].get(&Term::app("up", vec![Term::sym(switch)])) == Some(&Term::sym("true"))
+}
+
+/// `caused`, `-`, `++` in a law's `if`, `->>` in a constraint, quantifiers in a query,
+/// queries numbered from 0, and `maxstep :: 0..infinity`.
+#[test]
+fn connectives_mean_what_cplus2asp_means() {
+    let d = load("switches.bc");
+    let q = d.query("0").expect("the first query without a label is 0");
+    assert_eq!((q.min_step, q.max_step), (0, None));
+    let p = plan(&d, "0");
+    assert_eq!(actions(&p), ["flip(s1)", "flip(s3)"]);
+    // The constraint held in every state, and the lamp was lit when s1 or s2 was up.
+    for k in 0..p.states.len() {
+        assert!(!up(&p, k, "s3") || up(&p, k, "s1"), "{k}");
+        let lit = p.states[k].get(&Term::sym("lit")) == Some(&Term::sym("true"));
+        assert_eq!(lit, up(&p, k, "s1") || up(&p, k, "s2"), "{k}");
+    }
+    // The fluents the checker makes for a query's connectives are no plan's business.
+    assert!(!d.shows(&Term::sym("_f3"), &Term::sym("true")));
+    // Query 1: some switch up, and s3 up if s1 or s2 is; then s1 down, or s2 up. s2 up
+    // alone satisfies it.
+    let p = plan(&d, "1");
+    assert_eq!(actions(&p), ["flip(s2)"]);
+}
+
+/// `:- show` and `:- hide`: what a plan shows, the last rule that names an atom
+/// deciding, and nothing unnamed once a `:- show` names constants.
+#[test]
+fn show_and_hide_say_what_a_plan_shows() {
+    let d = load("show.bc");
+    let p = plan(&d, "tidy");
+    assert_eq!(p.len(), 4, "{:?}", actions(&p));
+    let yes = Term::sym("true");
+    let toy = |t: &str| vec![Term::sym(t)];
+    assert!(d.shows(&Term::app("pick", toy("car")), &yes));
+    assert!(
+        !d.shows(&Term::app("pick", toy("ball")), &yes),
+        "hidden after"
+    );
+    assert!(!d.shows(&Term::app("drop", toy("car")), &yes), "not named");
+    assert!(d.shows(&Term::app("at", toy("ball")), &Term::sym("box")));
+    assert!(!d.shows(&Term::app("at", toy("ball")), &Term::sym("hand")));
+    // Without a show rule, everything is shown.
+    let d = load("frog.bc");
+    assert!(d.shows(&Term::sym("hop"), &yes));
+}

@@ -7,10 +7,12 @@ use serde_json::json;
 use std::process::ExitCode;
 use std::time::Duration;
 use steward_reasoner::asp::Term;
+use steward_reasoner::bc::Description;
 use steward_reasoner::cautious::Closer;
 use steward_reasoner::focus::focus;
 use steward_reasoner::goal::{Goal, parse_facts, query_part};
 use steward_reasoner::planner::{Limits, Outcome, Plan, Planner};
+use steward_reasoner::robot::ActionCall;
 use steward_reasoner::state::{State, show};
 use steward_reasoner::translate::translate;
 
@@ -127,9 +129,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let (mut planner, goal_id) = Planner::for_goal(&d, &program, &check)?;
     let outcome = planner.plan(goal_id, &state, &limits)?;
     if args.json {
-        println!("{}", serde_json::to_string(&outcome_json(&outcome))?);
+        println!("{}", serde_json::to_string(&outcome_json(&outcome, &d))?);
     } else {
-        print_outcome(&outcome, &goal_text, args.states);
+        print_outcome(&outcome, &goal_text, args.states, &d);
     }
     Ok(if matches!(outcome, Outcome::Plan(_)) {
         ExitCode::SUCCESS
@@ -138,11 +140,33 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     })
 }
 
-fn state_list(s: &State) -> Vec<String> {
-    s.values().map(|(c, v)| show(c, v)).collect()
+/// The values of a state that the domain's `:- show` and `:- hide` let a plan show.
+fn state_list(s: &State, d: &Description) -> Vec<String> {
+    s.values()
+        .filter(|(c, v)| d.shows(c, v))
+        .map(|(c, v)| show(c, v))
+        .collect()
 }
 
-pub fn outcome_json(outcome: &Outcome) -> serde_json::Value {
+/// Whether the domain's `:- show` and `:- hide` let a plan show an action.
+fn shows_action(d: &Description, a: &ActionCall) -> bool {
+    // The robot's action carries its arguments as text; each is an object of the
+    // domain, or an integer.
+    let arg = |s: &String| {
+        s.parse::<i64>().map(Term::Int).unwrap_or_else(|_| {
+            d.sorts
+                .iter()
+                .flat_map(|sort| &sort.objects)
+                .find(|o| o.to_string() == *s)
+                .cloned()
+                .unwrap_or_else(|| Term::sym(s.clone()))
+        })
+    };
+    let term = Term::app(a.name.clone(), a.args.iter().map(arg).collect());
+    d.shows(&term, &Term::sym("true"))
+}
+
+pub fn outcome_json(outcome: &Outcome, d: &Description) -> serde_json::Value {
     let stats = outcome.stats();
     let mut v = json!({
         "status": outcome.status(),
@@ -155,19 +179,21 @@ pub fn outcome_json(outcome: &Outcome) -> serde_json::Value {
         v["length"] = json!(p.len());
         v["actions"] = p
             .steps()
+            .filter(|(_, a)| shows_action(d, a))
             .map(|(i, a)| json!({"step": i, "action": a.to_string()}))
             .collect();
-        v["states"] = p.states.iter().map(|s| json!(state_list(s))).collect();
+        v["states"] = p.states.iter().map(|s| json!(state_list(s, d))).collect();
         v["assumed"] = p
             .assumed
             .iter()
+            .filter(|(c, val)| d.shows(c, val))
             .map(|(c, val)| json!(show(c, val)))
             .collect();
     }
     v
 }
 
-fn print_outcome(outcome: &Outcome, goal: &str, states: bool) {
+fn print_outcome(outcome: &Outcome, goal: &str, states: bool, d: &Description) {
     let stats = outcome.stats();
     println!("Goal: {goal}");
     println!(
@@ -178,20 +204,22 @@ fn print_outcome(outcome: &Outcome, goal: &str, states: bool) {
         stats.solve.as_secs_f64() * 1000.0
     );
     if let Outcome::Plan(p) = outcome {
-        print_plan(p, states);
+        print_plan(p, states, d);
     }
 }
 
-fn print_plan(p: &Plan, states: bool) {
+/// The plan's steps, and what each changes, as far as the domain's `:- show` and
+/// `:- hide` let it be shown.
+fn print_plan(p: &Plan, states: bool, d: &Description) {
     for (i, step) in p.actions.iter().enumerate() {
-        for a in step {
+        for a in step.iter().filter(|a| shows_action(d, a)) {
             println!("{:>4}  {a}", i);
         }
         if states {
             let (before, after) = (&p.states[i], &p.states[i + 1]);
             let changes: Vec<String> = after
                 .values()
-                .filter(|(c, v)| before.get(c) != Some(*v))
+                .filter(|(c, v)| before.get(c) != Some(*v) && d.shows(c, v))
                 .map(|(c, v)| show(c, v))
                 .collect();
             if !changes.is_empty() {
@@ -200,7 +228,12 @@ fn print_plan(p: &Plan, states: bool) {
         }
     }
     if !p.assumed.is_empty() {
-        let assumed: Vec<String> = p.assumed.iter().map(|(c, v)| show(c, v)).collect();
+        let assumed: Vec<String> = p
+            .assumed
+            .iter()
+            .filter(|(c, v)| d.shows(c, v))
+            .map(|(c, v)| show(c, v))
+            .collect();
         println!("Assumed: {}", assumed.join(" "));
     }
 }

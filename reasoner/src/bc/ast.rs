@@ -25,6 +25,13 @@ pub enum Item {
     /// `:- focus thing.` (a steward extension): sorts whose objects a plan may leave out
     /// when neither its goal nor its state mentions them.
     Focus(Vec<Name>),
+    /// `:- show c, d(X); e = v.`, `:- hide all.`: what a plan shows.
+    Show {
+        hide: bool,
+        /// `None` for `all`.
+        atoms: Option<Vec<Literal>>,
+        span: Span,
+    },
     Law(Box<Law>),
 }
 
@@ -99,10 +106,10 @@ pub struct Query {
 #[derive(Debug, Clone, PartialEq)]
 pub enum QueryItem {
     Label(Name),
-    /// `maxstep :: 5` or `maxstep :: 5..10`.
+    /// `maxstep :: 5`, `maxstep :: 5..10` or `maxstep :: 5..infinity`.
     MaxStep {
         low: Term,
-        high: Option<Term>,
+        high: StepBound,
         span: Span,
     },
     /// `0: F` or `maxstep: F`.
@@ -112,17 +119,35 @@ pub enum QueryItem {
     },
 }
 
+/// The upper end of `maxstep :: N..`.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepBound {
+    /// `maxstep :: N`: exactly N.
+    Exactly,
+    To(Term),
+    /// `N..infinity`: no bound of the query's own.
+    Infinity,
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub enum QueryStep {
     At(Term),
     MaxStep,
 }
 
-/// A conjunction of literals, joined by `&` or `,`.
+/// A conjunction of literals, joined by `&`, `&&` or `,`; a literal may itself be a
+/// formula of Cplus2ASP's connectives (`++`, `->>`, `<->`, `-`, `not`, quantifiers).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Formula {
     pub literals: Vec<Literal>,
     pub span: Span,
+}
+
+/// `\/X` (for some X) or `/\X` (for every X), in `[\/X /\Y | F]`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Quantifier {
+    Exists,
+    Forall,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -142,14 +167,43 @@ pub enum Literal {
     },
     True(Span),
     False(Span),
+    /// `F ++ G ++ ...`: a disjunction.
+    Or(Vec<Formula>, Span),
+    /// `F ->> G` (or `F -> G`): an implication.
+    Implies(Box<Formula>, Box<Formula>, Span),
+    /// `F <-> G`.
+    Equiv(Box<Formula>, Box<Formula>, Span),
+    /// `-(F)`, `~(F)` or `not F`: the negation of a formula.
+    Not(Box<Formula>, Span),
+    /// `[\/X /\Y | F]`.
+    Quantified {
+        quantifiers: Vec<(Quantifier, Name)>,
+        body: Box<Formula>,
+        span: Span,
+    },
 }
 
 impl Literal {
     pub fn span(&self) -> Span {
         match self {
-            Literal::Atom { span, .. } | Literal::Compare { span, .. } => *span,
-            Literal::True(s) | Literal::False(s) => *s,
+            Literal::Atom { span, .. }
+            | Literal::Compare { span, .. }
+            | Literal::Quantified { span, .. } => *span,
+            Literal::True(s)
+            | Literal::False(s)
+            | Literal::Or(_, s)
+            | Literal::Implies(_, _, s)
+            | Literal::Equiv(_, _, s)
+            | Literal::Not(_, s) => *s,
         }
+    }
+
+    /// Whether this is a literal of BC's own, not a formula of connectives.
+    pub fn is_simple(&self) -> bool {
+        matches!(
+            self,
+            Literal::Atom { .. } | Literal::Compare { .. } | Literal::True(_) | Literal::False(_)
+        )
     }
 }
 

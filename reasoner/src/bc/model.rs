@@ -132,6 +132,24 @@ pub struct Conditions {
     pub guards: BTreeSet<(Term, SortId)>,
 }
 
+/// A `:- show` or `:- hide` of what a plan shows.
+#[derive(Debug, Clone)]
+pub struct ShowRule {
+    pub show: bool,
+    /// `None` for `all`.
+    pub pattern: Option<ShowPattern>,
+}
+
+/// The atoms a show rule names: a constant, its arguments (variables match any object
+/// of their sort), and its value when the rule gives one.
+#[derive(Debug, Clone)]
+pub struct ShowPattern {
+    pub constant: String,
+    pub args: Vec<Term>,
+    pub value: Option<Term>,
+    pub vars: BTreeMap<String, SortId>,
+}
+
 #[derive(Debug, Clone)]
 pub struct Description {
     pub sorts: Vec<Sort>,
@@ -146,6 +164,8 @@ pub struct Description {
     pub noconcurrency: bool,
     /// The sorts of `:- focus`.
     pub focus: Vec<SortId>,
+    /// `:- show` and `:- hide`, in order.
+    pub show: Vec<ShowRule>,
     pub boolean: SortId,
     pub sources: SourceMap,
 }
@@ -262,5 +282,42 @@ impl Description {
 
     pub fn query(&self, label: &str) -> Option<&Query> {
         self.queries.iter().find(|q| q.label == label)
+    }
+
+    /// Whether a plan shows that `constant` (ground, `loc(b1)`) has `value` (`true`
+    /// for an action that occurs), as Cplus2ASP's `:- show` and `:- hide` say: the
+    /// last rule that names it decides; a constant no rule names is shown unless some
+    /// `:- show` names constants, which then are all that is shown. The fluents of the
+    /// checker's own (`_f1`) are never shown.
+    pub fn shows(&self, constant: &Term, value: &Term) -> bool {
+        if constant.name().is_some_and(|n| n.starts_with('_')) {
+            return false;
+        }
+        let selective = self.show.iter().any(|r| r.show && r.pattern.is_some());
+        self.show
+            .iter()
+            .rev()
+            .find(|r| {
+                r.pattern
+                    .as_ref()
+                    .is_none_or(|p| self.matches(p, constant, value))
+            })
+            .map_or(!selective, |r| r.show)
+    }
+
+    fn matches(&self, p: &ShowPattern, constant: &Term, value: &Term) -> bool {
+        if constant.name() != Some(p.constant.as_str()) || constant.args().len() != p.args.len() {
+            return false;
+        }
+        let mut bound: BTreeMap<String, Term> = BTreeMap::new();
+        let mut fits = |pat: &Term, t: &Term| match pat {
+            Term::Var(v) => {
+                let sort_ok = p.vars.get(v).is_none_or(|&s| self.has_object(s, t));
+                sort_ok && bound.entry(v.clone()).or_insert_with(|| t.clone()) == t
+            }
+            other => other == t,
+        };
+        p.args.iter().zip(constant.args()).all(|(a, t)| fits(a, t))
+            && p.value.as_ref().is_none_or(|v| fits(v, value))
     }
 }

@@ -8,6 +8,7 @@
 //! normal form) and `queries`.
 
 mod declare;
+mod formulas;
 mod laws;
 mod queries;
 mod sorts;
@@ -69,6 +70,7 @@ pub fn check(items: Vec<Item>, sources: SourceMap) -> Result<Description, BcErro
             initial: vec![],
             noconcurrency: false,
             focus: vec![],
+            show: vec![],
             boolean: 0,
             sources,
         },
@@ -78,6 +80,8 @@ pub fn check(items: Vec<Item>, sources: SourceMap) -> Result<Description, BcErro
         values: 0,
         declared: BTreeSet::new(),
         pending: BTreeMap::new(),
+        unlabelled: 0,
+        fresh: std::cell::Cell::new(0),
     };
     let mut macros = Vec::new();
     for item in &items {
@@ -124,6 +128,7 @@ pub fn check(items: Vec<Item>, sources: SourceMap) -> Result<Description, BcErro
                     c.d.focus.push(id);
                 }
             }
+            Item::Show { hide, atoms, .. } => c.show(hide, atoms)?,
             Item::Initial(formulas) => {
                 for f in formulas {
                     let cond = c.conditions(&f, "the initial state")?;
@@ -150,6 +155,10 @@ struct Checker {
     declared: BTreeSet<(SortId, Term)>,
     /// The sort of each variable as declared, for objects declared over variables.
     pending: BTreeMap<String, SortRef>,
+    /// How many queries without a label came so far.
+    unlabelled: usize,
+    /// How many variables of its own the checker has made.
+    fresh: std::cell::Cell<usize>,
 }
 
 /// The most objects and values of integer ranges a description may declare in all.
@@ -163,6 +172,24 @@ pub const MAX_VALUES: usize = 100_000;
 struct Scope {
     vars: BTreeMap<String, SortId>,
     guards: BTreeSet<(Term, SortId)>,
+    /// Variables of the checker's own making (`X'1` for a quantified `X`, `V'2` for the
+    /// value of a compared constant), with their sorts. A `'` keeps them apart from
+    /// the variables a description can write, and clingo reads it.
+    locals: BTreeMap<String, SortId>,
+    /// The quantified variables in force, innermost last: the name written, the name
+    /// made.
+    renames: Vec<(String, String)>,
+}
+
+impl Scope {
+    /// The name a variable written `v` stands for here.
+    fn renamed(&self, v: &str) -> String {
+        self.renames
+            .iter()
+            .rev()
+            .find(|(from, _)| from == v)
+            .map_or_else(|| v.to_string(), |(_, to)| to.clone())
+    }
 }
 
 impl Checker {

@@ -14,6 +14,13 @@ impl Checker {
     fn resolved(&self, t: &ast::Term, scope: &mut Scope) -> Result<Term, BcError> {
         match &t.kind {
             TermKind::Var(v) => {
+                // A variable a quantifier binds is renamed apart from the law's own.
+                let v = scope.renamed(v);
+                if let Some(&sort) = scope.locals.get(&v) {
+                    scope.vars.insert(v.clone(), sort);
+                    return Ok(Term::Var(v));
+                }
+                let v = &v;
                 let Some((sort, _)) = self.d.variables.get(v) else {
                     return Err(match suggest(v, self.d.variables.keys().cloned()) {
                         Some(s) => self.err(t.span, format!("variable {v} has no sort; did you mean {s}, or to declare it under ':- variables'?")),
@@ -283,6 +290,46 @@ impl Checker {
         match l {
             Literal::True(_) => Ok(None),
             Literal::False(s) => Err(self.err(*s, "'false' can only be the head of a law")),
+            // `-p` reads as `~p`.
+            Literal::Atom {
+                term:
+                    ast::Term {
+                        kind: TermKind::Minus(t),
+                        ..
+                    },
+                negated,
+                span,
+            } => self.literal(
+                &Literal::Atom {
+                    term: (**t).clone(),
+                    negated: !negated,
+                    span: *span,
+                },
+                scope,
+            ),
+            // `-c = v` reads as `c \= v`.
+            Literal::Compare {
+                op: op @ (CompareOp::Eq | CompareOp::Ne),
+                lhs:
+                    ast::Term {
+                        kind: TermKind::Minus(t),
+                        ..
+                    },
+                rhs,
+                span,
+            } if self.constant_of(t).is_some() => self.literal(
+                &Literal::Compare {
+                    op: if *op == CompareOp::Eq {
+                        CompareOp::Ne
+                    } else {
+                        CompareOp::Eq
+                    },
+                    lhs: (**t).clone(),
+                    rhs: rhs.clone(),
+                    span: *span,
+                },
+                scope,
+            ),
             Literal::Atom {
                 term,
                 negated,
@@ -315,26 +362,14 @@ impl Checker {
                         Ok(Some(Lit::Holds(self.holds(rhs, c, Some(lhs), *op == CompareOp::Eq, *span, scope)?)))
                     }
                     (_, None, None) => Ok(Some(Lit::Compare(*op, self.term(lhs, scope)?, self.term(rhs, scope)?))),
-                    _ => Err(self.err(*span, "a constant cannot be compared with '<' or '>'; bind it to a variable first: c = V & V < 3")),
+                    _ => Err(self.err(*span, "a constant cannot be compared with '<' or '>' here; bind it to a variable first: c = V & V < 3")),
                 }
             }
+            compound => Err(self.err(
+                compound.span(),
+                "expected a literal here, not a formula of connectives",
+            )),
         }
-    }
-
-    pub(super) fn formula(
-        &self,
-        f: Option<&ast::Formula>,
-        scope: &mut Scope,
-    ) -> Result<Vec<Lit>, BcError> {
-        let mut out = Vec::new();
-        if let Some(f) = f {
-            for l in &f.literals {
-                if let Some(l) = self.literal(l, scope)? {
-                    out.push(l);
-                }
-            }
-        }
-        Ok(out)
     }
 
     /// The head of a law. Arithmetic in it is guarded by its sort, so that a law whose

@@ -1,7 +1,9 @@
 //! The directives of a BC file: `:- sorts`, `:- objects`, `:- constants`, `:- variables`,
 //! `:- query`, `:- include`, `:- macros`, and steward's `:- initial` and `:- focus`.
 
-use super::formula::{expr, formula};
+use super::foreign;
+use super::formula::formula;
+use super::term::expr;
 use super::*;
 use crate::bc::ast::*;
 use nom::Parser;
@@ -15,10 +17,14 @@ pub(super) fn directive(i: &str) -> R<'_, Item> {
     let Ok((rest, word)) = ident_raw(i) else {
         return fail(
             i,
-            "expected a directive after ':-' (sorts, objects, constants, variables, query, include, macros, initial or focus)",
+            "expected a directive after ':-' (sorts, objects, constants, variables, query, include, macros, show, hide, initial or focus)",
         );
     };
+    if let Some(message) = foreign::directive(word, rest) {
+        return fail(i, message);
+    }
     let (rest, item) = match word {
+        "show" | "hide" => show(i, rest, word == "hide")?,
         "sorts" => {
             let (r, chains) = list1(rest, sort_chain)?;
             (r, Item::Sorts(chains))
@@ -70,7 +76,7 @@ pub(super) fn directive(i: &str) -> R<'_, Item> {
             return fail(
                 i,
                 format!(
-                    "unknown directive ':- {other}'; expected sorts, objects, constants, variables, query, include, macros, initial or focus"
+                    "unknown directive ':- {other}'; expected sorts, objects, constants, variables, query, include, macros, show, hide, initial or focus"
                 ),
             );
         }
@@ -208,6 +214,11 @@ pub(super) const KINDS: &[&str] = &[
 
 pub(super) fn constant_kind(i: &str) -> R<'_, ConstantKind> {
     let (i, ()) = skip(i)?;
+    if let Ok((_, word)) = ident_raw(i)
+        && let Some(message) = foreign::constant_kind(word)
+    {
+        return fail(i, message);
+    }
     if let Ok((rest, n)) = name(i)
         && KINDS.contains(&n.text.as_str())
     {
@@ -303,22 +314,21 @@ pub(super) fn query_item(i: &str) -> R<'_, QueryItem> {
     if let Ok((rest, _)) = keyword("maxstep")(i) {
         if let Ok((rest, _)) = tok("::")(rest) {
             let (rest, low) = expr(rest)?;
-            if let Ok((r, _)) = tok("..")(rest) {
-                let (r, high) = expr(r)?;
-                return Ok((
-                    r,
-                    QueryItem::MaxStep {
-                        low,
-                        high: Some(high),
-                        span: span(start, r),
-                    },
-                ));
-            }
+            let (rest, high) = match tok("..")(rest) {
+                Ok((r, _)) => match keyword("infinity")(r) {
+                    Ok((r, _)) => (r, StepBound::Infinity),
+                    Err(_) => {
+                        let (r, high) = expr(r)?;
+                        (r, StepBound::To(high))
+                    }
+                },
+                Err(_) => (rest, StepBound::Exactly),
+            };
             return Ok((
                 rest,
                 QueryItem::MaxStep {
                     low,
-                    high: None,
+                    high,
                     span: span(start, rest),
                 },
             ));
@@ -429,4 +439,42 @@ fn macro_param(i: &str) -> R<'_, Name> {
             span: span(i, rest),
         },
     ))
+}
+
+/// `:- show c, d(X); e = v.` or `:- hide all.`, after the word.
+fn show<'a>(start: &'a str, i: &'a str, hide: bool) -> R<'a, Item> {
+    if let Ok((r, _)) = keyword("all")(i) {
+        let item = Item::Show {
+            hide,
+            atoms: None,
+            span: span(start, r),
+        };
+        return Ok((r, item));
+    }
+    let mut atoms = Vec::new();
+    let mut rest = i;
+    loop {
+        let (r, l) = match super::term::literal(rest) {
+            Ok(x) => x,
+            Err(e) if is_too_deep(&e) => return Err(e),
+            Err(_) => {
+                return fail(
+                    skip(rest)?.0,
+                    "expected what to show or hide: all, or constants such as c, d(X), ~e, f = v",
+                );
+            }
+        };
+        atoms.push(l);
+        match alt((tok(","), tok(";"))).parse(r) {
+            Ok((r, _)) => rest = r,
+            Err(_) => {
+                let item = Item::Show {
+                    hide,
+                    atoms: Some(atoms),
+                    span: span(start, r),
+                };
+                return Ok((r, item));
+            }
+        }
+    }
 }

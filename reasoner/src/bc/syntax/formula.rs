@@ -1,39 +1,116 @@
-//! Formulas, literals and terms: conjunctions of `c`, `~c`, `c = v`, comparisons, and
-//! integer arithmetic.
+//! Formulas: literals joined as Cplus2ASP joins them, from the loosest to the tightest
+//! binding: `<->`, then `->>` (or `->`), then `++`, then `&` (or `&&`, `,`), then
+//! `-`, `~` and `not` before a parenthesised formula, and quantifiers `[\/X | F]`.
+//! Whether a formula can be translated where it stands is the checker's question.
 
+use super::term::{compared, expr_from, literal, tilde};
 use super::*;
 use crate::bc::ast::*;
-use nom::Parser;
-use nom::branch::alt;
-use nom::bytes::complete::tag;
-use nom::character::complete::digit1;
-use nom::combinator::peek;
 
-/// What a Lua call gets: it is Cplus2ASP's, not BC's.
-pub(super) const LUA_CALL: &str = "'@f(...)' calls a Lua function: that is Cplus2ASP's scripting, not BC; steward runs no embedded code, so compute the value with BC's arithmetic (+ - * / mod abs) or declare it as an object";
-/// A conjunction of literals; `what` is the message if not even one literal is there.
+/// A formula; `what` is the message if not even one literal is there.
 pub(crate) fn formula<'a>(i: &'a str, what: &'static str) -> R<'a, Formula> {
     let (i, ()) = skip(i)?;
+    match equivalence(i) {
+        Ok(x) => Ok(x),
+        Err(nom::Err::Error(_)) => fail(i, what),
+        Err(e) => Err(e),
+    }
+}
+
+/// A literal, for readers of ASP-like text (goals) that share BC's atoms.
+pub(crate) fn literal_pub(i: &str) -> R<'_, Literal> {
+    literal(i)
+}
+
+/// One formula made of another literal: `F <-> G`, say.
+fn single(start: &str, rest: &str, l: Literal) -> Formula {
+    Formula {
+        literals: vec![l],
+        span: span(start, rest),
+    }
+}
+
+/// After a connective, the formula it joins: its absence is an error there.
+fn operand<'a>(i: &'a str, p: fn(&'a str) -> R<'a, Formula>, what: &'static str) -> R<'a, Formula> {
+    match p(i) {
+        Ok(x) => Ok(x),
+        Err(nom::Err::Error(_)) => fail(skip(i)?.0, what),
+        Err(e) => Err(e),
+    }
+}
+
+fn equivalence(i: &str) -> R<'_, Formula> {
+    let (i, ()) = skip(i)?;
     let start = i;
-    let (mut i, first) = match literal(i) {
-        Ok(x) => x,
-        Err(nom::Err::Error(_)) => return fail(i, what),
-        Err(e) => return Err(e),
-    };
-    let mut literals = vec![first];
+    let (mut i, mut lhs) = implication(i)?;
+    while let Ok((r, _)) = tok("<->")(i) {
+        let (r, rhs) = operand(r, implication, "expected a formula after '<->'")?;
+        let s = span(start, r);
+        lhs = single(start, r, Literal::Equiv(Box::new(lhs), Box::new(rhs), s));
+        i = r;
+    }
+    Ok((i, lhs))
+}
+
+fn implication(i: &str) -> R<'_, Formula> {
+    let (i, ()) = skip(i)?;
+    let start = i;
+    let (mut i, mut lhs) = disjunction(i)?;
     loop {
-        let Ok((rest, _)) = alt((tok("&"), tok(","))).parse(i) else {
+        let Ok((r, _)) = tok("->>")(i).or_else(|_| tok("->")(i)) else {
+            return Ok((i, lhs));
+        };
+        let (r, rhs) = operand(r, disjunction, "expected a formula after '->>'")?;
+        let s = span(start, r);
+        lhs = single(start, r, Literal::Implies(Box::new(lhs), Box::new(rhs), s));
+        i = r;
+    }
+}
+
+fn disjunction(i: &str) -> R<'_, Formula> {
+    let (i, ()) = skip(i)?;
+    let start = i;
+    let (mut i, first) = conjunction(i)?;
+    let mut parts = vec![first];
+    loop {
+        let (r, ()) = skip(i)?;
+        if r.starts_with("\\/") || r.starts_with("/\\") {
+            return fail(
+                r,
+                "'\\/' and '/\\' are Cplus2ASP's quantifiers, written [\\/X | F] (for some X) and [/\\X | F] (for every X); 'or' is '++'",
+            );
+        }
+        let Some(r) = r.strip_prefix("++") else {
             break;
         };
-        let (rest, l) = match literal(rest) {
-            Ok(x) => x,
-            Err(nom::Err::Error(_)) => {
-                return fail(skip(rest)?.0, "expected a literal after '&' or ','");
-            }
-            Err(e) => return Err(e),
+        let (r, next) = operand(r, conjunction, "expected a formula after '++'")?;
+        parts.push(next);
+        i = r;
+    }
+    if parts.len() == 1 {
+        return Ok((i, parts.remove(0)));
+    }
+    let s = span(start, i);
+    Ok((i, single(start, i, Literal::Or(parts, s))))
+}
+
+fn conjunction(i: &str) -> R<'_, Formula> {
+    let (i, ()) = skip(i)?;
+    let start = i;
+    let (mut i, first) = unary(i)?;
+    let mut literals = first.literals;
+    loop {
+        let (r, ()) = skip(i)?;
+        let r = match r.strip_prefix("&&").or_else(|| r.strip_prefix('&')) {
+            Some(r) => r,
+            None => match r.strip_prefix(',') {
+                Some(r) => r,
+                None => break,
+            },
         };
-        literals.push(l);
-        i = rest;
+        let (r, next) = operand(r, unary, "expected a literal after '&' or ','")?;
+        literals.extend(next.literals);
+        i = r;
     }
     Ok((
         i,
@@ -44,263 +121,167 @@ pub(crate) fn formula<'a>(i: &'a str, what: &'static str) -> R<'a, Formula> {
     ))
 }
 
-/// A literal, for readers of ASP-like text (goals) that share BC's atoms.
-pub(crate) fn literal_pub(i: &str) -> R<'_, Literal> {
-    literal(i)
-}
-
-pub(super) fn literal(i: &str) -> R<'_, Literal> {
+/// A literal, a parenthesised formula, a quantified one, or the negation of either.
+fn unary(i: &str) -> R<'_, Formula> {
     let (i, ()) = skip(i)?;
     let start = i;
-    if let Some(rest) = i.strip_prefix('~') {
-        let (rest, inner) = match deeper(rest, literal) {
-            Err(e) if is_too_deep(&e) => return Err(e),
-            Ok(x) => x,
-            Err(_) => return fail(skip(rest)?.0, "expected a constant after '~'"),
+    if let Ok((rest, _)) = keyword("not")(i) {
+        let (rest, f) = match deeper(rest, unary) {
+            Err(nom::Err::Error(_)) => {
+                return fail(skip(rest)?.0, "expected a formula after 'not'");
+            }
+            other => other?,
         };
         let s = span(start, rest);
-        return match inner {
-            Literal::Atom { term, negated, .. } => Ok((
-                rest,
-                Literal::Atom {
-                    term,
-                    negated: !negated,
-                    span: s,
-                },
-            )),
-            Literal::Compare {
-                op: CompareOp::Eq,
-                lhs,
-                rhs,
-                ..
-            } => Ok((
-                rest,
-                Literal::Compare {
-                    op: CompareOp::Ne,
-                    lhs,
-                    rhs,
-                    span: s,
-                },
-            )),
-            Literal::Compare {
-                op: CompareOp::Ne,
-                lhs,
-                rhs,
-                ..
-            } => Ok((
-                rest,
-                Literal::Compare {
-                    op: CompareOp::Eq,
-                    lhs,
-                    rhs,
-                    span: s,
-                },
-            )),
-            Literal::True(_) => Ok((rest, Literal::False(s))),
-            Literal::False(_) => Ok((rest, Literal::True(s))),
-            Literal::Compare { .. } => fail(
-                start,
-                "'~' cannot negate a comparison; use the opposite comparison",
-            ),
-        };
+        return Ok((rest, single(start, rest, Literal::Not(Box::new(f), s))));
     }
-    if let Ok((_, w)) = ident_raw(i)
-        && CLAUSE_WORDS.contains(&w)
-    {
-        return soft(i, "a literal cannot start with a keyword");
-    }
-    if let Ok((rest, _)) = keyword("true")(i) {
-        return Ok((rest, Literal::True(span(start, rest))));
-    }
-    if let Ok((rest, _)) = keyword("false")(i) {
-        return Ok((rest, Literal::False(span(start, rest))));
-    }
-    let (rest, lhs) = expr(i)?;
-    let ops: [(&str, CompareOp); 7] = [
-        ("\\=", CompareOp::Ne),
-        ("!=", CompareOp::Ne),
-        ("<=", CompareOp::Le),
-        (">=", CompareOp::Ge),
-        ("=", CompareOp::Eq),
-        ("<", CompareOp::Lt),
-        (">", CompareOp::Gt),
-    ];
-    let (r2, ()) = skip(rest)?;
-    for (t, op) in ops {
-        if let Some(after) = r2.strip_prefix(t) {
-            // `->>` and `>>` are not comparisons.
-            if t == ">" && after.starts_with('>') {
-                break;
+    for sign in ['-', '~'] {
+        if let Some(after) = i.strip_prefix(sign) {
+            let (after, ()) = skip(after)?;
+            if after.starts_with('(') || after.starts_with('[') {
+                return negated(start, sign, after);
             }
-            let (after, rhs) = match expr(after) {
-                Ok(x) => x,
-                Err(e) if is_too_deep(&e) => return Err(e),
-                Err(_) => {
-                    return fail(
-                        skip(after)?.0,
-                        format!("expected a term after '{}'", op.bc()),
-                    );
-                }
-            };
-            return Ok((
-                after,
-                Literal::Compare {
-                    op,
-                    lhs,
-                    rhs,
-                    span: span(start, after),
-                },
-            ));
         }
     }
-    Ok((
-        rest,
-        Literal::Atom {
-            term: lhs,
-            negated: false,
-            span: span(start, rest),
-        },
-    ))
-}
-
-pub(crate) fn expr(i: &str) -> R<'_, Term> {
-    let (i, ()) = skip(i)?;
-    let start = i;
-    let (mut i, mut lhs) = product(i)?;
-    loop {
-        let (r, ()) = skip(i)?;
-        let op_at = r;
-        let op = if r.starts_with('+') {
-            ArithOp::Add
-        } else if r.starts_with('-') && !r.starts_with("->") {
-            ArithOp::Sub
-        } else {
-            return Ok((i, lhs));
-        };
-        let (r, rhs) = match product(&r[1..]) {
-            Ok(x) => x,
-            Err(e) if is_too_deep(&e) => return Err(e),
-            Err(_) => return soft(r, "expected a term after the operator"),
-        };
-        let t = Term {
-            kind: TermKind::Binary(op, Box::new(lhs), Box::new(rhs)),
-            span: span(start, r),
-        };
-        (i, lhs) = shallow(op_at, r, t)?;
+    if i.starts_with('(') {
+        return group(start, i);
     }
+    if i.starts_with('[') {
+        let (rest, l) = quantified(i)?;
+        return Ok((rest, single(start, rest, l)));
+    }
+    if i.starts_with('{') {
+        return fail(
+            i,
+            "choice formulas '{F}' belong to BC+, not BC; in BC write 'default F'",
+        );
+    }
+    let (rest, l) = literal(i)?;
+    Ok((rest, single(start, rest, l)))
 }
 
-pub(super) fn product(i: &str) -> R<'_, Term> {
-    let (i, ()) = skip(i)?;
-    let start = i;
-    let (mut i, mut lhs) = factor(i)?;
-    loop {
-        let (r, ()) = skip(i)?;
-        let op_at = r;
-        let (op, len) = if r.starts_with('*') {
-            (ArithOp::Mul, 1)
-        } else if r.starts_with("//") {
-            // Cplus2ASP writes integer division `//`; steward reads `/` too.
-            (ArithOp::Div, 2)
-        } else if r.starts_with('/') && !r.starts_with("/\\") {
-            (ArithOp::Div, 1)
-        } else if peek_keyword(r, "mod") {
-            (ArithOp::Mod, 3)
-        } else {
-            return Ok((i, lhs));
-        };
-        let (r, rhs) = match factor(&r[len..]) {
-            Ok(x) => x,
-            Err(e) if is_too_deep(&e) => return Err(e),
-            Err(_) => return soft(r, "expected a term after the operator"),
-        };
-        let t = Term {
-            kind: TermKind::Binary(op, Box::new(lhs), Box::new(rhs)),
-            span: span(start, r),
-        };
-        (i, lhs) = shallow(op_at, r, t)?;
+/// `(F)`, without what follows.
+fn paren(i: &str) -> R<'_, Formula> {
+    deeper(&i[1..], |r| {
+        let (r, f) = formula(r, "expected a formula after '('")?;
+        let (r, _) = expect(")", "expected ')' to close the formula")(r)?;
+        Ok((r, f))
+    })
+}
+
+/// `(F)`. A term in parentheses that a comparison or arithmetic follows,
+/// `(X + 1) * 2 < 3`, is read on as a term.
+fn group<'a>(start: &'a str, i: &'a str) -> R<'a, Formula> {
+    let (rest, f) = paren(i)?;
+    match bare_term(f) {
+        Ok(t) => {
+            let (rest, t) = expr_from(start, rest, t)?;
+            let (rest, l) = compared(start, rest, t)?;
+            Ok((rest, single(start, rest, l)))
+        }
+        Err(mut f) => {
+            f.span = span(start, rest);
+            Ok((rest, f))
+        }
     }
 }
 
-pub(super) fn factor(i: &str) -> R<'_, Term> {
-    let (i, ()) = skip(i)?;
-    let start = i;
-    if let Ok(r) = digit_int(i) {
-        return Ok(r);
-    }
-    if let Some(rest) = i.strip_prefix('-') {
-        let (rest, t) = deeper(rest, factor)?;
-        let t = Term {
-            kind: TermKind::Minus(Box::new(t)),
-            span: span(start, rest),
-        };
-        return shallow(start, rest, t);
-    }
-    if let Some(rest) = i.strip_prefix('(') {
-        let (rest, t) = deeper(rest, expr)?;
-        let (rest, _) = expect(")", "expected ')'")(rest)?;
-        return Ok((rest, t));
-    }
-    if i.starts_with('@') {
-        return fail(i, LUA_CALL);
-    }
-    if let Some(after) = i.strip_prefix('#') {
-        let Ok((rest, _)) = alt((digit1, ident_raw)).parse(after) else {
-            return fail(i, "expected a macro parameter such as #1 after '#'");
-        };
-        return Ok((
-            rest,
-            Term {
-                kind: TermKind::Param(i[..i.len() - rest.len()].to_string()),
-                span: span(start, rest),
-            },
-        ));
-    }
-    if let Ok((rest, v)) = var_raw(i) {
-        return Ok((
-            rest,
-            Term {
-                kind: TermKind::Var(v.to_string()),
-                span: span(start, rest),
-            },
-        ));
-    }
-    let Ok((rest, n)) = ident_raw(i) else {
-        return soft(i, "expected a term");
+/// `-(F)`, `~(F)`, `-[...]`: the negation of a formula; of a parenthesised term, the
+/// negative of a number (`-(X + 1) < 3`) or the other value of an atom (`-(p)`).
+fn negated<'a>(start: &'a str, sign: char, after: &'a str) -> R<'a, Formula> {
+    let (rest, inner) = if after.starts_with('(') {
+        paren(after)?
+    } else {
+        let (rest, l) = quantified(after)?;
+        (rest, single(after, rest, l))
     };
-    if n == "abs" {
-        // Cplus2ASP's `abs` is an operator: `abs X`, or `abs(X - 2)`.
-        let (rest, t) = match deeper(rest, factor) {
-            Err(e) if is_too_deep(&e) => return Err(e),
-            Ok(x) => x,
-            Err(_) => return fail(skip(rest)?.0, "expected a term after 'abs'"),
-        };
-        let t = Term {
-            kind: TermKind::Abs(Box::new(t)),
-            span: span(start, rest),
-        };
-        return shallow(start, rest, t);
-    }
-    if let Ok((r, _)) = peek(tag::<_, _, SyntaxError>("(")).parse(rest) {
-        let (r, args) = deeper(&r[1..], |i| {
-            comma_list(i, |i| match expr(i) {
-                Ok(x) => Ok(x),
-                Err(e) if is_too_deep(&e) => Err(e),
-                Err(_) => fail(skip(i)?.0, "expected an argument"),
-            })
-        })?;
-        let (r, _) = expect(")", "expected ',' or ')' in the arguments")(r)?;
-        let t = Term {
-            kind: TermKind::App(n.to_string(), args),
-            span: span(start, r),
-        };
-        return shallow(start, r, t);
-    }
-    Ok((
-        rest,
-        Term {
-            kind: TermKind::App(n.to_string(), vec![]),
-            span: span(start, rest),
+    let s = span(start, rest);
+    let inner = match bare_term(inner) {
+        Ok(t) if sign == '-' => {
+            let t = Term {
+                kind: TermKind::Minus(Box::new(t)),
+                span: s,
+            };
+            let (rest, t) = expr_from(start, rest, t)?;
+            let (rest, l) = compared(start, rest, t)?;
+            return Ok((rest, single(start, rest, l)));
+        }
+        Ok(t) => Formula {
+            literals: vec![Literal::Atom {
+                term: t,
+                negated: false,
+                span: s,
+            }],
+            span: s,
         },
-    ))
+        Err(f) => f,
+    };
+    if let [l] = inner.literals.as_slice()
+        && (matches!(
+            l,
+            Literal::Atom { .. } | Literal::True(_) | Literal::False(_)
+        ) || matches!(
+            l,
+            Literal::Compare {
+                op: CompareOp::Eq | CompareOp::Ne,
+                ..
+            }
+        ))
+    {
+        // `-(c = v)` is `c \= v`, as `~` makes it.
+        let (rest, l) = tilde(start, rest, l.clone())?;
+        return Ok((rest, single(start, rest, l)));
+    }
+    Ok((rest, single(start, rest, Literal::Not(Box::new(inner), s))))
+}
+
+/// The term a formula is, when it is a term alone (`(X + 1)` or `(p)`).
+fn bare_term(f: Formula) -> Result<Term, Formula> {
+    match f.literals.as_slice() {
+        [
+            Literal::Atom {
+                negated: false,
+                term,
+                ..
+            },
+        ] => Ok(term.clone()),
+        _ => Err(f),
+    }
+}
+
+/// `[\/X /\Y | F]`.
+fn quantified(i: &str) -> R<'_, Literal> {
+    let start = i;
+    deeper(&i[1..], |mut r| {
+        let mut quantifiers = Vec::new();
+        loop {
+            let (at, ()) = skip(r)?;
+            let q = if let Some(a) = at.strip_prefix("\\/") {
+                (Quantifier::Exists, a)
+            } else if let Some(a) = at.strip_prefix("/\\") {
+                (Quantifier::Forall, a)
+            } else {
+                break;
+            };
+            let Ok((a, v)) = var_name(q.1) else {
+                return fail(skip(q.1)?.0, "expected a variable after the quantifier");
+            };
+            quantifiers.push((q.0, v));
+            r = a;
+        }
+        if quantifiers.is_empty() {
+            return fail(skip(r)?.0, "expected '\\/X' or '/\\X' after '['");
+        }
+        let (r, _) = expect("|", "expected '|' after the quantified variables")(r)?;
+        let (r, body) = formula(r, "expected a formula after '|'")?;
+        let (r, _) = expect("]", "expected ']' to close the quantified formula")(r)?;
+        Ok((
+            r,
+            Literal::Quantified {
+                quantifiers,
+                body: Box::new(body),
+                span: span(start, r),
+            },
+        ))
+    })
 }

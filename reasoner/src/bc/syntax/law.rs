@@ -1,13 +1,16 @@
 //! Laws: every form BC has, with their `if`, `ifcons`, `after` and `where` clauses.
 
-use super::formula::{expr, formula, literal};
+use super::formula::formula;
+use super::term::{expr, literal};
 use super::*;
 use crate::bc::ast::*;
 use crate::bc::source::Span;
 pub(super) fn law(i: &str) -> R<'_, Law> {
     let (i, ()) = skip(i)?;
     let start = i;
+    foreign::refuse_law_start(i)?;
     let (rest, form) = law_form(i)?;
+    foreign::refuse_clause_word(rest)?;
     let (rest, where_) = if let Ok((r, _)) = keyword("where")(rest) {
         let (r, f) = formula(r, "expected comparisons after 'where'")?;
         (r, Some(f))
@@ -44,7 +47,10 @@ pub(super) fn clauses<'a>(mut i: &'a str, allowed: &[&'static str]) -> R<'a, Cla
             "if" => &mut c.if_,
             "ifcons" => &mut c.ifcons,
             "after" => &mut c.after,
-            _ => return Ok((i, c)),
+            _ => {
+                foreign::refuse_clause_word(r)?;
+                return Ok((i, c));
+            }
         };
         if !allowed.contains(&word) {
             return fail(r, format!("'{word}' is not allowed in this kind of law"));
@@ -105,10 +111,13 @@ pub(super) fn law_form(i: &str) -> R<'_, LawForm> {
                 let (rest, c) = clauses(rest, &["if"])?;
                 return Ok((rest, LawForm::Nonexecutable { action, if_: c.if_ }));
             }
-            "impossible" | "constraint" => {
+            // Cplus2ASP's BC writes `caused F if G` for `F if G`.
+            "caused" => return basic(rest),
+            // `never F` is Cplus2ASP's `impossible F`.
+            "impossible" | "constraint" | "never" => {
                 let (rest, body) = formula(rest, "expected a formula")?;
                 let (rest, c) = clauses(rest, &["after"])?;
-                let form = if word == "impossible" {
+                let form = if word != "constraint" {
                     LawForm::Impossible {
                         body,
                         after: c.after,
@@ -138,6 +147,7 @@ pub(super) fn law_form(i: &str) -> R<'_, LawForm> {
         }
     }
     let (rest, first) = formula(i, "expected a law or a directive (':- ...')")?;
+    foreign::refuse_clause_word(rest)?;
     if let Ok((rest, _)) = keyword("causes")(rest) {
         let (rest, heads) = formula(rest, "expected what the action causes")?;
         let (rest, c) = clauses(rest, &["if", "ifcons"])?;
@@ -151,6 +161,35 @@ pub(super) fn law_form(i: &str) -> R<'_, LawForm> {
             },
         ));
     }
+    head_and_clauses(i, rest, first)
+}
+
+/// `[caused] F if G ifcons H after D`, after `caused`.
+fn basic(i: &str) -> R<'_, LawForm> {
+    let (i, ()) = skip(i)?;
+    let start = i;
+    if let Ok((rest, _)) = keyword("false")(i)
+        && !peek_is_operator(rest)
+    {
+        let head = Head::False(span(start, rest));
+        let (rest, c) = clauses(rest, &["if", "ifcons", "after"])?;
+        return Ok((
+            rest,
+            LawForm::Basic {
+                head,
+                if_: c.if_,
+                ifcons: c.ifcons,
+                after: c.after,
+            },
+        ));
+    }
+    let (rest, first) = formula(i, "expected the head of a law after 'caused'")?;
+    foreign::refuse_clause_word(rest)?;
+    head_and_clauses(i, rest, first)
+}
+
+/// A basic law whose head `first` was read from `i` to `rest`.
+fn head_and_clauses<'a>(i: &'a str, rest: &'a str, first: Formula) -> R<'a, LawForm> {
     if first.literals.len() > 1 {
         return fail(
             first.literals[1].span().start_str(i),

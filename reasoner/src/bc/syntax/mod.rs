@@ -10,12 +10,15 @@
 //! thousand `(` would otherwise exhaust the stack. The serve-drink domain nests 2.
 
 mod decl;
+mod foreign;
 mod formula;
 mod law;
+mod term;
 
 use decl::directive;
-pub(crate) use formula::{expr, literal_pub};
+pub(crate) use formula::literal_pub;
 use law::law;
+pub(crate) use term::expr;
 
 use super::ast::*;
 use super::source::Span;
@@ -171,12 +174,18 @@ pub(super) fn soft<T>(i: &str, expected: impl Into<Cow<'static, str>>) -> R<'_, 
     }))
 }
 
-/// Whitespace and `%` comments.
+/// Whitespace, `%` comments to the end of the line, and `/* ... */` comments, as
+/// Cplus2ASP reads them.
 pub(crate) fn skip(mut i: &str) -> R<'_, ()> {
     loop {
         let trimmed = i.trim_start();
         if let Some(rest) = trimmed.strip_prefix('%') {
             i = rest.find('\n').map_or("", |n| &rest[n..]);
+        } else if let Some(rest) = trimmed.strip_prefix("/*") {
+            match rest.find("*/") {
+                Some(end) => i = &rest[end + 2..],
+                None => return fail(trimmed, "unterminated comment: '/*' without '*/'"),
+            }
         } else {
             return Ok((trimmed, ()));
         }
@@ -270,6 +279,9 @@ pub(super) const CLAUSE_WORDS: &[&str] = &["if", "ifcons", "after", "causes", "w
 fn item(i: &str) -> R<'_, Item> {
     if let Ok((rest, _)) = tok(":-")(i) {
         return directive(rest);
+    }
+    if let Some(message) = foreign::hash_item(i) {
+        return fail(i, message);
     }
     let (i, law) = law(i)?;
     Ok((i, Item::Law(Box::new(law))))
