@@ -180,3 +180,73 @@ fn show_and_hide_say_what_a_plan_shows() {
     let d = load("frog.bc");
     assert!(d.shows(&Term::sym("hop"), &yes));
 }
+
+/// `++` and `->>` where they are read classically: after `causes ... if`, after
+/// `nonexecutable ... if`, after `ifcons`; each plan does only what the laws allow.
+#[test]
+fn disjunction_and_implication_in_laws() {
+    let d = load("doors.bc");
+    let p = plan(&d, "open");
+    assert_eq!(actions(&p), ["insert(front)", "push(front)"]);
+    let p = plan(&d, "unlocked");
+    assert_eq!(actions(&p), ["insert(front)", "unlock(front)"]);
+    let p = plan(&d, "ring");
+    assert_eq!(p.len(), 2, "{:?}", actions(&p));
+    let last = p.states.last().unwrap();
+    assert_eq!(last.get(&Term::sym("alarm")), Some(&Term::sym("true")));
+}
+
+/// Integer objects of a sort of one's own (`0..n :: level`), objects over a range
+/// (`blk(1..n)`), object terms with a variable (`on(blk(I)) = tbl(I)` in a query) and
+/// arithmetic in a head (`height(B) = H + 1`).
+#[test]
+fn integer_objects_and_object_terms_with_variables() {
+    let d = load("towers.bc");
+    let level = d.sort("level").unwrap();
+    assert_eq!(d.objects(level), (0..=3).map(Term::Int).collect::<Vec<_>>());
+    let p = plan(&d, "tower");
+    assert_eq!(p.len(), 2, "{:?}", actions(&p));
+    let blk = |i: i64| Term::app("blk", vec![Term::Int(i)]);
+    let tbl = |i: i64| Term::app("tbl", vec![Term::Int(i)]);
+    for i in 1..=3 {
+        assert_eq!(
+            p.states[0].get(&Term::app("on", vec![blk(i)])),
+            Some(&tbl(i))
+        );
+    }
+    let last = p.states.last().unwrap();
+    assert_eq!(
+        last.get(&Term::app("height", vec![blk(1)])),
+        Some(&Term::Int(3))
+    );
+    // Every height is one more than what the block stands on.
+    for s in &p.states {
+        for i in 1..=3 {
+            let below = s.get(&Term::app("on", vec![blk(i)])).unwrap().clone();
+            let h = int(s.get(&Term::app("height", vec![blk(i)])).unwrap());
+            let hb = int(s.get(&Term::app("height", vec![below])).unwrap());
+            assert_eq!(h, hb + 1);
+        }
+    }
+}
+
+/// `==`, `=<` and `>` as Cplus2ASP compares, with arithmetic in heads: the jugs
+/// riddle in its six steps, never more water in a jug than it holds.
+#[test]
+fn comparisons_and_arithmetic_solve_the_jugs() {
+    let d = load("jugs.bc");
+    let p = plan(&d, "two");
+    assert_eq!(p.len(), 6, "{:?}", actions(&p));
+    let water = |s: &State, j: &str| int(s.get(&Term::app("water", vec![Term::sym(j)])).unwrap());
+    for s in &p.states {
+        assert!((0..=4).contains(&water(s, "big")) && (0..=3).contains(&water(s, "small")));
+    }
+    assert_eq!(water(p.states.last().unwrap(), "big"), 2);
+    // Pouring keeps the water.
+    for (i, a) in actions(&p).iter().enumerate() {
+        if a.starts_with("pour") {
+            let sum = |s: &State| water(s, "big") + water(s, "small");
+            assert_eq!(sum(&p.states[i]), sum(&p.states[i + 1]), "{a}");
+        }
+    }
+}

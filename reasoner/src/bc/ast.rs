@@ -169,9 +169,9 @@ pub enum Literal {
     False(Span),
     /// `F ++ G ++ ...`: a disjunction.
     Or(Vec<Formula>, Span),
-    /// `F ->> G` (or `F -> G`): an implication.
+    /// `F ->> G` (or `F -> G`): an implication; its span is the connective's.
     Implies(Box<Formula>, Box<Formula>, Span),
-    /// `F <-> G`.
+    /// `F <-> G`; its span is the connective's.
     Equiv(Box<Formula>, Box<Formula>, Span),
     /// `-(F)`, `~(F)` or `not F`: the negation of a formula.
     Not(Box<Formula>, Span),

@@ -23,8 +23,14 @@ pub(super) fn law_word(word: &str) -> Option<&'static str> {
         "increments" | "decrements" => {
             "'increments' and 'decrements' belong to C+'s additive fluents, not BC; in BC make the fluent an inertialFluent(0..N) and write 'a causes x = V + K if x = V'"
         }
-        "assuming" | "when" | "following" => {
-            "this clause belongs to C+ as CCalc reads it, not BC; BC's clauses are 'if', 'ifcons', 'after' and 'where'"
+        "assuming" => {
+            "'assuming' belongs to C+ as Cplus2ASP's C+ mode reads it, not BC; BC's clauses are 'if', 'ifcons', 'after' and 'where'"
+        }
+        "when" => {
+            "'when' belongs to C+ as Cplus2ASP's C+ mode reads it, not BC; BC's clauses are 'if', 'ifcons', 'after' and 'where'"
+        }
+        "following" => {
+            "'following' belongs to C+ as Cplus2ASP's C+ mode reads it, not BC; BC's clauses are 'if', 'ifcons', 'after' and 'where'"
         }
         "observed" => {
             "'observed' laws belong to BC+ with observation streams, not BC; state what is observed in a query ('0: F') or under ':- initial'"

@@ -44,8 +44,9 @@ fn equivalence(i: &str) -> R<'_, Formula> {
     let start = i;
     let (mut i, mut lhs) = implication(i)?;
     while let Ok((r, _)) = tok("<->")(i) {
+        // The connective is where an error about it points.
+        let s = span(skip(i)?.0, r);
         let (r, rhs) = operand(r, implication, "expected a formula after '<->'")?;
-        let s = span(start, r);
         lhs = single(start, r, Literal::Equiv(Box::new(lhs), Box::new(rhs), s));
         i = r;
     }
@@ -60,8 +61,8 @@ fn implication(i: &str) -> R<'_, Formula> {
         let Ok((r, _)) = tok("->>")(i).or_else(|_| tok("->")(i)) else {
             return Ok((i, lhs));
         };
+        let s = span(skip(i)?.0, r);
         let (r, rhs) = operand(r, disjunction, "expected a formula after '->>'")?;
-        let s = span(start, r);
         lhs = single(start, r, Literal::Implies(Box::new(lhs), Box::new(rhs), s));
         i = r;
     }

@@ -435,9 +435,106 @@ mod tests {
         assert_eq!(q.items.len(), 4);
     }
 
+    /// The one literal of the body of the one law of `text`.
+    fn body(text: &str) -> Literal {
+        let it = items(text);
+        let Item::Law(law) = &it[0] else {
+            panic!("not a law")
+        };
+        let LawForm::Impossible { body, .. } = &law.form else {
+            panic!("not impossible")
+        };
+        assert_eq!(body.literals.len(), 1, "{body:?}");
+        body.literals[0].clone()
+    }
+
+    #[test]
+    fn connectives_bind_as_in_cplus2asp() {
+        // `<->` loosest, then `->>`, then `++`, then `&`.
+        let Literal::Equiv(a, _, _) = body("impossible p ++ q & r ->> s <-> t.") else {
+            panic!()
+        };
+        let [Literal::Implies(a, _, _)] = a.literals.as_slice() else {
+            panic!("{a:?}")
+        };
+        let [Literal::Or(parts, _)] = a.literals.as_slice() else {
+            panic!("{a:?}")
+        };
+        assert_eq!(parts[1].literals.len(), 2, "q & r");
+        // Implication associates to the left.
+        let Literal::Implies(a, _, _) = body("impossible p ->> q ->> r.") else {
+            panic!()
+        };
+        assert!(matches!(a.literals[0], Literal::Implies(..)));
+    }
+
+    #[test]
+    fn a_parenthesised_term_reads_on_as_a_term() {
+        let Literal::Compare { op, lhs, .. } = body("impossible (X + 1) * 2 < 3.") else {
+            panic!()
+        };
+        assert_eq!(op, CompareOp::Lt);
+        assert!(matches!(lhs.kind, TermKind::Binary(ArithOp::Mul, ..)));
+        let Literal::Compare { lhs, .. } = body("impossible -(X + 1) < 3.") else {
+            panic!()
+        };
+        assert!(matches!(lhs.kind, TermKind::Minus(_)));
+        // A negated formula, and a negated literal.
+        assert!(matches!(body("impossible -(p & q)."), Literal::Not(..)));
+        assert!(matches!(
+            body("impossible -(c = v)."),
+            Literal::Compare {
+                op: CompareOp::Ne,
+                ..
+            }
+        ));
+        assert!(matches!(body("impossible not p."), Literal::Not(..)));
+    }
+
+    #[test]
+    fn cplus2asp_comparisons_read() {
+        for (text, want) in [
+            ("impossible c == 3.", CompareOp::Eq),
+            ("impossible c =< 3.", CompareOp::Le),
+            ("impossible X <> Y.", CompareOp::Ne),
+            ("impossible X @< Y.", CompareOp::Lt),
+            ("impossible X @>= Y.", CompareOp::Ge),
+            ("impossible X eq Y.", CompareOp::Eq),
+            ("impossible X neq Y.", CompareOp::Ne),
+        ] {
+            let Literal::Compare { op, .. } = body(text) else {
+                panic!("{text}")
+            };
+            assert_eq!(op, want, "{text}");
+        }
+        let (_, msg) = error("impossible X = 1..3.");
+        assert!(
+            msg.starts_with("'..' makes a range only in declarations"),
+            "{msg}"
+        );
+    }
+
+    #[test]
+    fn quantifiers_read() {
+        let Literal::Quantified {
+            quantifiers,
+            body: b,
+            ..
+        } = body("impossible [\\/X /\\Y | p(X) & ~q(Y)].")
+        else {
+            panic!()
+        };
+        assert_eq!(quantifiers.len(), 2);
+        assert_eq!(quantifiers[0].0, Quantifier::Exists);
+        assert_eq!(quantifiers[1].1.text, "Y");
+        assert_eq!(b.literals.len(), 2);
+    }
+
     #[test]
     fn comments_are_skipped() {
         let it = items("% a comment\nf if g. % trailing\n% last");
+        assert_eq!(it.len(), 1);
+        let it = items("/* a comment\nof lines */ f if /* here too */ g.");
         assert_eq!(it.len(), 1);
     }
 }

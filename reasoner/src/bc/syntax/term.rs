@@ -14,8 +14,14 @@ use nom::combinator::peek;
 const RANGE_IN_FORMULA: &str = "'..' makes a range only in declarations (sorts, objects, variables, maxstep); in a formula compare instead: X >= 1 & X =< 3";
 
 /// The comparisons, longest first so that `=<` is not read as `=`. Cplus2ASP writes
-/// `==` for equality of terms, `=<` and `<=` alike, and `<>` for `\=`.
-const COMPARISONS: [(&str, CompareOp); 11] = [
+/// `==` for equality of terms, `=<` and `<=` alike, `<>` for `\=`, and `@<` and the
+/// rest for the same comparisons of terms.
+const COMPARISONS: [(&str, CompareOp); 16] = [
+    ("@=<", CompareOp::Le),
+    ("@<=", CompareOp::Le),
+    ("@>=", CompareOp::Ge),
+    ("@<", CompareOp::Lt),
+    ("@>", CompareOp::Gt),
     ("\\=", CompareOp::Ne),
     ("!=", CompareOp::Ne),
     ("==", CompareOp::Eq),
@@ -105,13 +111,26 @@ pub(super) fn compared<'a>(start: &'a str, rest: &'a str, lhs: Term) -> R<'a, Li
     if r2.starts_with("..") {
         return fail(r2, RANGE_IN_FORMULA);
     }
-    for (t, op) in COMPARISONS {
-        let Some(after) = r2.strip_prefix(t) else {
-            continue;
-        };
+    // Cplus2ASP's words for `=` and `\=`.
+    let words = [("eq", CompareOp::Eq), ("neq", CompareOp::Ne)];
+    let by_word = words.iter().find_map(|(w, op)| {
+        let (after, _) = keyword(w)(r2).ok()?;
+        Some((*w, *op, after))
+    });
+    let by_symbol = COMPARISONS
+        .iter()
+        .find_map(|(t, op)| r2.strip_prefix(t).map(|after| (*t, *op, after)));
+    if let Some((t, op, after)) = by_word.or(by_symbol) {
         // `->>`, `>>`, `<-` and `<->` are not comparisons.
         if (t == ">" && after.starts_with('>')) || (t == "<" && after.starts_with('-')) {
-            break;
+            return Ok((
+                rest,
+                Literal::Atom {
+                    term: lhs,
+                    negated: false,
+                    span: span(start, rest),
+                },
+            ));
         }
         let (after, rhs) = match expr(after) {
             Ok(x) => x,
