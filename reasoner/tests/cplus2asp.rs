@@ -250,3 +250,21 @@ fn comparisons_and_arithmetic_solve_the_jugs() {
         }
     }
 }
+
+/// `inertial c if G` keeps a value only where G holds; `exogenous c after G` leaves it
+/// free only after G.
+#[test]
+fn inertia_and_exogeny_under_conditions() {
+    let d = load("room.bc");
+    let text = translate(&d).text();
+    assert!(
+        text.contains(
+            "{ h(warm,V_value,t) } :- boolean(V_value), h(closed,true,t), h(warm,V_value,(t-1))."
+        ) && text.contains("{ h(draught,V_value,t) } :- boolean(V_value), h(closed,false,(t-1))."),
+        "{text}"
+    );
+    // With the window open, the warmth is not kept by doing nothing.
+    let p = plan(&d, "keep");
+    let a = actions(&p);
+    assert!(a == ["heat"] || a == ["shut"], "{a:?}");
+}

@@ -342,9 +342,18 @@ pub enum LawForm {
         body: Formula,
         after: Option<Formula>,
     },
-    Inertial(Vec<Term>),
-    Exogenous(Vec<Term>),
+    /// `inertial c, d [if G] [after H]`, and the same of `exogenous`.
+    Inertial(Choice),
+    Exogenous(Choice),
     NoConcurrency,
+}
+
+/// The constants of `inertial` or `exogenous`, and when the law applies.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Choice {
+    pub constants: Vec<Term>,
+    pub if_: Option<Formula>,
+    pub after: Option<Formula>,
 }
 
 #[derive(Debug, Clone, PartialEq)]

@@ -24,10 +24,9 @@ impl Checker {
             None => None,
         };
         let parts = match &law.form {
-            LawForm::Inertial(terms) | LawForm::Exogenous(terms) => {
+            LawForm::Inertial(choice) | LawForm::Exogenous(choice) => {
                 let inertial = matches!(law.form, LawForm::Inertial(_));
-                let wheres = self.wheres(where_.as_ref(), &scope)?;
-                return self.inertial(terms, inertial, &wheres, law.span, &scope);
+                return self.inertial(choice, inertial, where_, law.span, scope);
             }
             LawForm::NoConcurrency => {
                 self.d.noconcurrency = true;
@@ -218,17 +217,19 @@ impl Checker {
         Ok(())
     }
 
-    /// `inertial c, d.` and `exogenous c.`: a choice of the constant's value, kept from
-    /// the step before for `inertial`, free for `exogenous`.
+    /// `inertial c, d [if G] [after H].` and `exogenous c ...`: a choice of the
+    /// constant's value where G holds (and H did), kept from the step before for
+    /// `inertial`, free for `exogenous`: `default c = V if G after c = V & H`.
     fn inertial(
         &mut self,
-        terms: &[ast::Term],
+        choice: &ast::Choice,
         inertial: bool,
-        wheres: &[Vec<Lit>],
+        where_: Option<(F, Span)>,
         span: Span,
-        scope: &Scope,
+        mut scope: Scope,
     ) -> Result<(), BcError> {
-        for t in terms {
+        let mut heads = Vec::new();
+        for t in &choice.constants {
             let Some(c) = self.constant_of(t) else {
                 return Err(self.err(t.span, "expected a constant"));
             };
@@ -242,30 +243,40 @@ impl Checker {
             if inertial && !kind.is_fluent() {
                 return Err(self.err(t.span, "only fluents can be inertial"));
             }
+            heads.push(self.holds_args(t, c, &mut scope)?);
+        }
+        let if_ = match &choice.if_ {
+            Some(f) => Some((self.tree(f, &mut scope)?, f.span)),
+            None => None,
+        };
+        let after = match &choice.after {
+            Some(f) => Some((self.tree(f, &mut scope)?, f.span)),
+            None => None,
+        };
+        let wheres = self.wheres(where_.as_ref(), &scope)?;
+        for h in heads {
             let mut s = Scope {
                 vars: scope.vars.clone(),
+                guards: scope.guards.clone(),
                 ..Scope::default()
             };
-            let h = self.holds_args(t, c, &mut s)?;
-            s.vars.insert("V_value".into(), self.d.constants[c].value);
-            let law = Law {
-                head: Some(h.clone()),
-                body: vec![],
-                ifcons: vec![],
-                after: if inertial {
-                    vec![Lit::Holds(h)]
-                } else {
-                    vec![]
-                },
-                dynamic: inertial,
-                choice: true,
-                vars: s.vars,
-                guards: s.guards,
-                span,
+            s.vars
+                .insert("V_value".into(), self.d.constants[h.constant].value);
+            let kept = inertial.then(|| F::Lit(Lit::Holds(h.clone())));
+            let after = match (kept, &after) {
+                (Some(k), Some((a, sp))) => Some((F::And(vec![k, a.clone()]), *sp)),
+                (Some(k), None) => Some((k, span)),
+                (None, a) => a.clone(),
             };
-            for w in wheres {
-                self.finish(law.clone(), w)?;
-            }
+            let parts = Parts {
+                heads: vec![Some(h)],
+                body: if_.clone(),
+                ifcons: None,
+                dynamic: after.is_some(),
+                after,
+                choice: true,
+            };
+            self.assemble(parts, &wheres, span, &s)?;
         }
         Ok(())
     }

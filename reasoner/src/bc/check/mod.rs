@@ -7,6 +7,7 @@
 //! variables), `terms` (terms and literals, each name resolved), `laws` (every law in
 //! normal form) and `queries`.
 
+mod cases;
 mod declare;
 mod formulas;
 mod laws;

@@ -98,10 +98,16 @@ pub(super) fn law_form(i: &str) -> R<'_, LawForm> {
                     Err(e) if is_too_deep(&e) => Err(e),
                     Err(_) => fail(skip(i)?.0, "expected a constant"),
                 })?;
+                let (rest, c) = clauses(rest, &["if", "after"])?;
+                let choice = Choice {
+                    constants: terms,
+                    if_: c.if_,
+                    after: c.after,
+                };
                 let form = if word == "inertial" {
-                    LawForm::Inertial(terms)
+                    LawForm::Inertial(choice)
                 } else {
-                    LawForm::Exogenous(terms)
+                    LawForm::Exogenous(choice)
                 };
                 return Ok((rest, form));
             }
