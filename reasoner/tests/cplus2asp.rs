@@ -268,3 +268,28 @@ fn inertia_and_exogeny_under_conditions() {
     let a = actions(&p);
     assert!(a == ["heat"] || a == ["shut"], "{a:?}");
 }
+
+/// Every path of arithmetic is clingo's arithmetic: a value after `after`, `abs` in a
+/// `where`, macros with and without parameters, `abs` in a query.
+#[test]
+fn arithmetic_is_clingo_arithmetic_on_every_path() {
+    let d = load("battery.bc");
+    let mut text = translate(&d).text();
+    let q = d.query("low").unwrap();
+    steward_reasoner::translate::render_part(
+        &mut text,
+        "#program check(t).",
+        &query_part(&d, q, ""),
+    );
+    let rules: Vec<&str> = text.lines().filter(|l| !l.starts_with('%')).collect();
+    for want in [
+        "h(charge,C,t) :- range_0_5(C), occ(use,true,(t-1)), h(charge,(C+1),(t-1)).",
+        "|(C-5)|<2",
+        "not h(charge,|((0-1)-1)|,t)",
+        "h(charge,5,t) :- occ(plug,true,(t-1)).",
+    ] {
+        assert!(rules.iter().any(|r| r.contains(want)), "{want} in\n{text}");
+    }
+    let p = plan(&d, "low");
+    assert_eq!(actions(&p), ["use", "use", "use"]);
+}

@@ -117,6 +117,12 @@ pub(super) fn law_form(i: &str) -> R<'_, LawForm> {
                 let (rest, c) = clauses(rest, &["if"])?;
                 return Ok((rest, LawForm::Nonexecutable { action, if_: c.if_ }));
             }
+            "rigid" if name(rest).is_ok_and(|(_, n)| !CLAUSE_WORDS.contains(&n.text.as_str())) => {
+                return fail(
+                    start,
+                    "the law 'rigid c' is not read by steward; declare the constant rigid instead: c :: rigid(sort)",
+                );
+            }
             // Cplus2ASP's BC writes `caused F if G` for `F if G`.
             "caused" => return basic(rest),
             // `never F` is Cplus2ASP's `impossible F`.
