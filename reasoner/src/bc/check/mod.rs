@@ -120,26 +120,34 @@ pub fn check(items: Vec<Item>, sources: SourceMap) -> Result<Description, BcErro
         }
     }
     for item in items {
+        c.item(item)?;
+    }
+    Ok(c.d)
+}
+
+impl Checker {
+    /// A law, a query or a directive of the last stage, after every declaration.
+    fn item(&mut self, item: Item) -> Result<(), BcError> {
         match item {
-            Item::Law(law) => c.law(*law)?,
-            Item::Query(q) => c.query(q)?,
+            Item::Law(law) => self.law(*law)?,
+            Item::Query(q) => self.query(q)?,
             Item::Focus(names) => {
                 for n in names {
-                    let id = c.sort_ref(&SortRef::Named(n))?;
-                    c.d.focus.push(id);
+                    let id = self.sort_ref(&SortRef::Named(n))?;
+                    self.d.focus.push(id);
                 }
             }
-            Item::Show { hide, atoms, .. } => c.show(hide, atoms)?,
+            Item::Show { hide, atoms, .. } => self.show(hide, atoms)?,
             Item::Initial(formulas) => {
                 for f in formulas {
-                    let cond = c.conditions(&f, "the initial state")?;
-                    c.d.initial.push(cond);
+                    let cond = self.conditions(&f, "the initial state")?;
+                    self.d.initial.push(cond);
                 }
             }
             _ => {}
         }
+        Ok(())
     }
-    Ok(c.d)
 }
 
 struct Checker {

@@ -290,46 +290,23 @@ impl Checker {
         match l {
             Literal::True(_) => Ok(None),
             Literal::False(s) => Err(self.err(*s, "'false' can only be the head of a law")),
-            // `-p` reads as `~p`.
             Literal::Atom {
                 term:
                     ast::Term {
                         kind: TermKind::Minus(t),
                         ..
                     },
-                negated,
-                span,
-            } => self.literal(
-                &Literal::Atom {
-                    term: (**t).clone(),
-                    negated: !negated,
-                    span: *span,
-                },
-                scope,
-            ),
-            // `-c = v` reads as `c \= v`.
+                ..
+            } => self.literal(&minus(l, t), scope),
             Literal::Compare {
-                op: op @ (CompareOp::Eq | CompareOp::Ne),
+                op: CompareOp::Eq | CompareOp::Ne,
                 lhs:
                     ast::Term {
                         kind: TermKind::Minus(t),
                         ..
                     },
-                rhs,
-                span,
-            } if self.constant_of(t).is_some() => self.literal(
-                &Literal::Compare {
-                    op: if *op == CompareOp::Eq {
-                        CompareOp::Ne
-                    } else {
-                        CompareOp::Eq
-                    },
-                    lhs: (**t).clone(),
-                    rhs: rhs.clone(),
-                    span: *span,
-                },
-                scope,
-            ),
+                ..
+            } if self.constant_of(t).is_some() => self.literal(&minus(l, t), scope),
             Literal::Atom {
                 term,
                 negated,
@@ -408,5 +385,28 @@ fn could_be(pattern: &Term, object: &Term) -> bool {
             n == m && a.len() == b.len() && a.iter().zip(b).all(|(x, y)| could_be(x, y))
         }
         (p, o) => p == o,
+    }
+}
+
+/// Cplus2ASP's `-` before a constant: `-p` is `~p`, `-c = v` is `c \= v`. `t` is what
+/// the `-` of `l` stands before.
+fn minus(l: &Literal, t: &ast::Term) -> Literal {
+    match l {
+        Literal::Atom { negated, span, .. } => Literal::Atom {
+            term: t.clone(),
+            negated: !negated,
+            span: *span,
+        },
+        Literal::Compare { op, rhs, span, .. } => Literal::Compare {
+            op: if *op == CompareOp::Eq {
+                CompareOp::Ne
+            } else {
+                CompareOp::Eq
+            },
+            lhs: t.clone(),
+            rhs: rhs.clone(),
+            span: *span,
+        },
+        other => other.clone(),
     }
 }

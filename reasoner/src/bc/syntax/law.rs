@@ -92,25 +92,7 @@ pub(super) fn law_form(i: &str) -> R<'_, LawForm> {
                     },
                 ));
             }
-            "inertial" | "exogenous" => {
-                let (rest, terms) = comma_list(rest, |i| match expr(i) {
-                    Ok(x) => Ok(x),
-                    Err(e) if is_too_deep(&e) => Err(e),
-                    Err(_) => fail(skip(i)?.0, "expected a constant"),
-                })?;
-                let (rest, c) = clauses(rest, &["if", "after"])?;
-                let choice = Choice {
-                    constants: terms,
-                    if_: c.if_,
-                    after: c.after,
-                };
-                let form = if word == "inertial" {
-                    LawForm::Inertial(choice)
-                } else {
-                    LawForm::Exogenous(choice)
-                };
-                return Ok((rest, form));
-            }
+            "inertial" | "exogenous" => return choice(rest, word == "inertial"),
             "noconcurrency" => return Ok((rest, LawForm::NoConcurrency)),
             "nonexecutable" => {
                 let (rest, action) = formula(rest, "expected an action after 'nonexecutable'")?;
@@ -174,6 +156,27 @@ pub(super) fn law_form(i: &str) -> R<'_, LawForm> {
         ));
     }
     head_and_clauses(i, rest, first)
+}
+
+/// `inertial c, d [if G] [after H]` or the same of `exogenous`, after the word.
+fn choice(rest: &str, inertial: bool) -> R<'_, LawForm> {
+    let (rest, terms) = comma_list(rest, |i| match expr(i) {
+        Ok(x) => Ok(x),
+        Err(e) if is_too_deep(&e) => Err(e),
+        Err(_) => fail(skip(i)?.0, "expected a constant"),
+    })?;
+    let (rest, c) = clauses(rest, &["if", "after"])?;
+    let choice = Choice {
+        constants: terms,
+        if_: c.if_,
+        after: c.after,
+    };
+    let form = if inertial {
+        LawForm::Inertial(choice)
+    } else {
+        LawForm::Exogenous(choice)
+    };
+    Ok((rest, form))
 }
 
 /// `[caused] F if G ifcons H after D`, after `caused`.
