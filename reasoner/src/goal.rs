@@ -724,6 +724,10 @@ impl<'a> GoalParser<'a> {
             ast::Literal::True(_) | ast::Literal::False(_) => {
                 Err(self.error(at, "expected a fluent, a sort or a comparison"))
             }
+            _ => Err(self.error(
+                at,
+                "a goal takes literals, not formulas of connectives; write each case as a goal of its own",
+            )),
         }
     }
 
@@ -894,6 +898,10 @@ impl<'a> GoalParser<'a> {
                 Box::new(self.term(b, at)?),
             ),
             TermKind::Minus(a) => Term::Neg(Box::new(self.term(a, at)?)),
+            TermKind::Abs(a) => Term::Abs(Box::new(self.term(a, at)?)),
+            TermKind::Param(p) => {
+                return Err(self.error(at, format!("{p} is a macro's parameter; a goal has none")));
+            }
             TermKind::Range(..) => return Err(self.error(at, "a range cannot appear in a goal")),
         })
     }

@@ -19,13 +19,29 @@ pub enum Item {
     Variables(Vec<VariableGroup>),
     Query(Query),
     Include(Vec<Name>),
-    Macros(Vec<(Name, Term)>),
+    Macros(Vec<MacroDef>),
     /// `:- initial F; G.` (a steward extension): literals that hold in the initial state.
     Initial(Vec<Formula>),
     /// `:- focus thing.` (a steward extension): sorts whose objects a plan may leave out
     /// when neither its goal nor its state mentions them.
     Focus(Vec<Name>),
+    /// `:- show c, d(X); e = v.`, `:- hide all.`: what a plan shows.
+    Show {
+        hide: bool,
+        /// `None` for `all`.
+        atoms: Option<Vec<Literal>>,
+        span: Span,
+    },
     Law(Box<Law>),
+}
+
+/// `N -> 4` or `max(#1, #2) -> ...`: a macro's name, its parameters and its body.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MacroDef {
+    pub name: Name,
+    /// The parameters, `#1` or `#name`, with their `#`.
+    pub params: Vec<Name>,
+    pub body: Term,
 }
 
 /// `b1, b2 :: block` or `blk(1..N) :: block`.
@@ -90,10 +106,10 @@ pub struct Query {
 #[derive(Debug, Clone, PartialEq)]
 pub enum QueryItem {
     Label(Name),
-    /// `maxstep :: 5` or `maxstep :: 5..10`.
+    /// `maxstep :: 5`, `maxstep :: 5..10` or `maxstep :: 5..infinity`.
     MaxStep {
         low: Term,
-        high: Option<Term>,
+        high: StepBound,
         span: Span,
     },
     /// `0: F` or `maxstep: F`.
@@ -103,17 +119,35 @@ pub enum QueryItem {
     },
 }
 
+/// The upper end of `maxstep :: N..`.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepBound {
+    /// `maxstep :: N`: exactly N.
+    Exactly,
+    To(Term),
+    /// `N..infinity`: no bound of the query's own.
+    Infinity,
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub enum QueryStep {
     At(Term),
     MaxStep,
 }
 
-/// A conjunction of literals, joined by `&` or `,`.
+/// A conjunction of literals, joined by `&`, `&&` or `,`; a literal may itself be a
+/// formula of Cplus2ASP's connectives (`++`, `->>`, `<->`, `-`, `not`, quantifiers).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Formula {
     pub literals: Vec<Literal>,
     pub span: Span,
+}
+
+/// `\/X` (for some X) or `/\X` (for every X), in `[\/X /\Y | F]`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Quantifier {
+    Exists,
+    Forall,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -133,14 +167,43 @@ pub enum Literal {
     },
     True(Span),
     False(Span),
+    /// `F ++ G ++ ...`: a disjunction.
+    Or(Vec<Formula>, Span),
+    /// `F ->> G` (or `F -> G`): an implication; its span is the connective's.
+    Implies(Box<Formula>, Box<Formula>, Span),
+    /// `F <-> G`; its span is the connective's.
+    Equiv(Box<Formula>, Box<Formula>, Span),
+    /// `-(F)`, `~(F)` or `not F`: the negation of a formula.
+    Not(Box<Formula>, Span),
+    /// `[\/X /\Y | F]`.
+    Quantified {
+        quantifiers: Vec<(Quantifier, Name)>,
+        body: Box<Formula>,
+        span: Span,
+    },
 }
 
 impl Literal {
     pub fn span(&self) -> Span {
         match self {
-            Literal::Atom { span, .. } | Literal::Compare { span, .. } => *span,
-            Literal::True(s) | Literal::False(s) => *s,
+            Literal::Atom { span, .. }
+            | Literal::Compare { span, .. }
+            | Literal::Quantified { span, .. } => *span,
+            Literal::True(s)
+            | Literal::False(s)
+            | Literal::Or(_, s)
+            | Literal::Implies(_, _, s)
+            | Literal::Equiv(_, _, s)
+            | Literal::Not(_, s) => *s,
         }
+    }
+
+    /// Whether this is a literal of BC's own, not a formula of connectives.
+    pub fn is_simple(&self) -> bool {
+        matches!(
+            self,
+            Literal::Atom { .. } | Literal::Compare { .. } | Literal::True(_) | Literal::False(_)
+        )
     }
 }
 
@@ -192,6 +255,10 @@ pub enum TermKind {
     App(String, Vec<Term>),
     Binary(ArithOp, Box<Term>, Box<Term>),
     Minus(Box<Term>),
+    /// `abs T`, written `abs(T)` too: the absolute value, clingo's `|T|`.
+    Abs(Box<Term>),
+    /// `#1` or `#name`: a parameter, in the definition of a macro with parameters.
+    Param(String),
     /// `1..N` inside an object declaration.
     Range(Box<Term>, Box<Term>),
 }
@@ -201,10 +268,10 @@ impl Term {
     /// than its deepest part for an application, an operation or a negative.
     pub fn depth(&self) -> usize {
         match &self.kind {
-            TermKind::Var(_) | TermKind::Int(_) => 0,
+            TermKind::Var(_) | TermKind::Int(_) | TermKind::Param(_) => 0,
             TermKind::App(_, args) => args.iter().map(|a| 1 + a.depth()).max().unwrap_or(0),
             TermKind::Binary(_, a, b) | TermKind::Range(a, b) => 1 + a.depth().max(b.depth()),
-            TermKind::Minus(a) => 1 + a.depth(),
+            TermKind::Minus(a) | TermKind::Abs(a) => 1 + a.depth(),
         }
     }
 }
@@ -275,9 +342,18 @@ pub enum LawForm {
         body: Formula,
         after: Option<Formula>,
     },
-    Inertial(Vec<Term>),
-    Exogenous(Vec<Term>),
+    /// `inertial c, d [if G] [after H]`, and the same of `exogenous`.
+    Inertial(Choice),
+    Exogenous(Choice),
     NoConcurrency,
+}
+
+/// The constants of `inertial` or `exogenous`, and when the law applies.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Choice {
+    pub constants: Vec<Term>,
+    pub if_: Option<Formula>,
+    pub after: Option<Formula>,
 }
 
 #[derive(Debug, Clone, PartialEq)]

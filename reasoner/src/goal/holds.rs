@@ -9,7 +9,7 @@
 
 use super::{Goal, GoalLit, GoalRule, Step};
 use crate::asp::{CompareOp, Term};
-use crate::bc::model::{Conditions, ConstKind, Description, Holds, Lit, Query, SortId};
+use crate::bc::model::{Conditions, ConstKind, Description, Holds, Lit, Query};
 use crate::robot::ActionCall;
 use crate::state::{State, eval};
 use std::cmp::Ordering;
@@ -139,7 +139,7 @@ fn unify(p: &Term, g: &Term, mut b: Binding) -> Option<Binding> {
             _ => None,
         },
         Term::Sym(_) | Term::Int(_) => (p == g).then_some(b),
-        Term::Bin(..) | Term::Neg(_) => (ground(p, &b)? == *g).then_some(b),
+        Term::Bin(..) | Term::Neg(_) | Term::Abs(_) => (ground(p, &b)? == *g).then_some(b),
     }
 }
 
@@ -445,54 +445,19 @@ pub fn query_holds_in(q: &Query, run: &Run) -> Result<(), Unmet> {
     Ok(())
 }
 
-/// The objects a variable of a condition ranges over: its sort's, and only those in the
-/// sorts it is guarded by.
-fn range(d: &Description, cond: &Conditions, var: &str) -> Vec<Term> {
-    let guards: Vec<SortId> = cond
-        .guards
-        .iter()
-        .filter(|(v, _)| v == var)
-        .map(|(_, s)| *s)
-        .collect();
-    let Some(sort) = cond.vars.get(var) else {
-        return Vec::new();
-    };
-    d.objects(*sort)
-        .into_iter()
-        .filter(|o| guards.iter().all(|g| d.has_object(*g, o)))
-        .collect()
-}
-
-/// An assignment of a condition's variables under which literal `l` fails at step
-/// `k`, described; `None` when it holds for all.
-fn violation(run: &Run, cond: &Conditions, l: &Lit, k: i64) -> Option<String> {
-    let d = run.description;
-    let mut mine = Vec::new();
-    match l {
-        Lit::Holds(h) => {
-            h.args.iter().for_each(|a| a.vars(&mut mine));
-            h.value.vars(&mut mine);
+/// Every assignment of a condition's variables that its sort guards allow, or `None`
+/// when there are too many to check. The ASP guards every variable of the condition in
+/// each literal's constraint, so a literal is checked under all of them.
+fn assignments(d: &Description, cond: &Conditions) -> Option<Vec<Binding>> {
+    let mut out = vec![Binding::new()];
+    let mut bound: Vec<String> = Vec::new();
+    for (v, sort) in &cond.vars {
+        let objs = d.objects(*sort);
+        if out.len().saturating_mul(objs.len()) > MAX_ASSIGNMENTS {
+            return None;
         }
-        Lit::Compare(_, a, b) => {
-            a.vars(&mut mine);
-            b.vars(&mut mine);
-        }
-    }
-    // The ASP guards every variable of the condition in each literal's constraint: one
-    // with no value at all makes the constraint vacuous.
-    let others = cond.vars.keys().filter(|v| !mine.contains(v));
-    if others.into_iter().any(|v| range(d, cond, v).is_empty()) {
-        return None;
-    }
-    let mut assignments = vec![Binding::new()];
-    for v in &mine {
-        let objs = range(d, cond, v);
-        if assignments.len().saturating_mul(objs.len()) > MAX_ASSIGNMENTS {
-            return Some(format!(
-                "the condition at step {k} has too many values of its variables to check"
-            ));
-        }
-        assignments = assignments
+        bound.push(v.clone());
+        out = out
             .into_iter()
             .flat_map(|b| {
                 objs.iter().map(move |o| {
@@ -502,8 +467,28 @@ fn violation(run: &Run, cond: &Conditions, l: &Lit, k: i64) -> Option<String> {
                 })
             })
             .collect();
+        // The guards whose variables are all bound now hold, or the assignment goes.
+        out.retain(|b| {
+            cond.guards.iter().all(|(term, sort)| {
+                let mut vars = Vec::new();
+                term.vars(&mut vars);
+                if !vars.iter().all(|x| bound.contains(x)) {
+                    return true;
+                }
+                ground(term, b).is_some_and(|t| d.has_object(*sort, &t))
+            })
+        });
     }
-    for b in assignments {
+    Some(out)
+}
+
+/// An assignment of a condition's variables under which literal `l` fails at step
+/// `k`, described; `None` when it holds for all (or there are too many to check: the
+/// check then leaves the literal to the solver that planned it).
+fn violation(run: &Run, cond: &Conditions, l: &Lit, k: i64) -> Option<String> {
+    let d = run.description;
+    let all = assignments(d, cond)?;
+    for b in all {
         let holds = match l {
             Lit::Holds(h) => {
                 let args: Option<Vec<Term>> = h.args.iter().map(|a| ground(a, &b)).collect();

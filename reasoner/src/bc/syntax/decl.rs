@@ -1,7 +1,9 @@
 //! The directives of a BC file: `:- sorts`, `:- objects`, `:- constants`, `:- variables`,
 //! `:- query`, `:- include`, `:- macros`, and steward's `:- initial` and `:- focus`.
 
-use super::formula::{expr, formula};
+use super::foreign;
+use super::formula::formula;
+use super::term::expr;
 use super::*;
 use crate::bc::ast::*;
 use nom::Parser;
@@ -15,10 +17,14 @@ pub(super) fn directive(i: &str) -> R<'_, Item> {
     let Ok((rest, word)) = ident_raw(i) else {
         return fail(
             i,
-            "expected a directive after ':-' (sorts, objects, constants, variables, query, include, macros, initial or focus)",
+            "expected a directive after ':-' (sorts, objects, constants, variables, query, include, macros, show, hide, initial or focus)",
         );
     };
+    if let Some(message) = foreign::directive(word, rest) {
+        return fail(i, message);
+    }
     let (rest, item) = match word {
+        "show" | "hide" => show(i, rest, word == "hide")?,
         "sorts" => {
             let (r, chains) = list1(rest, sort_chain)?;
             (r, Item::Sorts(chains))
@@ -70,7 +76,7 @@ pub(super) fn directive(i: &str) -> R<'_, Item> {
             return fail(
                 i,
                 format!(
-                    "unknown directive ':- {other}'; expected sorts, objects, constants, variables, query, include, macros, initial or focus"
+                    "unknown directive ':- {other}'; expected sorts, objects, constants, variables, query, include, macros, show, hide, initial or focus"
                 ),
             );
         }
@@ -107,43 +113,60 @@ pub(super) fn object_group(i: &str) -> R<'_, ObjectGroup> {
     Ok((i, ObjectGroup { objects, sort }))
 }
 
+/// An object of a declaration: `b1`, `blk(1..N)`, `pos(block)` (one a block),
+/// `blk(I)` (one a value of I), an integer, or a range of integers `0..N`.
 pub(super) fn object_term(i: &str) -> R<'_, Term> {
     let (i, ()) = skip(i)?;
-    if let Ok((rest, n)) = digit_int(i) {
-        return Ok((rest, n));
+    if let Ok((rest, n)) = name(i)
+        && !rest.starts_with('(')
+        && tok("..")(rest).is_err()
+    {
+        return Ok((
+            rest,
+            Term {
+                kind: TermKind::App(n.text, vec![]),
+                span: n.span,
+            },
+        ));
     }
-    let Ok((rest, n)) = name(i) else {
-        return fail(i, "expected an object name (lower case)");
-    };
-    let mut args = Vec::new();
-    let mut rest = rest;
-    if let Ok((r, _)) = tag::<_, _, SyntaxError>("(").parse(rest) {
-        let (r, list) = comma_list(r, |i| {
-            let (i, low) = expr(i)?;
-            if let Ok((r, _)) = tok("..")(i) {
-                let (r, high) = expr(r)?;
-                let s = low.span.to(high.span);
-                return Ok((
-                    r,
-                    Term {
-                        kind: TermKind::Range(Box::new(low), Box::new(high)),
-                        span: s,
-                    },
-                ));
-            }
-            Ok((i, low))
-        })?;
+    if let Ok((rest, n)) = name(i)
+        && let Some(r) = rest.strip_prefix('(')
+    {
+        let (r, args) = comma_list(r, range_or_term)?;
         let (r, _) = expect(")", "expected ')' to close the object's arguments")(r)?;
-        args = list;
-        rest = r;
+        return Ok((
+            r,
+            Term {
+                kind: TermKind::App(n.text, args),
+                span: span(i, r),
+            },
+        ));
     }
-    Ok((
-        rest,
-        Term {
-            kind: TermKind::App(n.text, args),
-            span: span(i, rest),
-        },
-    ))
+    match range_or_term(i) {
+        Ok(x) => Ok(x),
+        Err(e) if is_too_deep(&e) => Err(e),
+        Err(_) => fail(
+            i,
+            "expected an object: a name (lower case), an integer or a range such as 0..5",
+        ),
+    }
+}
+
+/// `low..high`, or a term alone.
+fn range_or_term(i: &str) -> R<'_, Term> {
+    let (i, low) = expr(i)?;
+    if let Ok((r, _)) = tok("..")(i) {
+        let (r, high) = expr(r)?;
+        let s = low.span.to(high.span);
+        return Ok((
+            r,
+            Term {
+                kind: TermKind::Range(Box::new(low), Box::new(high)),
+                span: s,
+            },
+        ));
+    }
+    Ok((i, low))
 }
 
 pub(super) fn constant_group(i: &str) -> R<'_, ConstantGroup> {
@@ -191,6 +214,11 @@ pub(super) const KINDS: &[&str] = &[
 
 pub(super) fn constant_kind(i: &str) -> R<'_, ConstantKind> {
     let (i, ()) = skip(i)?;
+    if let Ok((_, word)) = ident_raw(i)
+        && let Some(message) = foreign::constant_kind(word)
+    {
+        return fail(i, message);
+    }
     if let Ok((rest, n)) = name(i)
         && KINDS.contains(&n.text.as_str())
     {
@@ -286,22 +314,21 @@ pub(super) fn query_item(i: &str) -> R<'_, QueryItem> {
     if let Ok((rest, _)) = keyword("maxstep")(i) {
         if let Ok((rest, _)) = tok("::")(rest) {
             let (rest, low) = expr(rest)?;
-            if let Ok((r, _)) = tok("..")(rest) {
-                let (r, high) = expr(r)?;
-                return Ok((
-                    r,
-                    QueryItem::MaxStep {
-                        low,
-                        high: Some(high),
-                        span: span(start, r),
-                    },
-                ));
-            }
+            let (rest, high) = match tok("..")(rest) {
+                Ok((r, _)) => match keyword("infinity")(r) {
+                    Ok((r, _)) => (r, StepBound::Infinity),
+                    Err(_) => {
+                        let (r, high) = expr(r)?;
+                        (r, StepBound::To(high))
+                    }
+                },
+                Err(_) => (rest, StepBound::Exactly),
+            };
             return Ok((
                 rest,
                 QueryItem::MaxStep {
                     low,
-                    high: None,
+                    high,
                     span: span(start, rest),
                 },
             ));
@@ -376,15 +403,78 @@ pub(super) fn quoted(i: &str) -> R<'_, Name> {
     ))
 }
 
-pub(super) fn macro_def(i: &str) -> R<'_, (Name, Term)> {
+pub(super) fn macro_def(i: &str) -> R<'_, MacroDef> {
     let (i, ()) = skip(i)?;
-    let (rest, n) = match alt((var_name, name)).parse(i) {
+    let (rest, name) = match alt((var_name, name)).parse(i) {
         Ok(x) => x,
         Err(_) => return fail(i, "expected a macro name"),
     };
+    let mut params = Vec::new();
+    let mut rest = rest;
+    if let Some(r) = rest.strip_prefix('(') {
+        let (r, list) = comma_list(r, macro_param)?;
+        let (r, _) = expect(")", "expected ',' or ')' after the macro's parameters")(r)?;
+        params = list;
+        rest = r;
+    }
     let (rest, _) = expect("->", "expected '->' after the macro name")(rest)?;
-    let (rest, t) = expr(rest)?;
-    Ok((rest, (n, t)))
+    let (rest, body) = expr(rest)?;
+    Ok((rest, MacroDef { name, params, body }))
 }
 
-// ---- formulas and terms ----
+/// `#1` or `#name`, with its `#`.
+fn macro_param(i: &str) -> R<'_, Name> {
+    let (i, ()) = skip(i)?;
+    let Some(after) = i.strip_prefix('#') else {
+        return fail(i, "expected a macro parameter such as #1");
+    };
+    let (rest, _) = match alt((digit1, ident_raw)).parse(after) {
+        Ok(x) => x,
+        Err(_) => return fail(i, "expected a macro parameter such as #1"),
+    };
+    Ok((
+        rest,
+        Name {
+            text: i[..i.len() - rest.len()].to_string(),
+            span: span(i, rest),
+        },
+    ))
+}
+
+/// `:- show c, d(X); e = v.` or `:- hide all.`, after the word.
+fn show<'a>(start: &'a str, i: &'a str, hide: bool) -> R<'a, Item> {
+    if let Ok((r, _)) = keyword("all")(i) {
+        let item = Item::Show {
+            hide,
+            atoms: None,
+            span: span(start, r),
+        };
+        return Ok((r, item));
+    }
+    let mut atoms = Vec::new();
+    let mut rest = i;
+    loop {
+        let (r, l) = match super::term::literal(rest) {
+            Ok(x) => x,
+            Err(e) if is_too_deep(&e) => return Err(e),
+            Err(_) => {
+                return fail(
+                    skip(rest)?.0,
+                    "expected what to show or hide: all, or constants such as c, d(X), ~e, f = v",
+                );
+            }
+        };
+        atoms.push(l);
+        match alt((tok(","), tok(";"))).parse(r) {
+            Ok((r, _)) => rest = r,
+            Err(_) => {
+                let item = Item::Show {
+                    hide,
+                    atoms: Some(atoms),
+                    span: span(start, r),
+                };
+                return Ok((r, item));
+            }
+        }
+    }
+}

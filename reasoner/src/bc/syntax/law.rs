@@ -1,13 +1,16 @@
 //! Laws: every form BC has, with their `if`, `ifcons`, `after` and `where` clauses.
 
-use super::formula::{expr, formula, literal};
+use super::formula::formula;
+use super::term::{expr, literal};
 use super::*;
 use crate::bc::ast::*;
 use crate::bc::source::Span;
 pub(super) fn law(i: &str) -> R<'_, Law> {
     let (i, ()) = skip(i)?;
     let start = i;
+    foreign::refuse_law_start(i)?;
     let (rest, form) = law_form(i)?;
+    foreign::refuse_clause_word(rest)?;
     let (rest, where_) = if let Ok((r, _)) = keyword("where")(rest) {
         let (r, f) = formula(r, "expected comparisons after 'where'")?;
         (r, Some(f))
@@ -44,7 +47,10 @@ pub(super) fn clauses<'a>(mut i: &'a str, allowed: &[&'static str]) -> R<'a, Cla
             "if" => &mut c.if_,
             "ifcons" => &mut c.ifcons,
             "after" => &mut c.after,
-            _ => return Ok((i, c)),
+            _ => {
+                foreign::refuse_clause_word(r)?;
+                return Ok((i, c));
+            }
         };
         if !allowed.contains(&word) {
             return fail(r, format!("'{word}' is not allowed in this kind of law"));
@@ -86,29 +92,26 @@ pub(super) fn law_form(i: &str) -> R<'_, LawForm> {
                     },
                 ));
             }
-            "inertial" | "exogenous" => {
-                let (rest, terms) = comma_list(rest, |i| match expr(i) {
-                    Ok(x) => Ok(x),
-                    Err(e) if is_too_deep(&e) => Err(e),
-                    Err(_) => fail(skip(i)?.0, "expected a constant"),
-                })?;
-                let form = if word == "inertial" {
-                    LawForm::Inertial(terms)
-                } else {
-                    LawForm::Exogenous(terms)
-                };
-                return Ok((rest, form));
-            }
+            "inertial" | "exogenous" => return choice(rest, word == "inertial"),
             "noconcurrency" => return Ok((rest, LawForm::NoConcurrency)),
             "nonexecutable" => {
                 let (rest, action) = formula(rest, "expected an action after 'nonexecutable'")?;
                 let (rest, c) = clauses(rest, &["if"])?;
                 return Ok((rest, LawForm::Nonexecutable { action, if_: c.if_ }));
             }
-            "impossible" | "constraint" => {
+            "rigid" if name(rest).is_ok_and(|(_, n)| !CLAUSE_WORDS.contains(&n.text.as_str())) => {
+                return fail(
+                    start,
+                    "the law 'rigid c' is not read by steward; declare the constant rigid instead: c :: rigid(sort)",
+                );
+            }
+            // Cplus2ASP's BC writes `caused F if G` for `F if G`.
+            "caused" => return basic(rest),
+            // `never F` is Cplus2ASP's `impossible F`.
+            "impossible" | "constraint" | "never" => {
                 let (rest, body) = formula(rest, "expected a formula")?;
                 let (rest, c) = clauses(rest, &["after"])?;
-                let form = if word == "impossible" {
+                let form = if word != "constraint" {
                     LawForm::Impossible {
                         body,
                         after: c.after,
@@ -138,6 +141,7 @@ pub(super) fn law_form(i: &str) -> R<'_, LawForm> {
         }
     }
     let (rest, first) = formula(i, "expected a law or a directive (':- ...')")?;
+    foreign::refuse_clause_word(rest)?;
     if let Ok((rest, _)) = keyword("causes")(rest) {
         let (rest, heads) = formula(rest, "expected what the action causes")?;
         let (rest, c) = clauses(rest, &["if", "ifcons"])?;
@@ -151,6 +155,56 @@ pub(super) fn law_form(i: &str) -> R<'_, LawForm> {
             },
         ));
     }
+    head_and_clauses(i, rest, first)
+}
+
+/// `inertial c, d [if G] [after H]` or the same of `exogenous`, after the word.
+fn choice(rest: &str, inertial: bool) -> R<'_, LawForm> {
+    let (rest, terms) = comma_list(rest, |i| match expr(i) {
+        Ok(x) => Ok(x),
+        Err(e) if is_too_deep(&e) => Err(e),
+        Err(_) => fail(skip(i)?.0, "expected a constant"),
+    })?;
+    let (rest, c) = clauses(rest, &["if", "after"])?;
+    let choice = Choice {
+        constants: terms,
+        if_: c.if_,
+        after: c.after,
+    };
+    let form = if inertial {
+        LawForm::Inertial(choice)
+    } else {
+        LawForm::Exogenous(choice)
+    };
+    Ok((rest, form))
+}
+
+/// `[caused] F if G ifcons H after D`, after `caused`.
+fn basic(i: &str) -> R<'_, LawForm> {
+    let (i, ()) = skip(i)?;
+    let start = i;
+    if let Ok((rest, _)) = keyword("false")(i)
+        && !peek_is_operator(rest)
+    {
+        let head = Head::False(span(start, rest));
+        let (rest, c) = clauses(rest, &["if", "ifcons", "after"])?;
+        return Ok((
+            rest,
+            LawForm::Basic {
+                head,
+                if_: c.if_,
+                ifcons: c.ifcons,
+                after: c.after,
+            },
+        ));
+    }
+    let (rest, first) = formula(i, "expected the head of a law after 'caused'")?;
+    foreign::refuse_clause_word(rest)?;
+    head_and_clauses(i, rest, first)
+}
+
+/// A basic law whose head `first` was read from `i` to `rest`.
+fn head_and_clauses<'a>(i: &'a str, rest: &'a str, first: Formula) -> R<'a, LawForm> {
     if first.literals.len() > 1 {
         return fail(
             first.literals[1].span().start_str(i),

@@ -10,12 +10,15 @@
 //! thousand `(` would otherwise exhaust the stack. The serve-drink domain nests 2.
 
 mod decl;
+mod foreign;
 mod formula;
 mod law;
+mod term;
 
 use decl::directive;
-pub(crate) use formula::{expr, literal_pub};
+pub(crate) use formula::literal_pub;
 use law::law;
+pub(crate) use term::expr;
 
 use super::ast::*;
 use super::source::Span;
@@ -171,12 +174,18 @@ pub(super) fn soft<T>(i: &str, expected: impl Into<Cow<'static, str>>) -> R<'_, 
     }))
 }
 
-/// Whitespace and `%` comments.
+/// Whitespace, `%` comments to the end of the line, and `/* ... */` comments, as
+/// Cplus2ASP reads them.
 pub(crate) fn skip(mut i: &str) -> R<'_, ()> {
     loop {
         let trimmed = i.trim_start();
         if let Some(rest) = trimmed.strip_prefix('%') {
             i = rest.find('\n').map_or("", |n| &rest[n..]);
+        } else if let Some(rest) = trimmed.strip_prefix("/*") {
+            match rest.find("*/") {
+                Some(end) => i = &rest[end + 2..],
+                None => return fail(trimmed, "unterminated comment: '/*' without '*/'"),
+            }
         } else {
             return Ok((trimmed, ()));
         }
@@ -271,6 +280,9 @@ fn item(i: &str) -> R<'_, Item> {
     if let Ok((rest, _)) = tok(":-")(i) {
         return directive(rest);
     }
+    if let Some(message) = foreign::hash_item(i) {
+        return fail(i, message);
+    }
     let (i, law) = law(i)?;
     Ok((i, Item::Law(Box::new(law))))
 }
@@ -329,103 +341,4 @@ pub(super) fn digit_int(i: &str) -> R<'_, Term> {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn items(text: &str) -> Vec<Item> {
-        parse_file(text, 0).unwrap_or_else(|(o, m)| panic!("at {o}: {m}"))
-    }
-
-    fn error(text: &str) -> (usize, String) {
-        parse_file(text, 0).expect_err("should not parse")
-    }
-
-    #[test]
-    fn declarations_parse() {
-        let it = items(
-            ":- sorts loc >> block; gripper.\n:- objects blk(1..4) :: block; table :: loc.\n\
-             :- constants loc(block) :: inertialFluent(loc); pos(loc) :: sdFluent(table*);\n\
-               size(loc) :: 0..3; move(block, loc) :: action.\n:- variables B, B1 :: block; I :: 1..N.",
-        );
-        assert_eq!(it.len(), 4);
-        let Item::Sorts(chains) = &it[0] else {
-            panic!()
-        };
-        assert_eq!(
-            chains[0]
-                .iter()
-                .map(|n| n.text.as_str())
-                .collect::<Vec<_>>(),
-            ["loc", "block"]
-        );
-        let Item::Constants(groups) = &it[2] else {
-            panic!()
-        };
-        assert_eq!(groups.len(), 4);
-        assert!(matches!(
-            &groups[1].kind,
-            ConstantKind::Kind {
-                value: Some(SortRef::WithNone(..)),
-                ..
-            }
-        ));
-        assert!(matches!(
-            &groups[2].kind,
-            ConstantKind::Sort(SortRef::Range { .. })
-        ));
-    }
-
-    #[test]
-    fn laws_of_every_form_parse() {
-        let it = items(
-            "loc(B) = L if loc(B1) = L ifcons ~f after move(B, L).\n\
-             move(B, L) causes loc(B) = L if f.\n\
-             nonexecutable move(B, L) if loc(B1) = B.\n\
-             impossible loc(B1) = B, loc(B2) = B where B1 \\= B2.\n\
-             default ~in_tower(B).\n constraint f after g.\n inertial f, g.\n exogenous e.\n\
-             noconcurrency.\n false after a & b.\n f if g after h.",
-        );
-        assert_eq!(it.len(), 11);
-        let law = |i: usize| match &it[i] {
-            Item::Law(l) => l.as_ref().clone(),
-            other => panic!("not a law: {other:?}"),
-        };
-        let LawForm::Basic {
-            if_, ifcons, after, ..
-        } = law(0).form
-        else {
-            panic!()
-        };
-        assert!(if_.is_some() && ifcons.is_some() && after.is_some());
-        let w = law(3).where_.expect("a where clause");
-        assert!(matches!(
-            w.literals[0],
-            Literal::Compare {
-                op: CompareOp::Ne,
-                ..
-            }
-        ));
-    }
-
-    #[test]
-    fn a_missing_period_is_named() {
-        let (at, msg) = error("f if g\n g if h.");
-        assert_eq!(msg, "expected '.' after law");
-        assert_eq!(at, 6);
-    }
-
-    #[test]
-    fn queries_parse() {
-        let it = items(
-            ":- query label :: stack; maxstep :: 2..7; 0: loc(B) = table; maxstep: loc(b2) = b1.",
-        );
-        let Item::Query(q) = &it[0] else { panic!() };
-        assert_eq!(q.items.len(), 4);
-    }
-
-    #[test]
-    fn comments_are_skipped() {
-        let it = items("% a comment\nf if g. % trailing\n% last");
-        assert_eq!(it.len(), 1);
-    }
-}
+mod tests;
