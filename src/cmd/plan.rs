@@ -102,7 +102,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let mut state = State::initial(d);
     // Laws with a fluent of where the robot is start it where the home says.
     if let Some(home) = &loaded.home
-        && let Ok(roles) = Roles::of(d, &[])
+        && let Ok(roles) = Roles::of(d)
     {
         state.set(roles.robot_at(), Term::sym(home.robot.start.clone()));
     }

@@ -25,6 +25,9 @@ pub enum Item {
     /// `:- focus thing.` (a steward extension): sorts whose objects a plan may leave out
     /// when neither its goal nor its state mentions them.
     Focus(Vec<Name>),
+    /// `:- roles goto :: moveto; whereami :: roboloc.` (a steward extension): which
+    /// constant or object plays each role the executive knows (`executive::roles`).
+    Roles(Vec<(Name, Name)>),
     /// `:- show c, d(X); e = v.`, `:- hide all.`: what a plan shows.
     Show {
         hide: bool,

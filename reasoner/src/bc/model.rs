@@ -150,6 +150,14 @@ pub struct ShowPattern {
     pub vars: BTreeMap<String, SortId>,
 }
 
+/// `name :: role` in `:- roles`, as written; the executive checks it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RoleDecl {
+    pub name: String,
+    pub role: String,
+    pub span: Span,
+}
+
 #[derive(Debug, Clone)]
 pub struct Description {
     pub sorts: Vec<Sort>,
@@ -164,6 +172,8 @@ pub struct Description {
     pub noconcurrency: bool,
     /// The sorts of `:- focus`.
     pub focus: Vec<SortId>,
+    /// `:- roles`: which name plays which of the executive's roles, in order.
+    pub roles: Vec<RoleDecl>,
     /// `:- show` and `:- hide`, in order.
     pub show: Vec<ShowRule>,
     pub boolean: SortId,

@@ -313,7 +313,7 @@ impl Executive {
         let symbols = Symbols::from_home(&home);
         let description = serve_drink_with(&home, laws.as_deref(), &Extra::default())
             .map_err(ExecError::Domain)?;
-        let roles = Roles::of(&description, &[]).map_err(ExecError::Roles)?;
+        let roles = Roles::of(&description).map_err(ExecError::Roles)?;
         let mut state = State::initial(&description);
         state.set(
             roles.robot_at(),

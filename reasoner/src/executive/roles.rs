@@ -10,6 +10,7 @@
 //! (`docs/protocol.md`): a domain's `goto(P)` reaches the robot as `moveto`.
 
 use crate::asp::Term;
+use crate::bc::model::RoleDecl;
 use crate::bc::{ConstKind, Description};
 use std::collections::BTreeMap;
 use std::fmt;
@@ -239,15 +240,6 @@ impl ObjectRole {
     }
 }
 
-/// One declaration of a role: `name :: role` in `:- roles`.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Declared {
-    pub name: String,
-    pub role: String,
-    /// Where it was declared, for messages (`file:line:column`).
-    pub at: String,
-}
-
 /// Why a description does not fit the executive.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[non_exhaustive]
@@ -285,9 +277,9 @@ impl Roles {
     /// The roles of a description: those it declares, and by convention those whose own
     /// name it uses, each checked for its shape; a required role it lacks is an error
     /// that names it.
-    pub fn of(d: &Description, declared: &[Declared]) -> Result<Roles, RoleError> {
+    pub fn of(d: &Description) -> Result<Roles, RoleError> {
         let mut r = Roles::default();
-        for decl in declared {
+        for decl in &d.roles {
             r.declare(d, decl)?;
         }
         for role in ActionRole::ALL {
@@ -322,9 +314,10 @@ impl Roles {
         Ok(r)
     }
 
-    fn declare(&mut self, d: &Description, decl: &Declared) -> Result<(), RoleError> {
+    fn declare(&mut self, d: &Description, decl: &RoleDecl) -> Result<(), RoleError> {
+        let at = d.sources.locate(decl.span).to_string();
         let misfit = |why: String| RoleError::Misfit {
-            at: decl.at.clone(),
+            at: at.clone(),
             name: decl.name.clone(),
             role: decl.role.clone(),
             why,
@@ -348,7 +341,7 @@ impl Roles {
                 .chain(ObjectRole::ALL.iter().map(|r| r.word()))
                 .collect();
             return Err(RoleError::UnknownRole {
-                at: decl.at.clone(),
+                at,
                 role: decl.role.clone(),
                 known: known.join(", "),
             });
@@ -517,4 +510,65 @@ fn fits_fluent(d: &Description, name: &str, role: FluentRole) -> Result<(), Stri
 fn has_object(d: &Description, name: &str) -> bool {
     let t = Term::sym(name);
     d.sorts.iter().any(|s| s.objects.contains(&t))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn laws(text: &str) -> Description {
+        crate::bc::parse_str(text, "laws.bc").unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    const SMALL: &str = ":- sorts place; thing.
+        :- objects hall, kitchen :: place; cup :: thing.
+        :- constants
+          here :: inertialFluent(place);
+          spot(thing) :: inertialFluent(place);
+          think(thing, place) :: inertialFluent;
+          walk(place) :: action.
+        :- variables P :: place.
+        walk(P) causes here = P.
+        ";
+
+    #[test]
+    fn declared_names_play_their_roles() {
+        let d = laws(&format!(
+            "{SMALL}:- roles walk :: moveto; here :: roboloc; spot :: objloc; think :: believeobjloc."
+        ));
+        let r = Roles::of(&d).unwrap();
+        assert_eq!(r.action(ActionRole::MoveTo), Some("walk"));
+        assert_eq!(r.verb("walk"), "moveto");
+        assert_eq!(r.robot_at(), Term::sym("here"));
+        assert_eq!(r.rename("believeobjloc").as_deref(), Some("think"));
+        assert_eq!(r.action(ActionRole::Grasp), None);
+    }
+
+    #[test]
+    fn a_missing_role_is_named_with_how_to_declare_it() {
+        let d = laws(&format!(
+            "{SMALL}:- roles walk :: moveto; spot :: objloc; think :: believeobjloc."
+        ));
+        let e = Roles::of(&d).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "the laws have no fluent of where the robot is (the role roboloc): declare the constant that plays it with ':- roles NAME :: roboloc.'"
+        );
+    }
+
+    #[test]
+    fn a_declaration_that_does_not_fit_says_where_and_why() {
+        let d = laws(&format!("{SMALL}:- roles here :: moveto; walk :: roboloc."));
+        let e = Roles::of(&d).unwrap_err().to_string();
+        assert!(
+            e.starts_with("laws.bc:10:18: here cannot play the role moveto:"),
+            "{e}"
+        );
+        let d = laws(&format!("{SMALL}:- roles walk :: drive."));
+        let e = Roles::of(&d).unwrap_err().to_string();
+        assert!(
+            e.starts_with("laws.bc:10:18: there is no role 'drive'; the roles are: askobjloc,"),
+            "{e}"
+        );
+    }
 }

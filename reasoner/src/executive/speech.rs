@@ -140,7 +140,7 @@ mod tests {
     fn sentences_use_the_homes_names() {
         let home = Home::paper();
         let d = crate::domain::serve_drink(&home, None).unwrap();
-        let roles = Roles::of(&d, &[]).unwrap();
+        let roles = Roles::of(&d).unwrap();
         let n = Names {
             home: &home,
             roles: &roles,

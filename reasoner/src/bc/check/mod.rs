@@ -71,6 +71,7 @@ pub fn check(items: Vec<Item>, sources: SourceMap) -> Result<Description, BcErro
             initial: vec![],
             noconcurrency: false,
             focus: vec![],
+            roles: vec![],
             show: vec![],
             boolean: 0,
             sources,
@@ -138,6 +139,15 @@ impl Checker {
                 }
             }
             Item::Show { hide, atoms, .. } => self.show(hide, atoms)?,
+            Item::Roles(roles) => {
+                for (name, role) in roles {
+                    self.d.roles.push(crate::bc::model::RoleDecl {
+                        name: name.text,
+                        role: role.text,
+                        span: name.span,
+                    });
+                }
+            }
             Item::Initial(formulas) => {
                 for f in formulas {
                     let cond = self.conditions(&f, "the initial state")?;

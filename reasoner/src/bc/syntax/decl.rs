@@ -1,5 +1,6 @@
 //! The directives of a BC file: `:- sorts`, `:- objects`, `:- constants`, `:- variables`,
-//! `:- query`, `:- include`, `:- macros`, and steward's `:- initial` and `:- focus`.
+//! `:- query`, `:- include`, `:- macros`, and steward's `:- initial`, `:- focus` and
+//! `:- roles`.
 
 use super::foreign;
 use super::formula::formula;
@@ -17,7 +18,7 @@ pub(super) fn directive(i: &str) -> R<'_, Item> {
     let Ok((rest, word)) = ident_raw(i) else {
         return fail(
             i,
-            "expected a directive after ':-' (sorts, objects, constants, variables, query, include, macros, show, hide, initial or focus)",
+            "expected a directive after ':-' (sorts, objects, constants, variables, query, include, macros, show, hide, initial, focus or roles)",
         );
     };
     if let Some(message) = foreign::directive(word, rest) {
@@ -66,6 +67,10 @@ pub(super) fn directive(i: &str) -> R<'_, Item> {
             })?;
             (r, Item::Focus(sorts))
         }
+        "roles" => {
+            let (r, roles) = list1(rest, role_decl)?;
+            (r, Item::Roles(roles))
+        }
         "initial" => {
             let (r, formulas) = list1(rest, |i| {
                 formula(i, "expected a literal of the initial state")
@@ -76,13 +81,30 @@ pub(super) fn directive(i: &str) -> R<'_, Item> {
             return fail(
                 i,
                 format!(
-                    "unknown directive ':- {other}'; expected sorts, objects, constants, variables, query, include, macros, show, hide, initial or focus"
+                    "unknown directive ':- {other}'; expected sorts, objects, constants, variables, query, include, macros, show, hide, initial, focus or roles"
                 ),
             );
         }
     };
     let (rest, ()) = end_of_statement("expected ';' or '.' to end the declaration")(rest)?;
     Ok((rest, item))
+}
+
+/// `goto :: moveto`: a constant or object of the laws, and the role it plays.
+fn role_decl(i: &str) -> R<'_, (Name, Name)> {
+    let Ok((i, what)) = name(i) else {
+        return fail(
+            skip(i)?.0,
+            "expected the name of an action, fluent or object",
+        );
+    };
+    let Ok((i, _)) = tok("::")(i) else {
+        return fail(skip(i)?.0, "expected '::' and the role it plays");
+    };
+    let Ok((i, role)) = name(i) else {
+        return fail(skip(i)?.0, "expected a role, such as moveto or roboloc");
+    };
+    Ok((i, (what, role)))
 }
 
 pub(super) fn sort_chain(i: &str) -> R<'_, Vec<Name>> {
