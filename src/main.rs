@@ -11,7 +11,6 @@
 mod cmd;
 mod conversation;
 mod eval;
-mod robot_link;
 mod soak;
 
 use clap::{Parser, Subcommand};

@@ -9,14 +9,14 @@
 
 use crate::eval::driver::OrderRecord;
 use crate::eval::{Bench, Profile, Reasoner, trial_orders, trial_setup};
-use crate::robot_link::LinkRobot;
 use anyhow::Context;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
-use steward_reasoner::executive::Robot;
-use steward_reasoner::home::Home;
-use steward_reasoner::robot::{ActionId, ActionRequest, RobotEvent};
+use steward_bridge::Link;
+use steward_core::Robot;
+use steward_core::robot::{ActionId, ActionRequest, RobotError, RobotEvent};
+use steward_core::{Home, World};
 
 /// One phase of the soak: how long, how many percepts a second the camera adds, and what
 /// the robot is asked.
@@ -122,25 +122,28 @@ struct Counters {
 /// The executive's robot: the link, counting the percepts the executive takes and how
 /// many wait behind them.
 struct Counting {
-    link: LinkRobot,
+    link: Link,
     counters: Arc<Counters>,
 }
 
 impl Robot for Counting {
-    fn start(&mut self, request: &ActionRequest) -> Result<(), String> {
-        self.link.start(request)
+    fn start(&mut self, request: &ActionRequest) -> Result<(), RobotError> {
+        Robot::start(&mut self.link, request)
     }
-    fn cancel(&mut self, id: ActionId) -> Result<(), String> {
-        self.link.cancel(id)
+    fn cancel(&mut self, id: ActionId) -> Result<(), RobotError> {
+        Robot::cancel(&mut self.link, id)
     }
-    fn say(&mut self, text: &str, to: Option<&str>) -> Result<(), String> {
-        self.link.say(text, to)
+    fn cancel_left(&mut self, id: ActionId) -> Result<(), RobotError> {
+        Robot::cancel_left(&mut self.link, id)
+    }
+    fn say(&mut self, text: &str, to: Option<&str>) -> Result<(), RobotError> {
+        Robot::say(&mut self.link, text, to)
     }
     fn next_event(&mut self, timeout: Duration) -> Option<RobotEvent> {
         let e = self.link.next_event(timeout);
         if let Some(RobotEvent::Percept(_)) = &e {
             let handled = self.counters.handled.fetch_add(1, Ordering::Relaxed) + 1;
-            let waiting = self.link.0.percepts_received().saturating_sub(handled);
+            let waiting = self.link.percepts_received().saturating_sub(handled);
             self.counters
                 .backlog_max
                 .fetch_max(waiting, Ordering::Relaxed);
@@ -184,7 +187,7 @@ pub fn rss_mib() -> f64 {
 pub fn run(
     spec: &SoakSpec,
     home: &Home,
-    home_json: &str,
+    world: &World,
     progress: &mut dyn FnMut(&str),
 ) -> anyhow::Result<Vec<PhaseFigures>> {
     let mut out = Vec::new();
@@ -196,7 +199,7 @@ pub fn run(
             spec,
             *phase,
             home,
-            home_json,
+            world,
             &mut trial_index,
             progress,
         )?);
@@ -208,7 +211,7 @@ fn run_phase(
     spec: &SoakSpec,
     phase: PhaseSpec,
     home: &Home,
-    home_json: &str,
+    world: &World,
     trial_index: &mut u64,
     progress: &mut dyn FnMut(&str),
 ) -> anyhow::Result<PhaseFigures> {
@@ -230,11 +233,11 @@ fn run_phase(
         (false, _) => "baseline".to_string(),
     };
     while Instant::now() < deadline {
-        let (mut sim, mut rng) = trial_setup(home, &spec.profile, spec.seed, *trial_index);
+        let (mut sim, mut rng) = trial_setup(home, world, &spec.profile, spec.seed, *trial_index);
         *trial_index += 1;
         sim.speed = spec.speed;
         let c = Arc::clone(&counters);
-        let mut bench = Bench::start_with(home, home_json, sim, &spec.reasoner, move |link| {
+        let mut bench = Bench::start_with(sim, &spec.reasoner, move |link| {
             Box::new(Counting { link, counters: c })
         })?;
         let flood = if phase.rate > 0.0 {
@@ -276,10 +279,10 @@ fn run_phase(
             counters.published.fetch_add(n, Ordering::Relaxed);
         }
         let crate::eval::Bench {
-            sim, link, exec, ..
+            sim, robot, exec, ..
         } = bench;
         drop(exec);
-        drop(link);
+        drop(robot);
         let _ = sim.shutdown();
         trim();
         figures.rss_after_trials_mib.push(rss_mib());
@@ -316,7 +319,7 @@ fn errands(bench: &mut Bench, more: &mut dyn FnMut(&OrderRecord) -> bool) -> Vec
         .map(|p| p.id.clone())
         .unwrap_or_default();
     let places: Vec<String> = home
-        .furniture
+        .locations
         .iter()
         .filter_map(|f| f.names.first().map(|n| format!("the {n}")))
         .chain(home.people.iter().filter_map(|p| p.names.first().cloned()))

@@ -82,9 +82,9 @@ fn run_file(path: &Path, update: bool) -> FileRun {
             let value = value.trim();
             match key {
                 "home" => {
-                    let home =
-                        std::fs::read_to_string(corpus_dir().join(value)).expect("home file");
-                    parser = Parser::from_home_json(&home).expect("the home's parser builds");
+                    let home = steward_core::Home::load(&corpus_dir().join(value))
+                        .unwrap_or_else(|e| panic!("{e}"));
+                    parser = Parser::from_home(&home).expect("the home's parser builds");
                 }
                 "speaker" => ctx.speaker = (value != "none").then(|| value.to_string()),
                 "asked" => {

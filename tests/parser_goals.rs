@@ -7,10 +7,10 @@ mod parser_support;
 
 use std::path::{Path, PathBuf};
 use std::time::Duration;
+use steward_core::home::Home;
 use steward_parser::{Context, Parser, Utterance};
 use steward_reasoner::domain::serve_drink;
 use steward_reasoner::goal::{Goal, parse_facts};
-use steward_reasoner::home::Home;
 
 fn corpus_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/corpus")

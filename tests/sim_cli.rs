@@ -6,7 +6,7 @@ use std::process::{Child, Command, Stdio};
 use std::sync::mpsc::{Receiver, channel};
 use std::time::{Duration, Instant};
 use steward_bridge::{BridgeConfig, Link};
-use steward_reasoner::robot::{ActionCall, ActionId, ActionRequest, Outcome, RobotEvent};
+use steward_core::robot::{ActionCall, ActionId, ActionRequest, Outcome, RobotEvent};
 
 const WAIT: Duration = Duration::from_secs(10);
 

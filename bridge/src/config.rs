@@ -9,6 +9,8 @@ use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::str::FromStr;
 use std::time::Duration;
+use steward_core::DataError;
+use steward_core::data;
 
 /// The Zenoh role of this side.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -114,11 +116,7 @@ impl BridgeConfig {
 
     /// Reads a bridge configuration file (JSON).
     pub fn load(path: &Path) -> Result<BridgeConfig, BridgeError> {
-        let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| BridgeError::Io {
-            file: file.clone(),
-            message: e.to_string(),
-        })?;
+        let (text, file) = data::read(path)?;
         let mut config = BridgeConfig::parse(&text, &file)?;
         if let (Some(z), Some(dir)) = (&config.zenoh_config, path.parent())
             && z.is_relative()
@@ -130,26 +128,14 @@ impl BridgeConfig {
 
     /// Parses and checks a bridge configuration from its JSON text; `file` names it.
     pub fn parse(text: &str, file: &str) -> Result<BridgeConfig, BridgeError> {
-        let config: BridgeConfig = serde_json::from_str(text).map_err(|e| {
-            let (line, column, message) = steward_reasoner::json::position(text, &e);
-            BridgeError::ConfigSyntax {
-                file: file.to_string(),
-                line,
-                column,
-                message,
-            }
-        })?;
+        let config: BridgeConfig = data::parse(text, file)?;
         config.check().map_err(|e| match e {
-            BridgeError::Endpoint { endpoint, message } => BridgeError::ConfigInvalid {
-                file: file.to_string(),
-                at: "endpoints".into(),
-                message: format!("'{endpoint}': {message}"),
-            },
-            BridgeError::Prefix { message, .. } => BridgeError::ConfigInvalid {
-                file: file.to_string(),
-                at: "prefix".into(),
-                message,
-            },
+            BridgeError::Endpoint { endpoint, message } => {
+                DataError::invalid(file, "endpoints", format!("'{endpoint}': {message}")).into()
+            }
+            BridgeError::Prefix { message, .. } => {
+                DataError::invalid(file, "prefix", message).into()
+            }
             other => other,
         })?;
         Ok(config)
@@ -229,7 +215,7 @@ mod tests {
     fn a_misspelt_setting_is_named_with_line_and_column() {
         let err = BridgeConfig::parse("{\n  \"mdoe\": \"peer\"\n}", "c.json").unwrap_err();
         match err {
-            BridgeError::ConfigSyntax { line, message, .. } => {
+            BridgeError::Config(DataError::Syntax { line, message, .. }) => {
                 assert_eq!(line, 2);
                 assert!(message.contains("unknown field `mdoe`"), "{message}");
             }

@@ -2,34 +2,22 @@
 //! robot that is not there.
 
 use std::time::Duration;
-use steward_reasoner::robot::ActionId;
+use steward_core::DataError;
+use steward_core::robot::{ActionId, RobotError};
 
 /// What went wrong at the bridge. Decoding a message from the robot is not an error of
 /// the caller's: such a message becomes a [`RobotEvent::Skipped`] instead
 /// (see [`crate::wire::WireError`]).
 ///
-/// [`RobotEvent::Skipped`]: steward_reasoner::robot::RobotEvent::Skipped
+/// [`RobotEvent::Skipped`]: steward_core::robot::RobotEvent::Skipped
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum BridgeError {
-    /// A file (the bridge configuration, a Zenoh configuration) could not be read.
-    #[error("{file}: {message}")]
-    Io { file: String, message: String },
-    /// A configuration file that is not JSON, or JSON of the wrong shape.
-    #[error("{file}:{line}:{column}: {message}")]
-    ConfigSyntax {
-        file: String,
-        line: usize,
-        column: usize,
-        message: String,
-    },
-    /// A configuration that reads but cannot be used; `at` names the setting.
-    #[error("{file}: {at}: {message}")]
-    ConfigInvalid {
-        file: String,
-        at: String,
-        message: String,
-    },
+    /// A configuration file (the bridge's, or Zenoh's) that cannot be read or used:
+    /// out of reach, not JSON or of the wrong shape (at a line and column), or a setting
+    /// that cannot stand (`at` names it).
+    #[error(transparent)]
+    Config(#[from] DataError),
     /// An endpoint that is not of the form `tcp/<host>:<port>`.
     #[error("bad endpoint '{endpoint}': {message}")]
     Endpoint { endpoint: String, message: String },
@@ -54,6 +42,21 @@ pub enum BridgeError {
     /// A query (such as the simulator's world) got no usable answer in time.
     #[error("query '{key}': {message}")]
     Query { key: String, message: String },
+}
+
+/// What the executive hears of a bridge error: the same sentence, sorted by whether the
+/// robot is out of reach or the request could not go.
+impl From<BridgeError> for RobotError {
+    fn from(e: BridgeError) -> RobotError {
+        match e {
+            BridgeError::NoRobot { .. } => RobotError::Unreachable(e.to_string()),
+            BridgeError::NotRunning(id) => RobotError::NotRunning(id),
+            BridgeError::DuplicateAction(_) | BridgeError::Invalid { .. } => {
+                RobotError::Refused(e.to_string())
+            }
+            other => RobotError::Transport(other.to_string()),
+        }
+    }
 }
 
 impl BridgeError {

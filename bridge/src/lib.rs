@@ -2,10 +2,11 @@
 //! robot that answers on the far side of that same protocol.
 //!
 //! This is the only crate that knows Zenoh and the wire types. The executive talks to a
-//! robot through a [`Link`], in the reasoner's own terms ([`steward_reasoner::robot`]):
-//! it starts [`ActionRequest`](steward_reasoner::robot::ActionRequest)s, cancels them,
-//! says things, and receives [`RobotEvent`](steward_reasoner::robot::RobotEvent)s. The
-//! versioned JSON messages of [`wire`] are translated at this edge and go no further.
+//! robot through a [`Link`], which is its [`Robot`](steward_core::Robot), in the terms of
+//! [`steward_core::robot`]: it starts [`ActionRequest`](steward_core::robot::ActionRequest)s,
+//! cancels them, says things, and receives [`RobotEvent`](steward_core::robot::RobotEvent)s.
+//! The versioned JSON messages of [`wire`] are translated at this edge and go no further.
+//! It depends on `steward-core`, not on the reasoner, so it builds no clingo.
 //!
 //! The robot is a real one, any program that speaks `docs/protocol.md`, or the simulator
 //! of [`sim`]: `steward sim` runs it as a Zenoh node of its own, and
@@ -14,7 +15,7 @@
 //! ```no_run
 //! use std::time::Duration;
 //! use steward_bridge::{Link, sim};
-//! use steward_reasoner::robot::{ActionCall, ActionId, ActionRequest, RobotEvent};
+//! use steward_core::robot::{ActionCall, ActionId, ActionRequest, RobotEvent};
 //!
 //! let robot = sim::spawn_embedded(sim::SimConfig::default())?;
 //! let link = Link::connect(&robot.link_config())?;

@@ -21,7 +21,7 @@ use std::collections::{BTreeSet, VecDeque};
 use std::sync::mpsc::{Receiver, Sender, channel};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
-use steward_reasoner::robot::{ActionId, ActionRequest, RobotEvent};
+use steward_core::robot::{ActionId, ActionRequest, Robot, RobotError, RobotEvent};
 use zenoh::pubsub::{Publisher, Subscriber};
 use zenoh::qos::CongestionControl;
 use zenoh::sample::SampleKind;
@@ -41,10 +41,13 @@ pub struct Link {
 }
 
 /// A cheap, cloneable handle that sends to the robot from any thread (a background
-/// validator cancelling the current action, say) while the [`Link`] receives.
+/// validator cancelling the current action, say) while the [`Link`] receives, and asks
+/// a simulator for its truth (the conversation's `:world`, the evaluation's judge).
 #[derive(Clone)]
 pub struct Commander {
     out: Arc<Outbox>,
+    session: Session,
+    query_timeout: Duration,
 }
 
 struct Outbox {
@@ -167,20 +170,20 @@ impl Link {
         self.out.say(text, to)
     }
 
-    /// A handle to send from another thread.
+    /// A handle to send from another thread, or to ask the simulator for its truth
+    /// while the executive owns the link.
     pub fn commander(&self) -> Commander {
         Commander {
             out: self.out.clone(),
+            session: self.session.clone(),
+            query_timeout: self.query_timeout,
         }
     }
 
     /// How many percept messages arrived so far, readable or not, taken off the channel
     /// or still waiting there.
     pub fn percepts_received(&self) -> u64 {
-        self.out
-            .shared
-            .percepts
-            .load(std::sync::atomic::Ordering::Relaxed)
+        self.out.percepts_received()
     }
 
     /// The actions started and not yet answered, oldest first.
@@ -206,27 +209,7 @@ impl Link {
     /// The truth of the simulated robot's world, asked over the wire. Only the
     /// simulator answers this; a real robot leaves it to time out.
     pub fn sim_world(&self) -> Result<World, BridgeError> {
-        let key = self.out.keys.world();
-        let query_error = |message: String| BridgeError::Query {
-            key: key.clone(),
-            message,
-        };
-        let replies = self
-            .session
-            .get(key.clone())
-            .timeout(self.query_timeout)
-            .wait()
-            .map_err(|e| query_error(crate::error::first_line(&e.to_string())))?;
-        // The query's own timeout ends the reply stream; the margin only guards it.
-        let reply = replies
-            .recv_timeout(self.query_timeout + Duration::from_millis(500))
-            .map_err(|e| query_error(crate::error::first_line(&e.to_string())))?
-            .ok_or_else(|| query_error("no answer: is the robot a steward simulator?".into()))?;
-        let sample = reply
-            .into_result()
-            .map_err(|e| query_error(format!("the robot answered with an error: {e:?}")))?;
-        crate::sim::world_from_wire(&sample.payload().to_bytes())
-            .map_err(|e| query_error(e.to_string()))
+        self.commander().sim_world()
     }
 
     /// Closes the session; the robot sees this side go.
@@ -256,9 +239,70 @@ impl Commander {
     pub fn say(&self, text: &str, to: Option<&str>) -> Result<(), BridgeError> {
         self.out.say(text, to)
     }
+
+    /// How many percept messages the link received so far.
+    pub fn percepts_received(&self) -> u64 {
+        self.out.percepts_received()
+    }
+
+    /// The truth of the simulated robot's world, asked over the wire. Only the
+    /// simulator answers this; a real robot leaves it to time out.
+    pub fn sim_world(&self) -> Result<World, BridgeError> {
+        let key = self.out.keys.world();
+        let query_error = |message: String| BridgeError::Query {
+            key: key.clone(),
+            message,
+        };
+        let replies = self
+            .session
+            .get(key.clone())
+            .timeout(self.query_timeout)
+            .wait()
+            .map_err(|e| query_error(crate::error::first_line(&e.to_string())))?;
+        // The query's own timeout ends the reply stream; the margin only guards it.
+        let reply = replies
+            .recv_timeout(self.query_timeout + Duration::from_millis(500))
+            .map_err(|e| query_error(crate::error::first_line(&e.to_string())))?
+            .ok_or_else(|| query_error("no answer: is the robot a steward simulator?".into()))?;
+        let sample = reply
+            .into_result()
+            .map_err(|e| query_error(format!("the robot answered with an error: {e:?}")))?;
+        crate::sim::world_from_wire(&sample.payload().to_bytes())
+            .map_err(|e| query_error(e.to_string()))
+    }
+}
+
+/// The executive's robot over Zenoh: the same calls, their errors in the executive's
+/// terms.
+impl Robot for Link {
+    fn start(&mut self, request: &ActionRequest) -> Result<(), RobotError> {
+        Link::start(self, request).map_err(RobotError::from)
+    }
+
+    fn cancel(&mut self, id: ActionId) -> Result<(), RobotError> {
+        Link::cancel(self, id).map_err(RobotError::from)
+    }
+
+    fn cancel_left(&mut self, id: ActionId) -> Result<(), RobotError> {
+        Link::cancel_left(self, id).map_err(RobotError::from)
+    }
+
+    fn say(&mut self, text: &str, to: Option<&str>) -> Result<(), RobotError> {
+        Link::say(self, text, to).map_err(RobotError::from)
+    }
+
+    fn next_event(&mut self, timeout: Duration) -> Option<RobotEvent> {
+        self.recv_timeout(timeout)
+    }
 }
 
 impl Outbox {
+    fn percepts_received(&self) -> u64 {
+        self.shared
+            .percepts
+            .load(std::sync::atomic::Ordering::Relaxed)
+    }
+
     fn start(&self, request: &ActionRequest) -> Result<(), BridgeError> {
         if request.call.name.trim().is_empty() {
             return Err(BridgeError::Invalid {
@@ -441,7 +485,7 @@ fn subscribe(
 
 /// A result is passed on once, for an action that was started; anything else is said
 /// and skipped.
-fn accept_result(shared: &Shared, report: steward_reasoner::robot::ActionReport) -> RobotEvent {
+fn accept_result(shared: &Shared, report: steward_core::robot::ActionReport) -> RobotEvent {
     let mut state = shared.lock();
     let id = report.id;
     if state.pending.remove(&id) {

@@ -11,9 +11,11 @@ pub fn zenoh_config(config: &BridgeConfig) -> Result<zenoh::Config, BridgeError>
     config.check()?;
     let from_file = config.zenoh_config.is_some();
     let mut z = match &config.zenoh_config {
-        Some(path) => zenoh::Config::from_file(path).map_err(|e| BridgeError::Io {
-            file: path.display().to_string(),
-            message: crate::error::first_line(&e.to_string()),
+        Some(path) => zenoh::Config::from_file(path).map_err(|e| {
+            BridgeError::Config(steward_core::DataError::Io {
+                file: path.display().to_string(),
+                message: crate::error::first_line(&e.to_string()),
+            })
         })?,
         None => zenoh::Config::default(),
     };

@@ -8,7 +8,7 @@ use common::*;
 use std::time::{Duration, Instant};
 use steward_bridge::sim::{self, SimConfig, SimHandle};
 use steward_bridge::{BridgeConfig, Link};
-use steward_reasoner::robot::{ActionReport, ActionRequest, Heard, Outcome, RobotEvent};
+use steward_core::robot::{ActionReport, ActionRequest, Heard, Outcome, RobotEvent};
 use zenoh::Wait;
 
 const WAIT: Duration = Duration::from_secs(10);
@@ -182,7 +182,7 @@ fn the_same_seed_gives_the_same_run_over_the_wire() {
             about(request("askobjloc", &["vitamin1", "bob"]), "vitamin", None),
         ] {
             let (mut report, heard, _) = act(&link, r);
-            report.id = steward_reasoner::robot::ActionId(0);
+            report.id = steward_core::robot::ActionId(0);
             seen.push((report, heard));
         }
         robot.shutdown().unwrap();

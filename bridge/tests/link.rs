@@ -14,7 +14,7 @@ use steward_bridge::wire::convert::{
 };
 use steward_bridge::wire::{self, CancelMsg, PerceptMsg, RequestMsg, SayMsg, WIRE_VERSION};
 use steward_bridge::{BridgeConfig, BridgeError, Keys, Link};
-use steward_reasoner::robot::{
+use steward_core::robot::{
     ActionReport, GripperState, Heard, Outcome, Percept, RobotEvent, SeenObject, SeenPlane,
 };
 use zenoh::pubsub::Publisher;
@@ -157,7 +157,7 @@ fn every_message_type_crosses_the_sessions_and_comes_back_unchanged() {
         "pepsi",
         Some(Point3::new(8.35, 3.5, 0.61)),
     );
-    let sent = steward_reasoner::robot::ActionRequest {
+    let sent = steward_core::robot::ActionRequest {
         say: Some("Alice, where is the pepsi?".into()),
         ..sent
     };

@@ -7,7 +7,8 @@ use steward_bridge::wire::convert::{
     heard_from_wire, percept_from_wire, report_from_wire, request_from_wire,
 };
 use steward_bridge::wire::{self, CancelMsg, HeardMsg, PerceptMsg, RequestMsg, ResultMsg, SayMsg};
-use steward_reasoner::home::Home;
+
+use steward_core::home::Home;
 
 fn page() -> String {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/protocol.md");
@@ -81,7 +82,7 @@ fn reads_as(text: &str) -> Option<&'static str> {
         return wire::decode::<CancelMsg>(b).ok().map(|_| "cancel");
     }
     if value.get("rules").is_some() {
-        return Schedule::parse(text, "protocol.md", &home)
+        return Schedule::parse(text, "protocol.md", &home, &steward_core::World::paper())
             .ok()
             .map(|_| "schedule");
     }
@@ -145,7 +146,12 @@ fn every_effect_in_the_effects_table_reads_as_a_schedule_effect() {
         let text = format!(
             r#"{{"version": 1, "rules": [{{"when": {{"handovers": 1}}, "then": [{example}]}}]}}"#
         );
-        if let Err(e) = Schedule::parse(&text, "protocol.md", &Home::paper()) {
+        if let Err(e) = Schedule::parse(
+            &text,
+            "protocol.md",
+            &Home::paper(),
+            &steward_core::World::paper(),
+        ) {
             panic!("the effect example {example} does not read: {e}");
         }
         seen += 1;

@@ -10,7 +10,7 @@ use std::path::PathBuf;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 use steward_bridge::{BridgeConfig, Link};
-use steward_reasoner::robot::{ActionReport, ActionRequest, Heard, Outcome, RobotEvent};
+use steward_core::robot::{ActionReport, ActionRequest, Heard, Outcome, RobotEvent};
 
 const WAIT: Duration = Duration::from_secs(20);
 

@@ -9,9 +9,11 @@ mod common;
 
 use proptest::prelude::*;
 use proptest::sample::Index;
-use steward_bridge::sim::{FaultRates, LoadError, Output, Schedule, Sim, SimConfig};
+use steward_bridge::sim::{FaultRates, Output, Schedule, Sim, SimConfig};
 use steward_bridge::{BridgeConfig, BridgeError};
-use steward_reasoner::home::Home;
+use steward_core::DataError;
+use steward_core::World;
+use steward_core::home::Home;
 use steward_testkit::{CASE_LIMIT, config, json_mutated, mutated, seeds, within};
 
 /// Pieces of JSON to insert into the text.
@@ -81,13 +83,13 @@ fn assert_in_text(line: usize, column: usize, text: &str, e: &dyn std::fmt::Disp
     );
 }
 
-fn check_load_error(e: &LoadError, text: &str) {
+fn check_load_error(e: &DataError, text: &str) {
     match e {
-        LoadError::Syntax { line, column, .. } => assert_in_text(*line, *column, text, e),
-        LoadError::Invalid { at, message, .. } => {
+        DataError::Syntax { line, column, .. } => assert_in_text(*line, *column, text, e),
+        DataError::Invalid { at, message, .. } => {
             assert!(!at.is_empty() && !message.trim().is_empty(), "{e}");
         }
-        LoadError::Version { .. } => assert!(e.to_string().contains("version"), "{e}"),
+        DataError::Version { .. } => assert!(e.to_string().contains("version"), "{e}"),
         other => panic!("a text in memory is not read from a file: {other}"),
     }
 }
@@ -110,10 +112,10 @@ fn check_bridge_config(text: String) {
             assert_eq!(c.check(), Ok(()));
             assert!(c.keys().is_ok());
         }
-        Err(e @ BridgeError::ConfigSyntax { line, column, .. }) => {
+        Err(e @ BridgeError::Config(DataError::Syntax { line, column, .. })) => {
             assert_in_text(line, column, &text, &e);
         }
-        Err(BridgeError::ConfigInvalid { at, message, .. }) => {
+        Err(BridgeError::Config(DataError::Invalid { at, message, .. })) => {
             assert!(at == "endpoints" || at == "prefix", "{at}: {message}");
         }
         Err(other) => panic!("not an error of a configuration's text: {other}"),
@@ -156,13 +158,13 @@ fn schedule_seeds() -> Vec<String> {
     out
 }
 
-fn check_schedule(text: String, home: &Home) -> Option<Schedule> {
-    let (t, h) = (text.clone(), home.clone());
+fn check_schedule(text: String, home: &Home, world: &World) -> Option<Schedule> {
+    let (t, h, w) = (text.clone(), home.clone(), world.clone());
     match within(CASE_LIMIT, "schedule", move || {
-        Schedule::parse(&t, "s.json", &h)
+        Schedule::parse(&t, "s.json", &h, &w)
     }) {
         Ok(s) => {
-            assert_eq!(s.check("s.json", home), Ok(()));
+            assert_eq!(s.check("s.json", home, world), Ok(()));
             Some(s)
         }
         Err(e) => {
@@ -195,14 +197,15 @@ const ACTIONS: &[&str] = &[
 /// Requests made of a home's own symbols, so that they get past the simulator's checks.
 fn requests(
     home: &Home,
+    world: &World,
     picks: &[(Index, Index, Index, bool)],
 ) -> Vec<(String, Vec<String>, Option<String>)> {
     let mut symbols: Vec<String> = home.rooms.iter().map(|r| r.id.clone()).collect();
-    symbols.extend(home.furniture.iter().map(|f| f.id.clone()));
+    symbols.extend(home.locations.iter().map(|f| f.id.clone()));
     symbols.extend(home.people.iter().map(|p| p.id.clone()));
     symbols.extend(home.planes().map(|(p, _, _)| p));
-    symbols.extend(home.kinds.iter().map(|k| k.instance()));
-    symbols.extend(home.objects.iter().map(|o| o.id.clone()));
+    symbols.extend(home.instances().map(|(i, _)| i.to_string()));
+    symbols.extend(world.objects.iter().map(|o| o.id.clone()));
     symbols.push("nothing".into());
     let kinds: Vec<String> = home.kinds.iter().map(|k| k.id.clone()).collect();
     picks
@@ -223,12 +226,14 @@ fn requests(
 /// every step ends.
 fn run_sim(
     home: Home,
+    world: World,
     faults: FaultRates,
     schedule: Schedule,
     picks: Vec<(Index, Index, Index, bool)>,
 ) {
     let config = SimConfig {
         home: home.clone(),
+        world: world.clone(),
         faults,
         schedule,
         ..SimConfig::default()
@@ -236,7 +241,7 @@ fn run_sim(
     let Ok(mut sim) = Sim::new(&config) else {
         return;
     };
-    let requests = requests(&home, &picks);
+    let requests = requests(&home, &world, &picks);
     within(CASE_LIMIT, "the simulator", move || {
         for (action, args, kind) in requests {
             let args: Vec<&str> = args
@@ -270,6 +275,13 @@ fn home_seeds() -> Vec<String> {
     seeds::texts(&seeds::homes())
 }
 
+/// An arena as read, and its world: the one its file carries, or one made from it.
+fn read_home(text: &str) -> Option<(Home, World)> {
+    let (home, world) = Home::read(text, "h.json").ok()?;
+    let world = world.unwrap_or_else(|| World::generate(&home, 1));
+    Some((home, world))
+}
+
 proptest! {
     #![proptest_config(config(96))]
 
@@ -295,12 +307,12 @@ proptest! {
 
     #[test]
     fn mutated_schedules_read_or_say_where(text in mutated(schedule_seeds(), PIECES)) {
-        check_schedule(text, &Home::paper());
+        check_schedule(text, &Home::paper(), &World::paper());
     }
 
     #[test]
     fn mutated_schedule_documents_read_or_say_where(text in json_mutated(schedule_seeds(), STRINGS)) {
-        check_schedule(text, &Home::paper());
+        check_schedule(text, &Home::paper(), &World::paper());
     }
 }
 
@@ -316,10 +328,10 @@ proptest! {
         schedule in json_mutated(schedule_seeds(), STRINGS),
         picks in prop::collection::vec((any::<Index>(), any::<Index>(), any::<Index>(), any::<bool>()), 1..24),
     ) {
-        let home = Home::parse(&home, "h.json").unwrap_or_else(|_| Home::paper());
+        let (home, world) = read_home(&home).unwrap_or_else(|| (Home::paper(), World::paper()));
         let faults = check_faults(faults).unwrap_or_default();
-        let schedule = check_schedule(schedule, &home).unwrap_or_default();
-        run_sim(home, faults, schedule, picks);
+        let schedule = check_schedule(schedule, &home, &world).unwrap_or_default();
+        run_sim(home, world, faults, schedule, picks);
     }
 }
 
@@ -332,15 +344,15 @@ fn every_configuration_of_the_repository_reads() {
     for text in fault_seeds() {
         assert!(check_faults(text.clone()).is_some(), "{text}");
     }
-    let homes: Vec<Home> = home_seeds()
+    let homes: Vec<(Home, World)> = home_seeds()
         .iter()
-        .map(|t| Home::parse(t, "h.json").expect("a home of the repository"))
+        .map(|t| read_home(t).expect("a home of the repository"))
         .collect();
     for seed in seeds::schedules() {
         assert!(
             homes
                 .iter()
-                .any(|h| Schedule::parse(&seed.text, "s.json", h).is_ok()),
+                .any(|(h, w)| Schedule::parse(&seed.text, "s.json", h, w).is_ok()),
             "{} reads with none of the homes",
             seed.name
         );

@@ -10,13 +10,13 @@ use common::*;
 use nalgebra::Point3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use steward_bridge::sim::world::Location;
+use steward_bridge::sim::world::Whereabouts;
 use steward_bridge::sim::{FaultRates, Output, Sim, SimConfig};
 use steward_bridge::wire::convert::{
     heard_from_wire, percept_from_wire, report_from_wire, request_from_wire,
 };
 use steward_bridge::wire::{self, CancelMsg, HeardMsg, PerceptMsg, RequestMsg, ResultMsg, SayMsg};
-use steward_reasoner::robot::{ActionId, Outcome, Percept};
+use steward_core::robot::{ActionId, Outcome, Percept};
 use steward_testkit::{CASE_LIMIT, config, json_mutated, seeds, within};
 
 const EXAMPLES: &[&str] = &[
@@ -163,13 +163,13 @@ fn assert_consistent(sim: &Sim) {
         let in_basket = world.robot.basket.contains(&o.id);
         let held = world.robot.holding.as_deref() == Some(o.id.as_str());
         assert_eq!(
-            matches!(o.location, Location::Basket),
+            matches!(o.location, Whereabouts::Basket),
             in_basket,
             "{}",
             world.describe()
         );
         assert_eq!(
-            matches!(o.location, Location::Gripper),
+            matches!(o.location, Whereabouts::Gripper),
             held,
             "{}",
             world.describe()

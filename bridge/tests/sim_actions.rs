@@ -7,10 +7,12 @@ mod common;
 use common::*;
 use nalgebra::Point3;
 use steward_bridge::sim::schedule::Schedule;
-use steward_bridge::sim::world::{Location, Side};
+use steward_bridge::sim::world::{Side, Whereabouts};
 use steward_bridge::sim::{Output, Sim, SimConfig};
-use steward_reasoner::home::{Home, ObjectTruth, Point2};
-use steward_reasoner::robot::{Outcome, Percept};
+use steward_core::World;
+use steward_core::home::{Home, Point2};
+use steward_core::robot::{Outcome, Percept};
+use steward_core::world::ObjectTruth;
 
 fn last_percept(outputs: &[Output]) -> Option<Percept> {
     outputs.iter().rev().find_map(|o| match o {
@@ -70,7 +72,7 @@ fn a_whole_order_puts_the_right_drink_in_the_right_hand() {
     assert!(got[0].is_right(), "{}", world.describe());
     assert_eq!(
         world.object("pepsi_can").unwrap().location,
-        Location::Person {
+        Whereabouts::Person {
             person: "alice".into()
         }
     );
@@ -81,9 +83,9 @@ fn a_whole_order_puts_the_right_drink_in_the_right_hand() {
 
 /// The paper's home with three drinks on the dining table, seen from its front side:
 /// near the edge, in the middle, and at the far side.
-fn dining_table_home() -> Home {
-    let mut home = Home::paper();
-    home.objects = vec![
+fn dining_table_world() -> World {
+    let mut world = World::paper();
+    world.objects = vec![
         ObjectTruth {
             id: "near".into(),
             kind: "coke".into(),
@@ -106,7 +108,7 @@ fn dining_table_home() -> Home {
             plane: None,
         },
     ];
-    home
+    world
 }
 
 fn front_of_the_table() -> Sim {
@@ -115,10 +117,11 @@ fn front_of_the_table() -> Sim {
             "then": [{"stand": {"at": "diningtable1", "side": "front"}}]}]}"#,
         "s.json",
         &Home::paper(),
+        &dining_table_world(),
     )
     .unwrap();
     Sim::new(&SimConfig {
-        home: dining_table_home(),
+        world: dining_table_world(),
         schedule,
         ..SimConfig::default()
     })
@@ -199,7 +202,7 @@ fn each_action_refuses_what_it_cannot_do_and_says_why() {
     let mut sim = sim();
     // Away from everyone and everything first, wherever the home starts the robot.
     succeeded(&mut sim, request("moveto", &["kitchen1"]));
-    let cases: Vec<(steward_reasoner::robot::ActionRequest, &str)> = vec![
+    let cases: Vec<(steward_core::robot::ActionRequest, &str)> = vec![
         (request("fly", &["kitchen1"]), "cannot 'fly'"),
         (request("moveto", &[]), "takes 1 argument"),
         (request("moveto", &["garage1"]), "no place 'garage1'"),
@@ -338,7 +341,7 @@ fn putdown_leaves_the_thing_on_the_furniture_in_front_of_the_gripper() {
     );
     let world = sim.world();
     assert!(
-        matches!(&world.object("water_bottle").unwrap().location, Location::On { furniture, .. } if furniture == "sidetable1")
+        matches!(&world.object("water_bottle").unwrap().location, Whereabouts::On { furniture, .. } if furniture == "sidetable1")
     );
     assert!(world.robot.basket.is_empty());
 }

@@ -5,14 +5,16 @@ mod common;
 
 use common::*;
 use std::path::Path;
-use steward_bridge::sim::world::Location;
+use steward_bridge::sim::world::Whereabouts;
 use steward_bridge::sim::{FaultRates, Output, Schedule, Sim, SimConfig};
-use steward_reasoner::home::Home;
-use steward_reasoner::robot::{Heard, Outcome};
+use steward_core::World;
+use steward_core::home::Home;
+use steward_core::robot::{Heard, Outcome};
 
 fn scheduled(rules: &str) -> Sim {
     let text = format!(r#"{{"version": 1, "rules": [{rules}]}}"#);
-    let schedule = Schedule::parse(&text, "test schedule", &Home::paper()).unwrap();
+    let schedule =
+        Schedule::parse(&text, "test schedule", &Home::paper(), &World::paper()).unwrap();
     Sim::new(&SimConfig {
         schedule,
         ..SimConfig::default()
@@ -42,8 +44,8 @@ fn heard(outputs: &[Output]) -> Vec<Heard> {
 
 /// The labels of the things seen near the camera (on the furniture the robot stands
 /// at, not across the room), sorted.
-fn labels(report: &steward_reasoner::robot::ActionReport) -> Vec<String> {
-    let near = |o: &&steward_reasoner::robot::SeenObject| o.position.x.hypot(o.position.y) < 1.5;
+fn labels(report: &steward_core::robot::ActionReport) -> Vec<String> {
+    let near = |o: &&steward_core::robot::SeenObject| o.position.x.hypot(o.position.y) < 1.5;
     let mut l: Vec<String> = report
         .percept
         .iter()
@@ -175,7 +177,7 @@ fn a_failed_grasp_is_reported_or_only_felt_by_the_pressure_sensor() {
     assert!(hand.closed && hand.pressure == 0.0, "{hand:?}");
     assert!(matches!(
         sim.world().object("pepsi_can").unwrap().location,
-        Location::On { .. }
+        Whereabouts::On { .. }
     ));
     let reason = failed(&mut sim, request("liftup", &[]));
     assert!(reason.contains("nothing in the gripper"), "{reason}");
@@ -234,7 +236,7 @@ fn a_thing_slips_from_the_basket_on_the_next_drive_and_the_load_cell_tells() {
     assert_eq!(loads.last(), Some(&0));
     assert!(matches!(
         sim.world().object("pepsi_can").unwrap().location,
-        Location::Floor { .. }
+        Whereabouts::Floor { .. }
     ));
     let reason = failed(
         &mut sim,
@@ -265,7 +267,7 @@ fn a_person_moves_a_thing_during_an_order_and_after_one() {
     serve(&mut sim, "sidetable1", "pepsi", "bob");
     assert!(
         matches!(&sim.world().object("water_bottle").unwrap().location,
-        Location::On { furniture, .. } if furniture == "diningtable1")
+        Whereabouts::On { furniture, .. } if furniture == "diningtable1")
     );
 }
 
@@ -463,7 +465,7 @@ fn one_order(seed: u64) -> Vec<Output> {
         all.extend(outputs.into_iter().map(|o| match o {
             // Ids come from a counter shared by the tests; only they may differ.
             Output::Result(mut r) => {
-                r.id = steward_reasoner::robot::ActionId(0);
+                r.id = steward_core::robot::ActionId(0);
                 Output::Result(r)
             }
             other => other,
@@ -489,7 +491,7 @@ fn effects_at_the_middle_of_a_drive_happen_on_the_way() {
            {"when": {"action": "moveto", "args": ["alice"], "at": "middle"}, "then": [{"slip": {}}]}"#,
     );
     let on = |sim: &Sim| match &sim.world().object("pepsi_can").unwrap().location {
-        Location::On { furniture, .. } => furniture.clone(),
+        Whereabouts::On { furniture, .. } => furniture.clone(),
         other => format!("{other:?}"),
     };
     sim.start(request("moveto", &["endtable1"]));

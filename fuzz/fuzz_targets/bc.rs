@@ -6,10 +6,10 @@
 
 use libfuzzer_sys::fuzz_target;
 use std::sync::OnceLock;
+use steward_core::home::Home;
 use steward_reasoner::bc::{self, Description};
 use steward_reasoner::domain::serve_drink;
 use steward_reasoner::goal::{Goal, parse_facts, query_part};
-use steward_reasoner::home::Home;
 use steward_reasoner::translate::{render_part, translate};
 
 fn domain() -> &'static Description {

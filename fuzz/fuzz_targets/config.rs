@@ -7,8 +7,9 @@
 use libfuzzer_sys::fuzz_target;
 use steward_bridge::BridgeConfig;
 use steward_bridge::sim::{FaultRates, Schedule, Sim, SimConfig};
-use steward_reasoner::home::Home;
-use steward_reasoner::robot::{ActionCall, ActionId, ActionRequest};
+use steward_core::World;
+use steward_core::home::Home;
+use steward_core::robot::{ActionCall, ActionId, ActionRequest};
 
 fuzz_target!(|data: &[u8]| {
     let Some((&which, text)) = data.split_first() else {
@@ -29,12 +30,13 @@ fuzz_target!(|data: &[u8]| {
             }
         }
         _ => {
-            let home = Home::paper();
-            let Ok(schedule) = Schedule::parse(text, "fuzz.json", &home) else {
+            let (home, world) = (Home::paper(), World::paper());
+            let Ok(schedule) = Schedule::parse(text, "fuzz.json", &home, &world) else {
                 return;
             };
             let Ok(mut sim) = Sim::new(&SimConfig {
                 home,
+                world,
                 schedule,
                 ..SimConfig::default()
             }) else {

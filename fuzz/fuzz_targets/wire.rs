@@ -8,7 +8,7 @@ use steward_bridge::wire::convert::{
     heard_from_wire, percept_from_wire, report_from_wire, request_from_wire,
 };
 use steward_bridge::wire::{self, CancelMsg, HeardMsg, PerceptMsg, RequestMsg, ResultMsg, SayMsg};
-use steward_reasoner::robot::Percept;
+use steward_core::robot::Percept;
 
 fn assert_sound(p: &Percept) {
     assert!((p.camera.rotation.norm() - 1.0).abs() < 1e-6);

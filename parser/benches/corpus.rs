@@ -36,8 +36,8 @@ fn load() -> (Vec<Parser>, Vec<Case>) {
         let mut ctx = Context::new();
         for line in text.lines() {
             if let Some(home) = line.strip_prefix("@home ") {
-                let json = std::fs::read_to_string(dir.join(home.trim())).expect("home");
-                parsers.push(Parser::from_home_json(&json).expect("home parser"));
+                let home = steward_core::Home::load(&dir.join(home.trim())).expect("home");
+                parsers.push(Parser::from_home(&home).expect("home parser"));
                 parser = parsers.len() - 1;
             } else if let Some(s) = line.strip_prefix("@speaker ") {
                 ctx.speaker = (s != "none").then(|| s.trim().to_string());

@@ -1,20 +1,14 @@
-//! The errors of building a parser: a home file whose names cannot be used, or a
+//! The errors of building a parser: a home whose names cannot be used, or a
 //! lexicon file with a broken entry. Parsing a sentence has no error: a sentence that
 //! is not understood is an [`Utterance::Unknown`](crate::Utterance::Unknown).
 
 use steward_grammar::TextErrors;
 
-/// A home file the vocabulary cannot be read from.
+/// A home whose names the lexicon cannot use (one read from a file is checked by
+/// `steward-core` already; the lexicon asks more of its ids and names).
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[non_exhaustive]
 pub enum VocabularyError {
-    /// Not JSON, or not the shape of a home file.
-    #[error("the home file at {line}:{column}: {message}")]
-    Json {
-        line: usize,
-        column: usize,
-        message: String,
-    },
     /// An id that ASP cannot use as a constant (it must start with a lower-case letter
     /// and hold only letters, digits and underscores).
     #[error("'{id}' in {section} is not an ASP constant")]
@@ -38,8 +32,8 @@ pub enum VocabularyError {
     /// A kind whose category is not in the home.
     #[error("the kind '{kind}' has the category '{category}', which the home does not define")]
     UnknownCategory { kind: String, category: String },
-    /// Furniture in a room the home does not define.
-    #[error("the furniture '{furniture}' is in the room '{room}', which the home does not define")]
+    /// A location in a room the home does not define.
+    #[error("the location '{furniture}' is in the room '{room}', which the home does not define")]
     UnknownRoom { furniture: String, room: String },
 }
 

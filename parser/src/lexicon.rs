@@ -57,18 +57,21 @@ pub struct Lexicon {
 
 /// The names of a class of the vocabulary, each with its symbol.
 fn class_words<'a>(vocab: &'a Vocabulary, class: &str) -> Vec<(&'a Named, &'a String)> {
-    let (section, plural) = match class {
-        "kind" => ("kinds", false),
-        "kind.plural" => ("kinds", true),
-        "category" => ("categories", false),
-        "category.plural" => ("categories", true),
-        "room" => ("rooms", false),
-        "furniture" => ("furniture", false),
-        "person" => ("people", false),
+    // A waypoint (a door, a bin) is named as a piece of furniture is ("the door", "the
+    // side table"); what it may be used for is the interpretation's to say.
+    let (sections, plural): (&[&str], bool) = match class {
+        "kind" => (&["kinds"], false),
+        "kind.plural" => (&["kinds"], true),
+        "category" => (&["categories"], false),
+        "category.plural" => (&["categories"], true),
+        "room" => (&["rooms"], false),
+        "furniture" => (&["furniture", "waypoints"], false),
+        "person" => (&["people"], false),
         _ => return Vec::new(),
     };
     vocab
-        .in_section(section)
+        .symbols()
+        .filter(|n| sections.contains(&n.class.section()))
         .flat_map(|n| {
             let names = if plural { &n.plurals } else { &n.names };
             names.iter().map(move |w| (n, w))

@@ -119,9 +119,10 @@ impl Parser {
         Parser::new(Vocabulary::default_home()?)
     }
 
-    /// A parser for the home in a home file's text.
-    pub fn from_home_json(text: &str) -> Result<Parser, LexiconError> {
-        Parser::new(Vocabulary::from_json(text)?)
+    /// A parser for a home (read once by `steward-core`, shared with the reasoner and
+    /// the simulator).
+    pub fn from_home(home: &steward_core::Home) -> Result<Parser, LexiconError> {
+        Parser::new(Vocabulary::from_home(home)?)
     }
 
     pub fn vocabulary(&self) -> &Vocabulary {

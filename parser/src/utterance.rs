@@ -102,10 +102,12 @@ impl Utterance {
 pub enum PlaceSort {
     Room,
     Furniture,
+    /// A location that is not a placement: a place to go.
+    Waypoint,
     Person,
 }
 
-/// A place of the home: a room, a piece of furniture or a person.
+/// A place of the home: a room, a piece of furniture, a waypoint or a person.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Place {
     pub symbol: String,

@@ -1,48 +1,17 @@
-//! The home's vocabulary: the names of its categories, kinds, rooms, furniture and
-//! people, read from the home file (`reasoner/domains/home.json`, the one source the
-//! reasoner and the simulator read too). The parser makes its nouns and names from
-//! it, so `--home FILE` brings another arena's names with no change to the lexicon.
+//! The home's vocabulary: the names of its categories, kinds, rooms, locations and
+//! people, taken from the arena model of `steward-core` (read once, from the same file
+//! the reasoner and the simulator use). The parser makes its nouns and names from it,
+//! so `--home FILE` brings another arena's names with no change to the lexicon.
 //!
-//! Only the naming fields are read; geometry and the truth of where things are are
-//! ignored. The first name is canonical; a kind or category without plurals gets
-//! regular ones ("drink" -> "drinks").
+//! Only the names are used; geometry is not. The first name is canonical; a kind or
+//! category without plurals gets regular ones ("drink" -> "drinks").
 
 use crate::asp;
 use crate::error::VocabularyError;
 use crate::lf;
 use crate::token::tokenize;
-use serde::Deserialize;
 use std::collections::BTreeMap;
-
-/// The paper's home, the default.
-pub const DEFAULT_HOME: &str = include_str!("../../reasoner/domains/home.json");
-
-#[derive(Deserialize)]
-struct HomeNames {
-    #[serde(default)]
-    categories: Vec<NounEntry>,
-    #[serde(default)]
-    kinds: Vec<NounEntry>,
-    #[serde(default)]
-    rooms: Vec<NounEntry>,
-    #[serde(default)]
-    furniture: Vec<NounEntry>,
-    #[serde(default)]
-    people: Vec<NounEntry>,
-}
-
-#[derive(Deserialize)]
-struct NounEntry {
-    id: String,
-    #[serde(default)]
-    names: Vec<String>,
-    #[serde(default)]
-    plural: Vec<String>,
-    #[serde(default)]
-    category: Option<String>,
-    #[serde(default)]
-    room: Option<String>,
-}
+use steward_core::home::Home;
 
 /// What a symbol of the home is.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -54,8 +23,14 @@ pub enum Class {
         category: String,
     },
     Room,
-    /// A piece of furniture and the room it is in, when the home says.
+    /// A piece of furniture (a placement: things stand on it) and the room it is in,
+    /// when the home says.
     Furniture {
+        room: Option<String>,
+    },
+    /// A location that is not a placement (a door, a bin, a chair): a place to go, and
+    /// its room.
+    Waypoint {
         room: Option<String>,
     },
     Person,
@@ -69,6 +44,7 @@ impl Class {
             Class::Kind { .. } => "kinds",
             Class::Room => "rooms",
             Class::Furniture { .. } => "furniture",
+            Class::Waypoint { .. } => "waypoints",
             Class::Person => "people",
         }
     }
@@ -101,61 +77,69 @@ pub struct Vocabulary {
 }
 
 impl Vocabulary {
-    /// Reads the naming fields of a home file.
-    pub fn from_json(text: &str) -> Result<Vocabulary, VocabularyError> {
-        let home: HomeNames = serde_json::from_str(text).map_err(|e| json_error(text, &e))?;
+    /// The names of a home, checked as the lexicon needs them: each id an ASP constant
+    /// that is no word of the logical form, each name made of words.
+    pub fn from_home(home: &Home) -> Result<Vocabulary, VocabularyError> {
         let mut vocab = Vocabulary {
             symbols: Vec::new(),
             index: BTreeMap::new(),
         };
-        for c in home.categories {
-            vocab.add(c, Class::Category)?;
+        for c in &home.categories {
+            vocab.add(&c.id, &c.names, &c.plural, Class::Category)?;
         }
-        let kinds: Vec<(NounEntry, String)> = home
-            .kinds
-            .into_iter()
-            .map(|k| {
-                let cat = k.category.clone().unwrap_or_default();
-                (k, cat)
-            })
-            .collect();
-        for (k, category) in kinds {
-            let id = k.id.clone();
-            match vocab.class_of(&category) {
+        for k in &home.kinds {
+            match vocab.class_of(&k.category) {
                 Some(Class::Category) => {}
-                _ => return Err(VocabularyError::UnknownCategory { kind: id, category }),
+                _ => {
+                    return Err(VocabularyError::UnknownCategory {
+                        kind: k.id.clone(),
+                        category: k.category.clone(),
+                    });
+                }
             }
-            vocab.add(k, Class::Kind { category })?;
+            let class = Class::Kind {
+                category: k.category.clone(),
+            };
+            vocab.add(&k.id, &k.names, &k.plural, class)?;
         }
-        for r in home.rooms {
-            vocab.add(r, Class::Room)?;
+        for r in &home.rooms {
+            vocab.add(&r.id, &r.names, &[], Class::Room)?;
         }
-        for f in home.furniture {
-            let room = f.room.clone();
-            if let Some(r) = &room
-                && vocab.class_of(r) != Some(&Class::Room)
-            {
+        for l in &home.locations {
+            if vocab.class_of(&l.room) != Some(&Class::Room) {
                 return Err(VocabularyError::UnknownRoom {
-                    furniture: f.id,
-                    room: r.clone(),
+                    furniture: l.id.clone(),
+                    room: l.room.clone(),
                 });
             }
-            vocab.add(f, Class::Furniture { room })?;
+            let room = Some(l.room.clone());
+            let class = if l.placement {
+                Class::Furniture { room }
+            } else {
+                Class::Waypoint { room }
+            };
+            vocab.add(&l.id, &l.names, &[], class)?;
         }
-        for p in home.people {
-            vocab.add(p, Class::Person)?;
+        for p in &home.people {
+            vocab.add(&p.id, &p.names, &[], Class::Person)?;
         }
         Ok(vocab)
     }
 
     /// The paper's home.
     pub fn default_home() -> Result<Vocabulary, VocabularyError> {
-        Vocabulary::from_json(DEFAULT_HOME)
+        Vocabulary::from_home(&Home::paper())
     }
 
-    fn add(&mut self, entry: NounEntry, class: Class) -> Result<(), VocabularyError> {
+    fn add(
+        &mut self,
+        id: &str,
+        names: &[String],
+        plural: &[String],
+        class: Class,
+    ) -> Result<(), VocabularyError> {
         let section = class.section();
-        let id = entry.id;
+        let id = id.to_string();
         if !asp::is_constant(&id) {
             return Err(VocabularyError::BadSymbol { id, section });
         }
@@ -169,10 +153,10 @@ impl Vocabulary {
                 second: section,
             });
         }
-        if entry.names.is_empty() {
+        if names.is_empty() {
             return Err(VocabularyError::NoNames { id, section });
         }
-        for name in entry.names.iter().chain(&entry.plural) {
+        for name in names.iter().chain(plural) {
             let words = tokenize(name);
             if words.words.is_empty() || words.words.iter().any(|w| w.text == ",") {
                 return Err(VocabularyError::BadName {
@@ -182,17 +166,17 @@ impl Vocabulary {
             }
         }
         let plurals = match class {
-            Class::Category | Class::Kind { .. } if entry.plural.is_empty() => {
-                entry.names.iter().map(|n| plural(n)).collect()
+            Class::Category | Class::Kind { .. } if plural.is_empty() => {
+                names.iter().map(|n| self::plural(n)).collect()
             }
-            Class::Category | Class::Kind { .. } => entry.plural,
+            Class::Category | Class::Kind { .. } => plural.to_vec(),
             _ => Vec::new(),
         };
         self.index.insert(id.clone(), self.symbols.len());
         self.symbols.push(Named {
             id,
             class,
-            names: entry.names,
+            names: names.to_vec(),
             plurals,
         });
         Ok(())
@@ -209,7 +193,7 @@ impl Vocabulary {
     }
 
     /// Every named symbol, in the order of the home file (categories, kinds, rooms,
-    /// furniture, people).
+    /// locations, people).
     pub fn symbols(&self) -> impl Iterator<Item = &Named> {
         self.symbols.iter()
     }
@@ -261,39 +245,6 @@ pub fn plural(name: &str) -> String {
     format!("{head}{pl}")
 }
 
-/// A JSON error where people count it (the reasoner's `json::position` does the same
-/// for the reasoner and the bridge; this crate knows nothing of them): serde_json
-/// counts a column in bytes, and reports a line break inside a string at column 0 of
-/// the next line.
-fn json_error(text: &str, e: &serde_json::Error) -> VocabularyError {
-    let lines: Vec<&str> = text.split('\n').collect();
-    let (line, column) = match (e.line(), e.column()) {
-        (line, 0) if line > 1 => {
-            let before = lines.get(line - 2).map_or(0, |l| l.chars().count());
-            (line - 1, before + 1)
-        }
-        (line, bytes) => {
-            let column = lines.get(line.saturating_sub(1)).map_or(bytes.max(1), |l| {
-                let mut end = bytes.saturating_sub(1).min(l.len());
-                while !l.is_char_boundary(end) {
-                    end -= 1;
-                }
-                l[..end].chars().count() + 1
-            });
-            (line, column)
-        }
-    };
-    let message = e.to_string();
-    VocabularyError::Json {
-        line,
-        column,
-        message: match message.rfind(" at line ") {
-            Some(i) => message[..i].to_string(),
-            None => message,
-        },
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -319,36 +270,6 @@ mod tests {
         assert_eq!(v.person("carol"), None);
     }
 
-    /// Guards the position of a syntax error: serde_json counts bytes, so an error after
-    /// a non-ASCII name was shown columns too far (found by `tests/robust_data.rs`).
-    #[test]
-    fn a_syntax_error_counts_its_column_in_characters() {
-        let err = Vocabulary::from_json("{\n  \"catégories\": ࠀ}").unwrap_err();
-        let VocabularyError::Json {
-            line,
-            column,
-            message,
-        } = err
-        else {
-            panic!("{err}");
-        };
-        assert_eq!((line, column), (2, 17), "{message}");
-        // A line break in a string is at the end of its line, not on the next.
-        let err =
-            Vocabulary::from_json("{\n  \"categories\": [{\"id\": \"tablé\n\"}]}").unwrap_err();
-        assert!(
-            matches!(
-                err,
-                VocabularyError::Json {
-                    line: 2,
-                    column: 31,
-                    ..
-                }
-            ),
-            "{err}"
-        );
-    }
-
     #[test]
     fn regular_plurals() {
         for (s, p) in [
@@ -363,52 +284,56 @@ mod tests {
         ] {
             assert_eq!(plural(s), p);
         }
-        let v = Vocabulary::from_json(
-            r#"{"categories": [{"id": "snack", "names": ["snack"]}],
-                "kinds": [{"id": "chips", "category": "snack", "names": ["bag of chips"]}]}"#,
-        )
-        .expect("reads");
+        let mut home = Home::paper();
+        home.categories[0].plural.clear();
+        home.kinds[0].names = vec!["bag of chips".into()];
+        home.kinds[0].plural.clear();
+        let v = Vocabulary::from_home(&home).expect("reads");
         assert_eq!(
-            v.get("snack").map(|n| n.plurals.clone()),
-            Some(vec!["snacks".into()])
+            v.get("drink").map(|n| n.plurals.clone()),
+            Some(vec!["drinks".into(), "beverages".into()])
         );
         assert_eq!(
-            v.get("chips").map(|n| n.plurals.clone()),
+            v.get("pepsi").map(|n| n.plurals.clone()),
             Some(vec!["bags of chips".into()])
         );
     }
 
-    /// Each broken home and the error it must give.
+    /// A location that is not a placement is a waypoint: a place, not furniture.
+    #[test]
+    fn a_place_to_go_is_a_waypoint_of_its_room() {
+        let mut home = Home::paper();
+        home.locations[0].placement = false;
+        home.locations[0].planes.clear();
+        let v = Vocabulary::from_home(&home).expect("reads");
+        assert_eq!(
+            v.class_of("diningtable1"),
+            Some(&Class::Waypoint {
+                room: Some("diningroom1".into())
+            })
+        );
+    }
+
+    /// Each broken home and the error it must give. A home read from a file is checked
+    /// by `steward-core` already; these are the parser's own demands, and a home made
+    /// in memory.
     #[test]
     fn broken_homes_are_refused_with_the_reason() {
-        let cases = [
-            (
-                r#"{"rooms": [{"id": "Kitchen", "names": ["kitchen"]}]}"#,
-                "not an ASP constant",
-            ),
-            (
-                r#"{"rooms": [{"id": "k1", "names": ["kitchen"]}, {"id": "k1", "names": ["den"]}]}"#,
-                "twice",
-            ),
-            (r#"{"people": [{"id": "me", "names": ["Me"]}]}"#, "reserved"),
-            (r#"{"people": [{"id": "carol", "names": []}]}"#, "no names"),
-            (
-                r#"{"people": [{"id": "carol", "names": ["..."]}]}"#,
-                "no words",
-            ),
-            (
-                r#"{"kinds": [{"id": "tea", "category": "drink", "names": ["tea"]}]}"#,
-                "category",
-            ),
-            (
-                r#"{"furniture": [{"id": "sofa1", "names": ["sofa"], "room": "den1"}]}"#,
-                "room",
-            ),
-            (r#"{"rooms": [}"#, "1:"),
+        type Break = fn(&mut Home);
+        let cases: [(Break, &str); 7] = [
+            (|h| h.rooms[0].id = "Kitchen".into(), "not an ASP constant"),
+            (|h| h.rooms[1].id = "kitchen1".into(), "twice"),
+            (|h| h.people[0].id = "me".into(), "reserved"),
+            (|h| h.people[0].names.clear(), "no names"),
+            (|h| h.people[0].names = vec!["...".into()], "no words"),
+            (|h| h.kinds[0].category = "snack".into(), "category"),
+            (|h| h.locations[0].room = "den1".into(), "room"),
         ];
-        for (json, needle) in cases {
-            let e = Vocabulary::from_json(json).expect_err(json).to_string();
-            assert!(e.contains(needle), "{json}: {e}");
+        for (break_it, needle) in cases {
+            let mut home = Home::paper();
+            break_it(&mut home);
+            let e = Vocabulary::from_home(&home).expect_err(needle).to_string();
+            assert!(e.contains(needle), "{needle}: {e}");
         }
     }
 }

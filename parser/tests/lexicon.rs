@@ -17,7 +17,8 @@ fn homes() -> Vec<(&'static str, Vocabulary)> {
         ),
         (
             "the arena",
-            Vocabulary::from_json(ARENA).expect("arena home"),
+            Vocabulary::from_home(&steward_core::Home::parse(ARENA, "arena.json").expect("arena"))
+                .expect("arena home"),
         ),
     ]
 }
@@ -157,7 +158,9 @@ fn a_broken_entry_is_refused_with_its_place() {
             .to_string();
         assert!(e.starts_with(expected), "{text:?}: {e}");
     }
-    let bad_home = Vocabulary::from_json(r#"{"people": [{"id": "it", "names": ["It"]}]}"#);
+    let mut bad_home = steward_core::Home::paper();
+    bad_home.people[0].id = "it".into();
+    let bad_home = Vocabulary::from_home(&bad_home);
     assert!(matches!(
         bad_home.map_err(LexiconError::from),
         Err(LexiconError::Vocabulary(_))

@@ -5,10 +5,11 @@
 
 use proptest::prelude::*;
 use proptest::sample::Index;
+use steward_core::DataError;
+use steward_core::home::Home;
 use steward_parser::lexicon::FILES;
-use steward_parser::{
-    Context, LexiconError, Parser, Question, Utterance, Vocabulary, VocabularyError,
-};
+use steward_parser::{Context, LexiconError, Parser, Question, Utterance, Vocabulary};
+use steward_testkit::json::resolves;
 use steward_testkit::{CASE_LIMIT, config, json_mutated, mutated, seeds, within};
 
 /// Pieces of the lexicon format to insert.
@@ -164,22 +165,36 @@ fn check_lexicon(which: usize, text: String, picks: Vec<Index>) {
     }
 }
 
+/// A home read (by `steward-core`, as every process reads it) builds a parser, or the
+/// error says where: a line and column of the text, or a path into the document.
 fn check_home(text: String, picks: Vec<Index>) {
     let t = text.clone();
     let built = within(CASE_LIMIT, "build a parser", move || {
-        Parser::from_home_json(&t)
+        Home::parse(&t, "mutated.json").map(|home| Parser::from_home(&home))
     });
     match built {
-        Ok(parser) => read_with(parser, &picks),
-        Err(LexiconError::Vocabulary(VocabularyError::Json {
+        Ok(Ok(parser)) => read_with(parser, &picks),
+        // The home's names as the lexicon reads them: each error names what is wrong.
+        Ok(Err(e)) => {
+            assert!(matches!(e, LexiconError::Vocabulary(_)), "{e}");
+            assert!(!e.to_string().trim().is_empty());
+        }
+        Err(DataError::Syntax {
             line,
             column,
             message,
-        })) => {
+            ..
+        }) => {
             steward_testkit::assert_in_text(&text, line, column, &message);
         }
-        // The home's names as the lexicon reads them: each error names what is wrong.
-        Err(e) => assert!(!e.to_string().trim().is_empty()),
+        Err(DataError::Invalid { at, message, .. }) => {
+            let doc: serde_json::Value = serde_json::from_str(&text).expect("it parsed");
+            assert!(
+                resolves(&doc, &at),
+                "{at} is not in the document: {message}"
+            );
+        }
+        Err(e) => assert!(e.to_string().contains("version"), "{e}"),
     }
 }
 

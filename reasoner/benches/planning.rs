@@ -7,12 +7,12 @@
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use std::time::Duration;
+use steward_core::home::Home;
 use steward_reasoner::asp::Term;
 use steward_reasoner::bc::Description;
 use steward_reasoner::domain::serve_drink;
 use steward_reasoner::focus::focus;
 use steward_reasoner::goal::Goal;
-use steward_reasoner::home::Home;
 use steward_reasoner::homegen::scaled;
 use steward_reasoner::planner::{Limits, Outcome, Planner, program_text};
 use steward_reasoner::state::State;

@@ -5,7 +5,7 @@
 //! so that they are checked exactly like the laws and their errors read the same way.
 
 use crate::bc::{self, BcError, Description};
-use crate::home::Home;
+use crate::home::{Category, Home};
 use std::fmt::Write;
 use std::path::Path;
 
@@ -15,23 +15,30 @@ pub const SERVE_DRINK: &str = include_str!("../domains/serve_drink.bc");
 /// The name the built-in laws carry in error messages.
 pub const SERVE_DRINK_NAME: &str = "reasoner/domains/serve_drink.bc";
 
-/// The home's symbols as BC: its categories and kinds as subsorts of `thing`, its
-/// rooms, furniture, people, planes and the first thing of each kind as objects, and
-/// the rigid facts of which room each furniture stands in and which furniture each
-/// plane belongs to.
+/// The sort of the locations that are not placements: places to go, not to take
+/// things from or put them on. Declared with the home, under `place`, when it has any.
+pub const WAYPOINT: &str = "waypoint";
+
+/// The home's symbols as BC: its categories (each under its parent, or `thing`) and
+/// kinds as subsorts, its rooms, placements (the domain's furniture), people, planes,
+/// its other locations (waypoints) and every instance of each kind as objects, and the
+/// rigid facts of which room each furniture stands in and which furniture each plane
+/// belongs to.
 pub fn home_bc(home: &Home) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "% The home \"{}\".", home.name.replace('\n', " "));
-    let mut sorts: Vec<String> = home
-        .categories
-        .iter()
-        .map(|c| format!("thing >> {}", c.id))
+    let mut sorts: Vec<String> = parents_first(home)
+        .into_iter()
+        .map(|c| format!("{} >> {}", c.parent.as_deref().unwrap_or("thing"), c.id))
         .collect();
     sorts.extend(
         home.kinds
             .iter()
             .map(|k| format!("{} >> {}", k.category, k.id)),
     );
+    if home.waypoints().next().is_some() {
+        sorts.push(format!("place >> {WAYPOINT}"));
+    }
     if !sorts.is_empty() {
         let _ = writeln!(out, ":- sorts\n  {}.", sorts.join(";\n  "));
     }
@@ -44,7 +51,7 @@ pub fn home_bc(home: &Home) -> String {
         "room",
     ));
     objects.extend(group(
-        home.furniture.iter().map(|f| f.id.clone()).collect(),
+        home.placements().map(|f| f.id.clone()).collect(),
         "furniture",
     ));
     objects.extend(group(
@@ -52,17 +59,45 @@ pub fn home_bc(home: &Home) -> String {
         "person",
     ));
     objects.extend(group(home.planes().map(|(p, _, _)| p).collect(), "plane"));
+    objects.extend(group(
+        home.waypoints().map(|w| w.id.clone()).collect(),
+        WAYPOINT,
+    ));
     for k in &home.kinds {
-        objects.push(format!("{} :: {}", k.instance(), k.id));
+        objects.extend(group(k.instances.clone(), &k.id));
     }
     if !objects.is_empty() {
         let _ = writeln!(out, ":- objects\n  {}.", objects.join(";\n  "));
     }
-    for f in &home.furniture {
+    for f in home.placements() {
         let _ = writeln!(out, "roomof({}) = {}.", f.id, f.room);
     }
     for (p, f, _) in home.planes() {
         let _ = writeln!(out, "planeof({p}) = {}.", f.id);
+    }
+    out
+}
+
+/// The categories with each one's parent before it, otherwise in the home's order, so
+/// that a sort is declared before its subsorts.
+fn parents_first(home: &Home) -> Vec<&Category> {
+    let mut out: Vec<&Category> = Vec::with_capacity(home.categories.len());
+    let mut left: Vec<&Category> = home.categories.iter().collect();
+    while !left.is_empty() {
+        let ready = |c: &&Category| {
+            c.parent
+                .as_deref()
+                .is_none_or(|p| out.iter().any(|o| o.id == p))
+        };
+        let (now, later): (Vec<&Category>, Vec<&Category>) = left.into_iter().partition(ready);
+        if now.is_empty() {
+            // A circle, which a checked home has not: declare the rest as they come,
+            // and let the BC checker say what is wrong.
+            out.extend(later);
+            break;
+        }
+        out.extend(now);
+        left = later;
     }
     out
 }

@@ -1,20 +1,20 @@
 //! Larger homes made from the paper's, for measuring how planning grows: `k` copies of
-//! its rooms, furniture, kinds of drink and people, laid out side by side.
+//! its rooms, locations, kinds of drink and people, laid out side by side.
 
-use crate::home::{Furniture, Home, Kind, ObjectTruth, Person, Point2, Pose2, Room};
+use crate::home::{Home, Kind, Location, Person, Point2, Pose2, Room, counted};
 
 /// The paper's home scaled `k` times (k >= 1): each copy of its rooms sits `10 m` east
-/// of the last, with its furniture and people; each copy of a kind of drink is a kind of
-/// its own (`pepsi_2`, named "pepsi 2"), standing where the original stands in its copy.
+/// of the last, with its locations and people; each copy of a kind of drink is a kind of
+/// its own (`pepsi_2`, named "pepsi 2"), with as many instances as the original. The
+/// truth of where things are is not the home's, and is not copied.
 pub fn scaled(base: &Home, k: usize) -> Home {
     let k = k.max(1);
     let mut home = base.clone();
     home.name = format!("{} (scaled {k} times)", base.name);
     home.rooms.clear();
-    home.furniture.clear();
+    home.locations.clear();
     home.people.clear();
     home.kinds.clear();
-    home.objects.clear();
     let suffix = |id: &str, i: usize| {
         if i == 0 {
             id.to_string()
@@ -45,8 +45,8 @@ pub fn scaled(base: &Home, k: usize) -> Home {
                 },
             });
         }
-        for f in &base.furniture {
-            home.furniture.push(Furniture {
+        for f in &base.locations {
+            home.locations.push(Location {
                 id: suffix(&f.id, i),
                 names: f.names.iter().map(|n| name(n, i)).collect(),
                 room: suffix(&f.room, i),
@@ -61,26 +61,18 @@ pub fn scaled(base: &Home, k: usize) -> Home {
             home.people.push(Person {
                 id: suffix(&p.id, i),
                 names: p.names.iter().map(|n| name(n, i)).collect(),
-                pose: Pose2 {
-                    x: p.pose.x + dx,
-                    ..p.pose
-                },
             });
         }
         for kind in &base.kinds {
+            let id = suffix(&kind.id, i);
             home.kinds.push(Kind {
-                id: suffix(&kind.id, i),
+                instances: (1..=kind.instances.len())
+                    .map(|j| counted(&id, j))
+                    .collect(),
                 names: kind.names.iter().map(|n| name(n, i)).collect(),
                 plural: kind.plural.iter().map(|n| name(n, i)).collect(),
+                id,
                 ..kind.clone()
-            });
-        }
-        for o in &base.objects {
-            home.objects.push(ObjectTruth {
-                id: suffix(&o.id, i),
-                kind: suffix(&o.kind, i),
-                on: suffix(&o.on, i),
-                ..o.clone()
             });
         }
     }
@@ -95,10 +87,9 @@ mod tests {
     fn a_scaled_home_is_a_valid_home_with_k_times_everything() {
         let base = Home::paper();
         let big = scaled(&base, 10);
-        let text = serde_json::to_string(&big).unwrap();
-        let big = Home::parse(&text, "scaled.json").unwrap();
+        let big = Home::parse(&big.to_json(), "scaled.json").unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(big.rooms.len(), 30);
-        assert_eq!(big.furniture.len(), 50);
+        assert_eq!(big.placements().count(), 50);
         assert_eq!(big.kinds.len(), 50);
         assert_eq!(big.people.len(), 20);
         assert_eq!(

@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 use std::fs::{self, File};
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use steward_core::DataError;
 
 /// The version of the file's form this steward writes and reads.
 pub const FORM: u32 = 1;
@@ -76,61 +77,38 @@ pub struct OrderMemory {
     pub goal: String,
 }
 
-/// What can be wrong with a memory file.
-#[derive(Debug, thiserror::Error)]
-#[non_exhaustive]
-pub enum MemoryError {
-    #[error("{path}: {source}")]
-    Io {
-        path: PathBuf,
-        source: std::io::Error,
-    },
-    #[error("{path}:{line}:{column}: not a memory steward can read: {message}")]
-    Unreadable {
-        path: PathBuf,
-        line: usize,
-        column: usize,
-        message: String,
-    },
-    #[error("{path}: {why}")]
-    Foreign { path: PathBuf, why: String },
-}
-
-impl MemoryError {
-    /// Whether the file is there but cannot be used (rather than out of reach): such a
-    /// file is kept aside, and the robot starts afresh.
-    pub fn is_unusable(&self) -> bool {
-        !matches!(self, MemoryError::Io { .. })
-    }
-}
-
 impl Memory {
-    /// The memory in `path`; `None` when there is no such file.
-    pub fn load(path: &Path) -> Result<Option<Memory>, MemoryError> {
+    /// The memory in `path`; `None` when there is no such file. An error that
+    /// [`DataError::is_unusable`] is a file there that is broken or not a memory.
+    pub fn load(path: &Path) -> Result<Option<Memory>, DataError> {
         let text = match fs::read(path) {
             Ok(bytes) => bytes,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
-            Err(source) => {
-                return Err(MemoryError::Io {
-                    path: path.to_path_buf(),
-                    source,
-                });
-            }
+            Err(e) => return Err(DataError::io(&path.display().to_string(), &e)),
         };
         Memory::read(&text, path).map(Some)
     }
 
     /// Reads a memory from the bytes of the file at `path` (named in errors).
-    pub fn read(bytes: &[u8], path: &Path) -> Result<Memory, MemoryError> {
-        let unreadable = |e: serde_json::Error| {
-            let (line, column, message) =
-                crate::json::position(&String::from_utf8_lossy(bytes), &e);
-            MemoryError::Unreadable {
-                path: path.to_path_buf(),
+    pub fn read(bytes: &[u8], path: &Path) -> Result<Memory, DataError> {
+        let file = path.display().to_string();
+        let unreadable = |e: serde_json::Error| match DataError::syntax(
+            &String::from_utf8_lossy(bytes),
+            &file,
+            &e,
+        ) {
+            DataError::Syntax {
+                file,
                 line,
                 column,
                 message,
-            }
+            } => DataError::Syntax {
+                file,
+                line,
+                column,
+                message: format!("not a memory steward can read: {message}"),
+            },
+            other => other,
         };
         // Whether the file claims to be a memory at all, before its fields are checked,
         // so that another program's JSON is called foreign rather than broken.
@@ -140,16 +118,16 @@ impl Memory {
             .and_then(serde_json::Value::as_u64)
         {
             None => {
-                return Err(MemoryError::Foreign {
-                    path: path.to_path_buf(),
-                    why: "not a steward memory (it has no \"steward_memory\" field)".into(),
-                });
+                return Err(DataError::version(
+                    &file,
+                    "not a steward memory (it has no \"steward_memory\" field)",
+                ));
             }
             Some(v) if v != u64::from(FORM) => {
-                return Err(MemoryError::Foreign {
-                    path: path.to_path_buf(),
-                    why: format!("a steward memory of form {v}; this steward reads form {FORM}"),
-                });
+                return Err(DataError::version(
+                    &file,
+                    format!("a steward memory of form {v}; this steward reads form {FORM}"),
+                ));
             }
             Some(_) => {}
         }
@@ -166,17 +144,14 @@ impl Memory {
 
     /// Saves the memory to `path` atomically: a new file beside it, flushed, renamed over
     /// the old one, and the directory flushed so that the rename itself survives a crash.
-    pub fn save(&self, path: &Path) -> Result<(), MemoryError> {
+    pub fn save(&self, path: &Path) -> Result<(), DataError> {
         save_atomically(path, self.to_json().as_bytes())
     }
 }
 
 /// Writes `bytes` to `path` so that a crash leaves the old file or the new one.
-pub fn save_atomically(path: &Path, bytes: &[u8]) -> Result<(), MemoryError> {
-    let io = |source| MemoryError::Io {
-        path: path.to_path_buf(),
-        source,
-    };
+pub fn save_atomically(path: &Path, bytes: &[u8]) -> Result<(), DataError> {
+    let io = |e: std::io::Error| DataError::io(&path.display().to_string(), &e);
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
         _ => PathBuf::from("."),
@@ -206,11 +181,8 @@ pub fn save_atomically(path: &Path, bytes: &[u8]) -> Result<(), MemoryError> {
 
 /// Moves an unusable memory file out of the way, to `FILE.bad` (or `FILE.bad.2`, …, so
 /// that no earlier one is overwritten), and says where it went.
-pub fn keep_aside(path: &Path) -> Result<PathBuf, MemoryError> {
-    let io = |source| MemoryError::Io {
-        path: path.to_path_buf(),
-        source,
-    };
+pub fn keep_aside(path: &Path) -> Result<PathBuf, DataError> {
+    let io = |e: std::io::Error| DataError::io(&path.display().to_string(), &e);
     let base = path.as_os_str().to_string_lossy().into_owned();
     let mut aside = PathBuf::from(format!("{base}.bad"));
     let mut n = 1;
@@ -282,7 +254,7 @@ mod tests {
         let p = Path::new("m.json");
         let broken = Memory::read(b"{\"steward_memory\": 1, \"home\": ", p).unwrap_err();
         assert!(
-            matches!(broken, MemoryError::Unreadable { line: 1, .. }),
+            matches!(broken, DataError::Syntax { line: 1, .. }),
             "{broken}"
         );
         let foreign = Memory::read(b"{\"name\": \"a home\"}", p).unwrap_err();

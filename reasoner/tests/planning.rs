@@ -3,12 +3,12 @@
 
 use std::path::Path;
 use std::time::Duration;
+use steward_core::home::Home;
 use steward_reasoner::asp::Term;
 use steward_reasoner::bc::{self, Description};
 use steward_reasoner::cautious::Closer;
 use steward_reasoner::domain::serve_drink;
 use steward_reasoner::goal::{Goal, query_part};
-use steward_reasoner::home::Home;
 use steward_reasoner::planner::{Limits, Outcome, Plan, Planner};
 use steward_reasoner::state::State;
 use steward_reasoner::translate::translate;
@@ -281,7 +281,7 @@ fn goals_share_one_planner() {
 
 #[test]
 fn another_home_plans_with_the_same_laws() {
-    let text = steward_reasoner::home::DEFAULT_HOME
+    let text = steward_core::home::DEFAULT_HOME
         .replace("\"alice\"", "\"carol\"")
         .replace("\"Alice\"", "\"Carol\"");
     let home = Home::parse(&text, "carol.json").unwrap();

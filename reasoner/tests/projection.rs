@@ -1,14 +1,14 @@
 //! Temporal projection and cautious consequences, on cases worked out by hand.
 
 use std::path::Path;
+use steward_core::home::Home;
+use steward_core::robot::ActionCall;
 use steward_reasoner::asp::Term;
 use steward_reasoner::bc::{self, Description};
 use steward_reasoner::cautious::Closer;
 use steward_reasoner::domain::serve_drink;
 use steward_reasoner::goal::Goal;
-use steward_reasoner::home::Home;
 use steward_reasoner::planner::{Limits, Outcome, Planner, Projection};
-use steward_reasoner::robot::ActionCall;
 use steward_reasoner::state::State;
 use steward_reasoner::translate::translate;
 

@@ -6,10 +6,10 @@
 //! a line and column of theirs.
 
 use proptest::prelude::*;
+use steward_core::home::Home;
 use steward_reasoner::bc::{self, BcError, Description};
 use steward_reasoner::domain::{SERVE_DRINK, SERVE_DRINK_NAME, home_bc, serve_drink};
 use steward_reasoner::goal::{Goal, GoalError, parse_facts, query_part};
-use steward_reasoner::home::Home;
 use steward_reasoner::translate::{render_part, translate};
 use steward_testkit::{CASE_LIMIT, config, mutated, seeds, token_soup, within};
 

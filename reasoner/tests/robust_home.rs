@@ -5,8 +5,9 @@
 //! serve-drink domain that checks and translates.
 
 use proptest::prelude::*;
+use steward_core::DataError;
+use steward_core::home::Home;
 use steward_reasoner::domain::serve_drink;
-use steward_reasoner::home::{Home, HomeError};
 use steward_reasoner::translate::translate;
 use steward_testkit::json::resolves;
 use steward_testkit::{CASE_LIMIT, config, json_mutated, mutated, seeds, within};
@@ -75,12 +76,12 @@ fn check_home(text: String) -> bool {
         Ok((home, Ok(program))) => {
             assert!(program > 0);
             assert!(
-                !home.rooms.is_empty() || !home.furniture.is_empty() || !home.people.is_empty()
+                !home.rooms.is_empty() || !home.locations.is_empty() || !home.people.is_empty()
             );
             true
         }
         Ok((_, Err(e))) => panic!("a home that reads must make a domain that checks: {e}\n{text}"),
-        Err(HomeError::Syntax {
+        Err(DataError::Syntax {
             line,
             column,
             message,
@@ -89,7 +90,7 @@ fn check_home(text: String) -> bool {
             steward_testkit::assert_in_text(&text, line, column, &message);
             false
         }
-        Err(HomeError::Invalid { at, message, .. }) => {
+        Err(DataError::Invalid { at, message, .. }) => {
             let doc: serde_json::Value = serde_json::from_str(&text).expect("it parsed");
             assert!(
                 resolves(&doc, &at),
@@ -98,7 +99,7 @@ fn check_home(text: String) -> bool {
             assert!(!message.trim().is_empty());
             false
         }
-        Err(e @ HomeError::Version { .. }) => {
+        Err(e @ DataError::Version { .. }) => {
             assert!(e.to_string().contains("version"), "{e}");
             false
         }

@@ -7,23 +7,24 @@
 use proptest::prelude::*;
 use std::path::Path;
 use std::time::Duration;
-use steward_reasoner::executive::{ExecConfig, Executive, Robot};
-use steward_reasoner::home::Home;
-use steward_reasoner::memory::{Memory, MemoryError};
-use steward_reasoner::robot::{ActionId, ActionRequest, RobotEvent};
+use steward_core::DataError;
+use steward_core::home::Home;
+use steward_core::robot::{ActionId, ActionRequest, Robot, RobotError, RobotEvent};
+use steward_reasoner::executive::{ExecConfig, Executive};
+use steward_reasoner::memory::Memory;
 use steward_testkit::{CASE_LIMIT, config, json_mutated, mutated, seeds, within};
 
 /// Takes every request and answers nothing: restoring is what is under test.
 struct Still;
 
 impl Robot for Still {
-    fn start(&mut self, _: &ActionRequest) -> Result<(), String> {
+    fn start(&mut self, _: &ActionRequest) -> Result<(), RobotError> {
         Ok(())
     }
-    fn cancel(&mut self, _: ActionId) -> Result<(), String> {
+    fn cancel(&mut self, _: ActionId) -> Result<(), RobotError> {
         Ok(())
     }
-    fn say(&mut self, _: &str, _: Option<&str>) -> Result<(), String> {
+    fn say(&mut self, _: &str, _: Option<&str>) -> Result<(), RobotError> {
         Ok(())
     }
     fn next_event(&mut self, _: Duration) -> Option<RobotEvent> {
@@ -108,11 +109,11 @@ fn check_memory(text: String) -> bool {
             assert!(why.contains("does not fit"), "{why}");
             false
         }
-        Err(MemoryError::Unreadable { line, column, .. }) => {
+        Err(DataError::Syntax { line, column, .. }) => {
             steward_testkit::assert_in_text(&text, line, column, &"the memory's syntax error");
             false
         }
-        Err(e @ MemoryError::Foreign { .. }) => {
+        Err(e @ DataError::Version { .. }) => {
             assert!(e.to_string().contains("memory"), "{e}");
             false
         }

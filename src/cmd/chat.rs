@@ -2,28 +2,27 @@
 //! the simulated one, started in this process behind the same Zenoh protocol; with
 //! `--connect` (or `--listen`, or `--config`) it is whatever robot answers there.
 
+use super::arena::Arena;
 use super::reasoning::Reasoning;
 use super::sim::{SimOptions, ZenohArgs};
 use crate::conversation::{Conversation, Options};
-use crate::robot_link::LinkRobot;
 use anyhow::Context;
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::rc::Rc;
 use std::time::Duration;
 use steward_bridge::Link;
 use steward_bridge::sim::{SimConfig, spawn_embedded};
 use steward_parser::Parser;
 use steward_reasoner::executive::{ExecConfig, Executive};
-use steward_reasoner::home::Home;
 
 #[derive(clap::Args, Default)]
 pub struct Args {
     #[command(flatten)]
     pub zenoh: ZenohArgs,
-    /// The home (JSON): its rooms, furniture, people and kinds of drink; the paper's home
-    /// if not given. The simulated robot takes where things really are from it too.
+    /// The arena (JSON, docs/home.md): its rooms, locations, people and kinds of thing;
+    /// the paper's home if not given. Read once: the parser, the reasoner and the
+    /// simulated robot share it.
     #[arg(long, value_name = "FILE")]
     pub home: Option<PathBuf>,
     /// Who speaks first (a person of the home; ':as NAME' changes it).
@@ -79,10 +78,8 @@ fn default_memory(prefix: &str) -> Option<PathBuf> {
 }
 
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
-    let home = match &args.home {
-        Some(path) => Home::load(path)?,
-        None => Home::paper(),
-    };
+    let arena = Arena::load(args.home.as_deref())?;
+    let home = &arena.home;
     let remote = !args.zenoh.connect.is_empty()
         || !args.zenoh.listen.is_empty()
         || args.zenoh.config.is_some();
@@ -96,11 +93,10 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         args.zenoh.bridge_config()?
     } else {
         let mut config = SimConfig {
-            home: home.clone(),
             answers: args.sim_answers,
             ..SimConfig::default()
         };
-        args.sim.apply(&mut config)?;
+        args.sim.apply(&mut config, &arena)?;
         let sim = spawn_embedded(config).context("starting the simulated robot")?;
         let mut link = sim.link_config();
         if let Some(prefix) = &args.zenoh.prefix {
@@ -109,7 +105,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         _sim = Some(sim);
         link
     };
-    let link = Rc::new(Link::connect(&bridge).context("connecting to the robot")?);
+    let link = Link::connect(&bridge).context("connecting to the robot")?;
     if remote {
         eprintln!(
             "steward: waiting for the robot under '{}' ...",
@@ -130,18 +126,13 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         config.max_replans = n;
     }
     config.limits.budget = args.reasoning.budget();
-    let parser = match &args.home {
-        Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .with_context(|| format!("reading {}", path.display()))?;
-            Parser::from_home_json(&text)?
-        }
-        None => Parser::default_home()?,
-    };
+    let parser = Parser::from_home(home)?;
+    // The executive owns the link; the conversation keeps a handle for `:world`.
+    let (robot, prefix) = (link.commander(), link.prefix().to_string());
     let exec = Executive::new(
         home.clone(),
         args.reasoning.laws.clone(),
-        Box::new(LinkRobot(Rc::clone(&link))),
+        Box::new(link),
         config,
     )?;
     let speaker = match &args.speaker {
@@ -159,11 +150,10 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     };
     let memory = match (&args.memory, args.no_memory, remote) {
         (Some(path), _, _) => Some(path.clone()),
-        (None, false, true) => default_memory(link.prefix()),
+        (None, false, true) => default_memory(&prefix),
         _ => None,
     };
-    let mut conversation =
-        Conversation::new(exec, parser, Rc::clone(&link), &speaker, args.verbose);
+    let mut conversation = Conversation::new(exec, parser, robot, &speaker, args.verbose);
     if let Some(path) = &memory {
         conversation.remember_in(path)?;
     }

@@ -2,9 +2,9 @@
 //! home, or a BC file of one's own.
 
 use std::path::PathBuf;
+use steward_core::home::Home;
 use steward_reasoner::bc::{self, Description};
 use steward_reasoner::domain::serve_drink;
-use steward_reasoner::home::Home;
 
 pub struct DomainArgs {
     /// A BC file of laws; `None` for the built-in serve-drink laws.
@@ -21,10 +21,7 @@ pub struct Loaded {
 }
 
 pub fn load_home(path: &Option<PathBuf>) -> anyhow::Result<Home> {
-    match path {
-        Some(p) if p.as_os_str() != "paper" => Ok(Home::load(p)?),
-        _ => Ok(Home::paper()),
-    }
+    Ok(super::arena::Arena::load(path.as_deref())?.home)
 }
 
 pub fn load_domain(args: &DomainArgs) -> anyhow::Result<Loaded> {

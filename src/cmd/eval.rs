@@ -2,6 +2,7 @@
 //! demonstration trial up to scenario K (the scenarios build on each other: what the
 //! robot learns in one serves the next); `--trials N` runs its experiment.
 
+use super::arena::Arena;
 use super::reasoning::Reasoning;
 use crate::eval::{self, Profile, Reasoner, stats};
 use anyhow::Context;
@@ -9,7 +10,6 @@ use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
-use steward_reasoner::home::Home;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -28,10 +28,15 @@ pub struct Args {
     /// trial; scenarios/profile.json by default, which says how each rate was chosen.
     #[arg(long, value_name = "FILE")]
     profile: Option<PathBuf>,
-    /// The home of the experiment; by default the paper's, stocked with three of each
-    /// drink (scenarios/experiment_home.json), so that a trial's orders can be served.
+    /// The arena of the experiment; by default the paper's home, stocked with three of
+    /// each drink (scenarios/experiment_home.json), so that a trial's orders can be
+    /// served.
     #[arg(long, value_name = "FILE")]
     home: Option<PathBuf>,
+    /// Where things and people really are (a world file); by default the arena file's
+    /// own truth, else a world made from the arena and the seed.
+    #[arg(long, value_name = "FILE")]
+    world: Option<PathBuf>,
     /// Print the figures as JSON (and the orders of every trial).
     #[arg(long)]
     json: bool,
@@ -64,21 +69,16 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         }
         None => Profile::parse(eval::PAPER_PROFILE, "scenarios/profile.json")?,
     };
-    let (home, home_json) = match &args.home {
-        Some(p) => {
-            let text =
-                std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
-            (Home::parse(&text, &p.display().to_string())?, text)
-        }
-        None => (
-            Home::parse(eval::EXPERIMENT_HOME, "scenarios/experiment_home.json")?,
-            eval::EXPERIMENT_HOME.to_string(),
-        ),
+    let arena = match &args.home {
+        Some(p) => Arena::load(Some(p))?,
+        None => Arena::parse(eval::EXPERIMENT_HOME, "scenarios/experiment_home.json")?,
     };
+    let world = arena.world(args.world.as_deref(), args.seed)?;
+    let home = &arena.home;
     let start = Instant::now();
     let mut trials = Vec::new();
     for i in 0..n {
-        let t = eval::trial(&home, &home_json, &profile, args.seed, i as u64, &reasoner)?;
+        let t = eval::trial(home, &world, &profile, args.seed, i as u64, &reasoner)?;
         let served = t.iter().filter(|o| o.served).count();
         eprint!("\rtrial {:>3}/{n}: {served} served{:20}", i + 1, "");
         if args.verbose {

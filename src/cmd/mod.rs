@@ -1,5 +1,6 @@
 //! The subcommands, one module each.
 
+pub mod arena;
 pub mod chat;
 pub mod compile;
 pub mod domain;

@@ -28,7 +28,7 @@ pub struct Args {
     /// Who is speaking: a person of the home, by name or symbol ("Alice", "alice").
     #[arg(long, value_name = "NAME")]
     speaker: Option<String>,
-    /// Another home file (JSON, the format of reasoner/domains/home.json): its names.
+    /// Another arena (JSON, docs/home.md): its names.
     #[arg(long, value_name = "FILE")]
     home: Option<PathBuf>,
     /// The question being answered: OBJECT[:KIND], 'order' or 'name'.
@@ -45,10 +45,8 @@ pub struct Args {
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let parser = match &args.home {
         Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .with_context(|| format!("cannot read the home file {}", path.display()))?;
-            Parser::from_home_json(&text)
-                .with_context(|| format!("the home file {}", path.display()))?
+            let home = steward_core::Home::load(path).context("cannot read the home file")?;
+            Parser::from_home(&home).with_context(|| format!("the names of {}", path.display()))?
         }
         None => Parser::default_home().context("the built-in home and lexicon")?,
     };

@@ -4,6 +4,7 @@
 //! It runs until Ctrl-C, or until its standard input ends when that is a terminal or a
 //! pipe; a line `world` prints the simulator's truth, `quit` stops it.
 
+use super::arena::Arena;
 use anyhow::Context;
 use std::io::{BufRead, IsTerminal, Write};
 use std::path::PathBuf;
@@ -11,7 +12,6 @@ use std::process::ExitCode;
 use std::time::Duration;
 use steward_bridge::sim::{FaultRates, Schedule, SimConfig};
 use steward_bridge::{BridgeConfig, Mode};
-use steward_reasoner::home::Home;
 
 /// Where the node listens when told nothing else: loopback only.
 pub const DEFAULT_LISTEN: &str = "tcp/127.0.0.1:7447";
@@ -20,8 +20,8 @@ pub const DEFAULT_LISTEN: &str = "tcp/127.0.0.1:7447";
 pub struct Args {
     #[command(flatten)]
     pub zenoh: ZenohArgs,
-    /// The home (JSON): rooms, furniture, people and where things are; the paper's
-    /// home if not given.
+    /// The arena (JSON, docs/home.md): rooms, locations, people, kinds of thing; the
+    /// paper's home if not given.
     #[arg(long, value_name = "FILE")]
     pub home: Option<PathBuf>,
     #[command(flatten)]
@@ -50,6 +50,10 @@ pub struct SimOptions {
     /// A fault schedule (JSON) that scripts a scenario; see docs/protocol.md.
     #[arg(long, value_name = "FILE")]
     pub schedule: Option<PathBuf>,
+    /// Where things and people really are (a world file, docs/home.md); by default the
+    /// truth of a version 1 home file, else a world made from the arena and the seed.
+    #[arg(long, value_name = "FILE")]
+    pub world: Option<PathBuf>,
 }
 
 impl SimOptions {
@@ -59,13 +63,16 @@ impl SimOptions {
             || self.speed.is_some()
             || self.faults.is_some()
             || self.schedule.is_some()
+            || self.world.is_some()
     }
 
-    /// Sets what the flags say in a simulator's configuration, whose home is already set.
-    pub fn apply(&self, config: &mut SimConfig) -> anyhow::Result<()> {
+    /// Sets the arena and what the flags say in a simulator's configuration.
+    pub fn apply(&self, config: &mut SimConfig, arena: &Arena) -> anyhow::Result<()> {
         if let Some(seed) = self.seed {
             config.seed = seed;
         }
+        config.home = arena.home.clone();
+        config.world = arena.world(self.world.as_deref(), config.seed)?;
         if let Some(speed) = self.speed {
             anyhow::ensure!(
                 speed.is_finite() && speed > 0.0,
@@ -77,7 +84,7 @@ impl SimOptions {
             config.faults = FaultRates::load(path)?;
         }
         if let Some(path) = &self.schedule {
-            config.schedule = Schedule::load(path, &config.home)?;
+            config.schedule = Schedule::load(path, &config.home, &config.world)?;
         }
         Ok(())
     }
@@ -133,17 +140,13 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     if bridge.listen.is_none() && bridge.connect.is_none() && bridge.zenoh_config.is_none() {
         bridge.listen = Some(vec![DEFAULT_LISTEN.to_string()]);
     }
-    let home = match &args.home {
-        Some(path) => Home::load(path)?,
-        None => Home::paper(),
-    };
+    let arena = Arena::load(args.home.as_deref())?;
     let mut config = SimConfig {
         answers: !args.no_answers,
         log: !args.quiet,
         ..SimConfig::default()
     };
-    config.home = home;
-    args.sim.apply(&mut config)?;
+    args.sim.apply(&mut config, &arena)?;
     let (seed, speed) = (config.seed, config.speed);
     let robot =
         steward_bridge::sim::spawn(&bridge, config).context("starting the simulated robot")?;

@@ -3,11 +3,11 @@
 //! `--seconds`, and last errands for one robot and one executive under the same camera
 //! for `--errands`; the figures say whether the stream grew memory or delayed plans.
 
+use super::arena::Arena;
 use super::reasoning::Reasoning;
 use crate::eval::{self, Profile};
 use crate::soak::{self, PhaseSpec, SoakSpec};
 use std::process::ExitCode;
-use steward_reasoner::home::Home;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -60,7 +60,8 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         "--speed must be above 0 (it is {})",
         args.speed
     );
-    let home = Home::parse(eval::EXPERIMENT_HOME, "scenarios/experiment_home.json")?;
+    let arena = Arena::parse(eval::EXPERIMENT_HOME, "scenarios/experiment_home.json")?;
+    let world = arena.world(None, args.seed)?;
     let mut phases = Vec::new();
     if args.baseline > 0.0 {
         phases.push(PhaseSpec {
@@ -88,9 +89,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         profile: Profile::parse(eval::PAPER_PROFILE, "scenarios/profile.json")?,
         reasoner: args.reasoning.reasoner(),
     };
-    let figures = soak::run(&spec, &home, eval::EXPERIMENT_HOME, &mut |line| {
-        eprintln!("{line}")
-    })?;
+    let figures = soak::run(&spec, &arena.home, &world, &mut |line| eprintln!("{line}"))?;
     if args.json {
         println!("{}", serde_json::to_string_pretty(&figures)?);
     } else {

@@ -12,10 +12,10 @@ pub use format::context;
 use input::{Line, Printer};
 use keep::Keeper;
 use std::path::Path;
-use std::rc::Rc;
+
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
-use steward_bridge::Link;
+use steward_bridge::Commander;
 use steward_parser::{Parser, Utterance, UtteranceKind};
 use steward_reasoner::executive::{Executive, Note};
 
@@ -30,7 +30,8 @@ pub struct Options {
 pub struct Conversation {
     exec: Executive,
     parser: Parser,
-    link: Rc<Link>,
+    /// A handle on the robot's link (the executive owns the link), for `:world`.
+    robot: Commander,
     speaker: Arc<Mutex<String>>,
     printer: Printer,
     verbose: bool,
@@ -46,14 +47,14 @@ impl Conversation {
     pub fn new(
         exec: Executive,
         parser: Parser,
-        link: Rc<Link>,
+        robot: Commander,
         speaker: &str,
         verbose: bool,
     ) -> Conversation {
         Conversation {
             exec,
             parser,
-            link,
+            robot,
             speaker: Arc::new(Mutex::new(speaker.to_string())),
             printer: Arc::new(Mutex::new(None)),
             verbose,
@@ -251,7 +252,7 @@ impl Conversation {
                     self.say(&format!("  {l}"));
                 }
             }
-            "world" => match self.link.sim_world() {
+            "world" => match self.robot.sim_world() {
                 Ok(w) => self.say(&w.describe()),
                 Err(e) => self.say(&format!("steward: no world to show: {e}")),
             },

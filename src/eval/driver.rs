@@ -4,9 +4,8 @@
 //! whether the right drink reached the right hand.
 
 use crate::conversation::{context, format};
-use std::rc::Rc;
 use std::time::{Duration, Instant};
-use steward_bridge::Link;
+use steward_bridge::Commander;
 use steward_parser::{Parser, UtteranceKind};
 use steward_reasoner::executive::{Executive, Note};
 
@@ -41,14 +40,14 @@ pub struct OrderRecord {
 pub fn serve(
     exec: &mut Executive,
     parser: &Parser,
-    link: &Rc<Link>,
+    robot: &Commander,
     speaker: &str,
     text: &str,
     wants: &str,
     limit: Duration,
 ) -> OrderRecord {
     let start = Instant::now();
-    let world_before = link.sim_world().ok();
+    let world_before = robot.sim_world().ok();
     let mut rec = OrderRecord {
         speaker: speaker.to_string(),
         text: text.to_string(),
@@ -116,7 +115,7 @@ pub fn serve(
         rec.gave_up
             .get_or_insert_with(|| format!("the order was not done within {} s", limit.as_secs()));
     }
-    if let (Some(before), Ok(after)) = (world_before, link.sim_world()) {
+    if let (Some(before), Ok(after)) = (world_before, robot.sim_world()) {
         rec.sim_seconds = after.time - before.time;
         if let Some(d) = after
             .deliveries

@@ -8,19 +8,19 @@ pub mod plot;
 mod robust;
 pub mod stats;
 
-use crate::robot_link::LinkRobot;
+use crate::cmd::arena::Arena;
 use anyhow::Context;
 use driver::{OrderRecord, serve};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::path::PathBuf;
-use std::rc::Rc;
 use std::time::Duration;
-use steward_bridge::Link;
 use steward_bridge::sim::{FaultRates, Schedule, SimConfig, SimHandle, spawn_embedded};
+use steward_bridge::{Commander, Link};
+use steward_core::Robot;
+use steward_core::{DataError, Home, World};
 use steward_parser::Parser;
-use steward_reasoner::executive::{ExecConfig, Executive, Robot};
-use steward_reasoner::home::Home;
+use steward_reasoner::executive::{ExecConfig, Executive};
 
 /// The paper's home as its scenarios find it, their faults, and their orders.
 pub const PAPER_HOME: &str = include_str!("../../scenarios/paper/home.json");
@@ -44,43 +44,41 @@ pub struct Reasoner {
 /// A robot, its executive, and a parser for its home.
 pub struct Bench {
     pub sim: SimHandle,
-    pub link: Rc<Link>,
+    /// A handle on the executive's link to the robot, to read the simulator's truth.
+    pub robot: Commander,
     pub exec: Executive,
     pub parser: Parser,
 }
 
 impl Bench {
-    pub fn start(
-        home: &Home,
-        home_json: &str,
-        sim: SimConfig,
-        reasoner: &Reasoner,
-    ) -> anyhow::Result<Bench> {
-        Bench::start_with(home, home_json, sim, reasoner, |robot| Box::new(robot))
+    /// A simulated robot of `sim` (its arena and world), and an executive and a parser
+    /// for the same arena, read once.
+    pub fn start(sim: SimConfig, reasoner: &Reasoner) -> anyhow::Result<Bench> {
+        Bench::start_with(sim, reasoner, |link| Box::new(link))
     }
 
     /// A bench whose executive reaches the robot through what `wrap` makes of the link.
     pub fn start_with(
-        home: &Home,
-        home_json: &str,
         sim: SimConfig,
         reasoner: &Reasoner,
-        wrap: impl FnOnce(LinkRobot) -> Box<dyn Robot>,
+        wrap: impl FnOnce(Link) -> Box<dyn Robot>,
     ) -> anyhow::Result<Bench> {
+        let home = sim.home.clone();
+        let parser = Parser::from_home(&home)?;
         let handle = spawn_embedded(sim).context("starting the simulated robot")?;
-        let link = Rc::new(Link::connect(&handle.link_config())?);
+        let link = Link::connect(&handle.link_config())?;
         link.wait_for_robot(Duration::from_secs(10))
             .context("the simulated robot did not appear")?;
+        let robot = link.commander();
         let exec = Executive::new(
-            home.clone(),
+            home,
             reasoner.laws.clone(),
-            wrap(LinkRobot(Rc::clone(&link))),
+            wrap(link),
             reasoner.config.clone(),
         )?;
-        let parser = Parser::from_home_json(home_json)?;
         Ok(Bench {
             sim: handle,
-            link,
+            robot,
             exec,
             parser,
         })
@@ -90,7 +88,7 @@ impl Bench {
         serve(
             &mut self.exec,
             &self.parser,
-            &self.link,
+            &self.robot,
             speaker,
             text,
             wants,
@@ -127,17 +125,24 @@ pub fn scenarios(
     reasoner: &Reasoner,
     each: &mut dyn FnMut(&ScriptedOrder, &OrderRecord),
 ) -> anyhow::Result<Vec<OrderRecord>> {
-    let home = Home::parse(PAPER_HOME, "scenarios/paper/home.json")?;
-    let schedule = Schedule::parse(PAPER_SCHEDULE, "scenarios/paper/schedule.json", &home)?;
+    let arena = Arena::parse(PAPER_HOME, "scenarios/paper/home.json")?;
+    let world = arena.world(None, seed)?;
+    let schedule = Schedule::parse(
+        PAPER_SCHEDULE,
+        "scenarios/paper/schedule.json",
+        &arena.home,
+        &world,
+    )?;
     let sim = SimConfig {
-        home: home.clone(),
+        home: arena.home,
+        world,
         seed,
         schedule,
         speed: 2000.0,
         answers: true,
         ..SimConfig::default()
     };
-    let mut bench = Bench::start(&home, PAPER_HOME, sim, reasoner)?;
+    let mut bench = Bench::start(sim, reasoner)?;
     let mut out = Vec::new();
     for o in paper_orders()?.into_iter().filter(|o| o.scenario <= upto) {
         let rec = bench.serve(&o.speaker, &o.text, &o.wants);
@@ -170,16 +175,20 @@ impl Profile {
             #[allow(dead_code)]
             why: serde_json::Value,
         }
-        let raw: Raw = serde_json::from_str(text).map_err(|e| {
-            let (line, column, message) = steward_reasoner::json::position(text, &e);
-            anyhow::anyhow!("{file}:{line}:{column}: {message}")
-        })?;
-        anyhow::ensure!(
-            raw.version == 1,
-            "{file}: profile version {}, but this steward reads version 1",
-            raw.version
-        );
-        anyhow::ensure!(raw.max_orders >= 1, "{file}: max_orders must be at least 1");
+        let raw: Raw = steward_core::data::parse(text, file)?;
+        if raw.version != 1 {
+            return Err(DataError::version(
+                file,
+                format!(
+                    "profile version {}, but this steward reads version 1",
+                    raw.version
+                ),
+            )
+            .into());
+        }
+        if raw.max_orders < 1 {
+            return Err(DataError::invalid(file, "max_orders", "must be at least 1").into());
+        }
         // Read in place, so that serde's line and column are the file's; the simulator's
         // own reader then checks the values.
         let faults = FaultRates::parse(
@@ -196,7 +205,7 @@ impl Profile {
 /// The orders of one trial: served until one is not, or the cap.
 pub fn trial(
     home: &Home,
-    home_json: &str,
+    world: &World,
     profile: &Profile,
     seed: u64,
     index: u64,
@@ -210,8 +219,8 @@ pub fn trial(
         home.people.len(),
         home.kinds.len()
     );
-    let (sim, mut rng) = trial_setup(home, profile, seed, index);
-    let mut bench = Bench::start(home, home_json, sim, reasoner)?;
+    let (sim, mut rng) = trial_setup(home, world, profile, seed, index);
+    let mut bench = Bench::start(sim, reasoner)?;
     let out = trial_orders(&mut bench, profile, &mut rng, &mut |_| true);
     let _ = bench.sim.shutdown();
     Ok(out)
@@ -221,6 +230,7 @@ pub fn trial(
 /// numbers that choose its orders.
 pub fn trial_setup(
     home: &Home,
+    world: &World,
     profile: &Profile,
     seed: u64,
     index: u64,
@@ -228,6 +238,7 @@ pub fn trial_setup(
     let mut rng = ChaCha8Rng::seed_from_u64(seed.wrapping_mul(1_000_003).wrapping_add(index));
     let sim = SimConfig {
         home: home.clone(),
+        world: world.clone(),
         seed: rng.random(),
         faults: profile.faults.clone(),
         speed: 2000.0,

@@ -8,10 +8,10 @@ use super::geometry;
 use super::locate::*;
 use super::schedule::Report;
 use super::script::thing_kind;
-use super::world::{Location, Side};
+use super::world::{Side, Whereabouts};
 use nalgebra::{Isometry2, Vector2};
-use steward_reasoner::home::Furniture;
-use steward_reasoner::robot::{ActionRequest, Heard};
+use steward_core::home::Location;
+use steward_core::robot::{ActionRequest, Heard};
 
 /// What a started action does at its end.
 pub(super) enum Deed {
@@ -179,7 +179,7 @@ fn plan_action(sim: &mut Sim, r: &mut Running) -> Result<(), String> {
         "adjustpose" | "adjustgotopose" => {
             let f = at_furniture(sim)?;
             let i = find_target(sim, &r.request, &f)?;
-            let Location::On { offset, .. } = sim.world.objects[i].location.clone() else {
+            let Whereabouts::On { offset, .. } = sim.world.objects[i].location.clone() else {
                 return Err("the thing is not on the furniture".into());
             };
             let here = sim
@@ -284,7 +284,8 @@ fn plan_moveto(sim: &mut Sim, r: &mut Running, place: &str) -> Result<(), String
         ));
     }
     let from = sim.base();
-    let (goal, side) = if let Some(f) = sim.home.furniture(place).cloned() {
+    // A placement or a place to go: the robot stands at its nearer side.
+    let (goal, side) = if let Some(f) = sim.home.location(place).cloned() {
         let side = match sim.armed.stand.iter().position(|(at, _, _)| at == place) {
             Some(i) => {
                 let (_, side, once) = sim.armed.stand[i].clone();
@@ -299,8 +300,8 @@ fn plan_moveto(sim: &mut Sim, r: &mut Running, place: &str) -> Result<(), String
             geometry::standing_pose(&f, side, 0.0, body.standoff),
             Some(side),
         )
-    } else if let Some(p) = sim.home.person(place) {
-        (geometry::facing_person(p, body.person_distance), None)
+    } else if let Some(p) = sim.person_pose(place) {
+        (geometry::facing_person(&p, body.person_distance), None)
     } else if let Some(room) = sim.home.room(place) {
         let centre = Vector2::new(
             (room.min.x + room.max.x) / 2.0,
@@ -338,7 +339,7 @@ fn plan_moveto(sim: &mut Sim, r: &mut Running, place: &str) -> Result<(), String
     Ok(())
 }
 
-fn plan_fetch(sim: &mut Sim, r: &mut Running, f: &Furniture) -> Result<(), String> {
+fn plan_fetch(sim: &mut Sim, r: &mut Running, f: &Location) -> Result<(), String> {
     arm_free(sim)?;
     if sim.world.robot.holding.is_some() {
         return Err("the gripper already holds something".into());

@@ -12,7 +12,7 @@ use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
-use steward_reasoner::robot::Percept;
+use steward_core::robot::Percept;
 use zenoh::{Session, Wait};
 
 /// A camera on the simulated robot that any thread may take pictures with.

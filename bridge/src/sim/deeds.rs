@@ -7,10 +7,10 @@ use super::geometry;
 use super::locate::*;
 use super::schedule::Report;
 use super::script::thing_kind;
-use super::world::{Delivery, Location};
+use super::world::{Delivery, Whereabouts};
 use nalgebra::Point2 as P2;
-use steward_reasoner::home::Point2;
-use steward_reasoner::robot::{ActionRequest, Outcome, Percept};
+use steward_core::home::Point2;
+use steward_core::robot::{ActionRequest, Outcome, Percept};
 
 /// Applies a finished action's deed; the outcome, unless something changed meanwhile.
 pub(super) fn finish(sim: &mut Sim, request: &ActionRequest, deed: Deed) -> Outcome {
@@ -57,7 +57,8 @@ pub(super) fn finish(sim: &mut Sim, request: &ActionRequest, deed: Deed) -> Outc
             let near = sim
                 .object_point(&o)
                 .map(|p| geometry::planar(&p, &sim.gripper_point()));
-            if !matches!(o.location, Location::On { .. }) || near.is_none_or(|d| d > sim.body.reach)
+            if !matches!(o.location, Whereabouts::On { .. })
+                || near.is_none_or(|d| d > sim.body.reach)
             {
                 sim.world.robot.gripper_closed = true;
                 return Outcome::Failed {
@@ -79,7 +80,7 @@ pub(super) fn finish(sim: &mut Sim, request: &ActionRequest, deed: Deed) -> Outc
                 None => {
                     let called = request.call.args.first().cloned();
                     let o = &mut sim.world.objects[i];
-                    o.location = Location::Gripper;
+                    o.location = Whereabouts::Gripper;
                     o.called = called;
                     sim.world.robot.holding = Some(object);
                     sim.world.robot.gripper_closed = true;
@@ -101,7 +102,7 @@ pub(super) fn finish(sim: &mut Sim, request: &ActionRequest, deed: Deed) -> Outc
             robot.gripper_closed = false;
             robot.lifted = false;
             if let Some(i) = sim.object_index(&id) {
-                sim.world.objects[i].location = Location::Basket;
+                sim.world.objects[i].location = Whereabouts::Basket;
                 sim.world.objects[i].called = Some(called);
             }
         }
@@ -150,7 +151,7 @@ pub(super) fn finish(sim: &mut Sim, request: &ActionRequest, deed: Deed) -> Outc
                 sim.world.robot.holding = None;
                 sim.world.robot.gripper_closed = false;
             }
-            sim.world.objects[i].location = Location::Person {
+            sim.world.objects[i].location = Whereabouts::Person {
                 person: person.clone(),
             };
             let kind = sim.world.objects[i].kind.clone();

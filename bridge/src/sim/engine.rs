@@ -12,12 +12,13 @@ use super::faults::FaultRates;
 use super::geometry::{self, Body};
 use super::schedule::{AnswerStyle, At, Report, Until};
 use super::script::Script;
-use super::world::{Location, ObjectState, PersonState, RobotTruth, Said, Side, World};
+use super::world::{ObjectState, PersonState, RobotTruth, Said, Side, Whereabouts, World};
 use nalgebra::{Isometry2, Point3};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use steward_reasoner::home::{Furniture, Home};
-use steward_reasoner::robot::{ActionId, ActionReport, ActionRequest, Heard, Outcome, Percept};
+use steward_core::DataError;
+use steward_core::home::{Home, Location, Pose2};
+use steward_core::robot::{ActionId, ActionReport, ActionRequest, Heard, Outcome, Percept};
 
 /// What the simulated robot sends, in order.
 #[derive(Debug, Clone, PartialEq)]
@@ -113,11 +114,14 @@ pub(super) enum Finish {
 }
 
 impl Sim {
-    pub fn new(config: &SimConfig) -> Result<Sim, super::load::LoadError> {
-        config.schedule.check("<schedule>", &config.home)?;
+    pub fn new(config: &SimConfig) -> Result<Sim, DataError> {
+        config.world.check(&config.home, "<world>")?;
+        config
+            .schedule
+            .check("<schedule>", &config.home, &config.world)?;
         config.faults.check("<faults>")?;
         if !(config.tick > 0.0 && config.tick <= 1.0) {
-            return Err(super::load::LoadError::Invalid {
+            return Err(DataError::Invalid {
                 file: "<simulator>".into(),
                 at: "tick".into(),
                 message: format!("{} s: a tick is above 0 and at most 1 s", config.tick),
@@ -145,13 +149,14 @@ impl Sim {
                 arm_stuck: false,
                 basket: Vec::new(),
             },
-            objects: home
+            objects: config
+                .world
                 .objects
                 .iter()
                 .map(|o| ObjectState {
                     id: o.id.clone(),
                     kind: o.kind.clone(),
-                    location: Location::On {
+                    location: Whereabouts::On {
                         furniture: o.on.clone(),
                         plane: o.plane.unwrap_or_else(|| {
                             home.furniture(&o.on)
@@ -162,7 +167,8 @@ impl Sim {
                     called: None,
                 })
                 .collect(),
-            people: home
+            people: config
+                .world
                 .people
                 .iter()
                 .map(|p| PersonState {
@@ -439,8 +445,17 @@ impl Sim {
         geometry::iso(&self.world.robot.pose)
     }
 
+    /// Where a person of the world stands now.
+    pub(super) fn person_pose(&self, id: &str) -> Option<Pose2> {
+        self.world
+            .people
+            .iter()
+            .find(|p| p.id == id)
+            .map(|p| p.pose)
+    }
+
     /// The furniture the robot stands at.
-    pub(super) fn at_furniture(&self) -> Option<Furniture> {
+    pub(super) fn at_furniture(&self) -> Option<Location> {
         self.home.furniture(&self.world.robot.place).cloned()
     }
 
@@ -452,7 +467,7 @@ impl Sim {
     pub(super) fn object_point(&self, o: &ObjectState) -> Option<Point3<f64>> {
         let h = self.body.object_half_height;
         match &o.location {
-            Location::On {
+            Whereabouts::On {
                 furniture,
                 plane,
                 offset,
@@ -462,7 +477,7 @@ impl Sim {
                 let z = f.planes.get(*plane).copied().unwrap_or(0.0);
                 Some(Point3::new(p.x, p.y, z + h))
             }
-            Location::Floor { x, y } => Some(Point3::new(*x, *y, h)),
+            Whereabouts::Floor { x, y } => Some(Point3::new(*x, *y, h)),
             _ => None,
         }
     }

@@ -6,9 +6,10 @@
 //! faults whose people always answer precisely). `bridge/data/faults_paper.json` is an
 //! example with the kinds of faults the paper's robot met.
 
-use super::load::{self, Checker, LoadError};
+use super::load::{self, Checker};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
+use steward_core::DataError;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -113,19 +114,19 @@ impl FaultRates {
         FaultRates::default()
     }
 
-    pub fn load(path: &Path) -> Result<FaultRates, LoadError> {
+    pub fn load(path: &Path) -> Result<FaultRates, DataError> {
         let (text, file) = load::read(path)?;
         FaultRates::parse(&text, &file)
     }
 
-    pub fn parse(text: &str, file: &str) -> Result<FaultRates, LoadError> {
+    pub fn parse(text: &str, file: &str) -> Result<FaultRates, DataError> {
         let rates: FaultRates = load::parse(text, file, "faults file")?;
         rates.check(file)?;
         Ok(rates)
     }
 
     /// Checks every rate and range; `file` names the source in errors.
-    pub fn check(&self, file: &str) -> Result<(), LoadError> {
+    pub fn check(&self, file: &str) -> Result<(), DataError> {
         let c = Checker { file };
         let v = &self.vision;
         c.rate("vision.misname", v.misname)?;
@@ -189,7 +190,7 @@ mod tests {
     fn a_misspelt_field_is_named_with_its_line() {
         let err =
             FaultRates::parse("{\"version\": 1,\n \"grasp_fial\": 0.1}", "f.json").unwrap_err();
-        assert!(matches!(err, LoadError::Syntax { line: 2, .. }), "{err}");
+        assert!(matches!(err, DataError::Syntax { line: 2, .. }), "{err}");
     }
 
     #[test]

@@ -9,7 +9,7 @@
 
 use super::world::Side;
 use nalgebra::{Isometry2, Isometry3, Point2 as P2, Point3, Translation3, UnitQuaternion, Vector2};
-use steward_reasoner::home::{Furniture, Home, Person, Point2, Pose2};
+use steward_core::home::{Home, Location, Point2, Pose2};
 
 /// The robot's dimensions and speeds, in metres, radians and seconds.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -74,18 +74,18 @@ pub fn pose(i: &Isometry2<f64>) -> Pose2 {
 }
 
 /// A point of a furniture's frame (an offset from its centre) on the map.
-pub fn on_map(f: &Furniture, offset: &Point2) -> P2<f64> {
+pub fn on_map(f: &Location, offset: &Point2) -> P2<f64> {
     iso(&f.pose) * P2::new(offset.x, offset.y)
 }
 
 /// A map point in a furniture's frame.
-pub fn in_furniture(f: &Furniture, p: &P2<f64>) -> P2<f64> {
+pub fn in_furniture(f: &Location, p: &P2<f64>) -> P2<f64> {
     iso(&f.pose).inverse_transform_point(p)
 }
 
 /// Where the robot stands at `side` of `f`, `lateral` metres along the side from its
 /// middle, `standoff` from the edge, facing the furniture.
-pub fn standing_pose(f: &Furniture, side: Side, lateral: f64, standoff: f64) -> Isometry2<f64> {
+pub fn standing_pose(f: &Location, side: Side, lateral: f64, standoff: f64) -> Isometry2<f64> {
     let half_depth = f.size.y / 2.0;
     let (y, heading) = match side {
         Side::Front => (-(half_depth + standoff), std::f64::consts::FRAC_PI_2),
@@ -95,7 +95,7 @@ pub fn standing_pose(f: &Furniture, side: Side, lateral: f64, standoff: f64) -> 
 }
 
 /// The side of `f` nearer to `from`.
-pub fn nearer_side(f: &Furniture, from: &P2<f64>) -> Side {
+pub fn nearer_side(f: &Location, from: &P2<f64>) -> Side {
     if in_furniture(f, from).y < 0.0 {
         Side::Front
     } else {
@@ -105,14 +105,13 @@ pub fn nearer_side(f: &Furniture, from: &P2<f64>) -> Side {
 
 /// The lateral place along a side that lines the gripper up with a thing at `offset`,
 /// kept within the side's length.
-pub fn lateral_for(f: &Furniture, offset: &Point2) -> f64 {
+pub fn lateral_for(f: &Location, offset: &Point2) -> f64 {
     let half = (f.size.x / 2.0).abs();
     offset.x.clamp(-half, half)
 }
 
-/// Where the robot stands facing a person.
-pub fn facing_person(person: &Person, distance: f64) -> Isometry2<f64> {
-    let p = &person.pose;
+/// Where the robot stands facing a person standing at `p`.
+pub fn facing_person(p: &Pose2, distance: f64) -> Isometry2<f64> {
     Isometry2::new(
         Vector2::new(
             p.x + distance * p.theta.cos(),
@@ -208,7 +207,7 @@ pub fn along(body: &Body, path: &[Isometry2<f64>], t: f64) -> Isometry2<f64> {
 mod tests {
     use super::*;
 
-    fn table() -> Furniture {
+    fn table() -> Location {
         Home::paper()
             .furniture("diningtable1")
             .cloned()

@@ -4,10 +4,10 @@
 use super::engine::Sim;
 use super::geometry::{self, Body};
 use super::script::thing_kind;
-use super::world::{Location, Side};
+use super::world::{Side, Whereabouts};
 use nalgebra::{Isometry2, Point2 as P2, Vector2};
-use steward_reasoner::home::{Furniture, Point2};
-use steward_reasoner::robot::ActionRequest;
+use steward_core::home::{Location, Point2};
+use steward_core::robot::ActionRequest;
 
 /// The first name of an entry of the home, or its id if it has none.
 pub(super) fn first(names: &[String], id: &str) -> String {
@@ -19,13 +19,13 @@ pub(super) fn first(names: &[String], id: &str) -> String {
 pub(super) fn find_target(
     sim: &Sim,
     request: &ActionRequest,
-    f: &Furniture,
+    f: &Location,
 ) -> Result<usize, String> {
     let arg = request.call.args.first().map_or("", |s| s.as_str());
     let kind = thing_kind(request, arg, &sim.home)
         .ok_or_else(|| format!("which thing is '{arg}'? the request names no kind"))?;
     let on_here: Vec<usize> = (0..sim.world.objects.len())
-        .filter(|&i| matches!(&sim.world.objects[i].location, Location::On { furniture, .. } if *furniture == f.id))
+        .filter(|&i| matches!(&sim.world.objects[i].location, Whereabouts::On { furniture, .. } if *furniture == f.id))
         .collect();
     let gripper = sim.gripper_point();
     let dist = |i: usize, to: &nalgebra::Point3<f64>| {
@@ -76,7 +76,7 @@ pub(super) fn looks_like(sim: &Sim, i: usize, kind: &str, furniture: &str) -> bo
     label == kind
 }
 
-pub(super) fn at_furniture(sim: &Sim) -> Result<Furniture, String> {
+pub(super) fn at_furniture(sim: &Sim) -> Result<Location, String> {
     sim.at_furniture().ok_or_else(|| {
         format!(
             "the robot is not at any furniture (it is at {})",
@@ -85,7 +85,7 @@ pub(super) fn at_furniture(sim: &Sim) -> Result<Furniture, String> {
     })
 }
 
-pub(super) fn lifter_on(sim: &Sim, f: &Furniture) -> Result<(), String> {
+pub(super) fn lifter_on(sim: &Sim, f: &Location) -> Result<(), String> {
     let plane = sim.world.robot.lifter.as_deref().unwrap_or("");
     if sim
         .home
@@ -115,11 +115,14 @@ pub(super) fn person_here(sim: &Sim, id: &str) -> Result<String, String> {
         .home
         .person(id)
         .ok_or_else(|| format!("'{id}' is not a person of this home"))?;
-    let near = (Vector2::new(p.pose.x, p.pose.y) - sim.base().translation.vector).norm() <= 1.5;
+    let name = first(&p.names, &p.id);
+    let near = sim.person_pose(id).is_some_and(|pose| {
+        (Vector2::new(pose.x, pose.y) - sim.base().translation.vector).norm() <= 1.5
+    });
     if sim.world.robot.place == id && near {
-        Ok(first(&p.names, &p.id))
+        Ok(name)
     } else {
-        Err(format!("{} is not here", first(&p.names, &p.id)))
+        Err(format!("{name} is not here"))
     }
 }
 
@@ -159,7 +162,7 @@ pub(super) fn point2(i: &Isometry2<f64>) -> P2<f64> {
 
 /// The way round a piece of furniture to its other side, past the end nearer the thing.
 pub(super) fn around(
-    f: &Furniture,
+    f: &Location,
     from: &Isometry2<f64>,
     here: Side,
     goal: &Isometry2<f64>,

@@ -1,6 +1,6 @@
-//! The simulated robot: the home of a data file, the serve-drink domain's actions in
-//! simulated time, perception with noise, seeded faults and a fault schedule, behind
-//! the same Zenoh protocol as a real robot.
+//! The simulated robot: an arena and its world (read by `steward_core`), the
+//! serve-drink domain's actions in simulated time, perception with noise, seeded faults
+//! and a fault schedule, behind the same Zenoh protocol as a real robot.
 //!
 //! [`Sim`] is the deterministic core; [`spawn`] runs it as a Zenoh node (what
 //! `steward sim` does) and [`spawn_embedded`] runs that node in this process on
@@ -25,20 +25,23 @@ pub mod world;
 pub use camera::{FastCamera, Stream};
 pub use engine::{Output, Sim};
 pub use faults::FaultRates;
-pub use load::LoadError;
+
 pub use node::{SimHandle, spawn, spawn_embedded};
 pub use schedule::Schedule;
 pub use world::World;
 
 use crate::wire::{WIRE_VERSION, WireError};
 use serde::{Deserialize, Serialize};
-use steward_reasoner::home::Home;
+use steward_core::home::Home;
 
 /// How the simulated robot behaves.
 #[derive(Debug, Clone)]
 pub struct SimConfig {
-    /// The home: rooms, furniture, people, and where things really are.
+    /// The arena: rooms, locations, people, kinds of thing.
     pub home: Home,
+    /// The truth: where things and people really are (`steward_core`'s world, which
+    /// becomes the [`World`] the simulator keeps as it runs).
+    pub world: steward_core::World,
     /// The seed of every random choice: the same seed, the same run.
     pub seed: u64,
     /// Simulated seconds per wall second. At the default (200) an order of a dozen
@@ -61,6 +64,7 @@ impl Default for SimConfig {
     fn default() -> SimConfig {
         SimConfig {
             home: Home::paper(),
+            world: steward_core::World::paper(),
             seed: 1,
             speed: 200.0,
             faults: FaultRates::default(),

@@ -5,7 +5,7 @@
 use super::engine::{Forced, Sim};
 use super::locate::first;
 use super::schedule::AnswerStyle;
-use super::world::Location;
+use super::world::Whereabouts;
 use rand::Rng;
 
 pub(super) fn answer(sim: &mut Sim, kind: &str, forced: Option<Forced>) -> String {
@@ -15,7 +15,7 @@ pub(super) fn answer(sim: &mut Sim, kind: &str, forced: Option<Forced>) -> Strin
         None => (random_style(sim), None),
     };
     let truth = sim.world.objects.iter().find_map(|o| match &o.location {
-        Location::On { furniture, .. } if o.kind == kind => Some(furniture.clone()),
+        Whereabouts::On { furniture, .. } if o.kind == kind => Some(furniture.clone()),
         _ => None,
     });
     let name = |id: &str| {
@@ -38,8 +38,7 @@ pub(super) fn answer(sim: &mut Sim, kind: &str, forced: Option<Forced>) -> Strin
         ((AnswerStyle::Wrong, None), truth) => {
             let others: Vec<String> = sim
                 .home
-                .furniture
-                .iter()
+                .placements()
                 .filter(|f| truth.as_deref() != Some(f.id.as_str()))
                 .map(|f| f.id.clone())
                 .collect();

@@ -5,11 +5,11 @@
 
 use super::engine::{SeeingWhat, Sim};
 use super::geometry;
-use super::world::Location;
+use super::world::Whereabouts;
 use nalgebra::{Isometry2, Point3, Vector2};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
-use steward_reasoner::robot::{GripperState, Percept, SeenObject, SeenPlane};
+use steward_core::robot::{GripperState, Percept, SeenObject, SeenPlane};
 
 /// Half the field of view while the camera sweeps a plane (checkdistance, detplane).
 const SWEEP_HALF_FOV: f64 = 1.3;
@@ -35,7 +35,7 @@ impl Sim {
                 continue;
             };
             let on = match &o.location {
-                Location::On { furniture, .. } => Some(furniture.clone()),
+                Whereabouts::On { furniture, .. } => Some(furniture.clone()),
                 _ => None,
             };
             let kind = o.kind.clone();
@@ -93,7 +93,7 @@ impl Sim {
             });
         }
         let mut planes = Vec::new();
-        for f in &self.home.furniture {
+        for f in self.home.placements() {
             for h in &f.planes {
                 let q = camera.inverse_transform_point(&Point3::new(f.pose.x, f.pose.y, *h));
                 let Some(range) = in_view(&q, half_fov, vision.max_range) else {

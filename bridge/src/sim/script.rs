@@ -3,10 +3,10 @@
 
 use super::engine::{Forced, Mid, Seeing, SeeingWhat, Sim};
 use super::schedule::{At, Effect, Rule, Sort, signature};
-use super::world::Location;
+use super::world::Whereabouts;
 use rand::Rng;
-use steward_reasoner::home::{Home, Point2};
-use steward_reasoner::robot::{ActionRequest, Heard};
+use steward_core::home::{Home, Point2};
+use steward_core::robot::{ActionRequest, Heard};
 
 /// The rules and how often each trigger has matched.
 pub(super) struct Script {
@@ -154,8 +154,8 @@ impl Sim {
             } => {
                 let found = self.world.objects.iter().position(|o| {
                     let on_from = match (&o.location, &from) {
-                        (Location::On { furniture, .. }, Some(f)) => furniture == f,
-                        (Location::On { .. } | Location::Floor { .. }, None) => true,
+                        (Whereabouts::On { furniture, .. }, Some(f)) => furniture == f,
+                        (Whereabouts::On { .. } | Whereabouts::Floor { .. }, None) => true,
                         _ => false,
                     };
                     on_from
@@ -201,9 +201,6 @@ impl Sim {
                 if let Some(p) = self.world.people.iter_mut().find(|p| p.id == person) {
                     p.pose = pose;
                 }
-                if let Some(p) = self.home.people.iter_mut().find(|p| p.id == person) {
-                    p.pose = pose;
-                }
             }
         }
     }
@@ -222,7 +219,7 @@ impl Sim {
         };
         let plane = plane.unwrap_or(f.planes.len().saturating_sub(1));
         let offset = offset.unwrap_or_else(|| self.free_spot(&f.id, &f.size));
-        self.world.objects[i].location = Location::On {
+        self.world.objects[i].location = Whereabouts::On {
             furniture: f.id.clone(),
             plane,
             offset,
@@ -235,7 +232,7 @@ impl Sim {
             .objects
             .iter()
             .filter_map(|o| match &o.location {
-                Location::On {
+                Whereabouts::On {
                     furniture: f,
                     offset,
                     ..
@@ -270,13 +267,13 @@ impl Sim {
     /// A person moves some thing on furniture to another piece of furniture, at random.
     pub(super) fn move_random(&mut self) {
         let on: Vec<usize> = (0..self.world.objects.len())
-            .filter(|&i| matches!(self.world.objects[i].location, Location::On { .. }))
+            .filter(|&i| matches!(self.world.objects[i].location, Whereabouts::On { .. }))
             .collect();
-        if on.is_empty() || self.home.furniture.len() < 2 {
+        if on.is_empty() || self.home.placements().count() < 2 {
             return;
         }
         let i = on[self.rng_faults.random_range(0..on.len())];
-        let Location::On {
+        let Whereabouts::On {
             furniture: from, ..
         } = self.world.objects[i].location.clone()
         else {
@@ -284,8 +281,7 @@ impl Sim {
         };
         let others: Vec<String> = self
             .home
-            .furniture
-            .iter()
+            .placements()
             .filter(|f| f.id != from)
             .map(|f| f.id.clone())
             .collect();
@@ -324,7 +320,7 @@ impl Sim {
         let base = self.base();
         let behind = base * nalgebra::Point2::new(-0.3, 0.0);
         if let Some(i) = self.object_index(&id) {
-            self.world.objects[i].location = Location::Floor {
+            self.world.objects[i].location = Whereabouts::Floor {
                 x: behind.x,
                 y: behind.y,
             };

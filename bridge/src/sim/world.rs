@@ -4,7 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 use std::fmt::Write;
-use steward_reasoner::home::{Point2, Pose2};
+use steward_core::home::{Point2, Pose2};
 
 /// A snapshot of the simulated world.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -69,7 +69,7 @@ impl Side {
 pub struct ObjectState {
     pub id: String,
     pub kind: String,
-    pub location: Location,
+    pub location: Whereabouts,
     /// The reasoner's symbol for it, once the robot grasped it as that (`pepsi1`).
     pub called: Option<String>,
 }
@@ -77,7 +77,7 @@ pub struct ObjectState {
 /// Where a thing is.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "at", rename_all = "lowercase")]
-pub enum Location {
+pub enum Whereabouts {
     /// On a plane of a piece of furniture (counted from 0), at an offset from its centre
     /// in the furniture's frame.
     On {
@@ -177,13 +177,13 @@ impl World {
         );
         for o in &self.objects {
             let at = match &o.location {
-                Location::On {
+                Whereabouts::On {
                     furniture, offset, ..
                 } => format!("on {furniture} at ({:.2}, {:.2})", offset.x, offset.y),
-                Location::Gripper => "in the gripper".into(),
-                Location::Basket => "in the basket".into(),
-                Location::Person { person } => format!("with {person}"),
-                Location::Floor { x, y } => format!("on the floor at ({x:.2}, {y:.2})"),
+                Whereabouts::Gripper => "in the gripper".into(),
+                Whereabouts::Basket => "in the basket".into(),
+                Whereabouts::Person { person } => format!("with {person}"),
+                Whereabouts::Floor { x, y } => format!("on the floor at ({x:.2}, {y:.2})"),
             };
             let called = o
                 .called

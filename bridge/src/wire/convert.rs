@@ -5,7 +5,7 @@
 
 use super::*;
 use nalgebra::{Isometry2, Isometry3, Point3, Quaternion, Translation3, UnitQuaternion, Vector2};
-use steward_reasoner::robot::{
+use steward_core::robot::{
     ActionCall, ActionId, ActionReport, ActionRequest, GripperState, Heard, Outcome, Percept,
     SeenObject, SeenPlane, Target,
 };

@@ -229,7 +229,7 @@ fn check_version(text: &str) -> Result<(), WireError> {
 }
 
 fn syntax(text: &str, e: &serde_json::Error) -> WireError {
-    let (line, column, message) = steward_reasoner::json::position(text, e);
+    let (line, column, message) = steward_core::json::position(text, e);
     WireError::Syntax {
         line,
         column,

@@ -6,7 +6,7 @@
 use nalgebra::Point3;
 use std::sync::atomic::{AtomicU64, Ordering};
 use steward_bridge::sim::{Output, Sim, SimConfig};
-use steward_reasoner::robot::{
+use steward_core::robot::{
     ActionCall, ActionId, ActionReport, ActionRequest, Outcome, Percept, Target,
 };
 

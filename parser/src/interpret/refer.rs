@@ -109,6 +109,7 @@ fn place_of(symbol: &str, vocab: &Vocabulary) -> Option<Place> {
     let sort = match vocab.class_of(symbol)? {
         Class::Room => PlaceSort::Room,
         Class::Furniture { .. } => PlaceSort::Furniture,
+        Class::Waypoint { .. } => PlaceSort::Waypoint,
         Class::Person => PlaceSort::Person,
         _ => return None,
     };
@@ -140,10 +141,12 @@ pub(crate) fn np(t: &Term, vocab: &Vocabulary) -> Result<Np, Problem> {
         (lf::HELLO, []) => simple(Head::Topic(lf::HELLO.to_string())),
         (symbol, []) => match vocab.class_of(symbol) {
             Some(Class::Person) => simple(Head::Person(symbol.to_string())),
-            Some(Class::Room | Class::Furniture { .. }) => match place_of(symbol, vocab) {
-                Some(p) => simple(Head::Place(p)),
-                None => Err(meaningless(t)),
-            },
+            Some(Class::Room | Class::Furniture { .. } | Class::Waypoint { .. }) => {
+                match place_of(symbol, vocab) {
+                    Some(p) => simple(Head::Place(p)),
+                    None => Err(meaningless(t)),
+                }
+            }
             _ => Err(meaningless(t)),
         },
         (det @ (lf::A | lf::THE | lf::ALL), [noun]) => {
@@ -208,9 +211,11 @@ fn noun_head(noun: &Term, det: &str, vocab: &Vocabulary) -> Result<Head, Problem
                 definite: det != lf::A,
                 plural,
             })),
-            Some(Class::Room | Class::Furniture { .. }) if !plural => place_of(symbol, vocab)
-                .map(Head::Place)
-                .ok_or_else(|| meaningless(noun)),
+            Some(Class::Room | Class::Furniture { .. } | Class::Waypoint { .. }) if !plural => {
+                place_of(symbol, vocab)
+                    .map(Head::Place)
+                    .ok_or_else(|| meaningless(noun))
+            }
             _ => Err(meaningless(noun)),
         },
         _ => Err(meaningless(noun)),

@@ -10,8 +10,8 @@
 //! update S too, and each update has the rest of the plan checked in the background.
 //!
 //! It knows no parser and no Zenoh. The caller feeds it what people say, already parsed
-//! into ASP, and the robot is reached through [`Robot`]; what happens comes back as
-//! [`Note`]s for the caller to print or say.
+//! into ASP, and the robot is reached through `steward_core::Robot`; what happens comes
+//! back as [`Note`]s for the caller to print or say.
 
 mod complete;
 mod contradiction;
@@ -33,28 +33,13 @@ use crate::domain::{Extra, serve_drink_with};
 use crate::goal::{Goal, GoalError, parse_facts};
 use crate::home::Home;
 use crate::planner::{Limits, Plan, PlanError};
-use crate::robot::{ActionCall, ActionId, ActionReport, RobotEvent};
+use crate::robot::{ActionCall, ActionId, ActionReport, Robot};
 use crate::state::{State, show};
 use ground::GroundConfig;
 use std::collections::{BTreeSet, VecDeque};
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 use symbols::Symbols;
-
-/// How the executive reaches the robot. The bridge's link implements it for a robot
-/// over Zenoh.
-pub trait Robot {
-    fn start(&mut self, request: &crate::robot::ActionRequest) -> Result<(), String>;
-    fn cancel(&mut self, id: ActionId) -> Result<(), String>;
-    /// Cancels an action an earlier executive started (one that saved a memory and
-    /// died); by default, as any other.
-    fn cancel_left(&mut self, id: ActionId) -> Result<(), String> {
-        self.cancel(id)
-    }
-    fn say(&mut self, text: &str, to: Option<&str>) -> Result<(), String>;
-    /// The next event from the robot, waiting at most `timeout`.
-    fn next_event(&mut self, timeout: Duration) -> Option<RobotEvent>;
-}
 
 /// The executive's settings.
 #[derive(Debug, Clone)]

@@ -85,9 +85,7 @@ pub fn result(
         o.failed = Some(reason.clone());
     }
     if let Some(place) = &report.place
-        && (home.room(place).is_some()
-            || home.furniture(place).is_some()
-            || home.person(place).is_some())
+        && home.is_place(place)
     {
         o.facts.set(t("roboloc"), t(place));
     }
@@ -294,9 +292,7 @@ fn lost_from_basket(o: &mut Observed, basket: &[String], n: usize, names: &super
 pub fn whereabouts(p: &Percept, state: &State, home: &Home) -> Observed {
     let names = super::speech::Names { home };
     let mut o = Observed::default();
-    let named = p.place.clone().filter(|pl| {
-        home.room(pl).is_some() || home.furniture(pl).is_some() || home.person(pl).is_some()
-    });
+    let named = p.place.clone().filter(|pl| home.is_place(pl));
     let (x, y) = (p.base.translation.x, p.base.translation.y);
     let place = named.or_else(|| {
         home.rooms

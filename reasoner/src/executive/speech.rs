@@ -19,7 +19,7 @@ impl Names<'_> {
     /// A kind's name ("vitamin drink"), from a kind or a thing symbol (`vitamin2`).
     pub fn kind(&self, k: &str) -> String {
         self.home
-            .kind(k)
+            .kind_of(k)
             .or_else(|| {
                 self.home
                     .kinds
@@ -32,7 +32,7 @@ impl Names<'_> {
 
     /// A place with its article: "the dining table", "the kitchen", "Alice".
     pub fn place(&self, p: &str) -> String {
-        if let Some(f) = self.home.furniture(p) {
+        if let Some(f) = self.home.location(p) {
             return format!("the {}", f.names[0]);
         }
         if let Some(r) = self.home.room(p) {
@@ -56,6 +56,9 @@ impl Names<'_> {
             format!("with {}", self.place(p))
         } else if p == "gripper" || p == "basket" {
             format!("in {}", self.place(p))
+        } else if self.home.location(p).is_some_and(|l| !l.placement) {
+            // Nothing stands on a door or a bin: things are by it.
+            format!("at {}", self.place(p))
         } else {
             format!("on {}", self.place(p))
         }

@@ -3,7 +3,7 @@
 //! of the same thing or plane again is matched to its symbol and no duplicate is made.
 
 use crate::domain::Extra;
-use crate::home::{Furniture, Home, plane_symbol};
+use crate::home::{Home, Location, counted, plane_symbol};
 use nalgebra::{Isometry2, Point2, Point3, Vector2};
 use std::collections::BTreeMap;
 
@@ -76,14 +76,14 @@ pub struct Symbols {
 }
 
 impl Symbols {
-    /// One hypothetical thing of each kind of the home, and the planes of its map.
+    /// The hypothetical things of each kind of the home (its instances), and the planes
+    /// of its map.
     pub fn from_home(home: &Home) -> Symbols {
         Symbols {
             things: home
-                .kinds
-                .iter()
-                .map(|k| Thing {
-                    symbol: k.instance(),
+                .instances()
+                .map(|(symbol, k)| Thing {
+                    symbol: symbol.to_string(),
                     kind: k.id.clone(),
                     position: None,
                     spread: f64::INFINITY,
@@ -194,8 +194,7 @@ impl Symbols {
             t.votes = 1;
             return Some(t.symbol.clone());
         }
-        let n = self.of_kind(kind).count() + 1;
-        let symbol = format!("{kind}{n}");
+        let symbol = self.next_symbol(kind);
         self.things.push(Thing {
             symbol: symbol.clone(),
             kind: kind.to_string(),
@@ -211,8 +210,7 @@ impl Symbols {
     /// A new thing of `kind` not seen yet: a hypothetical one, for a goal whose kind has
     /// no thing left to plan with.
     pub fn fresh(&mut self, kind: &str) -> String {
-        let n = self.of_kind(kind).count() + 1;
-        let symbol = format!("{kind}{n}");
+        let symbol = self.next_symbol(kind);
         self.things.push(Thing {
             symbol: symbol.clone(),
             kind: kind.to_string(),
@@ -223,6 +221,16 @@ impl Symbols {
         });
         self.made += 1;
         symbol
+    }
+
+    /// The symbol a new thing of `kind` gets: `pepsi3` after two pepsis, past any
+    /// symbol taken already (an arena may name its instances as it likes).
+    fn next_symbol(&self, kind: &str) -> String {
+        let mut n = self.of_kind(kind).count() + 1;
+        while self.thing(&counted(kind, n)).is_some() {
+            n += 1;
+        }
+        counted(kind, n)
     }
 
     /// The symbol of a plane of `furniture` at `height`: a known one within tolerance,
@@ -284,8 +292,8 @@ impl Symbols {
 
 /// The furniture whose top a map point lies on: inside its footprint (with a margin)
 /// and near one of its planes' heights.
-pub fn furniture_at<'h>(home: &'h Home, at: &Point3<f64>, margin: f64) -> Option<&'h Furniture> {
-    home.furniture.iter().find(|f| {
+pub fn furniture_at<'h>(home: &'h Home, at: &Point3<f64>, margin: f64) -> Option<&'h Location> {
+    home.placements().find(|f| {
         let pose = Isometry2::new(Vector2::new(f.pose.x, f.pose.y), f.pose.theta);
         let local = pose.inverse() * Point2::new(at.x, at.y);
         local.x.abs() <= f.size.x / 2.0 + margin

@@ -1,21 +1,20 @@
 //! For the executive's unit tests: a robot that takes every request and never answers,
 //! so that what is under test is the executive's own bookkeeping, not its acting.
 
-use super::Robot;
-use crate::robot::{ActionId, ActionRequest, RobotEvent};
+use crate::robot::{ActionId, ActionRequest, Robot, RobotError, RobotEvent};
 use std::time::Duration;
 
 /// Takes every request, every cancel and every sentence; sends nothing back.
 pub struct Still;
 
 impl Robot for Still {
-    fn start(&mut self, _: &ActionRequest) -> Result<(), String> {
+    fn start(&mut self, _: &ActionRequest) -> Result<(), RobotError> {
         Ok(())
     }
-    fn cancel(&mut self, _: ActionId) -> Result<(), String> {
+    fn cancel(&mut self, _: ActionId) -> Result<(), RobotError> {
         Ok(())
     }
-    fn say(&mut self, _: &str, _: Option<&str>) -> Result<(), String> {
+    fn say(&mut self, _: &str, _: Option<&str>) -> Result<(), RobotError> {
         Ok(())
     }
     fn next_event(&mut self, timeout: Duration) -> Option<RobotEvent> {

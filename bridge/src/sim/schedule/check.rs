@@ -2,10 +2,17 @@
 //! number it names, with the path to a bad one.
 
 use super::{ACTIONS, Effect, Rule, Sort, Trigger, signature};
-use crate::sim::load::{Checker, LoadError};
-use steward_reasoner::home::Home;
+use crate::sim::load::Checker;
+use steward_core::DataError;
+use steward_core::World;
+use steward_core::home::Home;
 
-pub(super) fn rules(rules: &[Rule], file: &str, home: &Home) -> Result<(), LoadError> {
+pub(super) fn rules(
+    rules: &[Rule],
+    file: &str,
+    home: &Home,
+    world: &World,
+) -> Result<(), DataError> {
     let c = Checker { file };
     for (i, rule) in rules.iter().enumerate() {
         check_trigger(&c, &format!("rules[{i}].when"), &rule.when, home)?;
@@ -16,13 +23,13 @@ pub(super) fn rules(rules: &[Rule], file: &str, home: &Home) -> Result<(), LoadE
             ));
         }
         for (j, effect) in rule.then.iter().enumerate() {
-            check_effect(&c, &format!("rules[{i}].then[{j}]"), effect, home)?;
+            check_effect(&c, &format!("rules[{i}].then[{j}]"), effect, home, world)?;
         }
     }
     Ok(())
 }
 
-fn check_trigger(c: &Checker, at: &str, t: &Trigger, home: &Home) -> Result<(), LoadError> {
+fn check_trigger(c: &Checker, at: &str, t: &Trigger, home: &Home) -> Result<(), DataError> {
     match (&t.action, t.handovers) {
         (Some(_), Some(_)) => {
             return Err(c.invalid(at, "give either \"action\" or \"handovers\", not both"));
@@ -69,33 +76,38 @@ fn check_trigger(c: &Checker, at: &str, t: &Trigger, home: &Home) -> Result<(), 
 }
 
 fn pattern_fits(pattern: &str, sort: Sort, home: &Home) -> bool {
-    let place =
-        |p: &str| home.room(p).is_some() || home.furniture(p).is_some() || home.person(p).is_some();
+    let place = |p: &str| home.is_place(p);
     match sort {
         // A thing is named by its kind, or by a symbol the reasoner may give it.
-        Sort::Thing => home.kind(pattern).is_some() || steward_reasoner::home::is_symbol(pattern),
+        Sort::Thing => home.kind(pattern).is_some() || steward_core::home::is_symbol(pattern),
         Sort::Person => home.person(pattern).is_some(),
         Sort::Place => place(pattern),
         Sort::Plane => home.planes().any(|(p, _, _)| p == pattern),
     }
 }
 
-fn check_effect(c: &Checker, at: &str, e: &Effect, home: &Home) -> Result<(), LoadError> {
-    let kind = |field: &str, k: &str| -> Result<(), LoadError> {
+fn check_effect(
+    c: &Checker,
+    at: &str,
+    e: &Effect,
+    home: &Home,
+    world: &World,
+) -> Result<(), DataError> {
+    let kind = |field: &str, k: &str| -> Result<(), DataError> {
         if home.kind(k).is_some() {
             Ok(())
         } else {
             Err(c.invalid(format!("{at}.{field}"), format!("unknown kind '{k}'")))
         }
     };
-    let furniture = |field: &str, f: &str| -> Result<(), LoadError> {
+    let furniture = |field: &str, f: &str| -> Result<(), DataError> {
         if home.furniture(f).is_some() {
             Ok(())
         } else {
             Err(c.invalid(format!("{at}.{field}"), format!("unknown furniture '{f}'")))
         }
     };
-    let person = |field: &str, p: &str| -> Result<(), LoadError> {
+    let person = |field: &str, p: &str| -> Result<(), DataError> {
         if home.person(p).is_some() {
             Ok(())
         } else {
@@ -136,7 +148,7 @@ fn check_effect(c: &Checker, at: &str, e: &Effect, home: &Home) -> Result<(), Lo
         } => {
             match (object, k) {
                 (Some(o), None) => {
-                    if !home.objects.iter().any(|x| &x.id == o) {
+                    if !world.objects.iter().any(|x| &x.id == o) {
                         return Err(c.invalid(
                             format!("{at}.move.object"),
                             format!("unknown object '{o}'"),

@@ -7,11 +7,13 @@
 
 mod check;
 
-use super::load::{self, LoadError};
+use super::load;
 use super::world::Side;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
-use steward_reasoner::home::{Home, Point2, Pose2};
+use steward_core::DataError;
+use steward_core::World;
+use steward_core::home::{Home, Point2, Pose2};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -252,21 +254,27 @@ impl Default for Schedule {
 }
 
 impl Schedule {
-    /// Reads a schedule and checks every name in it against the home.
-    pub fn load(path: &Path, home: &Home) -> Result<Schedule, LoadError> {
+    /// Reads a schedule and checks every name in it against the home and its world.
+    pub fn load(path: &Path, home: &Home, world: &World) -> Result<Schedule, DataError> {
         let (text, file) = load::read(path)?;
-        Schedule::parse(&text, &file, home)
+        Schedule::parse(&text, &file, home, world)
     }
 
-    pub fn parse(text: &str, file: &str, home: &Home) -> Result<Schedule, LoadError> {
+    pub fn parse(
+        text: &str,
+        file: &str,
+        home: &Home,
+        world: &World,
+    ) -> Result<Schedule, DataError> {
         let schedule: Schedule = load::parse(text, file, "schedule")?;
-        schedule.check(file, home)?;
+        schedule.check(file, home, world)?;
         Ok(schedule)
     }
 
-    /// Checks the names and numbers of every rule against the home.
-    pub fn check(&self, file: &str, home: &Home) -> Result<(), LoadError> {
-        check::rules(&self.rules, file, home)
+    /// Checks the names and numbers of every rule against the home, and the things it
+    /// names by their ids against the world's.
+    pub fn check(&self, file: &str, home: &Home, world: &World) -> Result<(), DataError> {
+        check::rules(&self.rules, file, home, world)
     }
 }
 
@@ -278,7 +286,7 @@ mod tests {
     fn the_example_schedule_loads_and_uses_every_effect() {
         let home = Home::paper();
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/schedule_example.json");
-        let s = Schedule::load(&path, &home).unwrap();
+        let s = Schedule::load(&path, &home, &World::paper()).unwrap();
         let used: std::collections::BTreeSet<String> = s
             .rules
             .iter()
@@ -316,7 +324,7 @@ mod tests {
     fn an_unknown_kind_is_named_by_its_path() {
         let text = r#"{"version": 1, "rules": [{"when": {"action": "fetch"},
             "then": [{"misname": {"kind": "pepsy", "as": "water"}}]}]}"#;
-        let err = Schedule::parse(text, "s.json", &Home::paper()).unwrap_err();
+        let err = Schedule::parse(text, "s.json", &Home::paper(), &World::paper()).unwrap_err();
         assert_eq!(
             err.to_string(),
             "s.json: rules[0].then[0].misname.kind: unknown kind 'pepsy'"
@@ -326,8 +334,8 @@ mod tests {
     #[test]
     fn an_unknown_effect_is_a_syntax_error_with_its_line() {
         let text = "{\"version\": 1, \"rules\": [{\"when\": {\"action\": \"fetch\"},\n \"then\": [{\"explode\": {}}]}]}";
-        let err = Schedule::parse(text, "s.json", &Home::paper()).unwrap_err();
-        assert!(matches!(err, LoadError::Syntax { line: 2, .. }), "{err}");
+        let err = Schedule::parse(text, "s.json", &Home::paper(), &World::paper()).unwrap_err();
+        assert!(matches!(err, DataError::Syntax { line: 2, .. }), "{err}");
         assert!(
             err.to_string().contains("unknown variant `explode`"),
             "{err}"
@@ -337,7 +345,7 @@ mod tests {
     #[test]
     fn a_trigger_needs_an_action_or_a_handover_count() {
         let text = r#"{"version": 1, "rules": [{"when": {"nth": 2}, "then": [{"unstick": {}}]}]}"#;
-        let err = Schedule::parse(text, "s.json", &Home::paper()).unwrap_err();
+        let err = Schedule::parse(text, "s.json", &Home::paper(), &World::paper()).unwrap_err();
         assert!(err.to_string().contains("rules[0].when"), "{err}");
     }
 
@@ -345,7 +353,7 @@ mod tests {
     fn a_move_off_the_furniture_is_refused() {
         let text = r#"{"version": 1, "rules": [{"when": {"handovers": 1},
             "then": [{"move": {"kind": "pepsi", "to": "endtable1", "offset": {"x": 2, "y": 0}}}]}]}"#;
-        let err = Schedule::parse(text, "s.json", &Home::paper()).unwrap_err();
+        let err = Schedule::parse(text, "s.json", &Home::paper(), &World::paper()).unwrap_err();
         assert!(err.to_string().contains("is off the endtable1"), "{err}");
     }
 }

@@ -1,11 +1,49 @@
 //! What the reasoner asks of the robot and hears back from it, in the reasoner's own
-//! terms: ground actions of the domain, their outcomes, and what the robot perceived.
+//! terms: ground actions of the domain, their outcomes, what the robot perceived, and
+//! [`Robot`], the port the executive reaches a robot through.
 //!
 //! These types know nothing of the wire. The bridge translates its versioned JSON
-//! messages into them at the edge, so the executive never sees a serde type.
+//! messages into them at the edge, so the executive never sees a serde type; the
+//! bridge's link implements [`Robot`].
 
 use nalgebra::{Isometry2, Isometry3, Point3};
 use std::fmt;
+use std::time::Duration;
+
+/// How the executive reaches the robot. The bridge's link implements it for a robot
+/// over Zenoh; a test implements it for a robot of its own.
+pub trait Robot {
+    fn start(&mut self, request: &ActionRequest) -> Result<(), RobotError>;
+    fn cancel(&mut self, id: ActionId) -> Result<(), RobotError>;
+    /// Cancels an action an earlier executive started (one that saved a memory and
+    /// died); by default, as any other.
+    fn cancel_left(&mut self, id: ActionId) -> Result<(), RobotError> {
+        self.cancel(id)
+    }
+    fn say(&mut self, text: &str, to: Option<&str>) -> Result<(), RobotError>;
+    /// The next event from the robot, waiting at most `timeout`.
+    fn next_event(&mut self, timeout: Duration) -> Option<RobotEvent>;
+}
+
+/// Why a request did not reach the robot. The message is the sentence a person reads
+/// (the executive puts it in its notes as it is).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum RobotError {
+    /// No robot answers: none is there, or it went away.
+    #[error("{0}")]
+    Unreachable(String),
+    /// The robot is there, but the request cannot go to it as it is (an id already
+    /// running, an action that cannot be written on the wire).
+    #[error("{0}")]
+    Refused(String),
+    /// A cancel for an action that is not running.
+    #[error("action {0} is not running")]
+    NotRunning(ActionId),
+    /// The transport failed under the request.
+    #[error("{0}")]
+    Transport(String),
+}
 
 /// An id that ties an action's result to its request. Unique within one run of the
 /// executive; the bridge carries it on the wire.
