@@ -38,7 +38,8 @@ for f in "$root"/lexicon/*.lex; do
 done
 
 for f in "$root"/reasoner/domains/home.json "$root"/scenarios/paper/home.json \
-    "$root"/scenarios/experiment_home.json "$root"/tests/corpus/arena.json "$root"/tests/data/homes/*.json; do
+    "$root"/scenarios/experiment_home.json "$root"/tests/corpus/arena.json "$root"/tests/data/homes/*.json \
+    "$root"/scenarios/arenas/*.json; do
     seed home "$(basename "$(dirname "$f")")-$(basename "$f")" <"$f"
 done
 

@@ -209,4 +209,46 @@ mod tests {
         let pepsi = d.sort("pepsi").unwrap();
         assert_eq!(d.objects(pepsi), vec![crate::asp::Term::sym("pepsi1")]);
     }
+
+    /// The paper's home declares what it declared before arenas had places to go,
+    /// categories in a tree and instances: the plans of the paper do not change.
+    #[test]
+    fn the_paper_homes_declarations_are_those_of_before() {
+        let text = home_bc(&Home::paper());
+        assert!(!text.contains(WAYPOINT), "{text}");
+        assert!(
+            text.contains(":- sorts\n  thing >> drink;\n  drink >> pepsi;"),
+            "{text}"
+        );
+        assert!(
+            text.contains("pepsi1 :: pepsi;\n  coke1 :: coke;"),
+            "{text}"
+        );
+    }
+
+    /// A version 2 arena: its places to go are waypoints, places the robot moves to;
+    /// its categories nest; each instance of a kind is an object of the kind.
+    #[test]
+    fn an_arena_of_version_2_makes_a_domain_that_checks() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../scenarios/arenas/boathouse.json");
+        let home = Home::load(&path).unwrap_or_else(|e| panic!("{e}"));
+        let d = serve_drink(&home, None).unwrap_or_else(|e| panic!("{e}\n{}", home_bc(&home)));
+        let sym = crate::asp::Term::sym;
+        let waypoint = d.sort(WAYPOINT).expect("the waypoint sort");
+        assert!(d.is_subsort(waypoint, d.sort("place").unwrap()));
+        assert!(d.has_object(waypoint, &sym("frontgate1")));
+        assert!(!d.has_object(d.sort("furniture").unwrap(), &sym("frontgate1")));
+        let (citrus, produce) = (d.sort("citrus").unwrap(), d.sort("produce").unwrap());
+        assert!(d.is_subsort(citrus, produce));
+        assert_eq!(
+            d.objects(d.sort("lime").unwrap()),
+            vec![sym("lime1"), sym("lime2"), sym("lime3")]
+        );
+        assert!(d.has_object(produce, &sym("lime2")));
+        assert_eq!(
+            d.objects(d.sort("mug").unwrap()),
+            vec![sym("mug_tall"), sym("mug_short")]
+        );
+    }
 }

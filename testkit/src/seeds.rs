@@ -1,7 +1,7 @@
 //! The repository's real files, read at test time, as the seeds that mutations start
-//! from: the lexicon, the BC domains and test descriptions, the homes, the corpus
-//! sentences and the goals and facts recorded with them, the simulator's data files,
-//! the scenarios and the eval profile.
+//! from: the lexicon, the BC domains and test descriptions, the homes and arenas and
+//! their worlds, the corpus sentences and the goals and facts recorded with them, the
+//! simulator's data files, the scenarios and the eval profile.
 
 use std::path::{Path, PathBuf};
 
@@ -77,7 +77,7 @@ pub fn bc() -> Vec<Seed> {
     out
 }
 
-/// Every home file.
+/// Every home file: the homes of version 1 and the arenas of version 2.
 pub fn homes() -> Vec<Seed> {
     let mut out = vec![
         file("reasoner/domains/home.json"),
@@ -86,7 +86,24 @@ pub fn homes() -> Vec<Seed> {
         file("tests/corpus/arena.json"),
     ];
     out.extend(files("tests/data/homes", ".json"));
+    out.extend(
+        files("scenarios/arenas", ".json")
+            .into_iter()
+            .filter(|s| !s.name.ends_with("_world.json")),
+    );
     out
+}
+
+/// Every world file, each with the arena it is the truth of (the file beside it, named
+/// without `_world`).
+pub fn worlds() -> Vec<(Seed, Seed)> {
+    files("scenarios/arenas", "_world.json")
+        .into_iter()
+        .map(|w| {
+            let arena = file(&w.name.replace("_world.json", ".json"));
+            (w, arena)
+        })
+        .collect()
 }
 
 /// The fault schedules: the example, the paper's scenarios and the test scenarios.

@@ -26,6 +26,7 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::fmt;
 use std::path::Path;
+use std::sync::OnceLock;
 
 /// The paper's home (a version 1 file), built into the binary so that steward runs
 /// from anywhere.
@@ -153,7 +154,7 @@ pub struct Pose2 {
 impl Home {
     /// The paper's home.
     pub fn paper() -> Home {
-        Home::parse(DEFAULT_HOME, "<built-in home.json>").expect("the built-in home is valid")
+        paper().0.clone()
     }
 
     /// Reads and checks an arena file; the truth a version 1 file carries is dropped.
@@ -298,6 +299,16 @@ impl Kind {
             .cloned()
             .unwrap_or_else(|| counted(&self.id, 1))
     }
+}
+
+/// The paper's home and its truth, read once per process however many parts ask.
+pub(crate) fn paper() -> &'static (Home, World) {
+    static PAPER: OnceLock<(Home, World)> = OnceLock::new();
+    PAPER.get_or_init(|| {
+        let (home, world) =
+            Home::read(DEFAULT_HOME, "<built-in home.json>").expect("the built-in home is valid");
+        (home, world.unwrap_or_default())
+    })
 }
 
 /// The symbol of the `n`th counted instance of a kind, from 1: `pepsi2`.

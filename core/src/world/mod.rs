@@ -87,10 +87,7 @@ struct File {
 impl World {
     /// The paper's home's truth.
     pub fn paper() -> World {
-        Home::read(crate::home::DEFAULT_HOME, "<built-in home.json>")
-            .ok()
-            .and_then(|(_, world)| world)
-            .unwrap_or_default()
+        crate::home::paper().1.clone()
     }
 
     /// Reads and checks a world file against the arena it is the truth of.

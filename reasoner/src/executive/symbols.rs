@@ -452,6 +452,20 @@ mod tests {
         assert_eq!(s.plane("cabinet1", 0.8), "cabinet1_plane3");
     }
 
+    /// Every instance an arena declares is a thing to plan with; a new thing gets a
+    /// symbol none of them has, whatever the arena named them.
+    #[test]
+    fn a_new_thing_gets_a_symbol_no_instance_has() {
+        let mut home = Home::paper();
+        home.kinds[0].instances = vec!["pepsi2".into()];
+        let mut s = Symbols::from_home(&home);
+        assert_eq!(s.of_kind("pepsi").count(), 1);
+        // The second pepsi would be pepsi2, which the arena gave its first.
+        assert_eq!(s.fresh("pepsi"), "pepsi3");
+        assert_eq!(s.fresh("pepsi"), "pepsi4");
+        assert_eq!(s.beyond(&home).things.len(), 2);
+    }
+
     #[test]
     fn a_point_on_the_dining_table_is_on_the_dining_table() {
         let home = Home::paper();
