@@ -1,5 +1,5 @@
 //! The lexicon files as data: each loads, the whole builds over the paper's home and the
-//! test arena, no file names a home noun, every name of a home gets an entry, every
+//! arenas (the test arena, Eindhoven's and the boathouse), no file names a home noun, every name of a home gets an entry, every
 //! constant of a meaning is one the interpreter reads, and a broken entry is refused
 //! with its file, line and column.
 
@@ -7,20 +7,31 @@ use steward_grammar::{Phrase, Term, parse_lexicon};
 use steward_parser::lexicon::{CLASSES, FILES, Lexicon};
 use steward_parser::{LexiconError, Parser, Vocabulary, lf};
 
-const ARENA: &str = include_str!("../../tests/corpus/arena.json");
+const ARENAS: &[(&str, &str)] = &[
+    (
+        "the test arena",
+        include_str!("../../tests/corpus/arena.json"),
+    ),
+    (
+        "the Eindhoven arena",
+        include_str!("../../scenarios/arenas/eindhoven2024.json"),
+    ),
+    (
+        "the boathouse",
+        include_str!("../../scenarios/arenas/boathouse.json"),
+    ),
+];
 
 fn homes() -> Vec<(&'static str, Vocabulary)> {
-    vec![
-        (
-            "the paper's home",
-            Vocabulary::default_home().expect("default home"),
-        ),
-        (
-            "the arena",
-            Vocabulary::from_home(&steward_core::Home::parse(ARENA, "arena.json").expect("arena"))
-                .expect("arena home"),
-        ),
-    ]
+    let mut out = vec![(
+        "the paper's home",
+        Vocabulary::default_home().expect("default home"),
+    )];
+    for (name, text) in ARENAS {
+        let home = steward_core::Home::parse(text, name).unwrap_or_else(|e| panic!("{e}"));
+        out.push((name, Vocabulary::from_home(&home).expect("its names")));
+    }
+    out
 }
 
 #[test]

@@ -1,8 +1,9 @@
-//! No home file breaks the reasoner: the repository's homes mutated as text and as
-//! documents (an entry removed or doubled, a reference pointed elsewhere, a number at
-//! the edge of a float) are read, or refused with a syntax error at a line and column of
-//! the text or an error at a path into the document; and a home that is read makes a
-//! serve-drink domain that checks and translates.
+//! No arena breaks the reasoner: the repository's homes (version 1) and arenas
+//! (version 2) mutated as text and as documents (an entry removed or doubled, a
+//! reference pointed elsewhere, a number at the edge of a float) are read, or refused
+//! with a syntax error at a line and column of the text or an error at a path into the
+//! document; and an arena that is read makes a serve-drink domain that checks and
+//! translates, its places to go, category tree and instances included.
 
 use proptest::prelude::*;
 use steward_core::DataError;

@@ -113,6 +113,57 @@ pub(super) enum Finish {
     Done(super::actions::Deed),
 }
 
+/// The simulator's world at its start: the robot at the arena's start, the things and
+/// people where the arena's world (steward-core's) says, nothing delivered yet.
+fn first_world(home: &Home, truth: &steward_core::World) -> World {
+    let start = geometry::iso(&home.robot.pose);
+    World {
+        time: 0.0,
+        robot: RobotTruth {
+            pose: geometry::pose(&start),
+            place: home.robot.start.clone(),
+            side: None,
+            lifter: None,
+            holding: None,
+            gripper_closed: false,
+            lifted: false,
+            stepped_back: false,
+            arm_extended: false,
+            arm_stuck: false,
+            basket: Vec::new(),
+        },
+        objects: truth
+            .objects
+            .iter()
+            .map(|o| ObjectState {
+                id: o.id.clone(),
+                kind: o.kind.clone(),
+                location: Whereabouts::On {
+                    furniture: o.on.clone(),
+                    plane: o.plane.unwrap_or_else(|| {
+                        home.furniture(&o.on)
+                            .map_or(0, |f| f.planes.len().saturating_sub(1))
+                    }),
+                    offset: o.offset,
+                },
+                called: None,
+            })
+            .collect(),
+        people: truth
+            .people
+            .iter()
+            .map(|p| PersonState {
+                id: p.id.clone(),
+                pose: p.pose,
+            })
+            .collect(),
+        deliveries: Vec::new(),
+        actions: 0,
+        said: Vec::new(),
+        running: None,
+    }
+}
+
 impl Sim {
     pub fn new(config: &SimConfig) -> Result<Sim, DataError> {
         config.world.check(&config.home, "<world>")?;
@@ -133,54 +184,7 @@ impl Sim {
             rng.set_stream(n);
             rng
         };
-        let start = geometry::iso(&home.robot.pose);
-        let world = World {
-            time: 0.0,
-            robot: RobotTruth {
-                pose: geometry::pose(&start),
-                place: home.robot.start.clone(),
-                side: None,
-                lifter: None,
-                holding: None,
-                gripper_closed: false,
-                lifted: false,
-                stepped_back: false,
-                arm_extended: false,
-                arm_stuck: false,
-                basket: Vec::new(),
-            },
-            objects: config
-                .world
-                .objects
-                .iter()
-                .map(|o| ObjectState {
-                    id: o.id.clone(),
-                    kind: o.kind.clone(),
-                    location: Whereabouts::On {
-                        furniture: o.on.clone(),
-                        plane: o.plane.unwrap_or_else(|| {
-                            home.furniture(&o.on)
-                                .map_or(0, |f| f.planes.len().saturating_sub(1))
-                        }),
-                        offset: o.offset,
-                    },
-                    called: None,
-                })
-                .collect(),
-            people: config
-                .world
-                .people
-                .iter()
-                .map(|p| PersonState {
-                    id: p.id.clone(),
-                    pose: p.pose,
-                })
-                .collect(),
-            deliveries: Vec::new(),
-            actions: 0,
-            said: Vec::new(),
-            running: None,
-        };
+        let world = first_world(&home, &config.world);
         Ok(Sim {
             script: Script::new(config.schedule.rules.clone()),
             home,

@@ -106,6 +106,18 @@ fn an_arena_written_as_version_2_reads_back_the_same() {
     }
 }
 
+/// Guards the property test of arenas written back (`tests/robust_arena.rs`), which
+/// found that serde_json reads a float it wrote to within its last digit, not always to
+/// the bit: what `to_json` writes reads, and each number comes back that close.
+#[test]
+fn a_number_at_the_edge_of_a_float_reads_back_within_its_last_digit() {
+    let mut home = small();
+    home.rooms[0].min.y = -4.152839150989349e18;
+    let back = Home::parse(&home.to_json(), "written.json").unwrap();
+    let (a, b) = (home.rooms[0].min.y, back.rooms[0].min.y);
+    assert!((a - b).abs() <= 1e-12 * a.abs(), "{a} {b}");
+}
+
 #[test]
 fn a_dangling_room_is_named_with_its_path() {
     let text = DEFAULT_HOME.replace("\"room\": \"kitchen1\"", "\"room\": \"kitchn1\"");

@@ -121,38 +121,7 @@ const PATHS: Paths = Paths {
 /// Reads a version 2 file.
 pub(super) fn read(text: &str, file: &str) -> Result<Home, DataError> {
     let f: File = data::parse(text, file)?;
-    let mut kinds = Vec::with_capacity(f.kinds.len());
-    for (i, k) in f.kinds.into_iter().enumerate() {
-        let instances = match k.instances {
-            None => vec![counted(&k.id, 1)],
-            Some(Instances::Count(n)) if (1..=MAX_INSTANCES).contains(&n) => {
-                (1..=n as usize).map(|j| counted(&k.id, j)).collect()
-            }
-            Some(Instances::Count(n)) => {
-                return Err(DataError::invalid(
-                    file,
-                    format!("kinds[{i}].instances"),
-                    format!("{n} instances: a kind counts from 1 to {MAX_INSTANCES}"),
-                ));
-            }
-            Some(Instances::Named(names)) if names.is_empty() => {
-                return Err(DataError::invalid(
-                    file,
-                    format!("kinds[{i}].instances"),
-                    "a kind needs at least one instance",
-                ));
-            }
-            Some(Instances::Named(names)) => names,
-        };
-        kinds.push(Kind {
-            id: k.id,
-            category: k.category,
-            names: k.names,
-            plural: k.plural,
-            instances,
-            properties: k.properties,
-        });
-    }
+    let kinds = kinds(f.kinds, file)?;
     let locations: Vec<Location> = f
         .locations
         .into_iter()
@@ -220,6 +189,44 @@ pub(super) fn read(text: &str, file: &str) -> Result<Home, DataError> {
     };
     check::home(&home, file, &PATHS)?;
     Ok(home)
+}
+
+/// The kinds, each with its instances counted out or as named.
+fn kinds(kinds: Vec<KindV2>, file: &str) -> Result<Vec<Kind>, DataError> {
+    let mut out = Vec::with_capacity(kinds.len());
+    for (i, k) in kinds.into_iter().enumerate() {
+        let at = || format!("kinds[{i}].instances");
+        let instances = match k.instances {
+            None => vec![counted(&k.id, 1)],
+            Some(Instances::Count(n)) if (1..=MAX_INSTANCES).contains(&n) => {
+                (1..=n as usize).map(|j| counted(&k.id, j)).collect()
+            }
+            Some(Instances::Count(n)) => {
+                return Err(DataError::invalid(
+                    file,
+                    at(),
+                    format!("{n} instances: a kind counts from 1 to {MAX_INSTANCES}"),
+                ));
+            }
+            Some(Instances::Named(names)) if names.is_empty() => {
+                return Err(DataError::invalid(
+                    file,
+                    at(),
+                    "a kind needs at least one instance",
+                ));
+            }
+            Some(Instances::Named(names)) => names,
+        };
+        out.push(Kind {
+            id: k.id,
+            category: k.category,
+            names: k.names,
+            plural: k.plural,
+            instances,
+            properties: k.properties,
+        });
+    }
+    Ok(out)
 }
 
 /// Where the robot stands at a start the file gives no pose for: in front of a
