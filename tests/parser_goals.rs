@@ -7,12 +7,12 @@ mod parser_support;
 
 use std::path::{Path, PathBuf};
 use std::time::Duration;
+use steward_core::home::Home;
 use steward_parser::{Context, Parser, Utterance};
 use steward_reasoner::asp::Term;
 use steward_reasoner::domain::serve_drink;
 use steward_reasoner::focus::focus;
 use steward_reasoner::goal::{Goal, parse_facts};
-use steward_reasoner::home::Home;
 use steward_reasoner::planner::{Limits, Planner};
 use steward_reasoner::state::State;
 use steward_reasoner::translate::translate;

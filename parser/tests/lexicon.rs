@@ -1,5 +1,5 @@
 //! The lexicon files as data: each loads, the whole builds over the paper's home and the
-//! test arena, no file names a home noun, every name of a home gets an entry, every
+//! arenas (the test arena, Eindhoven's and the boathouse), no file names a home noun, every name of a home gets an entry, every
 //! constant of a meaning is one the interpreter reads, and a broken entry is refused
 //! with its file, line and column.
 
@@ -7,19 +7,31 @@ use steward_grammar::{Phrase, Term, parse_lexicon};
 use steward_parser::lexicon::{CLASSES, FILES, Lexicon};
 use steward_parser::{LexiconError, Parser, Vocabulary, lf};
 
-const ARENA: &str = include_str!("../../tests/corpus/arena.json");
+const ARENAS: &[(&str, &str)] = &[
+    (
+        "the test arena",
+        include_str!("../../tests/corpus/arena.json"),
+    ),
+    (
+        "the Eindhoven arena",
+        include_str!("../../scenarios/arenas/eindhoven2024.json"),
+    ),
+    (
+        "the boathouse",
+        include_str!("../../scenarios/arenas/boathouse.json"),
+    ),
+];
 
 fn homes() -> Vec<(&'static str, Vocabulary)> {
-    vec![
-        (
-            "the paper's home",
-            Vocabulary::default_home().expect("default home"),
-        ),
-        (
-            "the arena",
-            Vocabulary::from_json(ARENA).expect("arena home"),
-        ),
-    ]
+    let mut out = vec![(
+        "the paper's home",
+        Vocabulary::default_home().expect("default home"),
+    )];
+    for (name, text) in ARENAS {
+        let home = steward_core::Home::parse(text, name).unwrap_or_else(|e| panic!("{e}"));
+        out.push((name, Vocabulary::from_home(&home).expect("its names")));
+    }
+    out
 }
 
 #[test]
@@ -157,7 +169,9 @@ fn a_broken_entry_is_refused_with_its_place() {
             .to_string();
         assert!(e.starts_with(expected), "{text:?}: {e}");
     }
-    let bad_home = Vocabulary::from_json(r#"{"people": [{"id": "it", "names": ["It"]}]}"#);
+    let mut bad_home = steward_core::Home::paper();
+    bad_home.people[0].id = "it".into();
+    let bad_home = Vocabulary::from_home(&bad_home);
     assert!(matches!(
         bad_home.map_err(LexiconError::from),
         Err(LexiconError::Vocabulary(_))

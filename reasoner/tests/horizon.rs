@@ -6,10 +6,10 @@
 
 use proptest::prelude::*;
 use std::time::Duration;
+use steward_core::home::Home;
 use steward_reasoner::bc::{self, Description};
 use steward_reasoner::domain::serve_drink;
 use steward_reasoner::goal::{Goal, query_part};
-use steward_reasoner::home::Home;
 use steward_reasoner::planner::{Limits, Outcome, Plan, PlanError, Planner, new_control};
 use steward_reasoner::state::State;
 use steward_reasoner::translate::{render_part, translate};

@@ -6,6 +6,7 @@ use anyhow::Context;
 use serde_json::json;
 use std::process::ExitCode;
 use std::time::Duration;
+use steward_core::robot::ActionCall;
 use steward_reasoner::asp::Term;
 use steward_reasoner::bc::Description;
 use steward_reasoner::cautious::Closer;
@@ -13,7 +14,6 @@ use steward_reasoner::executive::Roles;
 use steward_reasoner::focus::focus;
 use steward_reasoner::goal::{Goal, parse_facts};
 use steward_reasoner::planner::{Limits, Outcome, Plan, Planner, Target};
-use steward_reasoner::robot::ActionCall;
 use steward_reasoner::state::{State, show};
 use steward_reasoner::translate::translate;
 

@@ -12,12 +12,13 @@ use super::faults::FaultRates;
 use super::geometry::{self, Body};
 use super::schedule::{AnswerStyle, At, Report, Until};
 use super::script::Script;
-use super::world::{Location, ObjectState, PersonState, RobotTruth, Said, Side, World};
+use super::world::{ObjectState, PersonState, RobotTruth, Said, Side, Whereabouts, World};
 use nalgebra::{Isometry2, Point3};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use steward_reasoner::home::{Furniture, Home};
-use steward_reasoner::robot::{ActionId, ActionReport, ActionRequest, Heard, Outcome, Percept};
+use steward_core::DataError;
+use steward_core::home::{Home, Location, Pose2};
+use steward_core::robot::{ActionId, ActionReport, ActionRequest, Heard, Outcome, Percept};
 
 /// What the simulated robot sends, in order.
 #[derive(Debug, Clone, PartialEq)]
@@ -112,12 +113,66 @@ pub(super) enum Finish {
     Done(super::actions::Deed),
 }
 
+/// The simulator's world at its start: the robot at the arena's start, the things and
+/// people where the arena's world (steward-core's) says, nothing delivered yet.
+fn first_world(home: &Home, truth: &steward_core::World) -> World {
+    let start = geometry::iso(&home.robot.pose);
+    World {
+        time: 0.0,
+        robot: RobotTruth {
+            pose: geometry::pose(&start),
+            place: home.robot.start.clone(),
+            side: None,
+            lifter: None,
+            holding: None,
+            gripper_closed: false,
+            lifted: false,
+            stepped_back: false,
+            arm_extended: false,
+            arm_stuck: false,
+            basket: Vec::new(),
+        },
+        objects: truth
+            .objects
+            .iter()
+            .map(|o| ObjectState {
+                id: o.id.clone(),
+                kind: o.kind.clone(),
+                location: Whereabouts::On {
+                    furniture: o.on.clone(),
+                    plane: o.plane.unwrap_or_else(|| {
+                        home.furniture(&o.on)
+                            .map_or(0, |f| f.planes.len().saturating_sub(1))
+                    }),
+                    offset: o.offset,
+                },
+                called: None,
+            })
+            .collect(),
+        people: truth
+            .people
+            .iter()
+            .map(|p| PersonState {
+                id: p.id.clone(),
+                pose: p.pose,
+            })
+            .collect(),
+        deliveries: Vec::new(),
+        actions: 0,
+        said: Vec::new(),
+        running: None,
+    }
+}
+
 impl Sim {
-    pub fn new(config: &SimConfig) -> Result<Sim, super::load::LoadError> {
-        config.schedule.check("<schedule>", &config.home)?;
+    pub fn new(config: &SimConfig) -> Result<Sim, DataError> {
+        config.world.check(&config.home, "<world>")?;
+        config
+            .schedule
+            .check("<schedule>", &config.home, &config.world)?;
         config.faults.check("<faults>")?;
         if !(config.tick > 0.0 && config.tick <= 1.0) {
-            return Err(super::load::LoadError::Invalid {
+            return Err(DataError::Invalid {
                 file: "<simulator>".into(),
                 at: "tick".into(),
                 message: format!("{} s: a tick is above 0 and at most 1 s", config.tick),
@@ -129,52 +184,7 @@ impl Sim {
             rng.set_stream(n);
             rng
         };
-        let start = geometry::iso(&home.robot.pose);
-        let world = World {
-            time: 0.0,
-            robot: RobotTruth {
-                pose: geometry::pose(&start),
-                place: home.robot.start.clone(),
-                side: None,
-                lifter: None,
-                holding: None,
-                gripper_closed: false,
-                lifted: false,
-                stepped_back: false,
-                arm_extended: false,
-                arm_stuck: false,
-                basket: Vec::new(),
-            },
-            objects: home
-                .objects
-                .iter()
-                .map(|o| ObjectState {
-                    id: o.id.clone(),
-                    kind: o.kind.clone(),
-                    location: Location::On {
-                        furniture: o.on.clone(),
-                        plane: o.plane.unwrap_or_else(|| {
-                            home.furniture(&o.on)
-                                .map_or(0, |f| f.planes.len().saturating_sub(1))
-                        }),
-                        offset: o.offset,
-                    },
-                    called: None,
-                })
-                .collect(),
-            people: home
-                .people
-                .iter()
-                .map(|p| PersonState {
-                    id: p.id.clone(),
-                    pose: p.pose,
-                })
-                .collect(),
-            deliveries: Vec::new(),
-            actions: 0,
-            said: Vec::new(),
-            running: None,
-        };
+        let world = first_world(&home, &config.world);
         Ok(Sim {
             script: Script::new(config.schedule.rules.clone()),
             home,
@@ -439,8 +449,17 @@ impl Sim {
         geometry::iso(&self.world.robot.pose)
     }
 
+    /// Where a person of the world stands now.
+    pub(super) fn person_pose(&self, id: &str) -> Option<Pose2> {
+        self.world
+            .people
+            .iter()
+            .find(|p| p.id == id)
+            .map(|p| p.pose)
+    }
+
     /// The furniture the robot stands at.
-    pub(super) fn at_furniture(&self) -> Option<Furniture> {
+    pub(super) fn at_furniture(&self) -> Option<Location> {
         self.home.furniture(&self.world.robot.place).cloned()
     }
 
@@ -452,7 +471,7 @@ impl Sim {
     pub(super) fn object_point(&self, o: &ObjectState) -> Option<Point3<f64>> {
         let h = self.body.object_half_height;
         match &o.location {
-            Location::On {
+            Whereabouts::On {
                 furniture,
                 plane,
                 offset,
@@ -462,7 +481,7 @@ impl Sim {
                 let z = f.planes.get(*plane).copied().unwrap_or(0.0);
                 Some(Point3::new(p.x, p.y, z + h))
             }
-            Location::Floor { x, y } => Some(Point3::new(*x, *y, h)),
+            Whereabouts::Floor { x, y } => Some(Point3::new(*x, *y, h)),
             _ => None,
         }
     }
