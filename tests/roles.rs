@@ -8,9 +8,9 @@ use std::path::Path;
 use std::process::Command;
 use steward_bridge::sim::schedule::ACTIONS;
 use steward_core::home::Home;
+use steward_executive::{ActionRole, Roles};
 use steward_reasoner::bc;
 use steward_reasoner::domain::serve_drink;
-use steward_reasoner::executive::{ActionRole, Roles};
 
 fn outcomes(laws: Option<&str>) -> Vec<String> {
     let mut args = vec!["eval", "--scenario", "7"];

@@ -13,8 +13,8 @@ use std::process::ExitCode;
 use std::time::Duration;
 use steward_bridge::Link;
 use steward_bridge::sim::{SimConfig, spawn_embedded};
+use steward_executive::{ExecConfig, Executive};
 use steward_parser::Parser;
-use steward_reasoner::executive::{ExecConfig, Executive};
 
 #[derive(clap::Args, Default)]
 pub struct Args {

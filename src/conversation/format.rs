@@ -1,8 +1,8 @@
 //! How what the robot does reads at the terminal: one line or a few for each note of
 //! the executive, and the log's lines; and the context in which what a person says is parsed.
 
+use steward_executive::{Executive, Note};
 use steward_parser::{Context, Question};
-use steward_reasoner::executive::{Executive, Note};
 
 /// The lines a note prints as, for a conversation whose speaker is `speaker`. Heard
 /// speech is not printed here: the caller parses it.

@@ -3,8 +3,8 @@
 //! starts afresh; a save that fails is said once, and tried again on the next change.
 
 use std::path::{Path, PathBuf};
-use steward_reasoner::executive::Executive;
-use steward_reasoner::memory::{Memory, keep_aside, save_atomically};
+use steward_executive::Executive;
+use steward_executive::memory::{Memory, keep_aside, save_atomically};
 
 pub struct Keeper {
     path: PathBuf,

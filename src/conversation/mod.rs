@@ -16,8 +16,8 @@ use std::path::Path;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 use steward_bridge::Commander;
+use steward_executive::{Executive, Note};
 use steward_parser::{Parser, Utterance, UtteranceKind};
-use steward_reasoner::executive::{Executive, Note};
 
 /// How the conversation runs.
 pub struct Options {
@@ -319,7 +319,7 @@ impl Conversation {
             (_, Utterance::Affirm | Utterance::Deny) => self.say("robot: OK."),
             (_, Utterance::Unsupported(u)) => {
                 let s = u.to_string();
-                let s = steward_reasoner::executive::speech::sentence(&s);
+                let s = steward_executive::speech::sentence(&s);
                 self.say(&format!("robot: {s}."));
             }
             (_, Utterance::Unknown(why)) => {
@@ -327,7 +327,7 @@ impl Conversation {
                 if let Some((person, thing)) = self.exec.question()
                     && person == speaker
                 {
-                    let names = steward_reasoner::executive::speech::Names {
+                    let names = steward_executive::speech::Names {
                         home: self.exec.home(),
                         roles: self.exec.roles(),
                     };

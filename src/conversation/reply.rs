@@ -1,8 +1,8 @@
 //! Answers to questions people ask the robot, from what it believes.
 
+use steward_executive::speech::Names;
+use steward_executive::{Executive, FluentRole};
 use steward_parser::{Query, Referent};
-use steward_reasoner::executive::speech::Names;
-use steward_reasoner::executive::{Executive, FluentRole};
 
 /// The thing symbols a referent may mean.
 fn things(r: &Referent, exec: &Executive) -> Vec<String> {

@@ -6,8 +6,8 @@
 use crate::conversation::{context, format};
 use std::time::{Duration, Instant};
 use steward_bridge::Commander;
+use steward_executive::{Executive, Note};
 use steward_parser::{Parser, UtteranceKind};
-use steward_reasoner::executive::{Executive, Note};
 
 /// What became of one order.
 #[derive(Debug, Clone, serde::Serialize)]

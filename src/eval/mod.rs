@@ -19,8 +19,8 @@ use steward_bridge::sim::{FaultRates, Schedule, SimConfig, SimHandle, spawn_embe
 use steward_bridge::{Commander, Link};
 use steward_core::Robot;
 use steward_core::{DataError, Home, World};
+use steward_executive::{ExecConfig, Executive};
 use steward_parser::Parser;
-use steward_reasoner::executive::{ExecConfig, Executive};
 
 /// The paper's home as its scenarios find it, their faults, and their orders.
 pub const PAPER_HOME: &str = include_str!("../../scenarios/paper/home.json");

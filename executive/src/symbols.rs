@@ -2,10 +2,10 @@
 //! planes (`diningtable1_plane1`), each with where it was last seen, so that a percept
 //! of the same thing or plane again is matched to its symbol and no duplicate is made.
 
-use crate::domain::Extra;
-use crate::home::{Home, Location, counted, plane_symbol};
 use nalgebra::{Isometry2, Point2, Point3, Vector2};
 use std::collections::BTreeMap;
+use steward_core::home::{Home, Location, counted, plane_symbol};
+use steward_reasoner::domain::Extra;
 
 /// A thing the reasoner has a symbol for.
 #[derive(Debug, Clone, PartialEq)]

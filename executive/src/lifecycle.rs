@@ -6,14 +6,14 @@ use super::roles::{ActionRole, FluentRole};
 use super::speech::Names;
 
 use super::{Current, Executive, Note, Order, Running};
-use crate::asp::Term;
-use crate::domain::serve_drink_with;
-use crate::focus::{narrow, needed};
-use crate::goal::GoalLit;
-use crate::planner::{Outcome, Plan, PlanError};
-use crate::robot::{ActionCall, ActionRequest, Outcome as ActOutcome, RobotEvent, Target};
-use crate::state::{State, show};
 use std::collections::BTreeSet;
+use steward_core::robot::{ActionCall, ActionRequest, Outcome as ActOutcome, RobotEvent, Target};
+use steward_reasoner::asp::Term;
+use steward_reasoner::domain::serve_drink_with;
+use steward_reasoner::focus::{narrow, needed};
+use steward_reasoner::goal::GoalLit;
+use steward_reasoner::planner::{Outcome, Plan, PlanError};
+use steward_reasoner::state::{State, show};
 
 use std::time::Instant;
 
@@ -206,7 +206,7 @@ impl Executive {
                 c.step
             )));
         }
-        let id = crate::robot::ActionId(self.next_action);
+        let id = steward_core::robot::ActionId(self.next_action);
         self.next_action += 1;
         let names = Names {
             home: &self.home,
@@ -439,7 +439,10 @@ impl Executive {
 }
 
 /// The kinds or categories a goal asks for (`pepsi` for `pepsi(O)`).
-pub(super) fn goal_kinds(goal: &crate::goal::Goal, d: &crate::bc::Description) -> Vec<String> {
+pub(super) fn goal_kinds(
+    goal: &steward_reasoner::goal::Goal,
+    d: &steward_reasoner::bc::Description,
+) -> Vec<String> {
     let mut out = Vec::new();
     for r in &goal.rules {
         for l in &r.body {

@@ -7,13 +7,13 @@ use super::lifecycle::goal_kinds;
 use super::speech::Names;
 use super::validate::{Request, Verdict};
 use super::{Executive, Note};
-use crate::asp::Term;
-use crate::focus::{mentioned_in, narrow};
-use crate::robot::{ActionCall, Outcome as ActOutcome};
-use crate::state::{State, show};
 use std::collections::BTreeSet;
 use std::sync::Arc;
 use std::time::Instant;
+use steward_core::robot::{ActionCall, Outcome as ActOutcome};
+use steward_reasoner::asp::Term;
+use steward_reasoner::focus::{mentioned_in, narrow};
+use steward_reasoner::state::{State, show};
 
 impl Executive {
     /// Applies facts to the state, closed under the static laws; `kept` adds things to
@@ -444,8 +444,8 @@ impl Executive {
 mod tests {
     use super::super::testing::Still;
     use super::super::{ExecConfig, Executive, Note};
-    use crate::home::Home;
     use std::time::{Duration, Instant};
+    use steward_core::home::Home;
 
     /// Guards against an order held for ever by a robot that takes a cancel and never
     /// answers it (a robot that hangs, or drops the message).

@@ -9,10 +9,10 @@
 use super::ground::{GroundConfig, Reach, Sighting, planes, sightings};
 use super::roles::{ActionRole, FluentRole, ObjectRole, Roles};
 use super::symbols::{Look, Symbols};
-use crate::asp::Term;
-use crate::home::Home;
-use crate::robot::{ActionCall, ActionReport, Outcome, Percept};
-use crate::state::State;
+use steward_core::home::Home;
+use steward_core::robot::{ActionCall, ActionReport, Outcome, Percept};
+use steward_reasoner::asp::Term;
+use steward_reasoner::state::State;
 
 fn t(s: &str) -> Term {
     Term::sym(s)
@@ -265,7 +265,7 @@ pub fn result(
 /// What the hand reports after an action: it outweighs what the action claims.
 fn hand_after(
     o: &mut Observed,
-    hand: &crate::robot::GripperState,
+    hand: &steward_core::robot::GripperState,
     role: Option<ActionRole>,
     report: &ActionReport,
     state: &State,

@@ -5,8 +5,8 @@
 //! was.
 
 use super::{Executive, Note};
-use crate::robot::Percept;
 use std::time::{Duration, Instant};
+use steward_core::robot::Percept;
 
 /// How long the executive waits, after the robot came back, for it to say where it is.
 const RESYNC_WAIT: Duration = Duration::from_secs(3);

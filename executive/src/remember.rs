@@ -4,13 +4,13 @@
 
 use super::symbols::{Plane, Symbols, Thing};
 use super::{ExecError, Executive, Note};
-use crate::asp::Term;
-use crate::bc::Description;
-use crate::domain::serve_drink_with;
-use crate::goal::{Goal, parse_facts};
 use crate::memory::{FORM, Memory, OrderMemory, PlaneMemory, ThingMemory};
-use crate::state::State;
 use nalgebra::Point3;
+use steward_reasoner::asp::Term;
+use steward_reasoner::bc::Description;
+use steward_reasoner::domain::serve_drink_with;
+use steward_reasoner::goal::{Goal, parse_facts};
+use steward_reasoner::state::State;
 
 /// What a restored memory brought back, for the person told at start.
 #[derive(Debug, Clone, PartialEq)]
@@ -119,7 +119,7 @@ impl Executive {
         }
         // What the robot was doing for the steward that saved this memory.
         if let Some(id) = m.running {
-            let _ = self.robot.cancel_left(crate::robot::ActionId(id));
+            let _ = self.robot.cancel_left(steward_core::robot::ActionId(id));
         }
         self.orders.clear();
         self.made = symbols.made;
@@ -291,9 +291,9 @@ fn beliefs_of(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::executive::ExecConfig;
-    use crate::executive::testing::Still;
-    use crate::home::Home;
+    use crate::ExecConfig;
+    use crate::testing::Still;
+    use steward_core::home::Home;
 
     fn executive() -> Executive {
         let config = ExecConfig {
@@ -323,14 +323,14 @@ mod tests {
             Point3::new(8.2, 3.3, 0.6),
             0.02,
             &[],
-            crate::executive::symbols::Look::Deliberate,
+            crate::symbols::Look::Deliberate,
         );
         a.symbols.sighting(
             "water",
             Point3::new(6.0, 2.0, 0.8),
             0.05,
             &[],
-            crate::executive::symbols::Look::Deliberate,
+            crate::symbols::Look::Deliberate,
         );
         a.symbols.plane("cabinet1", 0.8);
         a.remake_domain();

@@ -5,9 +5,9 @@
 
 use super::roles::ObjectRole;
 use super::symbols::{Look, Symbols, furniture_at};
-use crate::home::Home;
-use crate::robot::Percept;
 use nalgebra::{Isometry3, Point3};
+use steward_core::home::Home;
+use steward_core::robot::Percept;
 
 /// The intervals and thresholds of grounding.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -167,8 +167,8 @@ pub fn planes(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::robot::{SeenObject, SeenPlane};
     use nalgebra::{Isometry2, Translation3, UnitQuaternion, Vector3};
+    use steward_core::robot::{SeenObject, SeenPlane};
 
     fn percept_at(camera: Isometry3<f64>, gripper: Isometry3<f64>) -> Percept {
         Percept {

@@ -10,8 +10,8 @@ use std::time::Duration;
 use steward_core::DataError;
 use steward_core::home::Home;
 use steward_core::robot::{ActionId, ActionRequest, Robot, RobotError, RobotEvent};
-use steward_reasoner::executive::{ExecConfig, Executive};
-use steward_reasoner::memory::Memory;
+use steward_executive::memory::Memory;
+use steward_executive::{ExecConfig, Executive};
 use steward_testkit::{CASE_LIMIT, config, json_mutated, mutated, seeds, within};
 
 /// Takes every request and answers nothing: restoring is what is under test.
@@ -32,7 +32,7 @@ impl Robot for Still {
     }
 }
 
-const SEED: &str = "reasoner/tests/data/memory/mid_order.json";
+const SEED: &str = "executive/tests/data/memory/mid_order.json";
 
 const PIECES: &[&str] = &[
     "{",

@@ -1,8 +1,8 @@
 //! For the executive's unit tests: a robot that takes every request and never answers,
 //! so that what is under test is the executive's own bookkeeping, not its acting.
 
-use crate::robot::{ActionId, ActionRequest, Robot, RobotError, RobotEvent};
 use std::time::Duration;
+use steward_core::robot::{ActionId, ActionRequest, Robot, RobotError, RobotEvent};
 
 /// Takes every request, every cancel and every sentence; sends nothing back.
 pub struct Still;

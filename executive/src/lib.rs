@@ -18,6 +18,7 @@ mod contradiction;
 mod focused;
 pub mod ground;
 mod lifecycle;
+pub mod memory;
 pub mod observe;
 mod presence;
 mod remember;
@@ -30,17 +31,17 @@ pub mod symbols;
 mod testing;
 pub mod validate;
 
-use crate::bc::{BcError, Description};
-use crate::domain::{Extra, serve_drink_with};
-use crate::goal::{Goal, GoalError, parse_facts_named};
-use crate::home::Home;
-use crate::planner::{Limits, Plan, PlanError};
-use crate::robot::{ActionCall, ActionId, ActionReport, Robot};
-use crate::state::{State, show};
 use ground::GroundConfig;
 use std::collections::{BTreeSet, VecDeque};
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
+use steward_core::home::Home;
+use steward_core::robot::{ActionCall, ActionId, ActionReport, Robot};
+use steward_reasoner::bc::{BcError, Description};
+use steward_reasoner::domain::{Extra, serve_drink_with};
+use steward_reasoner::goal::{Goal, GoalError, parse_facts_named};
+use steward_reasoner::planner::{Limits, Plan, PlanError};
+use steward_reasoner::state::{State, show};
 use symbols::Symbols;
 
 /// The executive's settings.
@@ -225,7 +226,7 @@ struct Current {
     order: Order,
     plan: Plan,
     step: usize,
-    kept: std::collections::BTreeSet<crate::asp::Term>,
+    kept: std::collections::BTreeSet<steward_reasoner::asp::Term>,
     running: Option<Running>,
 }
 
@@ -262,7 +263,7 @@ fn new_deliveries(goal: &mut Goal, d: &Description, roles: &Roles) {
     let Some(obtained) = roles.fluent(FluentRole::Obtained) else {
         return;
     };
-    use crate::goal::{GoalLit, Step};
+    use steward_reasoner::goal::{GoalLit, Step};
     for rule in goal.rules.iter_mut().filter(|r| r.head.is_some()) {
         let extra: Vec<GoalLit> = rule
             .body
@@ -302,7 +303,7 @@ impl Executive {
         let mut state = State::initial(&description);
         state.set(
             roles.robot_at(),
-            crate::asp::Term::sym(home.robot.start.clone()),
+            steward_reasoner::asp::Term::sym(home.robot.start.clone()),
         );
         contradiction::check_laws(&description, &home, &state, laws.as_deref())?;
         let validator = config.validate.then(validate::Validator::start);
@@ -527,7 +528,7 @@ impl Executive {
             roles: &self.roles,
         };
         let mut out = Vec::new();
-        let role = |c: &crate::asp::Term| {
+        let role = |c: &steward_reasoner::asp::Term| {
             FluentRole::ALL
                 .into_iter()
                 .find(|r| self.roles.plays(c, *r))

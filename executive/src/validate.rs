@@ -4,14 +4,14 @@
 //! no longer follows, or a shorter plan now exists, the executive is told, cancels the
 //! current action and replans.
 
-use crate::bc::Description;
-use crate::planner::{GoalId, Limits, Outcome, Planner, Target};
-use crate::robot::ActionCall;
-use crate::state::State;
-use crate::translate::Program;
 use std::sync::Arc;
 use std::sync::mpsc::{Receiver, Sender, channel};
 use std::thread::JoinHandle;
+use steward_core::robot::ActionCall;
+use steward_reasoner::bc::Description;
+use steward_reasoner::planner::{GoalId, Limits, Outcome, Planner, Target};
+use steward_reasoner::state::State;
+use steward_reasoner::translate::Program;
 
 /// What to check: the remaining actions from a state, for a goal, in a focused domain.
 pub struct Request {

@@ -9,11 +9,11 @@
 //! shape plays it. An action's role is also the verb the robot knows it by
 //! (`docs/protocol.md`): a domain's `goto(P)` reaches the robot as `moveto`.
 
-use crate::asp::Term;
-use crate::bc::model::RoleDecl;
-use crate::bc::{ConstKind, Description};
 use std::collections::BTreeMap;
 use std::fmt;
+use steward_reasoner::asp::Term;
+use steward_reasoner::bc::model::RoleDecl;
+use steward_reasoner::bc::{ConstKind, Description};
 
 /// What an action does, for the executive: the robot's verbs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -517,7 +517,7 @@ mod tests {
     use super::*;
 
     fn laws(text: &str) -> Description {
-        crate::bc::parse_str(text, "laws.bc").unwrap_or_else(|e| panic!("{e}"))
+        steward_reasoner::bc::parse_str(text, "laws.bc").unwrap_or_else(|e| panic!("{e}"))
     }
 
     const SMALL: &str = ":- sorts place; thing.

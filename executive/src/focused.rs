@@ -2,15 +2,15 @@
 //! grounding serves every goal and replan on those things, a closer and a progressor.
 //! The executive keeps a few, by the set of things they keep.
 
-use crate::asp::Term;
-use crate::bc::Description;
-use crate::cautious::{Closer, Progressor};
-use crate::focus::narrow;
-use crate::planner::{GoalId, PlanError, Planner};
-use crate::state::State;
-use crate::translate::{Program, translate};
 use std::collections::{BTreeSet, HashMap};
 use std::sync::Arc;
+use steward_reasoner::asp::Term;
+use steward_reasoner::bc::Description;
+use steward_reasoner::cautious::{Closer, Progressor};
+use steward_reasoner::focus::narrow;
+use steward_reasoner::planner::{GoalId, PlanError, Planner};
+use steward_reasoner::state::State;
+use steward_reasoner::translate::{Program, translate};
 
 pub struct Focused {
     pub kept: BTreeSet<Term>,

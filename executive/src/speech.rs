@@ -2,7 +2,7 @@
 //! deliveries, and why it gave up.
 
 use super::roles::{ObjectRole, Roles};
-use crate::home::Home;
+use steward_core::home::Home;
 
 /// Names of symbols for people to read.
 pub struct Names<'a> {
@@ -142,7 +142,7 @@ mod tests {
     #[test]
     fn sentences_use_the_homes_names() {
         let home = Home::paper();
-        let d = crate::domain::serve_drink(&home, None).unwrap();
+        let d = steward_reasoner::domain::serve_drink(&home, None).unwrap();
         let roles = Roles::of(&d).unwrap();
         let n = Names {
             home: &home,

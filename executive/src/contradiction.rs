@@ -7,15 +7,15 @@
 use super::roles::FluentRole;
 use super::speech::Names;
 use super::{ExecError, Executive, Note};
-use crate::asp::Term;
-use crate::bc::Description;
-use crate::cautious::Closer;
-use crate::focus::{mentioned_in, narrow};
-use crate::home::Home;
-use crate::state::{State, show};
-use crate::translate::translate;
 use std::collections::BTreeSet;
 use std::path::Path;
+use steward_core::home::Home;
+use steward_reasoner::asp::Term;
+use steward_reasoner::bc::Description;
+use steward_reasoner::cautious::Closer;
+use steward_reasoner::focus::{mentioned_in, narrow};
+use steward_reasoner::state::{State, show};
+use steward_reasoner::translate::translate;
 
 /// Checks that some state satisfies the laws of `d` given `state`; `laws` names the
 /// file for the error (the built-in laws when `None`).
@@ -32,7 +32,7 @@ pub(super) fn check_laws(
     laws: Option<&Path>,
 ) -> Result<(), ExecError> {
     let file = laws.map_or_else(
-        || crate::domain::SERVE_DRINK_NAME.to_string(),
+        || steward_reasoner::domain::SERVE_DRINK_NAME.to_string(),
         |p| p.display().to_string(),
     );
     let mut keep = mentioned_in(d, state, &[]);
