@@ -10,8 +10,8 @@
 //!   where a category is usually kept;
 //! - people known by name, whether others may be met, and the robot's start.
 //!
-//! Version 2 is the arena file ([`v2`]); version 1, the home file of the paper
-//! (`reasoner/domains/home.json`), is still read ([`v1`]), and its `objects` and the
+//! Version 2 is the arena file (`v2.rs`); version 1, the home file of the paper
+//! (`reasoner/domains/home.json`), is still read (`v1.rs`), and its `objects` and the
 //! people's poses, which are the simulator's truth, come out as a [`World`] beside it.
 //! Three readers share one load: the reasoner takes its objects, the parser its nouns,
 //! the simulator its geometry.
