@@ -205,13 +205,16 @@ fn one_shot_first_horizon(d: &Description, label: &str, max: u32) -> Option<u32>
     None
 }
 
+/// An effect: action, fluent, value, and the condition it has, if any.
+type Effect = (usize, usize, bool, Option<(usize, bool)>);
+
 /// A small random domain of the BC kind: Boolean fluents, inertial or simple, one
 /// fluent with a few values, actions with conditional effects and preconditions, static
 /// laws and defaults, and a query with conditions at 0, at a step, and at the end.
 #[derive(Debug, Clone)]
 struct Spec {
     simple: Vec<bool>,
-    effects: Vec<(usize, usize, bool, Option<(usize, bool)>)>,
+    effects: Vec<Effect>,
     preconditions: Vec<(usize, usize, bool)>,
     statics: Vec<(usize, usize, bool)>,
     counter: bool,
