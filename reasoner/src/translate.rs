@@ -489,29 +489,29 @@ pub fn translate(d: &Description) -> Program {
 /// horizon being tried.
 pub const BEYOND: &str = "beyond";
 
-/// Makes every rule of `step(t)` hold only while step `t` is within the horizon: each
-/// gets `not beyond(t)`. The planner grounds steps ahead of the horizon it tries and
-/// keeps them for later searches; with their `beyond` on, nothing happens there (no
-/// action, no value, no constraint), so no goal condition is met past the end of the
-/// plan and no law that needs a cause at every step makes a short plan impossible.
-/// Left off, as clingo leaves an external it is not told about, the step is an ordinary
-/// one, so the program still reads as a plain incremental program (`#include
-/// <incmode>`).
+/// Switches `step(t)` off while step `t` is past the horizon: the rules that could rule a
+/// step out or make an action occur get `not beyond(t)` (see [`needs_gate`]). The
+/// planner grounds steps ahead of the horizon it tries and keeps them for later searches;
+/// with their `beyond` on, such a step has no action and no constraint (what values its
+/// fluents take, nothing reads), so no goal condition is met past the end of the plan
+/// and no law that needs a cause at every step makes a short plan impossible. Left off, as clingo leaves an external it is not told
+/// about, the step is an ordinary one, so the program still reads as a plain incremental
+/// program (`#include <incmode>`).
 fn gate(step: &mut Vec<Block>) {
     let off = Atom::new(BEYOND, vec![time(When::Now)]);
     for block in step.iter_mut() {
         for stmt in &mut block.stmts {
             match stmt {
-                Stmt::Rule(r) => r.body.push(BodyLit::Not(off.clone())),
+                Stmt::Rule(r) if needs_gate(r) => r.body.push(BodyLit::Not(off.clone())),
                 Stmt::Weak { body, .. } => body.push(BodyLit::Not(off.clone())),
-                Stmt::External { .. } | Stmt::Show { .. } => {}
+                Stmt::Rule(_) | Stmt::External { .. } | Stmt::Show { .. } => {}
             }
         }
     }
     step.insert(
         0,
         Block {
-            comment: "On for each step past the horizon being tried: such a step holds nothing."
+            comment: "On for each step past the horizon being tried: such a step holds no action and no constraint."
                 .into(),
             stmts: vec![Stmt::External {
                 atom: off,
@@ -519,6 +519,35 @@ fn gate(step: &mut Vec<Block>) {
             }],
         },
     );
+}
+
+/// Whether a rule of `step(t)` must be switched off past the horizon: a constraint, a
+/// rule for an action (an action at the plan's last step or after it is no part of the
+/// plan), a bounded choice or an aggregate, and a rule with `not` over an atom of step
+/// `t` (which can close an odd loop, `p :- not q. q :- p.`).
+///
+/// The other rules are choices and rules whose body is positive apart from `not not`,
+/// and `not` over step `t-1` or over a rigid constant. Such rules always leave a step some answer set, whatever
+/// the state before it, so left on past the horizon they rule no plan out; and what they
+/// derive there, fluent values after the plan's end, neither the plan nor a goal reads
+/// (a goal's steps are bounded by `T <= t`). Leaving them on matters: clingo passes an
+/// external's value to the solver as an assumption, so a rule that carries `not
+/// beyond(t)` cannot be simplified as a rule without it can. Gating every rule made
+/// planning the 6-disk Hanoi take 1.4 times as long (`docs/performance.md`, "Larger
+/// domains").
+fn needs_gate(r: &Rule) -> bool {
+    let now = time(When::Now);
+    let at_now = |a: &Atom| a.args.last() == Some(&now);
+    let action_head = match &r.head {
+        Head::None | Head::Bounded { .. } => return true,
+        Head::Atom(a) | Head::Choice(a) => a.pred == "occ",
+    };
+    action_head
+        || r.body.iter().any(|l| match l {
+            BodyLit::Not(a) => at_now(a),
+            BodyLit::Count { .. } => true,
+            BodyLit::Pos(_) | BodyLit::NotNot(_) | BodyLit::Cmp(..) => false,
+        })
 }
 
 fn law_comment(d: &Description, law: &Law) -> String {

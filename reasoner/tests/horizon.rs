@@ -76,6 +76,46 @@ fn a_battery_that_drains_every_step_plans_whatever_maxsteps_bound() {
     }
 }
 
+/// A state with no next state, by a law that closes an odd loop: once `a` holds, the
+/// next step would need `x` exactly when `y` is not `hi`, and `y` is `hi` exactly when
+/// `x` holds. The rule with `not` at its own step is one the gate must keep switching
+/// off past the horizon, or the steps grounded ahead rule out every plan that reaches
+/// `a`.
+const DEAD_END: &str = "
+:- sorts level.
+:- objects lo, hi :: level.
+:- constants
+  a :: inertialFluent;
+  x :: simpleFluent;
+  y :: sdFluent(level);
+  set :: action.
+default ~x.
+default y = lo.
+x after a ifcons y \\= hi.
+y = hi if x.
+set causes a.
+";
+
+// Guards the gate's choice of rules (translate::needs_gate): rules with `not` over
+// their own step stay switched off past the horizon.
+#[test]
+fn a_state_without_a_next_one_ends_a_plan_whatever_maxsteps_bound() {
+    for upper in [1, 2, 6, 7, 20] {
+        let d = parse(&format!(
+            "{DEAD_END}:- query label :: q; maxstep :: 0..{upper}; 0: ~a; maxstep: a."
+        ));
+        let o = solve_query(&d, "q").unwrap();
+        let Outcome::Plan(p) = &o else {
+            panic!("0..{upper}: {}", o.sentence())
+        };
+        assert_eq!(
+            (p.len(), names(p)),
+            (1, vec!["set".to_string()]),
+            "0..{upper}"
+        );
+    }
+}
+
 // The regression: answered "A plan of 1 step: a", which does not make p true at step 3.
 #[test]
 fn a_condition_at_step_three_needs_a_plan_of_three_steps() {
@@ -210,7 +250,8 @@ type Effect = (usize, usize, bool, Option<(usize, bool)>);
 
 /// A small random domain of the BC kind: Boolean fluents, inertial or simple, one
 /// fluent with a few values, actions with conditional effects and preconditions, static
-/// laws and defaults, and a query with conditions at 0, at a step, and at the end.
+/// laws and defaults, at times a battery or a dead end, and a query with conditions at 0,
+/// at a step, and at the end.
 #[derive(Debug, Clone)]
 struct Spec {
     simple: Vec<bool>,
@@ -220,6 +261,8 @@ struct Spec {
     counter: bool,
     /// A battery: a simple fluent that must drop by one at every step, from this charge.
     drain: Option<u32>,
+    /// A dead end, as in `DEAD_END`: a state in which this literal holds has no next state.
+    dead_end: Option<(usize, bool)>,
     noconcurrency: bool,
     start: Vec<(usize, bool)>,
     middle: Option<(u32, usize, bool)>,
@@ -250,6 +293,9 @@ impl Spec {
             t.push_str(&format!("  p{i} :: {kind};\n"));
         }
         t.push_str("  d :: sdFluent;\n  n :: inertialFluent(0..3);\n  e :: simpleFluent(0..9);\n");
+        if self.dead_end.is_some() {
+            t.push_str("  o :: simpleFluent;\n  w :: sdFluent(0..1);\n");
+        }
         for a in 0..ACTIONS {
             t.push_str(&format!("  a{a} :: action;\n"));
         }
@@ -257,6 +303,12 @@ impl Spec {
         match self.drain {
             Some(_) => t.push_str("e = E after e = E + 1.\n"),
             None => t.push_str("default e = E after e = E.\n"),
+        }
+        if let Some((f, v)) = self.dead_end {
+            t.push_str(&format!(
+                "default ~o.\ndefault w = 0.\no after {} ifcons w \\= 1.\nw = 1 if o.\n",
+                lit(f, v)
+            ));
         }
         for (i, simple) in self.simple.iter().enumerate() {
             if *simple {
@@ -325,6 +377,7 @@ fn spec() -> impl Strategy<Value = Spec> {
         proptest::collection::vec((f.clone(), f.clone(), any::<bool>()), 0..2),
         any::<bool>(),
         proptest::option::of(0u32..5),
+        proptest::option::of((f.clone(), any::<bool>())),
         any::<bool>(),
         proptest::collection::vec((f.clone(), any::<bool>()), 0..4),
         proptest::option::of((1u32..4, f.clone(), any::<bool>())),
@@ -339,6 +392,7 @@ fn spec() -> impl Strategy<Value = Spec> {
                 statics,
                 counter,
                 drain,
+                dead_end,
                 noconcurrency,
                 start,
                 middle,
@@ -351,6 +405,7 @@ fn spec() -> impl Strategy<Value = Spec> {
                 statics,
                 counter,
                 drain,
+                dead_end,
                 noconcurrency,
                 start,
                 middle,
