@@ -259,8 +259,8 @@ fn inertia_and_exogeny_under_conditions() {
     let text = translate(&d).text();
     assert!(
         text.contains(
-            "{ h(warm,V_value,t) } :- boolean(V_value), h(closed,true,t), h(warm,V_value,(t-1)), not beyond(t)."
-        ) && text.contains("{ h(draught,V_value,t) } :- boolean(V_value), h(closed,false,(t-1)), not beyond(t)."),
+            "{ h(warm,V_value,t) } :- boolean(V_value), h(closed,true,t), h(warm,V_value,(t-1))."
+        ) && text.contains("{ h(draught,V_value,t) } :- boolean(V_value), h(closed,false,(t-1))."),
         "{text}"
     );
     // With the window open, the warmth is not kept by doing nothing.
@@ -283,10 +283,10 @@ fn arithmetic_is_clingo_arithmetic_on_every_path() {
     );
     let rules: Vec<&str> = text.lines().filter(|l| !l.starts_with('%')).collect();
     for want in [
-        "h(charge,C,t) :- range_0_5(C), occ(use,true,(t-1)), h(charge,(C+1),(t-1)), not beyond(t).",
+        "h(charge,C,t) :- range_0_5(C), occ(use,true,(t-1)), h(charge,(C+1),(t-1)).",
         "|(C-5)|<2",
         "not h(charge,|((0-1)-1)|,t)",
-        "h(charge,5,t) :- occ(plug,true,(t-1)), not beyond(t).",
+        "h(charge,5,t) :- occ(plug,true,(t-1)).",
     ] {
         assert!(rules.iter().any(|r| r.contains(want)), "{want} in\n{text}");
     }
