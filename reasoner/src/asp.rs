@@ -119,13 +119,19 @@ impl Term {
 
     /// The clingo symbol of a ground term.
     pub fn to_symbol(&self) -> Result<clingo::Symbol, clingo::ClingoError> {
+        // Making symbols is one thread at a time (`planner::clingo_lock`).
+        let _lock = crate::planner::clingo_lock();
+        self.symbol_locked()
+    }
+
+    fn symbol_locked(&self) -> Result<clingo::Symbol, clingo::ClingoError> {
         match self {
             Term::Int(n) => Ok(clingo::Symbol::create_number(*n as i32)),
             Term::Sym(s) => clingo::Symbol::create_id(s, true),
             Term::Fn(n, args) => {
                 let args = args
                     .iter()
-                    .map(Term::to_symbol)
+                    .map(Term::symbol_locked)
                     .collect::<Result<Vec<_>, _>>()?;
                 clingo::Symbol::create_function(n, &args, true)
             }

@@ -5,7 +5,9 @@
 
 use crate::asp::Term;
 use crate::bc::model::{ConstKind, Description};
-use crate::planner::{PlanError, action_term, externals, new_control};
+use crate::planner::{
+    PlanError, action_term, add_text, clingo_lock, externals, ground, new_control, start_solve,
+};
 use crate::robot::ActionCall;
 use crate::state::State;
 use crate::translate::Program;
@@ -25,8 +27,8 @@ pub struct Closer {
 impl Closer {
     pub fn new(d: &Description, program: &Program) -> Result<Closer, PlanError> {
         let mut ctl = new_control(&["--enum-mode=cautious", "0"])?;
-        ctl.add("base", &[], &program.text())?;
-        ctl.ground(&[Part::new("base", vec![])?])?;
+        add_text(&mut ctl, "base", &program.text())?;
+        ground(&mut ctl, &[Part::new("base", vec![])?])?;
         let init = externals(&ctl, "init")?;
         let initnot = externals(&ctl, "initnot")?;
         // The fluents a static law can derive: their values follow from others.
@@ -162,7 +164,7 @@ fn assign_state(
 /// Enumerates cautiously; the last model is the intersection of all answer sets.
 #[allow(clippy::type_complexity)]
 fn cautious(ctl: Control) -> Result<(Option<Vec<clingo::Symbol>>, Control), PlanError> {
-    let mut handle = ctl.solve(SolveMode::YIELD, &[])?;
+    let mut handle = start_solve(ctl, SolveMode::YIELD)?;
     let mut last = None;
     loop {
         handle.resume()?;
@@ -202,18 +204,23 @@ pub struct Progressor {
 impl Progressor {
     pub fn new(program: &Program) -> Result<Progressor, PlanError> {
         let mut ctl = new_control(&["--enum-mode=cautious", "0"])?;
-        ctl.add("base", &[], &program.text())?;
+        add_text(&mut ctl, "base", &program.text())?;
         let one = clingo::Symbol::create_number(1);
-        ctl.ground(&[Part::new("base", vec![])?, Part::new("step", vec![one])?])?;
+        ground(
+            &mut ctl,
+            &[Part::new("base", vec![])?, Part::new("step", vec![one])?],
+        )?;
         let init = externals(&ctl, "init")?;
         let initnot = externals(&ctl, "initnot")?;
         let planned = externals(&ctl, "planned")?
             .into_iter()
             .map(|((a, _), l)| (a, l))
             .collect();
-        let fixing =
-            crate::planner::atom_literal(&ctl, clingo::Symbol::create_id("fixing", true)?)?
-                .ok_or_else(|| PlanError::Clingo("fixing was not grounded".into()))?;
+        let fixing = crate::planner::atom_literal(&ctl, {
+            let _lock = clingo_lock();
+            clingo::Symbol::create_id("fixing", true)?
+        })?
+        .ok_or_else(|| PlanError::Clingo("fixing was not grounded".into()))?;
         ctl.assign_external(fixing, TruthValue::True)?;
         Ok(Progressor {
             ctl: Some(ctl),

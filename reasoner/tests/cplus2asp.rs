@@ -111,6 +111,8 @@ fn the_reader_computes_arithmetic_as_clingo_does() {
         let Some(bc::Builtin::Range(ours, _)) = d.sorts[sort].builtin.clone() else {
             panic!("{bc_text}: not a range");
         };
+        // clingo makes symbols one thread at a time (`planner::clingo_lock`).
+        let _lock = steward_reasoner::planner::clingo_lock();
         let mut ctl = clingo::control(vec![]).unwrap();
         ctl.add("base", &[], &format!("v({asp}).")).unwrap();
         ctl.ground(&[clingo::Part::new("base", vec![]).unwrap()])

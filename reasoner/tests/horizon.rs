@@ -10,7 +10,9 @@ use steward_core::home::Home;
 use steward_reasoner::bc::{self, Description};
 use steward_reasoner::domain::serve_drink;
 use steward_reasoner::goal::{Goal, query_part};
-use steward_reasoner::planner::{Limits, Outcome, Plan, PlanError, Planner, new_control};
+use steward_reasoner::planner::{
+    Limits, Outcome, Plan, PlanError, Planner, clingo_lock, new_control,
+};
 use steward_reasoner::state::State;
 use steward_reasoner::translate::{render_part, translate};
 
@@ -216,6 +218,9 @@ fn one_shot_first_horizon(d: &Description, label: &str, max: u32) -> Option<u32>
     render_part(&mut text, "#program check(t).", &query_part(d, q, ""));
     for h in q.min_step..=max {
         let mut ctl = new_control(&[]).unwrap();
+        // clingo makes symbols one thread at a time (`planner::clingo_lock`), until the
+        // search has started.
+        let lock = clingo_lock();
         ctl.add("base", &[], &text).unwrap();
         let mut parts = vec![clingo::Part::new("base", vec![]).unwrap()];
         for k in 1..=h {
@@ -236,6 +241,7 @@ fn one_shot_first_horizon(d: &Description, label: &str, max: u32) -> Option<u32>
         let lit = lit.expect("query(h) is grounded");
         ctl.assign_external(lit, clingo::TruthValue::True).unwrap();
         let mut handle = ctl.solve(clingo::SolveMode::YIELD, &[]).unwrap();
+        drop(lock);
         let found = handle.model().unwrap().is_some();
         handle.close().unwrap();
         if found {

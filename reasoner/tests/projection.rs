@@ -20,6 +20,7 @@ fn load(name: &str) -> Description {
 }
 
 fn t(s: &str) -> Term {
+    let _lock = steward_reasoner::planner::clingo_lock();
     let sym = clingo::parse_term(s).unwrap();
     Term::from_symbol(sym).unwrap()
 }

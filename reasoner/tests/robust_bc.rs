@@ -191,6 +191,8 @@ fn check_sources(sources: Vec<(String, String)>) {
         .collect();
     match result {
         Ok(text) => {
+            // clingo makes symbols one thread at a time (`planner::clingo_lock`).
+            let _lock = steward_reasoner::planner::clingo_lock();
             let mut ctl = clingo::control(vec!["--warn=none".into()]).expect("a clingo control");
             ctl.add("base", &[], &text)
                 .unwrap_or_else(|e| panic!("clingo does not read the translation: {e}\n{text}"));

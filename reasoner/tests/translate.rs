@@ -45,6 +45,8 @@ fn a_query() {
 fn every_translation_grounds_in_clingo() {
     for name in ["static.bc", "dynamic.bc", "kinds.bc", "query.bc"] {
         let text = translation(name);
+        // clingo makes symbols one thread at a time (`planner::clingo_lock`).
+        let _lock = steward_reasoner::planner::clingo_lock();
         let mut ctl = clingo::control(vec!["--warn=none".into()]).unwrap();
         ctl.add("base", &[], &text)
             .unwrap_or_else(|e| panic!("{name}: {e}"));

@@ -64,7 +64,11 @@ pub fn externals(
 ) -> Result<HashMap<(Term, Term), SolverLiteral>, PlanError> {
     let mut out = HashMap::new();
     let atoms = ctl.symbolic_atoms()?;
-    for a in atoms.iter_with_signature(Signature::new(name, 2, true)?)? {
+    let sig = {
+        let _lock = super::clingo_lock();
+        Signature::new(name, 2, true)?
+    };
+    for a in atoms.iter_with_signature(sig)? {
         if let Some(Term::Fn(_, args)) = Term::from_symbol(a.symbol()?)
             && let [c, v] = args.as_slice()
         {
@@ -88,7 +92,10 @@ fn parse_symbol(s: &str) -> Term {
         return Term::Int(n);
     }
     if s.contains('(')
-        && let Ok(sym) = clingo::parse_term(s)
+        && let Ok(sym) = {
+            let _lock = super::clingo_lock();
+            clingo::parse_term(s)
+        }
         && let Some(t) = Term::from_symbol(sym)
     {
         return t;
@@ -102,7 +109,10 @@ pub(crate) fn atom_literal(
     atom: Symbol,
 ) -> Result<Option<SolverLiteral>, PlanError> {
     let atoms = ctl.symbolic_atoms()?;
-    let sig = Signature::new(atom.name()?, atom.arguments()?.len() as u32, true)?;
+    let sig = {
+        let _lock = super::clingo_lock();
+        Signature::new(atom.name()?, atom.arguments()?.len() as u32, true)?
+    };
     for a in atoms.iter_with_signature(sig)? {
         if a.symbol()? == atom {
             return Ok(Some(a.literal()?));
@@ -114,8 +124,14 @@ pub(crate) fn atom_literal(
 /// The literal of `name(t)`, a query external.
 pub(crate) fn query_literal(ctl: &Control, name: &str, t: u32) -> Result<SolverLiteral, PlanError> {
     let atoms = ctl.symbolic_atoms()?;
-    let want = Symbol::create_function(name, &[Symbol::create_number(t as i32)], true)?;
-    for a in atoms.iter_with_signature(Signature::new(name, 1, true)?)? {
+    let (want, sig) = {
+        let _lock = super::clingo_lock();
+        (
+            Symbol::create_function(name, &[Symbol::create_number(t as i32)], true)?,
+            Signature::new(name, 1, true)?,
+        )
+    };
+    for a in atoms.iter_with_signature(sig)? {
         if a.symbol()? == want {
             return Ok(a.literal()?);
         }

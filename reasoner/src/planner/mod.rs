@@ -34,11 +34,47 @@ pub fn program_text(program: &Program, check: &[Block]) -> String {
     text
 }
 
+/// One lock for everything that makes clingo symbols, in every thread of the process.
+///
+/// The clingo built here (5.6.2) keeps one table of symbols and strings for the whole
+/// process, and making a new one while another thread makes one can corrupt it: the
+/// table's mutex lets go of the new entry before its maker has read it
+/// (potassco/clingo#641; `reasoner/tests/planning.rs` crashed in about one run in ten
+/// while its tests planned in parallel). Parsing a program, grounding, starting a solve
+/// and making a symbol or a signature each take this lock for their call; waiting for
+/// a solve and reading a model do not, so a search in one thread goes on while another
+/// thread grounds.
+pub fn clingo_lock() -> std::sync::MutexGuard<'static, ()> {
+    static LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    // A panic while holding it leaves nothing half done on our side.
+    LOCK.lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
 /// Makes a clingo control that keeps its warnings to itself.
 pub fn new_control(extra: &[&str]) -> Result<Control, PlanError> {
     let mut args = vec!["--warn=none".to_string()];
     args.extend(extra.iter().map(|s| s.to_string()));
+    let _lock = clingo_lock();
     Ok(clingo::control(args)?)
+}
+
+/// Adds a program part's text to a control, under [`clingo_lock`].
+pub(crate) fn add_text(ctl: &mut Control, name: &str, text: &str) -> Result<(), PlanError> {
+    let _lock = clingo_lock();
+    Ok(ctl.add(name, &[], text)?)
+}
+
+/// Grounds parts of a control, under [`clingo_lock`].
+pub(crate) fn ground(ctl: &mut Control, parts: &[Part]) -> Result<(), PlanError> {
+    let _lock = clingo_lock();
+    Ok(ctl.ground(parts)?)
+}
+
+/// Starts a solve, under [`clingo_lock`] (only the start: the search runs free).
+pub(crate) fn start_solve(ctl: Control, mode: SolveMode) -> Result<clingo::SolveHandle, PlanError> {
+    let _lock = clingo_lock();
+    Ok(ctl.solve(mode, &[])?)
 }
 
 /// The kind of each fluent constant by name and arity, for reading models.
@@ -95,7 +131,7 @@ impl Planner {
     pub fn new(d: &Description, program: &Program) -> Result<Planner, PlanError> {
         let text = program.text();
         let mut ctl = new_control(&[])?;
-        ctl.add("base", &[], &text)?;
+        add_text(&mut ctl, "base", &text)?;
         Ok(Planner {
             description: d.clone(),
             text,
@@ -133,7 +169,7 @@ impl Planner {
         let part = format!("check_{tag}");
         let mut text = String::new();
         render_part(&mut text, &format!("#program {part}(t)."), &check);
-        self.ctl()?.add(&part, &[], &text)?;
+        add_text(self.ctl()?, &part, &text)?;
         let id = GoalId(self.goals.len());
         self.goals.push(GoalSlot {
             target,
@@ -155,7 +191,7 @@ impl Planner {
                     &part_name,
                     vec![Symbol::create_number(t as i32)],
                 )?];
-                self.ctl()?.ground(&parts)?;
+                ground(self.ctl()?, &parts)?;
                 self.collect_goal(id.0, t)?;
             }
         }
@@ -197,14 +233,18 @@ impl Planner {
             for g in self.goals.iter().filter(|g| !g.retired) {
                 parts.push(Part::new(&g.part, vec![Symbol::create_number(0)])?);
             }
-            self.ctl()?.ground(&parts)?;
+            ground(self.ctl()?, &parts)?;
             let (init, initnot) = {
                 let ctl = self.ctl()?;
                 (externals(ctl, "init")?, externals(ctl, "initnot")?)
             };
             self.init = init;
             self.initnot = initnot;
-            self.fixing = atom_literal(self.ctl()?, Symbol::create_id("fixing", true)?)?;
+            let fixing = {
+                let _lock = clingo_lock();
+                Symbol::create_id("fixing", true)?
+            };
+            self.fixing = atom_literal(self.ctl()?, fixing)?;
             self.grounded = Some(0);
             self.collect_queries(0)?;
         }
@@ -220,7 +260,7 @@ impl Planner {
                     parts.push(Part::new(&g.part, vec![n])?);
                 }
             }
-            self.ctl()?.ground(&parts)?;
+            ground(self.ctl()?, &parts)?;
             for k in from..=t {
                 self.grounded = Some(k);
                 self.collect_queries(k)?;
@@ -440,7 +480,7 @@ impl Planner {
             .ctl
             .take()
             .ok_or_else(|| PlanError::Clingo("no control".into()))?;
-        let mut handle = ctl.solve(SolveMode::ASYNC | SolveMode::YIELD, &[])?;
+        let mut handle = start_solve(ctl, SolveMode::ASYNC | SolveMode::YIELD)?;
         let mut best = None;
         loop {
             if !handle.wait(left.saturating_sub(start.elapsed())) {
@@ -469,7 +509,7 @@ impl Planner {
             .ctl
             .take()
             .ok_or_else(|| PlanError::Clingo("no control".into()))?;
-        let mut handle = ctl.solve(SolveMode::ASYNC | SolveMode::YIELD, &[])?;
+        let mut handle = start_solve(ctl, SolveMode::ASYNC | SolveMode::YIELD)?;
         let result = if handle.wait(left) {
             match handle.model()? {
                 Some(m) => Solved::Model(m.symbols(ShowType::SHOWN)?),

@@ -48,21 +48,26 @@ impl Replayer {
     /// A replayer for the program text of a translated domain.
     pub(crate) fn new(program: &str) -> Result<Replayer, PlanError> {
         let mut ctl = new_control(&[])?;
-        ctl.add("base", &[], program)?;
-        ctl.add("replay", &[], REPLAY_PART)?;
+        super::add_text(&mut ctl, "base", program)?;
+        super::add_text(&mut ctl, "replay", REPLAY_PART)?;
         let one = Symbol::create_number(1);
-        ctl.ground(&[
+        let parts = [
             Part::new("base", vec![])?,
             Part::new("step", vec![one])?,
             Part::new("replay", vec![])?,
-        ])?;
+        ];
+        super::ground(&mut ctl, &parts)?;
         let init = externals(&ctl, "init")?;
         let next = externals(&ctl, "next")?;
         let planned = externals(&ctl, "planned")?
             .into_iter()
             .map(|((a, _), l)| (a, l))
             .collect();
-        let fixing = atom_literal(&ctl, Symbol::create_id("fixing", true)?)?
+        let fixing = {
+            let _lock = super::clingo_lock();
+            Symbol::create_id("fixing", true)?
+        };
+        let fixing = atom_literal(&ctl, fixing)?
             .ok_or_else(|| PlanError::Clingo("fixing was not grounded".into()))?;
         ctl.assign_external(fixing, TruthValue::True)?;
         let beyond = super::query_literal(&ctl, BEYOND, 1)?;
@@ -211,7 +216,7 @@ impl Replayer {
             ctl.assign_external(*l, TruthValue::True)?;
         }
         self.assigned = want.to_vec();
-        let mut handle = ctl.solve(SolveMode::YIELD, &[])?;
+        let mut handle = super::start_solve(ctl, SolveMode::YIELD)?;
         let atoms = match handle.model()? {
             Some(m) => Some(m.symbols(ShowType::SHOWN)?),
             None => None,
