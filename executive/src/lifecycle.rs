@@ -39,7 +39,7 @@ impl Executive {
             let asked: Vec<Term> = self
                 .state
                 .values()
-                .filter(|(c, v)| c.name() == Some("asked") && v.name() == Some("true"))
+                .filter(|(c, v)| self.roles.plays(c, FluentRole::Asked) && v.name() == Some("true"))
                 .map(|(c, _)| c.clone())
                 .collect();
             for c in asked {

@@ -137,10 +137,13 @@ pub enum FluentRole {
     Holding,
     Found,
     FetchedFrom,
+    /// Definite: the robot asked a person (2) about a thing (1), in this order; a new
+    /// order may ask again.
+    Asked,
 }
 
 impl FluentRole {
-    pub const ALL: [FluentRole; 14] = [
+    pub const ALL: [FluentRole; 15] = [
         FluentRole::RobotAt,
         FluentRole::HandEmpty,
         FluentRole::Obtained,
@@ -155,6 +158,7 @@ impl FluentRole {
         FluentRole::Holding,
         FluentRole::Found,
         FluentRole::FetchedFrom,
+        FluentRole::Asked,
     ];
 
     /// The role's name in a declaration, and the name the convention looks for.
@@ -174,6 +178,7 @@ impl FluentRole {
             FluentRole::Holding => "holding",
             FluentRole::Found => "found",
             FluentRole::FetchedFrom => "fetchedfrom",
+            FluentRole::Asked => "asked",
         }
     }
 
@@ -184,7 +189,8 @@ impl FluentRole {
             | FluentRole::BelievedAt
             | FluentRole::BelievedDistance
             | FluentRole::Searched
-            | FluentRole::FetchedFrom => 2,
+            | FluentRole::FetchedFrom
+            | FluentRole::Asked => 2,
             _ => 1,
         }
     }
