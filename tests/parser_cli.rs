@@ -122,7 +122,7 @@ fn the_text_output_shows_form_and_asp() {
         "{text}"
     );
     assert!(
-        text.contains("found(O,T1), believeobjloc(O,kitchen1,T1), holding(O,T2), obtained(O,bob,maxstep), T1 < T2, coke(O)."),
+        text.contains("found(O,T1), believeobjloc(O,kitchen1,T1), holding(O,T2), obtained(O,bob,maxstep), T1<T2, coke(O)."),
         "{text}"
     );
     assert!(text.contains("  analysis  S[imp]"), "{text}");

@@ -459,7 +459,7 @@ mod tests {
         };
         let mut e = Executive::new(Home::paper(), None, Box::new(Still), config).unwrap();
         let goal = "goal(1) :- roboloc(kitchen1,maxstep).\n:- not goal(1).";
-        e.order(goal, "alice", "go to the kitchen").unwrap();
+        e.order_text(goal, "alice", "go to the kitchen").unwrap();
         let mut notes = e.notes();
         let start = Instant::now();
         while start.elapsed() < Duration::from_secs(5)

@@ -37,9 +37,10 @@ use std::path::PathBuf;
 use std::time::{Duration, Instant};
 use steward_core::home::Home;
 use steward_core::robot::{ActionCall, ActionId, ActionReport, Robot};
+use steward_reasoner::asp;
 use steward_reasoner::bc::{BcError, Description};
 use steward_reasoner::domain::{Extra, serve_drink_with};
-use steward_reasoner::goal::{Goal, GoalError, parse_facts_named};
+use steward_reasoner::goal::{Goal, GoalError, facts_from, parse_facts_named};
 use steward_reasoner::planner::{Limits, Plan, PlanError};
 use steward_reasoner::state::{State, show};
 use symbols::Symbols;
@@ -331,11 +332,37 @@ impl Executive {
         })
     }
 
-    /// Takes an order: the goal in the parser's ASP, who gave it, and what they said. It
-    /// is served now, or after the orders before it.
-    pub fn order(&mut self, goal_asp: &str, speaker: &str, text: &str) -> Result<u64, ExecError> {
+    /// Takes an order: the goal as the parser gives it (typed rules in the roles' own
+    /// words), who gave it, and what they said. It is served now, or after the orders
+    /// before it.
+    pub fn order(
+        &mut self,
+        goal: &[asp::Rule],
+        speaker: &str,
+        text: &str,
+    ) -> Result<u64, ExecError> {
+        let rename = |n: &str| self.roles.rename(n);
+        let parsed = Goal::from_rules(goal, &self.description, &rename).map_err(ExecError::Goal)?;
+        self.take_order(parsed, speaker, text)
+    }
+
+    /// Takes an order whose goal is ASP text: one written by hand, or read back from the
+    /// memory file.
+    pub fn order_text(
+        &mut self,
+        goal_asp: &str,
+        speaker: &str,
+        text: &str,
+    ) -> Result<u64, ExecError> {
+        let rename = |n: &str| self.roles.rename(n);
+        let parsed =
+            Goal::parse_named(goal_asp, &self.description, &rename).map_err(ExecError::Goal)?;
+        self.take_order(parsed, speaker, text)
+    }
+
+    fn take_order(&mut self, goal: Goal, speaker: &str, text: &str) -> Result<u64, ExecError> {
         let id = self.next_order;
-        let order = self.make_order(id, goal_asp, speaker, text)?;
+        let order = self.make_order(id, goal, speaker, text)?;
         self.next_order += 1;
         let ahead = self.orders.len() + usize::from(self.current.is_some());
         self.orders.push_back(order);
@@ -346,34 +373,47 @@ impl Executive {
         Ok(id)
     }
 
-    /// The order `id` for a goal in the parser's ASP, with what the executive adds to
-    /// every order, and the things it needs.
+    /// The order `id` for a goal, with what the executive adds to every order, and the
+    /// things it needs.
     fn make_order(
         &mut self,
         id: u64,
-        goal_asp: &str,
+        asked: Goal,
         speaker: &str,
         text: &str,
     ) -> Result<Order, ExecError> {
-        let rename = |n: &str| self.roles.rename(n);
-        Goal::parse_named(goal_asp, &self.description, &rename).map_err(ExecError::Goal)?;
+        let asked_for = asked.text.clone();
+        let mut goal = asked;
         // As in the paper, the robot asks the person it serves where things are; when
         // they do not know, it searches.
-        let mut served = goal_asp.trim().to_string();
         if let Some(ask) = self.roles.action(ActionRole::AskWhere)
             && self.home.person(speaker).is_some()
         {
-            served.push_str(&format!("\n:- {ask}(O,P,T), P != {speaker}."));
+            let (o, p, t) = (
+                asp::Term::var("O"),
+                asp::Term::var("P"),
+                asp::Term::var("T"),
+            );
+            let only_the_speaker = asp::Rule {
+                head: asp::Head::None,
+                body: vec![
+                    asp::BodyLit::Pos(asp::Atom::new(ask, vec![o, p.clone(), t])),
+                    asp::BodyLit::Cmp(asp::CompareOp::Ne, p, asp::Term::sym(speaker)),
+                ],
+            };
+            let rename = |n: &str| self.roles.rename(n);
+            let rule = Goal::rule_from(&only_the_speaker, &self.description, &rename)
+                .map_err(ExecError::Goal)?;
+            goal.rules.push(rule);
+            goal.text = format!("{}\n{only_the_speaker}", goal.text);
         }
-        let mut goal =
-            Goal::parse_named(&served, &self.description, &rename).map_err(ExecError::Goal)?;
         new_deliveries(&mut goal, &self.description, &self.roles);
         self.ensure_instances(&goal);
         Ok(Order {
             id,
             speaker: speaker.to_string(),
             text: text.to_string(),
-            asked_for: goal_asp.trim().to_string(),
+            asked_for,
             goal_text: goal.text.clone(),
             goal,
             replans: 0,
@@ -422,14 +462,30 @@ impl Executive {
         }
     }
 
-    /// Takes what a person told the robot, as facts in ASP. When the robot waits for
-    /// this person's answer, this is the answer; otherwise it is news.
-    pub fn tell(&mut self, facts_asp: &str, speaker: &str) -> Result<(), ExecError> {
+    /// Takes what a person told the robot, as the parser gives it (typed facts in the
+    /// roles' own words). When the robot waits for this person's answer, this is the
+    /// answer; otherwise it is news.
+    pub fn tell(&mut self, facts: &[asp::Fact], speaker: &str) -> Result<(), ExecError> {
+        let rename = |n: &str| self.roles.rename(n);
+        let facts = facts_from(facts, &self.description, &rename).map_err(ExecError::Facts)?;
+        self.take_facts(&facts, speaker)
+    }
+
+    /// Takes facts written as ASP text (by hand, or in a test).
+    pub fn tell_text(&mut self, facts_asp: &str, speaker: &str) -> Result<(), ExecError> {
         let rename = |n: &str| self.roles.rename(n);
         let facts =
             parse_facts_named(facts_asp, &self.description, &rename).map_err(ExecError::Facts)?;
+        self.take_facts(&facts, speaker)
+    }
+
+    fn take_facts(
+        &mut self,
+        facts: &[steward_reasoner::goal::Fact],
+        speaker: &str,
+    ) -> Result<(), ExecError> {
         let mut told = State::new();
-        for f in &facts {
+        for f in facts {
             told.apply(&self.description, f);
         }
         let waiting = self

@@ -135,7 +135,11 @@ impl Executive {
             orders: Vec::new(),
         };
         for o in &m.orders {
-            match self.make_order(o.id, &o.goal, &o.speaker, &o.text) {
+            let rename = |n: &str| self.roles.rename(n);
+            let goal =
+                steward_reasoner::goal::Goal::parse_named(&o.goal, &self.description, &rename)
+                    .map_err(super::ExecError::Goal);
+            match goal.and_then(|g| self.make_order(o.id, g, &o.speaker, &o.text)) {
                 Ok(order) => {
                     restored
                         .orders
@@ -306,13 +310,13 @@ mod tests {
     #[test]
     fn a_memory_restored_is_the_memory_taken() {
         let mut a = executive();
-        a.order(
+        a.order_text(
             "goal(1) :- obtained(O,alice,maxstep), pepsi(O).\n:- not goal(1).",
             "alice",
             "bring me a pepsi",
         )
         .unwrap();
-        a.order(
+        a.order_text(
             "goal(1) :- obtained(O,bob,maxstep), coke(O).\n:- not goal(1).",
             "bob",
             "bring me a coke",
@@ -334,7 +338,7 @@ mod tests {
         );
         a.symbols.plane("cabinet1", 0.8);
         a.remake_domain();
-        a.tell("believeobjloc(water2,diningtable1).", "alice")
+        a.tell_text("believeobjloc(water2,diningtable1).", "alice")
             .unwrap();
         let m = a.memory();
         assert_eq!(m.orders.len(), 2);
@@ -352,7 +356,7 @@ mod tests {
         assert!(b.busy());
         // The next order gets a number of its own.
         assert_eq!(
-            b.order(
+            b.order_text(
                 "goal(1) :- obtained(O,alice,maxstep), water(O).\n:- not goal(1).",
                 "alice",
                 "water"
@@ -365,7 +369,7 @@ mod tests {
     #[test]
     fn a_memory_that_does_not_fit_changes_nothing() {
         let mut a = executive();
-        a.order(
+        a.order_text(
             "goal(1) :- obtained(O,alice,maxstep), pepsi(O).\n:- not goal(1).",
             "alice",
             "bring me a pepsi",

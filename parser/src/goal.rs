@@ -10,8 +10,8 @@
 //! One part holds at `maxstep`; a chain of n parts puts parts 1..n-1 at step variables
 //! `T1`..`T(n-1)`, ordered `T1 < T2 < ...`, and the last part at `maxstep`.
 
-use crate::asp::{Atom, Literal, Rule, Term};
 use crate::domain::{self, Fluent};
+use steward_asp::{Atom, BodyLit, CompareOp, Head, Rule, Term};
 
 /// An argument of a condition: a variable of the goal or a symbol of the home.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -22,11 +22,16 @@ pub enum Arg {
     Sym(String),
 }
 
+/// A symbol of the home as a term: a number for digits alone, else a name.
+fn symbol(s: &str) -> Term {
+    s.parse::<i64>().map_or_else(|_| Term::sym(s), Term::Int)
+}
+
 impl Arg {
     fn term(&self) -> Term {
         match self {
             Arg::Var(v) => Term::Var(v.clone()),
-            Arg::Sym(s) => Term::Const(s.clone()),
+            Arg::Sym(s) => symbol(s),
         }
     }
 }
@@ -93,7 +98,7 @@ impl Step {
     fn term(&self) -> Term {
         match self {
             Step::Var(n) => Term::Var(format!("T{n}")),
-            Step::Max => Term::Const(domain::MAXSTEP.to_string()),
+            Step::Max => Term::sym(domain::MAXSTEP),
         }
     }
 }
@@ -147,13 +152,13 @@ impl Goal {
 
     /// `goal(N) :- conditions, order, sorts.` and `:- not goal(N).`
     pub fn rules(&self) -> Vec<Rule> {
-        let head = Atom::new(domain::GOAL, vec![Term::Const(self.id.to_string())]);
-        let mut body: Vec<Literal> = Vec::new();
+        let head = Atom::new(domain::GOAL, vec![Term::Int(i64::from(self.id))]);
+        let mut body: Vec<BodyLit> = Vec::new();
         for part in &self.parts {
             body.extend(
                 part.conditions
                     .iter()
-                    .map(|c| Literal::Pos(c.atom(&part.step))),
+                    .map(|c| BodyLit::Pos(c.atom(&part.step))),
             );
         }
         let vars: Vec<&Step> = self
@@ -164,25 +169,25 @@ impl Goal {
             .collect();
         for pair in vars.windows(2) {
             if let [a, b] = pair {
-                body.push(Literal::Less(a.term(), b.term()));
+                body.push(BodyLit::Cmp(CompareOp::Lt, a.term(), b.term()));
             }
         }
         for s in &self.sorts {
             let atom = Atom::new(&s.sort, vec![Term::Var(s.var.clone())]);
             body.push(if s.negated {
-                Literal::Not(atom)
+                BodyLit::Not(atom)
             } else {
-                Literal::Pos(atom)
+                BodyLit::Pos(atom)
             });
         }
         vec![
             Rule {
-                head: Some(head.clone()),
+                head: Head::Atom(head.clone()),
                 body,
             },
             Rule {
-                head: None,
-                body: vec![Literal::Not(head)],
+                head: Head::None,
+                body: vec![BodyLit::Not(head)],
             },
         ]
     }
@@ -254,7 +259,7 @@ mod tests {
         assert_eq!(
             g.asp()[0],
             "goal(1) :- found(O,T1), believeobjloc(O,kitchen1,T1), holding(O,T2), \
-             obtained(O,bob,maxstep), T1 < T2, coke(O)."
+             obtained(O,bob,maxstep), T1<T2, coke(O)."
         );
     }
 

@@ -27,7 +27,8 @@
 //! This crate knows nothing of the reasoner, clingo or Zenoh: it emits ASP text in the
 //! reasoner's form, with the predicate names of [`domain`].
 
-pub mod asp;
+/// The typed ASP the parser writes its goals and facts in, shared with the reasoner.
+pub use steward_asp as asp;
 pub mod chart;
 pub mod context;
 pub mod derivation;

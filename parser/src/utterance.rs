@@ -3,10 +3,10 @@
 //! robot understood but cannot do, or something it did not understand (and which
 //! words).
 
-use crate::asp::{Atom, Fact, Term};
 use crate::domain;
 use crate::goal::Goal;
 use std::fmt;
+use steward_asp::{Atom, Fact, Term};
 
 /// The kind of an utterance, as `steward parse --json` names it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -129,7 +129,7 @@ pub enum Belief {
 impl Belief {
     /// The fact, printed by its `Display`.
     pub fn fact(&self) -> Fact {
-        let c = |s: &str| Term::Const(s.to_string());
+        let c = |s: &str| Term::sym(s);
         match self {
             Belief::At { object, place } => Fact {
                 atom: Atom::new(

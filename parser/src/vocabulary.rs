@@ -6,7 +6,6 @@
 //! Only the names are used; geometry is not. The first name is canonical; a kind or
 //! category without plurals gets regular ones ("drink" -> "drinks").
 
-use crate::asp;
 use crate::error::VocabularyError;
 use crate::lf;
 use crate::token::tokenize;
@@ -140,7 +139,7 @@ impl Vocabulary {
     ) -> Result<(), VocabularyError> {
         let section = class.section();
         let id = id.to_string();
-        if !asp::is_constant(&id) {
+        if !steward_asp::is_constant(&id) {
             return Err(VocabularyError::BadSymbol { id, section });
         }
         if lf::is_reserved(&id) {

@@ -3,6 +3,7 @@
 //! facts arrive: told that the pepsi is on the dining table, the robot also believes it
 //! is in the dining room.
 
+use crate::asp::ClingoTerm;
 use crate::asp::Term;
 use crate::bc::model::{ConstKind, Description};
 use crate::planner::{

@@ -15,7 +15,7 @@
 //! A goal becomes the `#program check(t).` part of the incremental program; so does a
 //! BC file's `:- query`.
 
-use crate::asp::{Atom, BodyLit, CompareOp, Head, Rule, Term};
+use crate::asp::{self, Atom, BodyLit, CompareOp, Head, Rule, Term};
 use crate::bc::ast::{self, TermKind};
 use crate::bc::check::negate;
 use crate::bc::model::{Conditions, ConstKind, Description, Holds, Lit, Query};
@@ -25,14 +25,24 @@ use crate::translate::{Block, Stmt, guards, holds_atom};
 use std::collections::BTreeSet;
 
 pub mod holds;
+mod typed;
 
-/// What is wrong with a goal or a fact, and at which column (1-based) of which line.
+/// What is wrong with a goal or a fact, and at which column (1-based) of which line;
+/// line 0 for a goal or fact given typed, which has no text to point into.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{line}:{column}: {message}")]
 pub struct GoalError {
     pub line: usize,
     pub column: usize,
     pub message: String,
+}
+
+impl std::fmt::Display for GoalError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.line == 0 {
+            return f.write_str(&self.message);
+        }
+        write!(f, "{}:{}: {}", self.line, self.column, self.message)
+    }
 }
 
 /// When a fluent of a goal must hold.
@@ -101,6 +111,79 @@ impl Goal {
         Ok(Goal {
             text: text.trim().to_string(),
             rules,
+        })
+    }
+
+    /// Reads a goal given as typed rules, as the parser hands them on, in the paper's
+    /// form (`goal(N) :- body.` and `:- not goal(N).`), its names renamed as for
+    /// [`Goal::parse_named`]. An error names what is wrong, without a position.
+    pub fn from_rules(
+        rules: &[asp::Rule],
+        d: &Description,
+        rename: &dyn Fn(&str) -> Option<String>,
+    ) -> Result<Goal, GoalError> {
+        let mut out = Vec::new();
+        for r in rules {
+            out.push(Goal::rule_from(r, d, rename)?);
+        }
+        let unplaced = |m: &str| GoalError {
+            line: 0,
+            column: 0,
+            message: m.to_string(),
+        };
+        if out.is_empty() {
+            return Err(unplaced("the goal is empty"));
+        }
+        if !out.iter().any(|r| r.head.is_none() && r.weak.is_none()) {
+            return Err(unplaced(
+                "the goal never requires itself: add ':- not goal(1).'",
+            ));
+        }
+        let text: Vec<String> = rules.iter().map(ToString::to_string).collect();
+        Ok(Goal {
+            text: text.join("\n"),
+            rules: out,
+        })
+    }
+
+    /// One typed rule of a goal, read against the description.
+    pub fn rule_from(
+        r: &asp::Rule,
+        d: &Description,
+        rename: &dyn Fn(&str) -> Option<String>,
+    ) -> Result<GoalRule, GoalError> {
+        let p = GoalParser {
+            text: "",
+            d,
+            rename,
+        };
+        let unplaced = |m: String| GoalError {
+            line: 0,
+            column: 0,
+            message: format!("{r} {m}"),
+        };
+        let head = match &r.head {
+            asp::Head::None => None,
+            asp::Head::Atom(a) if a.pred == "goal" && a.args.len() == 1 => match &a.args[0] {
+                label @ (Term::Int(_) | Term::Sym(_)) => Some(label.clone()),
+                _ => {
+                    return Err(unplaced(
+                        "has a goal whose label is no number or name".into(),
+                    ));
+                }
+            },
+            _ => return Err(unplaced("has a head other than goal(N)".into())),
+        };
+        let mut lits = Vec::new();
+        for l in &r.body {
+            let (negated, lit) = typed::literal(l).map_err(unplaced)?;
+            lits.push((negated, "", lit));
+        }
+        let body = p.resolve(lits, true).map_err(|e| unplaced(e.message))?;
+        Ok(GoalRule {
+            head,
+            body,
+            weak: None,
         })
     }
 
@@ -420,6 +503,45 @@ pub struct Fact {
 /// Reads facts, one or more, each ending in '.'.
 pub fn parse_facts(text: &str, d: &Description) -> Result<Vec<Fact>, GoalError> {
     parse_facts_named(text, d, &|_| None)
+}
+
+/// Reads facts given typed, as the parser hands them on, their names renamed as for
+/// [`Goal::parse_named`].
+pub fn facts_from(
+    facts: &[asp::Fact],
+    d: &Description,
+    rename: &dyn Fn(&str) -> Option<String>,
+) -> Result<Vec<Fact>, GoalError> {
+    let p = GoalParser {
+        text: "",
+        d,
+        rename,
+    };
+    let mut out = Vec::new();
+    for fact in facts {
+        let unplaced = |m: String| GoalError {
+            line: 0,
+            column: 0,
+            message: format!("{fact} {m}"),
+        };
+        let args: Vec<ast::Term> = fact.atom.args.iter().map(typed::term).collect();
+        let lit = p
+            .fluent(&fact.atom.pred, &args, None, true, false, "", false)
+            .map_err(|e| unplaced(e.message))?;
+        let GoalLit::Fluent { holds: h, .. } = lit else {
+            return Err(unplaced("is no fact of a fluent".into()));
+        };
+        if !h.args.iter().all(Term::is_ground) || !h.value.is_ground() {
+            return Err(unplaced("has variables".into()));
+        }
+        out.push(Fact {
+            constant: h.constant,
+            args: h.args,
+            value: h.value,
+            holds: !fact.negated,
+        });
+    }
+    Ok(out)
 }
 
 /// Reads facts whose fluents are named by another vocabulary (see [`Goal::parse_named`]).

@@ -3,6 +3,7 @@
 use std::path::Path;
 use steward_core::home::Home;
 use steward_core::robot::ActionCall;
+use steward_reasoner::asp::ClingoTerm;
 use steward_reasoner::asp::Term;
 use steward_reasoner::bc::{self, Description};
 use steward_reasoner::cautious::Closer;

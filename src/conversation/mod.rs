@@ -290,14 +290,24 @@ impl Conversation {
                     }
                     _ => speaker.to_string(),
                 };
-                if let Err(e) = self.exec.order(&interp.asp.join("\n"), &speaker, text) {
+                let rules = match utterance {
+                    Utterance::Command { goal, .. } => goal.rules(),
+                    _ => Vec::new(),
+                };
+                if let Err(e) = self.exec.order(&rules, &speaker, text) {
                     self.say(&format!(
                         "robot: I understood that, but I cannot plan it: {e}"
                     ));
                 }
             }
-            (UtteranceKind::Answer, _) => {
-                if let Err(e) = self.exec.tell(&interp.asp.join("\n"), speaker) {
+            (UtteranceKind::Answer, utterance) => {
+                let facts: Vec<_> = match utterance {
+                    Utterance::Answer { facts } => {
+                        facts.iter().map(steward_parser::Belief::fact).collect()
+                    }
+                    _ => Vec::new(),
+                };
+                if let Err(e) = self.exec.tell(&facts, speaker) {
                     self.say(&format!(
                         "robot: I understood that, but it does not fit what I know: {e}"
                     ));

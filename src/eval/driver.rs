@@ -7,7 +7,7 @@ use crate::conversation::{context, format};
 use std::time::{Duration, Instant};
 use steward_bridge::Commander;
 use steward_executive::{Executive, Note};
-use steward_parser::{Parser, UtteranceKind};
+use steward_parser::{Parser, Utterance};
 
 /// What became of one order.
 #[derive(Debug, Clone, serde::Serialize)]
@@ -64,8 +64,10 @@ pub fn serve(
         transcript: vec![format!("{speaker}> {text}")],
     };
     let interp = parser.parse(text, &context(exec, speaker));
-    let accepted = interp.kind == UtteranceKind::Command
-        && exec.order(&interp.asp.join("\n"), speaker, text).is_ok();
+    let accepted = match &interp.utterance {
+        Utterance::Command { goal, .. } => exec.order(&goal.rules(), speaker, text).is_ok(),
+        _ => false,
+    };
     if !accepted {
         rec.gave_up = Some(format!("the order was not understood: {:?}", interp.kind));
         return rec;
@@ -98,8 +100,8 @@ pub fn serve(
                     let who = who.clone().unwrap_or_else(|| speaker.to_string());
                     rec.transcript.push(format!("{who} (heard): {text}"));
                     let answer = parser.parse(text, &context(exec, &who));
-                    if answer.kind == UtteranceKind::Answer
-                        && exec.tell(&answer.asp.join("\n"), &who).is_err()
+                    if let Utterance::Answer { facts } = &answer.utterance
+                        && exec.tell(&beliefs(facts), &who).is_err()
                     {
                         rec.transcript
                             .push("  warning: the answer did not fit".into());
@@ -128,4 +130,9 @@ pub fn serve(
     }
     rec.wall_ms = start.elapsed().as_secs_f64() * 1000.0;
     rec
+}
+
+/// The facts of an answer, as the executive takes them.
+fn beliefs(facts: &[steward_parser::Belief]) -> Vec<steward_parser::asp::Fact> {
+    facts.iter().map(steward_parser::Belief::fact).collect()
 }

@@ -103,7 +103,7 @@ impl Reader<'_> {
     /// The speaker's symbol, when it is one ASP can use.
     pub(crate) fn speaker(&self) -> Result<String, Problem> {
         match &self.ctx.speaker {
-            Some(s) if crate::asp::is_constant(s) => Ok(s.clone()),
+            Some(s) if steward_asp::is_constant(s) => Ok(s.clone()),
             _ => Err(Unsupported::NoSpeaker.into()),
         }
     }

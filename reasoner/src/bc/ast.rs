@@ -2,6 +2,7 @@
 //! and `X = Y` look alike until the checker knows which names are constants.
 
 use super::source::Span;
+pub use steward_asp::{ArithOp, CompareOp};
 
 /// A name as written, with where it was written.
 #[derive(Debug, Clone, PartialEq)]
@@ -210,40 +211,6 @@ impl Literal {
     }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum CompareOp {
-    Eq,
-    Ne,
-    Lt,
-    Le,
-    Gt,
-    Ge,
-}
-
-impl CompareOp {
-    pub fn asp(self) -> &'static str {
-        match self {
-            CompareOp::Eq => "=",
-            CompareOp::Ne => "!=",
-            CompareOp::Lt => "<",
-            CompareOp::Le => "<=",
-            CompareOp::Gt => ">",
-            CompareOp::Ge => ">=",
-        }
-    }
-
-    pub fn bc(self) -> &'static str {
-        match self {
-            CompareOp::Eq => "=",
-            CompareOp::Ne => "\\=",
-            CompareOp::Lt => "<",
-            CompareOp::Le => "<=",
-            CompareOp::Gt => ">",
-            CompareOp::Ge => ">=",
-        }
-    }
-}
-
 #[derive(Debug, Clone, PartialEq)]
 pub struct Term {
     pub kind: TermKind,
@@ -275,27 +242,6 @@ impl Term {
             TermKind::App(_, args) => args.iter().map(|a| 1 + a.depth()).max().unwrap_or(0),
             TermKind::Binary(_, a, b) | TermKind::Range(a, b) => 1 + a.depth().max(b.depth()),
             TermKind::Minus(a) | TermKind::Abs(a) => 1 + a.depth(),
-        }
-    }
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum ArithOp {
-    Add,
-    Sub,
-    Mul,
-    Div,
-    Mod,
-}
-
-impl ArithOp {
-    pub fn asp(self) -> &'static str {
-        match self {
-            ArithOp::Add => "+",
-            ArithOp::Sub => "-",
-            ArithOp::Mul => "*",
-            ArithOp::Div => "/",
-            ArithOp::Mod => "\\",
         }
     }
 }

@@ -8,6 +8,7 @@
 //! action at step `k` is `occ(a,v,k)` for `k` before it, and nothing exists past the end.
 
 use super::{Goal, GoalLit, GoalRule, Step};
+use crate::asp::ClingoTerm;
 use crate::asp::{CompareOp, Term};
 use crate::bc::model::{Conditions, ConstKind, Description, Holds, Lit, Query};
 use crate::robot::ActionCall;

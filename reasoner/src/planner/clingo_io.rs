@@ -2,6 +2,7 @@
 //! the plan in a model.
 
 use super::{Plan, PlanError, Stats};
+use crate::asp::ClingoTerm;
 use crate::asp::Term;
 use crate::bc::model::ConstKind;
 use crate::robot::ActionCall;

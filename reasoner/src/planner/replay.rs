@@ -6,6 +6,7 @@
 //! makes wrong is caught here and reported as the bug it is, never executed.
 
 use super::{Plan, PlanError, Target, action_term, atom_literal, externals, new_control};
+use crate::asp::ClingoTerm;
 use crate::asp::Term;
 use crate::bc::model::Description;
 use crate::goal::holds::Run;
