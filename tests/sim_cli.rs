@@ -67,6 +67,8 @@ fn steward_sim_serves_a_link_prints_its_world_and_stops_at_the_end_of_input() {
         call: ActionCall::new("moveto", ["diningtable1"]),
         say: None,
         target: None,
+        tracks: Default::default(),
+        report: None,
     };
     link.start(&request).unwrap();
     let deadline = Instant::now() + WAIT;

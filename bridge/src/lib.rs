@@ -25,6 +25,8 @@
 //!     call: ActionCall::new("moveto", ["diningtable1"]),
 //!     say: None,
 //!     target: None,
+//!     tracks: Default::default(),
+//!     report: None,
 //! })?;
 //! while let Some(event) = link.recv_timeout(Duration::from_secs(5)) {
 //!     if let RobotEvent::Result(report) = event {

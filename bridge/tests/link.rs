@@ -128,6 +128,7 @@ fn percept() -> Percept {
             centre: Point3::new(0.8, 0.0, -0.4),
             height: 0.751,
         }],
+        people: vec![],
         hand: Some(GripperState {
             closed: true,
             pressure: 2.47,
@@ -209,6 +210,7 @@ fn every_message_type_crosses_the_sessions_and_comes_back_unchanged() {
         },
         place: Some("alice".into()),
         percept: Some(p.clone()),
+        met: None,
     };
     robot.put(&robot.keys.result(), wire::encode(&report_to_wire(&report)));
     match next(&link) {

@@ -7,6 +7,7 @@
 //! bridge's link implements [`Robot`].
 
 use nalgebra::{Isometry2, Isometry3, Point3};
+use std::collections::BTreeMap;
 use std::fmt;
 use std::time::Duration;
 
@@ -92,13 +93,21 @@ pub struct Target {
 }
 
 /// A request to the robot: the action, what to say while doing it (for HRI actions such
-/// as `askobjloc`), and the thing it is about (for `checkdistance`, `fetch`, ...).
+/// as `askobjloc`), the thing it is about (for `checkdistance`, `fetch`, ...), the
+/// robot's own tracks of the people it is about, and what it reports.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ActionRequest {
     pub id: ActionId,
     pub call: ActionCall,
     pub say: Option<String>,
     pub target: Option<Target>,
+    /// For each person among the arguments whom the robot has seen or met: the track
+    /// its perception gave them (`guest3` -> `t7`, `sophie` -> `t2`).
+    pub tracks: BTreeMap<String, String>,
+    /// What a telling action reports, as a word or a number (`3` for a count, the
+    /// kind for the heaviest thing, `waving` for a gesture, a name): the sentence said
+    /// is in `say`.
+    pub report: Option<String>,
 }
 
 /// How an action ended.
@@ -123,6 +132,17 @@ pub struct ActionReport {
     /// it (a room, a piece of furniture or a person of the home).
     pub place: Option<String>,
     pub percept: Option<Percept>,
+    /// For an action that finds a person by asking (`meet`, `askname`): the track of the
+    /// person who answered, and who they said they are.
+    pub met: Option<Met>,
+}
+
+/// A person the robot met: its track of them, and the person they said they are (a
+/// person of the arena, or the name a guest gave).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Met {
+    pub track: String,
+    pub person: String,
 }
 
 /// One snapshot of what the robot senses: its pose, what its camera sees, its gripper.
@@ -141,6 +161,8 @@ pub struct Percept {
     pub gripper: Isometry3<f64>,
     pub objects: Vec<SeenObject>,
     pub planes: Vec<SeenPlane>,
+    /// The people the camera sees, each with the robot's track of them.
+    pub people: Vec<SeenPerson>,
     pub hand: Option<GripperState>,
     /// How many things the basket's load cell says are in the basket.
     pub basket: Option<u32>,
@@ -155,6 +177,21 @@ pub struct Percept {
 pub struct SeenObject {
     pub label: String,
     pub position: Point3<f64>,
+    pub confidence: f64,
+}
+
+/// A person the camera sees: the robot's track of them (the same while it keeps them in
+/// view, and when it sees them again), where in the camera frame, and how they look,
+/// in the words of the laws: a gesture (`waving`, `raisingleft`, `raisingright`,
+/// `pointingleft`, `pointingright`), a posture (`sitting`, `standing`, `lying`) and
+/// clothes (a colour and a garment each, `blue` and `tshirt`). A name cannot be seen.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SeenPerson {
+    pub track: String,
+    pub position: Point3<f64>,
+    pub gesture: Option<String>,
+    pub posture: Option<String>,
+    pub clothes: Vec<(String, String)>,
     pub confidence: f64,
 }
 

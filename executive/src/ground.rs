@@ -179,6 +179,7 @@ mod tests {
             gripper,
             objects: vec![],
             planes: vec![],
+            people: vec![],
             hand: None,
             basket: None,
             place: None,

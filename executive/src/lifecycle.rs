@@ -234,6 +234,8 @@ impl Executive {
             call: wire,
             say: say.clone(),
             target,
+            tracks: Default::default(),
+            report: None,
         };
         if let Err(e) = self.robot.start(&request) {
             self.notes

@@ -286,6 +286,7 @@ impl Symbols {
                 .filter(|p| base.plane_of(&p.symbol).is_none())
                 .map(|p| (p.symbol.clone(), p.furniture.clone()))
                 .collect(),
+            ..Extra::default()
         }
     }
 }

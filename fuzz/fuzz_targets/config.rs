@@ -58,6 +58,8 @@ fuzz_target!(|data: &[u8]| {
                     call: ActionCall::new(name, args),
                     say: None,
                     target: None,
+                    tracks: Default::default(),
+                    report: None,
                 });
                 let _ = sim.run_to_end(20_000);
             }

@@ -7,7 +7,7 @@
 use crate::bc::{self, BcError, Description};
 use crate::home::{Category, Home};
 use std::fmt::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// The laws of the serve-drink domain, built into the binary.
 pub const SERVE_DRINK: &str = include_str!("../domains/serve_drink.bc");
@@ -15,8 +15,20 @@ pub const SERVE_DRINK: &str = include_str!("../domains/serve_drink.bc");
 /// The name the built-in laws carry in error messages.
 pub const SERVE_DRINK_NAME: &str = "reasoner/domains/serve_drink.bc";
 
+/// The General Purpose Service Robot's laws, which extend the serve-drink domain's:
+/// people, talk, following and guiding, counting and comparing.
+pub const GPSR: &str = include_str!("../domains/gpsr.bc");
+
+/// The name the built-in GPSR laws carry in error messages.
+pub const GPSR_NAME: &str = "reasoner/domains/gpsr.bc";
+
+/// The sort of the arena's kinds and categories as objects (and `object` for any), as
+/// commands name them ("how many drinks"): declared with every home.
+pub const CLASS: &str = "class";
+
 /// The sort of the locations that are not placements: places to go, not to take
-/// things from or put them on. Declared with the home, under `place`, when it has any.
+/// things from or put them on. Declared with the home, under `spot` (beside
+/// `furniture`), when it has any.
 pub const WAYPOINT: &str = "waypoint";
 
 /// The home's symbols as BC: its categories (each under its parent, or `thing`) and
@@ -37,7 +49,7 @@ pub fn home_bc(home: &Home) -> String {
             .map(|k| format!("{} >> {}", k.category, k.id)),
     );
     if home.waypoints().next().is_some() {
-        sorts.push(format!("place >> {WAYPOINT}"));
+        sorts.push(format!("spot >> {WAYPOINT}"));
     }
     if !sorts.is_empty() {
         let _ = writeln!(out, ":- sorts\n  {}.", sorts.join(";\n  "));
@@ -69,7 +81,15 @@ pub fn home_bc(home: &Home) -> String {
     if !objects.is_empty() {
         let _ = writeln!(out, ":- objects\n  {}.", objects.join(";\n  "));
     }
-    for f in home.placements() {
+    let mut classes = vec!["object".to_string()];
+    classes.extend(home.categories.iter().map(|c| c.id.clone()));
+    classes.extend(home.kinds.iter().map(|k| k.id.clone()));
+    let _ = writeln!(
+        out,
+        ":- sorts {CLASS}.\n:- objects\n  {} :: {CLASS}.",
+        classes.join(", ")
+    );
+    for f in home.placements().chain(home.waypoints()) {
         let _ = writeln!(out, "roomof({}) = {}.", f.id, f.room);
     }
     for (p, f, _) in home.planes() {
@@ -108,12 +128,20 @@ fn parents_first(home: &Home) -> Vec<&Category> {
 pub struct Extra {
     pub things: Vec<(String, String)>,
     pub planes: Vec<(String, String)>,
+    /// People the robot has not met yet (of the laws' sort `guest`), and people it
+    /// perceived.
+    pub guests: Vec<String>,
+    pub people: Vec<String>,
 }
 
 impl Extra {
     fn bc(&self) -> String {
         let mut out = String::new();
-        if self.things.is_empty() && self.planes.is_empty() {
+        if self.things.is_empty()
+            && self.planes.is_empty()
+            && self.guests.is_empty()
+            && self.people.is_empty()
+        {
             return out;
         }
         let mut objects: Vec<String> = self
@@ -122,6 +150,12 @@ impl Extra {
             .map(|(s, k)| format!("{s} :: {k}"))
             .collect();
         objects.extend(self.planes.iter().map(|(s, _)| format!("{s} :: plane")));
+        objects.extend(
+            self.guests
+                .iter()
+                .map(|s| format!("{s} :: {}", crate::focus::GUEST)),
+        );
+        objects.extend(self.people.iter().map(|s| format!("{s} :: person")));
         let _ = writeln!(
             out,
             "% Symbols the robot made for what it perceived.\n:- objects\n  {}.",
@@ -134,26 +168,73 @@ impl Extra {
     }
 }
 
+/// Which laws to reason with.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub enum Laws {
+    /// The paper's serve-drink domain, built in.
+    #[default]
+    ServeDrink,
+    /// The serve-drink domain with the GPSR laws beside it, built in.
+    Gpsr,
+    /// The laws of a file (which may include others, found beside it).
+    File(PathBuf),
+}
+
+impl Laws {
+    /// `serve-drink` and `gpsr` name the built-in laws; anything else is a file.
+    pub fn from_arg(s: &str) -> Laws {
+        match s {
+            "serve-drink" => Laws::ServeDrink,
+            "gpsr" => Laws::Gpsr,
+            path => Laws::File(PathBuf::from(path)),
+        }
+    }
+
+    /// The laws as a name for messages: the file's path, or the built-in file's.
+    pub fn name(&self) -> String {
+        match self {
+            Laws::ServeDrink => SERVE_DRINK_NAME.to_string(),
+            Laws::Gpsr => GPSR_NAME.to_string(),
+            Laws::File(p) => p.display().to_string(),
+        }
+    }
+
+    /// The file of laws of one's own, if these are.
+    pub fn file(&self) -> Option<&Path> {
+        match self {
+            Laws::File(p) => Some(p),
+            _ => None,
+        }
+    }
+}
+
 /// The serve-drink laws with a home. `laws` replaces the built-in laws when given
 /// (a path to read, for `--domain`).
 pub fn serve_drink(home: &Home, laws: Option<&Path>) -> Result<Description, BcError> {
     serve_drink_with(home, laws, &Extra::default())
 }
 
-/// The serve-drink laws with a home and the symbols made since.
+/// The serve-drink laws (or a file's) with a home and the symbols made since.
 pub fn serve_drink_with(
     home: &Home,
     laws: Option<&Path>,
     extra: &Extra,
 ) -> Result<Description, BcError> {
+    let laws = laws.map_or(Laws::ServeDrink, |p| Laws::File(p.to_path_buf()));
+    described(home, &laws, extra)
+}
+
+/// Laws with a home and the symbols made since, checked as one description.
+pub fn described(home: &Home, laws: &Laws, extra: &Extra) -> Result<Description, BcError> {
     let home_text = home_bc(home) + &extra.bc();
+    let home = ("<home declarations>", home_text.as_str());
     match laws {
-        None => bc::parse_sources(&[
-            (SERVE_DRINK_NAME, SERVE_DRINK),
-            ("<home declarations>", &home_text),
-        ]),
+        Laws::ServeDrink => bc::parse_sources(&[(SERVE_DRINK_NAME, SERVE_DRINK), home]),
+        Laws::Gpsr => {
+            bc::parse_sources(&[(SERVE_DRINK_NAME, SERVE_DRINK), (GPSR_NAME, GPSR), home])
+        }
         // Read as a file, so that what it includes is found beside it.
-        Some(path) => bc::load_with(path, &[("<home declarations>", &home_text)]),
+        Laws::File(path) => bc::load_with(path, &[home]),
     }
 }
 

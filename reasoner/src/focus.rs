@@ -45,7 +45,7 @@ pub fn focus(d: &Description, goal: &Goal, state: &State) -> Focused {
         for l in &r.body {
             match l {
                 GoalLit::Sort { sort, .. } if subtree.contains(sort) => {
-                    keep.extend(d.objects(*sort))
+                    keep.extend(unmet(d, *sort))
                 }
                 GoalLit::Fluent { holds, .. } => {
                     for t in holds.args.iter().chain(std::iter::once(&holds.value)) {
@@ -60,6 +60,25 @@ pub fn focus(d: &Description, goal: &Goal, state: &State) -> Focused {
     keep.extend(mentioned_in(d, state, &[]));
     narrow(d, &keep, state)
 }
+
+/// The objects of a sort a goal may mean when it names the sort: all of them, or, for a
+/// sort with guests (`person >> guest`: people not yet met, of whom a described person
+/// may be one), only those. The others it may mean are kept when the state knows of
+/// them.
+fn unmet(d: &Description, sort: SortId) -> Vec<Term> {
+    let guest = d
+        .sorts
+        .iter()
+        .position(|s| s.name == GUEST)
+        .filter(|&g| d.is_subsort(g, sort));
+    match guest {
+        Some(g) => d.objects(g),
+        None => d.objects(sort),
+    }
+}
+
+/// The sort of the people the robot has not met, which the GPSR laws declare.
+pub const GUEST: &str = "guest";
 
 /// The objects of the focus sorts a goal and a state are about: what [`focus`] keeps.
 pub fn needed(d: &Description, goal: &Goal, state: &State) -> BTreeSet<Term> {

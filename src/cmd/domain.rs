@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 use steward_core::home::Home;
 use steward_reasoner::bc::{self, Description};
-use steward_reasoner::domain::serve_drink;
+use steward_reasoner::domain::{Extra, Laws, described};
 
 pub struct DomainArgs {
     /// A BC file of laws; `None` for the built-in serve-drink laws.
@@ -25,17 +25,34 @@ pub fn load_home(path: &Option<PathBuf>) -> anyhow::Result<Home> {
 }
 
 pub fn load_domain(args: &DomainArgs) -> anyhow::Result<Loaded> {
-    let with_home = args.home.is_some() || (args.home_always && args.domain.is_none());
+    // `--domain gpsr` and `--domain serve-drink` name the built-in laws, with a home.
+    let laws = args
+        .domain
+        .as_ref()
+        .map(|p| Laws::from_arg(&p.to_string_lossy()));
+    let builtin = matches!(laws, None | Some(Laws::ServeDrink | Laws::Gpsr));
+    let with_home = args.home.is_some() || (builtin && (args.home_always || laws.is_some()));
     let home = if with_home {
         Some(load_home(&args.home)?)
     } else {
         None
     };
-    let description = match (&args.domain, &home) {
-        (None, Some(h)) => serve_drink(h, None)?,
-        (None, None) => serve_drink(&Home::paper(), None)?,
-        (Some(path), Some(h)) => serve_drink(h, Some(path))?,
-        (Some(path), None) => bc::load(path)?,
+    // The GPSR laws plan for a described person with a guest: someone not met yet.
+    let extra = match (&laws, &home) {
+        (Some(Laws::Gpsr), Some(h)) if h.guests => Extra {
+            guests: vec!["guest1".into()],
+            ..Extra::default()
+        },
+        _ => Extra::default(),
+    };
+    let description = match (&laws, &home) {
+        (Some(Laws::File(path)), None) => bc::load(path)?,
+        (laws, Some(h)) => described(h, laws.as_ref().unwrap_or(&Laws::ServeDrink), &extra)?,
+        (laws, None) => described(
+            &Home::paper(),
+            laws.as_ref().unwrap_or(&Laws::ServeDrink),
+            &Extra::default(),
+        )?,
     };
     Ok(Loaded { description, home })
 }

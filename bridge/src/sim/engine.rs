@@ -246,6 +246,7 @@ impl Sim {
                 outcome: Outcome::Failed { reason },
                 place: Some(self.world.robot.place.clone()),
                 percept: None,
+                met: None,
             })];
         }
         self.world.running = Some(format!("{} {}", request.id, request.call));
@@ -423,6 +424,7 @@ impl Sim {
             outcome,
             place: Some(self.world.robot.place.clone()),
             percept: Some(percept),
+            met: None,
         }));
     }
 

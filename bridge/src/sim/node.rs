@@ -430,6 +430,7 @@ impl Node {
                         },
                         place,
                         percept: None,
+                        met: None,
                     })]);
                 }
             }

@@ -133,6 +133,7 @@ impl Sim {
             gripper,
             objects,
             planes,
+            people: vec![],
             hand: Some(GripperState {
                 closed: self.world.robot.gripper_closed,
                 pressure,
@@ -171,6 +172,7 @@ impl Sim {
             gripper: geometry::gripper_pose(&base, &self.gripper_point()),
             objects: vec![],
             planes: vec![],
+            people: vec![],
             hand: Some(GripperState {
                 closed: self.world.robot.gripper_closed,
                 pressure: if self.world.robot.holding.is_some() {

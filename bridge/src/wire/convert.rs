@@ -51,6 +51,8 @@ pub fn request_from_wire(msg: RequestMsg) -> Result<ActionRequest, WireError> {
         },
         say: msg.say,
         target,
+        tracks: Default::default(),
+        report: None,
     })
 }
 
@@ -89,6 +91,7 @@ pub fn report_from_wire(msg: ResultMsg) -> Result<ActionReport, WireError> {
             None => None,
             Some(body) => Some(percept_from_wire(body)?),
         },
+        met: None,
     })
 }
 
@@ -185,6 +188,7 @@ pub fn percept_from_wire(body: PerceptBody) -> Result<Percept, WireError> {
         gripper: pose3_from_wire(body.gripper, "gripper")?,
         objects,
         planes,
+        people: vec![],
         hand,
         basket: body.basket,
         place: body.place.filter(|p| !p.trim().is_empty()),

@@ -19,6 +19,8 @@ pub fn request(name: &str, args: &[&str]) -> ActionRequest {
         call: ActionCall::new(name, args.iter().copied()),
         say: None,
         target: None,
+        tracks: Default::default(),
+        report: None,
     }
 }
 

@@ -37,6 +37,17 @@ pub const RESERVED: &[&str] = &[
     "holder",
     "plane",
     "distclass",
+    "spot",
+    // The sorts of the GPSR laws (reasoner/domains/gpsr.bc).
+    "site",
+    "look",
+    "colour",
+    "garment",
+    "topic",
+    "infokind",
+    "superlative",
+    "class",
+    "object",
 ];
 
 /// Checks a home as read from a file of the version `paths` describes.
