@@ -10,7 +10,7 @@ use steward_bridge::sim::schedule::ACTIONS;
 use steward_core::home::Home;
 use steward_executive::{ActionRole, Roles};
 use steward_reasoner::bc;
-use steward_reasoner::domain::serve_drink;
+use steward_reasoner::domain::{Laws, described, serve_drink};
 
 fn outcomes(laws: Option<&str>) -> Vec<String> {
     let mut args = vec!["eval", "--scenario", "7"];
@@ -45,7 +45,7 @@ fn the_butler_shares_no_name_with_the_roles_it_plays() {
     let butler = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/laws/butler.bc");
     let d = serve_drink(&Home::paper(), Some(&butler)).unwrap();
     let roles = Roles::of(&d).unwrap();
-    for role in ActionRole::ALL {
+    for role in ActionRole::ALL.into_iter().filter(|r| r.serve_drink()) {
         let name = roles.action(role).unwrap_or_else(|| panic!("{role:?}"));
         assert_ne!(name, role.verb());
     }
@@ -53,7 +53,7 @@ fn the_butler_shares_no_name_with_the_roles_it_plays() {
 }
 
 // The simulator's actions are the roles' verbs, each with the arity of its role, and
-// every action of the serve-drink laws plays one.
+// every action of the serve-drink and the GPSR laws plays one.
 #[test]
 fn the_simulated_robot_does_the_actions_of_the_roles() {
     let sim: BTreeSet<(&str, usize)> = ACTIONS.iter().map(|(n, s)| (*n, s.len())).collect();
@@ -61,14 +61,22 @@ fn the_simulated_robot_does_the_actions_of_the_roles() {
         .iter()
         .map(|r| (r.verb(), r.arity()))
         .collect();
-    assert_eq!(sim, roles);
-    let d = serve_drink(&Home::paper(), None).unwrap();
-    let r = Roles::of(&d).unwrap();
-    for c in d
-        .constants
+    let serve_drink: BTreeSet<(&str, usize)> = ActionRole::ALL
         .iter()
-        .filter(|c| c.kind == bc::ConstKind::Action)
-    {
-        assert!(r.role_of(&c.name).is_some(), "{} plays no role", c.name);
+        .filter(|r| r.serve_drink())
+        .map(|r| (r.verb(), r.arity()))
+        .collect();
+    assert!(sim.is_superset(&serve_drink), "{sim:?}");
+    assert!(sim.is_subset(&roles), "{sim:?}");
+    for laws in [Laws::ServeDrink, Laws::Gpsr] {
+        let d = described(&Home::paper(), &laws, &Default::default()).unwrap();
+        let r = Roles::of(&d).unwrap();
+        for c in d
+            .constants
+            .iter()
+            .filter(|c| c.kind == bc::ConstKind::Action)
+        {
+            assert!(r.role_of(&c.name).is_some(), "{} plays no role", c.name);
+        }
     }
 }

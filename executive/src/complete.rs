@@ -457,7 +457,8 @@ mod tests {
             cancel_grace: Duration::from_millis(30),
             ..ExecConfig::default()
         };
-        let mut e = Executive::new(Home::paper(), None, Box::new(Still), config).unwrap();
+        let mut e =
+            Executive::new(Home::paper(), Default::default(), Box::new(Still), config).unwrap();
         let goal = "goal(1) :- roboloc(kitchen1,maxstep).\n:- not goal(1).";
         e.order_text(goal, "alice", "go to the kitchen").unwrap();
         let mut notes = e.notes();

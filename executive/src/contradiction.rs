@@ -8,7 +8,6 @@ use super::roles::FluentRole;
 use super::speech::Names;
 use super::{ExecError, Executive, Note};
 use std::collections::BTreeSet;
-use std::path::Path;
 use steward_core::home::Home;
 use steward_reasoner::asp::Term;
 use steward_reasoner::bc::Description;
@@ -29,12 +28,9 @@ pub(super) fn check_laws(
     d: &Description,
     home: &Home,
     state: &State,
-    laws: Option<&Path>,
+    laws: &steward_reasoner::domain::Laws,
 ) -> Result<(), ExecError> {
-    let file = laws.map_or_else(
-        || steward_reasoner::domain::SERVE_DRINK_NAME.to_string(),
-        |p| p.display().to_string(),
-    );
+    let file = laws.name();
     let mut keep = mentioned_in(d, state, &[]);
     keep.extend(home.kinds.first().map(|k| Term::sym(k.instance())));
     keep.extend(home.people.first().map(|p| Term::sym(p.id.clone())));

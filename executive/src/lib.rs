@@ -33,13 +33,12 @@ pub mod validate;
 
 use ground::GroundConfig;
 use std::collections::{BTreeSet, VecDeque};
-use std::path::PathBuf;
 use std::time::{Duration, Instant};
 use steward_core::home::Home;
 use steward_core::robot::{ActionCall, ActionId, ActionReport, Robot};
 use steward_reasoner::asp;
 use steward_reasoner::bc::{BcError, Description};
-use steward_reasoner::domain::{Extra, serve_drink_with};
+use steward_reasoner::domain::{Extra, Laws, described};
 use steward_reasoner::goal::{Goal, GoalError, facts_from, parse_facts_named};
 use steward_reasoner::planner::{Limits, Plan, PlanError};
 use steward_reasoner::state::{State, show};
@@ -233,7 +232,7 @@ struct Current {
 
 pub struct Executive {
     home: Home,
-    laws: Option<PathBuf>,
+    laws: Laws,
     config: ExecConfig,
     robot: Box<dyn Robot>,
     symbols: Symbols,
@@ -293,20 +292,19 @@ impl Executive {
     /// the built-in ones), driving `robot`.
     pub fn new(
         home: Home,
-        laws: Option<PathBuf>,
+        laws: Laws,
         robot: Box<dyn Robot>,
         config: ExecConfig,
     ) -> Result<Executive, ExecError> {
         let symbols = Symbols::from_home(&home);
-        let description = serve_drink_with(&home, laws.as_deref(), &Extra::default())
-            .map_err(ExecError::Domain)?;
+        let description = described(&home, &laws, &Extra::default()).map_err(ExecError::Domain)?;
         let roles = Roles::of(&description).map_err(ExecError::Roles)?;
         let mut state = State::initial(&description);
         state.set(
             roles.robot_at(),
             steward_reasoner::asp::Term::sym(home.robot.start.clone()),
         );
-        contradiction::check_laws(&description, &home, &state, laws.as_deref())?;
+        contradiction::check_laws(&description, &home, &state, &laws)?;
         let validator = config.validate.then(validate::Validator::start);
         Ok(Executive {
             home,

@@ -9,7 +9,7 @@ use super::{Current, Executive, Note, Order, Running};
 use std::collections::BTreeSet;
 use steward_core::robot::{ActionCall, ActionRequest, Outcome as ActOutcome, RobotEvent, Target};
 use steward_reasoner::asp::Term;
-use steward_reasoner::domain::serve_drink_with;
+use steward_reasoner::domain::described;
 use steward_reasoner::focus::{narrow, needed};
 use steward_reasoner::goal::GoalLit;
 use steward_reasoner::planner::{Outcome, Plan, PlanError};
@@ -361,7 +361,7 @@ impl Executive {
             return;
         }
         let extra = self.symbols.beyond(&self.home);
-        match serve_drink_with(&self.home, self.laws.as_deref(), &extra) {
+        match described(&self.home, &self.laws, &extra) {
             Ok(d) => {
                 for (c, v) in State::initial(&d).values() {
                     if self.state.get(c).is_none() {

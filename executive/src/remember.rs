@@ -8,7 +8,6 @@ use crate::memory::{FORM, Memory, OrderMemory, PlaneMemory, ThingMemory};
 use nalgebra::Point3;
 use steward_reasoner::asp::Term;
 use steward_reasoner::bc::Description;
-use steward_reasoner::domain::serve_drink_with;
 use steward_reasoner::goal::{Goal, parse_facts};
 use steward_reasoner::state::State;
 
@@ -98,7 +97,7 @@ impl Executive {
         }
         let symbols = self.symbols_of(m).map_err(unfit)?;
         let extra = symbols.beyond(&self.home);
-        let description = serve_drink_with(&self.home, self.laws.as_deref(), &extra)
+        let description = steward_reasoner::domain::described(&self.home, &self.laws, &extra)
             .map_err(|e| unfit(format!("its symbols do not fit the laws: {e}")))?;
         let state =
             beliefs_of(m, &description, &self.roles, &self.home.robot.start).map_err(unfit)?;
@@ -304,7 +303,8 @@ mod tests {
             validate: false,
             ..ExecConfig::default()
         };
-        Executive::new(Home::paper(), None, Box::new(Still), config).expect("the paper's domain")
+        Executive::new(Home::paper(), Default::default(), Box::new(Still), config)
+            .expect("the paper's domain")
     }
 
     #[test]

@@ -44,10 +44,30 @@ pub enum ActionRole {
     PutDown,
     /// Hands a carried thing (argument 1) over to a person (argument 2).
     HandOver,
+    /// Sensing: at a site, looks at the people there (the GPSR laws).
+    LookForPeople,
+    /// Sensing: at a placement, looks at every thing on it.
+    Survey,
+    /// HRI: at a site, asks around for a person by name.
+    Meet,
+    /// HRI: asks the person in front their name.
+    AskName,
+    /// HRI, to the person in front: a greeting, a topic, an answer to their question,
+    /// what the robot found out about someone, a count, the extreme thing.
+    Greet,
+    Say,
+    AnswerQuestion,
+    TellInfo,
+    TellCount,
+    TellPeopleCount,
+    TellExtreme,
+    /// With a person: follows them to a site (or until they stop), leads them to one.
+    Follow,
+    Guide,
 }
 
 impl ActionRole {
-    pub const ALL: [ActionRole; 14] = [
+    pub const ALL: [ActionRole; 27] = [
         ActionRole::AskWhere,
         ActionRole::AskOrder,
         ActionRole::Look,
@@ -62,6 +82,19 @@ impl ActionRole {
         ActionRole::Stow,
         ActionRole::PutDown,
         ActionRole::HandOver,
+        ActionRole::LookForPeople,
+        ActionRole::Survey,
+        ActionRole::Meet,
+        ActionRole::AskName,
+        ActionRole::Greet,
+        ActionRole::Say,
+        ActionRole::AnswerQuestion,
+        ActionRole::TellInfo,
+        ActionRole::TellCount,
+        ActionRole::TellPeopleCount,
+        ActionRole::TellExtreme,
+        ActionRole::Follow,
+        ActionRole::Guide,
     ];
 
     /// The robot's verb for it, which is also the role's name in a declaration and the
@@ -82,15 +115,40 @@ impl ActionRole {
             ActionRole::Stow => "putinbasket",
             ActionRole::PutDown => "putdown",
             ActionRole::HandOver => "handover",
+            ActionRole::LookForPeople => "lookforpeople",
+            ActionRole::Survey => "survey",
+            ActionRole::Meet => "meet",
+            ActionRole::AskName => "askname",
+            ActionRole::Greet => "greet",
+            ActionRole::Say => "say",
+            ActionRole::AnswerQuestion => "answerquestion",
+            ActionRole::TellInfo => "tellinfo",
+            ActionRole::TellCount => "tellcount",
+            ActionRole::TellPeopleCount => "tellpeoplecount",
+            ActionRole::TellExtreme => "tellextreme",
+            ActionRole::Follow => "follow",
+            ActionRole::Guide => "guide",
         }
     }
 
     pub fn arity(self) -> usize {
         match self {
-            ActionRole::AskWhere | ActionRole::HandOver => 2,
+            ActionRole::AskWhere
+            | ActionRole::HandOver
+            | ActionRole::Say
+            | ActionRole::Follow
+            | ActionRole::Guide => 2,
+            ActionRole::TellInfo | ActionRole::TellCount | ActionRole::TellPeopleCount => 3,
+            ActionRole::TellExtreme => 4,
             ActionRole::Lift | ActionRole::StepBack => 0,
             _ => 1,
         }
+    }
+
+    /// Whether the action is one of the serve-drink domain's, which every robot of the
+    /// protocol does; the others are the GPSR laws'.
+    pub fn serve_drink(self) -> bool {
+        ActionRole::ALL[..14].contains(&self)
     }
 
     /// Whether the action works the gripper or the basket: while it runs, what the hand
@@ -140,10 +198,23 @@ pub enum FluentRole {
     /// Definite: the robot asked a person (2) about a thing (1), in this order; a new
     /// order may ask again.
     Asked,
+    /// Possible world: where a person is (`personat(P) = S`, a room or a spot).
+    PersonAt,
+    /// Belief: a person (1) is believed at a site (2).
+    BelievedPersonAt,
+    /// Belief: a person (1) was seen to look so (2: a gesture, a posture, a garment).
+    BelievedLooks,
+    /// Belief: the robot knows who a person is (it asked); it saw how they look.
+    Identified,
+    Observed,
+    /// Belief: the robot looked at the people of a site (1); at every thing on a
+    /// placement (1).
+    LookedAt,
+    Surveyed,
 }
 
 impl FluentRole {
-    pub const ALL: [FluentRole; 15] = [
+    pub const ALL: [FluentRole; 22] = [
         FluentRole::RobotAt,
         FluentRole::HandEmpty,
         FluentRole::Obtained,
@@ -159,6 +230,13 @@ impl FluentRole {
         FluentRole::Found,
         FluentRole::FetchedFrom,
         FluentRole::Asked,
+        FluentRole::PersonAt,
+        FluentRole::BelievedPersonAt,
+        FluentRole::BelievedLooks,
+        FluentRole::Identified,
+        FluentRole::Observed,
+        FluentRole::LookedAt,
+        FluentRole::Surveyed,
     ];
 
     /// The role's name in a declaration, and the name the convention looks for.
@@ -179,6 +257,13 @@ impl FluentRole {
             FluentRole::Found => "found",
             FluentRole::FetchedFrom => "fetchedfrom",
             FluentRole::Asked => "asked",
+            FluentRole::PersonAt => "personat",
+            FluentRole::BelievedPersonAt => "believepersonat",
+            FluentRole::BelievedLooks => "believelooks",
+            FluentRole::Identified => "identified",
+            FluentRole::Observed => "observed",
+            FluentRole::LookedAt => "lookedat",
+            FluentRole::Surveyed => "surveyed",
         }
     }
 
@@ -190,7 +275,9 @@ impl FluentRole {
             | FluentRole::BelievedDistance
             | FluentRole::Searched
             | FluentRole::FetchedFrom
-            | FluentRole::Asked => 2,
+            | FluentRole::Asked
+            | FluentRole::BelievedPersonAt
+            | FluentRole::BelievedLooks => 2,
             _ => 1,
         }
     }
@@ -200,7 +287,7 @@ impl FluentRole {
     pub fn boolean(self) -> bool {
         !matches!(
             self,
-            FluentRole::RobotAt | FluentRole::Located | FluentRole::Distance
+            FluentRole::RobotAt | FluentRole::Located | FluentRole::Distance | FluentRole::PersonAt
         )
     }
 

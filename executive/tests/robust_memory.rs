@@ -83,7 +83,8 @@ fn executive() -> Executive {
         validate: false,
         ..ExecConfig::default()
     };
-    Executive::new(Home::paper(), None, Box::new(Still), config).expect("the paper's domain")
+    Executive::new(Home::paper(), Default::default(), Box::new(Still), config)
+        .expect("the paper's domain")
 }
 
 /// Reads and restores a memory; every refusal says where or what, and changes nothing.

@@ -129,12 +129,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let parser = Parser::from_home(home)?;
     // The executive owns the link; the conversation keeps a handle for `:world`.
     let (robot, prefix) = (link.commander(), link.prefix().to_string());
-    let exec = Executive::new(
-        home.clone(),
-        args.reasoning.laws.clone(),
-        Box::new(link),
-        config,
-    )?;
+    let exec = Executive::new(home.clone(), args.reasoning.laws(), Box::new(link), config)?;
     let speaker = match &args.speaker {
         Some(s) => home
             .people

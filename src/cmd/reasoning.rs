@@ -1,8 +1,8 @@
 //! The reasoning flags of the commands that plan: the time budget of one plan search,
 //! and the laws to reason with.
 
-use std::path::PathBuf;
 use std::time::Duration;
+use steward_reasoner::domain::Laws;
 
 /// The budget of one plan search when none is given.
 pub const DEFAULT_BUDGET_MS: u64 = 10_000;
@@ -18,11 +18,13 @@ pub struct Reasoning {
     /// 3600000). A search that runs past it ends the order with a sentence that says so.
     #[arg(long, value_name = "MS", default_value_t = DEFAULT_BUDGET_MS, value_parser = budget_ms)]
     pub budget_ms: u64,
-    /// The serve-drink laws (BC) to reason with instead of the built-in ones
-    /// (reasoner/domains/serve_drink.bc); the home's rooms, furniture, people and kinds
-    /// are declared beside them. Laws that contradict themselves are refused at start.
-    #[arg(long, value_name = "FILE.bc")]
-    pub laws: Option<PathBuf>,
+    /// The laws (BC) to reason with: `serve-drink` (the built-in laws of the paper's
+    /// domain, reasoner/domains/serve_drink.bc, the default), `gpsr` (those with the
+    /// built-in GPSR laws beside them, reasoner/domains/gpsr.bc), or a file of one's own;
+    /// the home's rooms, locations, people and kinds are declared beside them. Laws that
+    /// contradict themselves are refused at start.
+    #[arg(long, value_name = "FILE.bc", value_parser = laws_arg)]
+    pub laws: Option<Laws>,
 }
 
 impl Default for Reasoning {
@@ -34,7 +36,17 @@ impl Default for Reasoning {
     }
 }
 
+/// `--laws`: the built-in laws by name, or a file.
+fn laws_arg(text: &str) -> Result<Laws, String> {
+    Ok(Laws::from_arg(text))
+}
+
 impl Reasoning {
+    /// The laws to reason with: those of `--laws`, or the built-in serve-drink laws.
+    pub fn laws(&self) -> Laws {
+        self.laws.clone().unwrap_or_default()
+    }
+
     pub fn budget(&self) -> Duration {
         Duration::from_millis(self.budget_ms)
     }
@@ -42,7 +54,7 @@ impl Reasoning {
     /// The executive's reasoning for the experiment's commands (`eval`, `soak`).
     pub fn reasoner(&self) -> crate::eval::Reasoner {
         let mut r = crate::eval::Reasoner {
-            laws: self.laws.clone(),
+            laws: self.laws(),
             ..crate::eval::Reasoner::default()
         };
         r.config.limits.budget = self.budget();

@@ -13,7 +13,6 @@ use anyhow::Context;
 use driver::{OrderRecord, serve};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use std::path::PathBuf;
 use std::time::Duration;
 use steward_bridge::sim::{FaultRates, Schedule, SimConfig, SimHandle, spawn_embedded};
 use steward_bridge::{Commander, Link};
@@ -34,11 +33,11 @@ pub const PAPER_PROFILE: &str = include_str!("../../scenarios/profile.json");
 /// How long one order may take before it counts as not served.
 const ORDER_LIMIT: Duration = Duration::from_secs(120);
 
-/// How the executive reasons: its settings, and the laws (the built-in ones if `None`).
+/// How the executive reasons: its settings, and the laws.
 #[derive(Debug, Clone, Default)]
 pub struct Reasoner {
     pub config: ExecConfig,
-    pub laws: Option<PathBuf>,
+    pub laws: steward_reasoner::domain::Laws,
 }
 
 /// A robot, its executive, and a parser for its home.
