@@ -4,6 +4,7 @@
 //! with the rest of the plan checked in the background.
 
 use super::lifecycle::goal_kinds;
+use super::roles::{ActionRole, FluentRole};
 use super::speech::Names;
 use super::validate::{Request, Verdict};
 use super::{Executive, Note};
@@ -227,6 +228,62 @@ impl Executive {
         }
     }
 
+    /// What an action's result says of people: whom a look at a site showed, who
+    /// answered to a name; and, for a search by name that found nobody, that the person
+    /// is not there.
+    fn people_in(
+        &mut self,
+        call: &ActionCall,
+        report: &steward_core::robot::ActionReport,
+        from: Option<&str>,
+        obs: &mut super::observe::Observed,
+    ) {
+        use super::observe_people::{looked, met};
+        let role = self.roles.role_of(&call.name);
+        let arg = call.args.first().map(String::as_str).unwrap_or_default();
+        let facts = match (role, &report.percept, &report.met) {
+            (Some(ActionRole::LookForPeople), Some(p), _) => looked(
+                p,
+                arg,
+                &self.state,
+                &self.home,
+                &self.roles,
+                &mut self.people,
+                &mut obs.seen,
+            ),
+            (Some(ActionRole::Meet | ActionRole::AskName), _, Some(m)) => met(
+                m,
+                arg,
+                from,
+                &self.state,
+                &self.home,
+                &self.roles,
+                &mut self.people,
+            ),
+            (Some(ActionRole::Meet), _, None) if report.outcome != ActOutcome::Succeeded => {
+                // Asked around and the person did not answer: not there.
+                let mut f = State::new();
+                if let Some(s) = from {
+                    if let Some(c) = self.roles.term(FluentRole::BelievedPersonAt, &[arg, s]) {
+                        f.set(c, Term::sym("false"));
+                    }
+                    if let Some(c) = self.roles.term(FluentRole::PersonAt, &[arg]) {
+                        f.exclude(c, Term::sym(s));
+                    }
+                }
+                f
+            }
+            _ => return,
+        };
+        for (c, v) in facts.values() {
+            obs.facts.set(c.clone(), v.clone());
+        }
+        for (c, v) in facts.exclusions() {
+            obs.facts.exclude(c.clone(), v.clone());
+        }
+        self.remake_domain();
+    }
+
     /// The current action's result (and answer) are in: ground, progress, compare.
     pub(super) fn complete_step(&mut self) {
         let Some(c) = self.current.as_mut() else {
@@ -254,6 +311,7 @@ impl Executive {
         {
             c.order.slipped = true;
         }
+        self.people_in(&r.call, &report, r.from.as_deref(), &mut obs);
         let kept = self
             .current
             .as_ref()

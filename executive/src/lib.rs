@@ -20,8 +20,11 @@ pub mod ground;
 mod lifecycle;
 pub mod memory;
 pub mod observe;
+pub mod observe_people;
+pub mod people;
 mod presence;
 mod remember;
+pub mod report;
 pub use remember::Restored;
 pub mod roles;
 pub use roles::{ActionRole, FluentRole, ObjectRole, RoleError, Roles};
@@ -236,6 +239,10 @@ pub struct Executive {
     config: ExecConfig,
     robot: Box<dyn Robot>,
     symbols: Symbols,
+    /// The guests the robot supposes, the people it tracks and who they are.
+    people: people::People,
+    /// What the robot knows to tell: its team, itself, answers to questions.
+    knowledge: report::Knowledge,
     made: usize,
     description: Description,
     /// Which of the laws' names play the roles the executive knows.
@@ -312,6 +319,8 @@ impl Executive {
             config,
             robot,
             symbols,
+            people: people::People::default(),
+            knowledge: report::Knowledge::default(),
             made: 0,
             description,
             roles,
@@ -359,6 +368,7 @@ impl Executive {
     }
 
     fn take_order(&mut self, goal: Goal, speaker: &str, text: &str) -> Result<u64, ExecError> {
+        self.locate_speaker(speaker);
         let id = self.next_order;
         let order = self.make_order(id, goal, speaker, text)?;
         self.next_order += 1;
@@ -369,6 +379,40 @@ impl Executive {
         }
         self.advance();
         Ok(id)
+    }
+
+    /// The person giving an order is where the robot hears them, if the robot knows of
+    /// nowhere else they are: so it can come back to them ("bring it to me").
+    fn locate_speaker(&mut self, speaker: &str) {
+        let Some(believed) = self.roles.fluent(FluentRole::BelievedPersonAt) else {
+            return;
+        };
+        if self.home.person(speaker).is_none() {
+            return;
+        }
+        let known = self.state.values().any(|(c, v)| {
+            c.name() == Some(believed)
+                && v.name() == Some("true")
+                && c.args().first().is_some_and(|p| p.to_string() == speaker)
+        });
+        let here = self
+            .state
+            .get(&self.roles.robot_at())
+            .map(ToString::to_string)
+            .filter(|p| self.home.room(p).is_some() || self.home.location(p).is_some())
+            .unwrap_or_else(|| self.home.robot.start.clone());
+        if known {
+            return;
+        }
+        let mut facts = State::new();
+        if let Some(c) = self
+            .roles
+            .term(FluentRole::BelievedPersonAt, &[speaker, &here])
+        {
+            facts.set(c, asp::Term::sym("true"));
+        }
+        let line = format!("{speaker} is at {here}");
+        self.learn(&facts, vec![line]);
     }
 
     /// The order `id` for a goal, with what the executive adds to every order, and the
@@ -427,7 +471,16 @@ impl Executive {
     /// search for.
     fn ensure_instances(&mut self, goal: &Goal) {
         let mut kinds = Vec::new();
+        // A person described, not named: some guest not seen yet may be them.
+        let guest = self.description.sort(steward_reasoner::focus::GUEST);
+        let mut wants_guest = false;
         for s in goal.sorts() {
+            if let Some(g) = guest
+                && self.description.is_subsort(g, s)
+            {
+                wants_guest = true;
+                continue;
+            }
             let name = self.description.sorts[s].name.clone();
             if self.home.kind(&name).is_some() {
                 kinds.push(name);
@@ -442,6 +495,10 @@ impl Executive {
             }
         }
         let mut made = false;
+        if wants_guest && self.people.unseen().next().is_none() {
+            self.people.fresh();
+            made = true;
+        }
         for kind in kinds {
             let given = |t: &str| {
                 self.state.values().any(|(c, v)| {
@@ -572,6 +629,18 @@ impl Executive {
     /// Which of the laws' names play the executive's roles.
     pub fn roles(&self) -> &Roles {
         &self.roles
+    }
+
+    /// What the robot tells people from, now.
+    fn teller(&self) -> report::Teller<'_> {
+        report::Teller {
+            home: &self.home,
+            roles: &self.roles,
+            state: &self.state,
+            people: &self.people,
+            knowledge: &self.knowledge,
+            symbols: &self.symbols,
+        }
     }
 
     /// What the robot believes, one line a fact: where things are, which planes are

@@ -214,11 +214,20 @@ impl Executive {
         };
         let arg = |i: usize| call.args.get(i).cloned().unwrap_or_default();
         let role = self.roles.role_of(&call.name);
-        let say = match role {
-            Some(ActionRole::AskWhere) => Some(names.ask_where(&arg(0), &arg(1))),
-            Some(ActionRole::AskOrder) => Some(names.ask_order(&arg(0))),
-            _ => None,
+        let (say, report) = match role {
+            Some(ActionRole::AskWhere) => (Some(names.ask_where(&arg(0), &arg(1))), None),
+            Some(ActionRole::AskOrder) => (Some(names.ask_order(&arg(0))), None),
+            _ => match self.teller().tell(&call) {
+                Some((said, value)) => (Some(said), value),
+                None => (None, None),
+            },
         };
+        // The robot's own tracks of the people the action is about.
+        let tracks = call
+            .args
+            .iter()
+            .filter_map(|a| self.people.track(a).map(|t| (a.clone(), t.to_string())))
+            .collect();
         let target = call
             .args
             .first()
@@ -234,8 +243,8 @@ impl Executive {
             call: wire,
             say: say.clone(),
             target,
-            tracks: Default::default(),
-            report: None,
+            tracks,
+            report,
         };
         if let Err(e) = self.robot.start(&request) {
             self.notes
@@ -347,20 +356,60 @@ impl Executive {
                     self.resynced(&p);
                 }
             }
-            RobotEvent::Heard(h) => self.notes.push(Note::Heard {
-                speaker: h.speaker,
-                text: h.text,
-            }),
+            RobotEvent::Heard(h) => {
+                if !self.answer_question(&h) {
+                    self.notes.push(Note::Heard {
+                        speaker: h.speaker,
+                        text: h.text,
+                    })
+                }
+            }
             RobotEvent::Skipped(why) => self.notes.push(Note::Skipped(why)),
         }
     }
 
+    /// A question heard from the person the robot invited to ask one: answered from
+    /// what it knows, to them. Whether it was that.
+    fn answer_question(&mut self, h: &steward_core::robot::Heard) -> bool {
+        let Some(r) = self.current.as_ref().and_then(|c| c.running.as_ref()) else {
+            return false;
+        };
+        if !self.roles.is(&r.call.name, ActionRole::AnswerQuestion) {
+            return false;
+        }
+        let asked = r.call.args.first().cloned().unwrap_or_default();
+        let from_them = h.speaker.as_deref().is_none_or(|s| {
+            s == asked
+                || self.people.track(&asked) == Some(s)
+                || self.people.name(&asked) == Some(s)
+        });
+        if !from_them {
+            return false;
+        }
+        let answer = self.knowledge.answer(&h.text).map_or_else(
+            || "I am sorry, I do not know the answer to that.".to_string(),
+            str::to_string,
+        );
+        // Not a Note::Heard: the conversation must not take the question as its own.
+        let who = h.speaker.clone().unwrap_or_else(|| asked.clone());
+        self.notes
+            .push(Note::Told(vec![format!("{who} asked: {}", h.text)]));
+        let _ = self.robot.say(&answer, Some(&asked));
+        self.notes.push(Note::Said {
+            to: Some(asked),
+            text: answer,
+        });
+        true
+    }
+
     /// Remakes the domain when the robot made symbols for things or planes it saw.
     pub(super) fn remake_domain(&mut self) {
-        if self.symbols.made == self.made {
+        let made = self.symbols.made + self.people.made;
+        if made == self.made {
             return;
         }
-        let extra = self.symbols.beyond(&self.home);
+        let mut extra = self.symbols.beyond(&self.home);
+        extra.guests = self.people.guests.clone();
         match described(&self.home, &self.laws, &extra) {
             Ok(d) => {
                 for (c, v) in State::initial(&d).values() {
@@ -370,7 +419,7 @@ impl Executive {
                 }
                 self.description = d;
                 self.cache.clear();
-                self.made = self.symbols.made;
+                self.made = made;
             }
             Err(e) => self
                 .notes

@@ -1,0 +1,182 @@
+//! What a look at people and an answer to a name say, as facts of the laws' fluents by
+//! their roles: who the camera sees where, how they look, who answered to a name. As
+//! for things, seeing a person is evidence that they are there; not seeing someone is
+//! evidence that they are not only when the robot stands and looks for people
+//! (`lookforpeople`).
+
+use crate::people::People;
+use crate::roles::{FluentRole, Roles};
+use nalgebra::{Isometry2, Point2, Point3, Vector2};
+use steward_core::home::Home;
+use steward_core::robot::{Met, Percept, SeenPerson};
+use steward_reasoner::asp::Term;
+use steward_reasoner::state::State;
+
+/// How far outside a location's footprint a person may stand and still be at it.
+const AT_MARGIN: f64 = 0.8;
+
+/// The least confidence of the camera in a person for them to count as seen.
+const MIN_CONFIDENCE: f64 = 0.5;
+
+/// The site a map point is at: a location whose footprint (with a margin) holds it, else
+/// the room it is in.
+pub fn site_at(home: &Home, at: &Point3<f64>) -> Option<String> {
+    let spot = home.locations.iter().find(|l| {
+        let pose = Isometry2::new(Vector2::new(l.pose.x, l.pose.y), l.pose.theta);
+        let local = pose.inverse() * Point2::new(at.x, at.y);
+        local.x.abs() <= l.size.x / 2.0 + AT_MARGIN && local.y.abs() <= l.size.y / 2.0 + AT_MARGIN
+    });
+    if let Some(s) = spot {
+        return Some(s.id.clone());
+    }
+    home.rooms
+        .iter()
+        .find(|r| (r.min.x..=r.max.x).contains(&at.x) && (r.min.y..=r.max.y).contains(&at.y))
+        .map(|r| r.id.clone())
+}
+
+/// The looks of a person seen, as the laws' terms: their gesture, posture and garments.
+pub fn looks(p: &SeenPerson) -> Vec<Term> {
+    let mut out = Vec::new();
+    out.extend(p.gesture.iter().map(Term::sym));
+    out.extend(p.posture.iter().map(Term::sym));
+    out.extend(
+        p.clothes
+            .iter()
+            .map(|(c, g)| Term::app("dress", vec![Term::sym(c.clone()), Term::sym(g.clone())])),
+    );
+    out
+}
+
+/// What a deliberate look at the people of `site` shows: each person seen, where and
+/// how they look; and, of the people the state believes there (or supposed there), that
+/// those not seen are not. Lines for people to read go to `seen`.
+pub fn looked(
+    p: &Percept,
+    site: &str,
+    state: &State,
+    home: &Home,
+    roles: &Roles,
+    people: &mut People,
+    seen: &mut Vec<String>,
+) -> State {
+    let mut facts = State::new();
+    let set = |facts: &mut State, role: FluentRole, args: &[&str], v: bool| {
+        if let Some(c) = roles.term(role, args) {
+            facts.set(c, Term::sym(if v { "true" } else { "false" }));
+        }
+    };
+    let mut here: Vec<String> = Vec::new();
+    for person in p.people.iter().filter(|s| s.confidence >= MIN_CONFIDENCE) {
+        if !person.position.coords.iter().all(|c| c.is_finite()) {
+            continue;
+        }
+        let at = p.camera * person.position;
+        let where_ = site_at(home, &at).unwrap_or_else(|| site.to_string());
+        let symbol = people.sighting(&person.track);
+        set(
+            &mut facts,
+            FluentRole::BelievedPersonAt,
+            &[&symbol, &where_],
+            true,
+        );
+        set(&mut facts, FluentRole::Observed, &[&symbol], true);
+        if let Some(c) = roles.term(FluentRole::PersonAt, &[&symbol]) {
+            facts.set(c, Term::sym(where_.clone()));
+        }
+        for l in looks(person) {
+            if let Some(name) = roles.fluent(FluentRole::BelievedLooks) {
+                facts.set(
+                    Term::app(name.to_string(), vec![Term::sym(symbol.clone()), l]),
+                    Term::sym("true"),
+                );
+            }
+        }
+        seen.push(format!("{symbol} at {where_}"));
+        here.push(symbol);
+    }
+    // The people believed or supposed here, and not seen: not here.
+    let in_site = |s: &str| s == site || home.location(s).is_some_and(|l| l.room == site);
+    let believed_here: Vec<(String, String)> = state
+        .values()
+        .filter(|(c, v)| roles.plays(c, FluentRole::BelievedPersonAt) && v.name() == Some("true"))
+        .filter_map(|(c, _)| match c.args() {
+            [who, s] => Some((who.to_string(), s.to_string())),
+            _ => None,
+        })
+        .filter(|(who, s)| in_site(s) && !here.contains(who))
+        .collect();
+    for (who, s) in believed_here {
+        set(&mut facts, FluentRole::BelievedPersonAt, &[&who, &s], false);
+        if let Some(c) = roles.term(FluentRole::PersonAt, &[&who]) {
+            facts.exclude(c, Term::sym(s.clone()));
+        }
+        seen.push(format!("{who} is not at {s}"));
+    }
+    for g in people.unseen().cloned().collect::<Vec<_>>() {
+        if let Some(c) = roles.term(FluentRole::PersonAt, &[&g]) {
+            facts.exclude(c.clone(), Term::sym(site));
+            for l in home.locations.iter().filter(|l| l.room == site) {
+                facts.exclude(c.clone(), Term::sym(l.id.clone()));
+            }
+        }
+    }
+    facts
+}
+
+/// What a person answering to a name says: the track is `person` (a person of the arena
+/// the robot asked for, or the name a guest gave), at the site the robot asked at; what
+/// the robot saw of the track before is now known of the person.
+pub fn met(
+    m: &Met,
+    asked_for: &str,
+    site: Option<&str>,
+    state: &State,
+    home: &Home,
+    roles: &Roles,
+    people: &mut People,
+) -> State {
+    let mut facts = State::new();
+    let truth = |v: bool| Term::sym(if v { "true" } else { "false" });
+    // Whom the answer names: the person asked for when it is them (or a guest asked
+    // their name), else another person of the arena.
+    let who = if home.person(asked_for).is_some() {
+        asked_for.to_string()
+    } else {
+        people.named(asked_for, &m.person);
+        asked_for.to_string()
+    };
+    let before = people.bind(&m.track, &who);
+    if let Some(c) = roles.term(FluentRole::Identified, &[&who]) {
+        facts.set(c, truth(true));
+    }
+    if let Some(s) = site
+        && let Some(c) = roles.term(FluentRole::BelievedPersonAt, &[&who, s])
+    {
+        facts.set(c, truth(true));
+        if let Some(pa) = roles.term(FluentRole::PersonAt, &[&who]) {
+            facts.set(pa, Term::sym(s));
+        }
+    }
+    // What was seen of the track under another symbol holds of this person.
+    if let Some(old) = before
+        && let Some(looks) = roles.fluent(FluentRole::BelievedLooks)
+    {
+        for (c, v) in state.values() {
+            if c.name() == Some(looks)
+                && let [p, l] = c.args()
+                && p.to_string() == old
+            {
+                facts.set(
+                    Term::app(looks.to_string(), vec![Term::sym(who.clone()), l.clone()]),
+                    v.clone(),
+                );
+            }
+        }
+        if let Some(c) = roles.term(FluentRole::Observed, &[&who]) {
+            facts.set(c, truth(true));
+        }
+    }
+    facts.set(roles.robot_at(), Term::sym(who));
+    facts
+}
