@@ -7,7 +7,7 @@ use super::lifecycle::goal_kinds;
 use super::roles::{ActionRole, FluentRole};
 use super::speech::Names;
 use super::validate::{Request, Verdict};
-use super::{Executive, Note};
+use super::{Executive, Note, Running};
 use std::collections::BTreeSet;
 use std::sync::Arc;
 use std::time::Instant;
@@ -312,42 +312,7 @@ impl Executive {
             c.order.slipped = true;
         }
         self.people_in(&r.call, &report, r.from.as_deref(), &mut obs);
-        let kept = self
-            .current
-            .as_ref()
-            .map(|c| c.kept.clone())
-            .unwrap_or_default();
-        let mut rejected = None;
-        if let Some(answer) = &r.answer {
-            let mut with = obs.facts.clone();
-            for (k, v) in answer.values() {
-                with.set(k.clone(), v.clone());
-            }
-            for (k, v) in answer.exclusions() {
-                with.exclude(k.clone(), v.clone());
-            }
-            // An answer that contradicts what the robot knows is set aside (unless what
-            // the robot saw does too: then the answer is not to blame).
-            let blame = !self.fits(&with, &kept).unwrap_or(true)
-                && self.fits(&obs.facts, &kept).unwrap_or(false);
-            match (&r.asked, blame) {
-                (Some((person, _)), true) => {
-                    self.set_aside(person, answer);
-                    rejected = Some(format!(
-                        "{}'s answer contradicts what I know",
-                        Names {
-                            home: &self.home,
-                            roles: &self.roles
-                        }
-                        .person(person)
-                    ));
-                }
-                _ => {
-                    obs.facts = with;
-                    obs.told.extend(answer.values().map(|(k, v)| show(k, v)));
-                }
-            }
-        }
+        let rejected = self.take_answer(&r, &mut obs);
         let failure = match &report.outcome {
             ActOutcome::Succeeded => obs.failed.clone().or(rejected),
             ActOutcome::Failed { reason } => Some(reason.clone()),
@@ -390,50 +355,100 @@ impl Executive {
         if !obs.told.is_empty() {
             self.notes.push(Note::Told(obs.told.clone()));
         }
-        if let Some(why) = failure {
-            // The same action failing the same way again: the robot cannot get past it.
-            let c = self.current.as_mut().expect("current");
-            // (An action at another place, as a search goes on, is not the same failure.)
-            let mut key = r.call.clone();
-            key.args.push(r.from.clone().unwrap_or_default());
-            let again = c
-                .order
-                .last_failure
-                .as_ref()
-                .is_some_and(|(a, w)| *a == key && *w == why);
-            c.order.last_failure = Some((key, why.clone()));
-            if c.order.failures.last() != Some(&why) {
-                c.order.failures.push(why.clone());
+        match failure {
+            Some(why) => self.failed(&r, why),
+            None => self.compare(&r, &obs, &expected),
+        }
+    }
+
+    /// The answer to the action's question, into what was observed, unless it
+    /// contradicts what the robot knows: then set aside, and why (the step failed).
+    fn take_answer(&mut self, r: &Running, obs: &mut super::observe::Observed) -> Option<String> {
+        let answer = r.answer.as_ref()?;
+        let kept = self
+            .current
+            .as_ref()
+            .map(|c| c.kept.clone())
+            .unwrap_or_default();
+        let mut with = obs.facts.clone();
+        for (k, v) in answer.values() {
+            with.set(k.clone(), v.clone());
+        }
+        for (k, v) in answer.exclusions() {
+            with.exclude(k.clone(), v.clone());
+        }
+        // An answer that contradicts what the robot knows is set aside (unless what
+        // the robot saw does too: then the answer is not to blame).
+        let blame = !self.fits(&with, &kept).unwrap_or(true)
+            && self.fits(&obs.facts, &kept).unwrap_or(false);
+        match (&r.asked, blame) {
+            (Some((person, _)), true) => {
+                self.set_aside(person, answer);
+                Some(format!(
+                    "{}'s answer contradicts what I know",
+                    Names {
+                        home: &self.home,
+                        roles: &self.roles
+                    }
+                    .person(person)
+                ))
             }
-            if again && r.cancelled_because.is_none() {
-                let c = self.current.take().expect("current");
-                let names = Names {
-                    home: &self.home,
-                    roles: &self.roles,
-                };
-                let what = goal_kinds(&c.order.goal, &self.description)
-                    .first()
-                    .map(|k| names.kind(k));
-                // What went wrong, from the first of the failures that led here.
-                let n = c.order.failures.len();
-                let story = c.order.failures[n.saturating_sub(2)..].join("; then ");
-                let sentence = match what {
-                    Some(k) => format!("I could not bring you the {k}: {story}."),
-                    None => format!("I could not do that: {story}."),
-                };
-                self.notes.push(Note::Replanning {
-                    order: c.order.id,
-                    reason: format!("{why}, again"),
-                });
-                self.give_up(&c.order, sentence);
-                return;
+            _ => {
+                obs.facts = with;
+                obs.told.extend(answer.values().map(|(k, v)| show(k, v)));
+                None
             }
+        }
+    }
+
+    /// The step failed: plan again, or, when the same action failed the same way twice,
+    /// give up and say why.
+    fn failed(&mut self, r: &Running, why: String) {
+        // The same action failing the same way again: the robot cannot get past it.
+        let c = self.current.as_mut().expect("current");
+        // (An action at another place, as a search goes on, is not the same failure.)
+        let mut key = r.call.clone();
+        key.args.push(r.from.clone().unwrap_or_default());
+        let again = c
+            .order
+            .last_failure
+            .as_ref()
+            .is_some_and(|(a, w)| *a == key && *w == why);
+        c.order.last_failure = Some((key, why.clone()));
+        if c.order.failures.last() != Some(&why) {
+            c.order.failures.push(why.clone());
+        }
+        if !again || r.cancelled_because.is_some() {
             self.replan(why);
             return;
         }
+        let c = self.current.take().expect("current");
+        let names = Names {
+            home: &self.home,
+            roles: &self.roles,
+        };
+        let what = goal_kinds(&c.order.goal, &self.description)
+            .first()
+            .map(|k| names.kind(k));
+        // What went wrong, from the first of the failures that led here.
+        let n = c.order.failures.len();
+        let story = c.order.failures[n.saturating_sub(2)..].join("; then ");
+        let sentence = match what {
+            Some(k) => format!("I could not bring you the {k}: {story}."),
+            None => format!("I could not do that: {story}."),
+        };
+        self.notes.push(Note::Replanning {
+            order: c.order.id,
+            reason: format!("{why}, again"),
+        });
+        self.give_up(&c.order, sentence);
+    }
+
+    /// The step succeeded: on to the next, unless what was observed differs from what
+    /// the plan expected in a way that breaks the rest of it.
+    fn compare(&mut self, r: &Running, obs: &super::observe::Observed, expected: &State) {
         let c = self.current.as_mut().expect("current");
         c.step += 1;
-        // What was observed against what the plan expected.
         let differs: Vec<String> = obs
             .facts
             .values()

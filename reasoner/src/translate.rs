@@ -223,9 +223,22 @@ pub fn guards(
 }
 
 pub fn translate(d: &Description) -> Program {
-    let mut base = vec![sorts(d)];
-    let mut step = Vec::new();
-    base.push(Block {
+    let mut base = vec![sorts(d), shows()];
+    base.extend(d.constants.iter().map(|c| declaration(d, c)));
+    base.extend(initial_blocks());
+    let mut step = step_blocks(d);
+    for law in &d.laws {
+        let (at_zero, at_t) = law_blocks(d, law);
+        base.extend(at_zero);
+        step.extend(at_t);
+    }
+    gate(&mut step);
+    Program { base, step }
+}
+
+/// What a plan shows: the fluents' values and the actions.
+fn shows() -> Block {
+    Block {
         comment: "What a plan shows.".into(),
         stmts: vec![
             Stmt::Show {
@@ -237,115 +250,132 @@ pub fn translate(d: &Description) -> Program {
                 arity: 3,
             },
         ],
-    });
-    let mut decls = Vec::new();
-    for (ci, c) in d.constants.iter().enumerate() {
-        let vars: BTreeMap<String, usize> = c
-            .args
-            .iter()
-            .enumerate()
-            .map(|(i, s)| (format!("X{}", i + 1), *s))
-            .collect();
-        let args: Vec<Term> = (1..=c.args.len())
-            .map(|i| Term::var(format!("X{i}")))
-            .collect();
-        let g = guards(d, &vars, &BTreeSet::new());
-        let ct = Term::app(c.name.clone(), args);
-        let value_pred = d.sorts[d.constants[ci].value].pred.clone();
-        let mut with_value = g.clone();
-        with_value.push(BodyLit::Pos(Atom::new(value_pred, vec![Term::var("V")])));
-        let fact = |pred: &str, body: &[BodyLit]| {
-            Stmt::Rule(Rule {
-                head: Head::Atom(Atom::new(pred, vec![ct.clone()])),
-                body: body.to_vec(),
-            })
-        };
-        let mut stmts = Vec::new();
-        match c.kind {
-            ConstKind::Action => stmts.push(fact("act", &g)),
-            ConstKind::Rigid => {
-                stmts.push(fact("rig", &g));
-                stmts.push(Stmt::Rule(Rule {
-                    head: Head::Atom(Atom::new("rig_value", vec![ct.clone(), Term::var("V")])),
-                    body: with_value.clone(),
-                }));
-            }
-            kind => {
-                stmts.push(fact(
-                    if c.is_boolean(d) {
-                        "fl_bool"
-                    } else {
-                        "fl_multi"
-                    },
-                    &g,
-                ));
-                stmts.push(Stmt::Rule(Rule {
-                    head: Head::Atom(Atom::new("fl_value", vec![ct.clone(), Term::var("V")])),
-                    body: with_value.clone(),
-                }));
-                if kind.is_regular() {
-                    stmts.push(fact("fl_regular", &g));
-                }
-                if kind == ConstKind::InertialFluent {
-                    stmts.push(fact("fl_inertial", &g));
-                }
-            }
-        }
-        decls.push(Block {
-            comment: format!("{}/{} :: {}", c.name, c.args.len(), c.kind.word()),
-            stmts,
-        });
     }
-    base.extend(decls);
-    let (cv, c, v) = (Term::var("C"), Term::var("C"), Term::var("V"));
-    let pos = |pred: &str, args: Vec<Term>| BodyLit::Pos(Atom::new(pred, args));
-    let not = |pred: &str, args: Vec<Term>| BodyLit::Not(Atom::new(pred, args));
-    let h = |val: Term, at: Term| vec![c.clone(), val, at];
-    let constraint = |body: Vec<BodyLit>| {
+}
+
+/// A constant's declaration: `act`, `rig` and `rig_value`, or `fl_bool`/`fl_multi`,
+/// `fl_value`, `fl_regular` and `fl_inertial` facts over its instances.
+fn declaration(d: &Description, c: &crate::bc::model::Constant) -> Block {
+    let vars: BTreeMap<String, usize> = c
+        .args
+        .iter()
+        .enumerate()
+        .map(|(i, s)| (format!("X{}", i + 1), *s))
+        .collect();
+    let args: Vec<Term> = (1..=c.args.len())
+        .map(|i| Term::var(format!("X{i}")))
+        .collect();
+    let g = guards(d, &vars, &BTreeSet::new());
+    let ct = Term::app(c.name.clone(), args);
+    let mut with_value = g.clone();
+    with_value.push(BodyLit::Pos(Atom::new(
+        d.sorts[c.value].pred.clone(),
+        vec![Term::var("V")],
+    )));
+    let fact = |pred: &str, body: &[BodyLit]| {
         Stmt::Rule(Rule {
-            head: Head::None,
-            body,
+            head: Head::Atom(Atom::new(pred, vec![ct.clone()])),
+            body: body.to_vec(),
         })
     };
-    // Exactly one value for every fluent at a step, written as pairs rather than with
-    // #count: clingo grounds these several times faster.
-    let exactly_one = |at: Term| -> Vec<Stmt> {
-        vec![
-            constraint(vec![
-                pos("fl_bool", vec![c.clone()]),
-                pos("h", h(Term::sym("true"), at.clone())),
-                pos("h", h(Term::sym("false"), at.clone())),
-            ]),
-            constraint(vec![
-                pos("fl_bool", vec![c.clone()]),
-                not("h", h(Term::sym("true"), at.clone())),
-                not("h", h(Term::sym("false"), at.clone())),
-            ]),
-            constraint(vec![
-                pos("fl_multi", vec![c.clone()]),
-                pos("h", h(Term::var("V1"), at.clone())),
-                pos("h", h(Term::var("V2"), at.clone())),
-                BodyLit::Cmp(CompareOp::Lt, Term::var("V1"), Term::var("V2")),
-            ]),
-            Stmt::Rule(Rule {
-                head: Head::Atom(Atom::new("fl_some", vec![c.clone(), at.clone()])),
-                body: vec![
-                    pos("fl_multi", vec![c.clone()]),
-                    pos("h", h(v.clone(), at.clone())),
-                ],
-            }),
-            constraint(vec![
-                pos("fl_multi", vec![c.clone()]),
-                not("fl_some", vec![c.clone(), at.clone()]),
-            ]),
-        ]
+    let valued = |pred: &str| {
+        Stmt::Rule(Rule {
+            head: Head::Atom(Atom::new(pred, vec![ct.clone(), Term::var("V")])),
+            body: with_value.clone(),
+        })
     };
+    let mut stmts = Vec::new();
+    match c.kind {
+        ConstKind::Action => stmts.push(fact("act", &g)),
+        ConstKind::Rigid => {
+            stmts.push(fact("rig", &g));
+            stmts.push(valued("rig_value"));
+        }
+        kind => {
+            stmts.push(fact(
+                if c.is_boolean(d) {
+                    "fl_bool"
+                } else {
+                    "fl_multi"
+                },
+                &g,
+            ));
+            stmts.push(valued("fl_value"));
+            if kind.is_regular() {
+                stmts.push(fact("fl_regular", &g));
+            }
+            if kind == ConstKind::InertialFluent {
+                stmts.push(fact("fl_inertial", &g));
+            }
+        }
+    }
+    Block {
+        comment: format!("{}/{} :: {}", c.name, c.args.len(), c.kind.word()),
+        stmts,
+    }
+}
+
+fn pos(pred: &str, args: Vec<Term>) -> BodyLit {
+    BodyLit::Pos(Atom::new(pred, args))
+}
+
+fn not(pred: &str, args: Vec<Term>) -> BodyLit {
+    BodyLit::Not(Atom::new(pred, args))
+}
+
+fn constraint(body: Vec<BodyLit>) -> Stmt {
+    Stmt::Rule(Rule {
+        head: Head::None,
+        body,
+    })
+}
+
+/// `h(C,value,at)`.
+fn h(value: Term, at: Term) -> Vec<Term> {
+    vec![Term::var("C"), value, at]
+}
+
+/// Exactly one value for every fluent at a step, written as pairs rather than with
+/// #count: clingo grounds these several times faster.
+fn exactly_one(at: Term) -> Vec<Stmt> {
+    let (c, v) = (Term::var("C"), Term::var("V"));
+    vec![
+        constraint(vec![
+            pos("fl_bool", vec![c.clone()]),
+            pos("h", h(Term::sym("true"), at.clone())),
+            pos("h", h(Term::sym("false"), at.clone())),
+        ]),
+        constraint(vec![
+            pos("fl_bool", vec![c.clone()]),
+            not("h", h(Term::sym("true"), at.clone())),
+            not("h", h(Term::sym("false"), at.clone())),
+        ]),
+        constraint(vec![
+            pos("fl_multi", vec![c.clone()]),
+            pos("h", h(Term::var("V1"), at.clone())),
+            pos("h", h(Term::var("V2"), at.clone())),
+            BodyLit::Cmp(CompareOp::Lt, Term::var("V1"), Term::var("V2")),
+        ]),
+        Stmt::Rule(Rule {
+            head: Head::Atom(Atom::new("fl_some", vec![c.clone(), at.clone()])),
+            body: vec![pos("fl_multi", vec![c.clone()]), pos("h", h(v, at.clone()))],
+        }),
+        constraint(vec![
+            pos("fl_multi", vec![c.clone()]),
+            not("fl_some", vec![c, at]),
+        ]),
+    ]
+}
+
+/// Step 0, and the externals the initial state and projection are set through.
+fn initial_blocks() -> Vec<Block> {
+    let (c, v) = (Term::var("C"), Term::var("V"));
     let mut zero = vec![Stmt::Rule(Rule {
         head: Head::Bounded {
             low: 1,
             high: 1,
             atom: Atom::new("h", h(v.clone(), Term::Int(0))),
-            cond: vec![pos("fl_value", vec![cv.clone(), v.clone()])],
+            cond: vec![pos("fl_value", vec![c.clone(), v.clone()])],
         },
         body: vec![pos("fl_regular", vec![c.clone()])],
     })];
@@ -359,37 +389,54 @@ pub fn translate(d: &Description) -> Program {
             bound: Term::Int(1),
         },
     ]));
-    base.push(Block {
-        comment: "Step 0: regular fluents take a free initial value; every fluent and rigid constant has exactly one.".into(),
-        stmts: zero,
-    });
-    base.push(Block {
-        comment: "The initial state arrives through these externals: what is known, and what is known not to be.".into(),
-        stmts: ["init", "initnot"]
-            .into_iter()
-            .map(|e| Stmt::External { atom: Atom::new(e, vec![c.clone(), v.clone()]), cond: vec![pos("fl_value", vec![c.clone(), v.clone()])] })
-            .chain([
-                constraint(vec![pos("init", vec![c.clone(), v.clone()]), not("h", h(v.clone(), Term::Int(0)))]),
-                constraint(vec![pos("initnot", vec![c.clone(), v.clone()]), pos("h", h(v.clone(), Term::Int(0)))]),
-            ])
-            .collect(),
-    });
-    base.push(Block {
-        comment: "On for temporal projection (see step).".into(),
-        stmts: vec![Stmt::External {
-            atom: Atom::new("fixing", vec![]),
-            cond: vec![],
-        }],
-    });
+    let externals = ["init", "initnot"]
+        .into_iter()
+        .map(|e| Stmt::External {
+            atom: Atom::new(e, vec![c.clone(), v.clone()]),
+            cond: vec![pos("fl_value", vec![c.clone(), v.clone()])],
+        })
+        .chain([
+            constraint(vec![
+                pos("init", vec![c.clone(), v.clone()]),
+                not("h", h(v.clone(), Term::Int(0))),
+            ]),
+            constraint(vec![
+                pos("initnot", vec![c.clone(), v.clone()]),
+                pos("h", h(v.clone(), Term::Int(0))),
+            ]),
+        ])
+        .collect();
+    vec![
+        Block {
+            comment: "Step 0: regular fluents take a free initial value; every fluent and rigid constant has exactly one.".into(),
+            stmts: zero,
+        },
+        Block {
+            comment: "The initial state arrives through these externals: what is known, and what is known not to be.".into(),
+            stmts: externals,
+        },
+        Block {
+            comment: "On for temporal projection (see step).".into(),
+            stmts: vec![Stmt::External {
+                atom: Atom::new("fixing", vec![]),
+                cond: vec![],
+            }],
+        },
+    ]
+}
+
+/// What every step holds: exactly one value a fluent, inertia, the projection's
+/// planned actions, actions chosen freely, and one at a time if the laws say so.
+fn step_blocks(d: &Description) -> Vec<Block> {
+    let v = Term::var("V");
     let mut at_t = exactly_one(time(When::Now));
     at_t.push(Stmt::Rule(Rule {
         head: Head::Choice(Atom::new("h", h(v.clone(), time(When::Now)))),
         body: vec![
-            pos("fl_inertial", vec![c.clone()]),
-            pos("h", h(v.clone(), time(When::Before))),
+            pos("fl_inertial", vec![Term::var("C")]),
+            pos("h", h(v, time(When::Before))),
         ],
     }));
-    step.push(Block { comment: "Every fluent has exactly one value; inertial fluents keep theirs unless caused otherwise.".into(), stmts: at_t });
     let occ = |val: &str| {
         Atom::new(
             "occ",
@@ -397,93 +444,84 @@ pub fn translate(d: &Description) -> Program {
         )
     };
     let planned = Atom::new("planned", vec![Term::var("A"), time(When::Before)]);
-    step.push(Block {
-        comment: "Temporal projection: with `fixing` on, exactly the planned actions occur.".into(),
-        stmts: vec![
-            Stmt::External {
-                atom: planned.clone(),
-                cond: vec![pos("act", vec![Term::var("A")])],
-            },
-            constraint(vec![
-                pos("fixing", vec![]),
-                BodyLit::Pos(occ("true")),
-                BodyLit::Not(planned.clone()),
-            ]),
-            constraint(vec![
-                pos("fixing", vec![]),
-                BodyLit::Pos(planned.clone()),
-                BodyLit::Not(occ("true")),
-            ]),
-        ],
-    });
-    step.push(Block {
-        comment: "Every action is chosen freely at each step: it occurs or it does not.".into(),
-        stmts: vec![
-            Stmt::Rule(Rule {
-                head: Head::Choice(occ("true")),
-                body: vec![pos("act", vec![Term::var("A")])],
-            }),
-            Stmt::Rule(Rule {
-                head: Head::Atom(occ("false")),
-                body: vec![pos("act", vec![Term::var("A")]), BodyLit::Not(occ("true"))],
-            }),
-        ],
-    });
+    let mut out = vec![
+        Block {
+            comment: "Every fluent has exactly one value; inertial fluents keep theirs unless caused otherwise.".into(),
+            stmts: at_t,
+        },
+        Block {
+            comment: "Temporal projection: with `fixing` on, exactly the planned actions occur.".into(),
+            stmts: vec![
+                Stmt::External {
+                    atom: planned.clone(),
+                    cond: vec![pos("act", vec![Term::var("A")])],
+                },
+                constraint(vec![
+                    pos("fixing", vec![]),
+                    BodyLit::Pos(occ("true")),
+                    BodyLit::Not(planned.clone()),
+                ]),
+                constraint(vec![
+                    pos("fixing", vec![]),
+                    BodyLit::Pos(planned),
+                    BodyLit::Not(occ("true")),
+                ]),
+            ],
+        },
+        Block {
+            comment: "Every action is chosen freely at each step: it occurs or it does not.".into(),
+            stmts: vec![
+                Stmt::Rule(Rule {
+                    head: Head::Choice(occ("true")),
+                    body: vec![pos("act", vec![Term::var("A")])],
+                }),
+                Stmt::Rule(Rule {
+                    head: Head::Atom(occ("false")),
+                    body: vec![pos("act", vec![Term::var("A")]), BodyLit::Not(occ("true"))],
+                }),
+            ],
+        },
+    ];
     if d.noconcurrency {
-        let occ = Atom::new(
-            "occ",
-            vec![Term::var("A"), Term::sym("true"), time(When::Before)],
-        );
-        step.push(Block {
+        out.push(Block {
             comment: "noconcurrency: at most one action at a time.".into(),
             stmts: vec![Stmt::Rule(Rule {
                 head: Head::None,
                 body: vec![BodyLit::Count {
                     elem: vec![Term::var("A")],
-                    cond: vec![BodyLit::Pos(occ)],
+                    cond: vec![BodyLit::Pos(occ("true"))],
                     op: CompareOp::Gt,
                     bound: Term::Int(1),
                 }],
             })],
         });
     }
-    for law in &d.laws {
-        let comment = law_comment(d, law);
-        let rigid_only = law
-            .head
-            .as_ref()
-            .is_none_or(|h| d.constants[h.constant].kind == ConstKind::Rigid)
-            && law.body.iter().chain(&law.ifcons).all(|l| match l {
-                Lit::Holds(h) => d.constants[h.constant].kind == ConstKind::Rigid,
-                Lit::Compare(..) => true,
-            });
-        let head_rigid = law
-            .head
-            .as_ref()
-            .is_some_and(|h| d.constants[h.constant].kind == ConstKind::Rigid);
-        if law.dynamic {
-            step.push(Block {
-                comment,
-                stmts: vec![Stmt::Rule(law_rule(d, law, When::Now))],
-            });
-        } else if rigid_only || head_rigid {
-            base.push(Block {
-                comment,
-                stmts: vec![Stmt::Rule(law_rule(d, law, When::Zero))],
-            });
-        } else {
-            base.push(Block {
-                comment: comment.clone(),
-                stmts: vec![Stmt::Rule(law_rule(d, law, When::Zero))],
-            });
-            step.push(Block {
-                comment,
-                stmts: vec![Stmt::Rule(law_rule(d, law, When::Now))],
-            });
-        }
+    out
+}
+
+/// A law's rules: at step 0 (in `base`) and at every step `t` (in `step`). A dynamic law
+/// holds from a step to the next; a law only of rigid constants holds once; any other
+/// static law holds at every step.
+fn law_blocks(d: &Description, law: &Law) -> (Vec<Block>, Vec<Block>) {
+    let comment = law_comment(d, law);
+    let rigid = |h: &crate::bc::model::Holds| d.constants[h.constant].kind == ConstKind::Rigid;
+    let rigid_only = law.head.as_ref().is_none_or(rigid)
+        && law.body.iter().chain(&law.ifcons).all(|l| match l {
+            Lit::Holds(h) => rigid(h),
+            Lit::Compare(..) => true,
+        });
+    let head_rigid = law.head.as_ref().is_some_and(rigid);
+    let block = |when: When| Block {
+        comment: comment.clone(),
+        stmts: vec![Stmt::Rule(law_rule(d, law, when))],
+    };
+    if law.dynamic {
+        (vec![], vec![block(When::Now)])
+    } else if rigid_only || head_rigid {
+        (vec![block(When::Zero)], vec![])
+    } else {
+        (vec![block(When::Zero)], vec![block(When::Now)])
     }
-    gate(&mut step);
-    Program { base, step }
 }
 
 /// The external that switches a step off: `beyond(t)` is true for every step past the
