@@ -116,7 +116,7 @@ impl Executive {
     /// Asks the validator about the rest of the current plan from the current state.
     pub(super) fn validate(&mut self) {
         let Some(c) = &self.current else { return };
-        if self.validator.is_none() || self.resync.is_some() || c.step >= c.plan.len() {
+        if self.validator.is_none() || self.presence.resyncing() || c.step >= c.plan.len() {
             return;
         }
         let kept = c.kept.clone();
@@ -194,7 +194,7 @@ impl Executive {
     }
 
     pub(super) fn check_timeout(&mut self) {
-        if !self.robot_present || self.resync.is_some() {
+        if !self.presence.ready() {
             return;
         }
         let timeout = self.config.action_timeout;
@@ -560,5 +560,32 @@ mod tests {
             "{notes:#?}"
         );
         assert!(e.busy());
+    }
+
+    /// The executive's state machine, as a caller sees it: idle, then acting on the
+    /// order's first action and waiting for the person asked.
+    #[test]
+    fn the_phase_says_what_the_executive_does_and_waits_for() {
+        use super::super::{Awaiting, Phase};
+        let config = ExecConfig {
+            validate: false,
+            ..ExecConfig::default()
+        };
+        let mut e =
+            Executive::new(Home::paper(), Default::default(), Box::new(Still), config).unwrap();
+        assert_eq!(e.phase(), Phase::Idle);
+        let goal = "goal(1) :- obtained(O,alice,maxstep), pepsi(O).\n:- not goal(1).";
+        e.order_text(goal, "alice", "bring me a pepsi").unwrap();
+        match e.phase() {
+            Phase::Acting {
+                order: 1,
+                action,
+                awaiting: Awaiting::Answer { person, thing },
+            } => {
+                assert_eq!(action.name, "askobjloc");
+                assert_eq!((person.as_str(), thing.as_str()), ("alice", "pepsi1"));
+            }
+            other => panic!("{other:?}"),
+        }
     }
 }

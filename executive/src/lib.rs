@@ -207,6 +207,67 @@ pub struct Doing {
     pub action: ActionCall,
 }
 
+/// Whether the robot is there for the executive.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Presence {
+    Here,
+    /// Its liveliness token went away: orders wait.
+    Away,
+    /// It came back (or the executive started from a memory): until a percept says
+    /// where it stands, or until the deadline, nothing is planned.
+    Resyncing {
+        until: Instant,
+    },
+}
+
+impl Presence {
+    /// Whether plans can be made and actions started.
+    fn ready(self) -> bool {
+        self == Presence::Here
+    }
+
+    fn resyncing(self) -> bool {
+        matches!(self, Presence::Resyncing { .. })
+    }
+}
+
+/// What the executive is doing, as a caller may ask: nothing; an action of an order,
+/// and what it waits for; cancelling one, since when and why; waiting for the robot to
+/// come back, or to say where it is.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum Phase {
+    Idle,
+    /// Orders wait and no plan runs (between two actions, the next about to start).
+    Planning {
+        order: u64,
+    },
+    Acting {
+        order: u64,
+        action: ActionCall,
+        awaiting: Awaiting,
+    },
+    Cancelling {
+        order: u64,
+        action: ActionCall,
+        since: Instant,
+        why: String,
+    },
+    RobotAway,
+    Resyncing {
+        until: Instant,
+    },
+}
+
+/// What an action in flight waits for.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Awaiting {
+    /// The robot's result.
+    Result,
+    /// A person's answer (and the result, if it has not come).
+    Answer { person: String, thing: String },
+}
+
 /// An action the robot is doing.
 #[derive(Debug, Clone)]
 struct Running {
@@ -257,10 +318,8 @@ pub struct Executive {
     generation: u64,
     /// What the last percepts taught, for the reason of an interruption.
     last_learned: Vec<String>,
-    robot_present: bool,
-    /// Until when the executive waits for the robot to say where it stands, before it
-    /// plans again: after the robot came back, or after starting from a memory.
-    resync: Option<Instant>,
+    /// Whether the robot is there, and ready to be planned for.
+    presence: Presence,
     notes: Vec<Note>,
 }
 
@@ -333,8 +392,7 @@ impl Executive {
             validator,
             generation: 0,
             last_learned: Vec::new(),
-            robot_present: true,
-            resync: None,
+            presence: Presence::Here,
             notes: Vec::new(),
         })
     }
@@ -692,6 +750,44 @@ impl Executive {
             }
         }
         out
+    }
+
+    /// What the executive is doing now.
+    pub fn phase(&self) -> Phase {
+        match self.presence {
+            Presence::Away => return Phase::RobotAway,
+            Presence::Resyncing { until } => return Phase::Resyncing { until },
+            Presence::Here => {}
+        }
+        let Some(c) = &self.current else {
+            return match self.orders.front() {
+                Some(o) => Phase::Planning { order: o.id },
+                None => Phase::Idle,
+            };
+        };
+        let Some(r) = &c.running else {
+            return Phase::Planning { order: c.order.id };
+        };
+        if let (Some(why), Some(since)) = (&r.cancelled_because, r.cancelled_at) {
+            return Phase::Cancelling {
+                order: c.order.id,
+                action: r.call.clone(),
+                since,
+                why: why.clone(),
+            };
+        }
+        let awaiting = match &r.asked {
+            Some((person, thing)) if r.answer.is_none() => Awaiting::Answer {
+                person: person.clone(),
+                thing: thing.clone(),
+            },
+            _ => Awaiting::Result,
+        };
+        Phase::Acting {
+            order: c.order.id,
+            action: r.call.clone(),
+            awaiting,
+        }
     }
 
     /// The order being served and the step of its plan the robot is at, if any.

@@ -21,7 +21,7 @@ impl Executive {
     /// Starts what can be started: the next order when none is served, the next action
     /// when none runs.
     pub(super) fn advance(&mut self) {
-        while self.robot_present && self.resync.is_none() {
+        while self.presence.ready() {
             if let Some(c) = &self.current {
                 if c.running.is_none() {
                     self.start_step();
@@ -249,7 +249,7 @@ impl Executive {
         if let Err(e) = self.robot.start(&request) {
             self.notes
                 .push(Note::Problem(format!("could not start {call}: {e}")));
-            self.robot_present = false;
+            self.presence = super::Presence::Away;
             self.notes.push(Note::RobotLost);
             return;
         }
@@ -352,7 +352,7 @@ impl Executive {
                 if !news.is_empty() {
                     self.learn(&news, obs.seen);
                 }
-                if self.resync.is_some() {
+                if self.presence.resyncing() {
                     self.resynced(&p);
                 }
             }

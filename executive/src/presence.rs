@@ -4,7 +4,7 @@
 //! that: a robot that was restarted, or carried elsewhere, is not assumed to be where it
 //! was.
 
-use super::{Executive, Note};
+use super::{Executive, Note, Presence};
 use std::time::{Duration, Instant};
 use steward_core::robot::Percept;
 
@@ -13,17 +13,17 @@ const RESYNC_WAIT: Duration = Duration::from_secs(3);
 
 impl Executive {
     pub(super) fn robot_lost(&mut self) {
-        if self.robot_present {
-            self.robot_present = false;
+        if self.presence != Presence::Away {
+            self.presence = Presence::Away;
             self.notes.push(Note::RobotLost);
         }
     }
 
     pub(super) fn robot_arrived(&mut self) {
-        if self.robot_present {
+        if self.presence != Presence::Away {
             return;
         }
-        self.robot_present = true;
+        self.presence = Presence::Here;
         self.notes.push(Note::RobotBack);
         // What ran when the robot went away has no result coming, or one nobody can
         // trust: stop it, if it still runs, and plan again once the robot said where it is.
@@ -36,7 +36,9 @@ impl Executive {
     /// Holds planning until a percept says where the robot stands (or until a short
     /// wait runs out).
     pub(super) fn await_whereabouts(&mut self) {
-        self.resync = Some(Instant::now() + RESYNC_WAIT);
+        self.presence = Presence::Resyncing {
+            until: Instant::now() + RESYNC_WAIT,
+        };
     }
 
     /// A percept arrived while waiting for one: where the robot is, and on with the order.
@@ -45,17 +47,16 @@ impl Executive {
         if !obs.facts.is_empty() {
             self.learn(&obs.facts, obs.seen);
         }
-        self.resync = None;
+        self.presence = Presence::Here;
         self.resume("the robot is back; I plan again from where it is");
     }
 
     /// The robot said nothing of where it is in time: plan from where it was last known.
     pub(super) fn check_resync(&mut self) {
-        if self
-            .resync
-            .is_some_and(|deadline| Instant::now() >= deadline)
+        if let Presence::Resyncing { until } = self.presence
+            && Instant::now() >= until
         {
-            self.resync = None;
+            self.presence = Presence::Here;
             self.notes.push(Note::Problem(
                 "the robot sent no percept on its return; I take it to be where it was".into(),
             ));
