@@ -51,8 +51,27 @@ enum Command {
     Soak(cmd::soak::Args),
 }
 
+/// A filter's way with a closed pipe (`steward plan ... | head`): end quietly when the
+/// reader is gone, as Unix tools do, instead of a panic or "Broken pipe" on stdout's next
+/// write. Only for the commands that write a result and exit: the ones that talk to a
+/// robot keep Rust's default, so a closed socket is an error to handle, not a signal.
+fn end_quietly_on_a_closed_pipe() {
+    #[cfg(unix)]
+    // SAFETY: restoring a signal's default disposition before any thread is started.
+    #[allow(unsafe_code)]
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    if matches!(
+        cli.command,
+        Some(Command::Compile(_) | Command::Plan(_) | Command::Parse(_))
+    ) {
+        end_quietly_on_a_closed_pipe();
+    }
     let result = match cli.command {
         Some(Command::Compile(args)) => cmd::compile::run(args),
         Some(Command::Plan(args)) => cmd::plan::run(args),

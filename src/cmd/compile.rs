@@ -10,7 +10,7 @@ use steward_reasoner::translate::{render_part, translate};
 #[derive(clap::Args)]
 pub struct Args {
     /// The BC file to translate.
-    file: std::path::PathBuf,
+    file: Option<std::path::PathBuf>,
     /// Add a home's declarations (rooms, furniture, people, kinds); without a FILE, the
     /// built-in paper home (also "--home paper").
     #[arg(long, value_name = "FILE", num_args = 0..=1, default_missing_value = "paper")]
@@ -24,11 +24,37 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
-    let loaded = load_domain(&DomainArgs {
-        domain: Some(args.file.clone()),
+    let file = match (&args.file, &args.home) {
+        (Some(f), _) => f.clone(),
+        // `--home laws.bc` took the laws for the home's file.
+        (None, Some(h)) if h.extension().is_some_and(|e| e == "bc") => anyhow::bail!(
+            "--home takes an arena file, and {} looks like laws: write 'steward compile {} --home' (the paper's home) or '--home ARENA.json'",
+            h.display(),
+            h.display()
+        ),
+        (None, _) => {
+            anyhow::bail!("which BC file? 'steward compile FILE.bc [--home [ARENA.json]]'")
+        }
+    };
+    let args = Args {
+        file: Some(file.clone()),
+        ..args
+    };
+    let loaded = match load_domain(&DomainArgs {
+        domain: Some(file.clone()),
         home: args.home.clone(),
         home_always: false,
-    })?;
+    }) {
+        Ok(l) => l,
+        // Laws written for a home (the serve-drink domain's) read without one: say so.
+        Err(e) if args.home.is_none() && with_paper_home(&file) => {
+            return Err(e.context(format!(
+                "{} is written for a home's declarations (rooms, furniture, people, kinds): add --home for the paper's home, or --home ARENA.json",
+                file.display()
+            )));
+        }
+        Err(e) => return Err(e),
+    };
     let d = &loaded.description;
     let mut text = translate(d).text();
     if let Some(g) = &args.goal {
@@ -40,7 +66,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
                 let labels: Vec<&str> = d.queries.iter().map(|q| q.label.as_str()).collect();
                 format!(
                     "{} has no query '{label}' (it has: {})",
-                    args.file.display(),
+                    file.display(),
                     labels.join(", ")
                 )
             })?),
@@ -59,4 +85,14 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     }
     std::io::stdout().write_all(text.as_bytes())?;
     Ok(ExitCode::SUCCESS)
+}
+
+/// Whether the laws read with the paper's home.
+fn with_paper_home(file: &std::path::Path) -> bool {
+    load_domain(&DomainArgs {
+        domain: Some(file.to_path_buf()),
+        home: Some("paper".into()),
+        home_always: false,
+    })
+    .is_ok()
 }

@@ -92,12 +92,14 @@ impl Validator for Words {}
 impl Helper for Words {}
 
 /// Reads lines from a terminal on a thread of its own, with the speaker's name as the
-/// prompt. Returns the lines, and the printer that writes above the prompt.
+/// prompt. Returns the lines, the printer that writes above the prompt, and the sender
+/// the conversation tells on when it has taken a line: only then does the next prompt
+/// show, so that after `:as bob` it says `bob>`.
 pub fn terminal(
     speaker: Arc<Mutex<String>>,
     words: Vec<String>,
     history: Option<PathBuf>,
-) -> anyhow::Result<(Receiver<Line>, Printer)> {
+) -> anyhow::Result<(Receiver<Line>, Printer, Sender<()>)> {
     let config = Config::builder()
         .auto_add_history(true)
         .max_history_size(2000)?
@@ -114,6 +116,7 @@ pub fn terminal(
             .map(|p| Box::new(p) as Box<dyn ExternalPrinter + Send>),
     ));
     let (tx, rx) = channel();
+    let (taken_tx, taken) = channel::<()>();
     std::thread::Builder::new()
         .name("steward-input".into())
         .spawn(move || {
@@ -121,11 +124,15 @@ pub fn terminal(
                 let prompt = format!("{}> ", speaker.lock().unwrap_or_else(|e| e.into_inner()));
                 match editor.readline(&prompt) {
                     Ok(line) => {
-                        if tx.send(Line::Text(line)).is_err() {
+                        if tx.send(Line::Text(line)).is_err() || taken.recv().is_err() {
                             break;
                         }
                     }
-                    Err(ReadlineError::Interrupted | ReadlineError::Eof) => {
+                    // Ctrl-C clears the line, as in a shell; Ctrl-D (or :quit) leaves.
+                    Err(ReadlineError::Interrupted) => {
+                        println!("(Ctrl-D or :quit to leave)");
+                    }
+                    Err(ReadlineError::Eof) => {
                         let _ = tx.send(Line::End);
                         break;
                     }
@@ -143,7 +150,7 @@ pub fn terminal(
                 let _ = editor.save_history(h);
             }
         })?;
-    Ok((rx, printer))
+    Ok((rx, printer, taken_tx))
 }
 
 /// Reads lines from stdin (a script) on a thread of its own, one each time `ready` says

@@ -95,7 +95,7 @@ impl Conversation {
     /// until the robot has finished what it was asked).
     pub fn run(mut self, options: &Options) -> anyhow::Result<()> {
         if options.interactive {
-            let (lines, printer) = input::terminal(
+            let (lines, printer, taken) = input::terminal(
                 Arc::clone(&self.speaker),
                 self.words(),
                 input::history_file(),
@@ -109,7 +109,10 @@ impl Conversation {
             while !self.quit {
                 self.pump(Duration::from_millis(30));
                 match lines.try_recv() {
-                    Ok(Line::Text(l)) => self.line(&l),
+                    Ok(Line::Text(l)) => {
+                        self.line(&l);
+                        let _ = taken.send(());
+                    }
                     Ok(Line::End) | Err(std::sync::mpsc::TryRecvError::Disconnected) => {
                         ended = true;
                         break;
@@ -363,6 +366,30 @@ impl Conversation {
                 .iter()
                 .flat_map(|e| e.words.iter().cloned()),
         );
+        // The home's names, word by word ("dining", "table"): rooms, locations, kinds,
+        // categories and people.
+        let home = self.exec.home();
+        let names = home
+            .rooms
+            .iter()
+            .flat_map(|r| &r.names)
+            .chain(home.locations.iter().flat_map(|l| &l.names))
+            .chain(
+                home.kinds
+                    .iter()
+                    .flat_map(|k| k.names.iter().chain(&k.plural)),
+            )
+            .chain(
+                home.categories
+                    .iter()
+                    .flat_map(|c| c.names.iter().chain(&c.plural)),
+            )
+            .chain(home.people.iter().flat_map(|p| &p.names));
+        w.extend(names.flat_map(|n| {
+            n.split_whitespace()
+                .map(str::to_lowercase)
+                .collect::<Vec<_>>()
+        }));
         w.sort();
         w.dedup();
         w
