@@ -52,6 +52,21 @@ impl Executive {
         for (c, v) in facts.exclusions() {
             all.exclude(c.clone(), v.clone());
         }
+        if !self.config.cautious {
+            // Without cautious reasoning what was observed and the action's effects are
+            // not closed under the static laws: what they would derive is left open, a
+            // possible world the planner chooses.
+            for (c, v) in all.values() {
+                self.state.set(c.clone(), v.clone());
+                self.observed.insert(c.clone());
+            }
+            for (c, v) in all.exclusions() {
+                self.state.exclude(c.clone(), v.clone());
+                self.observed.insert(c.clone());
+            }
+            self.open_derivable();
+            return Ok(());
+        }
         let after = match f.closer.update(&before, &all).map_err(|e| e.to_string())? {
             Some(s) => s,
             // The effects and what was seen disagree: what was seen wins.

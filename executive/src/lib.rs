@@ -28,6 +28,8 @@ pub mod report;
 pub use remember::Restored;
 pub mod roles;
 pub use roles::{ActionRole, FluentRole, ObjectRole, RoleError, Roles};
+#[cfg(test)]
+mod ablation_tests;
 pub mod speech;
 pub mod symbols;
 #[cfg(test)]
@@ -56,6 +58,16 @@ pub struct ExecConfig {
     pub ground: GroundConfig,
     /// Check the rest of the plan in the background when percepts change the state.
     pub validate: bool,
+    /// Take what the robot perceives while an action runs (the paper's continuous
+    /// observation); off, only each action's own result is looked at.
+    pub observe: bool,
+    /// Close what is observed under the static laws and progress the state by the
+    /// effects that hold in every world (cautious reasoning); off, the state is just
+    /// what was observed.
+    pub cautious: bool,
+    /// Carry what was learned from one order to the next; off, each order starts from
+    /// the initial beliefs, with only the robot's own state kept.
+    pub remember: bool,
     /// How long an action may run before it is cancelled as failed.
     pub action_timeout: Duration,
     /// How long the robot may take to answer a cancel before the executive stops
@@ -70,6 +82,9 @@ impl Default for ExecConfig {
             max_replans: 12,
             ground: GroundConfig::default(),
             validate: true,
+            observe: true,
+            cautious: true,
+            remember: true,
             action_timeout: Duration::from_secs(300),
             cancel_grace: Duration::from_secs(10),
         }
@@ -320,6 +335,9 @@ pub struct Executive {
     last_learned: Vec<String>,
     /// Whether the robot is there, and ready to be planned for.
     presence: Presence,
+    /// Without cautious reasoning: the fluents whose values were observed (the others a
+    /// static law could derive are left open).
+    observed: BTreeSet<steward_reasoner::asp::Term>,
     notes: Vec<Note>,
 }
 
@@ -393,6 +411,7 @@ impl Executive {
             generation: 0,
             last_learned: Vec::new(),
             presence: Presence::Here,
+            observed: BTreeSet::new(),
             notes: Vec::new(),
         })
     }
@@ -750,6 +769,11 @@ impl Executive {
             }
         }
         out
+    }
+
+    /// Whether the rest of a plan is checked in the background.
+    pub fn validates(&self) -> bool {
+        self.validator.is_some()
     }
 
     /// What the executive is doing now.

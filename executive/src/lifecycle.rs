@@ -176,6 +176,7 @@ impl Executive {
     }
 
     pub(super) fn give_up(&mut self, order: &Order, sentence: String) {
+        self.between_orders();
         let _ = self.robot.say(&sentence, Some(&order.speaker));
         self.notes.push(Note::Said {
             to: Some(order.speaker.clone()),
@@ -323,6 +324,13 @@ impl Executive {
                     self.complete_step();
                 }
             }
+            RobotEvent::Percept(p) if !self.config.observe => {
+                // Without continuous observation a percept only says where the robot is
+                // when it comes back.
+                if self.presence.resyncing() {
+                    self.resynced(&p);
+                }
+            }
             RobotEvent::Percept(p) => {
                 let running = self
                     .current
@@ -402,6 +410,117 @@ impl Executive {
         true
     }
 
+    /// Without memory across orders, what the robot learned is forgotten when an order
+    /// ends: where things and people are, planes, distances, what was searched. What the
+    /// robot knows of itself (where it is, what it carries) stays.
+    fn between_orders(&mut self) {
+        if self.config.remember {
+            return;
+        }
+        let learned = [
+            FluentRole::Located,
+            FluentRole::BelievedAt,
+            FluentRole::PlaneThere,
+            FluentRole::PlaneBelieved,
+            FluentRole::Distance,
+            FluentRole::BelievedDistance,
+            FluentRole::NeedsSearch,
+            FluentRole::Searched,
+            FluentRole::PersonAt,
+            FluentRole::BelievedPersonAt,
+            FluentRole::BelievedLooks,
+            FluentRole::Identified,
+            FluentRole::Observed,
+            FluentRole::LookedAt,
+            FluentRole::Surveyed,
+        ];
+        let carried = |c: &Term, v: &Term| {
+            v.name().is_some_and(|h| self.roles.is_carrier(h))
+                || c.args()
+                    .get(1)
+                    .and_then(Term::name)
+                    .is_some_and(|h| self.roles.is_carrier(h))
+        };
+        let initial = State::initial(&self.description);
+        let forget: Vec<Term> = self
+            .state
+            .values()
+            .filter(|(c, v)| learned.iter().any(|r| self.roles.plays(c, *r)) && !carried(c, v))
+            .map(|(c, _)| c.clone())
+            .collect();
+        for c in forget {
+            match initial.get(&c) {
+                Some(v) => self.state.set(c, v.clone()),
+                None => self.state.forget(&c),
+            }
+        }
+        let excluded: Vec<(Term, Term)> = self
+            .state
+            .exclusions()
+            .filter(|(c, _)| learned.iter().any(|r| self.roles.plays(c, *r)))
+            .cloned()
+            .collect();
+        for (c, _) in excluded {
+            if self.state.get(&c).is_none() {
+                self.state.forget(&c);
+            }
+        }
+        // What static laws derived from what was forgotten goes with it.
+        self.forget_derived();
+        if let Err(e) = self.apply(&State::new(), &BTreeSet::new(), None) {
+            self.notes.push(Note::Problem(e));
+        }
+    }
+
+    /// Without cautious reasoning: every value a static law could derive and that was
+    /// not observed itself is left open, for the planner to choose in a possible world
+    /// that fits the laws.
+    pub(super) fn open_derivable(&mut self) {
+        let d = &self.description;
+        let heads: BTreeSet<(String, usize)> = d
+            .laws
+            .iter()
+            .filter(|l| !l.dynamic)
+            .filter_map(|l| l.head.as_ref())
+            .map(|h| &d.constants[h.constant])
+            .filter(|c| c.kind != steward_reasoner::bc::ConstKind::Rigid)
+            .map(|c| (c.name.clone(), c.args.len()))
+            .collect();
+        let open: Vec<Term> = self
+            .state
+            .values()
+            .map(|(c, _)| c)
+            .chain(self.state.exclusions().map(|(c, _)| c))
+            .filter(|c| {
+                heads.contains(&(c.name().unwrap_or_default().to_string(), c.args().len()))
+                    && !self.observed.contains(*c)
+            })
+            .cloned()
+            .collect();
+        for c in open {
+            self.state.forget(&c);
+        }
+    }
+
+    /// Forgets the values of statically determined fluents: what the laws derive again
+    /// from the rest.
+    pub(super) fn forget_derived(&mut self) {
+        let derived: Vec<Term> = self
+            .state
+            .values()
+            .filter(|(c, _)| {
+                let key = (c.name().unwrap_or_default().to_string(), c.args().len());
+                self.description.const_index.get(&key).is_some_and(|&i| {
+                    self.description.constants[i].kind == steward_reasoner::bc::ConstKind::SdFluent
+                })
+            })
+            .map(|(c, _)| c.clone())
+            .collect();
+        for c in derived {
+            self.state.forget(&c);
+        }
+    }
+
     /// Remakes the domain when the robot made symbols for things or planes it saw.
     pub(super) fn remake_domain(&mut self) {
         let made = self.symbols.made + self.people.made;
@@ -462,6 +581,7 @@ impl Executive {
     /// The order's last action is done.
     fn finish(&mut self) {
         let Some(c) = self.current.take() else { return };
+        self.between_orders();
         let names = Names {
             home: &self.home,
             roles: &self.roles,

@@ -125,6 +125,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     if let Some(n) = args.max_replans {
         config.max_replans = n;
     }
+    for m in &args.reasoning.without {
+        m.switch_off(&mut config);
+    }
     config.limits.budget = args.reasoning.budget();
     let parser = Parser::from_home(home)?;
     // The executive owns the link; the conversation keeps a handle for `:world`.

@@ -3,7 +3,7 @@
 //! robot learns in one serves the next); `--trials N` runs its experiment.
 
 use super::arena::Arena;
-use super::reasoning::Reasoning;
+use super::reasoning::{Mechanism, Reasoning};
 use crate::eval::{self, Profile, Reasoner, stats};
 use anyhow::Context;
 use std::io::Write;
@@ -50,6 +50,11 @@ pub struct Args {
     /// Print every trial's conversation.
     #[arg(long, short)]
     verbose: bool,
+    /// Run the experiment once with every mechanism of the paper's framework and once
+    /// without each (see --without), on the same seeds, and print one table of what
+    /// each is worth.
+    #[arg(long, conflicts_with = "scenario")]
+    ablation: bool,
     #[command(flatten)]
     reasoning: Reasoning,
 }
@@ -75,25 +80,32 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     };
     let world = arena.world(args.world.as_deref(), args.seed)?;
     let home = &arena.home;
-    let start = Instant::now();
-    let mut trials = Vec::new();
-    for i in 0..n {
-        let t = eval::trial(home, &world, &profile, args.seed, i as u64, &reasoner)?;
-        let served = t.iter().filter(|o| o.served).count();
-        eprint!("\rtrial {:>3}/{n}: {served} served{:20}", i + 1, "");
-        if args.verbose {
-            eprintln!();
-            for o in &t {
-                for l in &o.transcript {
-                    eprintln!("    {l}");
+    let run = |reasoner: &Reasoner, label: &str| -> anyhow::Result<_> {
+        let start = Instant::now();
+        let mut trials = Vec::new();
+        for i in 0..n {
+            let t = eval::trial(home, &world, &profile, args.seed, i as u64, reasoner)?;
+            let served = t.iter().filter(|o| o.served).count();
+            eprint!("\r{label}trial {:>3}/{n}: {served} served{:20}", i + 1, "");
+            if args.verbose {
+                eprintln!();
+                for o in &t {
+                    for l in &o.transcript {
+                        eprintln!("    {l}");
+                    }
                 }
             }
+            std::io::stderr().flush().ok();
+            trials.push(t);
         }
-        std::io::stderr().flush().ok();
-        trials.push(t);
+        eprintln!();
+        let summary = stats::summarise(&trials, start.elapsed().as_secs_f64());
+        Ok((trials, summary))
+    };
+    if args.ablation {
+        return ablation(&run, &reasoner, args.json);
     }
-    eprintln!();
-    let summary = stats::summarise(&trials, start.elapsed().as_secs_f64());
+    let (trials, summary) = run(&reasoner, "")?;
     let title = format!("orders served per trial ({n} trials, seed {})", args.seed);
     let plotted = crate::eval::plot::histogram(&summary.histogram, &title, &args.histogram);
     if args.json {
@@ -105,6 +117,31 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     match plotted {
         Ok(()) => eprintln!("histogram written to {}", args.histogram.display()),
         Err(e) => eprintln!("steward: could not write the histogram: {e}"),
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The experiment with every mechanism, then without each one, and the table.
+fn ablation(
+    run: &dyn Fn(&Reasoner, &str) -> anyhow::Result<(Vec<Vec<eval::OrderRecord>>, stats::Summary)>,
+    reasoner: &Reasoner,
+    json: bool,
+) -> anyhow::Result<ExitCode> {
+    let mut rows = vec![("all".to_string(), run(reasoner, "all mechanisms: ")?.1)];
+    for m in Mechanism::ALL {
+        let mut r = reasoner.clone();
+        m.switch_off(&mut r.config);
+        let label = format!("without {}: ", m.name());
+        rows.push((format!("without {}", m.name()), run(&r, &label)?.1));
+    }
+    if json {
+        let v: Vec<_> = rows
+            .iter()
+            .map(|(name, s)| serde_json::json!({ "variant": name, "summary": s }))
+            .collect();
+        println!("{}", serde_json::to_string_pretty(&v)?);
+    } else {
+        print!("{}", stats::ablation_table(&rows));
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -25,6 +25,52 @@ pub struct Reasoning {
     /// contradict themselves are refused at start.
     #[arg(long, value_name = "FILE.bc", value_parser = laws_arg)]
     pub laws: Option<Laws>,
+    /// Reason without one of the paper's mechanisms (repeatable), to measure what it is
+    /// worth: continuous observation (only each action's own result is looked at),
+    /// validation (no background check of the rest of the plan), cautious reasoning
+    /// (the state is what was observed, not closed under the laws nor progressed by
+    /// the effects that hold in every world), memory (nothing learned is carried from
+    /// one order to the next).
+    #[arg(long = "without", value_name = "MECHANISM", value_enum)]
+    pub without: Vec<Mechanism>,
+}
+
+/// A mechanism of the paper's framework that `--without` switches off.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Mechanism {
+    Observation,
+    Validation,
+    Cautious,
+    Memory,
+}
+
+impl Mechanism {
+    pub const ALL: [Mechanism; 4] = [
+        Mechanism::Observation,
+        Mechanism::Validation,
+        Mechanism::Cautious,
+        Mechanism::Memory,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Mechanism::Observation => "observation",
+            Mechanism::Validation => "validation",
+            Mechanism::Cautious => "cautious",
+            Mechanism::Memory => "memory",
+        }
+    }
+
+    /// The executive's settings without it.
+    pub fn switch_off(self, config: &mut steward_executive::ExecConfig) {
+        match self {
+            Mechanism::Observation => config.observe = false,
+            Mechanism::Validation => config.validate = false,
+            Mechanism::Cautious => config.cautious = false,
+            Mechanism::Memory => config.remember = false,
+        }
+    }
 }
 
 impl Default for Reasoning {
@@ -32,6 +78,7 @@ impl Default for Reasoning {
         Reasoning {
             budget_ms: DEFAULT_BUDGET_MS,
             laws: None,
+            without: Vec::new(),
         }
     }
 }
@@ -58,6 +105,9 @@ impl Reasoning {
             ..crate::eval::Reasoner::default()
         };
         r.config.limits.budget = self.budget();
+        for m in &self.without {
+            m.switch_off(&mut r.config);
+        }
         r
     }
 }

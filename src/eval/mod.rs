@@ -10,7 +10,8 @@ pub mod stats;
 
 use crate::cmd::arena::Arena;
 use anyhow::Context;
-use driver::{OrderRecord, serve};
+pub use driver::OrderRecord;
+use driver::serve;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::time::Duration;

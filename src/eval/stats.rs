@@ -134,3 +134,28 @@ impl Summary {
         s
     }
 }
+
+/// The ablation's table, in Markdown: a row a variant, the paper's figures first.
+pub fn ablation_table(rows: &[(String, Summary)]) -> String {
+    let mut out = String::from(
+        "| variant | served a trial | served / orders | replans an order | questions an order | simulated s an order |\n|---|---:|---:|---:|---:|---:|\n",
+    );
+    out.push_str(
+        "| the paper (Kejia, a real robot, 45 trials) | about 3 | about 157 orders | | | |\n",
+    );
+    for (name, s) in rows {
+        let questions: f64 = s.questions_by_order_index.iter().sum::<f64>()
+            / s.questions_by_order_index.len().max(1) as f64;
+        out.push_str(&format!(
+            "| {name} | {:.2} | {} / {} ({:.0}%) | {:.2} | {:.2} | {:.0} |\n",
+            s.mean_served_per_trial,
+            s.served,
+            s.orders,
+            100.0 * s.success_rate,
+            s.mean_replans_per_order,
+            questions,
+            s.sim_seconds / s.orders.max(1) as f64,
+        ));
+    }
+    out
+}
