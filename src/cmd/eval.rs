@@ -121,9 +121,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
+/// The trials of one run of the experiment, and their figures.
+type Run = (Vec<Vec<eval::OrderRecord>>, stats::Summary);
+
 /// The experiment with every mechanism, then without each one, and the table.
 fn ablation(
-    run: &dyn Fn(&Reasoner, &str) -> anyhow::Result<(Vec<Vec<eval::OrderRecord>>, stats::Summary)>,
+    run: &dyn Fn(&Reasoner, &str) -> anyhow::Result<Run>,
     reasoner: &Reasoner,
     json: bool,
 ) -> anyhow::Result<ExitCode> {
