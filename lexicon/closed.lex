@@ -25,6 +25,9 @@ people | persons | guests | visitors        := N[pl] : person
 room                                        := N[sg] : room
 rooms                                       := N[pl] : room
 piece of furniture | furniture              := N[sg] : furniture
+# Any thing at all: "the heaviest object on the table".
+object | thing | item                       := N[sg] : object
+objects | things | items                    := N[pl] : object
 pieces of furniture                         := N[pl] : furniture
 
 # Prepositions of place: a PP names where.
@@ -41,7 +44,7 @@ on | on top of | upon                       := (NP[X]\NP[X])/NP : \l x. loc(x, o
 in | inside | inside of                     := (NP[X]\NP[X])/NP : \l x. loc(x, in(l))
 at | by | next to | near | beside | close to := (NP[X]\NP[X])/NP : \l x. loc(x, at(l))
 from | off                                  := (NP[X]\NP[X])/NP : \l x. loc(x, from(l))
-which is | that is | which are | that are | located | placed | lying | standing | sitting := (NP[X]\NP[X])/PP[loc] : \p x. loc(x, p)
+which is | that is | which are | that are | who is | who are | located | placed | lying | standing | sitting := (NP[X]\NP[X])/PP[loc] : \p x. loc(x, p)
 # Exclusions: "a drink other than coke".
 other than | except | but not | apart from | that is not | which is not := (N[X]\N[X])/NP : \k n. except(n, k)
 

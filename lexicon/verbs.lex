@@ -27,18 +27,23 @@ come here | come over here | come over | come back | come back here := S[imp] : 
 # Placing: the robot puts a thing on a piece of furniture.
 put | place | set | leave | drop | deposit | lay | put down | place down | set down | drop off | store | position := (S[imp]/PP[loc])/NP : \x l. put(x, l)
 
-# Commands the reasoner cannot act on yet: parsed, so the robot can say so.
+# People: follow, guide, meet, greet (the GPSR laws). "Take Bob to the kitchen" is
+# read as bring(bob, the(kitchen1)) above, and a person brought somewhere is guided.
 follow | accompany | go after | come after | track := S[imp]/NP : \p. follow(p)
 follow | go after                           := (S[imp]/PP[to])/NP : \p l. follow(p, l)
 guide | escort | lead | conduct | accompany | show the way to := (S[imp]/PP[to])/NP : \p l. guide(p, l)
 guide | escort | lead | conduct             := S[imp]/NP : \p. guide(p)
-meet | contact | find and meet | wait for   := S[imp]/NP : \p. meet(p)
+meet | contact | find and meet | wait for | get to know | get acquainted with := S[imp]/NP : \p. meet(p)
 greet | salute | welcome | say hello to | say hi to | wave to | wave at := S[imp]/NP : \p. greet(p)
 introduce yourself to | present yourself to := S[imp]/NP : \p. introduce(p)
 introduce yourself | present yourself       := S[imp] : introduce(me)
+# Talking, counting, answering. "Tell the time" with no one named is said to the
+# person the command is about, or else to the speaker (say).
 count                                       := S[imp]/NP : \x. count(x)
 tell | say to | ask | inform                := (S[imp]/S[emb])/NP : \p s. tell(p, s)
 tell | say to | ask                         := (S[imp]/NP)/NP : \p x. tell(p, x)
-tell | say                                  := S[imp]/NP : \x. tell(me, x)
+tell | say                                  := S[imp]/NP : \x. say(x)
+tell | say                                  := S[imp]/S[emb] : \s. say(s)
 say | tell                                  := (S[imp]/PP[to])/NP : \x p. tell(p, x)
+say | tell                                  := (S[imp]/PP[to])/S[emb] : \s p. tell(p, s)
 answer | respond to | reply to              := S[imp]/NP : \q. answer(q)

@@ -1,7 +1,9 @@
 //! The parser and the reasoner agree: every goal and every fact the corpus records
 //! (`tests/corpus/*.txt`, which `parser_corpus` checks the parser still produces) is
 //! read by the reasoner's goal and fact readers over the same home; and commands
-//! parsed from English plan, end to end, with the real clingo.
+//! parsed from English plan, end to end, with the real clingo. The goals in the GPSR
+//! laws' names (`steward_parser::domain::GPSR_FLUENTS`: people, talk, counting) are
+//! for those laws, not the serve-drink ones, and are left to their own tests.
 
 mod parser_support;
 
@@ -21,8 +23,18 @@ fn corpus_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/corpus")
 }
 
+/// Whether a goal rule uses a fluent of the GPSR laws, which `serve_drink.bc` lacks.
+fn in_gpsr_names(goal: &str) -> bool {
+    goal.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+        .any(|word| {
+            steward_parser::domain::GPSR_FLUENTS
+                .iter()
+                .any(|f| f.name == word)
+        })
+}
+
 /// The recorded ASP of a corpus file: its home and its goals (two rules each) and
-/// facts. Facts about an `@instance` symbol are left out: those symbols stand for the
+/// facts, the goals in the serve-drink laws' names only. Facts about an `@instance` symbol are left out: those symbols stand for the
 /// executive's own instances (`coke2`), which a bare home does not have.
 fn recorded(path: &Path) -> (Option<String>, Vec<String>, Vec<String>) {
     let text = std::fs::read_to_string(path).expect("corpus file");
@@ -39,7 +51,7 @@ fn recorded(path: &Path) -> (Option<String>, Vec<String>, Vec<String>) {
                 Some((_, symbol)) => instances.push(format!("({symbol},")),
                 None => instances.clear(),
             }
-        } else if line.starts_with("goal(") {
+        } else if line.starts_with("goal(") && !in_gpsr_names(line) {
             let next = lines.get(k + 1).copied().unwrap_or_default();
             goals.push(format!("{line}\n{next}"));
         } else if (line.starts_with("believeobjloc(")

@@ -1,7 +1,9 @@
 //! The reasoner's names, in one place: the predicates of
 //! `reasoner/domains/serve_drink.bc` that the parser's goals and answers use, each with
-//! its parameters and whether it is Boolean. A test reads the domain file and checks
-//! every name, arity and value type here against its `:- constants` section.
+//! its parameters and whether it is Boolean, and, apart from them, those of the GPSR
+//! laws (people, talk, counting), which are agreed with the laws' author in
+//! `docs/parser.md`. A test reads the serve-drink domain file and checks every name,
+//! arity and value type of [`FLUENTS`] against its `:- constants` section.
 
 /// A fluent of the serve-drink domain.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -73,6 +75,64 @@ pub const FLUENTS: [Fluent; 8] = [
     FETCHEDFROM,
     NEEDSEARCH,
 ];
+
+/// A Boolean fluent of the GPSR laws.
+const fn gpsr(name: &'static str, params: usize) -> Fluent {
+    Fluent {
+        name,
+        params,
+        boolean: true,
+    }
+}
+
+/// The GPSR laws' names: the robot believes the person is at a room or location.
+pub const BELIEVEPERSONAT: Fluent = gpsr("believepersonat", 2);
+/// The robot believes the person looks so: a gesture, a posture or `dress(Colour,Garment)`.
+pub const BELIEVELOOKS: Fluent = gpsr("believelooks", 2);
+/// The robot knows who the person is: it asked the name.
+pub const IDENTIFIED: Fluent = gpsr("identified", 1);
+pub const GREETED: Fluent = gpsr("greeted", 1);
+/// The person was told a talk topic (`time`, `teamname`, ...).
+pub const TOLD: Fluent = gpsr("told", 2);
+/// `toldinfo(P,W,Q)`: P was told the name, pose or gesture (W) of the person Q.
+pub const TOLDINFO: Fluent = gpsr("toldinfo", 3);
+/// The person asked a question or a quiz and got an answer.
+pub const ANSWERED: Fluent = gpsr("answered", 1);
+/// `followed(P,L)`: the robot followed P to L, or until told to stop (`none`).
+pub const FOLLOWED: Fluent = gpsr("followed", 2);
+/// `guided(P,L)`: the robot led P to L.
+pub const GUIDED: Fluent = gpsr("guided", 2);
+/// `toldcount(P,C,L)`: P was told how many things of the kind or category C are at L.
+pub const TOLDCOUNT: Fluent = gpsr("toldcount", 3);
+/// `toldpeoplecount(P,D,R)`: P was told how many people who look so are in R.
+pub const TOLDPEOPLECOUNT: Fluent = gpsr("toldpeoplecount", 3);
+/// `toldextreme(P,S,C,L)`: P was told which thing of C at L is the S-est.
+pub const TOLDEXTREME: Fluent = gpsr("toldextreme", 4);
+
+/// Every fluent of the GPSR laws the parser emits: not in `serve_drink.bc`, whose
+/// goals never use them.
+pub const GPSR_FLUENTS: [Fluent; 12] = [
+    BELIEVEPERSONAT,
+    BELIEVELOOKS,
+    IDENTIFIED,
+    GREETED,
+    TOLD,
+    TOLDINFO,
+    ANSWERED,
+    FOLLOWED,
+    GUIDED,
+    TOLDCOUNT,
+    TOLDPEOPLECOUNT,
+    TOLDEXTREME,
+];
+
+/// The GPSR laws' word for "no place": `followed(P,none)` is following with no end
+/// point given.
+pub const NONE: &str = "none";
+/// The function term of clothes, `dress(red,tshirt)`.
+pub const DRESS: &str = "dress";
+/// The class of `toldcount` and `toldextreme` for any thing: "the biggest object".
+pub const OBJECT: &str = "object";
 
 /// The head of a goal rule: `goal(1) :- ...`.
 pub const GOAL: &str = "goal";

@@ -36,8 +36,31 @@ impl Arg {
     }
 }
 
+/// How a person looks, as the GPSR laws name it: a gesture (`waving`,
+/// `pointingleft`, ...), a posture (`sitting`, ...), or clothes of a colour,
+/// `dress(red,tshirt)`. The words are the lexicon's (`lexicon/people.lex`), not code's.
+#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Look {
+    Gesture(String),
+    Posture(String),
+    Dress { colour: String, garment: String },
+}
+
+impl Look {
+    /// The term: the gesture's or posture's symbol, or `dress(Colour,Garment)`.
+    pub fn term(&self) -> Term {
+        match self {
+            Look::Gesture(s) | Look::Posture(s) => symbol(s),
+            Look::Dress { colour, garment } => {
+                Term::app(domain::DRESS, vec![symbol(colour), symbol(garment)])
+            }
+        }
+    }
+}
+
 /// A condition on the domain's fluents, at the step of its part.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub enum Condition {
     /// `obtained(Thing,Person)`: the person got the thing from the robot.
     Obtained { thing: Arg, person: Arg },
@@ -53,35 +76,112 @@ pub enum Condition {
     BelievedAt { thing: Arg, place: Arg },
     /// `fetchedfrom(Thing,Place)`: the robot fetched the thing from there.
     FetchedFrom { thing: Arg, place: Arg },
+    /// `believepersonat(Person,Place)`: the robot believes the person is at a room or
+    /// location.
+    PersonAt { person: Arg, place: Arg },
+    /// `believelooks(Person,Look)`: the robot believes the person looks so.
+    Looks { person: Arg, look: Look },
+    /// `identified(Person)`: the robot knows who the person is (it asked the name).
+    Identified { person: Arg },
+    /// `greeted(Person)`.
+    Greeted { person: Arg },
+    /// `told(Person,Topic)`: the robot told the person the time, the team's name, ...
+    Told { person: Arg, topic: String },
+    /// `toldinfo(To,What,About)`: `to` was told the name, pose or gesture of `about`.
+    ToldInfo { to: Arg, what: String, about: Arg },
+    /// `answered(Person)`: the person asked a question or a quiz and got an answer.
+    Answered { person: Arg },
+    /// `followed(Person,Place)`: `to` is `none` for "follow them" with no end point.
+    Followed { person: Arg, to: Arg },
+    /// `guided(Person,Place)`: the robot led the person there.
+    Guided { person: Arg, to: Arg },
+    /// `toldcount(To,Class,Place)`: how many things of a kind or category (or
+    /// `object`) are there.
+    ToldCount { to: Arg, class: String, place: Arg },
+    /// `toldpeoplecount(To,Look,Room)`: how many people who look so are there (`none`:
+    /// any).
+    ToldPeopleCount {
+        to: Arg,
+        look: Option<Look>,
+        place: Arg,
+    },
+    /// `toldextreme(To,Superlative,Class,Place)`: which thing of the class there is
+    /// the heaviest, the biggest, ...
+    ToldExtreme {
+        to: Arg,
+        superlative: String,
+        class: String,
+        place: Arg,
+    },
 }
 
 impl Condition {
     /// The fluent, its parameters and its value (for a non-Boolean fluent).
-    fn parts(&self) -> (Fluent, Vec<&Arg>, Option<&Arg>) {
+    fn parts(&self) -> (Fluent, Vec<Term>, Option<Term>) {
+        use Condition as C;
+        let t = Arg::term;
         match self {
-            Condition::Obtained { thing, person } => (domain::OBTAINED, vec![thing, person], None),
-            Condition::Holding { thing } => (domain::HOLDING, vec![thing], None),
-            Condition::Found { thing } => (domain::FOUND, vec![thing], None),
-            Condition::RobotAt { place } => (domain::ROBOLOC, vec![], Some(place)),
-            Condition::ObjectAt { thing, furniture } => {
-                (domain::OBJLOC, vec![thing], Some(furniture))
+            C::Obtained { thing, person } => (domain::OBTAINED, vec![t(thing), t(person)], None),
+            C::Holding { thing } => (domain::HOLDING, vec![t(thing)], None),
+            C::Found { thing } => (domain::FOUND, vec![t(thing)], None),
+            C::RobotAt { place } => (domain::ROBOLOC, vec![], Some(t(place))),
+            C::ObjectAt { thing, furniture } => {
+                (domain::OBJLOC, vec![t(thing)], Some(t(furniture)))
             }
-            Condition::BelievedAt { thing, place } => {
-                (domain::BELIEVEOBJLOC, vec![thing, place], None)
+            C::BelievedAt { thing, place } => {
+                (domain::BELIEVEOBJLOC, vec![t(thing), t(place)], None)
             }
-            Condition::FetchedFrom { thing, place } => {
-                (domain::FETCHEDFROM, vec![thing, place], None)
+            C::FetchedFrom { thing, place } => {
+                (domain::FETCHEDFROM, vec![t(thing), t(place)], None)
             }
+            C::PersonAt { person, place } => {
+                (domain::BELIEVEPERSONAT, vec![t(person), t(place)], None)
+            }
+            C::Looks { person, look } => (domain::BELIEVELOOKS, vec![t(person), look.term()], None),
+            C::Identified { person } => (domain::IDENTIFIED, vec![t(person)], None),
+            C::Greeted { person } => (domain::GREETED, vec![t(person)], None),
+            C::Told { person, topic } => (domain::TOLD, vec![t(person), symbol(topic)], None),
+            C::ToldInfo { to, what, about } => {
+                (domain::TOLDINFO, vec![t(to), symbol(what), t(about)], None)
+            }
+            C::Answered { person } => (domain::ANSWERED, vec![t(person)], None),
+            C::Followed { person, to } => (domain::FOLLOWED, vec![t(person), t(to)], None),
+            C::Guided { person, to } => (domain::GUIDED, vec![t(person), t(to)], None),
+            C::ToldCount { to, class, place } => (
+                domain::TOLDCOUNT,
+                vec![t(to), symbol(class), t(place)],
+                None,
+            ),
+            C::ToldPeopleCount { to, look, place } => {
+                let look = look
+                    .as_ref()
+                    .map_or_else(|| symbol(domain::NONE), Look::term);
+                (domain::TOLDPEOPLECOUNT, vec![t(to), look, t(place)], None)
+            }
+            C::ToldExtreme {
+                to,
+                superlative,
+                class,
+                place,
+            } => (
+                domain::TOLDEXTREME,
+                vec![t(to), symbol(superlative), symbol(class), t(place)],
+                None,
+            ),
         }
     }
 
     /// The body atom: the fluent's arguments, its value if it is not Boolean, the step.
     pub fn atom(&self, step: &Step) -> Atom {
-        let (fluent, params, value) = self.parts();
-        let mut args: Vec<Term> = params.into_iter().map(Arg::term).collect();
-        args.extend(value.map(Arg::term));
+        let (fluent, mut args, value) = self.parts();
+        args.extend(value);
         args.push(step.term());
         Atom::new(fluent.name, args)
+    }
+
+    /// The fluent this condition is on.
+    pub fn fluent(&self) -> Fluent {
+        self.parts().0
     }
 }
 
@@ -281,6 +381,55 @@ mod tests {
         assert_eq!(
             g.asp()[0],
             "goal(1) :- roboloc(kitchen1,T1), objloc(O,diningtable1,maxstep)."
+        );
+    }
+
+    /// The GPSR laws' names, printed as they agree with the laws: a look as a
+    /// symbol or `dress(Colour,Garment)`, no end point as `none`.
+    #[test]
+    fn gpsr_conditions_print_in_the_laws_names() {
+        let p = var("P");
+        let g = Goal::chain(
+            1,
+            vec![
+                vec![
+                    Condition::PersonAt {
+                        person: p.clone(),
+                        place: sym("kitchen1"),
+                    },
+                    Condition::Looks {
+                        person: p.clone(),
+                        look: Look::Dress {
+                            colour: "red".into(),
+                            garment: "tshirt".into(),
+                        },
+                    },
+                ],
+                vec![
+                    Condition::Followed {
+                        person: p.clone(),
+                        to: sym("none"),
+                    },
+                    Condition::ToldPeopleCount {
+                        to: sym("alice"),
+                        look: Some(Look::Gesture("waving".into())),
+                        place: sym("office1"),
+                    },
+                    Condition::ToldExtreme {
+                        to: p,
+                        superlative: "heaviest".into(),
+                        class: "object".into(),
+                        place: sym("desk1"),
+                    },
+                ],
+            ],
+            vec![sort("person", "P")],
+        );
+        assert_eq!(
+            g.asp()[0],
+            "goal(1) :- believepersonat(P,kitchen1,T1), believelooks(P,dress(red,tshirt),T1), \
+             followed(P,none,maxstep), toldpeoplecount(alice,waving,office1,maxstep), \
+             toldextreme(P,heaviest,object,desk1,maxstep), person(P)."
         );
     }
 }

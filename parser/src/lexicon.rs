@@ -16,6 +16,7 @@ pub const FILES: &[(&str, &str)] = &[
     ("answers.lex", include_str!("../../lexicon/answers.lex")),
     ("questions.lex", include_str!("../../lexicon/questions.lex")),
     ("talk.lex", include_str!("../../lexicon/talk.lex")),
+    ("people.lex", include_str!("../../lexicon/people.lex")),
 ];
 
 /// The classes of words template entries may name, and where each comes from.

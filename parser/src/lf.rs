@@ -20,10 +20,29 @@ pub const HER: &str = "her";
 pub const LOC: &str = "loc";
 pub const EXCEPT: &str = "except";
 
-/// Nouns of the domain's sorts ("a person", "a room", "a piece of furniture").
+/// Nouns of the domain's sorts ("a person", "a room", "a piece of furniture"), and
+/// any thing at all ("the biggest object").
 pub const PERSON: &str = "person";
 pub const ROOM: &str = "room";
 pub const FURNITURE: &str = "furniture";
+pub const OBJECT: &str = "object";
+
+/// People described: `desc(person, gesture(waving))`, `desc(person, posture(sitting))`,
+/// `desc(person, dress(red, garment(tshirt)))`; what can be told of one, `info(name, NP)`; the
+/// question one asks, `questionof(NP)`.
+pub const DESC: &str = "desc";
+pub const GESTURE: &str = "gesture";
+pub const POSTURE: &str = "posture";
+pub const DRESS: &str = "dress";
+pub const GARMENT: &str = "garment";
+pub const INFO: &str = "info";
+pub const QUESTIONOF: &str = "questionof";
+
+/// Talk and comparison: `topic(time)`, `most(heaviest, drink)`, "what is NP":
+/// `which(NP)`.
+pub const TOPIC: &str = "topic";
+pub const MOST: &str = "most";
+pub const WHICH: &str = "which";
 
 /// The particle of "pick it up".
 pub const UP: &str = "up";
@@ -55,6 +74,8 @@ pub const GREET: &str = "greet";
 pub const INTRODUCE: &str = "introduce";
 pub const COUNT: &str = "count";
 pub const TELL: &str = "tell";
+/// Telling with no one named: to the person the command is about, else the speaker.
+pub const SAY: &str = "say";
 pub const ANSWER: &str = "answer";
 
 /// A command said as someone: `as(alice, bring(a(coke), me))`, "I am Alice, bring me a
@@ -85,19 +106,29 @@ pub const SEEN: &str = "seen";
 pub const ISAT: &str = "isat";
 pub const HOWMANY: &str = "howmany";
 
-/// Things to talk about, the objects of `tell` and `answer` ("a joke", "the time").
-pub const TOPICS: &[&str] = &[
-    "question", "joke", "time", "date", "day", "weather", "name", "yourname", "nameof", "yourself",
-    "news",
-];
+/// Things to talk about that are no topic of the laws' (`topic(...)`): a question to
+/// answer, and what the robot cannot tell yet ("a joke", "your name").
+pub const TOPICS: &[&str] = &["question", "joke", "weather", "yourname", "news"];
 
 /// Every constant above.
 pub const CONSTANTS: &[&str] = &[
     A, THE, ALL, ME, I, YOU, IT, THEM, HIM, HER, LOC, EXCEPT, PERSON, ROOM, FURNITURE, ON, IN, AT,
     FROM, WITH, NOT, AND, THEN, BRING, TAKE, FIND, GO, PUT, FOLLOW, GUIDE, MEET, GREET, INTRODUCE,
-    COUNT, TELL, ANSWER, IS, BE, HAS, DONTKNOW, YES, NO, HELLO, THANKS, BYE, WHEREIS, DOING,
-    KNOWLEDGE, ABILITIES, IDENTITY, HAVE, SEEN, ISAT, HOWMANY, UP, AS,
+    COUNT, TELL, SAY, ANSWER, IS, BE, HAS, DONTKNOW, YES, NO, HELLO, THANKS, BYE, WHEREIS, DOING,
+    KNOWLEDGE, ABILITIES, IDENTITY, HAVE, SEEN, ISAT, HOWMANY, UP, AS, OBJECT, DESC, GESTURE,
+    POSTURE, DRESS, GARMENT, INFO, QUESTIONOF, TOPIC, MOST, WHICH,
 ];
+
+/// The arguments of a constant that are data, not constants of the logical form: the
+/// lexicon spells the laws' symbols there (`gesture(waving)`, `dress(red, garment(tshirt))`,
+/// `topic(time)`, `info(name, x)`, `most(heaviest, n)`), and the interpreter takes them
+/// as they are. Their positions, counted from 0.
+pub fn data_args(head: &str) -> &'static [usize] {
+    match head {
+        GESTURE | POSTURE | TOPIC | GARMENT | INFO | MOST | DRESS => &[0],
+        _ => &[],
+    }
+}
 
 /// Whether `name` is a constant of the logical form.
 pub fn is_constant(name: &str) -> bool {
@@ -108,7 +139,7 @@ pub fn is_constant(name: &str) -> bool {
 /// where the home's symbol stands in a logical form.
 pub fn is_reserved(symbol: &str) -> bool {
     [
-        A, THE, ALL, ME, I, YOU, IT, THEM, HIM, HER, PERSON, ROOM, FURNITURE,
+        A, THE, ALL, ME, I, YOU, IT, THEM, HIM, HER, PERSON, ROOM, FURNITURE, OBJECT,
     ]
     .contains(&symbol)
         || TOPICS.contains(&symbol)

@@ -46,7 +46,7 @@ pub mod vocabulary;
 
 pub use context::{Context, Question};
 pub use error::{LexiconError, VocabularyError};
-pub use goal::{Arg, Condition, Goal, Part, SortAtom, Step};
+pub use goal::{Arg, Condition, Goal, Look, Part, SortAtom, Step};
 pub use interpret::Top;
 pub use parser::{Analysis, Interpretation, MAX_WORDS, Parser, rules};
 pub use utterance::{

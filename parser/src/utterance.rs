@@ -249,6 +249,10 @@ pub enum Unsupported {
     NothingAsked,
     /// A statement the robot has no use for ("Alice is in the kitchen").
     Statement,
+    /// Something to tell that the robot cannot tell ("a joke").
+    Topic {
+        topic: String,
+    },
 }
 
 impl fmt::Display for Unsupported {
@@ -277,6 +281,11 @@ impl fmt::Display for Unsupported {
             Unsupported::NoReferent { word } => write!(f, "I do not know what '{word}' is"),
             Unsupported::NothingAsked => f.write_str("I did not ask anything that this answers"),
             Unsupported::Statement => f.write_str("I have no use for that statement"),
+            Unsupported::Topic { .. } => f.write_str(
+                "I cannot tell that yet; I can tell the time, the date, today's or \
+                 tomorrow's day, my team's name, country or affiliation, or something \
+                 about myself",
+            ),
         }
     }
 }

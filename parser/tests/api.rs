@@ -81,7 +81,8 @@ fn the_other_kinds_say_what_they_are() {
     assert_eq!(kind("yes"), UtteranceKind::Affirm);
     assert_eq!(kind("nope"), UtteranceKind::Deny);
     assert_eq!(kind("where is the pepsi?"), UtteranceKind::Question);
-    assert_eq!(kind("follow Bob"), UtteranceKind::Unsupported);
+    assert_eq!(kind("follow Bob"), UtteranceKind::Command);
+    assert_eq!(kind("tell Bob a joke"), UtteranceKind::Unsupported);
     assert_eq!(kind("bring me a banana"), UtteranceKind::Unknown);
     assert_eq!(
         p.parse("where is the pepsi", &ctx).utterance,

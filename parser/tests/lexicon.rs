@@ -51,7 +51,8 @@ fn every_lexicon_file_loads() {
 }
 
 /// The home is the one source of nouns and names: a lexicon file that spelled one out
-/// would disagree with a home that renames it.
+/// would disagree with a home that renames it. Only nouns and noun phrases compete
+/// with the home's names: a colour ("orange") may be a kind's name as well.
 #[test]
 fn no_lexicon_file_names_a_home_noun() {
     for (home, vocab) in homes() {
@@ -62,7 +63,10 @@ fn no_lexicon_file_names_a_home_noun() {
             .collect();
         for (file, text) in FILES {
             for entry in parse_lexicon(text).expect("parses") {
-                if let Phrase::Words(words) = &entry.phrase {
+                let noun = matches!(entry.category.base(), Some("N" | "NP"));
+                if let Phrase::Words(words) = &entry.phrase
+                    && noun
+                {
                     let phrase = words.join(" ");
                     assert!(
                         !names.contains(&phrase),
@@ -95,15 +99,30 @@ fn every_name_of_a_home_gets_an_entry() {
     }
 }
 
-fn constants(t: &Term, out: &mut Vec<String>) {
+/// The constants of a meaning, and apart from them the data symbols (the laws' own,
+/// in the argument positions `lf::data_args` names).
+fn constants(t: &Term, out: &mut Vec<String>, data: &mut Vec<String>) {
+    if let Some((head, args)) = t.as_predicate()
+        && !lf::data_args(head).is_empty()
+    {
+        out.push(head.to_string());
+        for (k, a) in args.iter().enumerate() {
+            if lf::data_args(head).contains(&k) {
+                constants(a, data, &mut Vec::new());
+            } else {
+                constants(a, out, data);
+            }
+        }
+        return;
+    }
     match t {
         Term::Const(c) => out.push(c.to_string()),
         Term::Var(_) => {}
         Term::App(f, a) => {
-            constants(f, out);
-            constants(a, out);
+            constants(f, out, data);
+            constants(a, out, data);
         }
-        Term::Lam(_, b) => constants(b, out),
+        Term::Lam(_, b) => constants(b, out, data),
     }
 }
 
@@ -114,7 +133,15 @@ fn every_constant_of_a_meaning_is_read_by_the_interpreter() {
     for (file, text) in FILES {
         for entry in parse_lexicon(text).expect("parses") {
             let mut found = Vec::new();
-            constants(&entry.semantics, &mut found);
+            let mut data = Vec::new();
+            constants(&entry.semantics, &mut found, &mut data);
+            for d in data {
+                assert!(
+                    steward_parser::asp::is_constant(&d),
+                    "{file}:{}: the data symbol '{d}' is not an ASP constant",
+                    entry.line
+                );
+            }
             for c in found {
                 assert!(
                     lf::is_constant(&c) || c == steward_grammar::PLACEHOLDER,

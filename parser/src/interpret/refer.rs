@@ -1,8 +1,11 @@
 //! Reading noun phrases and places in a logical form: `a(pepsi)`, `the(kitchen1)`,
 //! `loc(a(coke), from(the(sidetable1)))`, `me`, `it`, `and(a(coke), a(pepsi))`,
-//! `on(the(diningtable1))`, `not(in(kitchen1))`.
+//! `on(the(diningtable1))`, `not(in(kitchen1))`; people described,
+//! `the(desc(person, gesture(waving)))`, and what is said of them, `info(name, NP)`,
+//! `questionof(NP)`; topics, `topic(time)`; superlatives, `the(most(heaviest, drink))`.
 
 use super::Problem;
+use crate::goal::Look;
 use crate::lf;
 use crate::utterance::{Place, PlaceSort, Unsupported};
 use crate::vocabulary::{Class, Vocabulary};
@@ -38,6 +41,8 @@ pub(crate) struct Description {
     pub except: Vec<String>,
     pub definite: bool,
     pub plural: bool,
+    /// "the heaviest": the one that is most so (a symbol of the lexicon's).
+    pub superlative: Option<String>,
 }
 
 /// The sorts a variable may range over.
@@ -73,8 +78,17 @@ pub(crate) enum Head {
     Any(Sort),
     /// "and(x, y)".
     Many(Vec<Np>),
-    /// Something to talk about: "a joke", "the time".
+    /// Something the laws can tell: `topic(time)`.
     Topic(String),
+    /// Something else to talk about: a question to answer, "a joke", "your name".
+    Talk(String),
+    /// What can be told of a person: their name, pose or gesture.
+    Info {
+        what: String,
+        about: Box<Np>,
+    },
+    /// The question a person asks: "the quiz of the person in the office".
+    QuestionOf(Box<Np>),
 }
 
 /// A restriction on where a thing is: "from the side table".
@@ -89,6 +103,8 @@ pub(crate) struct Restriction {
 pub(crate) struct Np {
     pub head: Head,
     pub restrictions: Vec<Restriction>,
+    /// How a person looks ("the waving person"), in the order said.
+    pub looks: Vec<Look>,
     /// The logical form it was read from, for identity of descriptions.
     pub term: Term,
 }
@@ -125,6 +141,7 @@ pub(crate) fn np(t: &Term, vocab: &Vocabulary) -> Result<Np, Problem> {
         Ok(Np {
             head,
             restrictions: Vec::new(),
+            looks: Vec::new(),
             term: t.clone(),
         })
     };
@@ -137,8 +154,16 @@ pub(crate) fn np(t: &Term, vocab: &Vocabulary) -> Result<Np, Problem> {
         (lf::IT, []) => simple(Head::Pronoun(Pronoun::It)),
         (lf::THEM, []) => simple(Head::Pronoun(Pronoun::Them)),
         (lf::HIM | lf::HER, []) => simple(Head::Pronoun(Pronoun::Person)),
-        (topic, _) if lf::TOPICS.contains(&topic) => simple(Head::Topic(topic.to_string())),
-        (lf::HELLO, []) => simple(Head::Topic(lf::HELLO.to_string())),
+        (topic, _) if lf::TOPICS.contains(&topic) => simple(Head::Talk(topic.to_string())),
+        (lf::HELLO, []) => simple(Head::Talk(lf::HELLO.to_string())),
+        (lf::TOPIC, [topic]) => simple(Head::Topic(data(topic)?)),
+        (lf::INFO, [what, about]) => simple(Head::Info {
+            what: data(what)?,
+            about: Box::new(np(about, vocab)?),
+        }),
+        (lf::QUESTIONOF, [who]) => simple(Head::QuestionOf(Box::new(np(who, vocab)?))),
+        // "What is the biggest object": the object.
+        (lf::WHICH, [x]) => np(x, vocab),
         (symbol, []) => match vocab.class_of(symbol) {
             Some(Class::Person) => simple(Head::Person(symbol.to_string())),
             Some(Class::Room | Class::Furniture { .. } | Class::Waypoint { .. }) => {
@@ -150,17 +175,25 @@ pub(crate) fn np(t: &Term, vocab: &Vocabulary) -> Result<Np, Problem> {
             _ => Err(meaningless(t)),
         },
         (det @ (lf::A | lf::THE | lf::ALL), [noun]) => {
-            let head = noun_head(noun, det, vocab)?;
-            simple(head)
+            let (head, looks) = noun_head(noun, det, vocab)?;
+            Ok(Np {
+                looks,
+                ..simple(head)?
+            })
         }
         (lf::LOC, [inner, place]) => {
             let mut base = np(inner, vocab)?;
+            // "The name of the person, in the kitchen": the person is in the kitchen.
+            let mut target = &mut base;
+            while let Head::Info { about: inner, .. } | Head::QuestionOf(inner) = &mut target.head {
+                target = inner;
+            }
             let p = place_expr(place, vocab)?;
             if p.negated {
                 return Err(Problem::Unsupported(Unsupported::Statement));
             }
             let place = resolve_place(&p.place).ok_or_else(|| Problem::place(&p.place, vocab))?;
-            base.restrictions.push(Restriction {
+            target.restrictions.push(Restriction {
                 preposition: p.preposition,
                 place,
             });
@@ -182,18 +215,81 @@ pub(crate) fn np(t: &Term, vocab: &Vocabulary) -> Result<Np, Problem> {
     }
 }
 
-/// The head of `a(noun)`, `the(noun)` or `all(noun)`.
-fn noun_head(noun: &Term, det: &str, vocab: &Vocabulary) -> Result<Head, Problem> {
+/// A symbol of the lexicon's, where the laws' words stand (`topic(time)`).
+fn data(t: &Term) -> Result<String, Problem> {
+    match t.as_predicate() {
+        Some((name, args)) if args.is_empty() && steward_asp::is_constant(name) => {
+            Ok(name.to_string())
+        }
+        _ => Err(meaningless(t)),
+    }
+}
+
+/// How a person looks: `gesture(waving)`, `posture(sitting)`,
+/// `dress(red, garment(tshirt))`.
+fn look(t: &Term) -> Result<Look, Problem> {
+    match super::shape(&t.as_predicate()) {
+        Some((lf::GESTURE, [g])) => Ok(Look::Gesture(data(g)?)),
+        Some((lf::POSTURE, [p])) => Ok(Look::Posture(data(p)?)),
+        Some((lf::DRESS, [colour, garment])) => match super::shape(&garment.as_predicate()) {
+            Some((lf::GARMENT, [g])) => Ok(Look::Dress {
+                colour: data(colour)?,
+                garment: data(g)?,
+            }),
+            _ => Err(meaningless(t)),
+        },
+        _ => Err(meaningless(t)),
+    }
+}
+
+/// A noun under a determiner (`a`, `the`, `all`): what it is and how a person it
+/// describes looks.
+pub(crate) fn noun(
+    noun: &Term,
+    det: &str,
+    vocab: &Vocabulary,
+) -> Result<(Head, Vec<Look>), Problem> {
+    noun_head(noun, det, vocab)
+}
+
+/// The head of `a(noun)`, `the(noun)` or `all(noun)`, and how a person it describes
+/// looks.
+fn noun_head(noun: &Term, det: &str, vocab: &Vocabulary) -> Result<(Head, Vec<Look>), Problem> {
     let Some((name, args)) = noun.as_predicate() else {
         return Err(meaningless(noun));
     };
     let plural = det == lf::ALL;
-    match (name, args.as_slice()) {
-        (lf::PERSON, []) => Ok(Head::Any(Sort::Person)),
-        (lf::ROOM, []) => Ok(Head::Any(Sort::Room)),
-        (lf::FURNITURE, []) => Ok(Head::Any(Sort::Furniture)),
+    let things = |class: &str| {
+        Head::Things(Description {
+            class: class.to_string(),
+            except: Vec::new(),
+            definite: det != lf::A,
+            plural,
+            superlative: None,
+        })
+    };
+    let head = match (name, args.as_slice()) {
+        (lf::PERSON, []) => Head::Any(Sort::Person),
+        (lf::ROOM, []) => Head::Any(Sort::Room),
+        (lf::FURNITURE, []) => Head::Any(Sort::Furniture),
+        (lf::OBJECT, []) => things(lf::OBJECT),
+        (lf::DESC, [base, l]) => {
+            let (head, mut looks) = noun_head(base, det, vocab)?;
+            if head != Head::Any(Sort::Person) {
+                return Err(meaningless(noun));
+            }
+            looks.push(look(l)?);
+            return Ok((head, looks));
+        }
+        (lf::MOST, [superlative, base]) => match noun_head(base, det, vocab)? {
+            (Head::Things(mut d), looks) if d.superlative.is_none() => {
+                d.superlative = Some(data(superlative)?);
+                return Ok((Head::Things(d), looks));
+            }
+            _ => return Err(meaningless(noun)),
+        },
         (lf::EXCEPT, [base, excluded]) => {
-            let Head::Things(mut d) = noun_head(base, det, vocab)? else {
+            let (Head::Things(mut d), looks) = noun_head(base, det, vocab)? else {
                 return Err(meaningless(noun));
             };
             let ex = np(excluded, vocab)?;
@@ -201,25 +297,21 @@ fn noun_head(noun: &Term, det: &str, vocab: &Vocabulary) -> Result<Head, Problem
                 Head::Things(e) if e.except.is_empty() => d.except.push(e.class),
                 _ => return Err(meaningless(noun)),
             }
-            Ok(Head::Things(d))
+            return Ok((Head::Things(d), looks));
         }
-        (topic, []) if lf::TOPICS.contains(&topic) => Ok(Head::Topic(topic.to_string())),
+        (topic, []) if lf::TOPICS.contains(&topic) => Head::Talk(topic.to_string()),
         (symbol, []) => match vocab.class_of(symbol) {
-            Some(Class::Kind { .. } | Class::Category) => Ok(Head::Things(Description {
-                class: symbol.to_string(),
-                except: Vec::new(),
-                definite: det != lf::A,
-                plural,
-            })),
+            Some(Class::Kind { .. } | Class::Category) => things(symbol),
             Some(Class::Room | Class::Furniture { .. } | Class::Waypoint { .. }) if !plural => {
                 place_of(symbol, vocab)
                     .map(Head::Place)
-                    .ok_or_else(|| meaningless(noun))
+                    .ok_or_else(|| meaningless(noun))?
             }
-            _ => Err(meaningless(noun)),
+            _ => return Err(meaningless(noun)),
         },
-        _ => Err(meaningless(noun)),
-    }
+        _ => return Err(meaningless(noun)),
+    };
+    Ok((head, Vec::new()))
 }
 
 /// Reads a place expression: `on(np)`, `in(np)`, `at(np)`, `from(np)`, `with(np)`,
@@ -276,6 +368,10 @@ pub(crate) fn describe(n: &Np, vocab: &Vocabulary) -> String {
                 name(&d.class)
             };
             let det = if d.definite || d.plural { "the" } else { "a" };
+            let noun = match &d.superlative {
+                Some(most) => format!("{most} {noun}"),
+                None => noun,
+            };
             let mut s = format!("{det} {noun}");
             for e in &d.except {
                 s.push_str(&format!(" other than {}", name(e)));
@@ -290,6 +386,8 @@ pub(crate) fn describe(n: &Np, vocab: &Vocabulary) -> String {
             .map(|i| describe(i, vocab))
             .collect::<Vec<_>>()
             .join(" and "),
-        Head::Topic(t) => t.clone(),
+        Head::Topic(t) | Head::Talk(t) => t.clone(),
+        Head::Info { what, about } => format!("the {what} of {}", describe(about, vocab)),
+        Head::QuestionOf(who) => format!("the question of {}", describe(who, vocab)),
     }
 }
