@@ -35,6 +35,7 @@ pub mod derivation;
 pub mod domain;
 mod error;
 pub mod goal;
+pub mod gpsr;
 mod interpret;
 pub mod lexicon;
 pub mod lf;

@@ -17,8 +17,15 @@ has identified the person. Give --speaker alice to speak as Alice.
 or pepsi1:pepsi to name its kind), 'order' for \"what can I do for you?\", or 'name' for \
 \"who are you?\".
 
+--gpsr FILE reads commands in the RoboCup@Home generator's format (a header \
+'category<TAB>command', then a command a line) and reports, per category and overall, how \
+many come back as a command whose goal is what the category asks (docs/parser.md, \
+\"Measuring on GPSR commands\"), with the commands that did not. \"me\" is --speaker, by \
+default the symbol 'operator'.
+
 Exit status: 0 when every sentence was understood (including ones understood but not \
-supported), 1 when some sentence was not understood, 2 on an error.")]
+supported; with --gpsr, when every command passed), 1 when some sentence was not \
+understood (did not pass), 2 on an error.")]
 pub struct Args {
     /// The sentence; without it, each non-blank line of stdin is one.
     text: Vec<String>,
@@ -40,6 +47,9 @@ pub struct Args {
     /// Also list every whole-sentence analysis, best first, with its derivation.
     #[arg(long)]
     analyses: bool,
+    /// Check GPSR commands of a file in the generator's format, per category.
+    #[arg(long, value_name = "FILE.tsv")]
+    gpsr: Option<PathBuf>,
 }
 
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
@@ -50,6 +60,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         }
         None => Parser::default_home().context("the built-in home and lexicon")?,
     };
+    if let Some(file) = &args.gpsr {
+        return gpsr(&args, &parser, file);
+    }
     let ctx = context(&args, parser.vocabulary())?;
     let mut out = std::io::stdout().lock();
     let mut understood = true;
@@ -86,6 +99,61 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)
+    })
+}
+
+/// `--gpsr FILE`: every command checked, the report on stdout.
+fn gpsr(args: &Args, parser: &Parser, file: &std::path::Path) -> anyhow::Result<ExitCode> {
+    let text =
+        std::fs::read_to_string(file).with_context(|| format!("cannot read {}", file.display()))?;
+    let commands = steward_parser::gpsr::read(&text).with_context(|| file.display().to_string())?;
+    let ctx = match &args.speaker {
+        Some(_) => context(args, parser.vocabulary())?,
+        None => Context::new().speaker("operator"),
+    };
+    let report = steward_parser::gpsr::run(parser, &ctx, &commands);
+    let mut out = std::io::stdout().lock();
+    if args.json {
+        writeln!(out, "{}", gpsr_json(&report))?;
+    } else {
+        write!(out, "{report}")?;
+    }
+    Ok(if report.all.passed == report.all.total {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}
+
+fn gpsr_json(report: &steward_parser::gpsr::Report) -> serde_json::Value {
+    use steward_parser::gpsr::{Tally, Verdict};
+    let tally = |t: &Tally| {
+        serde_json::json!({
+            "total": t.total, "passed": t.passed, "wrong": t.wrong,
+            "unsupported": t.unsupported, "unknown": t.unknown, "unchecked": t.unchecked,
+        })
+    };
+    let failures: Vec<serde_json::Value> = report
+        .failures
+        .iter()
+        .map(|c| {
+            let (verdict, why) = match &c.verdict {
+                Verdict::Passed => ("passed", ""),
+                Verdict::Wrong(w) => ("wrong", w.as_str()),
+                Verdict::Unsupported(w) => ("unsupported", w.as_str()),
+                Verdict::Unknown(w) => ("unknown", w.as_str()),
+                Verdict::Unchecked(w) => ("unchecked", w.as_str()),
+            };
+            serde_json::json!({
+                "line": c.command.line, "category": c.command.category, "text": c.command.text,
+                "verdict": verdict, "why": why, "asp": c.asp,
+            })
+        })
+        .collect();
+    serde_json::json!({
+        "categories": report.categories.iter().map(|(k, t)| (k.clone(), tally(t))).collect::<serde_json::Map<_, _>>(),
+        "all": tally(&report.all),
+        "failures": failures,
     })
 }
 
