@@ -165,12 +165,13 @@ impl Category {
     /// The category with its feature variables renamed so that none is in `taken`.
     pub fn rename_apart(&self, taken: &[Arc<str>]) -> Category {
         let mut map = BTreeMap::new();
-        for v in self.vars() {
+        let own = self.vars();
+        for v in own.iter().cloned() {
             if taken.contains(&v) {
                 let mut i = 1;
                 let fresh = loop {
                     let candidate: Arc<str> = format!("{v}{i}").into();
-                    if !taken.contains(&candidate) && !self.vars().contains(&candidate) {
+                    if !taken.contains(&candidate) && !own.contains(&candidate) {
                         break candidate;
                     }
                     i += 1;

@@ -48,9 +48,7 @@ impl Semantics for Term {
     }
 
     fn compose(outer: &Term, inner: &Term) -> Term {
-        let mut avoid = outer.names();
-        avoid.extend(inner.names());
-        let z = crate::reduce::fresh_name("z", &avoid);
+        let z = crate::reduce::fresh_apart("z", &[outer, inner]);
         let body = Term::app(
             outer.clone(),
             Term::app(inner.clone(), Term::Var(z.clone())),
@@ -59,13 +57,19 @@ impl Semantics for Term {
     }
 
     fn raise(argument: &Term) -> Term {
-        let f = crate::reduce::fresh_name("f", &argument.names());
+        let f = crate::reduce::fresh_apart("f", &[argument]);
         Term::Lam(f.clone(), Term::app(Term::Var(f), argument.clone()).into())
             .normalize()
             .term
     }
 
     fn coordinate(conjunction: &Term, left: &Term, right: &Term, arity: usize) -> Term {
+        if arity == 0 {
+            // Complete conjuncts: nothing to abstract over, and nothing to name.
+            return Term::apply_all(conjunction.clone(), [left.clone(), right.clone()])
+                .normalize()
+                .term;
+        }
         let mut avoid = conjunction.names();
         avoid.extend(left.names());
         avoid.extend(right.names());
@@ -126,7 +130,12 @@ fn functor(c: &Category, want: Slash) -> Option<(&Category, &Category)> {
 /// `right` with its feature variables renamed apart from `left`'s, so that a variable
 /// named `X` in each is not mistaken for one.
 fn apart(left: &Category, right: &Category) -> Category {
-    right.rename_apart(&left.vars())
+    let taken = left.vars();
+    if taken.is_empty() {
+        // Nothing to rename apart from: most categories have no variables.
+        return right.clone();
+    }
+    right.rename_apart(&taken)
 }
 
 /// `X/Y  Y => X`.

@@ -78,6 +78,15 @@ impl Term {
         }
     }
 
+    /// Whether the term mentions `name`, bound, free or constant.
+    pub fn mentions(&self, name: &str) -> bool {
+        match self {
+            Term::Var(v) | Term::Const(v) => &**v == name,
+            Term::App(f, a) => f.mentions(name) || a.mentions(name),
+            Term::Lam(x, body) => &**x == name || body.mentions(name),
+        }
+    }
+
     /// Every name the term mentions, bound, free or constant.
     pub fn names(&self) -> BTreeSet<Name> {
         let mut out = BTreeSet::new();

@@ -51,6 +51,22 @@ fn coordinable(e: &Edge) -> bool {
     !(e.sign.category.is_conj() || is_modifier(&e.sign.category) || raised_noun_phrase)
 }
 
+/// Eisner's normal form (1996): the result of a forward composition is never the
+/// functor of a forward application or composition, nor that of a backward
+/// composition the functor of a backward one. What such a derivation means, another
+/// derivation of the same span means too (composition is associative), so the chart
+/// keeps the same meanings with far fewer derivations of each: in a chain of GPSR
+/// commands most of its work was making the same meaning again.
+fn normal_form(rule: &str, left: &Edge, right: &Edge) -> bool {
+    let made_by =
+        |e: &Edge, by: &str| matches!(&e.origin, Origin::Binary { rule, .. } if *rule == by);
+    match rule {
+        ">" | ">B" => !made_by(left, ">B"),
+        "<" | "<B" => !made_by(right, "<B"),
+        _ => true,
+    }
+}
+
 /// The base of `X` in a raised category `T\(T/X)` or `T/(T\X)`.
 fn raised_from(c: &Category) -> Option<&str> {
     match c {
@@ -67,31 +83,77 @@ fn raised_from(c: &Category) -> Option<&str> {
 /// either way is then one analysis, not a Catalan number of them (the reading of a
 /// chain flattens it too, and both conjunctions mean "in this order").
 pub fn merge_key(t: &Term) -> String {
-    flatten(t).alpha_key()
+    // Written in one walk, with no flattened copy of the term: the chart keys every
+    // analysis it makes.
+    let mut out = String::with_capacity(64);
+    write_key(t, &mut Vec::new(), &mut out);
+    out
 }
 
-fn flatten(t: &Term) -> Term {
-    fn conjuncts(t: &Term, out: &mut Vec<Term>) {
-        match t.as_predicate() {
-            Some((lf::AND | lf::THEN, args)) if args.len() == 2 => {
-                for a in args {
-                    conjuncts(a, out);
-                }
+/// `and(l, r)` or `then(l, r)`: the two conjuncts.
+fn conjoined(t: &Term) -> Option<(&Term, &Term)> {
+    match t {
+        Term::App(f, r) => match &**f {
+            Term::App(c, l) => match &**c {
+                Term::Const(name) if &**name == lf::AND || &**name == lf::THEN => Some((l, r)),
+                _ => None,
+            },
+            _ => None,
+        },
+        _ => None,
+    }
+}
+
+/// The key of a term: bound variables by their depth (`#0`), free ones by name (`?x`),
+/// a chain of conjunctions as the list of its conjuncts (`&[a|b|c]`).
+fn write_key(t: &Term, bound: &mut Vec<steward_grammar::Name>, out: &mut String) {
+    fn conjuncts<'t>(t: &'t Term, all: &mut Vec<&'t Term>) {
+        match conjoined(t) {
+            Some((l, r)) => {
+                conjuncts(l, all);
+                conjuncts(r, all);
             }
-            _ => out.push(flatten(t)),
+            None => all.push(t),
         }
     }
-    match t {
-        Term::App(f, a) => match t.as_predicate() {
-            Some((lf::AND | lf::THEN, args)) if args.len() == 2 => {
-                let mut all = Vec::new();
-                conjuncts(t, &mut all);
-                Term::apply_all(Term::constant(lf::AND), all)
+    if conjoined(t).is_some() {
+        let mut all = Vec::new();
+        conjuncts(t, &mut all);
+        out.push_str("&[");
+        for (k, c) in all.into_iter().enumerate() {
+            if k > 0 {
+                out.push('|');
             }
-            _ => Term::app(flatten(f), flatten(a)),
+            write_key(c, bound, out);
+        }
+        out.push(']');
+        return;
+    }
+    match t {
+        Term::Var(v) => match bound.iter().rposition(|b| b == v) {
+            Some(i) => {
+                out.push('#');
+                out.push_str(&i.to_string());
+            }
+            None => {
+                out.push('?');
+                out.push_str(v);
+            }
         },
-        Term::Lam(x, b) => Term::Lam(x.clone(), flatten(b).into()),
-        _ => t.clone(),
+        Term::Const(c) => out.push_str(c),
+        Term::App(f, a) => {
+            out.push('(');
+            write_key(f, bound, out);
+            out.push(' ');
+            write_key(a, bound, out);
+            out.push(')');
+        }
+        Term::Lam(x, body) => {
+            out.push('\\');
+            bound.push(x.clone());
+            write_key(body, bound, out);
+            bound.pop();
+        }
     }
 }
 
@@ -238,13 +300,15 @@ impl Chart {
     /// means what plain application means, so without a conjunction it only doubles
     /// the work (the corpus test holds either way).
     pub fn parse(lexicon: &Lexicon, rules: &Rules<Term>, words: &[&str], beam: usize) -> Chart {
-        let has_conj = (0..words.len()).any(|start| {
-            lexicon.lookup_indices(words, start).any(|(_, i)| {
-                lexicon
-                    .entries()
-                    .get(i)
-                    .is_some_and(|e| e.sign.category.is_conj())
-            })
+        // Each word's entries, looked up once: a span asks for those of its length.
+        let entries: Vec<Vec<(usize, usize)>> = (0..words.len())
+            .map(|start| lexicon.lookup_indices(words, start).collect())
+            .collect();
+        let has_conj = entries.iter().flatten().any(|&(_, i)| {
+            lexicon
+                .entries()
+                .get(i)
+                .is_some_and(|e| e.sign.category.is_conj())
         });
         let len = words.len();
         let mut chart = Chart {
@@ -259,7 +323,7 @@ impl Chart {
             for start in 0..=len - span {
                 let end = start + span;
                 let mut cell = Cell::new();
-                for (n, entry_index) in lexicon.lookup_indices(words, start) {
+                for &(n, entry_index) in entries.get(start).into_iter().flatten() {
                     if n == span
                         && let Some(e) = lexicon.entries().get(entry_index)
                     {
@@ -315,7 +379,14 @@ impl Chart {
             let (left, right) = (self.cell(start, mid), self.cell(mid, end));
             for (li, l) in left.iter().enumerate() {
                 for (ri, r) in right.iter().enumerate() {
-                    for (rule, sign) in rules.combine(&l.sign, &r.sign) {
+                    for binary in &rules.binary {
+                        let rule = binary.name();
+                        if !normal_form(rule, l, r) {
+                            continue;
+                        }
+                        let Some(sign) = binary.combine(&l.sign, &r.sign) else {
+                            continue;
+                        };
                         let origin = Origin::Binary {
                             rule,
                             left: EdgeId {
@@ -398,6 +469,11 @@ impl Chart {
         self.work > WORK_LIMIT
     }
 
+    /// How many combinations the parse tried.
+    pub fn work(&self) -> usize {
+        self.work
+    }
+
     /// The number of words.
     pub fn len(&self) -> usize {
         self.len
@@ -410,8 +486,10 @@ impl Chart {
 
     /// Spans (start, end) with start < end <= len, laid out by start then end.
     fn index(&self, start: usize, end: usize) -> usize {
-        // Row `start` holds the spans (start, start+1..=len): len - start of them.
-        let before: usize = (0..start).map(|s| self.len - s).sum();
+        // Row `s` holds the spans (s, s+1..=len): len - s of them; the rows before
+        // `start` hold len + (len - 1) + ... + (len - start + 1) together. In closed
+        // form, since the chart asks for a cell in its innermost loops.
+        let before = start * self.len - start * start.saturating_sub(1) / 2;
         before + (end - start - 1)
     }
 

@@ -67,6 +67,8 @@ pub struct Parser {
     vocab: Vocabulary,
     lexicon: Lexicon,
     rules: Rules<Term>,
+    /// The same rules without type raising.
+    plain: Rules<Term>,
 }
 
 impl std::fmt::Debug for Parser {
@@ -93,6 +95,17 @@ pub fn rules() -> Rules<Term> {
     rules
 }
 
+/// The rules tried first: application, backward composition and coordination. Type
+/// raising and forward composition serve sentences that have no reading without them
+/// (argument clusters, "give Alice a coke and Bob a pepsi"); elsewhere they only make
+/// the same meanings again by more derivations, which in a chain of GPSR commands cost
+/// more than the rest of the chart.
+fn plain_rules() -> Rules<Term> {
+    let mut rules = Rules::standard();
+    rules.binary.retain(|b| b.name() != ">B");
+    rules
+}
+
 impl Parser {
     /// A parser with the built-in lexicon over a home's vocabulary.
     pub fn new(vocab: Vocabulary) -> Result<Parser, LexiconError> {
@@ -101,6 +114,7 @@ impl Parser {
             vocab,
             lexicon,
             rules: rules(),
+            plain: plain_rules(),
         })
     }
 
@@ -111,6 +125,7 @@ impl Parser {
             vocab,
             lexicon,
             rules: rules(),
+            plain: plain_rules(),
         })
     }
 
@@ -187,8 +202,21 @@ impl Parser {
             });
         }
         let words = tokens.texts();
-        let chart = Chart::parse(&self.lexicon, &self.rules, &words, BEAM);
-        let analyses = ranked(&chart);
+        // Type raising serves argument clusters ("give Alice a coke and Bob a pepsi"),
+        // and costs more than the rest of the chart in a long chain of commands: it is
+        // tried only when the sentence has no reading the robot can act on without it.
+        let mut attempt = self.attempt(&words, &self.plain, ctx);
+        if !attempt.actionable() {
+            let raised = self.attempt(&words, &self.rules, ctx);
+            if raised.actionable() || attempt.analyses.is_empty() {
+                attempt = raised;
+            }
+        }
+        let Attempt {
+            chart,
+            analyses,
+            chosen,
+        } = attempt;
         if analyses.is_empty() && chart.exhausted() {
             return unknown(NotUnderstood {
                 reason: Reason::TooComplex,
@@ -198,28 +226,7 @@ impl Parser {
         if analyses.is_empty() {
             return unknown(unknown::diagnose(&chart, &tokens, &self.lexicon));
         }
-        let readings: Vec<(&Analysis, interpret::Reading)> = analyses
-            .iter()
-            .take(READ_AT_MOST)
-            .map(|a| {
-                (
-                    a,
-                    interpret::interpret(a.top, &a.logical_form, ctx, &self.vocab),
-                )
-            })
-            .collect();
-        let actionable =
-            |u: &Utterance| !matches!(u, Utterance::Unsupported(_) | Utterance::Unknown(_));
-        let chosen = readings
-            .iter()
-            .find(|(_, r)| actionable(&r.utterance))
-            .or_else(|| {
-                readings
-                    .iter()
-                    .find(|(_, r)| matches!(r.utterance, Utterance::Unsupported(_)))
-            })
-            .or_else(|| readings.first());
-        let Some((analysis, reading)) = chosen else {
+        let Some((k, reading)) = chosen else {
             return unknown(NotUnderstood {
                 reason: Reason::NoAnalysis,
                 words: Vec::new(),
@@ -227,12 +234,67 @@ impl Parser {
         };
         finish(
             text,
-            reading.utterance.clone(),
-            Some(analysis),
-            reading.notes.clone(),
+            reading.utterance,
+            analyses.get(k),
+            reading.notes,
             analyses.len(),
             Vec::new(),
         )
+    }
+
+    /// A chart with these rules, its whole-sentence analyses, and the reading chosen:
+    /// of the best twelve, the first the robot can act on (not unsupported, not
+    /// meaningless), else the first unsupported one, else the first.
+    fn attempt(&self, words: &[&str], rules: &Rules<Term>, ctx: &Context) -> Attempt {
+        let chart = Chart::parse(&self.lexicon, rules, words, BEAM);
+        let analyses = ranked(&chart);
+        let mut readings: Vec<(usize, interpret::Reading)> = analyses
+            .iter()
+            .take(READ_AT_MOST)
+            .enumerate()
+            .map(|(k, a)| {
+                (
+                    k,
+                    interpret::interpret(a.top, &a.logical_form, ctx, &self.vocab),
+                )
+            })
+            .collect();
+        let actionable =
+            |u: &Utterance| !matches!(u, Utterance::Unsupported(_) | Utterance::Unknown(_));
+        let pick = readings
+            .iter()
+            .position(|(_, r)| actionable(&r.utterance))
+            .or_else(|| {
+                readings
+                    .iter()
+                    .position(|(_, r)| matches!(r.utterance, Utterance::Unsupported(_)))
+            })
+            .or(if readings.is_empty() { None } else { Some(0) });
+        let chosen = pick.map(|i| readings.swap_remove(i));
+        Attempt {
+            chart,
+            analyses,
+            chosen,
+        }
+    }
+}
+
+/// One parse of the words with a set of rules.
+struct Attempt {
+    chart: Chart,
+    analyses: Vec<Analysis>,
+    chosen: Option<(usize, interpret::Reading)>,
+}
+
+impl Attempt {
+    /// Whether the reading chosen is one the robot can act on.
+    fn actionable(&self) -> bool {
+        self.chosen.as_ref().is_some_and(|(_, r)| {
+            !matches!(
+                r.utterance,
+                Utterance::Unsupported(_) | Utterance::Unknown(_)
+            )
+        })
     }
 }
 
