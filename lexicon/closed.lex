@@ -58,5 +58,9 @@ please | thanks | thank you | now | right now | quickly | immediately | for me |
 , | , please | please                        := S[X]\S[X] : \s. s  @ 1
 ,                                           := S[X]/S[X] : \s. s  @ 1
 could you | can you | would you | will you | could you please | would you please | can you please | will you please | i want you to | i would like you to | i need you to | you should | you need to | you have to | you must | go and | try to | please go and := S[imp]/S[imp] : \s. s
+# Fillers of speech: they mean nothing, and are dropped wherever they stand, unless a
+# phrase of more words holds them ("could you please", "hey robot", ", please").
+uh | uhh | um | umm | uhm | er | erm | ehm | hmm | ah | eh | mm | please | robot := Filler : filler
+
 # After a noun phrase on its own: "a coke, please".
 please | , please | thanks | , thanks       := NP[X]\NP[X] : \x. x  @ 1

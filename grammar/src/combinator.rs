@@ -11,6 +11,7 @@
 //! | coordination (`<&>`) | `X  conj  X => X` | `\z... c(l(z...), r(z...))` |
 //! | forward type raising (`>T`) | `X => T/(T\X)` | `\f. f(a)` |
 //! | backward type raising (`<T`) | `X => T\(T/X)` | `\f. f(a)` |
+//! | type change (`*`) | `X => Y` | `m(a)`, the change's own meaning `m` |
 //!
 //! Features unify across the rule: in `S[X]/S[X]  S[imp]` the result is `S[imp]`.
 
@@ -298,12 +299,38 @@ impl TypeRaising {
     }
 }
 
+/// A unary type change `X => Y` that applies its own meaning to the sign's: CCGbank's
+/// bare noun phrase, `N => NP` with `\n. a(n)`, for an article a person did not say.
+/// Variables of `from` and `to` are shared (`N[X] => NP[X]` keeps the number).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct TypeChange<S> {
+    pub from: Category,
+    pub to: Category,
+    pub meaning: S,
+}
+
+impl<S: Semantics> TypeChange<S> {
+    pub fn name(&self) -> &'static str {
+        "*"
+    }
+
+    /// The sign changed, if its category unifies with `from`.
+    pub fn change(&self, sign: &Sign<S>) -> Option<Sign<S>> {
+        let rule = Category::forward(self.to.clone(), self.from.clone());
+        let x = apart(&rule, &sign.category);
+        let mut u = Unifier::new();
+        u.unify(&self.from, &x)
+            .then(|| Sign::new(u.apply(&self.to), S::apply(&self.meaning, &sign.semantics)))
+    }
+}
+
 /// The combinators a grammar enables: the one list the chart parser consults.
 pub struct Rules<S: Semantics + 'static> {
     pub binary: Vec<&'static dyn Binary<S>>,
     /// Whether `X conj X => X` applies.
     pub coordination: Option<Coordination>,
     pub raising: Vec<TypeRaising>,
+    pub changes: Vec<TypeChange<S>>,
 }
 
 impl<S: Semantics + 'static> Clone for Rules<S> {
@@ -312,6 +339,7 @@ impl<S: Semantics + 'static> Clone for Rules<S> {
             binary: self.binary.clone(),
             coordination: self.coordination,
             raising: self.raising.clone(),
+            changes: self.changes.clone(),
         }
     }
 }
@@ -323,6 +351,7 @@ impl<S: Semantics + 'static> fmt::Debug for Rules<S> {
             .field("binary", &names)
             .field("coordination", &self.coordination.is_some())
             .field("raising", &self.raising)
+            .field("changes", &self.changes.len())
             .finish()
     }
 }
@@ -334,6 +363,7 @@ impl<S: Semantics + 'static> Rules<S> {
             binary: vec![&ForwardApplication as &dyn Binary<S>, &BackwardApplication],
             coordination: None,
             raising: Vec::new(),
+            changes: Vec::new(),
         }
     }
 
@@ -349,11 +379,17 @@ impl<S: Semantics + 'static> Rules<S> {
             ],
             coordination: Some(Coordination),
             raising: Vec::new(),
+            changes: Vec::new(),
         }
     }
 
     pub fn with_raising(mut self, raising: TypeRaising) -> Rules<S> {
         self.raising.push(raising);
+        self
+    }
+
+    pub fn with_change(mut self, change: TypeChange<S>) -> Rules<S> {
+        self.changes.push(change);
         self
     }
 

@@ -28,7 +28,7 @@ mod text;
 pub use category::{CONJ, Category, Feature, Slash, Unifier};
 pub use combinator::{
     BackwardApplication, BackwardComposition, Binary, Coordination, ForwardApplication,
-    ForwardComposition, Rules, Semantics, Sign, TypeRaising,
+    ForwardComposition, Rules, Semantics, Sign, TypeChange, TypeRaising,
 };
 pub use error::{TextError, TextErrors};
 pub use lexicon::{Entry, PLACEHOLDER, Phrase, parse_entry, parse_lexicon};

@@ -21,6 +21,9 @@ pub const BEAM: usize = 48;
 pub fn rule_cost(rule: &str) -> u32 {
     match rule {
         ">" | "<" | "<&>" => 0,
+        // An article the person did not say: dearer than a bare name or kind of the
+        // lexicon ("dining table" as an answer), so that those keep their meaning.
+        "*" => 2,
         _ => 1,
     }
 }
@@ -191,6 +194,10 @@ pub enum Origin {
         rule: &'static str,
         from: EdgeId,
     },
+    /// A unary type change of an edge of the same span.
+    Changed {
+        from: EdgeId,
+    },
 }
 
 /// One analysis of a span.
@@ -290,6 +297,33 @@ impl Cell {
     }
 }
 
+/// The type changes of a cell's edges (not of those a change made).
+fn chart_changes(rules: &Rules<Term>, start: usize, end: usize, cell: &mut Cell) {
+    if rules.changes.is_empty() {
+        return;
+    }
+    let changed: Vec<(Sign<Term>, u32, Origin)> = cell
+        .edges
+        .iter()
+        .enumerate()
+        .filter(|(_, e)| !matches!(e.origin, Origin::Changed { .. }))
+        .flat_map(|(index, e)| {
+            rules.changes.iter().filter_map(move |c| {
+                let sign = c.change(&e.sign)?;
+                let from = EdgeId { start, end, index };
+                Some((
+                    sign,
+                    e.score + rule_cost(c.name()),
+                    Origin::Changed { from },
+                ))
+            })
+        })
+        .collect();
+    for (sign, score, origin) in changed {
+        cell.add(sign, score, origin);
+    }
+}
+
 impl Chart {
     /// Parses the words. Spans are filled shortest first; in each, lexical entries,
     /// then binary rules over every split, then coordination, then (after the beam
@@ -339,6 +373,7 @@ impl Chart {
                     chart.coordinate(rules, start, end, &mut cell);
                 }
                 cell.prune(beam);
+                chart_changes(rules, start, end, &mut cell);
                 let raise_from = if has_conj { cell.edges.len() } else { 0 };
                 let raised: Vec<(Sign<Term>, u32, Origin)> = cell
                     .edges

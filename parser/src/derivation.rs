@@ -68,5 +68,9 @@ fn walk(
             out.push(format!("{sign}  {rule}"));
             walk(chart, lexicon, words, *from, depth + 1, out);
         }
+        Origin::Changed { from } => {
+            out.push(format!("{sign}  *"));
+            walk(chart, lexicon, words, *from, depth + 1, out);
+        }
     }
 }

@@ -78,6 +78,9 @@ pub const TELL: &str = "tell";
 pub const SAY: &str = "say";
 pub const ANSWER: &str = "answer";
 
+/// A filler of speech ("uh", "please"), dropped before parsing.
+pub const FILLER: &str = "filler";
+
 /// A command said as someone: `as(alice, bring(a(coke), me))`, "I am Alice, bring me a
 /// coke".
 pub const AS: &str = "as";
@@ -116,7 +119,7 @@ pub const CONSTANTS: &[&str] = &[
     FROM, WITH, NOT, AND, THEN, BRING, TAKE, FIND, GO, PUT, FOLLOW, GUIDE, MEET, GREET, INTRODUCE,
     COUNT, TELL, SAY, ANSWER, IS, BE, HAS, DONTKNOW, YES, NO, HELLO, THANKS, BYE, WHEREIS, DOING,
     KNOWLEDGE, ABILITIES, IDENTITY, HAVE, SEEN, ISAT, HOWMANY, UP, AS, OBJECT, DESC, GESTURE,
-    POSTURE, DRESS, GARMENT, INFO, QUESTIONOF, TOPIC, MOST, WHICH,
+    POSTURE, DRESS, GARMENT, INFO, QUESTIONOF, TOPIC, MOST, WHICH, FILLER,
 ];
 
 /// The arguments of a constant that are data, not constants of the logical form: the

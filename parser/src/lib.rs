@@ -40,6 +40,7 @@ mod interpret;
 pub mod lexicon;
 pub mod lf;
 mod parser;
+mod spoken;
 pub mod token;
 mod unknown;
 pub mod utterance;

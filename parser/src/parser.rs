@@ -18,7 +18,7 @@ use crate::token::tokenize;
 use crate::unknown;
 use crate::utterance::{NotUnderstood, Reason, Utterance, UtteranceKind};
 use crate::vocabulary::Vocabulary;
-use steward_grammar::{Category, Rules, Term, TypeRaising, parse_category};
+use steward_grammar::{Category, Rules, Term, TypeChange, TypeRaising, parse_category};
 
 /// The most words one utterance may have: the chart's work grows with the cube of it.
 pub const MAX_WORDS: usize = 40;
@@ -85,7 +85,7 @@ impl std::fmt::Debug for Parser {
 /// Bob" parse.
 pub fn rules() -> Rules<Term> {
     let cat = |s: &str| parse_category(s).unwrap_or_else(|_| Category::atom(s));
-    let mut rules = Rules::standard();
+    let mut rules = Rules::standard().with_change(bare_noun());
     for target in ["S[imp]", "S[imp]/NP", "S[imp]/PP[to]", "S[imp]/PP[loc]"] {
         rules = rules.with_raising(TypeRaising::backward(cat("NP"), cat(target)));
     }
@@ -95,13 +95,23 @@ pub fn rules() -> Rules<Term> {
     rules
 }
 
+/// A singular noun with no article is an indefinite noun phrase: "follow waving
+/// person", as speech recognition hears it.
+fn bare_noun() -> TypeChange<Term> {
+    TypeChange {
+        from: Category::with_feature("N", "sg"),
+        to: Category::with_feature("NP", "sg"),
+        meaning: Term::lam("n", Term::app(Term::constant(crate::lf::A), Term::var("n"))),
+    }
+}
+
 /// The rules tried first: application, backward composition and coordination. Type
 /// raising and forward composition serve sentences that have no reading without them
 /// (argument clusters, "give Alice a coke and Bob a pepsi"); elsewhere they only make
 /// the same meanings again by more derivations, which in a chain of GPSR commands cost
 /// more than the rest of the chart.
 fn plain_rules() -> Rules<Term> {
-    let mut rules = Rules::standard();
+    let mut rules = Rules::standard().with_change(bare_noun());
     rules.binary.retain(|b| b.name() != ">B");
     rules
 }
@@ -148,10 +158,16 @@ impl Parser {
         &self.lexicon
     }
 
+    /// The words of a text as the parser reads them: tokenized, fillers and repeated
+    /// words of speech dropped.
+    pub fn words(&self, text: &str) -> crate::token::Tokens {
+        crate::spoken::clean(tokenize(text), &self.lexicon)
+    }
+
     /// The whole-sentence analyses of a text, best first (none for an empty or
     /// over-long text).
     pub fn analyses(&self, text: &str) -> Vec<Analysis> {
-        let tokens = tokenize(text);
+        let tokens = self.words(text);
         if tokens.words.is_empty() || tokens.words.len() > MAX_WORDS {
             return Vec::new();
         }
@@ -163,7 +179,7 @@ impl Parser {
     /// Every whole-sentence analysis of a text, best first, each with its derivation
     /// (see [`derivation`](crate::derivation)).
     pub fn derivations(&self, text: &str) -> Vec<(Analysis, Vec<String>)> {
-        let tokens = tokenize(text);
+        let tokens = self.words(text);
         if tokens.words.is_empty() || tokens.words.len() > MAX_WORDS {
             return Vec::new();
         }
@@ -181,7 +197,7 @@ impl Parser {
     /// The interpretation of an utterance in its context. Never fails: a sentence
     /// not understood is an [`Utterance::Unknown`] that says which words.
     pub fn parse(&self, text: &str, ctx: &Context) -> Interpretation {
-        let tokens = tokenize(text);
+        let tokens = self.words(text);
         let unknown = |nu: NotUnderstood| {
             let words = nu.words.iter().map(|w| w.word.clone()).collect();
             finish(text, Utterance::Unknown(nu), None, Vec::new(), 0, words)
