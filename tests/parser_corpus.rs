@@ -40,6 +40,9 @@ fn render(i: &Interpretation) -> Vec<String> {
                 out.push(format!("words {}", i.unknown_words.join(" ")));
             }
             out.push(format!("why {nu}"));
+            if let Some(q) = nu.question() {
+                out.push(format!("ask {q}"));
+            }
         }
         _ => {}
     }

@@ -54,6 +54,8 @@ pub struct LexEntry {
 pub struct Lexicon {
     entries: Vec<LexEntry>,
     by_first: HashMap<String, Vec<usize>>,
+    /// The template entries (`<kind> := ...`) and their files, for words learned later.
+    templates: Vec<(String, Entry)>,
 }
 
 /// The names of a class of the vocabulary, each with its symbol.
@@ -105,6 +107,7 @@ impl Lexicon {
         let mut lexicon = Lexicon {
             entries: Vec::new(),
             by_first: HashMap::new(),
+            templates: Vec::new(),
         };
         for (file, text) in files {
             let entries = parse_lexicon(text).map_err(|errors| LexiconError::Syntax {
@@ -153,18 +156,56 @@ impl Lexicon {
                     });
                 }
                 for (named, name) in class_words(vocab, class) {
-                    let words = words_of(name);
-                    let made = entry.instantiate(words.clone(), &named.id);
-                    let source = Source {
-                        file: file.to_string(),
-                        line: entry.line,
-                        symbol: Some(named.id.clone()),
-                    };
-                    self.push(words, made.category, made.semantics, made.cost, source);
+                    self.instantiate(file, &entry, &named.id, name);
                 }
+                self.templates.push((file.to_string(), entry));
             }
         }
         Ok(())
+    }
+
+    /// A template entry's entry for one name of a symbol.
+    fn instantiate(&mut self, file: &str, template: &Entry, symbol: &str, name: &str) {
+        let words = words_of(name);
+        let made = template.instantiate(words.clone(), symbol);
+        let source = Source {
+            file: file.to_string(),
+            line: template.line,
+            symbol: Some(symbol.to_string()),
+        };
+        self.push(words, made.category, made.semantics, made.cost, source);
+    }
+
+    /// The entries of a name learned for a kind or a category (`class` is "kind" or
+    /// "category"): every template of its class, for the name and for its plural.
+    pub(crate) fn learn(&mut self, class: &str, symbol: &str, name: &str, plural: Option<&str>) {
+        let templates = self.templates.clone();
+        for (file, t) in &templates {
+            let Phrase::Class(c) = &t.phrase else {
+                continue;
+            };
+            if c == class {
+                self.instantiate(file, t, symbol, name);
+            } else if let Some(plural) = plural
+                && *c == format!("{class}.plural")
+            {
+                self.instantiate(file, t, symbol, plural);
+            }
+        }
+    }
+
+    /// The entries whose words are exactly these.
+    pub(crate) fn exactly<'a>(
+        &'a self,
+        words: &'a [String],
+    ) -> impl Iterator<Item = &'a LexEntry> + 'a {
+        words
+            .first()
+            .and_then(|w| self.by_first.get(w))
+            .into_iter()
+            .flatten()
+            .filter_map(|&i| self.entries.get(i))
+            .filter(move |e| e.words == words)
     }
 
     fn push(

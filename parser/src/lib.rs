@@ -37,10 +37,12 @@ mod error;
 pub mod goal;
 pub mod gpsr;
 mod interpret;
+mod learn;
 pub mod lexicon;
 pub mod lf;
 mod parser;
 mod spoken;
+mod suggest;
 pub mod token;
 mod unknown;
 pub mod utterance;
@@ -50,9 +52,10 @@ pub use context::{Context, Question};
 pub use error::{LexiconError, VocabularyError};
 pub use goal::{Arg, Condition, Goal, Look, Part, SortAtom, Step};
 pub use interpret::Top;
+pub use learn::{LearnError, Learned, MAX_NAME_WORDS};
 pub use parser::{Analysis, Interpretation, MAX_WORDS, Parser, rules};
 pub use utterance::{
-    Belief, NotUnderstood, Place, PlaceSort, Query, Reason, Referent, UnplacedWord, Unsupported,
-    Utterance, UtteranceKind,
+    Belief, NotUnderstood, Place, PlaceSort, Query, Reason, Referent, Suggestion, UnplacedWord,
+    Unsupported, Utterance, UtteranceKind,
 };
 pub use vocabulary::{Class, Named, Vocabulary};

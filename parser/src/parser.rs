@@ -64,11 +64,13 @@ pub struct Analysis {
 /// Turns English into commands, answers and the rest, over one home's vocabulary.
 #[derive(Clone)]
 pub struct Parser {
-    vocab: Vocabulary,
-    lexicon: Lexicon,
+    pub(crate) vocab: Vocabulary,
+    pub(crate) lexicon: Lexicon,
     rules: Rules<Term>,
-    /// The same rules without type raising.
+    /// The rules tried first (`plain_rules`).
     plain: Rules<Term>,
+    /// The words learned since it was made.
+    pub(crate) learned: Vec<crate::learn::Learned>,
 }
 
 impl std::fmt::Debug for Parser {
@@ -125,6 +127,7 @@ impl Parser {
             lexicon,
             rules: rules(),
             plain: plain_rules(),
+            learned: Vec::new(),
         })
     }
 
@@ -136,6 +139,7 @@ impl Parser {
             lexicon,
             rules: rules(),
             plain: plain_rules(),
+            learned: Vec::new(),
         })
     }
 

@@ -28,6 +28,11 @@ pub(crate) fn diagnose(chart: &Chart, tokens: &Tokens, lexicon: &Lexicon) -> Not
             word: t.text.clone(),
             column: t.column,
             known,
+            suggestions: if known {
+                Vec::new()
+            } else {
+                crate::suggest::suggest(&t.text, lexicon)
+            },
         })
     };
     if covered.iter().any(|c| !c) {

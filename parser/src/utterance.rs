@@ -300,6 +300,18 @@ pub struct UnplacedWord {
     /// False for a word no lexicon entry covers here; true for a known word that no
     /// analysis of the sentence could fit in.
     pub known: bool,
+    /// For an unknown word, what it may have been meant as, best first: the home's
+    /// names that have it as a word, or the lexicon's words or names nearest to it.
+    pub suggestions: Vec<Suggestion>,
+}
+
+/// What an unknown word may have been meant as: "did you mean pepsi?".
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Suggestion {
+    /// The word or name of the lexicon, as the tokenizer writes it ("dining table").
+    pub phrase: String,
+    /// The home's symbol, when the phrase is a name of one (`pepsi`).
+    pub symbol: Option<String>,
 }
 
 /// Why an utterance was not understood.
@@ -328,12 +340,38 @@ pub struct NotUnderstood {
     pub words: Vec<UnplacedWord>,
 }
 
+impl NotUnderstood {
+    /// What the robot can ask about the first unknown word: "did you mean pepsi?" (or
+    /// "did you mean dining table or side table?") when the lexicon has something near
+    /// it, else "what is a florp?"; `None` when every word was known.
+    pub fn question(&self) -> Option<String> {
+        let w = self.words.iter().find(|w| !w.known)?;
+        Some(match w.suggestions.as_slice() {
+            [] => {
+                let article = match w.word.chars().next() {
+                    Some('a' | 'e' | 'i' | 'o' | 'u') => "an ",
+                    Some(c) if c.is_ascii_digit() => "",
+                    _ => "a ",
+                };
+                format!("what is {article}{}?", w.word)
+            }
+            [one] => format!("did you mean {}?", one.phrase),
+            [init @ .., last] => {
+                let init: Vec<&str> = init.iter().map(|s| s.phrase.as_str()).collect();
+                format!("did you mean {} or {}?", init.join(", "), last.phrase)
+            }
+        })
+    }
+}
+
 impl fmt::Display for NotUnderstood {
+    /// What the robot can say of it: the words, with no columns (`steward parse`
+    /// shows those).
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let list = || {
             self.words
                 .iter()
-                .map(|w| format!("'{}' (column {})", w.word, w.column))
+                .map(|w| format!("'{}'", w.word))
                 .collect::<Vec<_>>()
                 .join(", ")
         };

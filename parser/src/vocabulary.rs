@@ -212,6 +212,18 @@ impl Vocabulary {
             .map(|p| p.id.as_str())
     }
 
+    /// Adds a name (and a plural, if any) to a kind or category: a word learned.
+    pub(crate) fn add_name(&mut self, symbol: &str, name: &str, plural: Option<&str>) {
+        if let Some(n) = self
+            .index
+            .get(symbol)
+            .and_then(|&i| self.symbols.get_mut(i))
+        {
+            n.names.push(name.to_string());
+            n.plurals.extend(plural.map(str::to_string));
+        }
+    }
+
     /// The category of a kind.
     pub fn category_of(&self, kind: &str) -> Option<&str> {
         match self.class_of(kind) {

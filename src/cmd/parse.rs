@@ -208,6 +208,9 @@ struct JsonLine<'a> {
     logical_form: Option<&'a str>,
     asp: &'a [String],
     unknown_words: &'a [String],
+    /// For a sentence not understood, what the robot would ask ("did you mean pepsi?").
+    #[serde(skip_serializing_if = "Option::is_none")]
+    question: Option<String>,
 }
 
 fn json(i: &Interpretation) -> String {
@@ -217,6 +220,10 @@ fn json(i: &Interpretation) -> String {
         logical_form: i.logical_form.as_deref(),
         asp: &i.asp,
         unknown_words: &i.unknown_words,
+        question: match &i.utterance {
+            Utterance::Unknown(nu) => nu.question(),
+            _ => None,
+        },
     };
     serde_json::to_string(&line).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
 }
@@ -247,7 +254,20 @@ fn human(i: &Interpretation, out: &mut dyn Write) -> std::io::Result<()> {
         } => writeln!(out, "  person    {person}")?,
         Utterance::Question(q) => writeln!(out, "  question  {q:?}")?,
         Utterance::Unsupported(u) => writeln!(out, "  why       {u}")?,
-        Utterance::Unknown(nu) => writeln!(out, "  why       {nu}")?,
+        Utterance::Unknown(nu) => {
+            writeln!(out, "  why       {nu}")?;
+            for w in &nu.words {
+                let known = if w.known { "not placed" } else { "unknown" };
+                writeln!(
+                    out,
+                    "  word      '{}' (column {}, {known})",
+                    w.word, w.column
+                )?;
+            }
+            if let Some(q) = nu.question() {
+                writeln!(out, "  ask       {q}")?;
+            }
+        }
         _ => {}
     }
     for note in &i.notes {
