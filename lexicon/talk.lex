@@ -7,6 +7,8 @@
 question | quiz | riddle | query            := N[sg] : question
 questions | quizzes | riddles               := N[pl] : question
 the question of | the quiz of | a question of | a quiz of | the questions of | the riddle of := NP[sg]/NP : \p. questionof(p)
+her question | her quiz | his question | his quiz := NP[sg] : questionof(her)
+their question | their quiz | their questions := NP[sg] : questionof(them)
 
 # What the robot can tell: told(Person, Topic).
 the time | the current time | what time it is | what time is it | the hour | what the time is := NP[sg] : topic(time)
@@ -34,6 +36,8 @@ heaviest                                    := N[X]/N[X] : \n. most(heaviest, n)
 lightest                                    := N[X]/N[X] : \n. most(lightest, n)
 thinnest | slimmest                         := N[X]/N[X] : \n. most(thinnest, n)
 what is | which is | which one is | what are := S[emb]/NP : \x. which(x)
+# Asked outright, "what is the heaviest drink on the shelf" is "tell me".
+what is | which is | which one is            := S[imp]/NP : \x. tell(me, which(x))  @ 1
 
 # Counting: "how many drinks there are on the shelf", "how many sitting persons are in
 # the hallway", "how many people in the office are wearing white t shirts".

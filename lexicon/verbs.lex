@@ -6,7 +6,7 @@
 # is to the speaker.
 bring | give | deliver | hand | serve | get | fetch | take | carry | pass | offer | return := (S[imp]/PP[to])/NP : \x r. bring(x, r)
 bring | give | hand | serve | get | fetch | pass | offer | deliver := (S[imp]/NP)/NP : \r x. bring(x, r)
-bring | deliver | serve | hand | give | pass | carry | bring back | fetch me | get me := S[imp]/NP : \x. bring(x, me)
+bring | deliver | serve | hand | give | pass | carry | bring back | fetch me | get me | find me := S[imp]/NP : \x. bring(x, me)
 # Wanting something is asking for it.
 i want | i would like | i need | i would love | i will have | i will take | can i have | could i have | can i get | could i get | may i have | i would like to have | i want to have | i am looking for := S[imp]/NP : \x. bring(x, me)
 wants | would like | needs | would love | asks for | asked for | is asking for | is waiting for := (S[imp]\NP)/NP : \x p. bring(x, p)

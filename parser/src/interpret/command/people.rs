@@ -72,7 +72,7 @@ impl Builder<'_, '_> {
                 }
                 arg
             }
-            Head::Pronoun(Pronoun::Person | Pronoun::Them) => match &self.last_person {
+            Head::Pronoun(pronoun @ (Pronoun::Person | Pronoun::Them)) => match &self.last_person {
                 Some(a) => {
                     let arg = a.clone();
                     conditions.extend(at(&arg));
@@ -80,7 +80,7 @@ impl Builder<'_, '_> {
                 }
                 None => {
                     return Err(Unsupported::NoReferent {
-                        word: Pronoun::Person.word().to_string(),
+                        word: pronoun.word().to_string(),
                     }
                     .into());
                 }
