@@ -321,10 +321,10 @@ fn the_repl_commands_answer() {
 fn what_is_not_understood_is_said_and_the_conversation_goes_on() {
     let t = converse(
         &[],
-        "blorp the flibber\nfollow alice\nbring me a pepsi\non the frobnicator\non the end table\n:world\n",
+        "blorp the flibber\ntell me a joke\nbring me a pepsi\non the frobnicator\non the end table\n:world\n",
     );
     assert!(t.contains("robot: I did not understand that"), "{t}");
-    assert!(t.contains("robot: I cannot follow people yet."), "{t}");
+    assert!(t.contains("robot: I cannot tell that yet;"), "{t}");
     // A bad answer: the robot says so and asks again.
     assert!(t.matches("Alice, where is the pepsi?").count() >= 2, "{t}");
     assert!(t.contains("alice got pepsi_can (pepsi)"), "{t}");
