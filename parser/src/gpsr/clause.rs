@@ -177,22 +177,27 @@ fn clause(words: &Words, c: &[String]) -> Result<Clause, String> {
     let (verb, n) = words
         .verb(c)
         .ok_or_else(|| format!("no verb the checker knows in '{text}'"))?;
-    let s = Scan(words.scan(&c[n..]));
-    let missing = |what: &str| format!("no {what} in '{text}'");
-    let place = |prep: &str| {
-        s.place_after(prep)
-            .ok_or_else(|| missing(&format!("place after '{prep}'")))
+    let s = Scan {
+        items: words.scan(&c[n..]),
+        text,
     };
-    let who = || match (s.person(), s.look()) {
-        (Some(name), _) => Ok(Who::Named(name)),
-        (None, Some(look)) => Ok(Who::Looks(look)),
-        _ => Err(missing("person")),
-    };
-    Ok(match verb.as_str() {
+    match verb.as_str() {
+        "go" | "find" | "take" | "place" | "deliver" | "meet" => things(&verb, &s),
+        "count" | "tellme" | "tell" | "answer" => talk(&verb, &s),
+        "greet" | "follow" | "guide" => people(&verb, &s),
+        other => Err(format!("the verb '{other}' in '{}' is no clause", s.text)),
+    }
+}
+
+/// Going, finding, taking, placing, delivering, meeting: the robot's errands.
+fn things(verb: &str, s: &Scan) -> Result<Clause, String> {
+    Ok(match verb {
         "go" => Clause::Go {
-            to: s.first_place().ok_or_else(|| missing("place"))?,
+            to: s.first_place()?,
         },
-        "find" if s.has("them") => Clause::FindThem { room: place("in")? },
+        "find" if s.has("them") => Clause::FindThem {
+            room: s.place("in")?,
+        },
         "find" => match (s.object(), s.look()) {
             (Some(class), _) => Clause::FindObj {
                 class,
@@ -202,115 +207,150 @@ fn clause(words: &Words, c: &[String]) -> Result<Clause, String> {
                 look,
                 place: s.place_after("in").or_else(|| s.place_after("at")),
             },
-            _ => return Err(missing("thing or person")),
+            _ => return Err(s.missing("thing or person")),
         },
         "meet" => Clause::Meet {
-            name: s.person().ok_or_else(|| missing("name"))?,
+            name: s.person().ok_or_else(|| s.missing("name"))?,
             place: s.place_after("in").or_else(|| s.place_after("at")),
         },
         "take" if s.has("it") => Clause::TakeIt,
-        "take" | "guide" if s.has("them") => Clause::GuideThem { to: place("to")? },
-        "take" | "guide" if s.person().is_some() || s.look().is_some() => Clause::Guide {
-            who: who()?,
-            from: place("from")?,
-            to: place("to")?,
-        },
+        "take" if s.has("them") || s.person().is_some() || s.look().is_some() => {
+            return people("guide", s);
+        }
         "take" => Clause::TakeFrom {
-            class: s.object().ok_or_else(|| missing("thing"))?,
-            from: place("from")?,
+            class: s.need_object()?,
+            from: s.place("from")?,
         },
-        "place" => Clause::Place { on: place("on")? },
+        "place" => Clause::Place { on: s.place("on")? },
         "deliver" if s.has("it") && s.has("me") => Clause::DeliverMe,
         "deliver" if s.has("it") => Clause::DeliverTo {
-            who: who()?,
-            room: place("in")?,
+            who: s.who()?,
+            room: s.place("in")?,
         },
-        "deliver" => Clause::BringMe {
-            class: s.object().ok_or_else(|| missing("thing"))?,
-            from: place("from")?,
+        _ => Clause::BringMe {
+            class: s.need_object()?,
+            from: s.place("from")?,
         },
-        "count" => match s.look() {
-            Some(look) => Clause::CountPrs {
-                look,
-                room: place("in")?,
-            },
-            None => Clause::CountObj {
-                class: s.object().ok_or_else(|| missing("thing"))?,
-                on: place("on")?,
-            },
+    })
+}
+
+/// Counting, telling and answering.
+fn talk(verb: &str, s: &Scan) -> Result<Clause, String> {
+    Ok(match (verb, s.look()) {
+        ("count", Some(look)) => Clause::CountPrs {
+            look,
+            room: s.place("in")?,
         },
-        "tellme" => match (s.superlative(), s.info()) {
+        ("count", None) => Clause::CountObj {
+            class: s.need_object()?,
+            on: s.place("on")?,
+        },
+        ("tellme", _) => match (s.superlative(), s.info()) {
             (Some(superlative), _) => Clause::Extreme {
                 superlative,
-                class: s.object().ok_or_else(|| missing("thing"))?,
-                on: place("on")?,
+                class: s.need_object()?,
+                on: s.place("on")?,
             },
             (None, Some(info)) => Clause::InfoToMe {
                 info,
-                at: s.first_place().ok_or_else(|| missing("place"))?,
+                at: s.first_place()?,
             },
-            _ => return Err(missing("superlative or person information")),
+            _ => return Err(s.missing("superlative or person information")),
         },
-        "tell" => match (s.info(), s.topic(), s.look()) {
-            (Some(info), _, _) => {
-                let places = s.places();
-                match places.as_slice() {
-                    [from, to] => Clause::InfoRelay {
-                        info,
-                        from: from.clone(),
-                        to: to.clone(),
-                    },
-                    _ => return Err(missing("two places")),
-                }
-            }
+        ("tell", look) => match (s.info(), s.topic(), look) {
+            (Some(info), _, _) => match s.places().as_slice() {
+                [from, to] => Clause::InfoRelay {
+                    info,
+                    from: from.clone(),
+                    to: to.clone(),
+                },
+                _ => return Err(s.missing("two places")),
+            },
             (None, Some(topic), Some(look)) => Clause::TalkTo {
                 topic,
                 look,
-                room: place("in")?,
+                room: s.place("in")?,
             },
             (None, Some(topic), None) => Clause::Talk { topic },
-            _ => return Err(missing("talk topic")),
+            _ => return Err(s.missing("talk topic")),
         },
-        "answer" => match s.look() {
-            Some(look) => Clause::AnswerOf {
-                look,
-                room: place("in")?,
-            },
-            None => Clause::Answer,
+        (_, Some(look)) => Clause::AnswerOf {
+            look,
+            room: s.place("in")?,
         },
+        (_, None) => Clause::Answer,
+    })
+}
+
+/// Greeting, following and guiding a person.
+fn people(verb: &str, s: &Scan) -> Result<Clause, String> {
+    Ok(match verb {
         "greet" => Clause::Greet {
-            who: who()?,
-            room: place("in")?,
+            who: s.who()?,
+            room: s.place("in")?,
         },
         "follow" if s.has("them") => Clause::FollowThem {
             to: s.place_after("to"),
         },
-        "follow" => match (s.person(), s.look()) {
-            (Some(name), _) => Clause::FollowName {
+        "follow" => match s.who()? {
+            Who::Named(name) => Clause::FollowName {
                 name,
-                from: place("from")?,
-                to: place("to")?,
+                from: s.place("from")?,
+                to: s.place("to")?,
             },
-            (None, Some(look)) => Clause::FollowPrs {
+            Who::Looks(look) => Clause::FollowPrs {
                 look,
-                at: s.first_place().ok_or_else(|| missing("place"))?,
+                at: s.first_place()?,
             },
-            _ => return Err(missing("person")),
         },
-        other => return Err(format!("the verb '{other}' in '{text}' is no clause")),
+        _ if s.has("them") => Clause::GuideThem { to: s.place("to")? },
+        _ => Clause::Guide {
+            who: s.who()?,
+            from: s.place("from")?,
+            to: s.place("to")?,
+        },
     })
 }
 
 /// A clause's items, and the slots the checker looks for in them.
-struct Scan(Vec<Item>);
+struct Scan {
+    items: Vec<Item>,
+    /// The clause, for what is missing from it.
+    text: String,
+}
 
 impl Scan {
+    fn missing(&self, what: &str) -> String {
+        format!("no {what} in '{}'", self.text)
+    }
+
+    /// The room or location after a preposition, which the clause must have.
+    fn place(&self, prep: &str) -> Result<String, String> {
+        self.place_after(prep)
+            .ok_or_else(|| self.missing(&format!("place after '{prep}'")))
+    }
+
+    fn need_object(&self) -> Result<String, String> {
+        self.object().ok_or_else(|| self.missing("thing"))
+    }
+
+    /// The person named, or else described by how they look.
+    fn who(&self) -> Result<Who, String> {
+        match (self.person(), self.look()) {
+            (Some(name), _) => Ok(Who::Named(name)),
+            (None, Some(look)) => Ok(Who::Looks(look)),
+            _ => Err(self.missing("person")),
+        }
+    }
+
     fn has(&self, word: &str) -> bool {
-        self.0.iter().any(|i| *i == Item::Word(word.to_string()))
+        self.items
+            .iter()
+            .any(|i| *i == Item::Word(word.to_string()))
     }
 
     fn slots(&self) -> impl Iterator<Item = &Slot> {
-        self.0.iter().filter_map(|i| match i {
+        self.items.iter().filter_map(|i| match i {
             Item::Slot(s) => Some(s),
             Item::Word(_) => None,
         })
@@ -380,13 +420,16 @@ impl Scan {
             .collect()
     }
 
-    fn first_place(&self) -> Option<String> {
-        self.places().into_iter().next()
+    fn first_place(&self) -> Result<String, String> {
+        self.places()
+            .into_iter()
+            .next()
+            .ok_or_else(|| self.missing("place"))
     }
 
     /// The room or location right after a preposition ("from the couch").
     fn place_after(&self, prep: &str) -> Option<String> {
-        let items = &self.0;
+        let items = &self.items;
         items.iter().enumerate().find_map(|(k, item)| {
             if *item != Item::Word(prep.to_string()) {
                 return None;

@@ -277,12 +277,12 @@ impl Expect<'_> {
                     },
                 ]
             }
-            _ => return self.person_clause(c),
+            _ => return self.talk_clause(c),
         })
     }
 
-    /// The clauses about people and talk.
-    fn person_clause(&mut self, c: &Clause) -> Result<Vec<Condition>, String> {
+    /// The clauses that count and tell.
+    fn talk_clause(&mut self, c: &Clause) -> Result<Vec<Condition>, String> {
         let me = sym(self.speaker);
         Ok(match c {
             Clause::CountObj { class, on } => vec![Condition::ToldCount {
@@ -360,6 +360,13 @@ impl Expect<'_> {
             Clause::Answer => vec![Condition::Answered {
                 person: self.them()?,
             }],
+            _ => return self.person_clause(c),
+        })
+    }
+
+    /// The clauses about people: greeting, following, guiding.
+    fn person_clause(&mut self, c: &Clause) -> Result<Vec<Condition>, String> {
+        Ok(match c {
             Clause::Greet { who, room } => {
                 let (p, conditions) = self.who(who, Some(room));
                 let mut out = vec![Condition::Greeted { person: p }];

@@ -5,10 +5,14 @@
 //! An analysis of a span is an [`Edge`]: a sign (category and beta-normal meaning), its
 //! score and how it was made, so that the derivation can be shown.
 
+mod cell;
+mod key;
+
+pub use key::merge_key;
+
+use cell::Cell;
+
 use crate::lexicon::Lexicon;
-use crate::lf;
-use std::collections::HashMap;
-use std::hash::{BuildHasherDefault, Hasher};
 use steward_grammar::{Category, Rules, Sign, Term};
 
 /// How many analyses a span keeps: the best by score. Bounds the work on any input.
@@ -81,85 +85,6 @@ fn raised_from(c: &Category) -> Option<&str> {
     }
 }
 
-/// The key under which analyses of a span merge: the meaning up to renaming of bound
-/// variables, with chains of `and` and `then` flattened. "A and b and c" bracketed
-/// either way is then one analysis, not a Catalan number of them (the reading of a
-/// chain flattens it too, and both conjunctions mean "in this order").
-pub fn merge_key(t: &Term) -> String {
-    // Written in one walk, with no flattened copy of the term: the chart keys every
-    // analysis it makes.
-    let mut out = String::with_capacity(64);
-    write_key(t, &mut Vec::new(), &mut out);
-    out
-}
-
-/// `and(l, r)` or `then(l, r)`: the two conjuncts.
-fn conjoined(t: &Term) -> Option<(&Term, &Term)> {
-    match t {
-        Term::App(f, r) => match &**f {
-            Term::App(c, l) => match &**c {
-                Term::Const(name) if &**name == lf::AND || &**name == lf::THEN => Some((l, r)),
-                _ => None,
-            },
-            _ => None,
-        },
-        _ => None,
-    }
-}
-
-/// The key of a term: bound variables by their depth (`#0`), free ones by name (`?x`),
-/// a chain of conjunctions as the list of its conjuncts (`&[a|b|c]`).
-fn write_key(t: &Term, bound: &mut Vec<steward_grammar::Name>, out: &mut String) {
-    fn conjuncts<'t>(t: &'t Term, all: &mut Vec<&'t Term>) {
-        match conjoined(t) {
-            Some((l, r)) => {
-                conjuncts(l, all);
-                conjuncts(r, all);
-            }
-            None => all.push(t),
-        }
-    }
-    if conjoined(t).is_some() {
-        let mut all = Vec::new();
-        conjuncts(t, &mut all);
-        out.push_str("&[");
-        for (k, c) in all.into_iter().enumerate() {
-            if k > 0 {
-                out.push('|');
-            }
-            write_key(c, bound, out);
-        }
-        out.push(']');
-        return;
-    }
-    match t {
-        Term::Var(v) => match bound.iter().rposition(|b| b == v) {
-            Some(i) => {
-                out.push('#');
-                out.push_str(&i.to_string());
-            }
-            None => {
-                out.push('?');
-                out.push_str(v);
-            }
-        },
-        Term::Const(c) => out.push_str(c),
-        Term::App(f, a) => {
-            out.push('(');
-            write_key(f, bound, out);
-            out.push(' ');
-            write_key(a, bound, out);
-            out.push(')');
-        }
-        Term::Lam(x, body) => {
-            out.push('\\');
-            bound.push(x.clone());
-            write_key(body, bound, out);
-            bound.pop();
-        }
-    }
-}
-
 /// How many combinations a parse may try: past it, the chart stops growing and the
 /// sentence is refused as too complex, so that no input takes long. The longest
 /// corpus sentence needs a few percent of it.
@@ -219,82 +144,6 @@ pub struct Chart {
     cells: Vec<Vec<Edge>>,
     /// Combinations tried.
     work: usize,
-}
-
-/// FNV-1a: the merge map hashes a category and a key for every analysis tried, and
-/// needs no defence against crafted collisions (SipHash's cost was a tenth of a parse).
-#[derive(Default)]
-struct Fnv(u64);
-
-impl Hasher for Fnv {
-    fn finish(&self) -> u64 {
-        self.0
-    }
-    fn write(&mut self, bytes: &[u8]) {
-        let mut h = if self.0 == 0 {
-            0xcbf2_9ce4_8422_2325
-        } else {
-            self.0
-        };
-        for b in bytes {
-            h ^= u64::from(*b);
-            h = h.wrapping_mul(0x0100_0000_01b3);
-        }
-        self.0 = h;
-    }
-}
-
-/// The analyses of one span while it is being filled.
-struct Cell {
-    edges: Vec<Edge>,
-    seen: HashMap<(Category, String), usize, BuildHasherDefault<Fnv>>,
-}
-
-impl Cell {
-    fn new() -> Cell {
-        Cell {
-            edges: Vec::new(),
-            seen: HashMap::default(),
-        }
-    }
-
-    /// Adds an analysis, or improves the score of the equal one already there.
-    fn add(&mut self, sign: Sign<Term>, score: u32, origin: Origin) {
-        let key = merge_key(&sign.semantics);
-        let id = (sign.category.clone(), key.clone());
-        match self.seen.get(&id) {
-            Some(&i) => {
-                if let Some(e) = self.edges.get_mut(i)
-                    && score < e.score
-                {
-                    e.score = score;
-                    e.origin = origin;
-                }
-            }
-            None => {
-                self.seen.insert(id, self.edges.len());
-                self.edges.push(Edge {
-                    sign,
-                    key,
-                    score,
-                    origin,
-                });
-            }
-        }
-    }
-
-    /// Keeps the best `beam` analyses, in a deterministic order.
-    fn prune(&mut self, beam: usize) {
-        self.edges
-            .sort_by_cached_key(|e| (e.score, e.sign.category.to_string(), e.key.clone()));
-        self.edges.truncate(beam);
-        self.seen = self
-            .edges
-            .iter()
-            .enumerate()
-            .map(|(i, e)| ((e.sign.category.clone(), e.key.clone()), i))
-            .collect();
-    }
 }
 
 /// The type changes of a cell's edges (not of those a change made).
