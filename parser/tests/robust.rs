@@ -126,6 +126,40 @@ proptest! {
     }
 }
 
+/// Symbols to learn words for: kinds, a category, a room, a person, none of the home's.
+const SYMBOLS: &[&str] = &["pepsi", "coke", "drink", "kitchen1", "alice", "florp", ""];
+
+proptest! {
+    #![proptest_config(config(100))]
+
+    /// Any word taught for any symbol is learned or refused with a reason; the parser
+    /// then still reads the corpus's sentences, and a word learned is a name.
+    #[test]
+    fn any_word_is_learned_or_refused_and_the_parser_goes_on(
+        word in prop_oneof![
+            "\\PC{0,24}",
+            mutated(seeds::sentences(), PIECES),
+            prop::sample::select(WORDS).prop_map(str::to_string),
+        ],
+        symbol in prop::sample::select(SYMBOLS),
+        text in mutated(seeds::sentences(), PIECES),
+    ) {
+        let (w, s, t) = (word.clone(), symbol.to_string(), text.clone());
+        let (learned, i) = within(CASE_LIMIT, "learn", move || {
+            let mut p = parser().clone();
+            let learned = p.learn(&w, &s).is_ok();
+            (learned, p.parse(&t, &Context::new().speaker("alice")))
+        });
+        assert_sound(&text, &i);
+        if learned {
+            let words = steward_parser::token::tokenize(&word).texts().join(" ");
+            let mut p = parser().clone();
+            p.learn(&word, symbol).expect("learned once, learned again");
+            prop_assert!(p.vocabulary().get(symbol).is_some_and(|n| n.names.contains(&words)));
+        }
+    }
+}
+
 proptest! {
     #![proptest_config(config(24))]
 
