@@ -3,7 +3,7 @@
 
 use steward_grammar::{
     BackwardApplication, BackwardComposition, Binary, Coordination, ForwardApplication,
-    ForwardComposition, Sign, Term, TypeRaising, parse_category, parse_term,
+    ForwardComposition, Sign, Term, TypeChange, TypeRaising, parse_category, parse_term,
 };
 
 fn sign(text: &str) -> Sign<Term> {
@@ -48,6 +48,14 @@ fn every_combinator_case_holds() {
                     TypeRaising::backward(from, target)
                 };
                 r.raise(s)
+            }
+            (change, [s]) if change.starts_with("*:") => {
+                let mut parts = change.splitn(4, ':').skip(1);
+                let mut next = || parts.next().unwrap_or_default();
+                let from = parse_category(next()).expect("from");
+                let to = parse_category(next()).expect("to");
+                let meaning = parse_term(next()).expect("meaning");
+                TypeChange { from, to, meaning }.change(s)
             }
             _ => panic!(
                 "line {}: unknown rule or wrong number of signs: {line}",
