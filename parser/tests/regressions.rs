@@ -79,3 +79,46 @@ fn politeness_is_not_coordinated_into_a_second_command() {
         "goal(1) :- holding(O,T1), fetchedfrom(O,diningtable1,T1), obtained(O,alice,maxstep), applejuice(O)."
     );
 }
+
+/// "Take Bob from the kitchen to the dining room" once read as carrying a thing
+/// (`bring`) and was refused: "take" of a person is guiding them, found first where
+/// they are.
+#[test]
+fn take_a_person_from_a_to_b_is_guiding() {
+    let i = parse("Take Bob from the kitchen to the dining room");
+    assert_eq!(
+        i.asp[0],
+        "goal(1) :- roboloc(bob,T1), believepersonat(bob,kitchen1,T1), identified(bob,T1), \
+         guided(bob,diningroom1,maxstep)."
+    );
+}
+
+/// "Go to L then find X" once searched anywhere: the place of "go" is where the search
+/// right after it looks.
+#[test]
+fn go_to_a_place_then_find_looks_there() {
+    let i = parse("go to the kitchen then find a coke");
+    assert_eq!(
+        i.asp[0],
+        "goal(1) :- roboloc(kitchen1,T1), found(O,maxstep), believeobjloc(O,kitchen1,maxstep), \
+         coke(O)."
+    );
+    // Only the search right after it: a later one names its own place or none.
+    let i = parse("go to the kitchen then take the coke and find a pepsi");
+    assert!(
+        !i.asp[0].contains("believeobjloc(O1,kitchen1"),
+        "{}",
+        i.asp[0]
+    );
+}
+
+/// "The sitting person" was unknown: a posture was only said after the noun.
+#[test]
+fn a_posture_before_the_noun_describes_the_person() {
+    let i = parse("follow the sitting person in the kitchen");
+    assert!(
+        i.asp[0].contains("believelooks(P,sitting,T1)"),
+        "{}",
+        i.asp[0]
+    );
+}
