@@ -25,6 +25,9 @@ people | persons | guests | visitors        := N[pl] : person
 room                                        := N[sg] : room
 rooms                                       := N[pl] : room
 piece of furniture | furniture              := N[sg] : furniture
+# Any thing at all: "the heaviest object on the table".
+object | thing | item                       := N[sg] : object
+objects | things | items                    := N[pl] : object
 pieces of furniture                         := N[pl] : furniture
 
 # Prepositions of place: a PP names where.
@@ -41,7 +44,7 @@ on | on top of | upon                       := (NP[X]\NP[X])/NP : \l x. loc(x, o
 in | inside | inside of                     := (NP[X]\NP[X])/NP : \l x. loc(x, in(l))
 at | by | next to | near | beside | close to := (NP[X]\NP[X])/NP : \l x. loc(x, at(l))
 from | off                                  := (NP[X]\NP[X])/NP : \l x. loc(x, from(l))
-which is | that is | which are | that are | located | placed | lying | standing | sitting := (NP[X]\NP[X])/PP[loc] : \p x. loc(x, p)
+which is | that is | which are | that are | who is | who are | located | placed | lying | standing | sitting := (NP[X]\NP[X])/PP[loc] : \p x. loc(x, p)
 # Exclusions: "a drink other than coke".
 other than | except | but not | apart from | that is not | which is not := (N[X]\N[X])/NP : \k n. except(n, k)
 
@@ -55,5 +58,9 @@ please | thanks | thank you | now | right now | quickly | immediately | for me |
 , | , please | please                        := S[X]\S[X] : \s. s  @ 1
 ,                                           := S[X]/S[X] : \s. s  @ 1
 could you | can you | would you | will you | could you please | would you please | can you please | will you please | i want you to | i would like you to | i need you to | you should | you need to | you have to | you must | go and | try to | please go and := S[imp]/S[imp] : \s. s
+# Fillers of speech: they mean nothing, and are dropped wherever they stand, unless a
+# phrase of more words holds them ("could you please", "hey robot", ", please").
+uh | uhh | um | umm | uhm | er | erm | ehm | hmm | ah | eh | mm | please | robot := Filler : filler
+
 # After a noun phrase on its own: "a coke, please".
 please | , please | thanks | , thanks       := NP[X]\NP[X] : \x. x  @ 1

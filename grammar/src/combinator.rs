@@ -11,6 +11,7 @@
 //! | coordination (`<&>`) | `X  conj  X => X` | `\z... c(l(z...), r(z...))` |
 //! | forward type raising (`>T`) | `X => T/(T\X)` | `\f. f(a)` |
 //! | backward type raising (`<T`) | `X => T\(T/X)` | `\f. f(a)` |
+//! | type change (`*`) | `X => Y` | `m(a)`, the change's own meaning `m` |
 //!
 //! Features unify across the rule: in `S[X]/S[X]  S[imp]` the result is `S[imp]`.
 
@@ -48,9 +49,7 @@ impl Semantics for Term {
     }
 
     fn compose(outer: &Term, inner: &Term) -> Term {
-        let mut avoid = outer.names();
-        avoid.extend(inner.names());
-        let z = crate::reduce::fresh_name("z", &avoid);
+        let z = crate::reduce::fresh_apart("z", &[outer, inner]);
         let body = Term::app(
             outer.clone(),
             Term::app(inner.clone(), Term::Var(z.clone())),
@@ -59,13 +58,19 @@ impl Semantics for Term {
     }
 
     fn raise(argument: &Term) -> Term {
-        let f = crate::reduce::fresh_name("f", &argument.names());
+        let f = crate::reduce::fresh_apart("f", &[argument]);
         Term::Lam(f.clone(), Term::app(Term::Var(f), argument.clone()).into())
             .normalize()
             .term
     }
 
     fn coordinate(conjunction: &Term, left: &Term, right: &Term, arity: usize) -> Term {
+        if arity == 0 {
+            // Complete conjuncts: nothing to abstract over, and nothing to name.
+            return Term::apply_all(conjunction.clone(), [left.clone(), right.clone()])
+                .normalize()
+                .term;
+        }
         let mut avoid = conjunction.names();
         avoid.extend(left.names());
         avoid.extend(right.names());
@@ -126,7 +131,12 @@ fn functor(c: &Category, want: Slash) -> Option<(&Category, &Category)> {
 /// `right` with its feature variables renamed apart from `left`'s, so that a variable
 /// named `X` in each is not mistaken for one.
 fn apart(left: &Category, right: &Category) -> Category {
-    right.rename_apart(&left.vars())
+    let taken = left.vars();
+    if taken.is_empty() {
+        // Nothing to rename apart from: most categories have no variables.
+        return right.clone();
+    }
+    right.rename_apart(&taken)
 }
 
 /// `X/Y  Y => X`.
@@ -289,12 +299,38 @@ impl TypeRaising {
     }
 }
 
+/// A unary type change `X => Y` that applies its own meaning to the sign's: CCGbank's
+/// bare noun phrase, `N => NP` with `\n. a(n)`, for an article a person did not say.
+/// Variables of `from` and `to` are shared (`N[X] => NP[X]` keeps the number).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct TypeChange<S> {
+    pub from: Category,
+    pub to: Category,
+    pub meaning: S,
+}
+
+impl<S: Semantics> TypeChange<S> {
+    pub fn name(&self) -> &'static str {
+        "*"
+    }
+
+    /// The sign changed, if its category unifies with `from`.
+    pub fn change(&self, sign: &Sign<S>) -> Option<Sign<S>> {
+        let rule = Category::forward(self.to.clone(), self.from.clone());
+        let x = apart(&rule, &sign.category);
+        let mut u = Unifier::new();
+        u.unify(&self.from, &x)
+            .then(|| Sign::new(u.apply(&self.to), S::apply(&self.meaning, &sign.semantics)))
+    }
+}
+
 /// The combinators a grammar enables: the one list the chart parser consults.
 pub struct Rules<S: Semantics + 'static> {
     pub binary: Vec<&'static dyn Binary<S>>,
     /// Whether `X conj X => X` applies.
     pub coordination: Option<Coordination>,
     pub raising: Vec<TypeRaising>,
+    pub changes: Vec<TypeChange<S>>,
 }
 
 impl<S: Semantics + 'static> Clone for Rules<S> {
@@ -303,6 +339,7 @@ impl<S: Semantics + 'static> Clone for Rules<S> {
             binary: self.binary.clone(),
             coordination: self.coordination,
             raising: self.raising.clone(),
+            changes: self.changes.clone(),
         }
     }
 }
@@ -314,6 +351,7 @@ impl<S: Semantics + 'static> fmt::Debug for Rules<S> {
             .field("binary", &names)
             .field("coordination", &self.coordination.is_some())
             .field("raising", &self.raising)
+            .field("changes", &self.changes.len())
             .finish()
     }
 }
@@ -325,6 +363,7 @@ impl<S: Semantics + 'static> Rules<S> {
             binary: vec![&ForwardApplication as &dyn Binary<S>, &BackwardApplication],
             coordination: None,
             raising: Vec::new(),
+            changes: Vec::new(),
         }
     }
 
@@ -340,11 +379,17 @@ impl<S: Semantics + 'static> Rules<S> {
             ],
             coordination: Some(Coordination),
             raising: Vec::new(),
+            changes: Vec::new(),
         }
     }
 
     pub fn with_raising(mut self, raising: TypeRaising) -> Rules<S> {
         self.raising.push(raising);
+        self
+    }
+
+    pub fn with_change(mut self, change: TypeChange<S>) -> Rules<S> {
+        self.changes.push(change);
         self
     }
 

@@ -18,7 +18,7 @@ use crate::token::tokenize;
 use crate::unknown;
 use crate::utterance::{NotUnderstood, Reason, Utterance, UtteranceKind};
 use crate::vocabulary::Vocabulary;
-use steward_grammar::{Category, Rules, Term, TypeRaising, parse_category};
+use steward_grammar::{Category, Rules, Term, TypeChange, TypeRaising, parse_category};
 
 /// The most words one utterance may have: the chart's work grows with the cube of it.
 pub const MAX_WORDS: usize = 40;
@@ -64,9 +64,13 @@ pub struct Analysis {
 /// Turns English into commands, answers and the rest, over one home's vocabulary.
 #[derive(Clone)]
 pub struct Parser {
-    vocab: Vocabulary,
-    lexicon: Lexicon,
+    pub(crate) vocab: Vocabulary,
+    pub(crate) lexicon: Lexicon,
     rules: Rules<Term>,
+    /// The rules tried first (`plain_rules`).
+    plain: Rules<Term>,
+    /// The words learned since it was made.
+    pub(crate) learned: Vec<crate::learn::Learned>,
 }
 
 impl std::fmt::Debug for Parser {
@@ -83,13 +87,34 @@ impl std::fmt::Debug for Parser {
 /// Bob" parse.
 pub fn rules() -> Rules<Term> {
     let cat = |s: &str| parse_category(s).unwrap_or_else(|_| Category::atom(s));
-    let mut rules = Rules::standard();
+    let mut rules = Rules::standard().with_change(bare_noun());
     for target in ["S[imp]", "S[imp]/NP", "S[imp]/PP[to]", "S[imp]/PP[loc]"] {
         rules = rules.with_raising(TypeRaising::backward(cat("NP"), cat(target)));
     }
     for pp in ["PP[to]", "PP[loc]"] {
         rules = rules.with_raising(TypeRaising::backward(cat(pp), cat("S[imp]")));
     }
+    rules
+}
+
+/// A singular noun with no article is an indefinite noun phrase: "follow waving
+/// person", as speech recognition hears it.
+fn bare_noun() -> TypeChange<Term> {
+    TypeChange {
+        from: Category::with_feature("N", "sg"),
+        to: Category::with_feature("NP", "sg"),
+        meaning: Term::lam("n", Term::app(Term::constant(crate::lf::A), Term::var("n"))),
+    }
+}
+
+/// The rules tried first: application, backward composition and coordination. Type
+/// raising and forward composition serve sentences that have no reading without them
+/// (argument clusters, "give Alice a coke and Bob a pepsi"); elsewhere they only make
+/// the same meanings again by more derivations, which in a chain of GPSR commands cost
+/// more than the rest of the chart.
+fn plain_rules() -> Rules<Term> {
+    let mut rules = Rules::standard().with_change(bare_noun());
+    rules.binary.retain(|b| b.name() != ">B");
     rules
 }
 
@@ -101,6 +126,8 @@ impl Parser {
             vocab,
             lexicon,
             rules: rules(),
+            plain: plain_rules(),
+            learned: Vec::new(),
         })
     }
 
@@ -111,6 +138,8 @@ impl Parser {
             vocab,
             lexicon,
             rules: rules(),
+            plain: plain_rules(),
+            learned: Vec::new(),
         })
     }
 
@@ -133,10 +162,16 @@ impl Parser {
         &self.lexicon
     }
 
+    /// The words of a text as the parser reads them: tokenized, fillers and repeated
+    /// words of speech dropped.
+    pub fn words(&self, text: &str) -> crate::token::Tokens {
+        crate::spoken::clean(tokenize(text), &self.lexicon)
+    }
+
     /// The whole-sentence analyses of a text, best first (none for an empty or
     /// over-long text).
     pub fn analyses(&self, text: &str) -> Vec<Analysis> {
-        let tokens = tokenize(text);
+        let tokens = self.words(text);
         if tokens.words.is_empty() || tokens.words.len() > MAX_WORDS {
             return Vec::new();
         }
@@ -148,7 +183,7 @@ impl Parser {
     /// Every whole-sentence analysis of a text, best first, each with its derivation
     /// (see [`derivation`](crate::derivation)).
     pub fn derivations(&self, text: &str) -> Vec<(Analysis, Vec<String>)> {
-        let tokens = tokenize(text);
+        let tokens = self.words(text);
         if tokens.words.is_empty() || tokens.words.len() > MAX_WORDS {
             return Vec::new();
         }
@@ -166,7 +201,7 @@ impl Parser {
     /// The interpretation of an utterance in its context. Never fails: a sentence
     /// not understood is an [`Utterance::Unknown`] that says which words.
     pub fn parse(&self, text: &str, ctx: &Context) -> Interpretation {
-        let tokens = tokenize(text);
+        let tokens = self.words(text);
         let unknown = |nu: NotUnderstood| {
             let words = nu.words.iter().map(|w| w.word.clone()).collect();
             finish(text, Utterance::Unknown(nu), None, Vec::new(), 0, words)
@@ -187,8 +222,21 @@ impl Parser {
             });
         }
         let words = tokens.texts();
-        let chart = Chart::parse(&self.lexicon, &self.rules, &words, BEAM);
-        let analyses = ranked(&chart);
+        // Type raising serves argument clusters ("give Alice a coke and Bob a pepsi"),
+        // and costs more than the rest of the chart in a long chain of commands: it is
+        // tried only when the sentence has no reading the robot can act on without it.
+        let mut attempt = self.attempt(&words, &self.plain, ctx);
+        if !attempt.actionable() {
+            let raised = self.attempt(&words, &self.rules, ctx);
+            if raised.actionable() || attempt.analyses.is_empty() {
+                attempt = raised;
+            }
+        }
+        let Attempt {
+            chart,
+            analyses,
+            chosen,
+        } = attempt;
         if analyses.is_empty() && chart.exhausted() {
             return unknown(NotUnderstood {
                 reason: Reason::TooComplex,
@@ -198,28 +246,7 @@ impl Parser {
         if analyses.is_empty() {
             return unknown(unknown::diagnose(&chart, &tokens, &self.lexicon));
         }
-        let readings: Vec<(&Analysis, interpret::Reading)> = analyses
-            .iter()
-            .take(READ_AT_MOST)
-            .map(|a| {
-                (
-                    a,
-                    interpret::interpret(a.top, &a.logical_form, ctx, &self.vocab),
-                )
-            })
-            .collect();
-        let actionable =
-            |u: &Utterance| !matches!(u, Utterance::Unsupported(_) | Utterance::Unknown(_));
-        let chosen = readings
-            .iter()
-            .find(|(_, r)| actionable(&r.utterance))
-            .or_else(|| {
-                readings
-                    .iter()
-                    .find(|(_, r)| matches!(r.utterance, Utterance::Unsupported(_)))
-            })
-            .or_else(|| readings.first());
-        let Some((analysis, reading)) = chosen else {
+        let Some((k, reading)) = chosen else {
             return unknown(NotUnderstood {
                 reason: Reason::NoAnalysis,
                 words: Vec::new(),
@@ -227,12 +254,67 @@ impl Parser {
         };
         finish(
             text,
-            reading.utterance.clone(),
-            Some(analysis),
-            reading.notes.clone(),
+            reading.utterance,
+            analyses.get(k),
+            reading.notes,
             analyses.len(),
             Vec::new(),
         )
+    }
+
+    /// A chart with these rules, its whole-sentence analyses, and the reading chosen:
+    /// of the best twelve, the first the robot can act on (not unsupported, not
+    /// meaningless), else the first unsupported one, else the first.
+    fn attempt(&self, words: &[&str], rules: &Rules<Term>, ctx: &Context) -> Attempt {
+        let chart = Chart::parse(&self.lexicon, rules, words, BEAM);
+        let analyses = ranked(&chart);
+        let mut readings: Vec<(usize, interpret::Reading)> = analyses
+            .iter()
+            .take(READ_AT_MOST)
+            .enumerate()
+            .map(|(k, a)| {
+                (
+                    k,
+                    interpret::interpret(a.top, &a.logical_form, ctx, &self.vocab),
+                )
+            })
+            .collect();
+        let actionable =
+            |u: &Utterance| !matches!(u, Utterance::Unsupported(_) | Utterance::Unknown(_));
+        let pick = readings
+            .iter()
+            .position(|(_, r)| actionable(&r.utterance))
+            .or_else(|| {
+                readings
+                    .iter()
+                    .position(|(_, r)| matches!(r.utterance, Utterance::Unsupported(_)))
+            })
+            .or(if readings.is_empty() { None } else { Some(0) });
+        let chosen = pick.map(|i| readings.swap_remove(i));
+        Attempt {
+            chart,
+            analyses,
+            chosen,
+        }
+    }
+}
+
+/// One parse of the words with a set of rules.
+struct Attempt {
+    chart: Chart,
+    analyses: Vec<Analysis>,
+    chosen: Option<(usize, interpret::Reading)>,
+}
+
+impl Attempt {
+    /// Whether the reading chosen is one the robot can act on.
+    fn actionable(&self) -> bool {
+        self.chosen.as_ref().is_some_and(|(_, r)| {
+            !matches!(
+                r.utterance,
+                Utterance::Unsupported(_) | Utterance::Unknown(_)
+            )
+        })
     }
 }
 

@@ -249,6 +249,10 @@ pub enum Unsupported {
     NothingAsked,
     /// A statement the robot has no use for ("Alice is in the kitchen").
     Statement,
+    /// Something to tell that the robot cannot tell ("a joke").
+    Topic {
+        topic: String,
+    },
 }
 
 impl fmt::Display for Unsupported {
@@ -277,6 +281,11 @@ impl fmt::Display for Unsupported {
             Unsupported::NoReferent { word } => write!(f, "I do not know what '{word}' is"),
             Unsupported::NothingAsked => f.write_str("I did not ask anything that this answers"),
             Unsupported::Statement => f.write_str("I have no use for that statement"),
+            Unsupported::Topic { .. } => f.write_str(
+                "I cannot tell that yet; I can tell the time, the date, today's or \
+                 tomorrow's day, my team's name, country or affiliation, or something \
+                 about myself",
+            ),
         }
     }
 }
@@ -291,6 +300,18 @@ pub struct UnplacedWord {
     /// False for a word no lexicon entry covers here; true for a known word that no
     /// analysis of the sentence could fit in.
     pub known: bool,
+    /// For an unknown word, what it may have been meant as, best first: the home's
+    /// names that have it as a word, or the lexicon's words or names nearest to it.
+    pub suggestions: Vec<Suggestion>,
+}
+
+/// What an unknown word may have been meant as: "did you mean pepsi?".
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Suggestion {
+    /// The word or name of the lexicon, as the tokenizer writes it ("dining table").
+    pub phrase: String,
+    /// The home's symbol, when the phrase is a name of one (`pepsi`).
+    pub symbol: Option<String>,
 }
 
 /// Why an utterance was not understood.
@@ -319,12 +340,38 @@ pub struct NotUnderstood {
     pub words: Vec<UnplacedWord>,
 }
 
+impl NotUnderstood {
+    /// What the robot can ask about the first unknown word: "did you mean pepsi?" (or
+    /// "did you mean dining table or side table?") when the lexicon has something near
+    /// it, else "what is a florp?"; `None` when every word was known.
+    pub fn question(&self) -> Option<String> {
+        let w = self.words.iter().find(|w| !w.known)?;
+        Some(match w.suggestions.as_slice() {
+            [] => {
+                let article = match w.word.chars().next() {
+                    Some('a' | 'e' | 'i' | 'o' | 'u') => "an ",
+                    Some(c) if c.is_ascii_digit() => "",
+                    _ => "a ",
+                };
+                format!("what is {article}{}?", w.word)
+            }
+            [one] => format!("did you mean {}?", one.phrase),
+            [init @ .., last] => {
+                let init: Vec<&str> = init.iter().map(|s| s.phrase.as_str()).collect();
+                format!("did you mean {} or {}?", init.join(", "), last.phrase)
+            }
+        })
+    }
+}
+
 impl fmt::Display for NotUnderstood {
+    /// What the robot can say of it: the words, with no columns (`steward parse`
+    /// shows those).
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let list = || {
             self.words
                 .iter()
-                .map(|w| format!("'{}' (column {})", w.word, w.column))
+                .map(|w| format!("'{}'", w.word))
                 .collect::<Vec<_>>()
                 .join(", ")
         };

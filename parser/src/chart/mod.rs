@@ -5,10 +5,14 @@
 //! An analysis of a span is an [`Edge`]: a sign (category and beta-normal meaning), its
 //! score and how it was made, so that the derivation can be shown.
 
+mod cell;
+mod key;
+
+pub use key::merge_key;
+
+use cell::Cell;
+
 use crate::lexicon::Lexicon;
-use crate::lf;
-use std::collections::HashMap;
-use std::hash::{BuildHasherDefault, Hasher};
 use steward_grammar::{Category, Rules, Sign, Term};
 
 /// How many analyses a span keeps: the best by score. Bounds the work on any input.
@@ -21,6 +25,9 @@ pub const BEAM: usize = 48;
 pub fn rule_cost(rule: &str) -> u32 {
     match rule {
         ">" | "<" | "<&>" => 0,
+        // An article the person did not say: dearer than a bare name or kind of the
+        // lexicon ("dining table" as an answer), so that those keep their meaning.
+        "*" => 2,
         _ => 1,
     }
 }
@@ -51,6 +58,22 @@ fn coordinable(e: &Edge) -> bool {
     !(e.sign.category.is_conj() || is_modifier(&e.sign.category) || raised_noun_phrase)
 }
 
+/// Eisner's normal form (1996): the result of a forward composition is never the
+/// functor of a forward application or composition, nor that of a backward
+/// composition the functor of a backward one. What such a derivation means, another
+/// derivation of the same span means too (composition is associative), so the chart
+/// keeps the same meanings with far fewer derivations of each: in a chain of GPSR
+/// commands most of its work was making the same meaning again.
+fn normal_form(rule: &str, left: &Edge, right: &Edge) -> bool {
+    let made_by =
+        |e: &Edge, by: &str| matches!(&e.origin, Origin::Binary { rule, .. } if *rule == by);
+    match rule {
+        ">" | ">B" => !made_by(left, ">B"),
+        "<" | "<B" => !made_by(right, "<B"),
+        _ => true,
+    }
+}
+
 /// The base of `X` in a raised category `T\(T/X)` or `T/(T\X)`.
 fn raised_from(c: &Category) -> Option<&str> {
     match c {
@@ -59,39 +82,6 @@ fn raised_from(c: &Category) -> Option<&str> {
             Category::Atom { .. } => None,
         },
         Category::Atom { .. } => None,
-    }
-}
-
-/// The key under which analyses of a span merge: the meaning up to renaming of bound
-/// variables, with chains of `and` and `then` flattened. "A and b and c" bracketed
-/// either way is then one analysis, not a Catalan number of them (the reading of a
-/// chain flattens it too, and both conjunctions mean "in this order").
-pub fn merge_key(t: &Term) -> String {
-    flatten(t).alpha_key()
-}
-
-fn flatten(t: &Term) -> Term {
-    fn conjuncts(t: &Term, out: &mut Vec<Term>) {
-        match t.as_predicate() {
-            Some((lf::AND | lf::THEN, args)) if args.len() == 2 => {
-                for a in args {
-                    conjuncts(a, out);
-                }
-            }
-            _ => out.push(flatten(t)),
-        }
-    }
-    match t {
-        Term::App(f, a) => match t.as_predicate() {
-            Some((lf::AND | lf::THEN, args)) if args.len() == 2 => {
-                let mut all = Vec::new();
-                conjuncts(t, &mut all);
-                Term::apply_all(Term::constant(lf::AND), all)
-            }
-            _ => Term::app(flatten(f), flatten(a)),
-        },
-        Term::Lam(x, b) => Term::Lam(x.clone(), flatten(b).into()),
-        _ => t.clone(),
     }
 }
 
@@ -129,6 +119,10 @@ pub enum Origin {
         rule: &'static str,
         from: EdgeId,
     },
+    /// A unary type change of an edge of the same span.
+    Changed {
+        from: EdgeId,
+    },
 }
 
 /// One analysis of a span.
@@ -152,79 +146,30 @@ pub struct Chart {
     work: usize,
 }
 
-/// FNV-1a: the merge map hashes a category and a key for every analysis tried, and
-/// needs no defence against crafted collisions (SipHash's cost was a tenth of a parse).
-#[derive(Default)]
-struct Fnv(u64);
-
-impl Hasher for Fnv {
-    fn finish(&self) -> u64 {
-        self.0
+/// The type changes of a cell's edges (not of those a change made).
+fn chart_changes(rules: &Rules<Term>, start: usize, end: usize, cell: &mut Cell) {
+    if rules.changes.is_empty() {
+        return;
     }
-    fn write(&mut self, bytes: &[u8]) {
-        let mut h = if self.0 == 0 {
-            0xcbf2_9ce4_8422_2325
-        } else {
-            self.0
-        };
-        for b in bytes {
-            h ^= u64::from(*b);
-            h = h.wrapping_mul(0x0100_0000_01b3);
-        }
-        self.0 = h;
-    }
-}
-
-/// The analyses of one span while it is being filled.
-struct Cell {
-    edges: Vec<Edge>,
-    seen: HashMap<(Category, String), usize, BuildHasherDefault<Fnv>>,
-}
-
-impl Cell {
-    fn new() -> Cell {
-        Cell {
-            edges: Vec::new(),
-            seen: HashMap::default(),
-        }
-    }
-
-    /// Adds an analysis, or improves the score of the equal one already there.
-    fn add(&mut self, sign: Sign<Term>, score: u32, origin: Origin) {
-        let key = merge_key(&sign.semantics);
-        let id = (sign.category.clone(), key.clone());
-        match self.seen.get(&id) {
-            Some(&i) => {
-                if let Some(e) = self.edges.get_mut(i)
-                    && score < e.score
-                {
-                    e.score = score;
-                    e.origin = origin;
-                }
-            }
-            None => {
-                self.seen.insert(id, self.edges.len());
-                self.edges.push(Edge {
+    let changed: Vec<(Sign<Term>, u32, Origin)> = cell
+        .edges
+        .iter()
+        .enumerate()
+        .filter(|(_, e)| !matches!(e.origin, Origin::Changed { .. }))
+        .flat_map(|(index, e)| {
+            rules.changes.iter().filter_map(move |c| {
+                let sign = c.change(&e.sign)?;
+                let from = EdgeId { start, end, index };
+                Some((
                     sign,
-                    key,
-                    score,
-                    origin,
-                });
-            }
-        }
-    }
-
-    /// Keeps the best `beam` analyses, in a deterministic order.
-    fn prune(&mut self, beam: usize) {
-        self.edges
-            .sort_by_cached_key(|e| (e.score, e.sign.category.to_string(), e.key.clone()));
-        self.edges.truncate(beam);
-        self.seen = self
-            .edges
-            .iter()
-            .enumerate()
-            .map(|(i, e)| ((e.sign.category.clone(), e.key.clone()), i))
-            .collect();
+                    e.score + rule_cost(c.name()),
+                    Origin::Changed { from },
+                ))
+            })
+        })
+        .collect();
+    for (sign, score, origin) in changed {
+        cell.add(sign, score, origin);
     }
 }
 
@@ -238,13 +183,15 @@ impl Chart {
     /// means what plain application means, so without a conjunction it only doubles
     /// the work (the corpus test holds either way).
     pub fn parse(lexicon: &Lexicon, rules: &Rules<Term>, words: &[&str], beam: usize) -> Chart {
-        let has_conj = (0..words.len()).any(|start| {
-            lexicon.lookup_indices(words, start).any(|(_, i)| {
-                lexicon
-                    .entries()
-                    .get(i)
-                    .is_some_and(|e| e.sign.category.is_conj())
-            })
+        // Each word's entries, looked up once: a span asks for those of its length.
+        let entries: Vec<Vec<(usize, usize)>> = (0..words.len())
+            .map(|start| lexicon.lookup_indices(words, start).collect())
+            .collect();
+        let has_conj = entries.iter().flatten().any(|&(_, i)| {
+            lexicon
+                .entries()
+                .get(i)
+                .is_some_and(|e| e.sign.category.is_conj())
         });
         let len = words.len();
         let mut chart = Chart {
@@ -259,7 +206,7 @@ impl Chart {
             for start in 0..=len - span {
                 let end = start + span;
                 let mut cell = Cell::new();
-                for (n, entry_index) in lexicon.lookup_indices(words, start) {
+                for &(n, entry_index) in entries.get(start).into_iter().flatten() {
                     if n == span
                         && let Some(e) = lexicon.entries().get(entry_index)
                     {
@@ -275,6 +222,7 @@ impl Chart {
                     chart.coordinate(rules, start, end, &mut cell);
                 }
                 cell.prune(beam);
+                chart_changes(rules, start, end, &mut cell);
                 let raise_from = if has_conj { cell.edges.len() } else { 0 };
                 let raised: Vec<(Sign<Term>, u32, Origin)> = cell
                     .edges
@@ -315,7 +263,14 @@ impl Chart {
             let (left, right) = (self.cell(start, mid), self.cell(mid, end));
             for (li, l) in left.iter().enumerate() {
                 for (ri, r) in right.iter().enumerate() {
-                    for (rule, sign) in rules.combine(&l.sign, &r.sign) {
+                    for binary in &rules.binary {
+                        let rule = binary.name();
+                        if !normal_form(rule, l, r) {
+                            continue;
+                        }
+                        let Some(sign) = binary.combine(&l.sign, &r.sign) else {
+                            continue;
+                        };
                         let origin = Origin::Binary {
                             rule,
                             left: EdgeId {
@@ -398,6 +353,11 @@ impl Chart {
         self.work > WORK_LIMIT
     }
 
+    /// How many combinations the parse tried.
+    pub fn work(&self) -> usize {
+        self.work
+    }
+
     /// The number of words.
     pub fn len(&self) -> usize {
         self.len
@@ -410,8 +370,10 @@ impl Chart {
 
     /// Spans (start, end) with start < end <= len, laid out by start then end.
     fn index(&self, start: usize, end: usize) -> usize {
-        // Row `start` holds the spans (start, start+1..=len): len - start of them.
-        let before: usize = (0..start).map(|s| self.len - s).sum();
+        // Row `s` holds the spans (s, s+1..=len): len - s of them; the rows before
+        // `start` hold len + (len - 1) + ... + (len - start + 1) together. In closed
+        // form, since the chart asks for a cell in its innermost loops.
+        let before = start * self.len - start * start.saturating_sub(1) / 2;
         before + (end - start - 1)
     }
 
