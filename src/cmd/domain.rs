@@ -37,10 +37,12 @@ pub fn load_domain(args: &DomainArgs) -> anyhow::Result<Loaded> {
     } else {
         None
     };
-    // The GPSR laws plan for a described person with a guest: someone not met yet.
+    // The GPSR laws plan for a described person with a guest: someone not met yet (two,
+    // for a command about two people described: "tell the pose of the person at the
+    // couch to the person at the exit").
     let extra = match (&laws, &home) {
         (Some(Laws::Gpsr), Some(h)) if h.guests => Extra {
-            guests: vec!["guest1".into()],
+            guests: vec!["guest1".into(), "guest2".into()],
             ..Extra::default()
         },
         _ => Extra::default(),

@@ -81,6 +81,8 @@ pub(crate) fn shape(category: &str, clauses: &[Clause]) -> Result<(), String> {
 /// The expected goal, built clause by clause.
 struct Expect<'a> {
     speaker: &'a str,
+    /// The room of each place to go that holds nothing.
+    waypoint_rooms: &'a std::collections::BTreeMap<String, String>,
     parts: Vec<Vec<Condition>>,
     sorts: Vec<SortAtom>,
     people: usize,
@@ -95,9 +97,14 @@ fn sym(s: &str) -> Arg {
 }
 
 /// The goal a chain of clauses means.
-pub(crate) fn goal(clauses: &[Clause], speaker: &str) -> Result<Goal, String> {
+pub(crate) fn goal(
+    clauses: &[Clause],
+    speaker: &str,
+    waypoint_rooms: &std::collections::BTreeMap<String, String>,
+) -> Result<Goal, String> {
     let mut e = Expect {
         speaker,
+        waypoint_rooms,
         parts: Vec::new(),
         sorts: Vec::new(),
         people: 0,
@@ -194,6 +201,8 @@ impl Expect<'_> {
             Clause::FindObj { class, room } => {
                 let o = self.new_thing(class);
                 let mut out = vec![Condition::Found { thing: o.clone() }];
+                // After going to a place that holds nothing, the search is its room's.
+                let here = here.map(|h| self.waypoint_rooms.get(&h).cloned().unwrap_or(h));
                 if let Some(l) = room.as_ref().or(here.as_ref()) {
                     out.push(Condition::BelievedAt {
                         thing: o,

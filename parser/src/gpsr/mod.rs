@@ -134,7 +134,7 @@ impl Checker {
         let words = words::command_words(&c.text);
         let expected = clause::clauses(&self.words, &words).and_then(|clauses| {
             expect::shape(&c.category, &clauses)?;
-            expect::goal(&clauses, speaker)
+            expect::goal(&clauses, speaker, &self.words.waypoint_rooms)
         });
         match expected {
             Err(why) => Verdict::Unchecked(why),
@@ -272,7 +272,7 @@ mod tests {
         let clauses = clause::clauses(&words, &words::command_words(text)).expect("reads");
         assert!(expect::shape("goToLoc", &clauses).is_ok());
         assert!(expect::shape("findPrsInRoom", &clauses).is_err());
-        let goal = expect::goal(&clauses, "operator").expect("a goal");
+        let goal = expect::goal(&clauses, "operator", &words.waypoint_rooms).expect("a goal");
         assert_eq!(
             goal.asp()[0],
             "goal(1) :- roboloc(kitchen1,T1), roboloc(P1,T2), believepersonat(P1,kitchen1,T2), \

@@ -39,6 +39,9 @@ pub(crate) enum Item {
 /// The phrases the checker knows, each with its slot.
 pub(crate) struct Words {
     phrases: Vec<(Vec<String>, Slot)>,
+    /// The room of each place to go that holds nothing (a door, a bin): where a search
+    /// right after going there looks.
+    pub(crate) waypoint_rooms: std::collections::BTreeMap<String, String>,
 }
 
 fn words_of(text: &str) -> Vec<String> {
@@ -49,6 +52,7 @@ impl Words {
     /// The generator's words and the arena's names.
     pub(crate) fn new(vocab: &Vocabulary) -> Words {
         let mut phrases = Vec::new();
+        let mut waypoint_rooms = std::collections::BTreeMap::new();
         for line in GENERATOR.lines() {
             let line = line.split('#').next().unwrap_or("").trim();
             let Some((head, list)) = line.split_once(':') else {
@@ -75,6 +79,9 @@ impl Words {
         }
         for named in vocab.symbols() {
             let id = named.id.clone();
+            if let Class::Waypoint { room: Some(room) } = &named.class {
+                waypoint_rooms.insert(id.clone(), room.clone());
+            }
             let slot = match named.class {
                 Class::Kind { .. } => Slot::Kind(id),
                 Class::Category => Slot::Category(id),
@@ -89,7 +96,10 @@ impl Words {
         phrases.retain(|(w, _)| !w.is_empty());
         // Longest first, so that "kitchen cabinet" is not "kitchen".
         phrases.sort_by_key(|(w, _)| std::cmp::Reverse(w.len()));
-        Words { phrases }
+        Words {
+            phrases,
+            waypoint_rooms,
+        }
     }
 
     /// The slots of this many words at `at`: every phrase that matches there.

@@ -10,6 +10,7 @@ use crate::domain;
 use crate::goal::{Arg, Condition};
 use crate::lf;
 use crate::utterance::{Place, PlaceSort, Unsupported};
+use crate::vocabulary::Class;
 use steward_grammar::Term;
 
 /// What a verb does with the restrictions of its things.
@@ -123,12 +124,24 @@ impl Builder<'_, '_> {
             if let (true, Some(place)) = (restrictions.is_empty(), here) {
                 restrictions.push(Restriction {
                     preposition: lf::AT.to_string(),
-                    place: place.clone(),
+                    place: self.searched_at(place),
                 });
             }
             out.extend(self.restrict(&thing, &restrictions, Sought::Seen));
         }
         Ok(out)
+    }
+
+    /// Where a thing is sought after going to `place`: there, if things stand on it;
+    /// for a place to go that holds nothing (a door, a bin), its room.
+    fn searched_at(&self, place: &Place) -> Place {
+        match (&place.sort, self.r.vocab.class_of(&place.symbol)) {
+            (PlaceSort::Waypoint, Some(Class::Waypoint { room: Some(room) })) => Place {
+                symbol: room.clone(),
+                sort: PlaceSort::Room,
+            },
+            _ => place.clone(),
+        }
     }
 
     pub(super) fn put(&mut self, x: &Term, l: &Term) -> Result<Vec<Condition>, Problem> {
