@@ -550,12 +550,11 @@ impl Executive {
         let mut kinds = Vec::new();
         // A person described, not named: some guest not seen yet may be them.
         let guest = self.description.sort(steward_reasoner::focus::GUEST);
-        let mut wants_guest = false;
+        // One guest for each person the goal describes ("tell the pose of the person at
+        // the couch to the person at the exit" describes two).
+        let guests_wanted = guest.map_or(0, |g| described_people(goal, &self.description, g));
         for s in goal.sorts() {
-            if let Some(g) = guest
-                && self.description.is_subsort(g, s)
-            {
-                wants_guest = true;
+            if guest.is_some_and(|g| self.description.is_subsort(g, s)) {
                 continue;
             }
             let name = self.description.sorts[s].name.clone();
@@ -572,7 +571,7 @@ impl Executive {
             }
         }
         let mut made = false;
-        if wants_guest && self.people.unseen().next().is_none() {
+        while self.people.unseen().count() < guests_wanted {
             self.people.fresh();
             made = true;
         }
@@ -851,4 +850,24 @@ impl Executive {
         }
         out
     }
+}
+
+/// How many people a goal describes without naming them: its variables of a sort that
+/// holds the guests (`person(P), person(P1)`: two).
+fn described_people(goal: &Goal, d: &steward_reasoner::bc::Description, guest: usize) -> usize {
+    let mut vars = std::collections::BTreeSet::new();
+    for r in &goal.rules {
+        for l in &r.body {
+            if let steward_reasoner::goal::GoalLit::Sort {
+                sort,
+                term,
+                negated: false,
+            } = l
+                && d.is_subsort(guest, *sort)
+            {
+                vars.insert(term.to_string());
+            }
+        }
+    }
+    vars.len()
 }
