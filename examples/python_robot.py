@@ -1,13 +1,15 @@
 #!/usr/bin/env python3
-"""A minimal robot for steward, written from docs/protocol.md alone.
+"""A toy robot for steward, written from docs/protocol.md alone (protocol version 2).
 
 It speaks the protocol with the eclipse-zenoh package (pip install eclipse-zenoh==1.10.0)
-and pretends to do every action of the serve-drink domain at once: it keeps track of
-where it is, what its gripper holds and what is in its basket, answers "where is X?"
-with a fixed sentence, and sends a percept with every result.
+and pretends to do every action of the serve-drink laws and of the GPSR laws at once. It
+keeps track of where it is, what its gripper holds and what is in its basket; it has
+people of its own (where they are, how they look, their names, its tracks of them) and
+things on furniture; people answer "where is X?" with a fixed sentence, and ask a fixed
+question when invited to. It sends a percept with every result.
 
-    python3 examples/python_robot.py --connect tcp/127.0.0.1:7447
-    python3 examples/python_robot.py --listen tcp/127.0.0.1:7447 --prefix steward/robot1
+    python3 examples/python_robot.py --connect tcp/127.0.0.1:7447   # steward chat --listen ...
+    python3 examples/python_robot.py --listen tcp/127.0.0.1:7447    # steward chat --connect ...
 
 It runs until its standard input ends, or until it is interrupted.
 """
@@ -25,13 +27,35 @@ try:
 except ImportError:
     sys.exit("python_robot: the zenoh package is missing: pip install eclipse-zenoh==1.10.0")
 
-VERSION = 1
+VERSION = 2
+READS = (1, 2)
+
+# The robot's people: its track of each, the name they give, where they are (a site,
+# and the room it is in), and how they look in the laws' words. `alice` and `bob` are
+# people of the paper's home; the guest is someone the robot has never met.
+PEOPLE = [
+    {"track": "t1", "name": "alice", "site": "livingroom1", "room": "livingroom1",
+     "gesture": "waving", "posture": "sitting", "clothes": [["blue", "tshirt"]]},
+    {"track": "t2", "name": "bob", "site": "kitchen1", "room": "kitchen1",
+     "gesture": None, "posture": "standing", "clothes": [["red", "sweater"]]},
+    {"track": "t3", "name": "Robin", "site": "livingroom1", "room": "livingroom1",
+     "gesture": "raisingleft", "posture": "standing", "clothes": [["white", "shirt"]]},
+]
+
+# What stands on each placement, by kind, for `survey`.
+THINGS = {"diningtable1": ["pepsi", "coke", "coke"], "sidetable1": ["water"]}
+
+QUESTION = "what is the capital of the netherlands"
+
+
+class Failed(Exception):
+    """An action that cannot be done, with the reason a person reads."""
 
 
 class Robot:
-    """The robot's body, as this toy knows it."""
+    """The robot's body and its little world, as this toy knows them."""
 
-    def __init__(self, answer):
+    def __init__(self, answer, say, hear, listen):
         self.place = "livingroom1"
         self.x, self.y, self.theta = 4.5, 6.0, 0.0
         self.lifter = None  # a plane symbol, once set
@@ -39,11 +63,21 @@ class Robot:
         self.holding = None  # steward's symbol of what the gripper holds
         self.lifted = False
         self.basket = []  # steward's symbols of what is in the basket
+        self.facing = None  # the track of the person in front of the robot
+        self.people = [dict(p) for p in PEOPLE]
         self.answer = answer
         self.clock = 0.0
+        self.say = say  # say(text, to): speak
+        self.hear = hear  # hear(speaker, text): pass on what a person said
+        self.listen = listen  # listen(to, seconds): what steward says to `to`, or None
+        self.told = []  # (person, sentence, reported value), for whoever asks
+        self.sighted = ((), ())  # the kinds and the people the current action shows
+        self.met = None  # whom the current action met
 
-    def percept(self, seen=()):
-        """A percept body (without "v"): base, camera and gripper poses, and what is seen."""
+    # -- what the robot senses ------------------------------------------------------
+
+    def percept(self, seen=(), people=()):
+        """A percept body (without "v"): base, camera and gripper poses, what is seen."""
         half = self.theta / 2.0
         yaw = [0.0, 0.0, math.sin(half), math.cos(half)]
         camera_z = self.lifter_height + 0.45 if self.lifter else 1.1
@@ -54,75 +88,247 @@ class Robot:
             "camera": {"position": [self.x, self.y, camera_z], "orientation": yaw},
             "gripper": {"position": [self.x + 0.4, self.y, camera_z - 0.4], "orientation": yaw},
             "objects": [
-                {"label": kind, "position": [0.6, 0.0, -0.4], "confidence": 0.9} for kind in seen
+                {"label": kind, "position": [0.6, 0.1 * i, -0.4], "confidence": 0.9}
+                for i, kind in enumerate(seen)
             ],
             "planes": [{"centre": [0.7, 0.0, -0.45], "height": self.lifter_height}] if self.lifter else [],
+            "people": [self.seen_person(p, i) for i, p in enumerate(people)],
             "hand": {"closed": self.holding is not None, "pressure": 2.5 if self.holding else 0.0},
             "basket": len(self.basket),
             "place": self.place,
         }
 
-    def act(self, msg, say):
-        """Does the action of a request: (outcome, reason, percept body, heard text or None)."""
+    @staticmethod
+    def seen_person(p, i):
+        """A person as the camera sees them: no name, which cannot be seen."""
+        seen = {"track": p["track"], "position": [2.0, 0.8 * i - 0.4, 0.0], "confidence": 0.95,
+                "clothes": [{"colour": c, "garment": g} for c, g in p["clothes"]]}
+        for look in ("gesture", "posture"):
+            if p[look]:
+                seen[look] = p[look]
+        return seen
+
+    # -- whom the robot deals with --------------------------------------------------
+
+    def person(self, symbol, tracks):
+        """The person steward calls `symbol`: by the track it gave, else by name."""
+        track = tracks.get(symbol)
+        if track is not None:
+            found = [p for p in self.people if p["track"] == track]
+            if not found:
+                raise Failed(f"I have no track {track} (of {symbol})")
+            return found[0]
+        found = [p for p in self.people if p["name"] == symbol]
+        return found[0] if found else None
+
+    def in_front(self, symbol, tracks):
+        """The person `symbol`, who must be in front of the robot."""
+        if self.place != symbol:
+            raise Failed(f"{symbol} is not here")
+        p = self.person(symbol, tracks)
+        if p is None or p["track"] != self.facing:
+            raise Failed(f"{symbol} is not in front of me")
+        return p
+
+    # -- the actions ----------------------------------------------------------------
+
+    def act(self, msg):
+        """Does the action of a request: (outcome, reason, percept body, met or None)."""
         action = msg.get("action") or {}
         name, args = action.get("name"), action.get("args") or []
-        target = msg.get("target") or {}
-        kind = target.get("kind")
+        handler = ACTIONS.get((name, len(args)))
         self.clock += 1.0
-        heard = None
-        seen = ()
-        if name == "moveto" and len(args) == 1:
-            if self.holding is not None:
-                return "failed", "the gripper holds something: put it in the basket first", self.percept(), None
-            self.place = args[0]
-            self.x += 1.0
-        elif name == "askorder" and len(args) == 1:
-            if self.place != args[0]:
-                return "failed", f"{args[0]} is not here", self.percept(), None
-            say(msg.get("say") or "What can I do for you?", args[0])
-        elif name == "askobjloc" and len(args) == 2:
-            if self.place != args[1]:
-                return "failed", f"{args[1]} is not here", self.percept(), None
-            say(msg.get("say") or f"Where is the {kind}?", args[1])
-            heard = self.answer
-        elif name == "detplane" and len(args) == 1:
-            pass
-        elif name == "setlifterheight" and len(args) == 1:
-            self.lifter, self.lifter_height = args[0], 0.75
-        elif name == "checkdistance" and len(args) == 1:
-            if self.lifter is None:
-                return "failed", "the lifter is not set to a plane", self.percept(), None
-            seen = (kind,) if kind else ()
-        elif name in ("adjustpose", "adjustgotopose") and len(args) == 1:
-            seen = (kind,) if kind else ()
-        elif name == "fetch" and len(args) == 1:
-            if self.holding is not None:
-                return "failed", "the gripper already holds something", self.percept(), None
-            self.holding = args[0]
-        elif name == "liftup" and not args:
-            if self.holding is None:
-                return "failed", "there is nothing in the gripper to lift", self.percept(), None
-            self.lifted = True
-        elif name == "stepback" and not args:
-            self.x -= 0.25
-        elif name == "putinbasket" and len(args) == 1:
-            if self.holding is None:
-                return "failed", "there is nothing in the gripper", self.percept(), None
-            self.basket.append(args[0])
-            self.holding, self.lifted = None, False
-        elif name == "putdown" and len(args) == 1:
-            if args[0] not in self.basket:
-                return "failed", f"{args[0]} is not in the basket", self.percept(), None
-            self.basket.remove(args[0])
-        elif name == "handover" and len(args) == 2:
-            if self.place != args[1]:
-                return "failed", f"{args[1]} is not here", self.percept(), None
-            if args[0] not in self.basket:
-                return "failed", "the basket is empty" if not self.basket else f"{args[0]} is not in the basket", self.percept(), None
-            self.basket.remove(args[0])
-        else:
+        self.sighted = ((), ())
+        self.met = None
+        if handler is None:
             return "failed", f"this robot cannot '{name}' with {len(args)} argument(s)", self.percept(), None
-        return "succeeded", None, self.percept(seen), heard
+        try:
+            handler(self, msg, *args)
+        except Failed as why:
+            return "failed", str(why), self.percept(), None
+        return "succeeded", None, self.percept(*self.sighted), self.met
+
+    def kind(self, msg):
+        return (msg.get("target") or {}).get("kind")
+
+    def moveto(self, msg, where):
+        if self.holding is not None:
+            raise Failed("the gripper holds something: put it in the basket first")
+        p = self.person(where, msg.get("tracks") or {})
+        self.place, self.facing = where, p["track"] if p else None
+        self.x += 1.0
+        if p is not None:
+            self.sighted = ((), (p,))
+
+    def askorder(self, msg, who):
+        if self.place != who:
+            raise Failed(f"{who} is not here")
+        self.say(msg.get("say") or "What can I do for you?", who)
+
+    def askobjloc(self, msg, thing, who):
+        if self.place != who:
+            raise Failed(f"{who} is not here")
+        self.say(msg.get("say") or f"Where is the {self.kind(msg)}?", who)
+        self.hear(who, self.answer)
+
+    def detplane(self, msg, plane):
+        pass
+
+    def setlifterheight(self, msg, plane):
+        self.lifter, self.lifter_height = plane, 0.75
+
+    def checkdistance(self, msg, thing):
+        if self.lifter is None:
+            raise Failed("the lifter is not set to a plane")
+        self.sighted = ((self.kind(msg),) if self.kind(msg) else (), ())
+
+    def adjustpose(self, msg, thing):
+        self.sighted = ((self.kind(msg),) if self.kind(msg) else (), ())
+
+    adjustgotopose = adjustpose
+
+    def fetch(self, msg, thing):
+        if self.holding is not None:
+            raise Failed("the gripper already holds something")
+        self.holding = thing
+
+    def liftup(self, msg):
+        if self.holding is None:
+            raise Failed("there is nothing in the gripper to lift")
+        self.lifted = True
+
+    def stepback(self, msg):
+        self.x -= 0.25
+
+    def putinbasket(self, msg, thing):
+        if self.holding is None:
+            raise Failed("there is nothing in the gripper")
+        self.basket.append(thing)
+        self.holding, self.lifted = None, False
+
+    def putdown(self, msg, thing):
+        if thing not in self.basket:
+            raise Failed(f"{thing} is not in the basket")
+        self.basket.remove(thing)
+
+    def handover(self, msg, thing, who):
+        if self.place != who:
+            raise Failed(f"{who} is not here")
+        if thing not in self.basket:
+            raise Failed("the basket is empty" if not self.basket else f"{thing} is not in the basket")
+        self.basket.remove(thing)
+
+    # GPSR: finding people.
+
+    def lookforpeople(self, msg, site):
+        if self.place != site:
+            raise Failed(f"the robot is not at {site}")
+        self.sighted = ((), [p for p in self.people if site in (p["site"], p["room"])])
+
+    def survey(self, msg, furniture):
+        if self.place != furniture:
+            raise Failed(f"the robot is not at {furniture}")
+        if self.lifter is None:
+            raise Failed("the lifter is not set to a plane of it: set its height first")
+        self.sighted = (THINGS.get(furniture, []), ())
+
+    def meet(self, msg, who):
+        here = [p for p in self.people if p["name"] == who and self.place in (p["site"], p["room"])]
+        if not here:
+            raise Failed(f"nobody answered to {who} here")
+        self.place, self.facing = who, here[0]["track"]
+        self.met = {"track": here[0]["track"], "person": who}
+        self.sighted = ((), here)
+
+    def askname(self, msg, who):
+        if self.place != who:
+            raise Failed(f"{who} is not here")
+        p = self.person(who, msg.get("tracks") or {})
+        if p is None:
+            p = next((q for q in self.people if q["track"] == self.facing), None)
+        if p is None:
+            raise Failed("nobody is in front of me")
+        self.say(msg.get("say") or "What is your name?", who)
+        self.met = {"track": p["track"], "person": p["name"]}
+
+    # GPSR: talking to the person in front.
+
+    def tell(self, msg, who, *rest):
+        self.in_front(who, msg.get("tracks") or {})
+        text = msg.get("say")
+        if not text:
+            raise Failed("steward gave me nothing to say")
+        self.say(text, who)
+        self.told.append((who, text, msg.get("report")))
+
+    def answerquestion(self, msg, who):
+        self.in_front(who, msg.get("tracks") or {})
+        self.say(msg.get("say") or "What is your question?", who)
+        self.hear(who, QUESTION)
+        answer = self.listen(who, 10.0)
+        if answer is None:
+            raise Failed(f"nobody answered {who}'s question")
+        self.told.append((who, answer, None))
+
+    # GPSR: going with people.
+
+    def follow(self, msg, who, site):
+        p = self.in_front(who, msg.get("tracks") or {})
+        if site == "none":
+            # The person walks where they like and says "stop": the follow ends there.
+            site = "kitchen1" if p["site"] != "kitchen1" else "livingroom1"
+            p["site"] = p["room"] = site
+            self.hear(who, "stop")
+        else:
+            p["site"] = p["room"] = site
+        self.x += 1.0
+
+    def guide(self, msg, who, site):
+        p = self.in_front(who, msg.get("tracks") or {})
+        p["site"] = p["room"] = site
+        self.x += 1.0
+
+
+# The actions by name and number of arguments.
+ACTIONS = {
+    ("moveto", 1): Robot.moveto,
+    ("askorder", 1): Robot.askorder,
+    ("askobjloc", 2): Robot.askobjloc,
+    ("detplane", 1): Robot.detplane,
+    ("setlifterheight", 1): Robot.setlifterheight,
+    ("checkdistance", 1): Robot.checkdistance,
+    ("adjustpose", 1): Robot.adjustpose,
+    ("adjustgotopose", 1): Robot.adjustgotopose,
+    ("fetch", 1): Robot.fetch,
+    ("liftup", 0): Robot.liftup,
+    ("stepback", 0): Robot.stepback,
+    ("putinbasket", 1): Robot.putinbasket,
+    ("putdown", 1): Robot.putdown,
+    ("handover", 2): Robot.handover,
+    ("lookforpeople", 1): Robot.lookforpeople,
+    ("survey", 1): Robot.survey,
+    ("meet", 1): Robot.meet,
+    ("askname", 1): Robot.askname,
+    ("greet", 1): Robot.tell,
+    ("say", 2): Robot.tell,
+    ("tellinfo", 3): Robot.tell,
+    ("tellcount", 3): Robot.tell,
+    ("tellpeoplecount", 3): Robot.tell,
+    ("tellextreme", 4): Robot.tell,
+    ("answerquestion", 1): Robot.answerquestion,
+    ("follow", 2): Robot.follow,
+    ("guide", 2): Robot.guide,
+}
+
+
+def open_session(opts):
+    """A Zenoh session as the protocol page sets it: explicit endpoints, no scouting."""
+    conf = zenoh.Config()
+    conf.insert_json5("mode", json.dumps(opts.mode))
+    conf.insert_json5("connect/endpoints", json.dumps(opts.connect))
+    conf.insert_json5("listen/endpoints", json.dumps(opts.listen))
+    conf.insert_json5("scouting/multicast/enabled", "false")
+    return zenoh.open(conf)
 
 
 def main():
@@ -134,13 +340,7 @@ def main():
     parser.add_argument("--answer", default="on the dining table", help="what people answer to 'where is X?'")
     opts = parser.parse_args()
     p = opts.prefix
-
-    conf = zenoh.Config()
-    conf.insert_json5("mode", json.dumps(opts.mode))
-    conf.insert_json5("connect/endpoints", json.dumps(opts.connect))
-    conf.insert_json5("listen/endpoints", json.dumps(opts.listen))
-    conf.insert_json5("scouting/multicast/enabled", "false")
-    session = zenoh.open(conf)
+    session = open_session(opts)
 
     results = session.declare_publisher(f"{p}/action/result")
     percepts = session.declare_publisher(f"{p}/percept")
@@ -153,8 +353,24 @@ def main():
             time.sleep(0.002)
         publisher.put(json.dumps(message))
 
+    said = queue.Queue()  # what steward said, (to, text), for a person waiting for it
+
     def say(text, to):
         print(f"python_robot says to {to}: {text}", file=sys.stderr)
+
+    def hear(speaker, text):
+        put(heard, {"v": VERSION, "speaker": speaker, "text": text})
+
+    def listen(to, seconds):
+        deadline = time.monotonic() + seconds
+        while time.monotonic() < deadline:
+            try:
+                whom, text = said.get(timeout=max(0.0, deadline - time.monotonic()))
+            except queue.Empty:
+                return None
+            if whom == to:
+                return text
+        return None
 
     # Requests are done one at a time, in order, by one worker; cancels mark ids.
     work = queue.Queue()
@@ -176,10 +392,11 @@ def main():
         try:
             msg = json.loads(sample.payload.to_string())
             say(msg.get("text", ""), msg.get("to"))
+            said.put((msg.get("to"), msg.get("text", "")))
         except ValueError:
             print("python_robot: unreadable speech, ignored", file=sys.stderr)
 
-    robot = Robot(opts.answer)
+    robot = Robot(opts.answer, say, hear, listen)
 
     # Whoever starts to listen (steward connecting, or coming back after the network
     # dropped) hears at once where the robot stands and what it holds.
@@ -189,37 +406,40 @@ def main():
 
     matching = percepts.declare_matching_listener(on_matching)
 
+    def serve(payload):
+        try:
+            msg = json.loads(payload.decode("utf-8"))
+            if not isinstance(msg, dict) or "id" not in msg:
+                raise ValueError("no id")
+        except ValueError as e:
+            print(f"python_robot: an unreadable request ({e}), ignored", file=sys.stderr)
+            return
+        rid = msg["id"]
+        if msg.get("v") not in READS:
+            put(results, {"v": VERSION, "id": rid, "outcome": "failed",
+                          "reason": f"this robot speaks version {VERSION}, not {msg.get('v')}"})
+            return
+        with lock:
+            stop = rid in cancelled
+            cancelled.discard(rid)
+        if stop:
+            put(results, {"v": VERSION, "id": rid, "outcome": "cancelled", "place": robot.place})
+            return
+        outcome, reason, percept, met = robot.act(msg)
+        put(percepts, dict(percept, v=VERSION))
+        result = {"v": VERSION, "id": rid, "outcome": outcome, "place": robot.place, "percept": percept}
+        if reason:
+            result["reason"] = reason
+        if met:
+            result["met"] = met
+        put(results, result)
+
     def worker():
         while True:
             payload = work.get()
             if payload is None:
                 return
-            try:
-                msg = json.loads(payload.decode("utf-8"))
-                if not isinstance(msg, dict) or "id" not in msg:
-                    raise ValueError("no id")
-            except ValueError as e:
-                print(f"python_robot: an unreadable request ({e}), ignored", file=sys.stderr)
-                continue
-            rid = msg["id"]
-            if msg.get("v") != VERSION:
-                put(results, {"v": VERSION, "id": rid, "outcome": "failed", "reason": f"this robot speaks version {VERSION}"})
-                continue
-            with lock:
-                stop = rid in cancelled
-                cancelled.discard(rid)
-            if stop:
-                put(results, {"v": VERSION, "id": rid, "outcome": "cancelled", "place": robot.place})
-                continue
-            outcome, reason, percept, answer = robot.act(msg, say)
-            put(percepts, dict(percept, v=VERSION))
-            if answer is not None:
-                speaker = (msg["action"].get("args") or [None, None])[1]
-                put(heard, {"v": VERSION, "speaker": speaker, "text": answer})
-            result = {"v": VERSION, "id": rid, "outcome": outcome, "place": robot.place, "percept": percept}
-            if reason:
-                result["reason"] = reason
-            put(results, result)
+            serve(payload)
 
     thread = threading.Thread(target=worker, daemon=True)
     thread.start()

@@ -5,7 +5,10 @@
 //! Everything that comes back arrives as [`RobotEvent`]s on one channel, in arrival
 //! order: the robot's arrival and loss (its liveliness token), action results, the
 //! percept stream, recognised speech, and a [`RobotEvent::Skipped`] with a sentence for
-//! every message that could not be used. Nothing from the wire can panic this side.
+//! every message that could not be used. A result that says whom the robot met for an
+//! action that meets nobody (only `meet` and `askname` do) loses that `met`, with a
+//! sentence of its own, and still ends its action. Nothing from the wire can panic this
+//! side.
 //!
 //! After [`RobotEvent::Lost`] the actions still [`Link::pending`] get no result from
 //! that robot; what to make of them (abort, or wait for it to come back) is the
@@ -17,11 +20,11 @@ use crate::keys::Keys;
 use crate::sim::World;
 use crate::wire::convert::{heard_from_wire, percept_from_wire, report_from_wire, request_to_wire};
 use crate::wire::{self, CancelMsg, HeardMsg, PerceptMsg, ResultMsg, SayMsg, WIRE_VERSION};
-use std::collections::{BTreeSet, VecDeque};
+use std::collections::{BTreeMap, VecDeque};
 use std::sync::mpsc::{Receiver, Sender, channel};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
-use steward_core::robot::{ActionId, ActionRequest, Robot, RobotError, RobotEvent};
+use steward_core::robot::{ActionId, ActionReport, ActionRequest, Robot, RobotError, RobotEvent};
 use zenoh::pubsub::{Publisher, Subscriber};
 use zenoh::qos::CongestionControl;
 use zenoh::sample::SampleKind;
@@ -30,6 +33,10 @@ use zenoh::{Session, Wait};
 /// How many finished action ids are remembered, to tell a duplicate result from one
 /// for an action that was never started.
 const REMEMBERED: usize = 1024;
+
+/// The actions of the protocol that find a person by asking, whose results alone may
+/// say whom the robot met.
+const MEETING: [&str; 2] = ["meet", "askname"];
 
 /// A connection to one robot. Dropping it closes the session.
 pub struct Link {
@@ -71,7 +78,9 @@ struct Shared {
 #[derive(Default)]
 struct State {
     alive: bool,
-    pending: BTreeSet<ActionId>,
+    /// The actions started and not answered, with the name each was sent with (none for
+    /// one an earlier steward started).
+    pending: BTreeMap<ActionId, Option<String>>,
     finished: VecDeque<ActionId>,
 }
 
@@ -161,7 +170,7 @@ impl Link {
     /// when it comes, reaches the executive (which skips it as no longer waited for)
     /// rather than being refused as a stranger's.
     pub fn cancel_left(&self, id: ActionId) -> Result<(), BridgeError> {
-        self.out.shared.lock().pending.insert(id);
+        self.out.shared.lock().pending.entry(id).or_insert(None);
         self.out.cancel(id)
     }
 
@@ -188,7 +197,7 @@ impl Link {
 
     /// The actions started and not yet answered, oldest first.
     pub fn pending(&self) -> Vec<ActionId> {
-        self.out.shared.lock().pending.iter().copied().collect()
+        self.out.shared.lock().pending.keys().copied().collect()
     }
 
     /// The channel of everything that comes back from the robot.
@@ -315,9 +324,12 @@ impl Outbox {
         {
             // Registered before the put: a fast robot may answer before put returns.
             let mut state = self.shared.lock();
-            if !state.pending.insert(request.id) {
+            if state.pending.contains_key(&request.id) {
                 return Err(BridgeError::DuplicateAction(request.id));
             }
+            state
+                .pending
+                .insert(request.id, Some(request.call.name.clone()));
         }
         if let Err(e) = self.request.put(payload).wait() {
             self.shared.lock().pending.remove(&request.id);
@@ -330,7 +342,7 @@ impl Outbox {
     }
 
     fn cancel(&self, id: ActionId) -> Result<(), BridgeError> {
-        if !self.shared.lock().pending.contains(&id) {
+        if !self.shared.lock().pending.contains_key(&id) {
             return Err(BridgeError::NotRunning(id));
         }
         self.wait_matched(&self.cancel)?;
@@ -405,11 +417,13 @@ fn subscribe(
             .declare_subscriber(key.clone())
             .callback(move |sample| {
                 let payload = sample.payload().to_bytes();
-                let event = match wire::decode::<ResultMsg>(&payload).and_then(report_from_wire) {
-                    Err(e) => skipped(&k, &e.to_string()),
+                let events = match wire::decode::<ResultMsg>(&payload).and_then(report_from_wire) {
+                    Err(e) => vec![skipped(&k, &e.to_string())],
                     Ok(report) => accept_result(&s, report),
                 };
-                let _ = t.send(event);
+                for event in events {
+                    let _ = t.send(event);
+                }
             })
             .wait()
             .map_err(|e| declare_error(&key, e))?,
@@ -484,25 +498,35 @@ fn subscribe(
 }
 
 /// A result is passed on once, for an action that was started; anything else is said
-/// and skipped.
-fn accept_result(shared: &Shared, report: steward_core::robot::ActionReport) -> RobotEvent {
+/// and skipped. A `met` in the result of an action that meets nobody is said and
+/// skipped alone: the result itself still ends its action.
+fn accept_result(shared: &Shared, mut report: ActionReport) -> Vec<RobotEvent> {
     let mut state = shared.lock();
     let id = report.id;
-    if state.pending.remove(&id) {
-        state.finished.push_back(id);
-        if state.finished.len() > REMEMBERED {
-            state.finished.pop_front();
-        }
-        RobotEvent::Result(report)
-    } else if state.finished.contains(&id) {
-        RobotEvent::Skipped(format!(
-            "a second result for action {id}, which had already ended; skipped"
-        ))
-    } else {
-        RobotEvent::Skipped(format!(
-            "a result for action {id}, which this steward did not start; skipped"
-        ))
+    let Some(name) = state.pending.remove(&id) else {
+        let why = if state.finished.contains(&id) {
+            format!("a second result for action {id}, which had already ended; skipped")
+        } else {
+            format!("a result for action {id}, which this steward did not start; skipped")
+        };
+        return vec![RobotEvent::Skipped(why)];
+    };
+    state.finished.push_back(id);
+    if state.finished.len() > REMEMBERED {
+        state.finished.pop_front();
     }
+    let mut events = Vec::with_capacity(2);
+    if let (Some(name), Some(met)) = (&name, &report.met)
+        && !MEETING.contains(&name.as_str())
+    {
+        events.push(RobotEvent::Skipped(format!(
+            "the result of action {id} ({name}) says the robot met {} ({}), but only meet and askname meet people; the met is skipped",
+            met.person, met.track
+        )));
+        report.met = None;
+    }
+    events.push(RobotEvent::Result(report));
+    events
 }
 
 fn skipped(key: &str, why: &str) -> RobotEvent {

@@ -1,18 +1,30 @@
 //! The messages on the wire: versioned JSON, one serde type per key of [`crate::Keys`].
 //!
-//! Every message carries `"v": 1`, and every action message the id that ties a result
-//! to its request. Receivers ignore fields they do not know, so a robot may send more
-//! than this page asks; a known field of the wrong type, a missing one, another
-//! version or plain garbage is a [`WireError`], which the receiving side reports and
-//! skips. [`convert`] translates these types to and from the reasoner's own.
+//! Every message carries its protocol version, `"v": 2` as this build writes it, and
+//! every action message the id that ties a result to its request. Version 2 added what
+//! the GPSR tasks need: a request's `tracks` and `report`, a result's `met`, a
+//! percept's `people`, each optional. Version 1 messages are still read, as version 2
+//! messages without those fields (a robot written for version 1 keeps sending
+//! readable percepts, results and speech; a steward of version 1 still drives the
+//! simulator); anything else is refused by its version before its shape is looked at.
+//!
+//! Receivers ignore fields they do not know, so a robot may send more than this page
+//! asks; a known field of the wrong type, a missing one, another version or plain
+//! garbage is a [`WireError`], which the receiving side reports and skips. [`convert`]
+//! translates these types to and from the reasoner's own.
 
 pub mod convert;
 
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
 
-/// The protocol version this build speaks.
-pub const WIRE_VERSION: u32 = 1;
+/// The protocol version this build speaks: the `"v"` of every message it writes.
+pub const WIRE_VERSION: u32 = 2;
+
+/// The oldest version this build still reads. Version 2 only added optional fields, so
+/// a version 1 message reads as a version 2 one that leaves them out.
+pub const OLDEST_READ: u32 = 1;
 
 /// Out, on `<prefix>/action/request`: do this action.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -26,6 +38,14 @@ pub struct RequestMsg {
     /// The thing the action is about, as the robot can recognise it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub target: Option<TargetMsg>,
+    /// Version 2: for each person among the arguments whom the robot has seen or met,
+    /// the robot's own track of them (`{"guest1": "t7"}`).
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub tracks: BTreeMap<String, String>,
+    /// Version 2: the bare value a telling action reports (`3`, `pepsi`, `waving`, a
+    /// name); the sentence to say is in `say`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub report: Option<String>,
 }
 
 /// A ground action: `{"name": "moveto", "args": ["diningtable1"]}`.
@@ -84,6 +104,17 @@ pub struct ResultMsg {
     /// What the robot sensed when the action ended.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub percept: Option<PerceptBody>,
+    /// Version 2, for `meet` and `askname` only: the person who answered.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub met: Option<MetMsg>,
+}
+
+/// The person a `meet` or `askname` found: the robot's track of them, and who they said
+/// they are (the person asked for, or the name a guest gave).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MetMsg {
+    pub track: String,
+    pub person: String,
 }
 
 /// In, on `<prefix>/percept`: one snapshot of the percept stream.
@@ -108,6 +139,9 @@ pub struct PerceptBody {
     pub objects: Vec<ObjectMsg>,
     #[serde(default)]
     pub planes: Vec<PlaneMsg>,
+    /// Version 2: the people in view.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub people: Vec<PersonMsg>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub hand: Option<HandMsg>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -139,6 +173,31 @@ pub struct ObjectMsg {
     pub label: String,
     pub position: [f64; 3],
     pub confidence: f64,
+}
+
+/// A person in view: the robot's track of them, their centre in the camera frame, how
+/// they look in the laws' words, and how sure the camera is (0..1). A name cannot be
+/// seen: it comes with `met`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PersonMsg {
+    pub track: String,
+    pub position: [f64; 3],
+    /// `waving`, `raisingleft`, `raisingright`, `pointingleft` or `pointingright`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gesture: Option<String>,
+    /// `sitting`, `standing` or `lying`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub posture: Option<String>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub clothes: Vec<ClothesMsg>,
+    pub confidence: f64,
+}
+
+/// A garment of a colour: `{"colour": "blue", "garment": "tshirt"}`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ClothesMsg {
+    pub colour: String,
+    pub garment: String,
 }
 
 /// A horizontal plane: its centre in the camera frame, its height above the floor.
@@ -182,8 +241,11 @@ pub enum WireError {
     /// A JSON object without its `"v"` field.
     #[error("no \"v\" field: every message carries the protocol version")]
     NoVersion,
-    /// Another version of the protocol.
-    #[error("protocol version {found}, but this steward speaks version {WIRE_VERSION}")]
+    /// Another version of the protocol: newer than this build, older than it reads, or
+    /// not a version at all.
+    #[error(
+        "protocol version {found}, but this steward speaks version {WIRE_VERSION} (and reads version {OLDEST_READ})"
+    )]
     Version { found: String },
     /// Well-formed, but its values cannot stand (a NaN-free but zero quaternion, a
     /// confidence of 3, an action without a name).
@@ -219,9 +281,10 @@ fn check_version(text: &str) -> Result<(), WireError> {
         // Let the typed parse say what shape was expected.
         return Ok(());
     };
+    let readable = u64::from(OLDEST_READ)..=u64::from(WIRE_VERSION);
     match object.get("v") {
         None => Err(WireError::NoVersion),
-        Some(v) if v.as_u64() == Some(u64::from(WIRE_VERSION)) => Ok(()),
+        Some(v) if v.as_u64().is_some_and(|n| readable.contains(&n)) => Ok(()),
         Some(v) => Err(WireError::Version {
             found: v.to_string(),
         }),
@@ -243,7 +306,7 @@ mod tests {
 
     #[test]
     fn a_request_decodes_from_its_documented_form() {
-        let text = r#"{"v":1,"id":7,"action":{"name":"askobjloc","args":["pepsi1","alice"]},
+        let text = r#"{"v":2,"id":7,"action":{"name":"askobjloc","args":["pepsi1","alice"]},
             "say":"Alice, where is the pepsi?","target":{"kind":"pepsi"}}"#;
         let msg: RequestMsg = decode(text.as_bytes()).unwrap();
         assert_eq!(msg.id, 7);
@@ -259,10 +322,31 @@ mod tests {
 
     #[test]
     fn another_version_is_named_as_such() {
-        let err = decode::<CancelMsg>(br#"{"v":2,"id":1}"#).unwrap_err();
-        assert_eq!(err, WireError::Version { found: "2".into() });
+        for v in ["3", "0", "99", "2.5", "-1", "\"2\""] {
+            let text = format!(r#"{{"v":{v},"id":1}}"#);
+            let err = decode::<CancelMsg>(text.as_bytes()).unwrap_err();
+            assert_eq!(err, WireError::Version { found: v.into() });
+        }
         let err = decode::<CancelMsg>(br#"{"id":1}"#).unwrap_err();
         assert_eq!(err, WireError::NoVersion);
+    }
+
+    /// The decision of version 2: a version 1 message still reads, as one without the
+    /// fields version 2 added.
+    #[test]
+    fn version_one_is_still_read_and_version_two_is_written() {
+        let old: RequestMsg =
+            decode(br#"{"v":1,"id":4,"action":{"name":"moveto","args":["kitchen1"]}}"#).unwrap();
+        assert!(old.tracks.is_empty() && old.report.is_none());
+        let new: ResultMsg =
+            decode(br#"{"v":2,"id":4,"outcome":"succeeded","met":{"track":"t1","person":"sophie"}}"#)
+                .unwrap();
+        assert_eq!(new.met.unwrap().person, "sophie");
+        let written = encode(&CancelMsg {
+            v: WIRE_VERSION,
+            id: 4,
+        });
+        assert_eq!(written, r#"{"v":2,"id":4}"#);
     }
 
     #[test]
