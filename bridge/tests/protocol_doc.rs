@@ -1,5 +1,8 @@
 //! `docs/protocol.md` is data too: every JSON example on the page reads as the message
-//! or file it shows, so the page cannot drift from the code.
+//! or file it shows, in the version this build writes, and its tables of actions name
+//! every action of the laws steward ships with the laws' number of arguments, so the
+//! page cannot drift from the code. (The page's Python robot is run, as printed, by
+//! `python_robot.rs`.)
 
 use steward_bridge::BridgeConfig;
 use steward_bridge::sim::{FaultRates, Schedule, World};
@@ -43,7 +46,11 @@ fn reads_as(text: &str) -> Option<&'static str> {
     let b = text.as_bytes();
     let home = Home::paper();
     let value: serde_json::Value = serde_json::from_str(text).ok()?;
-    if value.get("v").is_some() {
+    if let Some(v) = value.get("v") {
+        // The page shows the version this build writes, not one it merely reads.
+        if v.as_u64() != Some(u64::from(wire::WIRE_VERSION)) {
+            return None;
+        }
         if value.get("action").is_some() {
             return wire::decode::<RequestMsg>(b)
                 .ok()
@@ -157,4 +164,69 @@ fn every_effect_in_the_effects_table_reads_as_a_schedule_effect() {
         seen += 1;
     }
     assert!(seen >= 13, "only {seen} effect examples found");
+}
+
+/// The actions a BC file declares, with their number of arguments.
+fn declared_actions(file: &str) -> Vec<(String, usize)> {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../reasoner/domains").join(file);
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    text.lines()
+        .filter_map(|line| {
+            let (head, kind) = line.split_once("::")?;
+            if !kind.trim().trim_end_matches([';', '.']).trim().ends_with("action") {
+                return None;
+            }
+            let head = head.trim();
+            Some(match head.split_once('(') {
+                Some((name, args)) => (name.to_string(), args.split(',').count()),
+                None => (head.to_string(), 0),
+            })
+        })
+        .collect()
+}
+
+/// How many arguments a table's cell lists: its parts separated by commas outside
+/// parentheses ("person, look (a gesture, posture or `dress(c,g)`), site" is three).
+fn argument_count(cell: &str) -> usize {
+    if cell.trim().is_empty() {
+        return 0;
+    }
+    let mut depth = 0;
+    let mut count = 1;
+    for c in cell.chars() {
+        match c {
+            '(' => depth += 1,
+            ')' => depth -= 1,
+            ',' if depth == 0 => count += 1,
+            _ => {}
+        }
+    }
+    count
+}
+
+#[test]
+fn the_action_tables_name_every_action_of_the_laws_with_its_arguments() {
+    let page = page();
+    let section = page
+        .split("## The actions")
+        .nth(1)
+        .and_then(|s| s.split("\n## ").next())
+        .expect("the page has a section on the actions");
+    let mut documented: Vec<(String, usize)> = Vec::new();
+    for line in section.lines().filter(|l| l.starts_with("| `")) {
+        let cells: Vec<&str> = line.split('|').map(str::trim).collect();
+        let name = cells[1].trim_matches('`').to_string();
+        documented.push((name, argument_count(cells.get(2).copied().unwrap_or(""))));
+    }
+    let laws: Vec<(String, usize)> = ["serve_drink.bc", "gpsr.bc"]
+        .iter()
+        .flat_map(|f| declared_actions(f))
+        .collect();
+    assert!(laws.len() >= 27, "only {} actions declared", laws.len());
+    for (name, arity) in &laws {
+        assert!(
+            documented.contains(&(name.clone(), *arity)),
+            "docs/protocol.md has no row for {name} with {arity} argument(s); it has {documented:?}"
+        );
+    }
 }

@@ -410,3 +410,86 @@ fn following_and_guiding(link: &Link) {
         "alice is not here"
     );
 }
+
+/// The one ```python block of `docs/protocol.md`, as the page prints it.
+fn page_robot() -> String {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../docs/protocol.md");
+    let page = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let blocks: Vec<&str> = page
+        .split("```python\n")
+        .skip(1)
+        .filter_map(|b| b.split("\n```").next())
+        .collect();
+    assert_eq!(blocks.len(), 1, "docs/protocol.md should show one Python robot");
+    blocks[0].to_string()
+}
+
+/// The issue's check of the page: a robot written from it alone, its snippet run as
+/// printed, connects to a steward that listens (as `steward chat --listen` does) and is
+/// driven through an order and the GPSR actions that need something back from it: the
+/// answer to a question, a person met, a question of their own.
+#[test]
+fn the_robot_printed_on_the_protocol_page_is_driven_as_it_stands() {
+    let dir = std::env::temp_dir().join(format!("steward-page-robot-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("page_robot.py");
+    std::fs::write(&file, page_robot()).unwrap();
+    let ep = endpoint();
+    let link = Link::connect(&BridgeConfig::listen_on(&ep)).unwrap();
+    let robot = spawn(&file, &[&ep], Some("ready"));
+    link.wait_for_robot(WAIT).unwrap();
+
+    let report = ok(&link, request("moveto", &["alice"]));
+    assert_eq!(report.place.as_deref(), Some("alice"));
+    let percept = report.percept.expect("the page's robot sends a percept");
+    assert_eq!(percept.place.as_deref(), Some("alice"));
+    ok(
+        &link,
+        saying(
+            request("askorder", &["alice"]),
+            "What can I do for you, Alice?",
+            None,
+        ),
+    );
+    let (report, heard) = act(
+        &link,
+        about(request("askobjloc", &["pepsi1", "alice"]), "pepsi", None),
+    );
+    assert_eq!(report.outcome, Outcome::Succeeded);
+    assert_eq!(heard.len(), 1);
+    assert_eq!(heard[0].speaker.as_deref(), Some("alice"));
+    for (name, args) in [
+        ("moveto", &["diningtable1"][..]),
+        ("detplane", &["diningtable1_plane1"]),
+        ("setlifterheight", &["diningtable1_plane1"]),
+        ("checkdistance", &["pepsi1"]),
+        ("fetch", &["pepsi1"]),
+        ("liftup", &[]),
+        ("stepback", &[]),
+        ("putinbasket", &["pepsi1"]),
+        ("moveto", &["alice"]),
+        ("handover", &["pepsi1", "alice"]),
+        ("moveto", &["livingroom1"]),
+        ("lookforpeople", &["livingroom1"]),
+    ] {
+        ok(&link, about(request(name, args), "pepsi", None));
+    }
+    let report = ok(&link, request("meet", &["sophie"]));
+    assert_eq!(report.met, met("t1", "sophie"));
+    ok(
+        &link,
+        saying(request("greet", &["sophie"]), "Hello, Sophie.", None),
+    );
+    let (report, heard) = act(&link, request("answerquestion", &["sophie"]));
+    assert_eq!(report.outcome, Outcome::Succeeded);
+    assert_eq!(heard[0].speaker.as_deref(), Some("sophie"));
+    link.say("It is noon.", Some("sophie")).unwrap();
+    ok(&link, request("follow", &["sophie", "none"]));
+
+    drop(robot);
+    assert_eq!(
+        link.recv_timeout(Duration::from_secs(5)),
+        Some(RobotEvent::Lost)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
