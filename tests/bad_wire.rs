@@ -1,9 +1,11 @@
 //! A bad wire: a real `steward chat --connect` serving Alice's pepsi from a real `steward
 //! sim` in another process, while a third Zenoh session (this test, on loopback, without
 //! multicast scouting) puts what no robot should send on the robot's keys: another
-//! protocol version, garbage, truncated JSON, fields of the wrong type, a result for an
-//! action never started, a second result for one that ended, and a result for an action
-//! cut off when the robot was lost. Each is written to steward's log (stderr) with what
+//! protocol version, garbage, truncated JSON, fields of the wrong type, version 2's
+//! people in a percept that cannot be believed (a position out of range, a confidence
+//! of 2, a person without a track), a result for an action never started, a second
+//! result for one that ended, and a result for an action cut off when the robot was
+//! lost. (Version 1 messages are still read: the intruder's are of both versions.) Each is written to steward's log (stderr) with what
 //! was skipped and why, none reaches the conversation or the robot's voice, and the
 //! order is served.
 
@@ -116,11 +118,19 @@ fn bad_messages_mid_order_are_logged_and_skipped_and_the_pepsi_is_served() {
     // Mid-order, the robot waiting for Alice's answer.
     let wire = Intruder::connect(&own_ep);
     let k = &wire.keys;
-    let cases: [(String, &[u8], &str); 11] = [
+    let person = |p: &str| {
+        format!(
+            r#"{{"v":2,"time":1,"base":{{"x":0,"y":0,"theta":0}},"camera":{{"position":[0,0,1],"orientation":[0,0,0,1]}},"gripper":{{"position":[0,0,1],"orientation":[0,0,0,1]}},"people":[{p}]}}"#
+        )
+    };
+    let out_of_range = person(r#"{"track":"t1","position":[1e999,0,0],"confidence":0.9}"#);
+    let too_sure = person(r#"{"track":"t1","position":[1,0,0],"confidence":2}"#);
+    let no_track = person(r#"{"track":"","position":[1,0,0],"gesture":"waving","confidence":0.9}"#);
+    let cases: [(String, &[u8], &str); 14] = [
         (
             k.result(),
             br#"{"v":99,"id":1,"outcome":"succeeded"}"#,
-            "protocol version 99, but this steward speaks version 1",
+            "protocol version 99, but this steward speaks version 2 (and reads version 1)",
         ),
         (
             k.result(),
@@ -169,8 +179,23 @@ fn bad_messages_mid_order_are_logged_and_skipped_and_the_pepsi_is_served() {
         ),
         (
             k.heard(),
-            br#"{"v":2,"speaker":"alice","text":"bring me a coke"}"#,
-            "speech/heard could not be read (protocol version 2",
+            br#"{"v":3,"speaker":"alice","text":"bring me a coke"}"#,
+            "speech/heard could not be read (protocol version 3",
+        ),
+        (
+            k.percept(),
+            out_of_range.as_bytes(),
+            "number out of range)",
+        ),
+        (
+            k.percept(),
+            too_sure.as_bytes(),
+            "percept could not be read (people[0].confidence is 2, outside 0..1)",
+        ),
+        (
+            k.percept(),
+            no_track.as_bytes(),
+            "percept could not be read (people[0].track is empty)",
         ),
     ];
     for (key, payload, why) in &cases {

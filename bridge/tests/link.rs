@@ -1,7 +1,8 @@
 //! The link over real Zenoh sessions on loopback, against a bare robot made of raw
-//! Zenoh calls: every message type crosses and comes back unchanged, what cannot be
-//! read is reported and skipped, results are accepted once, and the robot's arrival and
-//! loss are seen.
+//! Zenoh calls: every message type crosses and comes back unchanged, with every field of
+//! version 2 (tracks, report, met, people), what cannot be read is reported and skipped,
+//! results are accepted once, a `met` only from an action that meets people, and the
+//! robot's arrival and loss are seen.
 
 mod common;
 
@@ -15,7 +16,8 @@ use steward_bridge::wire::convert::{
 use steward_bridge::wire::{self, CancelMsg, PerceptMsg, RequestMsg, SayMsg, WIRE_VERSION};
 use steward_bridge::{BridgeConfig, BridgeError, Keys, Link};
 use steward_core::robot::{
-    ActionReport, GripperState, Heard, Outcome, Percept, RobotEvent, SeenObject, SeenPlane,
+    ActionReport, GripperState, Heard, Met, Outcome, Percept, RobotEvent, SeenObject, SeenPerson,
+    SeenPlane,
 };
 use zenoh::pubsub::Publisher;
 use zenoh::{Session, Wait};
@@ -128,7 +130,24 @@ fn percept() -> Percept {
             centre: Point3::new(0.8, 0.0, -0.4),
             height: 0.751,
         }],
-        people: vec![],
+        people: vec![
+            SeenPerson {
+                track: "t4".into(),
+                position: Point3::new(2.1, 0.4, -0.3),
+                gesture: Some("waving".into()),
+                posture: Some("sitting".into()),
+                clothes: vec![("blue".into(), "tshirt".into()), ("black".into(), "coat".into())],
+                confidence: 0.9,
+            },
+            SeenPerson {
+                track: "t5".into(),
+                position: Point3::new(3.0, -1.0, 0.0),
+                gesture: None,
+                posture: None,
+                clothes: vec![],
+                confidence: 0.55,
+            },
+        ],
         hand: Some(GripperState {
             closed: true,
             pressure: 2.47,
@@ -160,6 +179,8 @@ fn every_message_type_crosses_the_sessions_and_comes_back_unchanged() {
     );
     let sent = steward_core::robot::ActionRequest {
         say: Some("Alice, where is the pepsi?".into()),
+        tracks: [("alice".to_string(), "t1".to_string())].into(),
+        report: Some("3".into()),
         ..sent
     };
     link.start(&sent).unwrap();
@@ -239,8 +260,8 @@ fn what_cannot_be_read_is_reported_and_skipped_and_the_link_goes_on() {
         ),
         (
             robot.keys.percept(),
-            br#"{"v":2,"time":0}"#.to_vec(),
-            "protocol version 2",
+            br#"{"v":3,"time":0}"#.to_vec(),
+            "protocol version 3",
         ),
         (
             robot.keys.heard(),
@@ -410,4 +431,46 @@ fn a_zenoh_config_file_named_in_a_bridge_file_is_read_relative_to_it() {
     link.wait_for_robot(WAIT).unwrap();
     robot.shutdown().unwrap();
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A `meet` result's `met` reaches the executive; the same in the result of an action
+/// that meets nobody is said and skipped, and the result still ends its action.
+#[test]
+fn a_met_is_taken_only_from_an_action_that_meets_people() {
+    let ep = endpoint();
+    let robot = BareRobot::listening(&ep);
+    let link = connected(&ep);
+    let met = Some(Met {
+        track: "t2".into(),
+        person: "sophie".into(),
+    });
+    for (name, kept) in [("meet", true), ("askname", true), ("moveto", false)] {
+        let r = request(name, &["sophie"]);
+        link.start(&r).unwrap();
+        robot.received();
+        let report = ActionReport {
+            id: r.id,
+            outcome: Outcome::Succeeded,
+            place: Some("sophie".into()),
+            percept: None,
+            met: met.clone(),
+        };
+        robot.put(&robot.keys.result(), wire::encode(&report_to_wire(&report)));
+        if !kept {
+            match next(&link) {
+                RobotEvent::Skipped(why) => {
+                    assert!(why.contains("only meet and askname meet people"), "{why}")
+                }
+                other => panic!("{other:?}"),
+            }
+        }
+        match next(&link) {
+            RobotEvent::Result(got) => {
+                assert_eq!(got.id, r.id);
+                assert_eq!(got.met, if kept { met.clone() } else { None }, "{name}");
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+    assert!(link.pending().is_empty());
 }

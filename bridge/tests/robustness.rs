@@ -26,6 +26,10 @@ const EXAMPLES: &[&str] = &[
     r#"{"v":1,"id":7,"outcome":"failed","reason":"stuck","place":"diningtable1","percept":{"time":1,"base":{"x":0,"y":0,"theta":0},"camera":{"position":[0,0,1],"orientation":[0,0,0,1]},"gripper":{"position":[0,0,1],"orientation":[0,0,0,1]}}}"#,
     r#"{"v":1,"time":12.3,"moving":false,"base":{"x":6.5,"y":2.9,"theta":-1.5708},"camera":{"position":[6.5,2.8,1.2],"orientation":[0.1749,0.1749,-0.6851,0.6851]},"gripper":{"position":[6.5,2.5,0.81],"orientation":[0.0,0.0,-0.7071,0.7071]},"objects":[{"label":"pepsi","position":[0.71,-0.02,-0.31],"confidence":0.93}],"planes":[{"centre":[0.8,0.0,-0.4],"height":0.751}],"hand":{"closed":true,"pressure":2.47},"basket":1}"#,
     r#"{"v":1,"speaker":"alice","text":"on the end table"}"#,
+    // Version 2's fields.
+    r#"{"v":2,"id":12,"action":{"name":"tellinfo","args":["sophie","gesture","guest1"]},"say":"They are waving.","tracks":{"guest1":"t4"},"report":"waving"}"#,
+    r#"{"v":2,"id":9,"outcome":"succeeded","place":"sophie","met":{"track":"t2","person":"sophie"}}"#,
+    r#"{"v":2,"time":1,"base":{"x":0,"y":0,"theta":0},"camera":{"position":[0,0,1],"orientation":[0,0,0,1]},"gripper":{"position":[0,0,1],"orientation":[0,0,0,1]},"people":[{"track":"t4","position":[2.1,0.4,-0.3],"gesture":"waving","posture":"sitting","clothes":[{"colour":"blue","garment":"tshirt"}],"confidence":0.9}]}"#,
 ];
 
 /// Every decoder and translation on one payload; none may panic.
@@ -70,6 +74,18 @@ fn assert_percept_sound(p: &Percept) {
     for o in &p.objects {
         assert!(o.position.iter().all(|x| x.is_finite()) && (0.0..=1.0).contains(&o.confidence));
     }
+    for person in &p.people {
+        assert!(!person.track.trim().is_empty(), "{person:?}");
+        assert!(person.position.iter().all(|x| x.is_finite()), "{person:?}");
+        assert!((0.0..=1.0).contains(&person.confidence), "{person:?}");
+        assert!(
+            person
+                .clothes
+                .iter()
+                .all(|(c, g)| !c.trim().is_empty() && !g.trim().is_empty()),
+            "{person:?}"
+        );
+    }
 }
 
 /// Every decoder on one payload, asserting what each gives.
@@ -81,7 +97,15 @@ fn decode_and_check(text: &str) {
     };
     let b = text.as_bytes();
     match wire::decode::<RequestMsg>(b).and_then(request_from_wire) {
-        Ok(r) => assert!(!r.call.name.is_empty()),
+        Ok(r) => {
+            assert!(!r.call.name.is_empty());
+            assert!(
+                r.tracks
+                    .iter()
+                    .all(|(p, t)| !p.trim().is_empty() && !t.trim().is_empty()),
+                "{r:?}"
+            );
+        }
         Err(e) => syntax_in_text(&e),
     }
     match wire::decode::<PerceptMsg>(b).and_then(|m| percept_from_wire(m.body)) {
@@ -92,6 +116,9 @@ fn decode_and_check(text: &str) {
         Ok(r) => {
             if let Some(p) = &r.percept {
                 assert_percept_sound(p);
+            }
+            if let Some(m) = &r.met {
+                assert!(!m.track.trim().is_empty() && !m.person.trim().is_empty());
             }
         }
         Err(e) => syntax_in_text(&e),
