@@ -182,11 +182,7 @@ fn bad_messages_mid_order_are_logged_and_skipped_and_the_pepsi_is_served() {
             br#"{"v":3,"speaker":"alice","text":"bring me a coke"}"#,
             "speech/heard could not be read (protocol version 3",
         ),
-        (
-            k.percept(),
-            out_of_range.as_bytes(),
-            "number out of range)",
-        ),
+        (k.percept(), out_of_range.as_bytes(), "number out of range)"),
         (
             k.percept(),
             too_sure.as_bytes(),

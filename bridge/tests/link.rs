@@ -136,7 +136,10 @@ fn percept() -> Percept {
                 position: Point3::new(2.1, 0.4, -0.3),
                 gesture: Some("waving".into()),
                 posture: Some("sitting".into()),
-                clothes: vec![("blue".into(), "tshirt".into()), ("black".into(), "coat".into())],
+                clothes: vec![
+                    ("blue".into(), "tshirt".into()),
+                    ("black".into(), "coat".into()),
+                ],
                 confidence: 0.9,
             },
             SeenPerson {

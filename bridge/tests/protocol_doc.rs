@@ -168,12 +168,19 @@ fn every_effect_in_the_effects_table_reads_as_a_schedule_effect() {
 
 /// The actions a BC file declares, with their number of arguments.
 fn declared_actions(file: &str) -> Vec<(String, usize)> {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../reasoner/domains").join(file);
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../reasoner/domains")
+        .join(file);
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     text.lines()
         .filter_map(|line| {
             let (head, kind) = line.split_once("::")?;
-            if !kind.trim().trim_end_matches([';', '.']).trim().ends_with("action") {
+            if !kind
+                .trim()
+                .trim_end_matches([';', '.'])
+                .trim()
+                .ends_with("action")
+            {
                 return None;
             }
             let head = head.trim();

@@ -311,11 +311,7 @@ fn meeting_and_asking_names(link: &Link) {
 fn telling(link: &Link) {
     ok(link, request("moveto", &["alice"]));
     let tell = |name: &str, args: &[&str], text: &str, value: Option<&str>| {
-        let r = tracked(
-            saying(request(name, args), text, value),
-            "guest1",
-            "t3",
-        );
+        let r = tracked(saying(request(name, args), text, value), "guest1", "t3");
         ok(link, r);
     };
     tell("greet", &["alice"], "Hello, Alice. I am steward.", None);
@@ -367,8 +363,11 @@ fn a_question_asked_and_answered(link: &Link) {
             Some(RobotEvent::Heard(h)) => {
                 assert_eq!(h.speaker.as_deref(), Some("alice"));
                 assert!(h.text.contains("capital"), "{h:?}");
-                link.say("Amsterdam is the capital of the Netherlands.", Some("alice"))
-                    .unwrap();
+                link.say(
+                    "Amsterdam is the capital of the Netherlands.",
+                    Some("alice"),
+                )
+                .unwrap();
             }
             Some(RobotEvent::Result(report)) if report.id == id => {
                 assert_eq!(report.outcome, Outcome::Succeeded);
@@ -420,7 +419,11 @@ fn page_robot() -> String {
         .skip(1)
         .filter_map(|b| b.split("\n```").next())
         .collect();
-    assert_eq!(blocks.len(), 1, "docs/protocol.md should show one Python robot");
+    assert_eq!(
+        blocks.len(),
+        1,
+        "docs/protocol.md should show one Python robot"
+    );
     blocks[0].to_string()
 }
 

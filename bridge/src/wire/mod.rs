@@ -338,9 +338,10 @@ mod tests {
         let old: RequestMsg =
             decode(br#"{"v":1,"id":4,"action":{"name":"moveto","args":["kitchen1"]}}"#).unwrap();
         assert!(old.tracks.is_empty() && old.report.is_none());
-        let new: ResultMsg =
-            decode(br#"{"v":2,"id":4,"outcome":"succeeded","met":{"track":"t1","person":"sophie"}}"#)
-                .unwrap();
+        let new: ResultMsg = decode(
+            br#"{"v":2,"id":4,"outcome":"succeeded","met":{"track":"t1","person":"sophie"}}"#,
+        )
+        .unwrap();
         assert_eq!(new.met.unwrap().person, "sophie");
         let written = encode(&CancelMsg {
             v: WIRE_VERSION,

@@ -175,7 +175,8 @@ mod tests {
 
     #[test]
     fn a_track_without_a_name_is_refused_and_an_empty_report_is_none() {
-        let text = r#"{"v":2,"id":5,"action":{"name":"greet","args":["guest1"]},"tracks":{"guest1":" "}}"#;
+        let text =
+            r#"{"v":2,"id":5,"action":{"name":"greet","args":["guest1"]},"tracks":{"guest1":" "}}"#;
         let err = request_from_wire(decode(text.as_bytes()).unwrap()).unwrap_err();
         assert!(err.to_string().contains("tracks"), "{err}");
         let text = r#"{"v":2,"id":5,"action":{"name":"greet","args":["guest1"]},"report":""}"#;

@@ -242,9 +242,8 @@ mod tests {
 
     #[test]
     fn a_confidence_above_one_is_refused() {
-        let err =
-            percept(r#","objects":[{"label":"pepsi","position":[1,0,0],"confidence":3}]"#)
-                .unwrap_err();
+        let err = percept(r#","objects":[{"label":"pepsi","position":[1,0,0],"confidence":3}]"#)
+            .unwrap_err();
         assert!(err.to_string().contains("outside 0..1"), "{err}");
         let err = percept(r#","people":[{"track":"t1","position":[1,0,0],"confidence":1.5}]"#)
             .unwrap_err();
@@ -273,8 +272,8 @@ mod tests {
 
     #[test]
     fn a_person_without_a_track_or_with_half_a_garment_is_refused() {
-        let err = percept(r#","people":[{"track":"","position":[1,0,0],"confidence":1}]"#)
-            .unwrap_err();
+        let err =
+            percept(r#","people":[{"track":"","position":[1,0,0],"confidence":1}]"#).unwrap_err();
         assert_eq!(err, WireError::Invalid("people[0].track is empty".into()));
         let err = percept(
             r#","people":[{"track":"t1","position":[1,0,0],"confidence":1,"clothes":[{"colour":"red","garment":""}]}]"#,
