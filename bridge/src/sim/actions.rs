@@ -18,6 +18,8 @@ pub(super) enum Deed {
     Arrive {
         place: String,
         side: Option<Side>,
+        /// The person the robot drove up to (the simulator's id).
+        facing: Option<String>,
     },
     Plane,
     Lifter {
@@ -46,6 +48,8 @@ pub(super) enum Deed {
         wanted: Option<String>,
     },
     Spoken,
+    /// The end of an action of the GPSR domain.
+    Gpsr(super::gpsr::Deed),
 }
 
 /// How long an action takes when it fails before doing anything.
@@ -82,6 +86,9 @@ pub(super) fn plan(sim: &mut Sim, request: ActionRequest) -> Running {
 }
 
 fn plan_action(sim: &mut Sim, r: &mut Running) -> Result<(), String> {
+    if let Some(planned) = super::gpsr::plan(sim, r) {
+        return planned;
+    }
     let call = r.request.call.clone();
     let arity = super::schedule::signature(&call.name)
         .ok_or_else(|| format!("this robot cannot '{}'", call.name))?
@@ -96,7 +103,10 @@ fn plan_action(sim: &mut Sim, r: &mut Running) -> Result<(), String> {
     let arg = |i: usize| call.args[i].clone();
     let body = sim.body;
     match call.name.as_str() {
-        "moveto" => plan_moveto(sim, r, &arg(0)),
+        "moveto" => {
+            let request = r.request.clone();
+            plan_moveto(sim, r, &request, &arg(0))
+        }
         "askorder" => {
             let person = person_here(sim, &arg(0))?;
             let text = r
@@ -261,12 +271,12 @@ fn plan_action(sim: &mut Sim, r: &mut Running) -> Result<(), String> {
         }
         "handover" => {
             arm_free(sim)?;
-            person_here(sim, &arg(1))?;
+            let i = sim.in_front(&r.request, &arg(1))?;
             carried(sim, &arg(0))?;
             r.duration = 4.0;
             r.finish = Finish::Done(Deed::Handover {
                 called: arg(0),
-                person: arg(1),
+                person: sim.world.people[i].id.clone(),
                 wanted: r.request.target.as_ref().map(|t| t.kind.clone()),
             });
             Ok(())
@@ -275,7 +285,12 @@ fn plan_action(sim: &mut Sim, r: &mut Running) -> Result<(), String> {
     }
 }
 
-fn plan_moveto(sim: &mut Sim, r: &mut Running, place: &str) -> Result<(), String> {
+fn plan_moveto(
+    sim: &mut Sim,
+    r: &mut Running,
+    request: &ActionRequest,
+    place: &str,
+) -> Result<(), String> {
     let body = sim.body;
     if let Some(held) = &sim.world.robot.holding {
         return Err(format!(
@@ -285,6 +300,10 @@ fn plan_moveto(sim: &mut Sim, r: &mut Running, place: &str) -> Result<(), String
     }
     let from = sim.base();
     // A placement or a place to go: the robot stands at its nearer side.
+    let facing = sim
+        .resolve(request, place)
+        .filter(|_| sim.home.location(place).is_none() && sim.home.room(place).is_none())
+        .map(|i| sim.world.people[i].id.clone());
     let (goal, side) = if let Some(f) = sim.home.location(place).cloned() {
         let side = match sim.armed.stand.iter().position(|(at, _, _)| at == place) {
             Some(i) => {
@@ -300,7 +319,7 @@ fn plan_moveto(sim: &mut Sim, r: &mut Running, place: &str) -> Result<(), String
             geometry::standing_pose(&f, side, 0.0, body.standoff),
             Some(side),
         )
-    } else if let Some(p) = sim.person_pose(place) {
+    } else if let Some(p) = sim.person_pose(request, place) {
         (geometry::facing_person(&p, body.person_distance), None)
     } else if let Some(room) = sim.home.room(place) {
         let centre = Vector2::new(
@@ -314,8 +333,12 @@ fn plan_moveto(sim: &mut Sim, r: &mut Running, place: &str) -> Result<(), String
     r.finish = Finish::Done(Deed::Arrive {
         place: place.to_string(),
         side,
+        facing: facing.clone(),
     });
-    if sim.world.robot.place == place && sim.world.robot.side == side {
+    if sim.world.robot.place == place
+        && sim.world.robot.side == side
+        && sim.world.robot.facing == facing
+    {
         r.duration = 0.5;
         return Ok(());
     }

@@ -16,14 +16,25 @@ use steward_core::robot::{ActionRequest, Outcome, Percept};
 pub(super) fn finish(sim: &mut Sim, request: &ActionRequest, deed: Deed) -> Outcome {
     let robot = &mut sim.world.robot;
     match deed {
-        Deed::Arrive { place, side } => {
+        Deed::Arrive {
+            place,
+            side,
+            facing,
+        } => {
+            sim.world.record.visits.push(place.clone());
+            if let Some(id) = &facing {
+                sim.world.record.faced.push(id.clone());
+            }
+            let robot = &mut sim.world.robot;
             robot.place = place;
             robot.side = side;
+            robot.facing = facing;
             robot.arm_extended = false;
             robot.stepped_back = false;
             robot.lifted = false;
         }
         Deed::Plane | Deed::Spoken | Deed::Check => {}
+        Deed::Gpsr(deed) => return super::gpsr::finish(sim, request, deed),
         Deed::Lifter { plane } => robot.lifter = Some(plane),
         Deed::Adjust { object, side } => {
             robot.side = Some(side);

@@ -18,7 +18,10 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use steward_core::DataError;
 use steward_core::home::{Home, Location, Pose2};
-use steward_core::robot::{ActionId, ActionReport, ActionRequest, Heard, Outcome, Percept};
+use std::collections::BTreeMap;
+use steward_core::robot::{
+    ActionId, ActionReport, ActionRequest, Heard, Met, Outcome, Percept,
+};
 
 /// What the simulated robot sends, in order.
 #[derive(Debug, Clone, PartialEq)]
@@ -39,6 +42,17 @@ pub struct Sim {
     pub(super) rng_vision: ChaCha8Rng,
     pub(super) rng_faults: ChaCha8Rng,
     pub(super) rng_people: ChaCha8Rng,
+    /// The camera's view of people: a stream of its own, so that people in view do not
+    /// change what it sees of things.
+    pub(super) rng_crowd: ChaCha8Rng,
+    /// The robot's track of each person it has seen or met, by the person's id.
+    pub(super) tracks: BTreeMap<String, String>,
+    /// Whom the action ending now met (`meet`, `askname`).
+    pub(super) met: Option<Met>,
+    /// What the look ending now took in (`lookforpeople`, `survey`).
+    pub(super) looking: Option<super::gpsr::Looking>,
+    /// The question a person is asking now (`answerquestion`).
+    pub(super) asking: Option<super::talk::Asking>,
     pub(super) script: Script,
     pub(super) armed: Armed,
     pub(super) seeing: Vec<Seeing>,
@@ -113,15 +127,17 @@ pub(super) enum Finish {
     Done(super::actions::Deed),
 }
 
-/// The simulator's world at its start: the robot at the arena's start, the things and
-/// people where the arena's world (steward-core's) says, nothing delivered yet.
+/// The simulator's world at its start: the robot at the world's start (else the
+/// arena's), the things and people where the arena's world (steward-core's) says,
+/// nothing delivered yet.
 fn first_world(home: &Home, truth: &steward_core::World) -> World {
-    let start = geometry::iso(&home.robot.pose);
+    let begin = truth.robot.as_ref().unwrap_or(&home.robot);
+    let start = geometry::iso(&begin.pose);
     World {
         time: 0.0,
         robot: RobotTruth {
             pose: geometry::pose(&start),
-            place: home.robot.start.clone(),
+            place: begin.start.clone(),
             side: None,
             lifter: None,
             holding: None,
@@ -131,6 +147,7 @@ fn first_world(home: &Home, truth: &steward_core::World) -> World {
             arm_extended: false,
             arm_stuck: false,
             basket: Vec::new(),
+            facing: None,
         },
         objects: truth
             .objects
@@ -152,15 +169,35 @@ fn first_world(home: &Home, truth: &steward_core::World) -> World {
         people: truth
             .people
             .iter()
-            .map(|p| PersonState {
-                id: p.id.clone(),
-                pose: p.pose,
-            })
+            .map(|p| person_state(home, p))
             .collect(),
         deliveries: Vec::new(),
         actions: 0,
         said: Vec::new(),
         running: None,
+        record: Default::default(),
+    }
+}
+
+/// A person of the world as the simulator keeps them: the name they give (a person of
+/// the arena gives their first), their looks in the laws' words.
+fn person_state(home: &Home, p: &steward_core::world::PersonTruth) -> PersonState {
+    use steward_core::world::look_term;
+    let name = p.name.clone().or_else(|| {
+        home.person(&p.id)
+            .and_then(|k| k.names.first().cloned())
+    });
+    PersonState {
+        id: p.id.clone(),
+        pose: p.pose,
+        name,
+        gesture: p.gesture.as_deref().map(look_term),
+        posture: p.posture.as_deref().map(look_term),
+        clothes: p
+            .clothes
+            .iter()
+            .map(|c| (look_term(&c.colour), look_term(&c.garment)))
+            .collect(),
     }
 }
 
@@ -196,6 +233,11 @@ impl Sim {
             rng_vision: stream(1),
             rng_faults: stream(2),
             rng_people: stream(3),
+            rng_crowd: stream(4),
+            tracks: BTreeMap::new(),
+            met: None,
+            looking: None,
+            asking: None,
             armed: Armed::default(),
             seeing: Vec::new(),
             running: None,
@@ -290,6 +332,7 @@ impl Sim {
 
     /// Something the executive asked the robot to say.
     pub fn say(&mut self, text: String, to: Option<String>) {
+        self.heard_by_asker(&text, to.as_deref());
         self.world.said.push(Said { to, text });
         if self.world.said.len() > 50 {
             self.world.said.remove(0);
@@ -316,6 +359,7 @@ impl Sim {
             let (_, mid) = r.events.remove(0);
             self.happen(mid, &r.request.call.name);
         }
+        self.answer_came(&mut r);
         if r.elapsed + 1e-9 >= r.duration {
             let finish = std::mem::replace(&mut r.finish, Finish::Fail(String::new()));
             self.end(r, Some(finish));
@@ -417,14 +461,16 @@ impl Sim {
                 self.move_random();
             }
         }
-        let percept = self.perceive(false, r.sweep);
+        let mut percept = self.perceive(false, r.sweep);
+        self.looked_into(&mut percept);
+        self.asking = None;
         let outcome = super::deeds::judge(self, &request, outcome, &percept);
         self.out.push(Output::Result(ActionReport {
             id: request.id,
             outcome,
             place: Some(self.world.robot.place.clone()),
             percept: Some(percept),
-            met: None,
+            met: self.met.take(),
         }));
     }
 
@@ -436,6 +482,7 @@ impl Sim {
         }
         self.world.robot.side = None;
         self.world.robot.arm_extended = false;
+        self.world.robot.facing = None;
     }
 
     pub(super) fn handovers(&self) -> u32 {
@@ -451,13 +498,9 @@ impl Sim {
         geometry::iso(&self.world.robot.pose)
     }
 
-    /// Where a person of the world stands now.
-    pub(super) fn person_pose(&self, id: &str) -> Option<Pose2> {
-        self.world
-            .people
-            .iter()
-            .find(|p| p.id == id)
-            .map(|p| p.pose)
+    /// Where the person a request's symbol names stands now (by its track, else by id).
+    pub(super) fn person_pose(&self, request: &ActionRequest, symbol: &str) -> Option<Pose2> {
+        self.resolve(request, symbol).map(|i| self.world.people[i].pose)
     }
 
     /// The furniture the robot stands at.

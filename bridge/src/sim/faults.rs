@@ -1,10 +1,13 @@
 //! Fault rates: how often, at random under the seed, the simulated robot's vision
 //! misnames or misses a thing, a grasp fails, the gripper hits the can, a thing slips
-//! from the basket, a person moves a thing, and how people answer "where is X?".
+//! from the basket, a person moves a thing, how people answer "where is X?", and how
+//! people let a GPSR task down (missed or misread by the camera, not answering to
+//! their name, lost on the way).
 //!
 //! A faults file is JSON; every field may be left out (the default is a robot without
 //! faults whose people always answer precisely). `bridge/data/faults_paper.json` is an
-//! example with the kinds of faults the paper's robot met.
+//! example with the kinds of faults the paper's robot met; `bridge/data/faults_gpsr.json`
+//! adds people's.
 
 use super::load::{self, Checker};
 use serde::{Deserialize, Serialize};
@@ -29,6 +32,42 @@ pub struct FaultRates {
     /// Per action: a person moves a thing while the robot acts.
     pub move_during_order: f64,
     pub answers: AnswerOdds,
+    pub people: PeopleFaults,
+}
+
+/// How people and the robot's view of them let a GPSR task down, each a chance per
+/// occasion.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PeopleFaults {
+    /// Per person in view, per look: the camera misses them (a second look may not).
+    pub miss: f64,
+    /// Per person seen: their gesture (or, without one, their posture) is misread.
+    pub misread: f64,
+    /// Per `meet`: the person called does not answer.
+    pub no_answer: f64,
+    /// Per `askname`: the person will not say their name.
+    pub refuse_name: f64,
+    /// Per `askname`: the robot hears a wrong name.
+    pub wrong_name: f64,
+    /// Per `follow`: the robot loses the person on the way.
+    pub lose: f64,
+    /// Per `guide`: the person stops following the robot on the way.
+    pub stop_following: f64,
+}
+
+impl Default for PeopleFaults {
+    fn default() -> PeopleFaults {
+        PeopleFaults {
+            miss: 0.0,
+            misread: 0.0,
+            no_answer: 0.0,
+            refuse_name: 0.0,
+            wrong_name: 0.0,
+            lose: 0.0,
+            stop_following: 0.0,
+        }
+    }
 }
 
 /// The recogniser: how reliably and how precisely it sees.
@@ -79,6 +118,7 @@ impl Default for FaultRates {
             move_between_orders: 0.0,
             move_during_order: 0.0,
             answers: AnswerOdds::default(),
+            people: PeopleFaults::default(),
         }
     }
 }
@@ -148,6 +188,18 @@ impl FaultRates {
         c.rate("slip", self.slip)?;
         c.rate("move_between_orders", self.move_between_orders)?;
         c.rate("move_during_order", self.move_during_order)?;
+        let p = &self.people;
+        for (at, x) in [
+            ("people.miss", p.miss),
+            ("people.misread", p.misread),
+            ("people.no_answer", p.no_answer),
+            ("people.refuse_name", p.refuse_name),
+            ("people.wrong_name", p.wrong_name),
+            ("people.lose", p.lose),
+            ("people.stop_following", p.stop_following),
+        ] {
+            c.rate(at, x)?;
+        }
         let a = &self.answers;
         for (at, x) in [
             ("answers.precise", a.precise),
@@ -204,5 +256,12 @@ mod tests {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/faults_paper.json");
         let rates = FaultRates::load(&path).unwrap();
         assert!(rates.grasp_fail > 0.0 && rates.answers.vague > 0.0);
+    }
+
+    #[test]
+    fn the_gpsr_faults_file_loads_with_peoples_faults() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/faults_gpsr.json");
+        let rates = FaultRates::load(&path).unwrap();
+        assert!(rates.people.miss > 0.0 && rates.people.stop_following > 0.0);
     }
 }

@@ -116,7 +116,7 @@ pub(super) fn person_here(sim: &Sim, id: &str) -> Result<String, String> {
         .person(id)
         .ok_or_else(|| format!("'{id}' is not a person of this home"))?;
     let name = first(&p.names, &p.id);
-    let near = sim.person_pose(id).is_some_and(|pose| {
+    let near = sim.world.person(id).map(|p| p.pose).is_some_and(|pose| {
         (Vector2::new(pose.x, pose.y) - sim.base().translation.vector).norm() <= 1.5
     });
     if sim.world.robot.place == id && near {

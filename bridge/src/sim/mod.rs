@@ -9,17 +9,23 @@
 
 mod actions;
 mod camera;
+mod crowd;
 mod deeds;
 pub mod engine;
 pub mod faults;
 pub mod geometry;
+mod gpsr;
+pub mod judge;
 pub mod load;
 mod locate;
+mod look;
 mod node;
 mod people;
 mod perception;
 pub mod schedule;
 mod script;
+pub mod talk;
+mod walk;
 pub mod world;
 
 pub use camera::{FastCamera, Stream};

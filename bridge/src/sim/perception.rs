@@ -133,7 +133,7 @@ impl Sim {
             gripper,
             objects,
             planes,
-            people: vec![],
+            people: self.people_in_view(&camera, half_fov, moving),
             hand: Some(GripperState {
                 closed: self.world.robot.gripper_closed,
                 pressure,

@@ -22,6 +22,70 @@ pub struct World {
     pub said: Vec<Said>,
     /// The action running now, as `a3 moveto(diningtable1)`.
     pub running: Option<String>,
+    /// The record of what the robot did with people, for a judge (`super::judge`).
+    #[serde(default)]
+    pub record: Record,
+}
+
+/// What the robot did with people and where it went, in order: what a judge of a
+/// command reads besides where things and people ended up.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Record {
+    /// The places the robot arrived at (rooms, locations, people's symbols).
+    pub visits: Vec<String>,
+    /// The people the robot stood in front of (the simulator's ids), in order.
+    pub faced: Vec<String>,
+    /// The people who answered to a name or gave theirs.
+    pub met: Vec<Meeting>,
+    /// Every telling action that ended well: who was told what.
+    pub told: Vec<Told>,
+    /// Every question asked, and the robot's answer.
+    pub questions: Vec<Question>,
+    /// Every follow and guide that ended well.
+    pub walks: Vec<Walk>,
+    /// The sites the robot looked at people at, and the placements it surveyed.
+    pub looked: Vec<String>,
+}
+
+/// A person met: who they are, the symbol the robot asked for, and the name they gave.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Meeting {
+    pub person: String,
+    pub called: String,
+    pub name: String,
+}
+
+/// One telling action: to whom (the simulator's id, and the robot's symbol), the
+/// action and its arguments, the sentence said and the value reported.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Told {
+    pub person: String,
+    pub called: String,
+    pub action: String,
+    pub args: Vec<String>,
+    pub sentence: String,
+    pub report: Option<String>,
+}
+
+/// A question a person asked, the answer the robot gave (if any), and whether the
+/// answer was right.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Question {
+    pub person: String,
+    pub question: String,
+    pub answer: Option<String>,
+    pub right: bool,
+}
+
+/// A walk with a person: following them or guiding them, to the site asked (`None`
+/// for a follow with no end, which the person ended at `ended`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Walk {
+    pub guide: bool,
+    pub person: String,
+    pub to: Option<String>,
+    pub ended: String,
 }
 
 /// The robot's body.
@@ -44,6 +108,9 @@ pub struct RobotTruth {
     /// The arm is stuck after hitting something; manipulation fails until unstuck.
     pub arm_stuck: bool,
     pub basket: Vec<String>,
+    /// The person the robot stands in front of (the simulator's id).
+    #[serde(default)]
+    pub facing: Option<String>,
 }
 
 /// The two long sides of a piece of furniture, in its own frame: `front` faces its -y
@@ -102,6 +169,16 @@ pub enum Whereabouts {
 pub struct PersonState {
     pub id: String,
     pub pose: Pose2,
+    /// The name they give when asked (a person of the arena gives their first name).
+    #[serde(default)]
+    pub name: Option<String>,
+    /// How they look, in the laws' words: `waving`, `sitting`, (`blue`, `tshirt`).
+    #[serde(default)]
+    pub gesture: Option<String>,
+    #[serde(default)]
+    pub posture: Option<String>,
+    #[serde(default)]
+    pub clothes: Vec<(String, String)>,
 }
 
 /// One handover: who got which thing, of what kind, and what the robot meant to give.
@@ -131,6 +208,10 @@ pub struct Said {
 }
 
 impl World {
+    pub fn person(&self, id: &str) -> Option<&PersonState> {
+        self.people.iter().find(|p| p.id == id)
+    }
+
     pub fn object(&self, id: &str) -> Option<&ObjectState> {
         self.objects.iter().find(|o| o.id == id)
     }

@@ -88,6 +88,7 @@ pub(super) fn read(text: &str, file: &str) -> Result<(Home, World), DataError> {
                 clothes: Vec::new(),
             })
             .collect(),
+        robot: None,
     };
     let home = Home {
         name: f.name,

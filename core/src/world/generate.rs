@@ -12,25 +12,26 @@
 //!    guests): the beacon they stand at (of the beacons, else of all locations), the
 //!    gesture, the posture, the colour and the garment, and for a guest first a name.
 
-use super::{Clothing, ObjectTruth, PersonTruth, World};
+use super::{Clothing, Needs, ObjectTruth, PersonTruth, World};
+use crate::data::DataError;
 use crate::home::{Home, Location, Point2, Pose2};
 use nalgebra::{Isometry2, Point2 as P2, Vector2};
 
 /// What a generated person may do with their arms, how they may hold themselves, and
 /// what they may wear: the words of service-robot tasks, not of one arena.
-const GESTURES: &[&str] = &[
+pub(super) const GESTURES: &[&str] = &[
     "waving",
     "raising the left arm",
     "raising the right arm",
     "pointing to the left",
     "pointing to the right",
 ];
-const POSTURES: &[&str] = &["standing", "sitting", "lying"];
-const COLOURS: &[&str] = &["blue", "yellow", "black", "white", "red", "orange", "gray"];
-const GARMENTS: &[&str] = &["t shirt", "shirt", "blouse", "sweater", "coat", "jacket"];
+pub(super) const POSTURES: &[&str] = &["standing", "sitting", "lying"];
+pub(super) const COLOURS: &[&str] = &["blue", "yellow", "black", "white", "red", "orange", "gray"];
+pub(super) const GARMENTS: &[&str] = &["t shirt", "shirt", "blouse", "sweater", "coat", "jacket"];
 
 /// Names guests may give, when the arena knows nobody by that name.
-const GUEST_NAMES: &[&str] = &[
+pub(super) const GUEST_NAMES: &[&str] = &[
     "Alex", "Charlie", "Dana", "Jordan", "Morgan", "Riley", "Sam", "Taylor",
 ];
 
@@ -43,10 +44,10 @@ const PERSON_STANDOFF: f64 = 0.8;
 const PERSON_SPACING: f64 = 0.7;
 
 /// SplitMix64: a few lines, no dependency, the same numbers everywhere.
-struct Draw(u64);
+pub(super) struct Draw(pub u64);
 
 impl Draw {
-    fn next(&mut self) -> u64 {
+    pub fn next(&mut self) -> u64 {
         self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.0;
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
@@ -55,37 +56,78 @@ impl Draw {
     }
 
     /// One of `0..n` (n > 0).
-    fn below(&mut self, n: usize) -> usize {
+    pub fn below(&mut self, n: usize) -> usize {
         (self.next() % n.max(1) as u64) as usize
     }
 
     /// A number in [0, 1).
-    fn unit(&mut self) -> f64 {
+    pub fn unit(&mut self) -> f64 {
         (self.next() >> 11) as f64 / (1u64 << 53) as f64
     }
 
-    fn pick<'a>(&mut self, words: &[&'a str]) -> &'a str {
+    pub fn pick<'a>(&mut self, words: &[&'a str]) -> &'a str {
         words[self.below(words.len())]
     }
 }
 
 impl World {
+    /// A world of `home` made for a command from `seed`: the world [`World::generate`]
+    /// makes (its things, drawn the same way), with things moved or added where the
+    /// needs want them, only the people they ask for and the bystanders, the operator
+    /// at the robot's start, and the robot at the start they name. The same arena,
+    /// seed and needs make the same world; needs that name what the arena has not are
+    /// an error that says which need.
+    pub fn generate_for(home: &Home, seed: u64, needs: &Needs) -> Result<World, DataError> {
+        let mut draw = Draw(seed);
+        let mut placed = placed(home, &mut draw);
+        super::fit::things(home, &mut draw, &mut placed, &needs.things)?;
+        let objects = lay_out(home, &placed, &mut draw);
+        let robot = super::fit::start(home, needs)?;
+        let start = robot.clone().unwrap_or_else(|| home.robot.clone());
+        let people = super::fit::people(home, &mut draw, needs, &start)?;
+        Ok(World {
+            objects,
+            people,
+            robot,
+        })
+    }
+
     /// A world of `home` made from `seed` by the method of this module's page.
     pub fn generate(home: &Home, seed: u64) -> World {
         let mut draw = Draw(seed);
         let objects = things(home, &mut draw);
         let people = people(home, &mut draw);
-        World { objects, people }
+        World {
+            objects,
+            people,
+            robot: None,
+        }
     }
+}
+
+/// A thing before it is laid out: its id, kind, placement (an index into the
+/// placements) and plane.
+#[derive(Debug, Clone)]
+pub(super) struct Placed {
+    pub id: String,
+    pub kind: String,
+    pub at: usize,
+    pub plane: usize,
 }
 
 /// Steps 1 and 2: every instance of every kind on a placement.
 fn things(home: &Home, draw: &mut Draw) -> Vec<ObjectTruth> {
+    let placed = placed(home, draw);
+    lay_out(home, &placed, draw)
+}
+
+/// Step 1: the placement and plane of every instance of every kind.
+pub(super) fn placed(home: &Home, draw: &mut Draw) -> Vec<Placed> {
     let placements: Vec<&Location> = home.placements().collect();
     if placements.is_empty() {
         return Vec::new();
     }
-    let mut placed: Vec<(String, String, usize, usize)> = Vec::new();
+    let mut placed = Vec::new();
     for k in &home.kinds {
         for j in 0..k.instances.len() {
             let usual = home
@@ -93,27 +135,39 @@ fn things(home: &Home, draw: &mut Draw) -> Vec<ObjectTruth> {
                 .and_then(|p| placements.iter().position(|q| q.id == p.id));
             let at = usual.unwrap_or_else(|| draw.below(placements.len()));
             let plane = draw.below(placements[at].planes.len());
-            placed.push((format!("{}_{}", k.id, j + 1), k.id.clone(), at, plane));
+            placed.push(Placed {
+                id: format!("{}_{}", k.id, j + 1),
+                kind: k.id.clone(),
+                at,
+                plane,
+            });
         }
     }
+    placed
+}
+
+/// Step 2: the things of one plane in a row along it, evenly spaced, in order, each at
+/// a sideways offset drawn.
+pub(super) fn lay_out(home: &Home, placed: &[Placed], draw: &mut Draw) -> Vec<ObjectTruth> {
+    let placements: Vec<&Location> = home.placements().collect();
     let mut out = Vec::with_capacity(placed.len());
-    for (i, (id, kind, at, plane)) in placed.iter().enumerate() {
+    for (i, p) in placed.iter().enumerate() {
         let row: Vec<usize> = (0..placed.len())
-            .filter(|&o| placed[o].2 == *at && placed[o].3 == *plane)
+            .filter(|&o| placed[o].at == p.at && placed[o].plane == p.plane)
             .collect();
         let place = row.iter().position(|&o| o == i).unwrap_or(0);
-        let f = placements[*at];
+        let f = placements[p.at];
         // Within the middle 80% of its length and 30% of its depth.
         let along = (place as f64 + 0.5) / row.len() as f64 - 0.5;
         out.push(ObjectTruth {
-            id: id.clone(),
-            kind: kind.clone(),
+            id: p.id.clone(),
+            kind: p.kind.clone(),
             on: f.id.clone(),
             offset: Point2 {
                 x: 0.8 * f.size.x.abs() * along,
                 y: 0.3 * f.size.y.abs() * (draw.unit() - 0.5),
             },
-            plane: Some(*plane),
+            plane: Some(p.plane),
         });
     }
     out
@@ -184,10 +238,16 @@ fn people(home: &Home, draw: &mut Draw) -> Vec<PersonTruth> {
 
 /// The pose of the `k`th person at a location: in front of its front edge, facing
 /// away from it, the first in the middle and the others alternately to either side.
-fn before(l: &Location, k: usize) -> Pose2 {
-    let step = k.div_ceil(2) as f64 * PERSON_SPACING;
+pub(super) fn before(l: &Location, k: usize) -> Pose2 {
+    before_at(l, k, PERSON_STANDOFF, PERSON_SPACING)
+}
+
+/// The pose of the `k`th person at `standoff` from a location's front edge, `spacing`
+/// apart.
+pub(super) fn before_at(l: &Location, k: usize, standoff: f64, spacing: f64) -> Pose2 {
+    let step = k.div_ceil(2) as f64 * spacing;
     let lateral = if k % 2 == 1 { step } else { -step };
-    let local = P2::new(lateral, -(l.size.y.abs() / 2.0 + PERSON_STANDOFF));
+    let local = P2::new(lateral, -(l.size.y.abs() / 2.0 + standoff));
     let frame = Isometry2::new(Vector2::new(l.pose.x, l.pose.y), l.pose.theta);
     let p = frame * local;
     Pose2 {
@@ -198,7 +258,7 @@ fn before(l: &Location, k: usize) -> Pose2 {
 }
 
 /// The middle of the first room, for an arena without locations.
-fn room_middle(home: &Home) -> Pose2 {
+pub(super) fn room_middle(home: &Home) -> Pose2 {
     home.rooms.first().map_or(
         Pose2 {
             x: 0.0,

@@ -7,10 +7,14 @@
 //! people's poses of a version 1 home file, or made from an arena and a seed by
 //! [`World::generate`].
 
+mod fit;
 mod generate;
+mod needs;
+
+pub use needs::{GESTURES, Look, Needs, OPERATOR, POSTURES, PersonNeed, ThingNeed, kinds_of, look_term};
 
 use crate::data::{self, DataError};
-use crate::home::{Home, Point2, Pose2, is_symbol};
+use crate::home::{Home, Point2, Pose2, RobotStart, is_symbol};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeSet;
 use std::path::Path;
@@ -26,6 +30,10 @@ pub struct World {
     pub objects: Vec<ObjectTruth>,
     #[serde(default)]
     pub people: Vec<PersonTruth>,
+    /// Where the robot starts, when not at the arena's start (a world made for a
+    /// command starts it at the instruction point).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub robot: Option<RobotStart>,
 }
 
 /// Where a thing really is at the start: on a placement, at an offset from its centre
@@ -82,6 +90,8 @@ struct File {
     objects: Vec<ObjectTruth>,
     #[serde(default)]
     people: Vec<PersonTruth>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    robot: Option<RobotStart>,
 }
 
 impl World {
@@ -115,6 +125,7 @@ impl World {
         let world = World {
             objects: f.objects,
             people: f.people,
+            robot: f.robot,
         };
         world.check(home, file)?;
         Ok(world)
@@ -127,6 +138,7 @@ impl World {
             about: Vec::new(),
             objects: self.objects.clone(),
             people: self.people.clone(),
+            robot: self.robot.clone(),
         };
         serde_json::to_string_pretty(&file).unwrap_or_default()
     }
@@ -136,7 +148,17 @@ impl World {
     /// (or the `objects` section of a version 1 home).
     pub fn check(&self, home: &Home, file: &str) -> Result<(), DataError> {
         self.check_objects(home, file)?;
-        self.check_people(home, file)
+        self.check_people(home, file)?;
+        if let Some(r) = &self.robot
+            && !home.is_place(&r.start)
+        {
+            return Err(DataError::invalid(
+                file,
+                "robot.start",
+                format!("unknown place '{}'", r.start),
+            ));
+        }
+        Ok(())
     }
 
     fn check_objects(&self, home: &Home, file: &str) -> Result<(), DataError> {

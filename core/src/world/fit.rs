@@ -1,0 +1,423 @@
+//! Fitting a generated world to a command's needs (`needs.rs`): things moved to (or
+//! added at) the placement a need names, the people a need asks for at its site with
+//! its looks, bystanders who match nothing asked there, the operator at the robot's
+//! start. Every choice is drawn from the same SplitMix64 numbers as the rest of the
+//! world, after the things are placed, so a seed and needs make one world.
+
+use super::generate::{
+    COLOURS, Draw, GARMENTS, GESTURES, GUEST_NAMES, POSTURES, Placed, before_at, room_middle,
+};
+use super::needs::{NEEDS, check_site, kinds_of};
+use super::{Clothing, Look, Needs, OPERATOR, PersonNeed, PersonTruth, ThingNeed, look_term};
+use crate::data::DataError;
+use crate::home::{Home, Location, Pose2, RobotStart};
+use std::collections::BTreeMap;
+
+/// How far from a location's edge a person made for a need stands: well within the
+/// margin the executive counts as "at" it.
+const STANDOFF: f64 = 0.5;
+
+/// How far apart people made for needs stand at one location.
+const SPACING: f64 = 0.45;
+
+/// How far ahead of the robot's start the operator stands, facing it.
+const OPERATOR_AHEAD: f64 = 1.0;
+
+/// Moves things (or adds them) so that every need of things holds; the needs met by
+/// earlier needs' things are not undone by later ones.
+pub(super) fn things(
+    home: &Home,
+    draw: &mut Draw,
+    placed: &mut Vec<Placed>,
+    needs: &[ThingNeed],
+) -> Result<(), DataError> {
+    let placements: Vec<&Location> = home.placements().collect();
+    let mut fixed = vec![false; placed.len()];
+    for (i, need) in needs.iter().enumerate() {
+        let kinds = kinds_of(home, &need.class);
+        if kinds.is_empty() {
+            return Err(DataError::invalid(
+                NEEDS,
+                format!("things[{i}].class"),
+                format!("'{}' is no kind or category of {}", need.class, home.name),
+            ));
+        }
+        let spots = spots(home, &placements, need, i)?;
+        let spot = spots[draw.below(spots.len())];
+        let mine = |p: &Placed| p.at == spot && kinds.contains(&p.kind.as_str());
+        while placed.iter().filter(|p| mine(p)).count() < need.count {
+            let free = (0..placed.len())
+                .find(|&j| !fixed[j] && placed[j].at != spot && kinds.contains(&placed[j].kind.as_str()));
+            let plane = draw.below(placements[spot].planes.len().max(1));
+            match free {
+                Some(j) => {
+                    placed[j].at = spot;
+                    placed[j].plane = plane;
+                }
+                None => {
+                    let kind = kinds[draw.below(kinds.len())].to_string();
+                    let n = placed.iter().filter(|p| p.kind == kind).count() + 1;
+                    placed.push(Placed {
+                        id: fresh_id(placed, &kind, n),
+                        kind,
+                        at: spot,
+                        plane,
+                    });
+                    fixed.push(false);
+                }
+            }
+        }
+        for j in 0..placed.len() {
+            fixed[j] |= mine(&placed[j]);
+        }
+    }
+    Ok(())
+}
+
+/// An id `kind_n` not used yet.
+fn fresh_id(placed: &[Placed], kind: &str, mut n: usize) -> String {
+    loop {
+        let id = format!("{kind}_{n}");
+        if placed.iter().all(|p| p.id != id) {
+            return id;
+        }
+        n += 1;
+    }
+}
+
+/// The placements a need of things may be met at (indices into `placements`).
+fn spots(
+    home: &Home,
+    placements: &[&Location],
+    need: &ThingNeed,
+    i: usize,
+) -> Result<Vec<usize>, DataError> {
+    let index = |id: &str| placements.iter().position(|p| p.id == id);
+    let found: Vec<usize> = match need.at.as_deref() {
+        Some(at) if home.furniture(at).is_some() => index(at).into_iter().collect(),
+        Some(at) if home.room(at).is_some() => (0..placements.len())
+            .filter(|&p| placements[p].room == at)
+            .collect(),
+        Some(at) => {
+            return Err(DataError::invalid(
+                NEEDS,
+                format!("things[{i}].at"),
+                format!("'{at}' is no placement or room of {}", home.name),
+            ));
+        }
+        None => usual(home, &need.class)
+            .and_then(index)
+            .map_or_else(|| (0..placements.len()).collect(), |p| vec![p]),
+    };
+    if found.is_empty() {
+        return Err(DataError::invalid(
+            NEEDS,
+            format!("things[{i}].at"),
+            "there is no placement there",
+        ));
+    }
+    Ok(found)
+}
+
+/// Where things of a class are usually kept: a kind's, or a category's (or the nearest
+/// one above it that has one).
+fn usual<'a>(home: &'a Home, class: &str) -> Option<&'a str> {
+    if home.kind(class).is_some() {
+        return home.default_placement(class).map(|l| l.id.as_str());
+    }
+    home.lineage(class)
+        .into_iter()
+        .find_map(|c| c.placement.as_deref())
+}
+
+/// Where the robot starts: in front of the location the needs name, facing away from
+/// it; `None` for the arena's own start.
+pub(super) fn start(home: &Home, needs: &Needs) -> Result<Option<RobotStart>, DataError> {
+    let Some(at) = needs.start.as_deref() else {
+        return Ok(None);
+    };
+    if at == home.robot.start {
+        return Ok(Some(home.robot.clone()));
+    }
+    let l = home.location(at).ok_or_else(|| {
+        DataError::invalid(NEEDS, "start", format!("'{at}' is no location of {}", home.name))
+    })?;
+    Ok(Some(RobotStart {
+        start: at.to_string(),
+        pose: before_at(l, 0, STANDOFF, SPACING),
+    }))
+}
+
+/// The people of a world made for needs: those asked for, the bystanders, the operator.
+pub(super) fn people(
+    home: &Home,
+    draw: &mut Draw,
+    needs: &Needs,
+    start: &RobotStart,
+) -> Result<Vec<PersonTruth>, DataError> {
+    let mut crowd = Crowd {
+        home,
+        draw,
+        out: Vec::new(),
+        at: BTreeMap::new(),
+        visitors: 0,
+        names: needs.people.iter().filter_map(|p| p.name.clone()).collect(),
+    };
+    for (i, need) in needs.people.iter().enumerate() {
+        check_site(home, &need.at, &format!("people[{i}].at"))?;
+        let asked: Vec<Look> = asked_at(needs, &need.at)
+            .into_iter()
+            .filter(|l| !need.looks.contains(l))
+            .collect();
+        for _ in 0..need.count {
+            crowd.add(need, &asked, i)?;
+        }
+    }
+    let mut sites: Vec<&str> = needs.people.iter().map(|p| p.at.as_str()).collect();
+    sites.dedup();
+    for site in sites {
+        let asked = asked_at(needs, site);
+        let nobody = PersonNeed {
+            name: None,
+            looks: Vec::new(),
+            at: site.to_string(),
+            count: 1,
+        };
+        for _ in 0..needs.bystanders {
+            crowd.add(&nobody, &asked, usize::MAX)?;
+        }
+    }
+    if needs.operator {
+        if !home.guests {
+            return Err(DataError::invalid(
+                NEEDS,
+                "operator",
+                "the arena has no guests, so no operator can wait at the start",
+            ));
+        }
+        let (c, s) = (start.pose.theta.cos(), start.pose.theta.sin());
+        crowd.out.push(PersonTruth {
+            id: OPERATOR.to_string(),
+            name: Some("Operator".into()),
+            pose: Pose2 {
+                x: start.pose.x + OPERATOR_AHEAD * c,
+                y: start.pose.y + OPERATOR_AHEAD * s,
+                theta: start.pose.theta + std::f64::consts::PI,
+            },
+            gesture: None,
+            posture: None,
+            clothes: Vec::new(),
+        });
+    }
+    Ok(crowd.out)
+}
+
+/// Every look some need asks for at a site.
+fn asked_at(needs: &Needs, site: &str) -> Vec<Look> {
+    needs
+        .people
+        .iter()
+        .filter(|p| p.at == site)
+        .flat_map(|p| p.looks.iter().cloned())
+        .collect()
+}
+
+/// The people made so far, and how many stand at each location.
+struct Crowd<'a, 'd> {
+    home: &'a Home,
+    draw: &'d mut Draw,
+    out: Vec<PersonTruth>,
+    at: BTreeMap<String, usize>,
+    visitors: usize,
+    /// The names the needs ask for: nobody else gives them.
+    names: Vec<String>,
+}
+
+impl Crowd<'_, '_> {
+    /// One person for a need (need `i`; `usize::MAX` for a bystander), with the need's
+    /// looks and, drawn, others none of `avoid`.
+    fn add(&mut self, need: &PersonNeed, avoid: &[Look], i: usize) -> Result<(), DataError> {
+        let (id, name) = self.who(need, i)?;
+        let gesture = self.gesture(need, avoid);
+        let posture = self.posture(need, avoid);
+        let clothes = self.clothes(need, avoid);
+        let pose = self.stand(&need.at);
+        self.out.push(PersonTruth {
+            id,
+            name,
+            pose,
+            gesture,
+            posture,
+            clothes,
+        });
+        Ok(())
+    }
+
+    /// The person's id, and the name a guest gives.
+    fn who(&mut self, need: &PersonNeed, i: usize) -> Result<(String, Option<String>), DataError> {
+        let home = self.home;
+        let taken = |out: &[PersonTruth], id: &str| out.iter().any(|p| p.id == id);
+        if let Some(n) = &need.name {
+            let known = home
+                .people
+                .iter()
+                .find(|p| p.id == *n || p.names.iter().any(|m| m.eq_ignore_ascii_case(n)));
+            return match known {
+                Some(p) if taken(&self.out, &p.id) => Err(DataError::invalid(
+                    NEEDS,
+                    format!("people[{i}].name"),
+                    format!("{} is needed twice", p.id),
+                )),
+                Some(p) => Ok((p.id.clone(), None)),
+                None if home.guests => Ok((self.visitor(), Some(n.clone()))),
+                None => Err(DataError::invalid(
+                    NEEDS,
+                    format!("people[{i}].name"),
+                    format!("'{n}' is nobody of {}, which has no guests", home.name),
+                )),
+            };
+        }
+        if home.guests {
+            let names: Vec<&str> = GUEST_NAMES
+                .iter()
+                .copied()
+                .filter(|g| !self.names.iter().any(|n| n.eq_ignore_ascii_case(g)))
+                .filter(|g| !home.people.iter().any(|p| p.names.iter().any(|m| m.eq_ignore_ascii_case(g))))
+                .collect();
+            let name = if names.is_empty() {
+                "Guest".to_string()
+            } else {
+                names[self.draw.below(names.len())].to_string()
+            };
+            return Ok((self.visitor(), Some(name)));
+        }
+        let free = home.people.iter().find(|p| {
+            !taken(&self.out, &p.id) && !self.names.iter().any(|n| *n == p.id || p.names.contains(n))
+        });
+        free.map(|p| (p.id.clone(), None)).ok_or_else(|| {
+            DataError::invalid(
+                NEEDS,
+                "people",
+                format!("{} has no guests and too few people for the needs", home.name),
+            )
+        })
+    }
+
+    /// A guest's symbol not used in the arena: `visitor1`, ... (not `guest1`, the
+    /// executive's own symbols for people it has not identified).
+    fn visitor(&mut self) -> String {
+        loop {
+            self.visitors += 1;
+            let id = format!("visitor{}", self.visitors);
+            if !self.home.is_place(&id)
+                && self.home.kind_of(&id).is_none()
+                && self.home.category(&id).is_none()
+            {
+                return id;
+            }
+        }
+    }
+
+    fn gesture(&mut self, need: &PersonNeed, avoid: &[Look]) -> Option<String> {
+        let asked = need.looks.iter().find_map(|l| match l {
+            Look::Gesture(g) => Some(g.clone()),
+            _ => None,
+        });
+        let avoided = |w: &str| avoid.contains(&Look::Gesture(look_term(w)));
+        self.word(asked, GESTURES, avoided)
+    }
+
+    fn posture(&mut self, need: &PersonNeed, avoid: &[Look]) -> Option<String> {
+        let asked = need.looks.iter().find_map(|l| match l {
+            Look::Posture(p) => Some(p.clone()),
+            _ => None,
+        });
+        let avoided = |w: &str| avoid.contains(&Look::Posture(look_term(w)));
+        self.word(asked, POSTURES, avoided)
+    }
+
+    /// The asked word, as the world writes it ("raising the left arm" for
+    /// `raisingleft`), or one drawn of those not avoided.
+    fn word(&mut self, asked: Option<String>, words: &[&str], avoided: impl Fn(&str) -> bool) -> Option<String> {
+        if let Some(t) = asked {
+            let term = look_term(&t);
+            let written = words.iter().find(|w| look_term(w) == term);
+            return Some(written.map_or(t, |w| w.to_string()));
+        }
+        let free: Vec<&str> = words.iter().copied().filter(|w| !avoided(w)).collect();
+        (!free.is_empty()).then(|| free[self.draw.below(free.len())].to_string())
+    }
+
+    fn clothes(&mut self, need: &PersonNeed, avoid: &[Look]) -> Vec<Clothing> {
+        let asked: Vec<Clothing> = need
+            .looks
+            .iter()
+            .filter_map(|l| match l {
+                Look::Dress { colour, garment } => Some(Clothing {
+                    colour: written(COLOURS, colour),
+                    garment: written(GARMENTS, garment),
+                }),
+                _ => None,
+            })
+            .collect();
+        if !asked.is_empty() {
+            return asked;
+        }
+        let colour = self.draw.pick(COLOURS).to_string();
+        let garments: Vec<&str> = GARMENTS
+            .iter()
+            .copied()
+            .filter(|g| {
+                !avoid.contains(&Look::Dress {
+                    colour: look_term(&colour),
+                    garment: look_term(g),
+                })
+            })
+            .collect();
+        if garments.is_empty() {
+            return Vec::new();
+        }
+        let garment = garments[self.draw.below(garments.len())].to_string();
+        vec![Clothing { colour, garment }]
+    }
+
+    /// A pose at a site: in front of a location (people side by side), or for a room at
+    /// one of its locations (beacons first), kept inside the room.
+    fn stand(&mut self, site: &str) -> Pose2 {
+        let home = self.home;
+        let (l, room) = match home.location(site) {
+            Some(l) => (Some(l), home.room(&l.room)),
+            None => {
+                let here: Vec<&Location> = home.locations.iter().filter(|l| l.room == site).collect();
+                let beacons: Vec<&Location> = here.iter().copied().filter(|l| l.beacon).collect();
+                let pool = if beacons.is_empty() { here } else { beacons };
+                let l = (!pool.is_empty()).then(|| pool[self.draw.below(pool.len())]);
+                (l, home.room(site))
+            }
+        };
+        let Some(l) = l else {
+            return room.map_or_else(|| room_middle(home), |r| Pose2 {
+                x: (r.min.x + r.max.x) / 2.0,
+                y: (r.min.y + r.max.y) / 2.0,
+                theta: 0.0,
+            });
+        };
+        let k = self.at.entry(l.id.clone()).or_insert(0);
+        let mut pose = before_at(l, *k, STANDOFF, SPACING);
+        *k += 1;
+        if let Some(r) = room {
+            pose.x = pose.x.clamp(r.min.x + 0.3, (r.max.x - 0.3).max(r.min.x + 0.3));
+            pose.y = pose.y.clamp(r.min.y + 0.3, (r.max.y - 0.3).max(r.min.y + 0.3));
+        }
+        pose
+    }
+}
+
+/// A term's words as the world writes them ("t shirt" for `tshirt`), or the term.
+fn written(words: &[&str], term: &str) -> String {
+    let t = look_term(term);
+    words
+        .iter()
+        .find(|w| look_term(w) == t)
+        .map_or(t, |w| w.to_string())
+}
