@@ -165,7 +165,7 @@ pub(super) fn people(
     };
     for (i, need) in needs.people.iter().enumerate() {
         check_site(home, &need.at, &format!("people[{i}].at"))?;
-        let asked: Vec<Look> = asked_at(needs, &need.at)
+        let asked: Vec<Look> = asked_at(home, needs, &need.at)
             .into_iter()
             .filter(|l| !need.looks.contains(l))
             .collect();
@@ -176,7 +176,7 @@ pub(super) fn people(
     let mut sites: Vec<&str> = needs.people.iter().map(|p| p.at.as_str()).collect();
     sites.dedup();
     for site in sites {
-        let asked = asked_at(needs, site);
+        let asked = asked_at(home, needs, site);
         let nobody = PersonNeed {
             name: None,
             looks: Vec::new(),
@@ -212,12 +212,19 @@ pub(super) fn people(
     Ok(crowd.out)
 }
 
-/// Every look some need asks for at a site.
-fn asked_at(needs: &Needs, site: &str) -> Vec<Look> {
+/// Every look some need asks for at a site, or at a site it is in or holds (a room
+/// and its locations): a count in a room counts the people at its locations.
+fn asked_at(home: &Home, needs: &Needs, site: &str) -> Vec<Look> {
+    let room_of = |s: &str| home.location(s).map_or(s.to_string(), |l| l.room.clone());
+    let related = |s: &str| {
+        s == site
+            || (home.location(s).is_some() != home.location(site).is_some()
+                && room_of(s) == room_of(site))
+    };
     needs
         .people
         .iter()
-        .filter(|p| p.at == site)
+        .filter(|p| related(&p.at))
         .flat_map(|p| p.looks.iter().cloned())
         .collect()
 }

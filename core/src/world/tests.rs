@@ -3,6 +3,7 @@
 
 use super::*;
 use crate::home::tests::SMALL;
+use std::path::Path;
 
 fn small() -> Home {
     Home::parse(SMALL, "small.json").unwrap_or_else(|e| panic!("{e}"))
@@ -113,4 +114,127 @@ fn the_papers_world_is_its_home_files_truth() {
     assert_eq!(world.objects.len(), 5);
     assert_eq!(world.objects[0].id, "pepsi_can");
     assert_eq!(world.people[0].id, "alice");
+}
+
+fn eindhoven() -> Home {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../scenarios/arenas/eindhoven2024.json");
+    Home::load(Path::new(path)).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// A command's needs: two drinks on the dinner table, a fruit somewhere usual, Sophie
+/// in the living room, two waving people and one in a blue t shirt at the couch.
+fn needs() -> Needs {
+    Needs {
+        things: vec![
+            ThingNeed::new("drink", Some("dinnertable1")).times(2),
+            ThingNeed::new("fruit", None),
+        ],
+        people: vec![
+            PersonNeed::named("sophie", "livingroom1"),
+            PersonNeed::looking(Look::Gesture("waving".into()), "couch1").times(2),
+            PersonNeed::looking(
+                Look::Dress {
+                    colour: "blue".into(),
+                    garment: "tshirt".into(),
+                },
+                "couch1",
+            ),
+        ],
+        start: Some("instructionpoint1".into()),
+        ..Needs::default()
+    }
+}
+
+#[test]
+fn a_world_for_a_command_has_what_it_needs_where_the_needs_say() {
+    let home = eindhoven();
+    let world = World::generate_for(&home, 11, &needs()).unwrap_or_else(|e| panic!("{e}"));
+    world.check(&home, "made").unwrap_or_else(|e| panic!("{e}"));
+    let drinks = kinds_of(&home, "drink");
+    let on_table = world
+        .objects
+        .iter()
+        .filter(|o| o.on == "dinnertable1" && drinks.contains(&o.kind.as_str()))
+        .count();
+    assert!(on_table >= 2, "{on_table} drinks on the dinner table");
+    let fruit = kinds_of(&home, "fruit");
+    assert!(world.objects.iter().any(|o| o.on == "coffeetable1" && fruit.contains(&o.kind.as_str())));
+    let sophie = world.people.iter().find(|p| p.id == "sophie").expect("Sophie is there");
+    let room = home.room("livingroom1").unwrap();
+    assert!((room.min.x..=room.max.x).contains(&sophie.pose.x));
+    assert!((room.min.y..=room.max.y).contains(&sophie.pose.y));
+    // Exactly two wave at the couch, one wears a blue t shirt, and the bystander there
+    // matches neither; the operator waits ahead of the robot at the instruction point.
+    let couch = home.location("couch1").unwrap();
+    let at_couch: Vec<&PersonTruth> = world
+        .people
+        .iter()
+        .filter(|p| (p.pose.x - couch.pose.x).abs() < 1.9 && (p.pose.y - couch.pose.y).abs() < 1.3)
+        .collect();
+    assert!(at_couch.len() >= 4, "{at_couch:?}");
+    let waving = Look::Gesture("waving".into());
+    let blue = Look::parse("dress(blue, tshirt)").unwrap();
+    assert_eq!(at_couch.iter().filter(|p| waving.of(p)).count(), 2);
+    assert_eq!(at_couch.iter().filter(|p| blue.of(p)).count(), 1);
+    assert_eq!(world.robot.as_ref().map(|r| r.start.as_str()), Some("instructionpoint1"));
+    let operator = world.people.iter().find(|p| p.id == OPERATOR).expect("the operator");
+    let start = &world.robot.as_ref().unwrap().pose;
+    assert!((operator.pose.x - start.x).hypot(operator.pose.y - start.y) < 1.5);
+    // Nobody but the people asked for and the bystanders.
+    assert_eq!(world.people.len(), 1 + 3 + 2 + 1);
+}
+
+#[test]
+fn a_world_for_a_command_is_the_same_for_a_seed_and_another_for_another() {
+    let home = eindhoven();
+    let a = World::generate_for(&home, 3, &needs()).unwrap();
+    assert_eq!(a, World::generate_for(&home, 3, &needs()).unwrap());
+    let others: Vec<World> = (4..10)
+        .map(|s| World::generate_for(&home, s, &needs()).unwrap())
+        .collect();
+    assert!(others.iter().any(|w| *w != a), "the seed changes the world");
+    // Written and read back, a world made for a command is the same world (to the
+    // precision JSON numbers are read back with).
+    let back = World::parse(&a.to_json(), "made.json", &home).unwrap();
+    let ids = |w: &World| -> Vec<(String, String)> {
+        w.objects.iter().map(|o| (o.id.clone(), o.on.clone())).chain(
+            w.people.iter().map(|p| (p.id.clone(), format!("{:?} {:?}", p.gesture, p.clothes))),
+        ).collect()
+    };
+    assert_eq!(ids(&back), ids(&a));
+    assert_eq!(back.robot, a.robot);
+}
+
+#[test]
+fn needs_the_arena_cannot_meet_are_refused_with_the_need_named() {
+    let home = eindhoven();
+    let bad = |needs: Needs| World::generate_for(&home, 1, &needs).unwrap_err().to_string();
+    let thing = Needs {
+        things: vec![ThingNeed::new("spaceship", None)],
+        ..Needs::default()
+    };
+    assert_eq!(
+        bad(thing),
+        format!("<needs>: things[0].class: 'spaceship' is no kind or category of {}", home.name)
+    );
+    let person = Needs {
+        people: vec![PersonNeed::named("sophie", "garage1")],
+        ..Needs::default()
+    };
+    assert!(bad(person).starts_with("<needs>: people[0].at: 'garage1' is no room or location"));
+    let twice = Needs {
+        people: vec![PersonNeed::named("sophie", "office1").times(2)],
+        ..Needs::default()
+    };
+    assert_eq!(bad(twice), "<needs>: people[0].name: sophie is needed twice");
+}
+
+#[test]
+fn looks_are_the_laws_words_whatever_the_world_writes() {
+    assert_eq!(look_term("raising the left arm"), "raisingleft");
+    assert_eq!(look_term("pointing to the right"), "pointingright");
+    assert_eq!(look_term("t shirt"), "tshirt");
+    assert_eq!(Look::parse("sitting"), Some(Look::Posture("sitting".into())));
+    assert_eq!(Look::parse("raising their right arm"), Some(Look::Gesture("raisingright".into())));
+    assert_eq!(Look::parse("flying"), None);
 }
