@@ -84,6 +84,8 @@ fn up_to_the_guest(sim: &mut Sim) -> String {
     let track = seen[0].track.clone();
     let (report, _) = succeeded(sim, tracked(request("moveto", &["guest1"]), &[("guest1", &track)]));
     assert_eq!(report.place.as_deref(), Some("guest1"));
+    // In front of them, the camera sees them under the same track.
+    assert!(people(&report).iter().any(|s| s.track == track), "{:?}", people(&report));
     track
 }
 
@@ -418,6 +420,8 @@ fn the_heaviest_and_the_count_of_things_are_the_arenas_truth() {
     let drinks = before.objects.iter().filter(|o| o.on == "kitchencabinet1" && home.kind(&o.kind).is_some_and(|k| k.category == "drink")).count();
     tell_operator(&mut sim, "tellextreme", &["heaviest", "drink", "kitchencabinet1"], "bigcoke");
     tell_operator(&mut sim, "tellcount", &["drink", "kitchencabinet1"], &drinks.to_string());
+    // The heaviest said for the lightest.
+    tell_operator(&mut sim, "tellextreme", &["lightest", "drink", "kitchencabinet1"], "bigcoke");
     let record = sim.world();
     let heaviest = |s: &str| Task::TellExtreme { superlative: s.into(), class: "drink".into(), on: "kitchencabinet1".into(), to: Who::Operator };
     let count = Task::TellCount { class: "drink".into(), on: "kitchencabinet1".into(), to: Who::Operator };
@@ -458,4 +462,25 @@ fn a_delivery_counts_only_in_the_right_hands() {
     ]);
     let j = judge(&home, &before, &record, &took);
     assert!(j.done, "{:?}", j.why);
+}
+
+#[test]
+fn what_is_told_of_a_person_is_judged_against_how_they_really_look() {
+    let mut needs = alex_at_the_couch();
+    needs.operator = true;
+    let (home, before, mut sim) = made(&needs, FaultRates::none());
+    let track = up_to_the_guest(&mut sim);
+    let alex = Who::Described { look: None, at: "couch1".into() };
+    let info = |what: &str| Task::TellInfo { info: what.into(), about: alex.clone(), to: Who::Operator };
+    let t = [("guest1", track.as_str())];
+    let name = succeeded(&mut sim, tracked(request("askname", &["guest1"]), &t)).0.met.unwrap().person;
+    tell_operator(&mut sim, "tellinfo", &["name", "guest1"], &name);
+    tell_operator(&mut sim, "tellinfo", &["gesture", "guest1"], "pointingleft");
+    let record = sim.world();
+    let j = judge(&home, &before, &record, &info("name"));
+    assert!(j.done, "{:?}", j.why);
+    // Alex waves: "pointing to the left" is wrong, whatever the robot saw.
+    let j = judge(&home, &before, &record, &info("gesture"));
+    assert!(!j.done);
+    assert!(j.why.as_deref().is_some_and(|w| w.contains("truth is waving")), "{:?}", j.why);
 }

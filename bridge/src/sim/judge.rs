@@ -161,11 +161,13 @@ impl Judge<'_> {
             Task::TellInfo { info, about, to } => self.tell_info(info, about, to),
             Task::TellCount { class, on, to } => {
                 let n = self.things_on(class, on).len();
-                self.reported(to, "tellcount", &[n.to_string()], &format!("{n} ({class} on {on})"))
+                let truth = format!("{n} ({class} on {on})");
+                self.reported(to, "tellcount", &[class, on], &[n.to_string()], &truth)
             }
             Task::TellPeopleCount { look, at, to } => {
                 let n = self.before.people.iter().filter(|p| self.at(p, at) && look.of(p)).count();
-                self.reported(to, "tellpeoplecount", &[n.to_string()], &format!("{n} ({look} at {at})"))
+                let truth = format!("{n} ({look} at {at})");
+                self.reported(to, "tellpeoplecount", &[&look.to_string(), at], &[n.to_string()], &truth)
             }
             Task::TellExtreme {
                 superlative,
@@ -173,7 +175,10 @@ impl Judge<'_> {
                 on,
                 to,
             } => match self.extreme(superlative, class, on) {
-                Some(kinds) => self.reported(to, "tellextreme", &kinds, &kinds.join(" or ")),
+                Some(kinds) => {
+                    let about = [superlative.as_str(), class, on];
+                    self.reported(to, "tellextreme", &about, &kinds, &kinds.join(" or "))
+                }
                 None => Judged::no(format!("nothing on {on} has a {superlative} {class}")),
             },
             Task::Follow { who, to } => self.walked(who, false, to.as_deref()),
@@ -341,20 +346,36 @@ impl Judge<'_> {
                 None => format!("nobody was told anything by {action}"),
             });
         }
-        match to_them.iter().map(|t| check(t)).find(|c| c.is_ok()) {
-            Some(_) => Judged::yes(),
-            None => Judged::no(
-                to_them
-                    .iter()
-                    .find_map(|t| check(t).err())
-                    .unwrap_or_default(),
-            ),
+        let errors: Vec<String> = to_them.iter().filter_map(|t| check(t).err()).collect();
+        if errors.len() < to_them.len() {
+            return Judged::yes();
         }
+        // The telling about the thing asked says more than one about something else.
+        let why = errors
+            .iter()
+            .find(|e| !e.starts_with("told of"))
+            .or(errors.first())
+            .cloned()
+            .unwrap_or_default();
+        Judged::no(why)
     }
 
-    /// A telling whose reported value is one of `right` (compared as the laws' words).
-    fn reported(&self, to: &Who, action: &str, right: &[String], truth: &str) -> Judged {
+    /// A telling about `about` (its arguments after the person told, as the laws'
+    /// words) whose reported value is one of `right`.
+    fn reported(
+        &self,
+        to: &Who,
+        action: &str,
+        about: &[&str],
+        right: &[String],
+        truth: &str,
+    ) -> Judged {
         self.told(to, action, |t| {
+            let asked: Vec<String> = about.iter().map(|a| look_term(a)).collect();
+            let said_of: Vec<String> = t.args.iter().skip(1).take(about.len()).map(|a| look_term(a)).collect();
+            if asked != said_of {
+                return Err(format!("told of {} instead of {}", said_of.join(" "), asked.join(" ")));
+            }
             let said = t.report.as_deref().map(look_term);
             if said.as_ref().is_some_and(|s| right.iter().any(|r| look_term(r) == *s)) {
                 Ok(())
@@ -377,7 +398,7 @@ impl Judge<'_> {
         if values.is_empty() {
             return Judged::no(format!("{} has no {info} to tell", Self::shown(about)));
         }
-        self.reported(to, "tellinfo", &values, &values.join(" or "))
+        self.reported(to, "tellinfo", &[info], &values, &values.join(" or "))
     }
 
     /// The true values of a person's name, pose or gesture.
