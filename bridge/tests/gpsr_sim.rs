@@ -34,8 +34,11 @@ fn made(needs: &Needs, faults: FaultRates) -> (Home, World, Sim) {
 }
 
 fn faults(json: &str) -> FaultRates {
-    FaultRates::parse(&format!(r#"{{"version": 1, "people": {json}}}"#), "test faults")
-        .unwrap_or_else(|e| panic!("{e}"))
+    FaultRates::parse(
+        &format!(r#"{{"version": 1, "people": {json}}}"#),
+        "test faults",
+    )
+    .unwrap_or_else(|e| panic!("{e}"))
 }
 
 fn waving() -> Look {
@@ -52,7 +55,11 @@ fn tracked(mut r: ActionRequest, tracks: &[(&str, &str)]) -> ActionRequest {
 }
 
 fn people(report: &ActionReport) -> Vec<SeenPerson> {
-    report.percept.as_ref().map(|p| p.people.clone()).unwrap_or_default()
+    report
+        .percept
+        .as_ref()
+        .map(|p| p.people.clone())
+        .unwrap_or_default()
 }
 
 /// Where a person seen is on the map, as the executive grounds it.
@@ -82,10 +89,17 @@ fn up_to_the_guest(sim: &mut Sim) -> String {
     let seen = people(&look_around(sim, "couch1"));
     assert_eq!(seen.len(), 1, "{seen:?}");
     let track = seen[0].track.clone();
-    let (report, _) = succeeded(sim, tracked(request("moveto", &["guest1"]), &[("guest1", &track)]));
+    let (report, _) = succeeded(
+        sim,
+        tracked(request("moveto", &["guest1"]), &[("guest1", &track)]),
+    );
     assert_eq!(report.place.as_deref(), Some("guest1"));
     // In front of them, the camera sees them under the same track.
-    assert!(people(&report).iter().any(|s| s.track == track), "{:?}", people(&report));
+    assert!(
+        people(&report).iter().any(|s| s.track == track),
+        "{:?}",
+        people(&report)
+    );
     track
 }
 
@@ -106,15 +120,29 @@ fn a_look_at_a_room_shows_its_people_their_looks_and_tracks_that_stay() {
     let seen = people(&report);
     // Two waving, one sitting, a bystander for each site.
     assert_eq!(seen.len(), 5, "{seen:?}");
-    assert_eq!(seen.iter().filter(|s| s.gesture.as_deref() == Some("waving")).count(), 2);
-    assert_eq!(seen.iter().filter(|s| s.posture.as_deref() == Some("sitting")).count(), 1);
+    assert_eq!(
+        seen.iter()
+            .filter(|s| s.gesture.as_deref() == Some("waving"))
+            .count(),
+        2
+    );
+    assert_eq!(
+        seen.iter()
+            .filter(|s| s.posture.as_deref() == Some("sitting"))
+            .count(),
+        1
+    );
     let kitchen = home.room("kitchen1").unwrap();
     let p = report.percept.as_ref().unwrap();
     for s in &seen {
         let at = on_map(p, s);
         assert!(at.x >= kitchen.min.x && at.x <= kitchen.max.x, "{at}");
         assert!(at.y >= kitchen.min.y && at.y <= kitchen.max.y, "{at}");
-        assert!(s.clothes.iter().all(|(c, g)| !c.contains(' ') && !g.contains(' ')));
+        assert!(
+            s.clothes
+                .iter()
+                .all(|(c, g)| !c.contains(' ') && !g.contains(' '))
+        );
     }
     let mut tracks: Vec<String> = seen.iter().map(|s| s.track.clone()).collect();
     tracks.sort();
@@ -154,7 +182,10 @@ fn a_misread_gesture_is_the_profiles_fault() {
     let (_, _, mut sim) = made(&needs, faults(r#"{"misread": 1.0}"#));
     let seen = people(&look_around(&mut sim, "kitchen1"));
     assert_eq!(seen.len(), 2);
-    assert!(seen.iter().all(|s| s.gesture.as_deref() != Some("waving")), "{seen:?}");
+    assert!(
+        seen.iter().all(|s| s.gesture.as_deref() != Some("waving")),
+        "{seen:?}"
+    );
 }
 
 #[test]
@@ -169,9 +200,18 @@ fn a_survey_sees_every_thing_on_every_plane() {
     let reason = failed(&mut sim, request("survey", &["kitchencabinet1"]));
     assert!(reason.contains("set its height first"), "{reason}");
     succeeded(&mut sim, request("detplane", &["kitchencabinet1_plane1"]));
-    succeeded(&mut sim, request("setlifterheight", &["kitchencabinet1_plane1"]));
+    succeeded(
+        &mut sim,
+        request("setlifterheight", &["kitchencabinet1_plane1"]),
+    );
     let (report, _) = succeeded(&mut sim, request("survey", &["kitchencabinet1"]));
-    let mut seen: Vec<String> = report.percept.unwrap().objects.iter().map(|o| o.label.clone()).collect();
+    let mut seen: Vec<String> = report
+        .percept
+        .unwrap()
+        .objects
+        .iter()
+        .map(|o| o.label.clone())
+        .collect();
     let mut truth: Vec<String> = world
         .objects
         .iter()
@@ -205,16 +245,33 @@ fn meet_finds_the_person_of_that_name_at_the_site_or_nobody_answers() {
     succeeded(&mut sim, greet);
     let record = sim.world();
     let sophie = Who::Named("Sophie".into());
-    for task in [Task::Meet { who: sophie.clone() }, Task::Greet { who: sophie.clone() }] {
+    for task in [
+        Task::Meet {
+            who: sophie.clone(),
+        },
+        Task::Greet {
+            who: sophie.clone(),
+        },
+    ] {
         let j = judge(&home, &before, &record, &task);
         assert!(j.done, "{task:?}: {:?}", j.why);
     }
-    let j = judge(&home, &before, &record, &Task::Greet { who: Who::Named("julia".into()) });
+    let j = judge(
+        &home,
+        &before,
+        &record,
+        &Task::Greet {
+            who: Who::Named("julia".into()),
+        },
+    );
     assert!(!j.done);
 
     let (_, _, mut shy) = made(&needs, faults(r#"{"no_answer": 1.0}"#));
     succeeded(&mut shy, request("moveto", &["livingroom1"]));
-    assert_eq!(failed(&mut shy, request("meet", &["sophie"])), "nobody answered to sophie here");
+    assert_eq!(
+        failed(&mut shy, request("meet", &["sophie"])),
+        "nobody answered to sophie here"
+    );
 }
 
 #[test]
@@ -224,7 +281,10 @@ fn askname_gives_the_name_refuses_or_is_misheard() {
     let ask = || tracked(request("askname", &["guest1"]), &[("guest1", &track)]);
     let (report, _) = succeeded(&mut sim, ask());
     let met = report.met.expect("met");
-    assert_eq!((met.track.as_str(), met.person.as_str()), (track.as_str(), "Alex"));
+    assert_eq!(
+        (met.track.as_str(), met.person.as_str()),
+        (track.as_str(), "Alex")
+    );
 
     let (_, _, mut refuses) = made(&alex_at_the_couch(), faults(r#"{"refuse_name": 1.0}"#));
     let track = up_to_the_guest(&mut refuses);
@@ -240,7 +300,10 @@ fn askname_gives_the_name_refuses_or_is_misheard() {
 
 /// Starts `answerquestion(guest1)` in front of Alex: the question heard.
 fn asked(sim: &mut Sim, track: &str) -> String {
-    let mut out = sim.start(tracked(request("answerquestion", &["guest1"]), &[("guest1", track)]));
+    let mut out = sim.start(tracked(
+        request("answerquestion", &["guest1"]),
+        &[("guest1", track)],
+    ));
     for _ in 0..100 {
         if let Some(h) = out.iter().find_map(|o| match o {
             Output::Heard(h) => Some(h.clone()),
@@ -270,12 +333,21 @@ fn a_question_is_asked_answered_and_judged_by_its_keyword() {
     let (home, before, mut sim) = made(&alex_at_the_couch(), FaultRates::none());
     let track = up_to_the_guest(&mut sim);
     let question = asked(&mut sim, &track);
-    let keyword = &questions.iter().find(|q| q.question == question).expect("one of the sim's").keyword;
+    let keyword = &questions
+        .iter()
+        .find(|q| q.question == question)
+        .expect("one of the sim's")
+        .keyword;
     sim.say(format!("That is {keyword}."), Some("guest1".into()));
     let report = result(&sim.run_to_end(1000));
     assert_eq!(report.outcome, Outcome::Succeeded);
     let alex = Who::Named("Alex".into());
-    let j = judge(&home, &before, &sim.world(), &Task::Answer { who: alex.clone() });
+    let j = judge(
+        &home,
+        &before,
+        &sim.world(),
+        &Task::Answer { who: alex.clone() },
+    );
     assert!(j.done, "{:?}", j.why);
 
     // A wrong answer ends the wait too, but the judge sees it wrong.
@@ -293,7 +365,12 @@ fn a_question_is_asked_answered_and_judged_by_its_keyword() {
     let track = up_to_the_guest(&mut silent);
     asked(&mut silent, &track);
     let report = result(&silent.run_to_end(1000));
-    assert_eq!(report.outcome, Outcome::Failed { reason: "guest1 got no answer".into() });
+    assert_eq!(
+        report.outcome,
+        Outcome::Failed {
+            reason: "guest1 got no answer".into()
+        }
+    );
 }
 
 #[test]
@@ -310,7 +387,11 @@ fn the_sims_questions_are_answered_by_the_executives_knowledge() {
             .find(|a| a["question"] == q.question.as_str())
             .unwrap_or_else(|| panic!("{} is not in knowledge.json", q.question));
         let answer = a["answer"].as_str().unwrap().to_lowercase();
-        assert!(answer.contains(&q.keyword.to_lowercase()), "{}: {answer}", q.question);
+        assert!(
+            answer.contains(&q.keyword.to_lowercase()),
+            "{}: {answer}",
+            q.question
+        );
     }
 }
 
@@ -319,18 +400,43 @@ fn following_goes_to_the_site_or_until_they_say_stop() {
     let (home, before, mut sim) = made(&alex_at_the_couch(), FaultRates::none());
     let track = up_to_the_guest(&mut sim);
     let t = [("guest1", track.as_str())];
-    let (report, _) = succeeded(&mut sim, tracked(request("follow", &["guest1", "kitchen1"]), &t));
+    let (report, _) = succeeded(
+        &mut sim,
+        tracked(request("follow", &["guest1", "kitchen1"]), &t),
+    );
     assert_eq!(report.place.as_deref(), Some("guest1"));
     let alex = Who::Named("Alex".into());
-    let j = judge(&home, &before, &sim.world(), &Task::Follow { who: alex.clone(), to: Some("kitchen1".into()) });
+    let j = judge(
+        &home,
+        &before,
+        &sim.world(),
+        &Task::Follow {
+            who: alex.clone(),
+            to: Some("kitchen1".into()),
+        },
+    );
     assert!(j.done, "{:?}", j.why);
-    let (_, outputs) = succeeded(&mut sim, tracked(request("follow", &["guest1", "none"]), &t));
+    let (_, outputs) = succeeded(
+        &mut sim,
+        tracked(request("follow", &["guest1", "none"]), &t),
+    );
     let stop = outputs.iter().find_map(|o| match o {
         Output::Heard(h) => Some(h.clone()),
         _ => None,
     });
-    assert_eq!(stop.map(|h| (h.speaker, h.text)), Some((Some("guest1".into()), "stop".into())));
-    let j = judge(&home, &before, &sim.world(), &Task::Follow { who: alex, to: None });
+    assert_eq!(
+        stop.map(|h| (h.speaker, h.text)),
+        Some((Some("guest1".into()), "stop".into()))
+    );
+    let j = judge(
+        &home,
+        &before,
+        &sim.world(),
+        &Task::Follow {
+            who: alex,
+            to: None,
+        },
+    );
     assert!(j.done, "{:?}", j.why);
     // The robot goes to where they are now, by their track.
     succeeded(&mut sim, request("moveto", &["kitchen1"]));
@@ -342,25 +448,51 @@ fn following_goes_to_the_site_or_until_they_say_stop() {
 fn guiding_brings_them_along_unless_they_stop_following() {
     let (home, before, mut sim) = made(&alex_at_the_couch(), FaultRates::none());
     let track = up_to_the_guest(&mut sim);
-    succeeded(&mut sim, tracked(request("guide", &["guest1", "office1"]), &[("guest1", &track)]));
-    let guide = Task::Guide { who: Who::Described { look: Some(waving()), at: "couch1".into() }, to: "office1".into() };
+    succeeded(
+        &mut sim,
+        tracked(
+            request("guide", &["guest1", "office1"]),
+            &[("guest1", &track)],
+        ),
+    );
+    let guide = Task::Guide {
+        who: Who::Described {
+            look: Some(waving()),
+            at: "couch1".into(),
+        },
+        to: "office1".into(),
+    };
     let j = judge(&home, &before, &sim.world(), &guide);
     assert!(j.done, "{:?}", j.why);
 
     let (_, _, mut stops) = made(&alex_at_the_couch(), faults(r#"{"stop_following": 1.0}"#));
     let track = up_to_the_guest(&mut stops);
-    let r = tracked(request("guide", &["guest1", "office1"]), &[("guest1", &track)]);
+    let r = tracked(
+        request("guide", &["guest1", "office1"]),
+        &[("guest1", &track)],
+    );
     assert_eq!(failed(&mut stops, r), "guest1 stopped following me");
     let j = judge(&home, &before, &stops.world(), &guide);
     assert!(!j.done);
 
     let (_, _, mut loses) = made(&alex_at_the_couch(), faults(r#"{"lose": 1.0}"#));
     let track = up_to_the_guest(&mut loses);
-    let r = tracked(request("follow", &["guest1", "kitchen1"]), &[("guest1", &track)]);
+    let r = tracked(
+        request("follow", &["guest1", "kitchen1"]),
+        &[("guest1", &track)],
+    );
     let (report, _) = run(&mut loses, r);
-    assert_eq!(report.outcome, Outcome::Failed { reason: "I lost sight of guest1".into() });
+    assert_eq!(
+        report.outcome,
+        Outcome::Failed {
+            reason: "I lost sight of guest1".into()
+        }
+    );
     let place = report.place.unwrap();
-    assert!(home.room(&place).is_some(), "the robot is in a room: {place}");
+    assert!(
+        home.room(&place).is_some(),
+        "the robot is in a room: {place}"
+    );
 }
 
 /// The operator told `report` by `action(operator, args...)`: the simulator's record.
@@ -380,7 +512,11 @@ fn a_count_of_people_is_right_only_when_it_is_the_true_count() {
         people: vec![PersonNeed::looking(Look::Posture("sitting".into()), "office1").times(2)],
         ..Needs::default()
     };
-    let task = Task::TellPeopleCount { look: Look::Posture("sitting".into()), at: "office1".into(), to: Who::Operator };
+    let task = Task::TellPeopleCount {
+        look: Look::Posture("sitting".into()),
+        at: "office1".into(),
+        to: Who::Operator,
+    };
     let (home, before, mut right) = made(&needs, FaultRates::none());
     look_around(&mut right, "office1");
     tell_operator(&mut right, "tellpeoplecount", &["sitting", "office1"], "2");
@@ -392,7 +528,10 @@ fn a_count_of_people_is_right_only_when_it_is_the_true_count() {
     tell_operator(&mut wrong, "tellpeoplecount", &["sitting", "office1"], "3");
     let j = judge(&home, &before, &wrong.world(), &task);
     assert!(!j.done);
-    assert_eq!(j.why.as_deref(), Some("reported 3 but the truth is 2 (sitting at office1)"));
+    assert_eq!(
+        j.why.as_deref(),
+        Some("reported 3 but the truth is 2 (sitting at office1)")
+    );
 }
 
 #[test]
@@ -406,10 +545,24 @@ fn a_telling_to_the_wrong_person_is_not_done() {
     succeeded(&mut sim, request("moveto", &["operator"]));
     r.say = Some("My team is steward.".into());
     succeeded(&mut sim, r);
-    let to_sophie = Task::Say { topic: "teamname".into(), to: Who::Named("sophie".into()) };
+    let to_sophie = Task::Say {
+        topic: "teamname".into(),
+        to: Who::Named("sophie".into()),
+    };
     let j = judge(&home, &before, &sim.world(), &to_sophie);
-    assert_eq!(j.why.as_deref(), Some("say was told to operator, not sophie"));
-    let j = judge(&home, &before, &sim.world(), &Task::Say { topic: "teamname".into(), to: Who::Operator });
+    assert_eq!(
+        j.why.as_deref(),
+        Some("say was told to operator, not sophie")
+    );
+    let j = judge(
+        &home,
+        &before,
+        &sim.world(),
+        &Task::Say {
+            topic: "teamname".into(),
+            to: Who::Operator,
+        },
+    );
     assert!(j.done, "{:?}", j.why);
 }
 
@@ -417,21 +570,54 @@ fn a_telling_to_the_wrong_person_is_not_done() {
 fn the_heaviest_and_the_count_of_things_are_the_arenas_truth() {
     let needs = Needs::default();
     let (home, before, mut sim) = made(&needs, FaultRates::none());
-    let drinks = before.objects.iter().filter(|o| o.on == "kitchencabinet1" && home.kind(&o.kind).is_some_and(|k| k.category == "drink")).count();
-    tell_operator(&mut sim, "tellextreme", &["heaviest", "drink", "kitchencabinet1"], "bigcoke");
-    tell_operator(&mut sim, "tellcount", &["drink", "kitchencabinet1"], &drinks.to_string());
+    let drinks = before
+        .objects
+        .iter()
+        .filter(|o| {
+            o.on == "kitchencabinet1" && home.kind(&o.kind).is_some_and(|k| k.category == "drink")
+        })
+        .count();
+    tell_operator(
+        &mut sim,
+        "tellextreme",
+        &["heaviest", "drink", "kitchencabinet1"],
+        "bigcoke",
+    );
+    tell_operator(
+        &mut sim,
+        "tellcount",
+        &["drink", "kitchencabinet1"],
+        &drinks.to_string(),
+    );
     // The heaviest said for the lightest.
-    tell_operator(&mut sim, "tellextreme", &["lightest", "drink", "kitchencabinet1"], "bigcoke");
+    tell_operator(
+        &mut sim,
+        "tellextreme",
+        &["lightest", "drink", "kitchencabinet1"],
+        "bigcoke",
+    );
     let record = sim.world();
-    let heaviest = |s: &str| Task::TellExtreme { superlative: s.into(), class: "drink".into(), on: "kitchencabinet1".into(), to: Who::Operator };
-    let count = Task::TellCount { class: "drink".into(), on: "kitchencabinet1".into(), to: Who::Operator };
+    let heaviest = |s: &str| Task::TellExtreme {
+        superlative: s.into(),
+        class: "drink".into(),
+        on: "kitchencabinet1".into(),
+        to: Who::Operator,
+    };
+    let count = Task::TellCount {
+        class: "drink".into(),
+        on: "kitchencabinet1".into(),
+        to: Who::Operator,
+    };
     let both = Task::All(vec![heaviest("heaviest"), count]);
     let j = judge(&home, &before, &record, &both);
     assert!(j.done, "{:?}", j.why);
     let j = judge(&home, &before, &record, &heaviest("lightest"));
     assert!(!j.done);
     let why = j.why.unwrap();
-    assert!(why.starts_with("reported bigcoke but the truth is"), "{why}");
+    assert!(
+        why.starts_with("reported bigcoke but the truth is"),
+        "{why}"
+    );
 }
 
 #[test]
@@ -440,25 +626,42 @@ fn a_delivery_counts_only_in_the_right_hands() {
     let home = Home::paper();
     let before = World::paper();
     let mut sim = sim();
-    let deliver = |to: &str| Task::Deliver { class: "pepsi".into(), to: Who::Named(to.into()) };
+    let deliver = |to: &str| Task::Deliver {
+        class: "pepsi".into(),
+        to: Who::Named(to.into()),
+    };
     let j = judge(&home, &before, &sim.world(), &deliver("alice"));
     assert_eq!(j.why.as_deref(), Some("no pepsi was delivered to alice"));
     let report = look(&mut sim, "endtable1", "pepsi");
     let (at, _) = sighting(report.percept.as_ref().unwrap(), "pepsi").expect("the pepsi is seen");
-    succeeded(&mut sim, about(request("fetch", &["pepsi1"]), "pepsi", Some(at)));
+    succeeded(
+        &mut sim,
+        about(request("fetch", &["pepsi1"]), "pepsi", Some(at)),
+    );
     succeeded(&mut sim, request("liftup", &[]));
     succeeded(&mut sim, request("stepback", &[]));
-    succeeded(&mut sim, about(request("putinbasket", &["pepsi1"]), "pepsi", None));
+    succeeded(
+        &mut sim,
+        about(request("putinbasket", &["pepsi1"]), "pepsi", None),
+    );
     succeeded(&mut sim, request("moveto", &["alice"]));
-    succeeded(&mut sim, about(request("handover", &["pepsi1", "alice"]), "pepsi", None));
+    succeeded(
+        &mut sim,
+        about(request("handover", &["pepsi1", "alice"]), "pepsi", None),
+    );
     let record = sim.world();
     let j = judge(&home, &before, &record, &deliver("alice"));
     assert!(j.done, "{:?}", j.why);
     let j = judge(&home, &before, &record, &deliver("bob"));
     assert_eq!(j.why.as_deref(), Some("the pepsi went to alice, not bob"));
     let took = Task::All(vec![
-        Task::GoTo { site: "endtable1".into() },
-        Task::Take { class: "pepsi".into(), from: Some("endtable1".into()) },
+        Task::GoTo {
+            site: "endtable1".into(),
+        },
+        Task::Take {
+            class: "pepsi".into(),
+            from: Some("endtable1".into()),
+        },
     ]);
     let j = judge(&home, &before, &record, &took);
     assert!(j.done, "{:?}", j.why);
@@ -470,10 +673,21 @@ fn what_is_told_of_a_person_is_judged_against_how_they_really_look() {
     needs.operator = true;
     let (home, before, mut sim) = made(&needs, FaultRates::none());
     let track = up_to_the_guest(&mut sim);
-    let alex = Who::Described { look: None, at: "couch1".into() };
-    let info = |what: &str| Task::TellInfo { info: what.into(), about: alex.clone(), to: Who::Operator };
+    let alex = Who::Described {
+        look: None,
+        at: "couch1".into(),
+    };
+    let info = |what: &str| Task::TellInfo {
+        info: what.into(),
+        about: alex.clone(),
+        to: Who::Operator,
+    };
     let t = [("guest1", track.as_str())];
-    let name = succeeded(&mut sim, tracked(request("askname", &["guest1"]), &t)).0.met.unwrap().person;
+    let name = succeeded(&mut sim, tracked(request("askname", &["guest1"]), &t))
+        .0
+        .met
+        .unwrap()
+        .person;
     tell_operator(&mut sim, "tellinfo", &["name", "guest1"], &name);
     tell_operator(&mut sim, "tellinfo", &["gesture", "guest1"], "pointingleft");
     let record = sim.world();
@@ -482,5 +696,11 @@ fn what_is_told_of_a_person_is_judged_against_how_they_really_look() {
     // Alex waves: "pointing to the left" is wrong, whatever the robot saw.
     let j = judge(&home, &before, &record, &info("gesture"));
     assert!(!j.done);
-    assert!(j.why.as_deref().is_some_and(|w| w.contains("truth is waving")), "{:?}", j.why);
+    assert!(
+        j.why
+            .as_deref()
+            .is_some_and(|w| w.contains("truth is waving")),
+        "{:?}",
+        j.why
+    );
 }

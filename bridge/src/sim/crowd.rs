@@ -27,8 +27,10 @@ pub(super) fn at_site(home: &Home, pose: &Pose2, site: &str) -> bool {
     if let Some(l) = home.location(site) {
         let frame = Isometry2::new(Vector2::new(l.pose.x, l.pose.y), l.pose.theta);
         let local = frame.inverse() * Point2::new(pose.x, pose.y);
-        return local.x.abs() <= l.size.x.abs() / 2.0 + AT_MARGIN
-            && local.y.abs() <= l.size.y.abs() / 2.0 + AT_MARGIN;
+        // A hair more than the margin: a generated world stands people exactly on it.
+        let margin = AT_MARGIN + 1e-6;
+        return local.x.abs() <= l.size.x.abs() / 2.0 + margin
+            && local.y.abs() <= l.size.y.abs() / 2.0 + margin;
     }
     home.room(site).is_some_and(|r| {
         (r.min.x..=r.max.x).contains(&pose.x) && (r.min.y..=r.max.y).contains(&pose.y)
@@ -50,7 +52,11 @@ impl Sim {
     /// the person of that id.
     pub(super) fn resolve(&self, request: &ActionRequest, symbol: &str) -> Option<usize> {
         if let Some(track) = request.tracks.get(symbol) {
-            let id = self.tracks.iter().find(|(_, t)| *t == track).map(|(id, _)| id);
+            let id = self
+                .tracks
+                .iter()
+                .find(|(_, t)| *t == track)
+                .map(|(id, _)| id);
             return id.and_then(|id| self.world.people.iter().position(|p| p.id == *id));
         }
         self.world.people.iter().position(|p| p.id == symbol)
@@ -69,8 +75,8 @@ impl Sim {
         let p = &self.world.people[i];
         let robot = &self.world.robot;
         let facing = robot.facing.as_deref() == Some(p.id.as_str()) || robot.place == symbol;
-        let near = (Vector2::new(p.pose.x, p.pose.y) - self.base().translation.vector).norm()
-            <= IN_FRONT;
+        let near =
+            (Vector2::new(p.pose.x, p.pose.y) - self.base().translation.vector).norm() <= IN_FRONT;
         if facing && near {
             Ok(i)
         } else {

@@ -16,12 +16,10 @@ use super::world::{ObjectState, PersonState, RobotTruth, Said, Side, Whereabouts
 use nalgebra::{Isometry2, Point3};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
+use std::collections::BTreeMap;
 use steward_core::DataError;
 use steward_core::home::{Home, Location, Pose2};
-use std::collections::BTreeMap;
-use steward_core::robot::{
-    ActionId, ActionReport, ActionRequest, Heard, Met, Outcome, Percept,
-};
+use steward_core::robot::{ActionId, ActionReport, ActionRequest, Heard, Met, Outcome, Percept};
 
 /// What the simulated robot sends, in order.
 #[derive(Debug, Clone, PartialEq)]
@@ -166,11 +164,7 @@ fn first_world(home: &Home, truth: &steward_core::World) -> World {
                 called: None,
             })
             .collect(),
-        people: truth
-            .people
-            .iter()
-            .map(|p| person_state(home, p))
-            .collect(),
+        people: truth.people.iter().map(|p| person_state(home, p)).collect(),
         deliveries: Vec::new(),
         actions: 0,
         said: Vec::new(),
@@ -183,10 +177,10 @@ fn first_world(home: &Home, truth: &steward_core::World) -> World {
 /// the arena gives their first), their looks in the laws' words.
 fn person_state(home: &Home, p: &steward_core::world::PersonTruth) -> PersonState {
     use steward_core::world::look_term;
-    let name = p.name.clone().or_else(|| {
-        home.person(&p.id)
-            .and_then(|k| k.names.first().cloned())
-    });
+    let name = p
+        .name
+        .clone()
+        .or_else(|| home.person(&p.id).and_then(|k| k.names.first().cloned()));
     PersonState {
         id: p.id.clone(),
         pose: p.pose,
@@ -500,7 +494,8 @@ impl Sim {
 
     /// Where the person a request's symbol names stands now (by its track, else by id).
     pub(super) fn person_pose(&self, request: &ActionRequest, symbol: &str) -> Option<Pose2> {
-        self.resolve(request, symbol).map(|i| self.world.people[i].pose)
+        self.resolve(request, symbol)
+            .map(|i| self.world.people[i].pose)
     }
 
     /// The furniture the robot stands at.

@@ -95,7 +95,9 @@ impl Sim {
     pub(super) fn looked_into(&mut self, percept: &mut steward_core::robot::Percept) {
         match self.looking.take() {
             Some(Looking::People(site)) => percept.people = self.people_at(&site, &percept.camera),
-            Some(Looking::Things(f)) => percept.objects = super::look::things_on(self, &f, &percept.camera),
+            Some(Looking::Things(f)) => {
+                percept.objects = super::look::things_on(self, &f, &percept.camera)
+            }
             None => {}
         }
     }

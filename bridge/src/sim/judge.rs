@@ -49,36 +49,84 @@ pub enum Who {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Task {
     /// Go to a room or a location.
-    GoTo { site: String },
+    GoTo {
+        site: String,
+    },
     /// Find a thing of a class (a kind, a category, `object`), at a site if given.
-    Find { class: String, at: Option<String> },
+    Find {
+        class: String,
+        at: Option<String>,
+    },
     /// Take a thing of a class (from a placement or room if given).
-    Take { class: String, from: Option<String> },
+    Take {
+        class: String,
+        from: Option<String>,
+    },
     /// Put a thing of a class on a placement.
-    Place { class: String, on: String },
+    Place {
+        class: String,
+        on: String,
+    },
     /// Hand a thing of a class to someone.
-    Deliver { class: String, to: Who },
+    Deliver {
+        class: String,
+        to: Who,
+    },
     /// Find a person: the robot goes up to them.
-    FindPerson { who: Who },
-    Greet { who: Who },
+    FindPerson {
+        who: Who,
+    },
+    Greet {
+        who: Who,
+    },
     /// Meet a person: they answer to their name or give it.
-    Meet { who: Who },
+    Meet {
+        who: Who,
+    },
     /// Tell a talk topic (`time`, `teamname`, ...) to someone.
-    Say { topic: String, to: Who },
+    Say {
+        topic: String,
+        to: Who,
+    },
     /// Answer someone's question right.
-    Answer { who: Who },
+    Answer {
+        who: Who,
+    },
     /// Tell a person's `name`, `pose` or `gesture` to someone.
-    TellInfo { info: String, about: Who, to: Who },
+    TellInfo {
+        info: String,
+        about: Who,
+        to: Who,
+    },
     /// Tell how many things of a class are on a placement.
-    TellCount { class: String, on: String, to: Who },
+    TellCount {
+        class: String,
+        on: String,
+        to: Who,
+    },
     /// Tell how many people with a look are at a site.
-    TellPeopleCount { look: Look, at: String, to: Who },
+    TellPeopleCount {
+        look: Look,
+        at: String,
+        to: Who,
+    },
     /// Tell the heaviest (lightest, biggest, largest, smallest, thinnest) thing of a
     /// class on a placement.
-    TellExtreme { superlative: String, class: String, on: String, to: Who },
+    TellExtreme {
+        superlative: String,
+        class: String,
+        on: String,
+        to: Who,
+    },
     /// Follow someone to a site, or (`None`) until they stop.
-    Follow { who: Who, to: Option<String> },
-    Guide { who: Who, to: String },
+    Follow {
+        who: Who,
+        to: Option<String>,
+    },
+    Guide {
+        who: Who,
+        to: String,
+    },
     /// Every task, each done.
     All(Vec<Task>),
 }
@@ -106,18 +154,17 @@ impl Judged {
     }
 
     fn when(done: bool, why: impl FnOnce() -> String) -> Judged {
-        if done { Judged::yes() } else { Judged::no(why()) }
+        if done {
+            Judged::yes()
+        } else {
+            Judged::no(why())
+        }
     }
 }
 
 /// Whether the simulated robot did `task`: `before` is the world it started in,
 /// `record` the simulator's world at the end.
-pub fn judge(
-    home: &Home,
-    before: &steward_core::World,
-    record: &World,
-    task: &Task,
-) -> Judged {
+pub fn judge(home: &Home, before: &steward_core::World, record: &World, task: &Task) -> Judged {
     let j = Judge {
         home,
         before,
@@ -154,7 +201,10 @@ impl Judge<'_> {
                 if t.args.get(1) == Some(topic) {
                     Ok(())
                 } else {
-                    Err(format!("told {} instead of {topic}", t.args.get(1).map_or("nothing", |s| s)))
+                    Err(format!(
+                        "told {} instead of {topic}",
+                        t.args.get(1).map_or("nothing", |s| s)
+                    ))
                 }
             }),
             Task::Answer { who } => self.answered(who),
@@ -165,9 +215,20 @@ impl Judge<'_> {
                 self.reported(to, "tellcount", &[class, on], &[n.to_string()], &truth)
             }
             Task::TellPeopleCount { look, at, to } => {
-                let n = self.before.people.iter().filter(|p| self.at(p, at) && look.of(p)).count();
+                let n = self
+                    .before
+                    .people
+                    .iter()
+                    .filter(|p| self.at(p, at) && look.of(p))
+                    .count();
                 let truth = format!("{n} ({look} at {at})");
-                self.reported(to, "tellpeoplecount", &[&look.to_string(), at], &[n.to_string()], &truth)
+                self.reported(
+                    to,
+                    "tellpeoplecount",
+                    &[&look.to_string(), at],
+                    &[n.to_string()],
+                    &truth,
+                )
             }
             Task::TellExtreme {
                 superlative,
@@ -205,9 +266,10 @@ impl Judge<'_> {
                 .filter(|p| {
                     p.id.eq_ignore_ascii_case(n)
                         || p.name.as_deref().is_some_and(|m| m.eq_ignore_ascii_case(n))
-                        || self.home.person(&p.id).is_some_and(|k| {
-                            k.names.iter().any(|m| m.eq_ignore_ascii_case(n))
-                        })
+                        || self
+                            .home
+                            .person(&p.id)
+                            .is_some_and(|k| k.names.iter().any(|m| m.eq_ignore_ascii_case(n)))
                 })
                 .map(|p| p.id.clone())
                 .collect(),
@@ -230,9 +292,12 @@ impl Judge<'_> {
     }
 
     fn visited(&self, site: &str) -> bool {
-        self.end.record.visits.iter().any(|v| {
-            v == site || self.home.location(v).is_some_and(|l| l.room == site)
-        }) || self.end.robot.place == site
+        self.end
+            .record
+            .visits
+            .iter()
+            .any(|v| v == site || self.home.location(v).is_some_and(|l| l.room == site))
+            || self.end.robot.place == site
     }
 
     fn in_class(&self, kind: &str, class: &str) -> bool {
@@ -251,7 +316,11 @@ impl Judge<'_> {
 
     /// Whether a placement is a site or in it.
     fn on_site(&self, placement: &str, site: &str) -> bool {
-        placement == site || self.home.location(placement).is_some_and(|l| l.room == site)
+        placement == site
+            || self
+                .home
+                .location(placement)
+                .is_some_and(|l| l.room == site)
     }
 
     fn find(&self, class: &str, at: Option<&str>) -> Judged {
@@ -268,7 +337,12 @@ impl Judge<'_> {
 
     /// Whether a thing left the placement it started on.
     fn moved(&self, id: &str) -> bool {
-        let start = self.before.objects.iter().find(|o| o.id == id).map(|o| o.on.as_str());
+        let start = self
+            .before
+            .objects
+            .iter()
+            .find(|o| o.id == id)
+            .map(|o| o.on.as_str());
         match self.end.object(id).map(|o| &o.location) {
             Some(Whereabouts::On { furniture, .. }) => Some(furniture.as_str()) != start,
             Some(_) => true,
@@ -304,7 +378,12 @@ impl Judge<'_> {
         if right {
             return Judged::yes();
         }
-        match self.end.deliveries.iter().find(|d| self.in_class(&d.kind, class)) {
+        match self
+            .end
+            .deliveries
+            .iter()
+            .find(|d| self.in_class(&d.kind, class))
+        {
             Some(d) => Judged::no(format!(
                 "the {} went to {}, not {}",
                 d.kind,
@@ -317,16 +396,18 @@ impl Judge<'_> {
 
     fn faced(&self, who: &Who) -> Judged {
         let whom = self.who(who);
-        Judged::when(self.end.record.faced.iter().any(|f| whom.contains(f)), || {
-            format!("the robot never went up to {}", Self::shown(who))
-        })
+        Judged::when(
+            self.end.record.faced.iter().any(|f| whom.contains(f)),
+            || format!("the robot never went up to {}", Self::shown(who)),
+        )
     }
 
     fn met(&self, who: &Who) -> Judged {
         let whom = self.who(who);
-        Judged::when(self.end.record.met.iter().any(|m| whom.contains(&m.person)), || {
-            format!("the robot never met {}", Self::shown(who))
-        })
+        Judged::when(
+            self.end.record.met.iter().any(|m| whom.contains(&m.person)),
+            || format!("the robot never met {}", Self::shown(who)),
+        )
     }
 
     /// Whether someone `who` may be was told by `action`, and the telling passes `check`.
@@ -342,7 +423,11 @@ impl Judge<'_> {
         if to_them.is_empty() {
             let elsewhere = self.end.record.told.iter().find(|t| t.action == action);
             return Judged::no(match elsewhere {
-                Some(t) => format!("{action} was told to {}, not {}", t.person, Self::shown(who)),
+                Some(t) => format!(
+                    "{action} was told to {}, not {}",
+                    t.person,
+                    Self::shown(who)
+                ),
                 None => format!("nobody was told anything by {action}"),
             });
         }
@@ -372,12 +457,25 @@ impl Judge<'_> {
     ) -> Judged {
         self.told(to, action, |t| {
             let asked: Vec<String> = about.iter().map(|a| look_term(a)).collect();
-            let said_of: Vec<String> = t.args.iter().skip(1).take(about.len()).map(|a| look_term(a)).collect();
+            let said_of: Vec<String> = t
+                .args
+                .iter()
+                .skip(1)
+                .take(about.len())
+                .map(|a| look_term(a))
+                .collect();
             if asked != said_of {
-                return Err(format!("told of {} instead of {}", said_of.join(" "), asked.join(" ")));
+                return Err(format!(
+                    "told of {} instead of {}",
+                    said_of.join(" "),
+                    asked.join(" ")
+                ));
             }
             let said = t.report.as_deref().map(look_term);
-            if said.as_ref().is_some_and(|s| right.iter().any(|r| look_term(r) == *s)) {
+            if said
+                .as_ref()
+                .is_some_and(|s| right.iter().any(|r| look_term(r) == *s))
+            {
                 Ok(())
             } else {
                 Err(format!(
@@ -466,7 +564,9 @@ impl Judge<'_> {
                 "{} asked \"{}\" and was answered {}",
                 Self::shown(who),
                 q.question,
-                q.answer.as_deref().map_or("nothing".into(), |a| format!("\"{a}\""))
+                q.answer
+                    .as_deref()
+                    .map_or("nothing".into(), |a| format!("\"{a}\""))
             ),
             None => format!("{} asked no question", Self::shown(who)),
         })

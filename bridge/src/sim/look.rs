@@ -67,7 +67,11 @@ pub(super) fn survey(sim: &mut Sim, r: &mut Running, furniture: &str) -> Result<
 
 /// Every thing on every plane of a placement as a survey sees it, in the camera frame:
 /// each missed or misnamed at the vision's rates.
-pub(super) fn things_on(sim: &mut Sim, furniture: &str, camera: &Isometry3<f64>) -> Vec<SeenObject> {
+pub(super) fn things_on(
+    sim: &mut Sim,
+    furniture: &str,
+    camera: &Isometry3<f64>,
+) -> Vec<SeenObject> {
     let vision = sim.rates.vision.clone();
     let kinds: Vec<String> = sim.home.kinds.iter().map(|k| k.id.clone()).collect();
     let mut out = Vec::new();

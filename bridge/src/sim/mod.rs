@@ -1,6 +1,8 @@
 //! The simulated robot: an arena and its world (read by `steward_core`), the
-//! serve-drink domain's actions in simulated time, perception with noise, seeded faults
-//! and a fault schedule, behind the same Zenoh protocol as a real robot.
+//! serve-drink and GPSR domains' actions in simulated time, perception of things and
+//! people with noise, seeded faults and a fault schedule, behind the same Zenoh
+//! protocol as a real robot; and a record of what it did, which [`judge`] reads to say
+//! whether a GPSR command was done.
 //!
 //! [`Sim`] is the deterministic core; [`spawn`] runs it as a Zenoh node (what
 //! `steward sim` does) and [`spawn_embedded`] runs that node in this process on

@@ -72,7 +72,9 @@ pub(super) struct Telling {
 pub(super) fn meet(sim: &mut Sim, r: &mut Running, called: &str) -> Result<(), String> {
     let site = sim.world.robot.place.clone();
     if sim.home.room(&site).is_none() && sim.home.location(&site).is_none() {
-        return Err(format!("the robot is at {site}, not at a site to call a name"));
+        return Err(format!(
+            "the robot is at {site}, not at a site to call a name"
+        ));
     }
     let name = sim
         .home
@@ -81,7 +83,10 @@ pub(super) fn meet(sim: &mut Sim, r: &mut Running, called: &str) -> Result<(), S
         .unwrap_or_else(|| called.to_string());
     let home = &sim.home;
     let there = sim.world.people.iter().position(|p| {
-        (p.id == called || p.name.as_deref().is_some_and(|n| n.eq_ignore_ascii_case(&name)))
+        (p.id == called
+            || p.name
+                .as_deref()
+                .is_some_and(|n| n.eq_ignore_ascii_case(&name)))
             && at_site(home, &p.pose, &site)
     });
     sim.say(format!("{name}, are you here?"), None);
@@ -155,10 +160,14 @@ fn wrong_name(sim: &mut Sim, own: &str) -> String {
 /// A telling action: the request's sentence, said to the person in front.
 pub(super) fn tell(sim: &mut Sim, r: &mut Running, called: &str) -> Result<(), String> {
     let i = sim.in_front(&r.request, called)?;
-    let sentence = r.request.say.clone().unwrap_or_else(|| match r.request.call.name.as_str() {
-        "greet" => "Hello, I am steward.".to_string(),
-        _ => r.request.report.clone().unwrap_or_default(),
-    });
+    let sentence = r
+        .request
+        .say
+        .clone()
+        .unwrap_or_else(|| match r.request.call.name.as_str() {
+            "greet" => "Hello, I am steward.".to_string(),
+            _ => r.request.report.clone().unwrap_or_default(),
+        });
     sim.say(sentence.clone(), Some(called.to_string()));
     r.duration = 2.0 + 0.05 * sentence.len() as f64;
     r.finish = Finish::Done(super::actions::Deed::Gpsr(Deed::Told(Telling {

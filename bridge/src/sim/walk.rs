@@ -138,7 +138,15 @@ pub(super) fn guide(sim: &mut Sim, r: &mut Running, called: &str, to: &str) -> R
         to.to_string()
     };
     let fault = stopped.then(|| format!("{called} stopped following me"));
-    r.finish = walking(i, called, true, Some(to.to_string()), person_end, &ended, fault);
+    r.finish = walking(
+        i,
+        called,
+        true,
+        Some(to.to_string()),
+        person_end,
+        &ended,
+        fault,
+    );
     Ok(())
 }
 
@@ -208,7 +216,9 @@ pub(super) fn walked(sim: &mut Sim, w: Walking) -> Outcome {
         let p = nalgebra::Point2::new(robot.pose.x, robot.pose.y);
         let place = match (w.guide, &w.to) {
             (true, Some(to)) => to.clone(),
-            _ => geometry::room_at(&sim.home, &p).unwrap_or_default().to_string(),
+            _ => geometry::room_at(&sim.home, &p)
+                .unwrap_or_default()
+                .to_string(),
         };
         sim.world.robot.place = place;
         return Outcome::Failed { reason };

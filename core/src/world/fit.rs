@@ -46,8 +46,9 @@ pub(super) fn things(
         let spot = spots[draw.below(spots.len())];
         let mine = |p: &Placed| p.at == spot && kinds.contains(&p.kind.as_str());
         while placed.iter().filter(|p| mine(p)).count() < need.count {
-            let free = (0..placed.len())
-                .find(|&j| !fixed[j] && placed[j].at != spot && kinds.contains(&placed[j].kind.as_str()));
+            let free = (0..placed.len()).find(|&j| {
+                !fixed[j] && placed[j].at != spot && kinds.contains(&placed[j].kind.as_str())
+            });
             let plane = draw.below(placements[spot].planes.len().max(1));
             match free {
                 Some(j) => {
@@ -140,7 +141,11 @@ pub(super) fn start(home: &Home, needs: &Needs) -> Result<Option<RobotStart>, Da
         return Ok(Some(home.robot.clone()));
     }
     let l = home.location(at).ok_or_else(|| {
-        DataError::invalid(NEEDS, "start", format!("'{at}' is no location of {}", home.name))
+        DataError::invalid(
+            NEEDS,
+            "start",
+            format!("'{at}' is no location of {}", home.name),
+        )
     })?;
     Ok(Some(RobotStart {
         start: at.to_string(),
@@ -289,7 +294,12 @@ impl Crowd<'_, '_> {
                 .iter()
                 .copied()
                 .filter(|g| !self.names.iter().any(|n| n.eq_ignore_ascii_case(g)))
-                .filter(|g| !home.people.iter().any(|p| p.names.iter().any(|m| m.eq_ignore_ascii_case(g))))
+                .filter(|g| {
+                    !home
+                        .people
+                        .iter()
+                        .any(|p| p.names.iter().any(|m| m.eq_ignore_ascii_case(g)))
+                })
                 .collect();
             let name = if names.is_empty() {
                 "Guest".to_string()
@@ -299,13 +309,17 @@ impl Crowd<'_, '_> {
             return Ok((self.visitor(), Some(name)));
         }
         let free = home.people.iter().find(|p| {
-            !taken(&self.out, &p.id) && !self.names.iter().any(|n| *n == p.id || p.names.contains(n))
+            !taken(&self.out, &p.id)
+                && !self.names.iter().any(|n| *n == p.id || p.names.contains(n))
         });
         free.map(|p| (p.id.clone(), None)).ok_or_else(|| {
             DataError::invalid(
                 NEEDS,
                 "people",
-                format!("{} has no guests and too few people for the needs", home.name),
+                format!(
+                    "{} has no guests and too few people for the needs",
+                    home.name
+                ),
             )
         })
     }
@@ -345,7 +359,12 @@ impl Crowd<'_, '_> {
 
     /// The asked word, as the world writes it ("raising the left arm" for
     /// `raisingleft`), or one drawn of those not avoided.
-    fn word(&mut self, asked: Option<String>, words: &[&str], avoided: impl Fn(&str) -> bool) -> Option<String> {
+    fn word(
+        &mut self,
+        asked: Option<String>,
+        words: &[&str],
+        avoided: impl Fn(&str) -> bool,
+    ) -> Option<String> {
         if let Some(t) = asked {
             let term = look_term(&t);
             let written = words.iter().find(|w| look_term(w) == term);
@@ -395,7 +414,8 @@ impl Crowd<'_, '_> {
         let (l, room) = match home.location(site) {
             Some(l) => (Some(l), home.room(&l.room)),
             None => {
-                let here: Vec<&Location> = home.locations.iter().filter(|l| l.room == site).collect();
+                let here: Vec<&Location> =
+                    home.locations.iter().filter(|l| l.room == site).collect();
                 let beacons: Vec<&Location> = here.iter().copied().filter(|l| l.beacon).collect();
                 let pool = if beacons.is_empty() { here } else { beacons };
                 let l = (!pool.is_empty()).then(|| pool[self.draw.below(pool.len())]);
@@ -403,18 +423,25 @@ impl Crowd<'_, '_> {
             }
         };
         let Some(l) = l else {
-            return room.map_or_else(|| room_middle(home), |r| Pose2 {
-                x: (r.min.x + r.max.x) / 2.0,
-                y: (r.min.y + r.max.y) / 2.0,
-                theta: 0.0,
-            });
+            return room.map_or_else(
+                || room_middle(home),
+                |r| Pose2 {
+                    x: (r.min.x + r.max.x) / 2.0,
+                    y: (r.min.y + r.max.y) / 2.0,
+                    theta: 0.0,
+                },
+            );
         };
         let k = self.at.entry(l.id.clone()).or_insert(0);
         let mut pose = before_at(l, *k, STANDOFF, SPACING);
         *k += 1;
         if let Some(r) = room {
-            pose.x = pose.x.clamp(r.min.x + 0.3, (r.max.x - 0.3).max(r.min.x + 0.3));
-            pose.y = pose.y.clamp(r.min.y + 0.3, (r.max.y - 0.3).max(r.min.y + 0.3));
+            pose.x = pose
+                .x
+                .clamp(r.min.x + 0.3, (r.max.x - 0.3).max(r.min.x + 0.3));
+            pose.y = pose
+                .y
+                .clamp(r.min.y + 0.3, (r.max.y - 0.3).max(r.min.y + 0.3));
         }
         pose
     }

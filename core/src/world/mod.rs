@@ -11,7 +11,9 @@ mod fit;
 mod generate;
 mod needs;
 
-pub use needs::{GESTURES, Look, Needs, OPERATOR, POSTURES, PersonNeed, ThingNeed, kinds_of, look_term};
+pub use needs::{
+    GESTURES, Look, Needs, OPERATOR, POSTURES, PersonNeed, ThingNeed, kinds_of, look_term,
+};
 
 use crate::data::{self, DataError};
 use crate::home::{Home, Point2, Pose2, RobotStart, is_symbol};

@@ -117,7 +117,10 @@ fn the_papers_world_is_its_home_files_truth() {
 }
 
 fn eindhoven() -> Home {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../scenarios/arenas/eindhoven2024.json");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../scenarios/arenas/eindhoven2024.json"
+    );
     Home::load(Path::new(path)).unwrap_or_else(|e| panic!("{e}"))
 }
 
@@ -158,8 +161,17 @@ fn a_world_for_a_command_has_what_it_needs_where_the_needs_say() {
         .count();
     assert!(on_table >= 2, "{on_table} drinks on the dinner table");
     let fruit = kinds_of(&home, "fruit");
-    assert!(world.objects.iter().any(|o| o.on == "coffeetable1" && fruit.contains(&o.kind.as_str())));
-    let sophie = world.people.iter().find(|p| p.id == "sophie").expect("Sophie is there");
+    assert!(
+        world
+            .objects
+            .iter()
+            .any(|o| o.on == "coffeetable1" && fruit.contains(&o.kind.as_str()))
+    );
+    let sophie = world
+        .people
+        .iter()
+        .find(|p| p.id == "sophie")
+        .expect("Sophie is there");
     let room = home.room("livingroom1").unwrap();
     assert!((room.min.x..=room.max.x).contains(&sophie.pose.x));
     assert!((room.min.y..=room.max.y).contains(&sophie.pose.y));
@@ -176,8 +188,15 @@ fn a_world_for_a_command_has_what_it_needs_where_the_needs_say() {
     let blue = Look::parse("dress(blue, tshirt)").unwrap();
     assert_eq!(at_couch.iter().filter(|p| waving.of(p)).count(), 2);
     assert_eq!(at_couch.iter().filter(|p| blue.of(p)).count(), 1);
-    assert_eq!(world.robot.as_ref().map(|r| r.start.as_str()), Some("instructionpoint1"));
-    let operator = world.people.iter().find(|p| p.id == OPERATOR).expect("the operator");
+    assert_eq!(
+        world.robot.as_ref().map(|r| r.start.as_str()),
+        Some("instructionpoint1")
+    );
+    let operator = world
+        .people
+        .iter()
+        .find(|p| p.id == OPERATOR)
+        .expect("the operator");
     let start = &world.robot.as_ref().unwrap().pose;
     assert!((operator.pose.x - start.x).hypot(operator.pose.y - start.y) < 1.5);
     // Nobody but the people asked for and the bystanders.
@@ -197,9 +216,15 @@ fn a_world_for_a_command_is_the_same_for_a_seed_and_another_for_another() {
     // precision JSON numbers are read back with).
     let back = World::parse(&a.to_json(), "made.json", &home).unwrap();
     let ids = |w: &World| -> Vec<(String, String)> {
-        w.objects.iter().map(|o| (o.id.clone(), o.on.clone())).chain(
-            w.people.iter().map(|p| (p.id.clone(), format!("{:?} {:?}", p.gesture, p.clothes))),
-        ).collect()
+        w.objects
+            .iter()
+            .map(|o| (o.id.clone(), o.on.clone()))
+            .chain(
+                w.people
+                    .iter()
+                    .map(|p| (p.id.clone(), format!("{:?} {:?}", p.gesture, p.clothes))),
+            )
+            .collect()
     };
     assert_eq!(ids(&back), ids(&a));
     assert_eq!(back.robot, a.robot);
@@ -208,14 +233,21 @@ fn a_world_for_a_command_is_the_same_for_a_seed_and_another_for_another() {
 #[test]
 fn needs_the_arena_cannot_meet_are_refused_with_the_need_named() {
     let home = eindhoven();
-    let bad = |needs: Needs| World::generate_for(&home, 1, &needs).unwrap_err().to_string();
+    let bad = |needs: Needs| {
+        World::generate_for(&home, 1, &needs)
+            .unwrap_err()
+            .to_string()
+    };
     let thing = Needs {
         things: vec![ThingNeed::new("spaceship", None)],
         ..Needs::default()
     };
     assert_eq!(
         bad(thing),
-        format!("<needs>: things[0].class: 'spaceship' is no kind or category of {}", home.name)
+        format!(
+            "<needs>: things[0].class: 'spaceship' is no kind or category of {}",
+            home.name
+        )
     );
     let person = Needs {
         people: vec![PersonNeed::named("sophie", "garage1")],
@@ -226,7 +258,10 @@ fn needs_the_arena_cannot_meet_are_refused_with_the_need_named() {
         people: vec![PersonNeed::named("sophie", "office1").times(2)],
         ..Needs::default()
     };
-    assert_eq!(bad(twice), "<needs>: people[0].name: sophie is needed twice");
+    assert_eq!(
+        bad(twice),
+        "<needs>: people[0].name: sophie is needed twice"
+    );
 }
 
 #[test]
@@ -234,7 +269,13 @@ fn looks_are_the_laws_words_whatever_the_world_writes() {
     assert_eq!(look_term("raising the left arm"), "raisingleft");
     assert_eq!(look_term("pointing to the right"), "pointingright");
     assert_eq!(look_term("t shirt"), "tshirt");
-    assert_eq!(Look::parse("sitting"), Some(Look::Posture("sitting".into())));
-    assert_eq!(Look::parse("raising their right arm"), Some(Look::Gesture("raisingright".into())));
+    assert_eq!(
+        Look::parse("sitting"),
+        Some(Look::Posture("sitting".into()))
+    );
+    assert_eq!(
+        Look::parse("raising their right arm"),
+        Some(Look::Gesture("raisingright".into()))
+    );
     assert_eq!(Look::parse("flying"), None);
 }
