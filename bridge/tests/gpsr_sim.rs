@@ -704,3 +704,53 @@ fn what_is_told_of_a_person_is_judged_against_how_they_really_look() {
         j.why
     );
 }
+
+/// Looks at the kitchen, meets and walks with a guest, with the GPSR fault profile:
+/// everything the robot sent.
+fn a_gpsr_run(seed: u64) -> Vec<Output> {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/faults_gpsr.json");
+    let faults = FaultRates::load(&path).unwrap_or_else(|e| panic!("{e}"));
+    let home = arena();
+    let world = World::generate_for(&home, 2, &alex_at_the_couch()).unwrap();
+    let mut sim = Sim::new(&SimConfig {
+        home,
+        world,
+        faults,
+        seed,
+        ..SimConfig::default()
+    })
+    .unwrap();
+    let mut all = Vec::new();
+    for r in [
+        request("moveto", &["couch1"]),
+        request("lookforpeople", &["couch1"]),
+    ] {
+        all.extend(run(&mut sim, r).1);
+    }
+    let t = [("guest1", "t1")];
+    for r in [
+        tracked(request("moveto", &["guest1"]), &t),
+        tracked(request("askname", &["guest1"]), &t),
+        tracked(request("follow", &["guest1", "none"]), &t),
+    ] {
+        all.extend(run(&mut sim, r).1);
+    }
+    // Request ids differ from run to run of the tests, not of the simulator.
+    for o in &mut all {
+        if let Output::Result(r) = o {
+            r.id = steward_core::robot::ActionId(0);
+        }
+    }
+    all
+}
+
+#[test]
+fn a_gpsr_run_with_faults_is_the_same_for_the_same_seed() {
+    let a = a_gpsr_run(9);
+    assert!(!a.is_empty());
+    assert_eq!(a, a_gpsr_run(9));
+    assert!(
+        (10..16).any(|s| a_gpsr_run(s) != a),
+        "the seed changes the run"
+    );
+}
