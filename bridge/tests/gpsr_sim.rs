@@ -222,6 +222,17 @@ fn a_survey_sees_every_thing_on_every_plane() {
     truth.sort();
     assert!(truth.len() >= 3);
     assert_eq!(seen, truth);
+
+    // A recogniser that misses everything misses it in a survey too.
+    let blind = FaultRates::parse(r#"{"version": 1, "vision": {"miss": 1.0}}"#, "f").unwrap();
+    let (_, _, mut sim) = made(&needs, blind);
+    succeeded(&mut sim, request("moveto", &["kitchencabinet1"]));
+    succeeded(
+        &mut sim,
+        request("setlifterheight", &["kitchencabinet1_plane1"]),
+    );
+    let (report, _) = succeeded(&mut sim, request("survey", &["kitchencabinet1"]));
+    assert!(report.percept.unwrap().objects.is_empty());
 }
 
 #[test]
