@@ -1,6 +1,8 @@
 //! The simulated robot: an arena and its world (read by `steward_core`), the
-//! serve-drink domain's actions in simulated time, perception with noise, seeded faults
-//! and a fault schedule, behind the same Zenoh protocol as a real robot.
+//! serve-drink and GPSR domains' actions in simulated time, perception of things and
+//! people with noise, seeded faults and a fault schedule, behind the same Zenoh
+//! protocol as a real robot; and a record of what it did, which [`judge`] reads to say
+//! whether a GPSR command was done.
 //!
 //! [`Sim`] is the deterministic core; [`spawn`] runs it as a Zenoh node (what
 //! `steward sim` does) and [`spawn_embedded`] runs that node in this process on
@@ -9,17 +11,23 @@
 
 mod actions;
 mod camera;
+mod crowd;
 mod deeds;
 pub mod engine;
 pub mod faults;
 pub mod geometry;
+mod gpsr;
+pub mod judge;
 pub mod load;
 mod locate;
+mod look;
 mod node;
 mod people;
 mod perception;
 pub mod schedule;
 mod script;
+pub mod talk;
+mod walk;
 pub mod world;
 
 pub use camera::{FastCamera, Stream};
