@@ -55,12 +55,28 @@ pub struct Args {
     /// each is worth.
     #[arg(long, conflicts_with = "scenario")]
     ablation: bool,
+    /// Run the RoboCup@Home GPSR commands of FILE (the generator's format: a header
+    /// 'category<TAB>command', then a command a line), each in a world set up for it from
+    /// --home (an arena file, required) and the seed, judged by the simulator.
+    #[arg(long, value_name = "FILE.tsv", conflicts_with_all = ["scenario", "trials", "ablation"], requires = "home")]
+    gpsr: Option<PathBuf>,
+    /// With --gpsr: only the first N commands.
+    #[arg(long, value_name = "N", requires = "gpsr")]
+    commands: Option<usize>,
+    /// With --gpsr: the simulated seconds a command may take (RoboCup's GPSR gives a
+    /// few minutes a command).
+    #[arg(long, value_name = "S", default_value_t = 300, requires = "gpsr")]
+    time_limit: u64,
     #[command(flatten)]
     reasoning: Reasoning,
 }
 
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
-    let reasoner = args.reasoning.reasoner();
+    let mut reasoner = args.reasoning.reasoner();
+    if let Some(file) = &args.gpsr {
+        reasoner.laws = steward_reasoner::domain::Laws::Gpsr;
+        return gpsr(&args, file, &reasoner);
+    }
     if let Some(k) = args.scenario {
         return scenarios(k, args.seed, &reasoner, args.json);
     }
@@ -184,6 +200,90 @@ fn scenarios(upto: u32, seed: u64, reasoner: &Reasoner, json: bool) -> anyhow::R
         );
     } else {
         println!("{served} of {} orders served.", records.len());
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `--gpsr FILE`: every command in a world of its own, on the machine's cores.
+fn gpsr(args: &Args, file: &std::path::Path, reasoner: &Reasoner) -> anyhow::Result<ExitCode> {
+    use crate::eval::gpsr as g;
+    use std::sync::Mutex;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let text =
+        std::fs::read_to_string(file).with_context(|| format!("cannot read {}", file.display()))?;
+    let mut commands =
+        steward_parser::gpsr::read(&text).with_context(|| file.display().to_string())?;
+    if let Some(n) = args.commands {
+        commands.truncate(n);
+    }
+    let arena = Arena::load(args.home.as_deref())?;
+    let home = g::with_operator(&arena.home);
+    let profile = match &args.profile {
+        Some(p) => {
+            let text =
+                std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
+            Profile::parse(&text, &p.display().to_string())?
+        }
+        None => Profile::parse(eval::PAPER_PROFILE, "scenarios/profile.json")?,
+    };
+    let parser = steward_parser::Parser::from_home(&home)?;
+    let checker = steward_parser::gpsr::Checker::new(&parser);
+    // The simulator runs at 2000 simulated seconds a wall second.
+    // Wall time: planning takes wall time while the simulated clock runs fast, so the
+    // limit is the simulated one at the simulator's speed plus the reasoning's own minute.
+    let limit = std::time::Duration::from_secs_f64(args.time_limit as f64 / 2000.0 + 60.0);
+    let next = AtomicUsize::new(0);
+    let out = Mutex::new(Vec::new());
+    let threads = std::thread::available_parallelism().map_or(2, |n| n.get());
+    let start = Instant::now();
+    std::thread::scope(|s| {
+        for _ in 0..threads {
+            s.spawn(|| {
+                loop {
+                    let i = next.fetch_add(1, Ordering::SeqCst);
+                    let Some(c) = commands.get(i) else { break };
+                    let seed = args
+                        .seed
+                        .wrapping_mul(1_000_003)
+                        .wrapping_add(c.line as u64);
+                    let rec =
+                        g::command(&home, &checker, &profile.faults, reasoner, c, seed, limit);
+                    let mut out = out.lock().unwrap_or_else(|e| e.into_inner());
+                    out.push(rec);
+                    eprint!("\rGPSR command {:>4}/{}", out.len(), commands.len());
+                }
+            });
+        }
+    });
+    eprintln!(" ({:.0} s)", start.elapsed().as_secs_f64());
+    let mut records = Vec::new();
+    for r in out.into_inner().unwrap_or_else(|e| e.into_inner()) {
+        records.push(r?);
+    }
+    records.sort_by_key(|r| r.line);
+    if args.verbose {
+        for r in &records {
+            eprintln!("== line {} ({}): {}", r.line, r.category, r.text);
+            for l in &r.transcript {
+                eprintln!("    {l}");
+            }
+            eprintln!("    => {}", r.failure.as_deref().unwrap_or("done"));
+        }
+    }
+    if args.json {
+        let (per, all) = g::tally(&records);
+        let v = serde_json::json!({ "seed": args.seed, "categories": per, "all": all, "commands": records });
+        println!("{}", serde_json::to_string(&v)?);
+    } else {
+        print!("{}", g::table(&records));
+        for r in records.iter().filter(|r| !r.done) {
+            println!(
+                "  line {} ({}): {}",
+                r.line,
+                r.category,
+                r.failure.as_deref().unwrap_or("")
+            );
+        }
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -3,7 +3,9 @@
 //! unrecoverable fault (Figure 4), with the statistics and the histogram.
 
 pub mod driver;
+pub mod gpsr;
 pub mod plot;
+pub mod referee;
 #[cfg(test)]
 mod robust;
 pub mod stats;

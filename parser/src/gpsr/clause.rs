@@ -7,14 +7,14 @@ use crate::goal::Look;
 
 /// Who a clause is about.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub(crate) enum Who {
+pub enum Who {
     Named(String),
     Looks(Look),
 }
 
 /// One clause of a command, with its slots.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub(crate) enum Clause {
+pub enum Clause {
     Go {
         to: String,
     },
@@ -113,7 +113,7 @@ pub(crate) enum Clause {
 
 impl Clause {
     /// The clause's kind, as `categories.md` names the generator's rules.
-    pub(crate) fn kind(&self) -> &'static str {
+    pub fn kind(&self) -> &'static str {
         match self {
             Clause::Go { .. } => "goTo",
             Clause::FindObj { .. } => "findObj",

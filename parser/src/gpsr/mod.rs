@@ -12,6 +12,7 @@
 
 mod clause;
 mod compare;
+pub use clause::{Clause, Who};
 mod expect;
 mod words;
 
@@ -111,6 +112,13 @@ impl Checker {
         Checker {
             words: words::Words::new(parser.vocabulary()),
         }
+    }
+
+    /// A command read as a referee reads it, clause by clause, with the generator's
+    /// words and the arena's names (never the parser's): what an evaluation sets the
+    /// arena up for and judges the robot by.
+    pub fn referee(&self, text: &str) -> Result<Vec<Clause>, String> {
+        clause::clauses(&self.words, &words::command_words(text))
     }
 
     /// Parses a command in its context (the speaker is "me") and checks its goal.

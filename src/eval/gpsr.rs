@@ -1,0 +1,185 @@
+//! GPSR end to end: each command of a file in the generator's format, in a world the
+//! referee sets up for it (`referee`), spoken by the operator at the robot's start,
+//! parsed, planned and carried out against the simulated robot across the real bridge,
+//! and judged by the simulator from its truth.
+
+use super::driver::serve;
+use super::referee::referee;
+use super::{Bench, Reasoner};
+use std::collections::BTreeMap;
+use std::time::Duration;
+use steward_bridge::sim::judge::judge;
+use steward_bridge::sim::{FaultRates, SimConfig};
+use steward_core::home::Person;
+use steward_core::world::OPERATOR;
+use steward_core::{Home, World};
+use steward_parser::gpsr::{Checker, Command};
+
+/// How one command ended.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct CommandRecord {
+    pub line: usize,
+    pub category: String,
+    pub text: String,
+    pub understood: bool,
+    pub done: bool,
+    /// Where it failed: `not refereed`, `not understood`, `no plan`, `not done` (the
+    /// judge's reason), `timed out`.
+    pub failure: Option<String>,
+    pub actions: usize,
+    pub questions: usize,
+    pub replans: usize,
+    pub sim_seconds: f64,
+    /// From the command to the first plan, ms.
+    pub first_plan_ms: Option<f64>,
+    #[serde(skip)]
+    pub transcript: Vec<String>,
+}
+
+/// Per category and overall.
+#[derive(Debug, Clone, Default, serde::Serialize)]
+pub struct Tally {
+    pub total: usize,
+    pub understood: usize,
+    pub done: usize,
+}
+
+/// The arena with the operator as one of its people: the person who gives the commands.
+pub fn with_operator(home: &Home) -> Home {
+    let mut h = home.clone();
+    if h.person(OPERATOR).is_none() {
+        h.people.push(Person {
+            id: OPERATOR.to_string(),
+            names: vec!["operator".to_string()],
+        });
+    }
+    h
+}
+
+/// Runs one command in a world of its own, made from `seed`.
+pub fn command(
+    home: &Home,
+    checker: &Checker,
+    faults: &FaultRates,
+    reasoner: &Reasoner,
+    c: &Command,
+    seed: u64,
+    limit: Duration,
+) -> anyhow::Result<CommandRecord> {
+    let mut rec = CommandRecord {
+        line: c.line,
+        category: c.category.clone(),
+        text: c.text.clone(),
+        understood: false,
+        done: false,
+        failure: None,
+        actions: 0,
+        questions: 0,
+        replans: 0,
+        sim_seconds: 0.0,
+        first_plan_ms: None,
+        transcript: Vec::new(),
+    };
+    let refereed = match checker.referee(&c.text).and_then(|cl| referee(home, &cl)) {
+        Ok(r) => r,
+        Err(why) => {
+            rec.failure = Some(format!("not refereed: {why}"));
+            return Ok(rec);
+        }
+    };
+    let world = match World::generate_for(home, seed, &refereed.needs) {
+        Ok(w) => w,
+        Err(e) => {
+            rec.failure = Some(format!("not refereed: {e}"));
+            return Ok(rec);
+        }
+    };
+    let sim = SimConfig {
+        home: home.clone(),
+        world: world.clone(),
+        seed,
+        faults: faults.clone(),
+        speed: 2000.0,
+        answers: true,
+        ..SimConfig::default()
+    };
+    let mut bench = Bench::start(sim, reasoner)?;
+    let order = serve(
+        &mut bench.exec,
+        &bench.parser,
+        &bench.robot,
+        OPERATOR,
+        &c.text,
+        "",
+        limit,
+    );
+    let after = bench.robot.sim_world();
+    let _ = bench.sim.shutdown();
+    rec.understood = !order
+        .gave_up
+        .as_deref()
+        .is_some_and(|g| g.starts_with("the order was not understood"));
+    rec.questions = order.questions;
+    rec.replans = order.replans;
+    rec.sim_seconds = order.sim_seconds;
+    rec.first_plan_ms = order.plan_ms.first().copied();
+    rec.actions = order
+        .transcript
+        .iter()
+        .filter(|l| l.contains("] ") && l.ends_with("..."))
+        .count();
+    rec.transcript = order.transcript;
+    match after {
+        Ok(after) => {
+            let j = judge(home, &world, &after, &refereed.task);
+            rec.done = j.done;
+            if !j.done {
+                rec.failure = Some(match (&order.gave_up, j.why) {
+                    (Some(g), _) if !rec.understood => format!("not understood: {g}"),
+                    (Some(g), _) => format!("gave up: {g}"),
+                    (None, why) => format!("not done: {}", why.unwrap_or_default()),
+                });
+            }
+        }
+        Err(e) => rec.failure = Some(format!("the simulator's truth was not read: {e}")),
+    }
+    Ok(rec)
+}
+
+/// The tallies per category, and of all.
+pub fn tally(records: &[CommandRecord]) -> (BTreeMap<String, Tally>, Tally) {
+    let mut per: BTreeMap<String, Tally> = BTreeMap::new();
+    let mut all = Tally::default();
+    for r in records {
+        for t in [per.entry(r.category.clone()).or_default(), &mut all] {
+            t.total += 1;
+            t.understood += usize::from(r.understood);
+            t.done += usize::from(r.done);
+        }
+    }
+    (per, all)
+}
+
+/// The table of a run, a line per category.
+pub fn table(records: &[CommandRecord]) -> String {
+    let (per, all) = tally(records);
+    let mut out = format!(
+        "{:<30} {:>6} {:>11} {:>6} {:>7}\n",
+        "category", "total", "understood", "done", "done %"
+    );
+    let line = |name: &str, t: &Tally| {
+        format!(
+            "{:<30} {:>6} {:>11} {:>6} {:>6.1}%\n",
+            name,
+            t.total,
+            t.understood,
+            t.done,
+            100.0 * t.done as f64 / t.total.max(1) as f64
+        )
+    };
+    for (c, t) in &per {
+        out.push_str(&line(c, t));
+    }
+    out.push_str(&line("all", &all));
+    out
+}
