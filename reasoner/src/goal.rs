@@ -18,6 +18,7 @@
 use crate::asp::{self, CompareOp, Term};
 use crate::bc::ast::{self};
 use crate::bc::model::{Description, Holds};
+use crate::bc::syntax::Cursor;
 
 mod check;
 pub mod holds;
@@ -178,7 +179,7 @@ impl Goal {
         let mut lits = Vec::new();
         for l in &r.body {
             let (negated, lit) = typed::literal(l).map_err(unplaced)?;
-            lits.push((negated, "", lit));
+            lits.push((negated, Cursor::new("", 0), lit));
         }
         let body = p.resolve(lits, true).map_err(|e| unplaced(e.message))?;
         Ok(GoalRule {
@@ -263,7 +264,15 @@ pub fn facts_from(
         };
         let args: Vec<ast::Term> = fact.atom.args.iter().map(typed::term).collect();
         let lit = p
-            .fluent(&fact.atom.pred, &args, None, true, false, "", false)
+            .fluent(
+                &fact.atom.pred,
+                &args,
+                None,
+                true,
+                false,
+                Cursor::new("", 0),
+                false,
+            )
             .map_err(|e| unplaced(e.message))?;
         let GoalLit::Fluent { holds: h, .. } = lit else {
             return Err(unplaced("is no fact of a fluent".into()));

@@ -6,7 +6,7 @@ use crate::asp::{CompareOp, Term};
 use crate::bc::ast::{self, TermKind};
 use crate::bc::model::{ConstKind, Description, Holds};
 use crate::bc::suggest;
-use crate::bc::syntax::{self, R};
+use crate::bc::syntax::{self, Cursor, R};
 use std::collections::BTreeSet;
 
 pub(super) struct GoalParser<'a> {
@@ -16,10 +16,13 @@ pub(super) struct GoalParser<'a> {
 }
 
 impl<'a> GoalParser<'a> {
-    pub(super) fn error(&self, at: &str, message: impl Into<String>) -> GoalError {
-        let offset = (at.as_ptr() as usize)
-            .saturating_sub(self.text.as_ptr() as usize)
-            .min(self.text.len());
+    /// The start of the text, where the parser sets out.
+    fn start(&self) -> Cursor<'a> {
+        Cursor::new(self.text, 0)
+    }
+
+    pub(super) fn error(&self, at: Cursor<'_>, message: impl Into<String>) -> GoalError {
+        let offset = at.offset().min(self.text.len());
         let before = &self.text[..offset];
         let line = before.matches('\n').count() + 1;
         let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
@@ -35,17 +38,19 @@ impl<'a> GoalParser<'a> {
             nom::Err::Error(e) | nom::Err::Failure(e) => {
                 self.error(e.input, e.expected.into_owned())
             }
-            nom::Err::Incomplete(_) => self.error(&self.text[self.text.len()..], "unexpected end"),
+            nom::Err::Incomplete(_) => {
+                let end = self.start().advance(self.text.len());
+                self.error(end, "unexpected end")
+            }
         }
     }
 
     pub(super) fn rules(&self) -> Result<Vec<GoalRule>, GoalError> {
-        syntax::set_base(self.text, 0);
         let full = self.text.trim_end();
         if !full.contains(":-") && !full.ends_with('.') {
             // The shorthand: one conjunction, every fluent at the end.
             let (rest, lits) = self
-                .body(self.text, false)
+                .body(self.start(), false)
                 .map_err(|e| self.syntax_error(e))?;
             let (rest, ()) = syntax::skip(rest).map_err(|e| self.syntax_error(e))?;
             if !rest.is_empty() {
@@ -69,7 +74,7 @@ impl<'a> GoalParser<'a> {
             ]);
         }
         let mut rules = Vec::new();
-        let mut rest = self.text;
+        let mut rest = self.start();
         loop {
             let (r, ()) = syntax::skip(rest).map_err(|e| self.syntax_error(e))?;
             if r.is_empty() {
@@ -80,18 +85,18 @@ impl<'a> GoalParser<'a> {
             rest = r;
         }
         if rules.is_empty() {
-            return Err(self.error(self.text, "the goal is empty"));
+            return Err(self.error(self.start(), "the goal is empty"));
         }
         if !rules.iter().any(|r| r.head.is_none() && r.weak.is_none()) {
             return Err(self.error(
-                self.text,
+                self.start(),
                 "the goal never requires itself: add ':- not goal(1).'",
             ));
         }
         Ok(rules)
     }
 
-    pub(super) fn rule(&self, i: &'a str) -> Result<(&'a str, GoalRule), GoalError> {
+    pub(super) fn rule(&self, i: Cursor<'a>) -> Result<(Cursor<'a>, GoalRule), GoalError> {
         if let Some(r) = i.strip_prefix(":~") {
             return self.weak(r);
         }
@@ -130,7 +135,7 @@ impl<'a> GoalParser<'a> {
     }
 
     /// `:~ body. [W]` or `[W@P]`.
-    pub(super) fn weak(&self, i: &'a str) -> Result<(&'a str, GoalRule), GoalError> {
+    pub(super) fn weak(&self, i: Cursor<'a>) -> Result<(Cursor<'a>, GoalRule), GoalError> {
         let (i, lits) = self.body(i, true).map_err(|e| self.syntax_error(e))?;
         let (i, ()) = syntax::skip(i).map_err(|e| self.syntax_error(e))?;
         let Some(i) = i.strip_prefix('.') else {
@@ -156,7 +161,7 @@ impl<'a> GoalParser<'a> {
         };
         let body = self.resolve(lits, true)?;
         Ok((
-            &inner[end + 1..],
+            inner.advance(end + 1),
             GoalRule {
                 head: None,
                 body,
@@ -169,9 +174,9 @@ impl<'a> GoalParser<'a> {
     #[allow(clippy::type_complexity)]
     pub(super) fn body(
         &self,
-        i: &'a str,
+        i: Cursor<'a>,
         _with_steps: bool,
-    ) -> R<'a, Vec<(bool, &'a str, ast::Literal)>> {
+    ) -> R<'a, Vec<(bool, Cursor<'a>, ast::Literal)>> {
         let mut out = Vec::new();
         let mut i = i;
         loop {
@@ -194,12 +199,12 @@ impl<'a> GoalParser<'a> {
 
     pub(super) fn resolve(
         &self,
-        lits: Vec<(bool, &'a str, ast::Literal)>,
+        lits: Vec<(bool, Cursor<'a>, ast::Literal)>,
         with_steps: bool,
     ) -> Result<Vec<GoalLit>, GoalError> {
         let mut out = Vec::new();
         let mut bound = BTreeSet::new();
-        let mut used: Vec<(String, &'a str)> = Vec::new();
+        let mut used: Vec<(String, Cursor<'a>)> = Vec::new();
         for (negated, at, lit) in lits {
             let g = self.lit(negated, at, lit, with_steps)?;
             let mut vars = Vec::new();
@@ -247,7 +252,7 @@ impl<'a> GoalParser<'a> {
     pub(super) fn lit(
         &self,
         negated: bool,
-        at: &'a str,
+        at: Cursor<'a>,
         lit: ast::Literal,
         with_steps: bool,
     ) -> Result<GoalLit, GoalError> {
@@ -320,7 +325,7 @@ impl<'a> GoalParser<'a> {
         value: Option<&ast::Term>,
         positive: bool,
         negated: bool,
-        at: &'a str,
+        at: Cursor<'a>,
         with_steps: bool,
     ) -> Result<GoalLit, GoalError> {
         let n = args.len();
@@ -416,7 +421,7 @@ impl<'a> GoalParser<'a> {
         &self,
         t: &Term,
         sort: usize,
-        at: &'a str,
+        at: Cursor<'a>,
         place: impl Fn() -> String,
     ) -> Result<(), GoalError> {
         if t.is_ground() && !self.d.has_object(sort, t) {
@@ -432,7 +437,7 @@ impl<'a> GoalParser<'a> {
         Ok(())
     }
 
-    pub(super) fn unknown(&self, name: &str, at: &'a str) -> GoalError {
+    pub(super) fn unknown(&self, name: &str, at: Cursor<'a>) -> GoalError {
         let mut candidates: Vec<String> = self.d.constants.iter().map(|c| c.name.clone()).collect();
         candidates.extend(self.d.sort_index.keys().cloned());
         match suggest(name, candidates) {
@@ -444,7 +449,7 @@ impl<'a> GoalParser<'a> {
         }
     }
 
-    pub(super) fn term(&self, t: &ast::Term, at: &'a str) -> Result<Term, GoalError> {
+    pub(super) fn term(&self, t: &ast::Term, at: Cursor<'a>) -> Result<Term, GoalError> {
         Ok(match &t.kind {
             TermKind::Var(v) => Term::var(v.clone()),
             TermKind::Int(n) => Term::Int(*n),
@@ -488,9 +493,8 @@ impl<'a> GoalParser<'a> {
     }
 
     pub(super) fn facts(&self) -> Result<Vec<Fact>, GoalError> {
-        syntax::set_base(self.text, 0);
         let mut out = Vec::new();
-        let mut rest = self.text;
+        let mut rest = self.start();
         loop {
             let (r, ()) = syntax::skip(rest).map_err(|e| self.syntax_error(e))?;
             if r.is_empty() {
@@ -530,7 +534,7 @@ impl<'a> GoalParser<'a> {
     }
 }
 
-fn literal(i: &str) -> R<'_, ast::Literal> {
+fn literal(i: Cursor<'_>) -> R<'_, ast::Literal> {
     // BC's literal grammar reads ASP atoms and comparisons too (`X < Y`, `f(a)`).
     let (i, ()) = syntax::skip(i)?;
     crate::bc::syntax::literal_pub(i)

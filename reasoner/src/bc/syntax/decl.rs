@@ -10,10 +10,9 @@ use crate::bc::ast::*;
 use nom::Parser;
 use nom::branch::alt;
 use nom::bytes::complete::tag;
-use nom::character::complete::digit1;
 use nom::sequence::pair;
 
-pub(super) fn directive(i: &str) -> R<'_, Item> {
+pub(super) fn directive(i: Cursor<'_>) -> R<'_, Item> {
     let (i, ()) = skip(i)?;
     let Ok((rest, word)) = ident_raw(i) else {
         return fail(
@@ -91,7 +90,7 @@ pub(super) fn directive(i: &str) -> R<'_, Item> {
 }
 
 /// `goto :: moveto`: a constant or object of the laws, and the role it plays.
-fn role_decl(i: &str) -> R<'_, (Name, Name)> {
+fn role_decl(i: Cursor<'_>) -> R<'_, (Name, Name)> {
     let Ok((i, what)) = name(i) else {
         return fail(
             skip(i)?.0,
@@ -107,7 +106,7 @@ fn role_decl(i: &str) -> R<'_, (Name, Name)> {
     Ok((i, (what, role)))
 }
 
-pub(super) fn sort_chain(i: &str) -> R<'_, Vec<Name>> {
+pub(super) fn sort_chain(i: Cursor<'_>) -> R<'_, Vec<Name>> {
     let Ok((mut i, first)) = name(i) else {
         return fail(skip(i)?.0, "expected a sort name (lower case)");
     };
@@ -122,7 +121,7 @@ pub(super) fn sort_chain(i: &str) -> R<'_, Vec<Name>> {
     Ok((i, chain))
 }
 
-pub(super) fn object_group(i: &str) -> R<'_, ObjectGroup> {
+pub(super) fn object_group(i: Cursor<'_>) -> R<'_, ObjectGroup> {
     let (mut i, first) = object_term(i)?;
     let mut objects = vec![first];
     while let Ok((rest, _)) = tok(",")(i) {
@@ -137,7 +136,7 @@ pub(super) fn object_group(i: &str) -> R<'_, ObjectGroup> {
 
 /// An object of a declaration: `b1`, `blk(1..N)`, `pos(block)` (one a block),
 /// `blk(I)` (one a value of I), an integer, or a range of integers `0..N`.
-pub(super) fn object_term(i: &str) -> R<'_, Term> {
+pub(super) fn object_term(i: Cursor<'_>) -> R<'_, Term> {
     let (i, ()) = skip(i)?;
     if let Ok((rest, n)) = name(i)
         && !rest.starts_with('(')
@@ -175,7 +174,7 @@ pub(super) fn object_term(i: &str) -> R<'_, Term> {
 }
 
 /// `low..high`, or a term alone.
-fn range_or_term(i: &str) -> R<'_, Term> {
+fn range_or_term(i: Cursor<'_>) -> R<'_, Term> {
     let (i, low) = expr(i)?;
     if let Ok((r, _)) = tok("..")(i) {
         let (r, high) = expr(r)?;
@@ -191,7 +190,7 @@ fn range_or_term(i: &str) -> R<'_, Term> {
     Ok((i, low))
 }
 
-pub(super) fn constant_group(i: &str) -> R<'_, ConstantGroup> {
+pub(super) fn constant_group(i: Cursor<'_>) -> R<'_, ConstantGroup> {
     let (mut i, first) = signature(i)?;
     let mut constants = vec![first];
     while let Ok((rest, _)) = tok(",")(i) {
@@ -207,7 +206,7 @@ pub(super) fn constant_group(i: &str) -> R<'_, ConstantGroup> {
     Ok((i, ConstantGroup { constants, kind }))
 }
 
-pub(super) fn signature(i: &str) -> R<'_, Signature> {
+pub(super) fn signature(i: Cursor<'_>) -> R<'_, Signature> {
     let Ok((rest, n)) = name(i) else {
         return fail(skip(i)?.0, "expected a constant name (lower case)");
     };
@@ -234,7 +233,7 @@ pub(super) const KINDS: &[&str] = &[
     "action",
 ];
 
-pub(super) fn constant_kind(i: &str) -> R<'_, ConstantKind> {
+pub(super) fn constant_kind(i: Cursor<'_>) -> R<'_, ConstantKind> {
     let (i, ()) = skip(i)?;
     if let Ok((_, word)) = ident_raw(i)
         && let Some(message) = foreign::constant_kind(word)
@@ -267,7 +266,7 @@ pub(super) fn constant_kind(i: &str) -> R<'_, ConstantKind> {
     Ok((rest, ConstantKind::Sort(sort)))
 }
 
-pub(super) fn sort_ref(i: &str) -> R<'_, SortRef> {
+pub(super) fn sort_ref(i: Cursor<'_>) -> R<'_, SortRef> {
     let (i, ()) = skip(i)?;
     let start = i;
     let (mut rest, mut sort) = if let Ok((r, n)) = name(i) {
@@ -304,7 +303,7 @@ pub(super) fn sort_ref(i: &str) -> R<'_, SortRef> {
     Ok((rest, sort))
 }
 
-pub(super) fn variable_group(i: &str) -> R<'_, VariableGroup> {
+pub(super) fn variable_group(i: Cursor<'_>) -> R<'_, VariableGroup> {
     let var = |i| match var_name(i) {
         Ok(r) => Ok(r),
         Err(_) => fail(skip(i)?.0, "expected a variable name (upper case)"),
@@ -315,13 +314,13 @@ pub(super) fn variable_group(i: &str) -> R<'_, VariableGroup> {
     Ok((i, VariableGroup { variables, sort }))
 }
 
-pub(super) fn query_item(i: &str) -> R<'_, QueryItem> {
+pub(super) fn query_item(i: Cursor<'_>) -> R<'_, QueryItem> {
     let (i, ()) = skip(i)?;
     let start = i;
     if let Ok((rest, _)) = keyword("label")(i) {
         let (rest, _) = expect("::", "expected '::' after 'label'")(rest)?;
         let (rest, ()) = skip(rest)?;
-        let (r, text) = match alt((ident_raw, digit1)).parse(rest) {
+        let (r, text) = match alt((ident_raw, digits_raw)).parse(rest) {
             Ok(x) => x,
             Err(_) => return fail(rest, "expected the query's label"),
         };
@@ -383,14 +382,14 @@ pub(super) fn query_item(i: &str) -> R<'_, QueryItem> {
     )
 }
 
-pub(super) fn quoted(i: &str) -> R<'_, Name> {
+pub(super) fn quoted(i: Cursor<'_>) -> R<'_, Name> {
     let (i, ()) = skip(i)?;
     for q in ['\'', '"'] {
         if let Some(rest) = i.strip_prefix(q) {
             let Some(end) = rest.find(q) else {
                 return fail(i, "unterminated file name");
             };
-            let r = &rest[end + 1..];
+            let r = rest.advance(end + 1);
             return Ok((
                 r,
                 Name {
@@ -415,7 +414,7 @@ pub(super) fn quoted(i: &str) -> R<'_, Name> {
     if end == 0 {
         return fail(i, "expected a file name to include");
     }
-    let r = &i[end..];
+    let r = i.advance(end);
     Ok((
         r,
         Name {
@@ -425,7 +424,7 @@ pub(super) fn quoted(i: &str) -> R<'_, Name> {
     ))
 }
 
-pub(super) fn macro_def(i: &str) -> R<'_, MacroDef> {
+pub(super) fn macro_def(i: Cursor<'_>) -> R<'_, MacroDef> {
     let (i, ()) = skip(i)?;
     let (rest, name) = match alt((var_name, name)).parse(i) {
         Ok(x) => x,
@@ -445,26 +444,26 @@ pub(super) fn macro_def(i: &str) -> R<'_, MacroDef> {
 }
 
 /// `#1` or `#name`, with its `#`.
-fn macro_param(i: &str) -> R<'_, Name> {
+fn macro_param(i: Cursor<'_>) -> R<'_, Name> {
     let (i, ()) = skip(i)?;
     let Some(after) = i.strip_prefix('#') else {
         return fail(i, "expected a macro parameter such as #1");
     };
-    let (rest, _) = match alt((digit1, ident_raw)).parse(after) {
+    let (rest, _) = match alt((digits_raw, ident_raw)).parse(after) {
         Ok(x) => x,
         Err(_) => return fail(i, "expected a macro parameter such as #1"),
     };
     Ok((
         rest,
         Name {
-            text: i[..i.len() - rest.len()].to_string(),
+            text: i.up_to(rest).to_string(),
             span: span(i, rest),
         },
     ))
 }
 
 /// `:- show c, d(X); e = v.` or `:- hide all.`, after the word.
-fn show<'a>(start: &'a str, i: &'a str, hide: bool) -> R<'a, Item> {
+fn show<'a>(start: Cursor<'a>, i: Cursor<'a>, hide: bool) -> R<'a, Item> {
     if let Ok((r, _)) = keyword("all")(i) {
         let item = Item::Show {
             hide,

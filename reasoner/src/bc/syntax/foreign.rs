@@ -63,7 +63,7 @@ pub(super) fn constant_kind(word: &str) -> Option<&'static str> {
 
 /// A directive of another language (`:- maxAdditive`), or a Cplus2ASP code block
 /// opened as a directive (`:- begin_lua.`), and what it gets.
-pub(super) fn directive(word: &str, rest: &str) -> Option<&'static str> {
+pub(super) fn directive(word: &str, rest: Cursor<'_>) -> Option<&'static str> {
     Some(match word {
         "maxAdditive" | "maxAFValue" => {
             "':- maxAdditive' belongs to C+'s additive fluents, not BC; in BC a fluent's values are the range of its declaration"
@@ -88,7 +88,7 @@ pub(super) const LUA_BLOCK: &str = "Lua blocks ('#begin_lua ... #end_lua.') are 
 pub(super) const CODE_BLOCK: &str = "blocks of ASP, F2LP or Python code are Cplus2ASP's escapes from BC, not BC; steward translates BC only: write their rules as BC laws";
 
 /// An item that starts with `#`: Cplus2ASP's code blocks.
-pub(super) fn hash_item(i: &str) -> Option<&'static str> {
+pub(super) fn hash_item(i: Cursor<'_>) -> Option<&'static str> {
     let word = i.strip_prefix('#')?;
     if word.starts_with("begin_lua") || word.starts_with("end_lua") {
         Some(LUA_BLOCK)
@@ -101,7 +101,7 @@ pub(super) fn hash_item(i: &str) -> Option<&'static str> {
 
 /// Fails at the next word if it starts a law of another language (`always`,
 /// `possibly caused`, `observed`, `strong noconcurrency`).
-pub(super) fn refuse_law_start(i: &str) -> R<'_, ()> {
+pub(super) fn refuse_law_start(i: Cursor<'_>) -> R<'_, ()> {
     let (at, ()) = skip(i)?;
     if let Ok((rest, word)) = ident_raw(at)
         && let Some(message) = law_word(word)
@@ -119,7 +119,7 @@ pub(super) fn refuse_law_start(i: &str) -> R<'_, ()> {
 
 /// Fails at the next word if it continues a law of another language (`may cause`,
 /// `unless`, `increments`, `when`, `<-`).
-pub(super) fn refuse_clause_word(i: &str) -> R<'_, ()> {
+pub(super) fn refuse_clause_word(i: Cursor<'_>) -> R<'_, ()> {
     let (at, ()) = skip(i)?;
     if let Ok((rest, word)) = ident_raw(at)
         && let Some(message) = law_word(word)

@@ -8,7 +8,7 @@ use super::*;
 use crate::bc::ast::*;
 
 /// A formula; `what` is the message if not even one literal is there.
-pub(crate) fn formula<'a>(i: &'a str, what: &'static str) -> R<'a, Formula> {
+pub(crate) fn formula<'a>(i: Cursor<'a>, what: &'static str) -> R<'a, Formula> {
     let (i, ()) = skip(i)?;
     match equivalence(i) {
         Ok(x) => Ok(x),
@@ -18,12 +18,12 @@ pub(crate) fn formula<'a>(i: &'a str, what: &'static str) -> R<'a, Formula> {
 }
 
 /// A literal, for readers of ASP-like text (goals) that share BC's atoms.
-pub(crate) fn literal_pub(i: &str) -> R<'_, Literal> {
+pub(crate) fn literal_pub(i: Cursor<'_>) -> R<'_, Literal> {
     literal(i)
 }
 
 /// One formula made of another literal: `F <-> G`, say.
-fn single(start: &str, rest: &str, l: Literal) -> Formula {
+fn single(start: Cursor<'_>, rest: Cursor<'_>, l: Literal) -> Formula {
     Formula {
         literals: vec![l],
         span: span(start, rest),
@@ -31,7 +31,11 @@ fn single(start: &str, rest: &str, l: Literal) -> Formula {
 }
 
 /// After a connective, the formula it joins: its absence is an error there.
-fn operand<'a>(i: &'a str, p: fn(&'a str) -> R<'a, Formula>, what: &'static str) -> R<'a, Formula> {
+fn operand<'a>(
+    i: Cursor<'a>,
+    p: fn(Cursor<'a>) -> R<'a, Formula>,
+    what: &'static str,
+) -> R<'a, Formula> {
     match p(i) {
         Ok(x) => Ok(x),
         Err(nom::Err::Error(_)) => fail(skip(i)?.0, what),
@@ -39,7 +43,7 @@ fn operand<'a>(i: &'a str, p: fn(&'a str) -> R<'a, Formula>, what: &'static str)
     }
 }
 
-fn equivalence(i: &str) -> R<'_, Formula> {
+fn equivalence(i: Cursor<'_>) -> R<'_, Formula> {
     let (i, ()) = skip(i)?;
     let start = i;
     let (mut i, mut lhs) = implication(i)?;
@@ -53,7 +57,7 @@ fn equivalence(i: &str) -> R<'_, Formula> {
     Ok((i, lhs))
 }
 
-fn implication(i: &str) -> R<'_, Formula> {
+fn implication(i: Cursor<'_>) -> R<'_, Formula> {
     let (i, ()) = skip(i)?;
     let start = i;
     let (mut i, mut lhs) = disjunction(i)?;
@@ -68,7 +72,7 @@ fn implication(i: &str) -> R<'_, Formula> {
     }
 }
 
-fn disjunction(i: &str) -> R<'_, Formula> {
+fn disjunction(i: Cursor<'_>) -> R<'_, Formula> {
     let (i, ()) = skip(i)?;
     let start = i;
     let (mut i, first) = conjunction(i)?;
@@ -95,7 +99,7 @@ fn disjunction(i: &str) -> R<'_, Formula> {
     Ok((i, single(start, i, Literal::Or(parts, s))))
 }
 
-fn conjunction(i: &str) -> R<'_, Formula> {
+fn conjunction(i: Cursor<'_>) -> R<'_, Formula> {
     let (i, ()) = skip(i)?;
     let start = i;
     let (mut i, first) = unary(i)?;
@@ -123,7 +127,7 @@ fn conjunction(i: &str) -> R<'_, Formula> {
 }
 
 /// A literal, a parenthesised formula, a quantified one, or the negation of either.
-fn unary(i: &str) -> R<'_, Formula> {
+fn unary(i: Cursor<'_>) -> R<'_, Formula> {
     let (i, ()) = skip(i)?;
     let start = i;
     if let Ok((rest, _)) = keyword("not")(i) {
@@ -162,8 +166,8 @@ fn unary(i: &str) -> R<'_, Formula> {
 }
 
 /// `(F)`, without what follows.
-fn paren(i: &str) -> R<'_, Formula> {
-    deeper(&i[1..], |r| {
+fn paren(i: Cursor<'_>) -> R<'_, Formula> {
+    deeper(i.advance(1), |r| {
         let (r, f) = formula(r, "expected a formula after '('")?;
         let (r, _) = expect(")", "expected ')' to close the formula")(r)?;
         Ok((r, f))
@@ -172,7 +176,7 @@ fn paren(i: &str) -> R<'_, Formula> {
 
 /// `(F)`. A term in parentheses that a comparison or arithmetic follows,
 /// `(X + 1) * 2 < 3`, is read on as a term.
-fn group<'a>(start: &'a str, i: &'a str) -> R<'a, Formula> {
+fn group<'a>(start: Cursor<'a>, i: Cursor<'a>) -> R<'a, Formula> {
     let (rest, f) = paren(i)?;
     match bare_term(f) {
         Ok(t) => {
@@ -189,7 +193,7 @@ fn group<'a>(start: &'a str, i: &'a str) -> R<'a, Formula> {
 
 /// `-(F)`, `~(F)`, `-[...]`: the negation of a formula; of a parenthesised term, the
 /// negative of a number (`-(X + 1) < 3`) or the other value of an atom (`-(p)`).
-fn negated<'a>(start: &'a str, sign: char, after: &'a str) -> R<'a, Formula> {
+fn negated<'a>(start: Cursor<'a>, sign: char, after: Cursor<'a>) -> R<'a, Formula> {
     let (rest, inner) = if after.starts_with('(') {
         paren(after)?
     } else {
@@ -251,9 +255,9 @@ fn bare_term(f: Formula) -> Result<Term, Formula> {
 }
 
 /// `[\/X /\Y | F]`.
-fn quantified(i: &str) -> R<'_, Literal> {
+fn quantified(i: Cursor<'_>) -> R<'_, Literal> {
     let start = i;
-    deeper(&i[1..], |mut r| {
+    deeper(i.advance(1), |mut r| {
         let mut quantifiers = Vec::new();
         loop {
             let (at, ()) = skip(r)?;

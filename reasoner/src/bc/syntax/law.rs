@@ -5,7 +5,7 @@ use super::term::{expr, literal};
 use super::*;
 use crate::bc::ast::*;
 use crate::bc::source::Span;
-pub(super) fn law(i: &str) -> R<'_, Law> {
+pub(super) fn law(i: Cursor<'_>) -> R<'_, Law> {
     let (i, ()) = skip(i)?;
     let start = i;
     foreign::refuse_law_start(i)?;
@@ -36,7 +36,7 @@ pub(super) struct Clauses {
     after: Option<Formula>,
 }
 
-pub(super) fn clauses<'a>(mut i: &'a str, allowed: &[&'static str]) -> R<'a, Clauses> {
+pub(super) fn clauses<'a>(mut i: Cursor<'a>, allowed: &[&'static str]) -> R<'a, Clauses> {
     let mut c = Clauses::default();
     loop {
         let (r, ()) = skip(i)?;
@@ -71,7 +71,7 @@ pub(super) fn clauses<'a>(mut i: &'a str, allowed: &[&'static str]) -> R<'a, Cla
     }
 }
 
-pub(super) fn law_form(i: &str) -> R<'_, LawForm> {
+pub(super) fn law_form(i: Cursor<'_>) -> R<'_, LawForm> {
     let (i, ()) = skip(i)?;
     let start = i;
     if let Ok((rest, word)) = ident_raw(i) {
@@ -159,7 +159,7 @@ pub(super) fn law_form(i: &str) -> R<'_, LawForm> {
 }
 
 /// `inertial c, d [if G] [after H]` or the same of `exogenous`, after the word.
-fn choice(rest: &str, inertial: bool) -> R<'_, LawForm> {
+fn choice(rest: Cursor<'_>, inertial: bool) -> R<'_, LawForm> {
     let (rest, terms) = comma_list(rest, |i| match expr(i) {
         Ok(x) => Ok(x),
         Err(e) if is_too_deep(&e) => Err(e),
@@ -180,7 +180,7 @@ fn choice(rest: &str, inertial: bool) -> R<'_, LawForm> {
 }
 
 /// `[caused] F if G ifcons H after D`, after `caused`.
-fn basic(i: &str) -> R<'_, LawForm> {
+fn basic(i: Cursor<'_>) -> R<'_, LawForm> {
     let (i, ()) = skip(i)?;
     let start = i;
     if let Ok((rest, _)) = keyword("false")(i)
@@ -204,7 +204,7 @@ fn basic(i: &str) -> R<'_, LawForm> {
 }
 
 /// A basic law whose head `first` was read from `i` to `rest`.
-fn head_and_clauses<'a>(i: &'a str, rest: &'a str, first: Formula) -> R<'a, LawForm> {
+fn head_and_clauses<'a>(i: Cursor<'a>, rest: Cursor<'a>, first: Formula) -> R<'a, LawForm> {
     if first.literals.len() > 1 {
         return fail(
             first.literals[1].span().start_str(i),
@@ -228,21 +228,22 @@ fn head_and_clauses<'a>(i: &'a str, rest: &'a str, first: Formula) -> R<'a, LawF
     ))
 }
 
-pub(super) fn peek_is_operator(i: &str) -> bool {
+pub(super) fn peek_is_operator(i: Cursor<'_>) -> bool {
     let i = i.trim_start();
     i.starts_with('=') || i.starts_with("\\=")
 }
 
 pub(super) trait SpanStart {
-    fn start_str<'a>(&self, within: &'a str) -> &'a str;
+    fn start_str<'a>(&self, within: Cursor<'a>) -> Cursor<'a>;
 }
 
 impl SpanStart for Span {
     /// The input at this span's start, for error positions, given a slice of the same file
     /// that begins at or before it.
-    fn start_str<'a>(&self, within: &'a str) -> &'a str {
-        let here = offset(within);
-        let skip = (self.start as usize).saturating_sub(here).min(within.len());
-        &within[skip..]
+    fn start_str<'a>(&self, within: Cursor<'a>) -> Cursor<'a> {
+        let skip = (self.start as usize)
+            .saturating_sub(within.offset())
+            .min(within.len());
+        within.advance(skip)
     }
 }

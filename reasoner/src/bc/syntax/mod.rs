@@ -1,20 +1,24 @@
 //! The nom grammar of BC files in Cplus2ASP's BC mode: directives (`:- sorts`, ...)
 //! and laws, into the syntax tree of [`super::ast`].
 //!
-//! Offsets are taken from pointer differences against the start of the file being
-//! parsed, so every node carries a [`Span`] without threading positions by hand.
+//! Every parser takes and returns a [`Cursor`], which knows its file and its offset in
+//! it, so every node carries a [`Span`] without threading positions by hand and
+//! without state kept on the thread.
 //!
 //! No term nests deeper than [`MAX_DEPTH`] (arguments, operators, `-`), and no text
 //! opens more than [`MAX_DEPTH`] parentheses, argument lists and `~` inside one another:
 //! the parser and everything that walks a term recurse once a level, so a line of ten
-//! thousand `(` would otherwise exhaust the stack. The serve-drink domain nests 2.
+//! thousand `(` would otherwise exhaust the stack. The serve-drink domain nests 2. The
+//! cursor carries how deep the parser has gone.
 
+mod cursor;
 mod decl;
 mod foreign;
 mod formula;
 mod law;
 mod term;
 
+pub(crate) use cursor::Cursor;
 use decl::directive;
 pub(crate) use formula::literal_pub;
 use law::law;
@@ -29,24 +33,23 @@ use nom::error::{ErrorKind, ParseError};
 use nom::sequence::pair;
 use nom::{IResult, Parser};
 use std::borrow::Cow;
-use std::cell::Cell;
 
 /// A failure to parse: where, and what would have fitted there.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SyntaxError<'a> {
-    pub input: &'a str,
+    pub input: Cursor<'a>,
     pub expected: Cow<'static, str>,
 }
 
-impl<'a> ParseError<&'a str> for SyntaxError<'a> {
-    fn from_error_kind(input: &'a str, kind: ErrorKind) -> Self {
+impl<'a> ParseError<Cursor<'a>> for SyntaxError<'a> {
+    fn from_error_kind(input: Cursor<'a>, kind: ErrorKind) -> Self {
         SyntaxError {
             input,
             expected: Cow::Owned(format!("unexpected input ({kind:?})")),
         }
     }
 
-    fn append(_: &'a str, _: ErrorKind, other: Self) -> Self {
+    fn append(_: Cursor<'a>, _: ErrorKind, other: Self) -> Self {
         other
     }
 
@@ -60,13 +63,7 @@ impl<'a> ParseError<&'a str> for SyntaxError<'a> {
     }
 }
 
-pub(crate) type R<'a, T> = IResult<&'a str, T, SyntaxError<'a>>;
-
-thread_local! {
-    static BASE: Cell<(usize, u32)> = const { Cell::new((0, 0)) };
-    /// How many [`deeper`] parsers are running on this thread, one inside another.
-    static NESTING: Cell<usize> = const { Cell::new(0) };
-}
+pub(crate) type R<'a, T> = IResult<Cursor<'a>, T, SyntaxError<'a>>;
 
 /// The deepest a term may nest (see [`Term::depth`]), and the most parentheses,
 /// argument lists and `~` the parser opens inside one another.
@@ -78,22 +75,14 @@ pub(super) const TOO_DEEP: &str =
 
 /// `p` one level deeper: past [`MAX_DEPTH`] levels it fails where it stands instead of
 /// recursing on, so that no nesting in a text can exhaust the stack.
-pub(super) fn deeper<'a, T>(i: &'a str, p: impl FnOnce(&'a str) -> R<'a, T>) -> R<'a, T> {
-    struct Level;
-    impl Drop for Level {
-        fn drop(&mut self) {
-            NESTING.with(|n| n.set(n.get().saturating_sub(1)));
-        }
-    }
-    let depth = NESTING.with(|n| {
-        n.set(n.get() + 1);
-        n.get()
-    });
-    let _level = Level;
-    if depth > MAX_DEPTH {
+/// What `p` leaves is back at the depth of `i`.
+pub(super) fn deeper<'a, T>(i: Cursor<'a>, p: impl FnOnce(Cursor<'a>) -> R<'a, T>) -> R<'a, T> {
+    let depth = i.depth();
+    if depth + 1 > MAX_DEPTH {
         return fail(i, TOO_DEEP);
     }
-    p(i)
+    let (rest, t) = p(i.at_depth(depth + 1))?;
+    Ok((rest.at_depth(depth), t))
 }
 
 /// Whether a failure is that of [`deeper`] or [`shallow`], which no caller may turn
@@ -103,23 +92,17 @@ pub(super) fn is_too_deep(e: &nom::Err<SyntaxError<'_>>) -> bool {
 }
 
 /// A term built at `at`, refused there if it nests deeper than [`MAX_DEPTH`].
-pub(super) fn shallow<'a>(at: &'a str, rest: &'a str, t: Term) -> R<'a, Term> {
+pub(super) fn shallow<'a>(at: Cursor<'a>, rest: Cursor<'a>, t: Term) -> R<'a, Term> {
     if t.depth() > MAX_DEPTH {
         return fail(at, TOO_DEEP);
     }
     Ok((rest, t))
 }
 
-/// Makes spans of later parses count from the start of `text`, in file `file`.
-pub(crate) fn set_base(text: &str, file: u32) {
-    BASE.with(|b| b.set((text.as_ptr() as usize, file)));
-}
-
 /// Parses a whole file. `file` is the id spans will carry.
 pub fn parse_file(text: &str, file: u32) -> Result<Vec<Item>, (usize, String)> {
-    BASE.with(|b| b.set((text.as_ptr() as usize, file)));
     let mut items = Vec::new();
-    let mut rest = text;
+    let mut rest = Cursor::new(text, file);
     loop {
         rest = match skip(rest) {
             Ok((r, ())) => r,
@@ -140,34 +123,24 @@ pub fn parse_file(text: &str, file: u32) -> Result<Vec<Item>, (usize, String)> {
 
 pub(super) fn failure(text: &str, e: nom::Err<SyntaxError<'_>>) -> (usize, String) {
     match e {
-        nom::Err::Error(e) | nom::Err::Failure(e) => {
-            (offset_in(text, e.input), e.expected.into_owned())
-        }
+        nom::Err::Error(e) | nom::Err::Failure(e) => (e.input.offset(), e.expected.into_owned()),
         nom::Err::Incomplete(_) => (text.len(), "unexpected end of file".into()),
     }
 }
 
-pub(super) fn offset_in(text: &str, at: &str) -> usize {
-    (at.as_ptr() as usize).saturating_sub(text.as_ptr() as usize)
+/// The span from one cursor to another, further on in the same file.
+pub(crate) fn span(start: Cursor<'_>, end: Cursor<'_>) -> Span {
+    Span::new(start.file(), start.offset(), end.offset())
 }
 
-pub(crate) fn offset(i: &str) -> usize {
-    BASE.with(|b| (i.as_ptr() as usize).saturating_sub(b.get().0))
-}
-
-pub(crate) fn span(start: &str, end: &str) -> Span {
-    let file = BASE.with(|b| b.get().1);
-    Span::new(file, offset(start), offset(end))
-}
-
-pub(super) fn fail<T>(i: &str, expected: impl Into<Cow<'static, str>>) -> R<'_, T> {
+pub(super) fn fail<T>(i: Cursor<'_>, expected: impl Into<Cow<'static, str>>) -> R<'_, T> {
     Err(nom::Err::Failure(SyntaxError {
         input: i,
         expected: expected.into(),
     }))
 }
 
-pub(super) fn soft<T>(i: &str, expected: impl Into<Cow<'static, str>>) -> R<'_, T> {
+pub(super) fn soft<T>(i: Cursor<'_>, expected: impl Into<Cow<'static, str>>) -> R<'_, T> {
     Err(nom::Err::Error(SyntaxError {
         input: i,
         expected: expected.into(),
@@ -176,14 +149,14 @@ pub(super) fn soft<T>(i: &str, expected: impl Into<Cow<'static, str>>) -> R<'_, 
 
 /// Whitespace, `%` comments to the end of the line, and `/* ... */` comments, as
 /// Cplus2ASP reads them.
-pub(crate) fn skip(mut i: &str) -> R<'_, ()> {
+pub(crate) fn skip(mut i: Cursor<'_>) -> R<'_, ()> {
     loop {
         let trimmed = i.trim_start();
         if let Some(rest) = trimmed.strip_prefix('%') {
-            i = rest.find('\n').map_or("", |n| &rest[n..]);
+            i = rest.advance(rest.find('\n').unwrap_or(rest.len()));
         } else if let Some(rest) = trimmed.strip_prefix("/*") {
             match rest.find("*/") {
-                Some(end) => i = &rest[end + 2..],
+                Some(end) => i = rest.advance(end + 2),
                 None => return fail(trimmed, "unterminated comment: '/*' without '*/'"),
             }
         } else {
@@ -193,7 +166,7 @@ pub(crate) fn skip(mut i: &str) -> R<'_, ()> {
 }
 
 /// A token: skips what precedes it.
-pub(super) fn tok<'a>(t: &'static str) -> impl FnMut(&'a str) -> R<'a, &'a str> {
+pub(super) fn tok<'a>(t: &'static str) -> impl FnMut(Cursor<'a>) -> R<'a, Cursor<'a>> {
     move |i| {
         let (i, ()) = skip(i)?;
         tag(t).parse(i)
@@ -204,7 +177,7 @@ pub(super) fn tok<'a>(t: &'static str) -> impl FnMut(&'a str) -> R<'a, &'a str> 
 pub(super) fn expect<'a>(
     t: &'static str,
     what: &'static str,
-) -> impl FnMut(&'a str) -> R<'a, &'a str> {
+) -> impl FnMut(Cursor<'a>) -> R<'a, Cursor<'a>> {
     move |i| {
         let (i, ()) = skip(i)?;
         match tag::<_, _, SyntaxError<'a>>(t).parse(i) {
@@ -214,23 +187,30 @@ pub(super) fn expect<'a>(
     }
 }
 
-pub(crate) fn ident_raw(i: &str) -> R<'_, &str> {
+pub(crate) fn ident_raw(i: Cursor<'_>) -> R<'_, &str> {
     recognize(pair(
         take_while1(|c: char| c.is_ascii_lowercase()),
         take_while(|c: char| c.is_ascii_alphanumeric() || c == '_'),
     ))
     .parse(i)
+    .map(|(rest, word)| (rest, word.as_str()))
 }
 
-pub(super) fn var_raw(i: &str) -> R<'_, &str> {
+/// Decimal digits, as text.
+pub(super) fn digits_raw(i: Cursor<'_>) -> R<'_, &str> {
+    digit1(i).map(|(rest, digits): (_, Cursor<'_>)| (rest, digits.as_str()))
+}
+
+pub(super) fn var_raw(i: Cursor<'_>) -> R<'_, &str> {
     recognize(pair(
         take_while1(|c: char| c.is_ascii_uppercase() || c == '_'),
         take_while(|c: char| c.is_ascii_alphanumeric() || c == '_'),
     ))
     .parse(i)
+    .map(|(rest, word)| (rest, word.as_str()))
 }
 
-pub(super) fn name(i: &str) -> R<'_, Name> {
+pub(super) fn name(i: Cursor<'_>) -> R<'_, Name> {
     let (i, ()) = skip(i)?;
     let (rest, text) = ident_raw(i)?;
     Ok((
@@ -242,7 +222,7 @@ pub(super) fn name(i: &str) -> R<'_, Name> {
     ))
 }
 
-pub(super) fn var_name(i: &str) -> R<'_, Name> {
+pub(super) fn var_name(i: Cursor<'_>) -> R<'_, Name> {
     let (i, ()) = skip(i)?;
     let (rest, text) = var_raw(i)?;
     Ok((
@@ -255,7 +235,7 @@ pub(super) fn var_name(i: &str) -> R<'_, Name> {
 }
 
 /// A specific keyword, not the prefix of a longer name.
-pub(super) fn keyword<'a>(k: &'static str) -> impl FnMut(&'a str) -> R<'a, &'a str> {
+pub(super) fn keyword<'a>(k: &'static str) -> impl FnMut(Cursor<'a>) -> R<'a, &'a str> {
     move |i| {
         let (i, ()) = skip(i)?;
         let (rest, word) = ident_raw(i)?;
@@ -267,7 +247,7 @@ pub(super) fn keyword<'a>(k: &'static str) -> impl FnMut(&'a str) -> R<'a, &'a s
     }
 }
 
-pub(super) fn peek_keyword(i: &str, k: &str) -> bool {
+pub(super) fn peek_keyword(i: Cursor<'_>, k: &str) -> bool {
     match skip(i).and_then(|(i, ())| ident_raw(i)) {
         Ok((_, w)) => w == k,
         Err(_) => false,
@@ -276,7 +256,7 @@ pub(super) fn peek_keyword(i: &str, k: &str) -> bool {
 
 pub(super) const CLAUSE_WORDS: &[&str] = &["if", "ifcons", "after", "causes", "where"];
 
-fn item(i: &str) -> R<'_, Item> {
+fn item(i: Cursor<'_>) -> R<'_, Item> {
     if let Ok((rest, _)) = tok(":-")(i) {
         return directive(rest);
     }
@@ -287,7 +267,7 @@ fn item(i: &str) -> R<'_, Item> {
     Ok((i, Item::Law(Box::new(law))))
 }
 
-pub(super) fn end_of_statement<'a>(what: &'static str) -> impl FnMut(&'a str) -> R<'a, ()> {
+pub(super) fn end_of_statement<'a>(what: &'static str) -> impl FnMut(Cursor<'a>) -> R<'a, ()> {
     move |before| {
         let (i, ()) = skip(before)?;
         if let Some(rest) = i.strip_prefix('.')
@@ -301,7 +281,10 @@ pub(super) fn end_of_statement<'a>(what: &'static str) -> impl FnMut(&'a str) ->
 }
 
 /// One or more `p` separated by `;`.
-pub(super) fn list1<'a, T>(i: &'a str, mut p: impl FnMut(&'a str) -> R<'a, T>) -> R<'a, Vec<T>> {
+pub(super) fn list1<'a, T>(
+    i: Cursor<'a>,
+    mut p: impl FnMut(Cursor<'a>) -> R<'a, T>,
+) -> R<'a, Vec<T>> {
     let (mut i, first) = p(i)?;
     let mut out = vec![first];
     while let Ok((rest, _)) = tok(";")(i) {
@@ -313,8 +296,8 @@ pub(super) fn list1<'a, T>(i: &'a str, mut p: impl FnMut(&'a str) -> R<'a, T>) -
 }
 
 pub(super) fn comma_list<'a, T>(
-    i: &'a str,
-    mut p: impl FnMut(&'a str) -> R<'a, T>,
+    i: Cursor<'a>,
+    mut p: impl FnMut(Cursor<'a>) -> R<'a, T>,
 ) -> R<'a, Vec<T>> {
     let (mut i, first) = p(i)?;
     let mut out = vec![first];
@@ -326,7 +309,7 @@ pub(super) fn comma_list<'a, T>(
     Ok((i, out))
 }
 
-pub(super) fn digit_int(i: &str) -> R<'_, Term> {
+pub(super) fn digit_int(i: Cursor<'_>) -> R<'_, Term> {
     let (rest, digits) = digit1(i)?;
     match digits.parse::<i64>() {
         Ok(n) => Ok((

@@ -7,7 +7,6 @@ use crate::bc::ast::*;
 use nom::Parser;
 use nom::branch::alt;
 use nom::bytes::complete::tag;
-use nom::character::complete::digit1;
 use nom::combinator::peek;
 
 /// What `..` in a formula gets.
@@ -35,7 +34,7 @@ const COMPARISONS: [(&str, CompareOp); 16] = [
     (">", CompareOp::Gt),
 ];
 
-pub(super) fn literal(i: &str) -> R<'_, Literal> {
+pub(super) fn literal(i: Cursor<'_>) -> R<'_, Literal> {
     let (i, ()) = skip(i)?;
     let start = i;
     if let Some(rest) = i.strip_prefix('~') {
@@ -62,7 +61,7 @@ pub(super) fn literal(i: &str) -> R<'_, Literal> {
 }
 
 /// `~L`: the other value of a Boolean atom, `c \= v` for `c = v` and back.
-pub(super) fn tilde<'a>(start: &'a str, rest: &'a str, inner: Literal) -> R<'a, Literal> {
+pub(super) fn tilde<'a>(start: Cursor<'a>, rest: Cursor<'a>, inner: Literal) -> R<'a, Literal> {
     let s = span(start, rest);
     let flipped = match inner {
         Literal::Atom { term, negated, .. } => Literal::Atom {
@@ -106,7 +105,7 @@ pub(super) fn tilde<'a>(start: &'a str, rest: &'a str, inner: Literal) -> R<'a, 
 
 /// The literal whose left side `lhs` was read from `start` to `rest`: a comparison if
 /// one follows, else an atom.
-pub(super) fn compared<'a>(start: &'a str, rest: &'a str, lhs: Term) -> R<'a, Literal> {
+pub(super) fn compared<'a>(start: Cursor<'a>, rest: Cursor<'a>, lhs: Term) -> R<'a, Literal> {
     let (r2, ()) = skip(rest)?;
     if r2.starts_with("..") {
         return fail(r2, RANGE_IN_FORMULA);
@@ -162,14 +161,14 @@ pub(super) fn compared<'a>(start: &'a str, rest: &'a str, lhs: Term) -> R<'a, Li
     ))
 }
 
-pub(crate) fn expr(i: &str) -> R<'_, Term> {
+pub(crate) fn expr(i: Cursor<'_>) -> R<'_, Term> {
     let (i, ()) = skip(i)?;
     let (rest, first) = factor(i)?;
     expr_from(i, rest, first)
 }
 
 /// The rest of a sum whose first factor, read from `start`, was `first`.
-pub(super) fn expr_from<'a>(start: &'a str, rest: &'a str, first: Term) -> R<'a, Term> {
+pub(super) fn expr_from<'a>(start: Cursor<'a>, rest: Cursor<'a>, first: Term) -> R<'a, Term> {
     let (mut i, mut lhs) = product_from(start, rest, first)?;
     loop {
         let (r, ()) = skip(i)?;
@@ -182,7 +181,7 @@ pub(super) fn expr_from<'a>(start: &'a str, rest: &'a str, first: Term) -> R<'a,
         } else {
             return Ok((i, lhs));
         };
-        let (r, rhs) = match product(&r[1..]) {
+        let (r, rhs) = match product(r.advance(1)) {
             Ok(x) => x,
             Err(e) if is_too_deep(&e) => return Err(e),
             Err(_) => return soft(r, "expected a term after the operator"),
@@ -195,14 +194,14 @@ pub(super) fn expr_from<'a>(start: &'a str, rest: &'a str, first: Term) -> R<'a,
     }
 }
 
-pub(super) fn product(i: &str) -> R<'_, Term> {
+pub(super) fn product(i: Cursor<'_>) -> R<'_, Term> {
     let (i, ()) = skip(i)?;
     let (rest, first) = factor(i)?;
     product_from(i, rest, first)
 }
 
 /// The rest of a product whose first factor, read from `start`, was `first`.
-fn product_from<'a>(start: &'a str, rest: &'a str, first: Term) -> R<'a, Term> {
+fn product_from<'a>(start: Cursor<'a>, rest: Cursor<'a>, first: Term) -> R<'a, Term> {
     let (mut i, mut lhs) = (rest, first);
     loop {
         let (r, ()) = skip(i)?;
@@ -219,7 +218,7 @@ fn product_from<'a>(start: &'a str, rest: &'a str, first: Term) -> R<'a, Term> {
         } else {
             return Ok((i, lhs));
         };
-        let (r, rhs) = match factor(&r[len..]) {
+        let (r, rhs) = match factor(r.advance(len)) {
             Ok(x) => x,
             Err(e) if is_too_deep(&e) => return Err(e),
             Err(_) => return soft(r, "expected a term after the operator"),
@@ -232,7 +231,7 @@ fn product_from<'a>(start: &'a str, rest: &'a str, first: Term) -> R<'a, Term> {
     }
 }
 
-pub(super) fn factor(i: &str) -> R<'_, Term> {
+pub(super) fn factor(i: Cursor<'_>) -> R<'_, Term> {
     let (i, ()) = skip(i)?;
     let start = i;
     if let Ok(r) = digit_int(i) {
@@ -257,13 +256,13 @@ pub(super) fn factor(i: &str) -> R<'_, Term> {
         return fail(i, LUA_CALL);
     }
     if let Some(after) = i.strip_prefix('#') {
-        let Ok((rest, _)) = alt((digit1, ident_raw)).parse(after) else {
+        let Ok((rest, _)) = alt((digits_raw, ident_raw)).parse(after) else {
             return fail(i, "expected a macro parameter such as #1 after '#'");
         };
         return Ok((
             rest,
             Term {
-                kind: TermKind::Param(i[..i.len() - rest.len()].to_string()),
+                kind: TermKind::Param(i.up_to(rest).to_string()),
                 span: span(start, rest),
             },
         ));
@@ -284,7 +283,7 @@ pub(super) fn factor(i: &str) -> R<'_, Term> {
         return abs(start, rest);
     }
     if let Ok((r, _)) = peek(tag::<_, _, SyntaxError>("(")).parse(rest) {
-        let (r, args) = deeper(&r[1..], |i| {
+        let (r, args) = deeper(r.advance(1), |i| {
             comma_list(i, |i| match expr(i) {
                 Ok(x) => Ok(x),
                 Err(e) if is_too_deep(&e) => Err(e),
@@ -308,7 +307,7 @@ pub(super) fn factor(i: &str) -> R<'_, Term> {
 }
 
 /// Cplus2ASP's `abs` is an operator: `abs X`, or `abs(X - 2)`.
-fn abs<'a>(start: &'a str, rest: &'a str) -> R<'a, Term> {
+fn abs<'a>(start: Cursor<'a>, rest: Cursor<'a>) -> R<'a, Term> {
     let (rest, t) = match deeper(rest, factor) {
         Err(e) if is_too_deep(&e) => return Err(e),
         Ok(x) => x,

@@ -196,3 +196,39 @@ fn comments_are_skipped() {
     let it = items("/* a comment\nof lines */ f if /* here too */ g.");
     assert_eq!(it.len(), 1);
 }
+
+/// The parser once kept the start of the file and its id on the thread (`BASE`), set by
+/// whoever parsed last: a goal read between two parses of BC moved every later span.
+/// The cursor carries them now, so spans name the file given and count from its start,
+/// whatever was parsed before or alongside.
+#[test]
+fn spans_name_the_file_they_were_parsed_in_whatever_was_parsed_between() {
+    let first = "f if g.";
+    let second = "% a comment\nh if k.";
+    let a = parse_file(first, 4).expect("parses");
+    let b = parse_file(second, 7).expect("parses");
+    let Item::Law(law) = &a[0] else { panic!() };
+    assert_eq!((law.span.file, law.span.start, law.span.end), (4, 0, 7));
+    let Item::Law(law) = &b[0] else { panic!() };
+    assert_eq!((law.span.file, law.span.start, law.span.end), (7, 12, 19));
+}
+
+/// The depth of nesting was a counter on the thread that a guard brought down again;
+/// the cursor carries it now. A text refused for nesting too deeply leaves nothing
+/// behind: the next text, nested to the limit, still parses.
+#[test]
+fn a_text_refused_for_nesting_leaves_no_depth_behind() {
+    let too_deep = format!(
+        "f if {}g{}.",
+        "(".repeat(MAX_DEPTH + 1),
+        ")".repeat(MAX_DEPTH + 1)
+    );
+    let (_, msg) = error(&too_deep);
+    assert_eq!(msg, TOO_DEEP);
+    let at_limit = format!(
+        "f if {}g{}.",
+        "(".repeat(MAX_DEPTH - 1),
+        ")".repeat(MAX_DEPTH - 1)
+    );
+    assert_eq!(items(&at_limit).len(), 1);
+}
