@@ -78,7 +78,7 @@ impl Constant {
 }
 
 /// `c(args) = value` when `equal`, else `c(args) \= value`.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
 pub struct Holds {
     pub constant: ConstId,
     pub args: Vec<Term>,
@@ -86,7 +86,7 @@ pub struct Holds {
     pub equal: bool,
 }
 
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
 pub enum Lit {
     Holds(Holds),
     Compare(CompareOp, Term, Term),

@@ -45,7 +45,7 @@ impl Checker {
                 let mut out = vec![vec![]];
                 for p in parts {
                     let next = self.split(p, span, scope)?;
-                    out = self.product(&out, &next, span)?;
+                    out = self.product(out, next, span)?;
                 }
                 out
             }
@@ -79,7 +79,7 @@ impl Checker {
                 let mut out = vec![vec![]];
                 for p in parts {
                     let next = self.positive(p, span)?;
-                    out = self.product(&out, &next, span)?;
+                    out = self.product(out, next, span)?;
                 }
                 out
             }
@@ -113,22 +113,32 @@ impl Checker {
     }
 
     /// Every case of `a` joined with every case of `b`.
+    ///
+    /// The cases are taken, not borrowed, so that a case of `a` is extended in place by
+    /// the last case of `b` (by the only one, for a conjunction of literals) and cloned
+    /// only for the others: a conjunction of n literals costs n, not n² (a law of
+    /// 100,000 conjuncts once took minutes to check).
     pub(super) fn product(
         &self,
-        a: &[Vec<Lit>],
-        b: &[Vec<Lit>],
+        a: Vec<Vec<Lit>>,
+        b: Vec<Vec<Lit>>,
         span: Span,
     ) -> Result<Vec<Vec<Lit>>, BcError> {
         self.bounded(a.len().saturating_mul(b.len()), span)?;
-        Ok(a.iter()
-            .flat_map(|x| {
-                b.iter().map(move |y| {
+        let mut out = Vec::with_capacity(a.len() * b.len());
+        for x in a {
+            if let Some((last, others)) = b.split_last() {
+                for y in others {
                     let mut c = x.clone();
                     c.extend(y.iter().cloned());
-                    c
-                })
-            })
-            .collect())
+                    out.push(c);
+                }
+                let mut x = x;
+                x.extend(last.iter().cloned());
+                out.push(x);
+            }
+        }
+        Ok(out)
     }
 
     /// The fluent of the checker's own that holds exactly where `f` does, read

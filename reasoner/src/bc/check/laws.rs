@@ -364,6 +364,9 @@ impl Checker {
             return Err(self.err(span, msg));
         }
         law.body.extend(where_.iter().cloned());
+        for part in [&mut law.body, &mut law.ifcons, &mut law.after] {
+            dedup(part);
+        }
         let used = used_vars(&law);
         law.vars.retain(|v, _| used.contains(v));
         law.guards.retain(|(t, _)| {
@@ -374,6 +377,15 @@ impl Checker {
         self.d.laws.push(law);
         Ok(())
     }
+}
+
+/// Keeps the first of literals written more than once in one part of a law: a
+/// conjunction means the same with each literal once, and clingo's grounder orders a
+/// rule's body in time quadratic in its length (a law of 10,000 copies of one literal
+/// took seconds to ground at start).
+fn dedup(lits: &mut Vec<Lit>) {
+    let mut seen = std::collections::HashSet::with_capacity(lits.len());
+    lits.retain(|l| seen.insert(l.clone()));
 }
 
 /// The variables a law's literals use: a law split into cases leaves some of the
