@@ -12,9 +12,22 @@ use std::path::Path;
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[non_exhaustive]
 pub enum DataError {
-    /// The file could not be read (missing, unreadable, not UTF-8).
+    /// The file could not be read (missing, unreadable).
     #[error("{file}: {message}")]
     Io { file: String, message: String },
+    /// The file is there but is not UTF-8 text: where its first byte that starts no
+    /// character is, as a line and column (both from 1, the column in characters) and
+    /// as a byte offset from the start of the file, and what that byte is.
+    #[error(
+        "{file}:{line}:{column}: not UTF-8 text: byte {byte} of the file (0x{value:02x}) starts no character"
+    )]
+    Encoding {
+        file: String,
+        line: usize,
+        column: usize,
+        byte: usize,
+        value: u8,
+    },
     /// Not JSON, or JSON of the wrong shape (a misspelt field, a string for a number);
     /// serde's message, without the position it appends.
     #[error("{file}:{line}:{column}: {message}")]
@@ -58,6 +71,19 @@ impl DataError {
         }
     }
 
+    /// The error of bytes of `file` that are not UTF-8, placed at the first bad byte.
+    pub fn encoding(file: &str, bytes: &[u8], e: &std::str::Utf8Error) -> DataError {
+        let byte = e.valid_up_to();
+        let (line, column) = text_position(&bytes[..byte]);
+        DataError::Encoding {
+            file: file.to_string(),
+            line,
+            column,
+            byte,
+            value: bytes.get(byte).copied().unwrap_or_default(),
+        }
+    }
+
     /// A value at `at` of `file` that cannot be used.
     pub fn invalid(file: &str, at: impl Into<String>, message: impl Into<String>) -> DataError {
         DataError::Invalid {
@@ -79,6 +105,7 @@ impl DataError {
     pub fn file(&self) -> &str {
         match self {
             DataError::Io { file, .. }
+            | DataError::Encoding { file, .. }
             | DataError::Syntax { file, .. }
             | DataError::Version { file, .. }
             | DataError::Invalid { file, .. } => file,
@@ -92,11 +119,24 @@ impl DataError {
     }
 }
 
-/// The text of the file at `path`, and its name for errors.
+/// The text of the file at `path`, and its name for errors. Bytes that are not UTF-8
+/// are an [`DataError::Encoding`] at the first of them (`read_to_string` says only
+/// "stream did not contain valid UTF-8").
 pub fn read(path: &Path) -> Result<(String, String), DataError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| DataError::io(&file, &e))?;
+    let bytes = std::fs::read(path).map_err(|e| DataError::io(&file, &e))?;
+    let text = String::from_utf8(bytes)
+        .map_err(|e| DataError::encoding(&file, e.as_bytes(), &e.utf8_error()))?;
     Ok((text, file))
+}
+
+/// The line and column (both from 1, the column in characters) just past `valid`, the
+/// UTF-8 text before some place of a file.
+pub fn text_position(valid: &[u8]) -> (usize, usize) {
+    let valid = std::str::from_utf8(valid).unwrap_or_default();
+    let line_start = valid.rfind('\n').map_or(0, |n| n + 1);
+    let line = valid.matches('\n').count() + 1;
+    (line, valid[line_start..].chars().count() + 1)
 }
 
 /// The text as a `T`, with a syntax error placed in the text.
@@ -129,6 +169,32 @@ mod tests {
         let err = read(Path::new("/nonexistent/steward.json")).unwrap_err();
         assert!(matches!(err, DataError::Io { .. }), "{err}");
         assert!(!err.is_unusable());
+    }
+
+    /// Guards the place of bytes that are not UTF-8: a home with one was refused with
+    /// "stream did not contain valid UTF-8", without a line, a column or a byte.
+    #[test]
+    fn invalid_utf8_is_refused_at_its_line_column_and_byte() {
+        let dir = tempfile::tempdir().expect("a directory");
+        let path = dir.path().join("home.json");
+        std::fs::write(&path, b"{\n  \"name\": \"k\xc3\xa9t\xffchen\"\n}").expect("written");
+        let err = read(&path).unwrap_err();
+        let file = path.display().to_string();
+        assert_eq!(
+            err,
+            DataError::Encoding {
+                file: file.clone(),
+                line: 2,
+                column: 15,
+                byte: 17,
+                value: 0xff,
+            }
+        );
+        assert_eq!(
+            err.to_string(),
+            format!("{file}:2:15: not UTF-8 text: byte 17 of the file (0xff) starts no character")
+        );
+        assert!(err.is_unusable(), "the file is there, but cannot be used");
     }
 
     #[test]

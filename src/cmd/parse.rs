@@ -55,7 +55,10 @@ pub struct Args {
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let parser = match &args.home {
         Some(path) => {
-            let home = steward_core::Home::load(path).context("cannot read the home file")?;
+            // The one reader of arenas every command uses, `--home paper` included.
+            let home = super::arena::Arena::load(Some(path))
+                .context("cannot read the home file")?
+                .home;
             Parser::from_home(&home).with_context(|| format!("the names of {}", path.display()))?
         }
         None => Parser::default_home().context("the built-in home and lexicon")?,

@@ -3,7 +3,7 @@
 //! every entry named; every reference to something there; every number in its range.
 //! Each error says where, as a path into the file of that version.
 
-use super::{Home, Property, is_symbol, plane_symbol};
+use super::{ARENA_MARGIN, Home, MAX_COORDINATE, Point2, Pose2, Property, is_symbol, plane_symbol};
 use crate::data::DataError;
 use std::collections::BTreeSet;
 
@@ -14,7 +14,14 @@ pub(super) struct Paths {
     /// The list of people known by name.
     pub people: &'static str,
     pub robot_start: &'static str,
+    /// The robot's pose: the field, or where the pose is made from when the file
+    /// gives none.
+    pub robot_pose: &'static str,
 }
+
+/// The largest heading a pose may give, in radians (two turns either way): a heading
+/// is an angle, and a huge one loses all precision in its sine.
+const MAX_HEADING: f64 = 4.0 * std::f64::consts::PI;
 
 /// Symbols the serve-drink domain declares itself, which an arena may not reuse.
 pub const RESERVED: &[&str] = &[
@@ -237,8 +244,30 @@ fn kinds(h: &Home, file: &str) -> Result<(), DataError> {
     Ok(())
 }
 
+/// There are rooms, each a rectangle of the map near its origin.
 fn rooms(h: &Home, file: &str) -> Result<(), DataError> {
+    if h.rooms.is_empty() {
+        return Err(DataError::invalid(
+            file,
+            "rooms",
+            "the home has no rooms: every location is in a room, and the arena is where its rooms are",
+        ));
+    }
     for (i, r) in h.rooms.iter().enumerate() {
+        for (corner, p) in [("min", r.min), ("max", r.max)] {
+            for (axis, v) in [("x", p.x), ("y", p.y)] {
+                if !(v.abs() <= MAX_COORDINATE) {
+                    return Err(DataError::invalid(
+                        file,
+                        format!("rooms[{i}].{corner}.{axis}"),
+                        format!(
+                            "{} is more than {MAX_COORDINATE} m from the map's origin: a room's corners are metres in the map",
+                            number(v)
+                        ),
+                    ));
+                }
+            }
+        }
         if !(r.min.x < r.max.x && r.min.y < r.max.y) {
             return Err(DataError::invalid(
                 file,
@@ -279,6 +308,9 @@ fn locations(h: &Home, file: &str, paths: &Paths) -> Result<(), DataError> {
             }
             _ => {}
         }
+        let at = format!("{section}[{i}]");
+        inside(h, file, &format!("{at}.pose"), &l.pose)?;
+        footprint(h, file, &format!("{at}.size"), &l.size)?;
         if l.planes
             .iter()
             .any(|h| !h.is_finite() || *h <= 0.0 || *h > 3.0)
@@ -293,7 +325,7 @@ fn locations(h: &Home, file: &str, paths: &Paths) -> Result<(), DataError> {
     Ok(())
 }
 
-/// The robot starts at a place of the arena.
+/// The robot starts at a place of the arena, at a pose inside it.
 fn robot(h: &Home, file: &str, paths: &Paths) -> Result<(), DataError> {
     let start = h.robot.start.as_str();
     if !h.is_place(start) {
@@ -303,5 +335,72 @@ fn robot(h: &Home, file: &str, paths: &Paths) -> Result<(), DataError> {
             format!("unknown place '{start}'"),
         ));
     }
+    inside(h, file, paths.robot_pose, &h.robot.pose)
+}
+
+/// A pose at `at` lies inside the arena's [`Bounds`], its heading an angle.
+pub(super) fn inside(h: &Home, file: &str, at: &str, pose: &Pose2) -> Result<(), DataError> {
+    let Some(b) = h.bounds() else {
+        return Ok(());
+    };
+    let axes = [
+        ("x", pose.x, b.min.x, b.max.x),
+        ("y", pose.y, b.min.y, b.max.y),
+    ];
+    for (axis, v, low, high) in axes {
+        if !(low..=high).contains(&v) {
+            return Err(DataError::invalid(
+                file,
+                format!("{at}.{axis}"),
+                format!(
+                    "{} is outside the arena, whose {axis} runs from {} to {} m (its rooms, and {ARENA_MARGIN} m about them)",
+                    number(v),
+                    number(low),
+                    number(high)
+                ),
+            ));
+        }
+    }
+    if !(pose.theta.abs() <= MAX_HEADING) {
+        return Err(DataError::invalid(
+            file,
+            format!("{at}.theta"),
+            format!(
+                "{} is no heading: a heading is in radians, between -4π and 4π",
+                number(pose.theta)
+            ),
+        ));
+    }
     Ok(())
+}
+
+/// A footprint at `at` is at most as big as the arena.
+fn footprint(h: &Home, file: &str, at: &str, size: &Point2) -> Result<(), DataError> {
+    let Some(b) = h.bounds() else {
+        return Ok(());
+    };
+    for (axis, v) in [("x", size.x), ("y", size.y)] {
+        if !(0.0..=b.span()).contains(&v) {
+            return Err(DataError::invalid(
+                file,
+                format!("{at}.{axis}"),
+                format!(
+                    "{} is no footprint here: a size is in metres, from 0 to the arena's {} m across",
+                    number(v),
+                    number(b.span())
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// A number as an error shows it: as written for the ones of a map, with an exponent
+/// for the huge and the tiny (1.797e308 rather than 309 digits).
+fn number(v: f64) -> String {
+    if v == 0.0 || (1e-3..1e6).contains(&v.abs()) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
 }

@@ -151,6 +151,35 @@ pub struct Pose2 {
     pub theta: f64,
 }
 
+/// How far past the extent of its rooms an arena reaches, in metres: a door, a beacon
+/// or the robot's start may stand a little outside the rooms drawn, but a pose further
+/// out is a mistake (a pose at 1.797e308 once made `moveto` drive for ever).
+pub const ARENA_MARGIN: f64 = 3.0;
+
+/// The farthest from the map's origin a room's corner may lie, in metres: an arena is
+/// a flat or a hall, and a room at 1e300 would make every pose "inside" it.
+pub const MAX_COORDINATE: f64 = 1000.0;
+
+/// The rectangle of the map that every pose of an arena lies in: the extent of its
+/// rooms, and [`ARENA_MARGIN`] about it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bounds {
+    pub min: Point2,
+    pub max: Point2,
+}
+
+impl Bounds {
+    /// Whether the point `(x, y)` lies inside (a NaN lies nowhere).
+    pub fn contains(&self, x: f64, y: f64) -> bool {
+        (self.min.x..=self.max.x).contains(&x) && (self.min.y..=self.max.y).contains(&y)
+    }
+
+    /// The larger of its width and its depth, in metres: no footprint is bigger.
+    pub fn span(&self) -> f64 {
+        (self.max.x - self.min.x).max(self.max.y - self.min.y)
+    }
+}
+
 impl Home {
     /// The paper's home.
     pub fn paper() -> Home {
@@ -235,6 +264,29 @@ impl Home {
     /// Whether the robot can be at `id`: a room, a location or a person.
     pub fn is_place(&self, id: &str) -> bool {
         self.room(id).is_some() || self.location(id).is_some() || self.person(id).is_some()
+    }
+
+    /// The rectangle every pose of the arena lies in (see [`Bounds`]); `None` for a home
+    /// without rooms, which no checked home is.
+    pub fn bounds(&self) -> Option<Bounds> {
+        let first = self.rooms.first()?;
+        let (mut min, mut max) = (first.min, first.max);
+        for r in &self.rooms[1..] {
+            min.x = min.x.min(r.min.x);
+            min.y = min.y.min(r.min.y);
+            max.x = max.x.max(r.max.x);
+            max.y = max.y.max(r.max.y);
+        }
+        Some(Bounds {
+            min: Point2 {
+                x: min.x - ARENA_MARGIN,
+                y: min.y - ARENA_MARGIN,
+            },
+            max: Point2 {
+                x: max.x + ARENA_MARGIN,
+                y: max.y + ARENA_MARGIN,
+            },
+        })
     }
 
     /// The placements, in the file's order.

@@ -111,10 +111,16 @@ fn an_arena_written_as_version_2_reads_back_the_same() {
 /// the bit: what `to_json` writes reads, and each number comes back that close.
 #[test]
 fn a_number_at_the_edge_of_a_float_reads_back_within_its_last_digit() {
+    // A property, since a room's corners are metres near the map's origin.
     let mut home = small();
-    home.rooms[0].min.y = -4.152839150989349e18;
+    let edge = Property::Number(-4.152839150989349e18);
+    home.kinds[0].properties.insert("weight".into(), edge);
     let back = Home::parse(&home.to_json(), "written.json").unwrap();
-    let (a, b) = (home.rooms[0].min.y, back.rooms[0].min.y);
+    let weight = |h: &Home| match h.kinds[0].properties.get("weight") {
+        Some(Property::Number(x)) => *x,
+        other => panic!("{other:?}"),
+    };
+    let (a, b) = (weight(&home), weight(&back));
     assert!((a - b).abs() <= 1e-12 * a.abs(), "{a} {b}");
 }
 

@@ -69,6 +69,7 @@ const PATHS: Paths = Paths {
     locations: "furniture",
     people: "people",
     robot_start: "robot.start",
+    robot_pose: "robot.pose",
 };
 
 /// Reads a version 1 file: the arena, and the truth it carries.
@@ -142,6 +143,10 @@ pub(super) fn read(text: &str, file: &str) -> Result<(Home, World), DataError> {
         guests: false,
     };
     check::home(&home, file, &PATHS)?;
+    // The people's poses are the world's, but this file gives them: inside the arena.
+    for (i, p) in world.people.iter().enumerate() {
+        check::inside(&home, file, &format!("people[{i}].pose"), &p.pose)?;
+    }
     world.check(&home, file)?;
     Ok((home, world))
 }

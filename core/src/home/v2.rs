@@ -73,7 +73,11 @@ struct KindV2 {
     plural: Vec<String>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     instances: Option<Instances>,
-    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    #[serde(
+        default,
+        skip_serializing_if = "BTreeMap::is_empty",
+        deserialize_with = "unique_properties"
+    )]
     properties: BTreeMap<String, Property>,
 }
 
@@ -108,6 +112,40 @@ struct RobotV2 {
     pose: Option<Pose2>,
 }
 
+/// A kind's properties, each given once: serde reads a map whose key comes twice with
+/// the last value, which would hide a mistake that every struct of the file refuses
+/// ("duplicate field").
+fn unique_properties<'de, D>(d: D) -> Result<BTreeMap<String, Property>, D::Error>
+where
+    D: serde::Deserializer<'de>,
+{
+    struct Unique;
+    impl<'de> serde::de::Visitor<'de> for Unique {
+        type Value = BTreeMap<String, Property>;
+
+        fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+            f.write_str("a map of properties")
+        }
+
+        fn visit_map<A: serde::de::MapAccess<'de>>(
+            self,
+            mut map: A,
+        ) -> Result<Self::Value, A::Error> {
+            let mut out = BTreeMap::new();
+            while let Some((key, value)) = map.next_entry::<String, Property>()? {
+                if out.contains_key(&key) {
+                    return Err(serde::de::Error::custom(format!(
+                        "property `{key}` given twice"
+                    )));
+                }
+                out.insert(key, value);
+            }
+            Ok(out)
+        }
+    }
+    d.deserialize_map(Unique)
+}
+
 fn is_false(b: &bool) -> bool {
     !*b
 }
@@ -116,6 +154,7 @@ const PATHS: Paths = Paths {
     locations: "locations",
     people: "people.known",
     robot_start: "robot.start",
+    robot_pose: "robot.pose",
 };
 
 /// Reads a version 2 file.
@@ -136,6 +175,15 @@ pub(super) fn read(text: &str, file: &str) -> Result<Home, DataError> {
             beacon: l.beacon,
         })
         .collect();
+    // A pose made from the start's is blamed on the start.
+    let paths = Paths {
+        robot_pose: if f.robot.pose.is_some() {
+            "robot.pose"
+        } else {
+            "robot.start"
+        },
+        ..PATHS
+    };
     let pose = f
         .robot
         .pose
@@ -187,7 +235,7 @@ pub(super) fn read(text: &str, file: &str) -> Result<Home, DataError> {
             .collect(),
         guests: f.people.guests,
     };
-    check::home(&home, file, &PATHS)?;
+    check::home(&home, file, &paths)?;
     Ok(home)
 }
 

@@ -83,11 +83,7 @@ fn read_file(
             message,
         },
         None => BcError::Io {
-            at: Location {
-                file: path.display().to_string(),
-                line: 0,
-                column: 0,
-            },
+            at: Location::whole(path.display().to_string()),
             path: path.display().to_string(),
             message,
         },
@@ -103,13 +99,29 @@ fn read_file(
     if from.is_some() && !canonical.is_file() {
         return Err(io_error(sources, "it is not a file".into()));
     }
-    let text = std::fs::read_to_string(path).map_err(|e| io_error(sources, e.to_string()))?;
+    let bytes = std::fs::read(path).map_err(|e| io_error(sources, e.to_string()))?;
+    let text = String::from_utf8(bytes).map_err(|e| not_text(path, &e))?;
     let file = sources.add(path.display().to_string(), text);
     stack.push(canonical);
     let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
     parse_into(file, &dir, sources, items, stack)?;
     stack.pop();
     Ok(())
+}
+
+/// The error of a file that is not UTF-8 text, at its first byte that starts no
+/// character (`read_to_string` says only "stream did not contain valid UTF-8").
+fn not_text(path: &Path, e: &std::string::FromUtf8Error) -> BcError {
+    let bytes = e.as_bytes();
+    let byte = e.utf8_error().valid_up_to();
+    let mut place = SourceMap::default();
+    let valid = String::from_utf8_lossy(&bytes[..byte]).into_owned();
+    let file = place.add(path.display().to_string(), valid);
+    BcError::Encoding {
+        at: place.locate(Span::new(file, byte, byte)),
+        byte,
+        value: bytes[byte],
+    }
 }
 
 fn parse_into(

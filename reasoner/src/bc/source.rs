@@ -101,7 +101,9 @@ impl SourceMap {
     }
 }
 
-/// A position shown to people: `file:line:column`.
+/// A position shown to people: `file:line:column`, both from 1; or a file as a whole
+/// (line and column 0, shown as `file` alone: the file itself could not be read, and no
+/// place in it is to blame).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Location {
     pub file: String,
@@ -109,8 +111,27 @@ pub struct Location {
     pub column: usize,
 }
 
+impl Location {
+    /// The file `file` as a whole.
+    pub fn whole(file: impl Into<String>) -> Location {
+        Location {
+            file: file.into(),
+            line: 0,
+            column: 0,
+        }
+    }
+
+    /// Whether this names a file as a whole rather than a place in it.
+    pub fn is_whole_file(&self) -> bool {
+        self.line == 0
+    }
+}
+
 impl fmt::Display for Location {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.is_whole_file() {
+            return write!(f, "{}", self.file);
+        }
         write!(f, "{}:{}:{}", self.file, self.line, self.column)
     }
 }
@@ -119,12 +140,21 @@ impl fmt::Display for Location {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum BcError {
-    /// A file could not be read (the main file, or one named by `:- include`).
+    /// A file could not be read (the main file, or one named by `:- include`): `at` is
+    /// the include that names it, or the file as a whole.
     #[error("{at}: cannot read {path}: {message}")]
     Io {
         at: Location,
         path: String,
         message: String,
+    },
+    /// A file is not UTF-8 text: `at` is its first byte that starts no character, also
+    /// given as a byte offset from the start of the file.
+    #[error("{at}: not UTF-8 text: byte {byte} of the file (0x{value:02x}) starts no character")]
+    Encoding {
+        at: Location,
+        byte: usize,
+        value: u8,
     },
     /// The text does not follow the grammar: `expected` says what would have fit.
     #[error("{at}: {expected}")]
@@ -138,9 +168,10 @@ pub enum BcError {
 impl BcError {
     pub fn location(&self) -> &Location {
         match self {
-            BcError::Io { at, .. } | BcError::Syntax { at, .. } | BcError::Semantic { at, .. } => {
-                at
-            }
+            BcError::Io { at, .. }
+            | BcError::Encoding { at, .. }
+            | BcError::Syntax { at, .. }
+            | BcError::Semantic { at, .. } => at,
         }
     }
 }
