@@ -85,50 +85,7 @@ fn bench_horizons(c: &mut Criterion) {
     let check = goal.check_part(&f.description, "");
     let text = program_text(&program, &check);
     let n = first_plan(&d, &s, true) as i32;
-    let state_lits = |ctl: &mut clingo::Control| {
-        let init = steward_reasoner::planner::externals(ctl, "init").unwrap();
-        for (c, v) in f.state.values() {
-            ctl.assign_external(init[&(c.clone(), v.clone())], clingo::TruthValue::True)
-                .unwrap();
-        }
-    };
-    let query = |ctl: &mut clingo::Control, t: i32, on: bool| {
-        let q = clingo::Symbol::create_function("query", &[clingo::Symbol::create_number(t)], true)
-            .unwrap();
-        let lit = ctl
-            .symbolic_atoms()
-            .unwrap()
-            .iter()
-            .unwrap()
-            .find(|a| a.symbol().unwrap() == q)
-            .map(|a| a.literal().unwrap())
-            .unwrap();
-        ctl.assign_external(
-            lit,
-            if on {
-                clingo::TruthValue::True
-            } else {
-                clingo::TruthValue::False
-            },
-        )
-        .unwrap();
-    };
-    let solve = |ctl: clingo::Control| -> (bool, clingo::Control) {
-        let mut h = ctl.solve(clingo::SolveMode::YIELD, &[]).unwrap();
-        h.resume().unwrap();
-        let sat = h.model().unwrap().is_some();
-        (sat, h.close().unwrap())
-    };
-    let parts = |t: i32| {
-        let mut p = vec![];
-        if t == 0 {
-            p.push(clingo::Part::new("base", vec![]).unwrap());
-        } else {
-            p.push(clingo::Part::new("step", vec![clingo::Symbol::create_number(t)]).unwrap());
-        }
-        p.push(clingo::Part::new("check", vec![clingo::Symbol::create_number(t)]).unwrap());
-        p
-    };
+    let state_lits = |ctl: &mut clingo::Control| assign_state(ctl, &f.state);
     let mut group = c.benchmark_group("horizon_search");
     group.sample_size(10);
     group.bench_function("incremental", |b| {
@@ -141,10 +98,10 @@ fn bench_horizons(c: &mut Criterion) {
                 if t == 0 {
                     state_lits(&mut ctl);
                 } else {
-                    query(&mut ctl, t - 1, false);
+                    switch_query(&mut ctl, t - 1, false);
                 }
-                query(&mut ctl, t, true);
-                let (s, c) = solve(ctl);
+                switch_query(&mut ctl, t, true);
+                let (s, c) = solve_once(ctl);
                 ctl = c;
                 sat = s;
                 if sat {
@@ -161,8 +118,8 @@ fn bench_horizons(c: &mut Criterion) {
             let all: Vec<clingo::Part> = (0..=n).flat_map(parts).collect();
             ctl.ground(&all).unwrap();
             state_lits(&mut ctl);
-            query(&mut ctl, n, true);
-            assert!(solve(ctl).0);
+            switch_query(&mut ctl, n, true);
+            assert!(solve_once(ctl).0);
         })
     });
     group.bench_function("reground_each_horizon", |b| {
@@ -173,8 +130,8 @@ fn bench_horizons(c: &mut Criterion) {
                 let all: Vec<clingo::Part> = (0..=t).flat_map(parts).collect();
                 ctl.ground(&all).unwrap();
                 state_lits(&mut ctl);
-                query(&mut ctl, t, true);
-                if solve(ctl).0 {
+                switch_query(&mut ctl, t, true);
+                if solve_once(ctl).0 {
                     return;
                 }
             }
@@ -182,6 +139,55 @@ fn bench_horizons(c: &mut Criterion) {
         })
     });
     group.finish();
+}
+
+/// Sets the `init` externals of the values of `state`.
+fn assign_state(ctl: &mut clingo::Control, state: &State) {
+    let init = steward_reasoner::planner::externals(ctl, "init").unwrap();
+    for (c, v) in state.values() {
+        ctl.assign_external(init[&(c.clone(), v.clone())], clingo::TruthValue::True)
+            .unwrap();
+    }
+}
+
+/// Switches the query of step `t` on or off.
+fn switch_query(ctl: &mut clingo::Control, t: i32, on: bool) {
+    let q = clingo::Symbol::create_function("query", &[clingo::Symbol::create_number(t)], true)
+        .unwrap();
+    let lit = ctl
+        .symbolic_atoms()
+        .unwrap()
+        .iter()
+        .unwrap()
+        .find(|a| a.symbol().unwrap() == q)
+        .map(|a| a.literal().unwrap())
+        .unwrap();
+    let value = if on {
+        clingo::TruthValue::True
+    } else {
+        clingo::TruthValue::False
+    };
+    ctl.assign_external(lit, value).unwrap();
+}
+
+/// Whether the program has an answer set, and the control back.
+fn solve_once(ctl: clingo::Control) -> (bool, clingo::Control) {
+    let mut h = ctl.solve(clingo::SolveMode::YIELD, &[]).unwrap();
+    h.resume().unwrap();
+    let sat = h.model().unwrap().is_some();
+    (sat, h.close().unwrap())
+}
+
+/// The program parts to ground for step `t`: the base (at 0) or the step, and the check.
+fn parts(t: i32) -> Vec<clingo::Part> {
+    let mut p = vec![];
+    if t == 0 {
+        p.push(clingo::Part::new("base", vec![]).unwrap());
+    } else {
+        p.push(clingo::Part::new("step", vec![clingo::Symbol::create_number(t)]).unwrap());
+    }
+    p.push(clingo::Part::new("check", vec![clingo::Symbol::create_number(t)]).unwrap());
+    p
 }
 
 /// After the answer "on the end table": replanning on the planner that made the first

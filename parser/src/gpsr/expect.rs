@@ -184,8 +184,9 @@ impl Expect<'_> {
         out
     }
 
+    /// The conditions a clause makes, `here` where the robot went last: the clauses that
+    /// go and find here, the others in the functions they fall through to.
     fn clause(&mut self, c: &Clause, here: Option<String>) -> Result<Vec<Condition>, String> {
-        let me = sym(self.speaker);
         Ok(match c {
             Clause::Go { to } => {
                 self.here = Some(to.clone());
@@ -224,6 +225,14 @@ impl Expect<'_> {
                     },
                 ]
             }
+            _ => return self.object_clause(c),
+        })
+    }
+
+    /// The clauses that take, place and deliver things.
+    fn object_clause(&mut self, c: &Clause) -> Result<Vec<Condition>, String> {
+        let me = sym(self.speaker);
+        Ok(match c {
             Clause::TakeIt => vec![Condition::Holding {
                 thing: self.thing()?,
             }],
@@ -281,7 +290,7 @@ impl Expect<'_> {
         })
     }
 
-    /// The clauses that count and tell.
+    /// The clauses that count and tell what was seen or heard.
     fn talk_clause(&mut self, c: &Clause) -> Result<Vec<Condition>, String> {
         let me = sym(self.speaker);
         Ok(match c {
@@ -338,6 +347,13 @@ impl Expect<'_> {
                     },
                 ]
             }
+            _ => return self.conversation_clause(c),
+        })
+    }
+
+    /// The clauses that talk with a person and answer their questions.
+    fn conversation_clause(&mut self, c: &Clause) -> Result<Vec<Condition>, String> {
+        Ok(match c {
             Clause::TalkTo { topic, look, room } => {
                 let (p, conditions) = self.who(&Who::Looks(look.clone()), Some(room));
                 let mut out = vec![Condition::Told {

@@ -328,53 +328,15 @@ impl<'a> GoalParser<'a> {
         at: Cursor<'a>,
         with_steps: bool,
     ) -> Result<GoalLit, GoalError> {
-        let n = args.len();
         let renamed = (self.rename)(name);
         let name = renamed.as_deref().unwrap_or(name);
-        let lookup = |arity: usize| self.d.const_index.get(&(name.to_string(), arity)).copied();
-        let boolean = |c: usize| self.d.constants[c].is_boolean(self.d);
-        // How many arguments are the fluent's own, and whether a value and a step follow.
-        let (c, own, has_value, has_step) = if value.is_some() {
-            match lookup(n) {
-                Some(c) => (c, n, false, false),
-                None => return Err(self.unknown(name, at)),
-            }
-        } else if with_steps {
-            match (
-                n.checked_sub(1).and_then(lookup),
-                n.checked_sub(2).and_then(lookup),
-            ) {
-                (Some(c), _) if boolean(c) => (c, n - 1, false, true),
-                (_, Some(c)) if !boolean(c) => (c, n - 2, true, true),
-                _ => {
-                    return Err(match lookup(n) {
-                        Some(_) => self.error(at, format!("{name} needs its step last: maxstep, a number or a variable such as T1")),
-                        None => self.unknown(name, at),
-                    });
-                }
-            }
-        } else {
-            match (lookup(n), n.checked_sub(1).and_then(lookup)) {
-                (Some(c), _) if boolean(c) => (c, n, false, false),
-                (_, Some(c)) if !boolean(c) => (c, n - 1, true, false),
-                (Some(c), _) => {
-                    return Err(self.error(
-                        at,
-                        format!(
-                            "{} is not Boolean: give its value, as in {name} = V",
-                            self.d.constants[c].name
-                        ),
-                    ));
-                }
-                _ => return Err(self.unknown(name, at)),
-            }
-        };
-        let constant = &self.d.constants[c];
-        if constant.kind == ConstKind::Rigid && has_step {
+        let shape = self.shape(name, args.len(), value.is_some(), with_steps, at)?;
+        let constant = &self.d.constants[shape.constant];
+        if constant.kind == ConstKind::Rigid && shape.has_step {
             return Err(self.error(at, format!("{name} is rigid: it has no step")));
         }
         let mut targs = Vec::new();
-        for (i, a) in args[..own].iter().enumerate() {
+        for (i, a) in args[..shape.own].iter().enumerate() {
             let t = self.term(a, at)?;
             self.fits(&t, constant.args[i], at, || {
                 format!("argument {} of {name}", i + 1)
@@ -383,7 +345,7 @@ impl<'a> GoalParser<'a> {
         }
         let value_term = match value {
             Some(v) => Some(self.term(v, at)?),
-            None if has_value => Some(self.term(&args[own], at)?),
+            None if shape.has_value => Some(self.term(&args[shape.own], at)?),
             None => None,
         };
         let value_term = match value_term {
@@ -393,28 +355,88 @@ impl<'a> GoalParser<'a> {
             }
             None => Term::sym(if positive { "true" } else { "false" }),
         };
-        let step = if has_step {
-            let s = &args[n - 1];
-            match &s.kind {
-                TermKind::App(m, a) if m == "maxstep" && a.is_empty() => Step::End,
-                TermKind::Int(k) => Step::At(*k),
-                TermKind::Var(v) => Step::Var(v.clone()),
-                _ => return Err(self.error(at, "a step is maxstep, a number, or a variable")),
-            }
+        let step = if shape.has_step {
+            self.step(&args[args.len() - 1], at)?
         } else {
             Step::End
         };
-        let equal = value.is_none() || positive;
         Ok(GoalLit::Fluent {
             holds: Holds {
-                constant: c,
+                constant: shape.constant,
                 args: targs,
                 value: value_term,
-                equal,
+                equal: value.is_none() || positive,
             },
             step,
             negated,
         })
+    }
+
+    /// Which constant `name` with `n` arguments written is, and how its arguments read:
+    /// its own, then (Boolean or not, with `= V` or without) its value, then, `with_steps`,
+    /// its step.
+    fn shape(
+        &self,
+        name: &str,
+        n: usize,
+        valued: bool,
+        with_steps: bool,
+        at: Cursor<'a>,
+    ) -> Result<Shape, GoalError> {
+        let lookup = |arity: usize| self.d.const_index.get(&(name.to_string(), arity)).copied();
+        let boolean = |c: usize| self.d.constants[c].is_boolean(self.d);
+        let shape = |constant, own, has_value, has_step| Shape {
+            constant,
+            own,
+            has_value,
+            has_step,
+        };
+        if valued {
+            return match lookup(n) {
+                Some(c) => Ok(shape(c, n, false, false)),
+                None => Err(self.unknown(name, at)),
+            };
+        }
+        if with_steps {
+            return match (
+                n.checked_sub(1).and_then(lookup),
+                n.checked_sub(2).and_then(lookup),
+            ) {
+                (Some(c), _) if boolean(c) => Ok(shape(c, n - 1, false, true)),
+                (_, Some(c)) if !boolean(c) => Ok(shape(c, n - 2, true, true)),
+                _ => Err(match lookup(n) {
+                    Some(_) => self.error(
+                        at,
+                        format!(
+                            "{name} needs its step last: maxstep, a number or a variable such as T1"
+                        ),
+                    ),
+                    None => self.unknown(name, at),
+                }),
+            };
+        }
+        match (lookup(n), n.checked_sub(1).and_then(lookup)) {
+            (Some(c), _) if boolean(c) => Ok(shape(c, n, false, false)),
+            (_, Some(c)) if !boolean(c) => Ok(shape(c, n - 1, true, false)),
+            (Some(c), _) => Err(self.error(
+                at,
+                format!(
+                    "{} is not Boolean: give its value, as in {name} = V",
+                    self.d.constants[c].name
+                ),
+            )),
+            _ => Err(self.unknown(name, at)),
+        }
+    }
+
+    /// The step a fluent's last argument gives.
+    fn step(&self, s: &ast::Term, at: Cursor<'a>) -> Result<Step, GoalError> {
+        match &s.kind {
+            TermKind::App(m, a) if m == "maxstep" && a.is_empty() => Ok(Step::End),
+            TermKind::Int(k) => Ok(Step::At(*k)),
+            TermKind::Var(v) => Ok(Step::Var(v.clone())),
+            _ => Err(self.error(at, "a step is maxstep, a number, or a variable")),
+        }
     }
 
     pub(super) fn fits(
@@ -532,6 +554,15 @@ impl<'a> GoalParser<'a> {
             rest = r;
         }
     }
+}
+
+/// How a fluent's arguments as written read: the constant, how many arguments are its
+/// own, and whether a value and a step follow them.
+struct Shape {
+    constant: usize,
+    own: usize,
+    has_value: bool,
+    has_step: bool,
 }
 
 fn literal(i: Cursor<'_>) -> R<'_, ast::Literal> {

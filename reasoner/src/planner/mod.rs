@@ -372,6 +372,7 @@ impl Planner {
         }
         Ok(())
     }
+
     /// Searches for a shortest plan for `goal` from `state`.
     pub fn plan(
         &mut self,
@@ -384,72 +385,12 @@ impl Planner {
         }
         let start = Instant::now();
         let mut stats = Stats::default();
-        let g = Instant::now();
-        self.ground_to(0)?;
-        stats.ground += g.elapsed();
-        self.set_state(state)?;
-        // With no query on, an unsatisfiable program means no initial state exists.
-        self.set_query(None, 0)?;
-        self.set_horizon(0)?;
-        let s = Instant::now();
-        let first = self.solve(limits.budget.saturating_sub(start.elapsed()))?;
-        stats.solve += s.elapsed();
-        match first {
-            Solved::Timeout => {
-                stats.total = start.elapsed();
-                return Ok(Outcome::Timeout {
-                    budget: limits.budget,
-                    horizon: 0,
-                    stats,
-                });
-            }
-            Solved::Unsat => {
-                stats.total = start.elapsed();
-                return Ok(Outcome::Inconsistent { stats });
-            }
-            Solved::Model(_) => {}
+        if let Some(ended) = self.initial_state(state, limits, start, &mut stats)? {
+            return Ok(ended);
         }
         for t in limits.min_steps..=limits.max_steps {
-            if start.elapsed() >= limits.budget {
-                stats.total = start.elapsed();
-                return Ok(Outcome::Timeout {
-                    budget: limits.budget,
-                    horizon: t,
-                    stats,
-                });
-            }
-            let g = Instant::now();
-            if self.grounded.is_none_or(|k| k < t) {
-                // A few steps ahead at a time; the horizons are still tried in order.
-                self.ground_to((t + GROUND_AHEAD - 1).min(limits.max_steps).max(t))?;
-            }
-            stats.ground += g.elapsed();
-            self.set_query(Some(goal), t)?;
-            self.set_horizon(t)?;
-            let s = Instant::now();
-            let optimize = self.goals[goal.0].optimize;
-            let solved =
-                self.solve_best(limits.budget.saturating_sub(start.elapsed()), optimize)?;
-            stats.solve += s.elapsed();
-            stats.horizons += 1;
-            match solved {
-                Solved::Model(atoms) => {
-                    let mut plan = read_plan(&atoms, t, state, &self.kinds, stats);
-                    let r = Instant::now();
-                    self.replay(goal, state, &plan)?;
-                    plan.stats.replay = r.elapsed();
-                    plan.stats.total = start.elapsed();
-                    return Ok(Outcome::Plan(plan));
-                }
-                Solved::Unsat => {}
-                Solved::Timeout => {
-                    stats.total = start.elapsed();
-                    return Ok(Outcome::Timeout {
-                        budget: limits.budget,
-                        horizon: t,
-                        stats,
-                    });
-                }
+            if let Some(ended) = self.plan_of_length(goal, t, state, limits, start, &mut stats)? {
+                return Ok(ended);
             }
         }
         stats.total = start.elapsed();
@@ -457,6 +398,89 @@ impl Planner {
             max_steps: limits.max_steps,
             stats,
         })
+    }
+
+    /// Solves step 0 with no query on, where an unsatisfiable program means that no
+    /// initial state exists: the outcome when planning ends there (no state, or no time
+    /// left), `None` when it goes on.
+    fn initial_state(
+        &mut self,
+        state: &State,
+        limits: &Limits,
+        start: Instant,
+        stats: &mut Stats,
+    ) -> Result<Option<Outcome>, PlanError> {
+        let g = Instant::now();
+        self.ground_to(0)?;
+        stats.ground += g.elapsed();
+        self.set_state(state)?;
+        self.set_query(None, 0)?;
+        self.set_horizon(0)?;
+        let s = Instant::now();
+        let first = self.solve(limits.budget.saturating_sub(start.elapsed()))?;
+        stats.solve += s.elapsed();
+        if let Solved::Model(_) = first {
+            return Ok(None);
+        }
+        stats.total = start.elapsed();
+        Ok(Some(match first {
+            Solved::Timeout => Outcome::Timeout {
+                budget: limits.budget,
+                horizon: 0,
+                stats: *stats,
+            },
+            _ => Outcome::Inconsistent { stats: *stats },
+        }))
+    }
+
+    /// Looks for a plan of `t` steps for `goal`, grounding ahead as needed: the outcome
+    /// when planning ends at this horizon (a plan, or no time left), `None` when there
+    /// is none of `t` steps.
+    fn plan_of_length(
+        &mut self,
+        goal: GoalId,
+        t: u32,
+        state: &State,
+        limits: &Limits,
+        start: Instant,
+        stats: &mut Stats,
+    ) -> Result<Option<Outcome>, PlanError> {
+        let timeout = |stats: &mut Stats| {
+            stats.total = start.elapsed();
+            Outcome::Timeout {
+                budget: limits.budget,
+                horizon: t,
+                stats: *stats,
+            }
+        };
+        if start.elapsed() >= limits.budget {
+            return Ok(Some(timeout(stats)));
+        }
+        let g = Instant::now();
+        if self.grounded.is_none_or(|k| k < t) {
+            // A few steps ahead at a time; the horizons are still tried in order.
+            self.ground_to((t + GROUND_AHEAD - 1).min(limits.max_steps).max(t))?;
+        }
+        stats.ground += g.elapsed();
+        self.set_query(Some(goal), t)?;
+        self.set_horizon(t)?;
+        let s = Instant::now();
+        let optimize = self.goals[goal.0].optimize;
+        let solved = self.solve_best(limits.budget.saturating_sub(start.elapsed()), optimize)?;
+        stats.solve += s.elapsed();
+        stats.horizons += 1;
+        match solved {
+            Solved::Model(atoms) => {
+                let mut plan = read_plan(&atoms, t, state, &self.kinds, *stats);
+                let r = Instant::now();
+                self.replay(goal, state, &plan)?;
+                plan.stats.replay = r.elapsed();
+                plan.stats.total = start.elapsed();
+                Ok(Some(Outcome::Plan(plan)))
+            }
+            Solved::Unsat => Ok(None),
+            Solved::Timeout => Ok(Some(timeout(stats))),
+        }
     }
 
     /// Replays a plan found for `goal` from `state` on a grounding of its own and checks

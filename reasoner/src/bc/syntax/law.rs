@@ -73,72 +73,10 @@ pub(super) fn clauses<'a>(mut i: Cursor<'a>, allowed: &[&'static str]) -> R<'a, 
 
 pub(super) fn law_form(i: Cursor<'_>) -> R<'_, LawForm> {
     let (i, ()) = skip(i)?;
-    let start = i;
-    if let Ok((rest, word)) = ident_raw(i) {
-        match word {
-            "default" => {
-                let (rest, head) = match literal(rest) {
-                    Ok(x) => x,
-                    Err(e) if is_too_deep(&e) => return Err(e),
-                    Err(_) => return fail(skip(rest)?.0, "expected a literal after 'default'"),
-                };
-                let (rest, c) = clauses(rest, &["if", "after"])?;
-                return Ok((
-                    rest,
-                    LawForm::Default {
-                        head,
-                        if_: c.if_,
-                        after: c.after,
-                    },
-                ));
-            }
-            "inertial" | "exogenous" => return choice(rest, word == "inertial"),
-            "noconcurrency" => return Ok((rest, LawForm::NoConcurrency)),
-            "nonexecutable" => {
-                let (rest, action) = formula(rest, "expected an action after 'nonexecutable'")?;
-                let (rest, c) = clauses(rest, &["if"])?;
-                return Ok((rest, LawForm::Nonexecutable { action, if_: c.if_ }));
-            }
-            "rigid" if name(rest).is_ok_and(|(_, n)| !CLAUSE_WORDS.contains(&n.text.as_str())) => {
-                return fail(
-                    start,
-                    "the law 'rigid c' is not read by steward; declare the constant rigid instead: c :: rigid(sort)",
-                );
-            }
-            // Cplus2ASP's BC writes `caused F if G` for `F if G`.
-            "caused" => return basic(rest),
-            // `never F` is Cplus2ASP's `impossible F`.
-            "impossible" | "constraint" | "never" => {
-                let (rest, body) = formula(rest, "expected a formula")?;
-                let (rest, c) = clauses(rest, &["after"])?;
-                let form = if word != "constraint" {
-                    LawForm::Impossible {
-                        body,
-                        after: c.after,
-                    }
-                } else {
-                    LawForm::Constraint {
-                        body,
-                        after: c.after,
-                    }
-                };
-                return Ok((rest, form));
-            }
-            "false" if !peek_is_operator(rest) => {
-                let head = Head::False(span(start, rest));
-                let (rest, c) = clauses(rest, &["if", "ifcons", "after"])?;
-                return Ok((
-                    rest,
-                    LawForm::Basic {
-                        head,
-                        if_: c.if_,
-                        ifcons: c.ifcons,
-                        after: c.after,
-                    },
-                ));
-            }
-            _ => {}
-        }
+    if let Ok((rest, word)) = ident_raw(i)
+        && let Some(form) = law_by_word(i, word, rest)
+    {
+        return form;
     }
     let (rest, first) = formula(i, "expected a law or a directive (':- ...')")?;
     foreign::refuse_clause_word(rest)?;
@@ -156,6 +94,87 @@ pub(super) fn law_form(i: Cursor<'_>) -> R<'_, LawForm> {
         ));
     }
     head_and_clauses(i, rest, first)
+}
+
+/// The law that the word `word`, read from `start` to `rest`, begins (`default`,
+/// `inertial`, `nonexecutable`, `impossible`, ...); `None` when the word begins none and
+/// the law is read as a formula.
+fn law_by_word<'a>(start: Cursor<'a>, word: &str, rest: Cursor<'a>) -> Option<R<'a, LawForm>> {
+    Some(match word {
+        "default" => default_law(rest),
+        "inertial" | "exogenous" => choice(rest, word == "inertial"),
+        "noconcurrency" => Ok((rest, LawForm::NoConcurrency)),
+        "nonexecutable" => nonexecutable(rest),
+        "rigid" if name(rest).is_ok_and(|(_, n)| !CLAUSE_WORDS.contains(&n.text.as_str())) => fail(
+            start,
+            "the law 'rigid c' is not read by steward; declare the constant rigid instead: c :: rigid(sort)",
+        ),
+        // Cplus2ASP's BC writes `caused F if G` for `F if G`.
+        "caused" => basic(rest),
+        // `never F` is Cplus2ASP's `impossible F`.
+        "impossible" | "never" => impossible(rest, false),
+        "constraint" => impossible(rest, true),
+        "false" if !peek_is_operator(rest) => false_head(start, rest),
+        _ => return None,
+    })
+}
+
+/// `default L [if G] [after H]`, after the word.
+fn default_law(rest: Cursor<'_>) -> R<'_, LawForm> {
+    let (rest, head) = match literal(rest) {
+        Ok(x) => x,
+        Err(e) if is_too_deep(&e) => return Err(e),
+        Err(_) => return fail(skip(rest)?.0, "expected a literal after 'default'"),
+    };
+    let (rest, c) = clauses(rest, &["if", "after"])?;
+    Ok((
+        rest,
+        LawForm::Default {
+            head,
+            if_: c.if_,
+            after: c.after,
+        },
+    ))
+}
+
+/// `nonexecutable A [if G]`, after the word.
+fn nonexecutable(rest: Cursor<'_>) -> R<'_, LawForm> {
+    let (rest, action) = formula(rest, "expected an action after 'nonexecutable'")?;
+    let (rest, c) = clauses(rest, &["if"])?;
+    Ok((rest, LawForm::Nonexecutable { action, if_: c.if_ }))
+}
+
+/// `impossible F [after H]` (or `never`), or `constraint F [after H]`, after the word.
+fn impossible(rest: Cursor<'_>, constraint: bool) -> R<'_, LawForm> {
+    let (rest, body) = formula(rest, "expected a formula")?;
+    let (rest, c) = clauses(rest, &["after"])?;
+    let form = if constraint {
+        LawForm::Constraint {
+            body,
+            after: c.after,
+        }
+    } else {
+        LawForm::Impossible {
+            body,
+            after: c.after,
+        }
+    };
+    Ok((rest, form))
+}
+
+/// `false [if G] [ifcons H] [after D]`, the word `false` read from `start` to `rest`.
+fn false_head<'a>(start: Cursor<'a>, rest: Cursor<'a>) -> R<'a, LawForm> {
+    let head = Head::False(span(start, rest));
+    let (rest, c) = clauses(rest, &["if", "ifcons", "after"])?;
+    Ok((
+        rest,
+        LawForm::Basic {
+            head,
+            if_: c.if_,
+            ifcons: c.ifcons,
+            after: c.after,
+        },
+    ))
 }
 
 /// `inertial c, d [if G] [after H]` or the same of `exogenous`, after the word.
@@ -186,17 +205,7 @@ fn basic(i: Cursor<'_>) -> R<'_, LawForm> {
     if let Ok((rest, _)) = keyword("false")(i)
         && !peek_is_operator(rest)
     {
-        let head = Head::False(span(start, rest));
-        let (rest, c) = clauses(rest, &["if", "ifcons", "after"])?;
-        return Ok((
-            rest,
-            LawForm::Basic {
-                head,
-                if_: c.if_,
-                ifcons: c.ifcons,
-                after: c.after,
-            },
-        ));
+        return false_head(start, rest);
     }
     let (rest, first) = formula(i, "expected the head of a law after 'caused'")?;
     foreign::refuse_clause_word(rest)?;
