@@ -256,7 +256,7 @@ fn rooms(h: &Home, file: &str) -> Result<(), DataError> {
     for (i, r) in h.rooms.iter().enumerate() {
         for (corner, p) in [("min", r.min), ("max", r.max)] {
             for (axis, v) in [("x", p.x), ("y", p.y)] {
-                if !(v.abs() <= MAX_COORDINATE) {
+                if !(-MAX_COORDINATE..=MAX_COORDINATE).contains(&v) {
                     return Err(DataError::invalid(
                         file,
                         format!("rooms[{i}].{corner}.{axis}"),
@@ -361,7 +361,7 @@ pub(super) fn inside(h: &Home, file: &str, at: &str, pose: &Pose2) -> Result<(),
             ));
         }
     }
-    if !(pose.theta.abs() <= MAX_HEADING) {
+    if !(-MAX_HEADING..=MAX_HEADING).contains(&pose.theta) {
         return Err(DataError::invalid(
             file,
             format!("{at}.theta"),
