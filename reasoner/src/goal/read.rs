@@ -6,7 +6,7 @@ use crate::asp::{CompareOp, Term};
 use crate::bc::ast::{self, TermKind};
 use crate::bc::model::{ConstKind, Description, Holds};
 use crate::bc::suggest;
-use crate::bc::syntax::{self, R};
+use crate::bc::syntax::{self, Cursor, R};
 use std::collections::BTreeSet;
 
 pub(super) struct GoalParser<'a> {
@@ -16,10 +16,13 @@ pub(super) struct GoalParser<'a> {
 }
 
 impl<'a> GoalParser<'a> {
-    pub(super) fn error(&self, at: &str, message: impl Into<String>) -> GoalError {
-        let offset = (at.as_ptr() as usize)
-            .saturating_sub(self.text.as_ptr() as usize)
-            .min(self.text.len());
+    /// The start of the text, where the parser sets out.
+    fn start(&self) -> Cursor<'a> {
+        Cursor::new(self.text, 0)
+    }
+
+    pub(super) fn error(&self, at: Cursor<'_>, message: impl Into<String>) -> GoalError {
+        let offset = at.offset().min(self.text.len());
         let before = &self.text[..offset];
         let line = before.matches('\n').count() + 1;
         let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
@@ -35,17 +38,19 @@ impl<'a> GoalParser<'a> {
             nom::Err::Error(e) | nom::Err::Failure(e) => {
                 self.error(e.input, e.expected.into_owned())
             }
-            nom::Err::Incomplete(_) => self.error(&self.text[self.text.len()..], "unexpected end"),
+            nom::Err::Incomplete(_) => {
+                let end = self.start().advance(self.text.len());
+                self.error(end, "unexpected end")
+            }
         }
     }
 
     pub(super) fn rules(&self) -> Result<Vec<GoalRule>, GoalError> {
-        syntax::set_base(self.text, 0);
         let full = self.text.trim_end();
         if !full.contains(":-") && !full.ends_with('.') {
             // The shorthand: one conjunction, every fluent at the end.
             let (rest, lits) = self
-                .body(self.text, false)
+                .body(self.start(), false)
                 .map_err(|e| self.syntax_error(e))?;
             let (rest, ()) = syntax::skip(rest).map_err(|e| self.syntax_error(e))?;
             if !rest.is_empty() {
@@ -69,7 +74,7 @@ impl<'a> GoalParser<'a> {
             ]);
         }
         let mut rules = Vec::new();
-        let mut rest = self.text;
+        let mut rest = self.start();
         loop {
             let (r, ()) = syntax::skip(rest).map_err(|e| self.syntax_error(e))?;
             if r.is_empty() {
@@ -80,18 +85,18 @@ impl<'a> GoalParser<'a> {
             rest = r;
         }
         if rules.is_empty() {
-            return Err(self.error(self.text, "the goal is empty"));
+            return Err(self.error(self.start(), "the goal is empty"));
         }
         if !rules.iter().any(|r| r.head.is_none() && r.weak.is_none()) {
             return Err(self.error(
-                self.text,
+                self.start(),
                 "the goal never requires itself: add ':- not goal(1).'",
             ));
         }
         Ok(rules)
     }
 
-    pub(super) fn rule(&self, i: &'a str) -> Result<(&'a str, GoalRule), GoalError> {
+    pub(super) fn rule(&self, i: Cursor<'a>) -> Result<(Cursor<'a>, GoalRule), GoalError> {
         if let Some(r) = i.strip_prefix(":~") {
             return self.weak(r);
         }
@@ -130,7 +135,7 @@ impl<'a> GoalParser<'a> {
     }
 
     /// `:~ body. [W]` or `[W@P]`.
-    pub(super) fn weak(&self, i: &'a str) -> Result<(&'a str, GoalRule), GoalError> {
+    pub(super) fn weak(&self, i: Cursor<'a>) -> Result<(Cursor<'a>, GoalRule), GoalError> {
         let (i, lits) = self.body(i, true).map_err(|e| self.syntax_error(e))?;
         let (i, ()) = syntax::skip(i).map_err(|e| self.syntax_error(e))?;
         let Some(i) = i.strip_prefix('.') else {
@@ -156,7 +161,7 @@ impl<'a> GoalParser<'a> {
         };
         let body = self.resolve(lits, true)?;
         Ok((
-            &inner[end + 1..],
+            inner.advance(end + 1),
             GoalRule {
                 head: None,
                 body,
@@ -169,9 +174,9 @@ impl<'a> GoalParser<'a> {
     #[allow(clippy::type_complexity)]
     pub(super) fn body(
         &self,
-        i: &'a str,
+        i: Cursor<'a>,
         _with_steps: bool,
-    ) -> R<'a, Vec<(bool, &'a str, ast::Literal)>> {
+    ) -> R<'a, Vec<(bool, Cursor<'a>, ast::Literal)>> {
         let mut out = Vec::new();
         let mut i = i;
         loop {
@@ -194,12 +199,12 @@ impl<'a> GoalParser<'a> {
 
     pub(super) fn resolve(
         &self,
-        lits: Vec<(bool, &'a str, ast::Literal)>,
+        lits: Vec<(bool, Cursor<'a>, ast::Literal)>,
         with_steps: bool,
     ) -> Result<Vec<GoalLit>, GoalError> {
         let mut out = Vec::new();
         let mut bound = BTreeSet::new();
-        let mut used: Vec<(String, &'a str)> = Vec::new();
+        let mut used: Vec<(String, Cursor<'a>)> = Vec::new();
         for (negated, at, lit) in lits {
             let g = self.lit(negated, at, lit, with_steps)?;
             let mut vars = Vec::new();
@@ -247,7 +252,7 @@ impl<'a> GoalParser<'a> {
     pub(super) fn lit(
         &self,
         negated: bool,
-        at: &'a str,
+        at: Cursor<'a>,
         lit: ast::Literal,
         with_steps: bool,
     ) -> Result<GoalLit, GoalError> {
@@ -320,56 +325,18 @@ impl<'a> GoalParser<'a> {
         value: Option<&ast::Term>,
         positive: bool,
         negated: bool,
-        at: &'a str,
+        at: Cursor<'a>,
         with_steps: bool,
     ) -> Result<GoalLit, GoalError> {
-        let n = args.len();
         let renamed = (self.rename)(name);
         let name = renamed.as_deref().unwrap_or(name);
-        let lookup = |arity: usize| self.d.const_index.get(&(name.to_string(), arity)).copied();
-        let boolean = |c: usize| self.d.constants[c].is_boolean(self.d);
-        // How many arguments are the fluent's own, and whether a value and a step follow.
-        let (c, own, has_value, has_step) = if value.is_some() {
-            match lookup(n) {
-                Some(c) => (c, n, false, false),
-                None => return Err(self.unknown(name, at)),
-            }
-        } else if with_steps {
-            match (
-                n.checked_sub(1).and_then(lookup),
-                n.checked_sub(2).and_then(lookup),
-            ) {
-                (Some(c), _) if boolean(c) => (c, n - 1, false, true),
-                (_, Some(c)) if !boolean(c) => (c, n - 2, true, true),
-                _ => {
-                    return Err(match lookup(n) {
-                        Some(_) => self.error(at, format!("{name} needs its step last: maxstep, a number or a variable such as T1")),
-                        None => self.unknown(name, at),
-                    });
-                }
-            }
-        } else {
-            match (lookup(n), n.checked_sub(1).and_then(lookup)) {
-                (Some(c), _) if boolean(c) => (c, n, false, false),
-                (_, Some(c)) if !boolean(c) => (c, n - 1, true, false),
-                (Some(c), _) => {
-                    return Err(self.error(
-                        at,
-                        format!(
-                            "{} is not Boolean: give its value, as in {name} = V",
-                            self.d.constants[c].name
-                        ),
-                    ));
-                }
-                _ => return Err(self.unknown(name, at)),
-            }
-        };
-        let constant = &self.d.constants[c];
-        if constant.kind == ConstKind::Rigid && has_step {
+        let shape = self.shape(name, args.len(), value.is_some(), with_steps, at)?;
+        let constant = &self.d.constants[shape.constant];
+        if constant.kind == ConstKind::Rigid && shape.has_step {
             return Err(self.error(at, format!("{name} is rigid: it has no step")));
         }
         let mut targs = Vec::new();
-        for (i, a) in args[..own].iter().enumerate() {
+        for (i, a) in args[..shape.own].iter().enumerate() {
             let t = self.term(a, at)?;
             self.fits(&t, constant.args[i], at, || {
                 format!("argument {} of {name}", i + 1)
@@ -378,7 +345,7 @@ impl<'a> GoalParser<'a> {
         }
         let value_term = match value {
             Some(v) => Some(self.term(v, at)?),
-            None if has_value => Some(self.term(&args[own], at)?),
+            None if shape.has_value => Some(self.term(&args[shape.own], at)?),
             None => None,
         };
         let value_term = match value_term {
@@ -388,35 +355,95 @@ impl<'a> GoalParser<'a> {
             }
             None => Term::sym(if positive { "true" } else { "false" }),
         };
-        let step = if has_step {
-            let s = &args[n - 1];
-            match &s.kind {
-                TermKind::App(m, a) if m == "maxstep" && a.is_empty() => Step::End,
-                TermKind::Int(k) => Step::At(*k),
-                TermKind::Var(v) => Step::Var(v.clone()),
-                _ => return Err(self.error(at, "a step is maxstep, a number, or a variable")),
-            }
+        let step = if shape.has_step {
+            self.step(&args[args.len() - 1], at)?
         } else {
             Step::End
         };
-        let equal = value.is_none() || positive;
         Ok(GoalLit::Fluent {
             holds: Holds {
-                constant: c,
+                constant: shape.constant,
                 args: targs,
                 value: value_term,
-                equal,
+                equal: value.is_none() || positive,
             },
             step,
             negated,
         })
     }
 
+    /// Which constant `name` with `n` arguments written is, and how its arguments read:
+    /// its own, then (Boolean or not, with `= V` or without) its value, then, `with_steps`,
+    /// its step.
+    fn shape(
+        &self,
+        name: &str,
+        n: usize,
+        valued: bool,
+        with_steps: bool,
+        at: Cursor<'a>,
+    ) -> Result<Shape, GoalError> {
+        let lookup = |arity: usize| self.d.const_index.get(&(name.to_string(), arity)).copied();
+        let boolean = |c: usize| self.d.constants[c].is_boolean(self.d);
+        let shape = |constant, own, has_value, has_step| Shape {
+            constant,
+            own,
+            has_value,
+            has_step,
+        };
+        if valued {
+            return match lookup(n) {
+                Some(c) => Ok(shape(c, n, false, false)),
+                None => Err(self.unknown(name, at)),
+            };
+        }
+        if with_steps {
+            return match (
+                n.checked_sub(1).and_then(lookup),
+                n.checked_sub(2).and_then(lookup),
+            ) {
+                (Some(c), _) if boolean(c) => Ok(shape(c, n - 1, false, true)),
+                (_, Some(c)) if !boolean(c) => Ok(shape(c, n - 2, true, true)),
+                _ => Err(match lookup(n) {
+                    Some(_) => self.error(
+                        at,
+                        format!(
+                            "{name} needs its step last: maxstep, a number or a variable such as T1"
+                        ),
+                    ),
+                    None => self.unknown(name, at),
+                }),
+            };
+        }
+        match (lookup(n), n.checked_sub(1).and_then(lookup)) {
+            (Some(c), _) if boolean(c) => Ok(shape(c, n, false, false)),
+            (_, Some(c)) if !boolean(c) => Ok(shape(c, n - 1, true, false)),
+            (Some(c), _) => Err(self.error(
+                at,
+                format!(
+                    "{} is not Boolean: give its value, as in {name} = V",
+                    self.d.constants[c].name
+                ),
+            )),
+            _ => Err(self.unknown(name, at)),
+        }
+    }
+
+    /// The step a fluent's last argument gives.
+    fn step(&self, s: &ast::Term, at: Cursor<'a>) -> Result<Step, GoalError> {
+        match &s.kind {
+            TermKind::App(m, a) if m == "maxstep" && a.is_empty() => Ok(Step::End),
+            TermKind::Int(k) => Ok(Step::At(*k)),
+            TermKind::Var(v) => Ok(Step::Var(v.clone())),
+            _ => Err(self.error(at, "a step is maxstep, a number, or a variable")),
+        }
+    }
+
     pub(super) fn fits(
         &self,
         t: &Term,
         sort: usize,
-        at: &'a str,
+        at: Cursor<'a>,
         place: impl Fn() -> String,
     ) -> Result<(), GoalError> {
         if t.is_ground() && !self.d.has_object(sort, t) {
@@ -432,7 +459,7 @@ impl<'a> GoalParser<'a> {
         Ok(())
     }
 
-    pub(super) fn unknown(&self, name: &str, at: &'a str) -> GoalError {
+    pub(super) fn unknown(&self, name: &str, at: Cursor<'a>) -> GoalError {
         let mut candidates: Vec<String> = self.d.constants.iter().map(|c| c.name.clone()).collect();
         candidates.extend(self.d.sort_index.keys().cloned());
         match suggest(name, candidates) {
@@ -444,7 +471,7 @@ impl<'a> GoalParser<'a> {
         }
     }
 
-    pub(super) fn term(&self, t: &ast::Term, at: &'a str) -> Result<Term, GoalError> {
+    pub(super) fn term(&self, t: &ast::Term, at: Cursor<'a>) -> Result<Term, GoalError> {
         Ok(match &t.kind {
             TermKind::Var(v) => Term::var(v.clone()),
             TermKind::Int(n) => Term::Int(*n),
@@ -488,9 +515,8 @@ impl<'a> GoalParser<'a> {
     }
 
     pub(super) fn facts(&self) -> Result<Vec<Fact>, GoalError> {
-        syntax::set_base(self.text, 0);
         let mut out = Vec::new();
-        let mut rest = self.text;
+        let mut rest = self.start();
         loop {
             let (r, ()) = syntax::skip(rest).map_err(|e| self.syntax_error(e))?;
             if r.is_empty() {
@@ -530,7 +556,16 @@ impl<'a> GoalParser<'a> {
     }
 }
 
-fn literal(i: &str) -> R<'_, ast::Literal> {
+/// How a fluent's arguments as written read: the constant, how many arguments are its
+/// own, and whether a value and a step follow them.
+struct Shape {
+    constant: usize,
+    own: usize,
+    has_value: bool,
+    has_step: bool,
+}
+
+fn literal(i: Cursor<'_>) -> R<'_, ast::Literal> {
     // BC's literal grammar reads ASP atoms and comparisons too (`X < Y`, `f(a)`).
     let (i, ()) = syntax::skip(i)?;
     crate::bc::syntax::literal_pub(i)
