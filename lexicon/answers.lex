@@ -40,4 +40,7 @@ no | nope | nah | no way | not really | that is wrong | that is not right | that
 hello | hi | hey | good morning | good afternoon | good evening | greetings | hello there | hi there | hey there | howdy | how are you | how are you doing | nice to meet you | pleased to meet you := S[intj] : hello
 hello | hi | hey | good morning | good afternoon | good evening | hello there | hi there | sorry | excuse me | well | oh := S[X]/S[X] : \s. s  @ 1
 thanks | thank you | thank you very much | thanks a lot | cheers | many thanks | great thanks | thank you robot := S[intj] : thanks
+# Stopping: the robot stops the order it serves for the speaker ("stop" while it follows
+# someone ends the following).
+stop | stop it | stop that | stop now | stop please | please stop | cancel | cancel it | cancel that | cancel the order | cancel my order | cancel this order | never mind | nevermind | forget it | forget about it | forget that | not that one | abort | halt | that is enough | stop following me | you can stop := S[intj] : stop
 goodbye | good bye | bye | see you | good night | bye bye | see you later | farewell := S[intj] : bye

@@ -97,6 +97,8 @@ pub const NO: &str = "no";
 pub const HELLO: &str = "hello";
 pub const THANKS: &str = "thanks";
 pub const BYE: &str = "bye";
+/// "stop", "never mind", "cancel the order": stop what the robot does for the speaker.
+pub const STOP: &str = "stop";
 
 /// Questions to the robot.
 pub const WHEREIS: &str = "whereis";
@@ -117,7 +119,7 @@ pub const TOPICS: &[&str] = &["question", "joke", "weather", "yourname", "news"]
 pub const CONSTANTS: &[&str] = &[
     A, THE, ALL, ME, I, YOU, IT, THEM, HIM, HER, LOC, EXCEPT, PERSON, ROOM, FURNITURE, ON, IN, AT,
     FROM, WITH, NOT, AND, THEN, BRING, TAKE, FIND, GO, PUT, FOLLOW, GUIDE, MEET, GREET, INTRODUCE,
-    COUNT, TELL, SAY, ANSWER, IS, BE, HAS, DONTKNOW, YES, NO, HELLO, THANKS, BYE, WHEREIS, DOING,
+    COUNT, TELL, SAY, ANSWER, IS, BE, HAS, DONTKNOW, YES, NO, HELLO, THANKS, BYE, STOP, WHEREIS, DOING,
     KNOWLEDGE, ABILITIES, IDENTITY, HAVE, SEEN, ISAT, HOWMANY, UP, AS, OBJECT, DESC, GESTURE,
     POSTURE, DRESS, GARMENT, INFO, QUESTIONOF, TOPIC, MOST, WHICH, FILLER,
 ];

@@ -16,6 +16,7 @@ pub enum UtteranceKind {
     Identity,
     Affirm,
     Deny,
+    Stop,
     Question,
     Unsupported,
     Unknown,
@@ -30,6 +31,7 @@ impl UtteranceKind {
             UtteranceKind::Identity => "identity",
             UtteranceKind::Affirm => "affirm",
             UtteranceKind::Deny => "deny",
+            UtteranceKind::Stop => "stop",
             UtteranceKind::Question => "question",
             UtteranceKind::Unsupported => "unsupported",
             UtteranceKind::Unknown => "unknown",
@@ -64,6 +66,9 @@ pub enum Utterance {
     },
     Affirm,
     Deny,
+    /// Stop: "stop", "cancel", "never mind", "forget it", "cancel the order", "not that
+    /// one". The robot stops what it does for the speaker (an order, or following them).
+    Stop,
     /// A question to the robot.
     Question(Query),
     /// Understood, but nothing the robot can do with it (yet).
@@ -80,6 +85,7 @@ impl Utterance {
             Utterance::Identity { .. } => UtteranceKind::Identity,
             Utterance::Affirm => UtteranceKind::Affirm,
             Utterance::Deny => UtteranceKind::Deny,
+            Utterance::Stop => UtteranceKind::Stop,
             Utterance::Question(_) => UtteranceKind::Question,
             Utterance::Unsupported(_) => UtteranceKind::Unsupported,
             Utterance::Unknown(_) => UtteranceKind::Unknown,

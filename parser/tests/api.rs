@@ -134,3 +134,32 @@ fn a_command_can_say_who_is_speaking() {
     assert_eq!(speaker.as_deref(), Some("bob"));
     assert_eq!(i.asp[0], "goal(1) :- obtained(O,bob,maxstep), coke(O).");
 }
+
+/// Stopping is an utterance of its own, whatever the words, and with or without a
+/// question pending: "never mind" while the robot waits for where the coke is must not
+/// be read as an answer.
+#[test]
+fn the_ways_of_saying_stop_are_one_kind() {
+    let p = parser();
+    let asked = Context::new()
+        .speaker("alice")
+        .asked(Question::where_is("coke1"));
+    for text in [
+        "stop",
+        "cancel",
+        "never mind",
+        "forget it",
+        "cancel the order",
+        "not that one",
+        "please stop",
+        "stop following me",
+        "robot, stop",
+    ] {
+        for ctx in [&Context::new(), &asked] {
+            let i = p.parse(text, ctx);
+            assert_eq!(i.kind, UtteranceKind::Stop, "{text}: {i:?}");
+            assert_eq!(i.utterance, Utterance::Stop, "{text}");
+        }
+    }
+    assert_eq!(p.parse("not that", &Context::new()).kind, UtteranceKind::Deny);
+}

@@ -23,7 +23,7 @@ pub enum Top {
     Statement,
     /// `S[wh]`, `S[q]`: a question to the robot.
     Question,
-    /// `S[intj]`: yes, no, hello, thanks, goodbye.
+    /// `S[intj]`: yes, no, hello, thanks, goodbye, stop.
     Interjection,
     /// `PP[loc]`: a place on its own, "on the dining table".
     Place,

@@ -198,6 +198,7 @@ pub(super) fn interjection(t: &Term) -> Result<Utterance, Problem> {
         Some((lf::HELLO, [])) => Err(Unsupported::Greeting.into()),
         Some((lf::THANKS, [])) => Err(Unsupported::Thanks.into()),
         Some((lf::BYE, [])) => Err(Unsupported::Farewell.into()),
+        Some((lf::STOP, [])) => Ok(Utterance::Stop),
         _ => Err(Problem::Meaningless(t.to_string())),
     }
 }
