@@ -19,6 +19,8 @@ mod focused;
 pub mod ground;
 mod lifecycle;
 pub mod memory;
+mod notes;
+pub use notes::{Abandoned, ActionEnd, Difference, Note, Replan, Served};
 pub mod observe;
 pub mod observe_people;
 pub mod people;
@@ -40,7 +42,7 @@ use ground::GroundConfig;
 use std::collections::{BTreeSet, VecDeque};
 use std::time::{Duration, Instant};
 use steward_core::home::Home;
-use steward_core::robot::{ActionCall, ActionId, ActionReport, Robot};
+use steward_core::robot::{ActionCall, ActionId, ActionReport, Robot, RobotError};
 use steward_reasoner::asp;
 use steward_reasoner::bc::{BcError, Description};
 use steward_reasoner::domain::{Extra, Laws, described};
@@ -91,75 +93,6 @@ impl Default for ExecConfig {
     }
 }
 
-/// What happened, for the person at the terminal and the log.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Note {
-    /// The robot says this (to this person).
-    Said {
-        to: Option<String>,
-        text: String,
-    },
-    /// The robot asked a person where a thing is, and waits for the answer.
-    Asking {
-        person: String,
-        thing: String,
-        kind: String,
-    },
-    /// A plan was made for an order.
-    Planned {
-        order: u64,
-        actions: Vec<String>,
-        assumed: Vec<String>,
-        millis: f64,
-    },
-    Started {
-        id: ActionId,
-        action: ActionCall,
-    },
-    /// An action ended: "succeeded", or "failed: why".
-    Ended {
-        id: ActionId,
-        action: ActionCall,
-        outcome: String,
-    },
-    /// What a percept or result taught the robot.
-    Learned(Vec<String>),
-    /// What a person's answer told it.
-    Told(Vec<String>),
-    /// Observations other than the plan expected, which do not stop it.
-    Harmless(Vec<String>),
-    Replanning {
-        order: u64,
-        reason: String,
-    },
-    Queued {
-        order: u64,
-        ahead: usize,
-    },
-    Finished {
-        order: u64,
-        sentence: String,
-    },
-    GaveUp {
-        order: u64,
-        sentence: String,
-    },
-    /// Something a person said that the robot's microphone heard: the caller parses it.
-    Heard {
-        speaker: Option<String>,
-        text: String,
-    },
-    RobotLost,
-    RobotBack,
-    /// A fault worth a warning: planning that failed inside, a cancel that could not be
-    /// sent.
-    Problem(String),
-    /// A message from the robot that was not used, and why: one the bridge could not
-    /// read, or a result for an action the executive no longer waits for. For the log,
-    /// not for the person.
-    Skipped(String),
-}
-
 /// What can go wrong with what the executive is given.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
@@ -185,6 +118,16 @@ pub enum ExecError {
     Memory(String),
 }
 
+/// Why an order cannot be stopped.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum CancelError {
+    #[error("there is no order to stop")]
+    NothingToCancel,
+    #[error("there is no order {0} being served or waiting")]
+    NoSuchOrder(u64),
+}
+
 impl From<PlanError> for ExecError {
     fn from(e: PlanError) -> Self {
         ExecError::Plan(e)
@@ -203,13 +146,15 @@ pub struct Order {
     pub goal_text: String,
     goal: Goal,
     replans: u32,
-    reasons: Vec<String>,
+    reasons: Vec<Replan>,
+    /// Who stopped this order, if someone did: it ends when the action in flight does.
+    stopped: Option<String>,
     /// Something this order carried slipped out of the basket.
     slipped: bool,
     /// The last action that failed, and why: the same failure twice means giving up.
-    last_failure: Option<(ActionCall, String)>,
+    last_failure: Option<(ActionCall, Replan)>,
     /// Why actions failed, in order, for the sentence that gives up.
-    failures: Vec<String>,
+    failures: Vec<Replan>,
 }
 
 /// What the robot is doing: an order, and the action of its plan now.
@@ -266,7 +211,7 @@ pub enum Phase {
         order: u64,
         action: ActionCall,
         since: Instant,
-        why: String,
+        why: Replan,
     },
     RobotAway,
     Resyncing {
@@ -296,7 +241,10 @@ struct Running {
     /// Where the robot stood when it began.
     from: Option<String>,
     /// Why the executive cancelled it, and when, if it did.
-    cancelled_because: Option<String>,
+    cancelled_because: Option<Replan>,
+    /// A person stopped it, and stopping it is its end (following until told to stop):
+    /// its cancellation counts as success.
+    stop_is_done: bool,
     cancelled_at: Option<Instant>,
 }
 
@@ -452,7 +400,11 @@ impl Executive {
         let ahead = self.orders.len() + usize::from(self.current.is_some());
         self.orders.push_back(order);
         if ahead > 0 {
-            self.notes.push(Note::Queued { order: id, ahead });
+            self.notes.push(Note::Queued {
+                order: id,
+                speaker: speaker.to_string(),
+                ahead,
+            });
         }
         self.advance();
         Ok(id)
@@ -537,6 +489,7 @@ impl Executive {
             goal,
             replans: 0,
             reasons: Vec::new(),
+            stopped: None,
             slipped: false,
             last_failure: None,
             failures: Vec::new(),
@@ -642,6 +595,79 @@ impl Executive {
         }
         self.advance();
         Ok(())
+    }
+
+    /// Says `text` through the robot, to a person if `to` names one. What the robot
+    /// says of its own accord (a question as part of an action, an answer during one)
+    /// it says itself; the caller says the rest, made from the notes.
+    pub fn say(&mut self, text: &str, to: Option<&str>) -> Result<(), RobotError> {
+        self.robot.say(text, to)
+    }
+
+    /// Stops an order because `by` said so: `which` names it (the current one or a
+    /// queued one); `None` is the order being served, else the last one queued. The
+    /// current order's action in flight is cancelled on the robot and the order ends
+    /// when the robot answers; a queued order leaves the queue at once. Stopping an
+    /// action that runs until it is told to stop (following someone to no site) ends
+    /// it as done, and the order goes on. Returns the order stopped.
+    pub fn cancel(&mut self, which: Option<u64>, by: &str) -> Result<u64, CancelError> {
+        let current = self.current.as_ref().map(|c| c.order.id);
+        let id = match which {
+            Some(n) => n,
+            None => current
+                .or_else(|| self.orders.back().map(|o| o.id))
+                .ok_or(CancelError::NothingToCancel)?,
+        };
+        if current == Some(id) {
+            self.stop_current(by);
+        } else {
+            let at = self
+                .orders
+                .iter()
+                .position(|o| o.id == id)
+                .ok_or(CancelError::NoSuchOrder(id))?;
+            let order = self.orders.remove(at).expect("found above");
+            self.give_up(&order, Abandoned::Cancelled { by: by.to_string() });
+        }
+        self.advance();
+        Ok(id)
+    }
+
+    /// Stops the order being served: its action in flight is cancelled on the robot.
+    fn stop_current(&mut self, by: &str) {
+        let Some(c) = self.current.as_mut() else {
+            return;
+        };
+        let Some(r) = c.running.as_mut() else {
+            c.order.stopped = Some(by.to_string());
+            return;
+        };
+        if self.roles.is(&r.call.name, ActionRole::Follow) && r.stop_is_done {
+            return;
+        }
+        // Following until told to stop: the stop is its end, not the order's.
+        let open_ended = self.roles.is(&r.call.name, ActionRole::Follow)
+            && r.call
+                .args
+                .get(1)
+                .is_some_and(|s| self.home.location(s).is_none() && self.home.room(s).is_none());
+        if open_ended {
+            r.stop_is_done = true;
+        } else {
+            c.order.stopped = Some(by.to_string());
+        }
+        if r.cancelled_because.is_none() && r.report.is_none() {
+            r.cancelled_because = Some(Replan::Stopped { by: by.to_string() });
+            r.cancelled_at = Some(Instant::now());
+            let id = r.id;
+            if let Err(e) = self.robot.cancel(id) {
+                self.notes
+                    .push(Note::Problem(format!("could not cancel {id}: {e}")));
+            }
+        } else if r.report.is_some() {
+            // Only the answer is awaited: nothing runs on the robot to cancel.
+            self.complete_step();
+        }
     }
 
     /// Handles what the robot sent, waiting up to `wait` for the first event, and

@@ -5,7 +5,7 @@
 use super::roles::{ActionRole, FluentRole};
 use super::speech::Names;
 
-use super::{Current, Executive, Note, Order, Running};
+use super::{Abandoned, Current, Executive, Note, Order, Replan, Running, Served};
 use std::collections::BTreeSet;
 use steward_core::robot::{ActionCall, ActionRequest, Outcome as ActOutcome, RobotEvent, Target};
 use steward_reasoner::asp::Term;
@@ -23,6 +23,14 @@ impl Executive {
     pub(super) fn advance(&mut self) {
         while self.presence.ready() {
             if let Some(c) = &self.current {
+                if c.running.is_none()
+                    && let Some(by) = c.order.stopped.clone()
+                {
+                    // Stopped between two actions, or its cancelled action is over.
+                    let c = self.current.take().expect("checked above");
+                    self.give_up(&c.order, Abandoned::Cancelled { by });
+                    continue;
+                }
                 if c.running.is_none() {
                     self.start_step();
                     if self.current.as_ref().is_some_and(|c| c.running.is_none()) {
@@ -45,6 +53,9 @@ impl Executive {
             for c in asked {
                 self.state.set(c, Term::sym("false"));
             }
+            // What was handed over while this order waited is no longer there to be
+            // brought: the order may need a thing not seen yet.
+            self.ensure_instances(&order.goal);
             if let Some((plan, kept)) = self.plan_for(&order) {
                 self.current = Some(Current {
                     order,
@@ -85,32 +96,26 @@ impl Executive {
                 Some((plan, kept))
             }
             Ok(outcome) => {
-                let sentence = self.why_not(order, &outcome);
-                self.give_up(order, sentence);
+                let why = self.why_not(order, &outcome);
+                self.give_up(order, why);
                 None
             }
             Err(e) => {
                 self.notes
                     .push(Note::Problem(format!("planning failed: {e}")));
-                let sentence = match e {
+                let why = match e {
                     // The plan was checked and found wrong before a single action of it.
-                    PlanError::Unsound { .. } => {
-                        "I worked out a plan that would not do it, which is a fault of mine, so I will not carry it out."
-                    }
-                    _ => "I could not plan that: something went wrong inside me.",
+                    PlanError::Unsound { .. } => Abandoned::Unsound,
+                    _ => Abandoned::Internal,
                 };
-                self.give_up(order, sentence.into());
+                self.give_up(order, why);
                 None
             }
         }
     }
 
-    /// A sentence for an order that has no plan.
-    fn why_not(&self, order: &Order, outcome: &Outcome) -> String {
-        let names = Names {
-            home: &self.home,
-            roles: &self.roles,
-        };
+    /// Why an order has no plan.
+    fn why_not(&self, order: &Order, outcome: &Outcome) -> Abandoned {
         match outcome {
             Outcome::NoPlan { max_steps, .. } => {
                 let kinds = goal_kinds(&order.goal, &self.description);
@@ -122,37 +127,20 @@ impl Executive {
                 // order with no plan from the start ("take the pepsi from Bob") asks for
                 // what no action does.
                 let tried = order.replans > 0 || !searched.is_empty();
-                match kinds.first() {
-                    Some(kind) if tried => {
-                        let slipped = order.slipped;
-                        let sentence = names.not_found(kind, &searched);
-                        if slipped {
-                            format!(
-                                "The {} slipped out of my basket, and {}",
-                                names.kind(kind),
-                                sentence.replacen(
-                                    "I could not find the",
-                                    "I could not find another",
-                                    1
-                                )
-                            )
-                        } else {
-                            sentence
-                        }
-                    }
-                    _ => format!(
-                        "I know no way to do that: no plan of up to {max_steps} actions does it."
-                    ),
+                match kinds.into_iter().next() {
+                    Some(kind) if tried => Abandoned::NotFound {
+                        kind,
+                        searched,
+                        slipped: order.slipped,
+                    },
+                    _ => Abandoned::NoPlan {
+                        max_steps: *max_steps,
+                    },
                 }
             }
-            Outcome::Timeout { budget, .. } => format!(
-                "I could not work out how to do that in {}.",
-                super::speech::duration(*budget)
-            ),
-            Outcome::Inconsistent { .. } => {
-                "What I know contradicts the laws I reason with, so I cannot plan that.".into()
-            }
-            Outcome::Plan(_) => String::new(),
+            Outcome::Timeout { budget, .. } => Abandoned::Timeout { budget: *budget },
+            Outcome::Inconsistent { .. } => Abandoned::Inconsistent,
+            Outcome::Plan(_) => Abandoned::Internal,
         }
     }
 
@@ -175,16 +163,14 @@ impl Executive {
         searched
     }
 
-    pub(super) fn give_up(&mut self, order: &Order, sentence: String) {
+    /// Ends an order unserved. The caller says why to the person (the English is the
+    /// conversation's).
+    pub(super) fn give_up(&mut self, order: &Order, why: Abandoned) {
         self.between_orders();
-        let _ = self.robot.say(&sentence, Some(&order.speaker));
-        self.notes.push(Note::Said {
-            to: Some(order.speaker.clone()),
-            text: sentence.clone(),
-        });
         self.notes.push(Note::GaveUp {
             order: order.id,
-            sentence,
+            speaker: order.speaker.clone(),
+            why,
         });
     }
 
@@ -292,6 +278,7 @@ impl Executive {
             from,
             cancelled_because: None,
             cancelled_at: None,
+            stop_is_done: false,
         });
     }
 
@@ -547,10 +534,14 @@ impl Executive {
     }
 
     /// Plans the current order again from the current state.
-    pub(super) fn replan(&mut self, reason: String) {
+    pub(super) fn replan(&mut self, reason: Replan) {
         let Some(mut c) = self.current.take() else {
             return;
         };
+        if let Some(by) = c.order.stopped.clone() {
+            self.give_up(&c.order, Abandoned::Cancelled { by });
+            return;
+        }
         c.order.replans += 1;
         c.order.reasons.push(reason.clone());
         // A verdict on the old plan, still on its way, must not stop the new one.
@@ -560,11 +551,11 @@ impl Executive {
             reason: reason.clone(),
         });
         if c.order.replans > self.config.max_replans {
-            let sentence = format!(
-                "I gave up after {} attempts. The last problem: {reason}.",
-                c.order.replans
-            );
-            self.give_up(&c.order, super::speech::sentence(&sentence));
+            let why = Abandoned::TooManyReplans {
+                attempts: c.order.replans,
+                last: reason,
+            };
+            self.give_up(&c.order, why);
             return;
         }
         if let Some((plan, kept)) = self.plan_for(&c.order) {
@@ -582,29 +573,31 @@ impl Executive {
     fn finish(&mut self) {
         let Some(c) = self.current.take() else { return };
         self.between_orders();
-        let names = Names {
-            home: &self.home,
-            roles: &self.roles,
-        };
         let handed = c
             .plan
             .steps()
             .filter(|(_, a)| self.roles.is(&a.name, ActionRole::HandOver))
             .last()
             .map(|(_, a)| a.clone());
-        let sentence = match handed {
-            Some(a) if a.args.len() == 2 => names.delivered(&a.args[0], &a.args[1]),
-            _ if c.plan.is_empty() => "That is done already.".to_string(),
-            _ => format!("Done: {}.", c.order.text.trim_end_matches(['.', '!', '?'])),
+        let served = match handed {
+            Some(a) if a.args.len() == 2 => Served::Delivered {
+                thing: a.args[0].clone(),
+                person: a.args[1].clone(),
+            },
+            _ if c.plan.is_empty() => Served::AlreadyDone,
+            _ => Served::Done {
+                text: c.order.text.clone(),
+            },
         };
-        let _ = self.robot.say(&sentence, Some(&c.order.speaker));
-        self.notes.push(Note::Said {
-            to: Some(c.order.speaker.clone()),
-            text: sentence.clone(),
-        });
+        self.served(&c.order, served);
+    }
+
+    /// Ends an order served. The caller says so to the person.
+    pub(super) fn served(&mut self, order: &Order, served: Served) {
         self.notes.push(Note::Finished {
-            order: c.order.id,
-            sentence,
+            order: order.id,
+            speaker: order.speaker.clone(),
+            served,
         });
     }
 }

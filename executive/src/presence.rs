@@ -48,7 +48,7 @@ impl Executive {
             self.learn(&obs.facts, obs.seen);
         }
         self.presence = Presence::Here;
-        self.resume("the robot is back; I plan again from where it is");
+        self.resume(true);
     }
 
     /// The robot said nothing of where it is in time: plan from where it was last known.
@@ -60,13 +60,14 @@ impl Executive {
             self.notes.push(Note::Problem(
                 "the robot sent no percept on its return; I take it to be where it was".into(),
             ));
-            self.resume("the robot is back; I plan again from what I know");
+            self.resume(false);
         }
     }
 
-    fn resume(&mut self, reason: &str) {
+    /// Plans the order again now the robot is back (`percept`: it said where it is).
+    fn resume(&mut self, percept: bool) {
         if self.current.is_some() {
-            self.replan(reason.to_string());
+            self.replan(super::Replan::RobotBack { percept });
         }
     }
 }
