@@ -5,9 +5,8 @@
 
 use super::lifecycle::goal_kinds;
 use super::roles::{ActionRole, FluentRole};
-use super::speech::Names;
 use super::validate::{Request, Verdict};
-use super::{Executive, Note, Running};
+use super::{Abandoned, ActionEnd, Difference, Executive, Note, Replan, Running};
 use std::collections::BTreeSet;
 use std::sync::Arc;
 use std::time::Instant;
@@ -164,18 +163,14 @@ impl Executive {
         while let Some(verdict) = v.verdict() {
             latest = Some(verdict);
         }
-        let seen = self.last_learned.join("; ");
         let reason = match latest {
-            Some(Verdict::GoalLost { generation })
-                if generation == self.generation && !seen.is_empty() =>
-            {
-                format!("{seen}: my plan cannot work now")
-            }
             Some(Verdict::GoalLost { generation }) if generation == self.generation => {
-                "what I see means my plan cannot work".to_string()
+                Replan::PlanBroken {
+                    seen: self.last_learned.clone(),
+                }
             }
             Some(Verdict::Shorter { generation, .. }) if generation == self.generation => {
-                "I see a shorter way".to_string()
+                Replan::Shorter
             }
             Some(Verdict::Error { message, .. }) => {
                 self.notes.push(Note::Problem(format!(
@@ -189,7 +184,7 @@ impl Executive {
     }
 
     /// Stops the current action to replan.
-    pub(super) fn interrupt(&mut self, reason: String) {
+    pub(super) fn interrupt(&mut self, reason: Replan) {
         let Some(c) = self.current.as_mut() else {
             return;
         };
@@ -231,15 +226,14 @@ impl Executive {
                 r.call,
                 grace.as_secs_f64()
             )));
-            let reason = r.cancelled_because.unwrap_or_default();
+            let reason = r
+                .cancelled_because
+                .unwrap_or(Replan::TooSlow { limit: timeout });
             self.replan(reason);
             return;
         }
         if late {
-            self.interrupt(format!(
-                "the robot took longer than {} s",
-                timeout.as_secs()
-            ));
+            self.interrupt(Replan::TooSlow { limit: timeout });
         }
     }
 
@@ -328,25 +322,16 @@ impl Executive {
         }
         self.people_in(&r.call, &report, r.from.as_deref(), &mut obs);
         let rejected = self.take_answer(&r, &mut obs);
-        let failure = match &report.outcome {
-            ActOutcome::Succeeded => obs.failed.clone().or(rejected),
-            ActOutcome::Failed { reason } => Some(reason.clone()),
-            ActOutcome::Cancelled => Some(
-                r.cancelled_because
-                    .clone()
-                    .unwrap_or_else(|| "it was cancelled".into()),
-            ),
-        };
-        let outcome_text = match (&report.outcome, &failure) {
-            (ActOutcome::Succeeded, None) => "succeeded".to_string(),
-            (ActOutcome::Cancelled, Some(why)) => format!("cancelled: {why}"),
-            (_, Some(why)) => format!("failed: {why}"),
-            (_, None) => "succeeded".to_string(),
+        let failure = failure_of(&r, &report.outcome, obs.failed.clone(), rejected);
+        let outcome = match (&report.outcome, &failure) {
+            (_, None) => ActionEnd::Succeeded,
+            (ActOutcome::Cancelled, Some(why)) => ActionEnd::Cancelled(why.clone()),
+            (_, Some(why)) => ActionEnd::Failed(why.clone()),
         };
         self.notes.push(Note::Ended {
             id: r.id,
             action: r.call.clone(),
-            outcome: outcome_text,
+            outcome,
         });
         self.remake_domain();
         let (kept, expected) = {
@@ -378,7 +363,7 @@ impl Executive {
 
     /// The answer to the action's question, into what was observed, unless it
     /// contradicts what the robot knows: then set aside, and why (the step failed).
-    fn take_answer(&mut self, r: &Running, obs: &mut super::observe::Observed) -> Option<String> {
+    fn take_answer(&mut self, r: &Running, obs: &mut super::observe::Observed) -> Option<Replan> {
         let answer = r.answer.as_ref()?;
         let kept = self
             .current
@@ -399,14 +384,9 @@ impl Executive {
         match (&r.asked, blame) {
             (Some((person, _)), true) => {
                 self.set_aside(person, answer);
-                Some(format!(
-                    "{}'s answer contradicts what I know",
-                    Names {
-                        home: &self.home,
-                        roles: &self.roles
-                    }
-                    .person(person)
-                ))
+                Some(Replan::AnswerContradicts {
+                    person: person.clone(),
+                })
             }
             _ => {
                 obs.facts = with;
@@ -418,7 +398,7 @@ impl Executive {
 
     /// The step failed: plan again, or, when the same action failed the same way twice,
     /// give up and say why.
-    fn failed(&mut self, r: &Running, why: String) {
+    fn failed(&mut self, r: &Running, why: Replan) {
         // The same action failing the same way again: the robot cannot get past it.
         let c = self.current.as_mut().expect("current");
         // (An action at another place, as a search goes on, is not the same failure.)
@@ -438,25 +418,17 @@ impl Executive {
             return;
         }
         let c = self.current.take().expect("current");
-        let names = Names {
-            home: &self.home,
-            roles: &self.roles,
-        };
-        let what = goal_kinds(&c.order.goal, &self.description)
-            .first()
-            .map(|k| names.kind(k));
+        let kind = goal_kinds(&c.order.goal, &self.description)
+            .into_iter()
+            .next();
         // What went wrong, from the first of the failures that led here.
         let n = c.order.failures.len();
-        let story = c.order.failures[n.saturating_sub(2)..].join("; then ");
-        let sentence = match what {
-            Some(k) => format!("I could not bring you the {k}: {story}."),
-            None => format!("I could not do that: {story}."),
-        };
+        let reasons = c.order.failures[n.saturating_sub(2)..].to_vec();
         self.notes.push(Note::Replanning {
             order: c.order.id,
-            reason: format!("{why}, again"),
+            reason: Replan::FailedAgain(Box::new(why)),
         });
-        self.give_up(&c.order, sentence);
+        self.give_up(&c.order, Abandoned::Failed { kind, reasons });
     }
 
     /// The step succeeded: on to the next, unless what was observed differs from what
@@ -464,16 +436,16 @@ impl Executive {
     fn compare(&mut self, r: &Running, obs: &super::observe::Observed, expected: &State) {
         let c = self.current.as_mut().expect("current");
         c.step += 1;
-        let differs: Vec<String> = obs
+        let differs: Vec<Difference> = obs
             .facts
             .values()
-            .filter(|(k, v)| expected.get(k).is_some_and(|e| e != *v))
-            .map(|(k, v)| {
-                format!(
-                    "{} (I expected {})",
-                    show(k, v),
-                    show(k, expected.get(k).expect("filtered"))
-                )
+            .filter_map(|(k, v)| {
+                let e = expected.get(k).filter(|e| *e != v)?;
+                Some(Difference {
+                    fluent: k.clone(),
+                    found: v.clone(),
+                    expected: e.clone(),
+                })
             })
             .collect();
         if differs.is_empty() {
@@ -484,19 +456,10 @@ impl Executive {
             self.notes.push(Note::Harmless(differs));
             return;
         }
-        let reason = match &r.asked {
-            Some((person, _)) => format!(
-                "{}'s answer is not what I assumed ({})",
-                Names {
-                    home: &self.home,
-                    roles: &self.roles
-                }
-                .person(person),
-                differs.join(", ")
-            ),
-            None => format!("not as I assumed: {}", differs.join(", ")),
-        };
-        self.replan(reason);
+        self.replan(Replan::Discrepancy {
+            answer_of: r.asked.as_ref().map(|(person, _)| person.clone()),
+            differs,
+        });
     }
 
     /// Whether the rest of the current plan reaches the goal from the current state.
@@ -525,6 +488,31 @@ impl Executive {
         f.planner
             .project(g, &state, &rest)
             .is_ok_and(|p| p.goal_in_some_world)
+    }
+}
+
+/// Why a step failed, if it did: the robot's reason, what its report showed wrong, an
+/// answer that could not be taken, or why the executive cancelled it. A person's stop of
+/// an action that ends when told to is its success.
+fn failure_of(
+    r: &Running,
+    outcome: &ActOutcome,
+    seen_wrong: Option<String>,
+    rejected: Option<Replan>,
+) -> Option<Replan> {
+    let failed = |reason: String| Replan::Failed {
+        action: r.call.clone(),
+        reason,
+    };
+    match outcome {
+        ActOutcome::Succeeded => seen_wrong.map(failed).or(rejected),
+        ActOutcome::Failed { reason } => Some(failed(reason.clone())),
+        ActOutcome::Cancelled if r.stop_is_done => None,
+        ActOutcome::Cancelled => Some(
+            r.cancelled_because
+                .clone()
+                .unwrap_or_else(|| failed("it was cancelled".into())),
+        ),
     }
 }
 
