@@ -2,11 +2,13 @@
 //! the executive, answers become its facts, questions to the robot are answered from its
 //! beliefs; what the robot does and says is printed as it happens.
 
+mod english;
 pub mod format;
 mod input;
 mod keep;
 mod reply;
 
+pub use english::English;
 pub use format::context;
 
 use input::{Line, Printer};
@@ -16,8 +18,9 @@ use std::path::Path;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 use steward_bridge::Commander;
-use steward_executive::{Executive, Note};
-use steward_parser::{Parser, Utterance, UtteranceKind};
+use steward_core::robot::ActionCall;
+use steward_executive::{ActionEnd, ActionRole, Executive, Note, Replan};
+use steward_parser::{Belief, Parser, Unsupported, Utterance, UtteranceKind};
 
 /// How the conversation runs.
 pub struct Options {
@@ -41,6 +44,11 @@ pub struct Conversation {
     memory: Option<Keeper>,
     /// What to say before the conversation starts.
     preface: Vec<String>,
+    /// The last replan, for `:why`: the order and the reason.
+    last_replan: Option<(u64, Replan)>,
+    /// A look that found nothing, (the thing, where): said as progress when the robot
+    /// moves on to look elsewhere.
+    not_found: Option<(String, String)>,
 }
 
 impl Conversation {
@@ -61,6 +69,8 @@ impl Conversation {
             quit: false,
             memory: None,
             preface: Vec::new(),
+            last_replan: None,
+            not_found: None,
         }
     }
 
@@ -80,8 +90,21 @@ impl Conversation {
         }
     }
 
+    /// Prints a line of the console (not spoken).
     fn say(&self, text: &str) {
         input::print(&self.printer, text);
+    }
+
+    /// Says `text` through the robot to `to` (a person of the home, or whoever is
+    /// there), and prints it.
+    fn speak(&mut self, to: Option<&str>, text: &str) {
+        self.say(&format!("robot: {text}"));
+        if let Err(e) = self.exec.say(text, to) {
+            input::log(
+                &self.printer,
+                &format!("steward: could not say '{text}': {e}"),
+            );
+        }
     }
 
     fn speaker(&self) -> String {
@@ -190,11 +213,52 @@ impl Conversation {
             self.utterance(&who, text);
             return;
         }
-        if let Some(line) = format::log_line(&note) {
+        self.progress(&note);
+        if let Some(line) = format::log_line(&note, self.verbose) {
             input::log(&self.printer, &line);
         }
-        for line in format::note(&note, self.verbose, &self.speaker()) {
+        let (lines, speech) = {
+            let en = English::of(&self.exec);
+            (
+                format::note(&note, &en, self.verbose, &self.speaker()),
+                format::spoken(&note, &en),
+            )
+        };
+        if let Some(s) = speech {
+            self.speak(s.to.as_deref(), &s.text);
+        }
+        for line in lines {
             self.say(&line);
+        }
+    }
+
+    /// Keeps what `:why` and the robot's progress need: the last replan, and a look
+    /// that found nothing, said when the robot moves on to look elsewhere.
+    fn progress(&mut self, note: &Note) {
+        let role = |a: &ActionCall| self.exec.roles().role_of(&a.name);
+        match note {
+            Note::Replanning { order, reason } => self.last_replan = Some((*order, reason.clone())),
+            Note::Ended {
+                action,
+                outcome: ActionEnd::Failed(Replan::Failed { .. }),
+                ..
+            } if role(action) == Some(ActionRole::Look) => {
+                let here = self.exec.state().get(&self.exec.roles().robot_at());
+                if let (Some(thing), Some(here)) = (action.args.first(), here) {
+                    self.not_found = Some((thing.clone(), here.to_string()));
+                }
+            }
+            Note::Started { action, .. } if role(action) == Some(ActionRole::MoveTo) => {
+                if let (Some((thing, at)), Some(next)) =
+                    (self.not_found.take(), action.args.first())
+                {
+                    let line = English::of(&self.exec).trying_elsewhere(&thing, &at, next);
+                    let to = self.exec.doing().map(|d| d.speaker);
+                    self.speak(to.as_deref(), &line);
+                }
+            }
+            Note::Finished { .. } | Note::GaveUp { .. } => self.not_found = None,
+            _ => {}
         }
     }
 
@@ -255,6 +319,8 @@ impl Conversation {
                     self.say(&format!("  {l}"));
                 }
             }
+            "cancel" | "stop" => self.cancel_command(arg),
+            "why" => self.why(),
             "world" => match self.robot.sim_world() {
                 Ok(w) => self.say(&w.describe()),
                 Err(e) => self.say(&format!("steward: no world to show: {e}")),
@@ -265,6 +331,37 @@ impl Conversation {
                 "steward: unknown command ':{other}'; ':help' lists them"
             )),
         }
+    }
+
+    /// `:cancel` (the current order, else the last queued) or `:cancel N`.
+    fn cancel_command(&mut self, arg: &str) {
+        let which = if arg.is_empty() {
+            None
+        } else {
+            match arg.trim_start_matches('#').parse::<u64>() {
+                Ok(n) => Some(n),
+                Err(_) => {
+                    self.say(&format!("steward: ':cancel {arg}': not an order number"));
+                    return;
+                }
+            }
+        };
+        let speaker = self.speaker();
+        if let Err(e) = self.exec.cancel(which, &speaker) {
+            self.say(&format!("steward: {e}"));
+        }
+    }
+
+    /// `:why`: the last replan, in plain words.
+    fn why(&mut self) {
+        let line = match &self.last_replan {
+            Some((order, why)) => format!(
+                "I planned order {order} again because {}.",
+                English::of(&self.exec).replan(why)
+            ),
+            None => "I have not had to plan anything again.".into(),
+        };
+        self.say(&format!("  {line}"));
     }
 
     /// A person of the home by id or name.
@@ -278,87 +375,104 @@ impl Conversation {
             .map(|p| p.id.clone())
     }
 
+    /// What a person said: parsed, and acted on or answered, every reply spoken to them.
     fn utterance(&mut self, speaker: &str, text: &str) {
         let ctx = context(&self.exec, speaker);
         let interp = self.parser.parse(text, &ctx);
-        match (&interp.kind, &interp.utterance) {
-            (UtteranceKind::Command, utterance) => {
+        match (interp.kind, interp.utterance) {
+            (
+                UtteranceKind::Command,
+                Utterance::Command {
+                    goal,
+                    speaker: said,
+                },
+            ) => {
                 // "I am Bob, bring me a coke": the order is Bob's, and Bob speaks now.
-                let speaker = match utterance {
-                    Utterance::Command {
-                        speaker: Some(s), ..
-                    } => {
+                let speaker = match said {
+                    Some(s) => {
                         *self.speaker.lock().unwrap_or_else(|e| e.into_inner()) = s.clone();
-                        s.clone()
+                        s
                     }
-                    _ => speaker.to_string(),
+                    None => speaker.to_string(),
                 };
-                let rules = match utterance {
-                    Utterance::Command { goal, .. } => goal.rules(),
-                    _ => Vec::new(),
-                };
-                if let Err(e) = self.exec.order(&rules, &speaker, text) {
-                    self.say(&format!(
-                        "robot: I understood that, but I cannot plan it: {e}"
-                    ));
+                if let Err(e) = self.exec.order(&goal.rules(), &speaker, text) {
+                    let line = format!("I understood that, but I cannot plan it: {e}");
+                    self.speak(Some(&speaker), &line);
                 }
             }
-            (UtteranceKind::Answer, utterance) => {
-                let facts: Vec<_> = match utterance {
-                    Utterance::Answer { facts } => {
-                        facts.iter().map(steward_parser::Belief::fact).collect()
-                    }
-                    _ => Vec::new(),
-                };
-                if let Err(e) = self.exec.tell(&facts, speaker) {
-                    self.say(&format!(
-                        "robot: I understood that, but it does not fit what I know: {e}"
-                    ));
-                }
-            }
+            (_, Utterance::Answer { facts }) => self.answer(speaker, &facts),
+            (_, Utterance::Stop) => self.stop(speaker),
             (_, Utterance::Identity { person }) => {
                 *self.speaker.lock().unwrap_or_else(|e| e.into_inner()) = person.clone();
-                let name = self
-                    .exec
-                    .home()
-                    .person(person)
-                    .map_or(person.clone(), |p| p.names[0].clone());
-                self.say(&format!("robot: Hello, {name}."));
+                let line = format!("Hello, {}.", English::of(&self.exec).names.person(&person));
+                self.speak(Some(&person), &line);
             }
             (_, Utterance::Question(q)) => {
-                let answer = reply::answer(q, &self.exec, speaker);
-                self.say(&format!("robot: {answer}"));
+                let answer = reply::answer(&q, &self.exec, speaker);
+                self.speak(Some(speaker), &answer);
             }
-            (_, Utterance::Affirm | Utterance::Deny) => self.say("robot: OK."),
+            (_, Utterance::Affirm | Utterance::Deny) => self.speak(Some(speaker), "OK."),
+            (_, Utterance::Unsupported(Unsupported::Greeting)) => {
+                let line = format!("Hello, {}.", English::of(&self.exec).names.person(speaker));
+                self.speak(Some(speaker), &line);
+            }
             (_, Utterance::Unsupported(u)) => {
-                let s = u.to_string();
-                let s = steward_executive::speech::sentence(&s);
-                self.say(&format!("robot: {s}."));
+                let s = steward_executive::speech::sentence(&u.to_string());
+                self.speak(Some(speaker), &format!("{s}."));
             }
             (_, Utterance::Unknown(why)) => {
-                self.say(&format!("robot: I did not understand that: {why}."));
+                self.speak(Some(speaker), &format!("I did not understand that: {why}."));
                 if let Some((person, thing)) = self.exec.question()
                     && person == speaker
                 {
-                    let names = steward_executive::speech::Names {
-                        home: self.exec.home(),
-                        roles: self.exec.roles(),
-                    };
-                    self.say(&format!("robot: {}", names.ask_where(&thing, &person)));
+                    let again = English::of(&self.exec).names.ask_where(&thing, &person);
+                    self.speak(Some(speaker), &again);
                 }
             }
-            (_, other) => self.say(&format!(
-                "robot: I do not know what to do with that ({:?}).",
-                other.kind()
-            )),
+            (kind, _) => self.speak(
+                Some(speaker),
+                &format!("I do not know what to do with that ({kind})."),
+            ),
+        }
+    }
+
+    /// An answer (or news of where a thing is): told to the executive, and acknowledged
+    /// ("OK, I will look on the end table.").
+    fn answer(&mut self, speaker: &str, facts: &[Belief]) {
+        let asp: Vec<_> = facts.iter().map(Belief::fact).collect();
+        if let Err(e) = self.exec.tell(&asp, speaker) {
+            let line = format!("I understood that, but it does not fit what I know: {e}");
+            self.speak(Some(speaker), &line);
+            return;
+        }
+        let ack = {
+            let names = &English::of(&self.exec).names;
+            match facts.first() {
+                Some(Belief::At { place, .. }) => {
+                    format!("OK, I will look {}.", names.at(&place.symbol))
+                }
+                Some(Belief::NeedSearch { .. }) => "OK, I will search for it.".to_string(),
+                _ => "OK.".to_string(),
+            }
+        };
+        self.speak(Some(speaker), &ack);
+    }
+
+    /// "stop", "never mind": the speaker's order stops (the action in flight is
+    /// cancelled on the robot); the executive says when it has.
+    fn stop(&mut self, speaker: &str) {
+        if self.exec.cancel(None, speaker).is_err() {
+            self.speak(Some(speaker), "There is nothing to stop.");
         }
     }
 
     /// The words tab completion offers: commands, the lexicon's and the home's.
     fn words(&self) -> Vec<String> {
-        let mut w: Vec<String> = [":as", ":beliefs", ":plan", ":world", ":help", ":quit"]
-            .map(String::from)
-            .to_vec();
+        let mut w: Vec<String> = [
+            ":as", ":beliefs", ":plan", ":cancel", ":why", ":world", ":help", ":quit",
+        ]
+        .map(String::from)
+        .to_vec();
         w.extend(
             self.parser
                 .lexicon()
@@ -403,6 +517,9 @@ Say what you want, as you would to a robot: \"bring me a pepsi\", \"go to the ki
   :as NAME    speak as another person of the home (the prompt shows who speaks)
   :beliefs    what the robot believes: where things are, what it searched
   :plan       the plan being carried out, and the orders waiting
+  :cancel [N] stop the order being served (or order N, served or waiting); saying
+              \"stop\", \"never mind\" or \"cancel the order\" does it too
+  :why        why the robot last planned again, in plain words
   :world      the simulated world as it really is
   :help       this text
   :quit       leave (Ctrl-D too)";

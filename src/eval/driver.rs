@@ -3,7 +3,7 @@
 //! parsed and told, and what happened is recorded, with the simulator's truth to say
 //! whether the right drink reached the right hand.
 
-use crate::conversation::{context, format};
+use crate::conversation::{English, context, format};
 use std::time::{Duration, Instant};
 use steward_bridge::Commander;
 use steward_executive::{Executive, Note};
@@ -95,7 +95,9 @@ pub fn serve(
                         rec.plan_ms.push(*millis);
                     }
                 }
-                Note::GaveUp { sentence, .. } => rec.gave_up = Some(sentence.clone()),
+                Note::GaveUp { why, .. } => {
+                    rec.gave_up = Some(English::of(exec).abandoned(why));
+                }
                 Note::Heard { speaker: who, text } => {
                     let who = who.clone().unwrap_or_else(|| speaker.to_string());
                     rec.transcript.push(format!("{who} (heard): {text}"));
@@ -109,8 +111,15 @@ pub fn serve(
                 }
                 _ => {}
             }
-            rec.transcript.extend(format::log_line(&note));
-            rec.transcript.extend(format::note(&note, false, speaker));
+            // The transcript is for finding out what went wrong: the planner's reasoning
+            // too.
+            let en = English::of(exec);
+            rec.transcript.extend(format::log_line(&note, true));
+            let spoken = format::spoken(&note, &en);
+            rec.transcript
+                .extend(spoken.map(|s| format!("robot: {}", s.text)));
+            rec.transcript
+                .extend(format::note(&note, &en, true, speaker));
         }
     }
     if exec.busy() {
