@@ -44,6 +44,9 @@ enum Command {
     /// The conversation, with the built-in simulated robot or (--connect) a robot over
     /// Zenoh.
     Chat(Box<cmd::chat::Args>),
+    /// The brain as a service: hears on the robot's speech/heard, speaks through it,
+    /// logs to stderr, never exits on its own (for a launch file or systemd).
+    Serve(Box<cmd::serve::Args>),
     /// The paper's evaluation in simulation: its seven scenarios, or its experiment.
     Eval(cmd::eval::Args),
     /// The experiment's trials under a flood of percepts (1000 a second by default):
@@ -78,6 +81,7 @@ fn main() -> ExitCode {
         Some(Command::Parse(args)) => cmd::parse::run(args),
         Some(Command::Sim(args)) => cmd::sim::run(*args),
         Some(Command::Chat(args)) => cmd::chat::run(*args),
+        Some(Command::Serve(args)) => cmd::serve::run(*args),
         Some(Command::Eval(args)) => cmd::eval::run(args),
         Some(Command::Soak(args)) => cmd::soak::run(args),
         None => cmd::chat::run(*cli.chat),

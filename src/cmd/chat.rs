@@ -59,7 +59,7 @@ pub struct Args {
 }
 
 /// Where a real robot's memory is kept by default: one file for each key prefix.
-fn default_memory(prefix: &str) -> Option<PathBuf> {
+pub(super) fn default_memory(prefix: &str) -> Option<PathBuf> {
     let base = std::env::var_os("XDG_STATE_HOME")
         .filter(|p| !p.is_empty())
         .map(PathBuf::from)
@@ -118,34 +118,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         Duration::from_secs(10)
     })
     .context("the robot did not appear")?;
-    let mut config = ExecConfig {
-        validate: !args.no_validation,
-        ..ExecConfig::default()
-    };
-    if let Some(n) = args.max_replans {
-        config.max_replans = n;
-    }
-    for m in &args.reasoning.without {
-        m.switch_off(&mut config);
-    }
-    config.limits.budget = args.reasoning.budget();
+    let config = exec_config(&args.reasoning, args.no_validation, args.max_replans);
     let parser = Parser::from_home(home)?;
     // The executive owns the link; the conversation keeps a handle for `:world`.
     let (robot, prefix) = (link.commander(), link.prefix().to_string());
     let exec = Executive::new(home.clone(), args.reasoning.laws(), Box::new(link), config)?;
-    let speaker = match &args.speaker {
-        Some(s) => home
-            .people
-            .iter()
-            .find(|p| &p.id == s || p.names.iter().any(|n| n.eq_ignore_ascii_case(s)))
-            .map(|p| p.id.clone())
-            .with_context(|| format!("--speaker {s}: no such person in the home"))?,
-        None => home
-            .people
-            .first()
-            .map(|p| p.id.clone())
-            .unwrap_or_else(|| "someone".into()),
-    };
+    let speaker = first_speaker(home, args.speaker.as_deref())?;
     let memory = match (&args.memory, args.no_memory, remote) {
         (Some(path), _, _) => Some(path.clone()),
         (None, false, true) => default_memory(&prefix),
@@ -160,4 +138,44 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         drain: Duration::from_secs(120),
     })?;
     Ok(ExitCode::SUCCESS)
+}
+
+/// The executive's settings from the command line's.
+pub(super) fn exec_config(
+    reasoning: &Reasoning,
+    no_validation: bool,
+    max_replans: Option<u32>,
+) -> ExecConfig {
+    let mut config = ExecConfig {
+        validate: !no_validation,
+        ..ExecConfig::default()
+    };
+    if let Some(n) = max_replans {
+        config.max_replans = n;
+    }
+    for m in &reasoning.without {
+        m.switch_off(&mut config);
+    }
+    config.limits.budget = reasoning.budget();
+    config
+}
+
+/// Who speaks when nobody said: `--speaker`, else the home's first person.
+pub(super) fn first_speaker(
+    home: &steward_core::home::Home,
+    speaker: Option<&str>,
+) -> anyhow::Result<String> {
+    Ok(match speaker {
+        Some(s) => home
+            .people
+            .iter()
+            .find(|p| p.id == s || p.names.iter().any(|n| n.eq_ignore_ascii_case(s)))
+            .map(|p| p.id.clone())
+            .with_context(|| format!("--speaker {s}: no such person in the home"))?,
+        None => home
+            .people
+            .first()
+            .map(|p| p.id.clone())
+            .unwrap_or_else(|| "someone".into()),
+    })
 }

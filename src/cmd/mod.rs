@@ -8,5 +8,6 @@ pub mod eval;
 pub mod parse;
 pub mod plan;
 pub mod reasoning;
+pub mod serve;
 pub mod sim;
 pub mod soak;

@@ -49,6 +49,8 @@ pub struct Conversation {
     /// A look that found nothing, (the thing, where): said as progress when the robot
     /// moves on to look elsewhere.
     not_found: Option<(String, String)>,
+    /// Run as a service (`steward serve`): the console's lines go to the log.
+    service: bool,
 }
 
 impl Conversation {
@@ -71,6 +73,7 @@ impl Conversation {
             preface: Vec::new(),
             last_replan: None,
             not_found: None,
+            service: false,
         }
     }
 
@@ -90,9 +93,43 @@ impl Conversation {
         }
     }
 
-    /// Prints a line of the console (not spoken).
+    /// Prints a line of the console (not spoken); a service logs it.
     fn say(&self, text: &str) {
-        input::print(&self.printer, text);
+        if self.service {
+            tracing::info!("{}", text.trim_start());
+        } else {
+            input::print(&self.printer, text);
+        }
+    }
+
+    /// Writes a line to the log.
+    fn log(&self, text: &str) {
+        if self.service {
+            tracing::warn!("{}", text.trim_start_matches("steward: "));
+        } else {
+            input::log(&self.printer, text);
+        }
+    }
+
+    /// Serves for ever, as `steward serve`: what people say comes from the robot's
+    /// microphone (`Note::Heard`), every reply goes out through its speaker, and the
+    /// console's lines go to the log. While the robot is away the log says so every
+    /// `every`.
+    pub fn serve(mut self, every: Duration) -> ! {
+        self.service = true;
+        for line in std::mem::take(&mut self.preface) {
+            self.say(&line);
+        }
+        let mut said_away = Instant::now();
+        loop {
+            self.pump(Duration::from_millis(50));
+            if self.exec.phase() == steward_executive::Phase::RobotAway
+                && said_away.elapsed() >= every
+            {
+                tracing::info!("still waiting for the robot to come back");
+                said_away = Instant::now();
+            }
+        }
     }
 
     /// Says `text` through the robot to `to` (a person of the home, or whoever is
@@ -215,7 +252,7 @@ impl Conversation {
         }
         self.progress(&note);
         if let Some(line) = format::log_line(&note, self.verbose) {
-            input::log(&self.printer, &line);
+            self.log(&line);
         }
         let (lines, speech) = {
             let en = English::of(&self.exec);

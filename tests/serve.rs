@@ -1,0 +1,145 @@
+//! `steward serve` on a robot, as a launch file starts it: stdin closed at once, the
+//! simulated robot (`steward sim`) over Zenoh on loopback, and what people say published
+//! on the robot's `speech/heard` key with their names, as its speech recogniser would.
+//! Two orders: Alice's is stopped midway by her "stop", Bob's is served; every reply
+//! goes out on `speech/say`, to the person it is for.
+
+mod process;
+
+use process::{Steward, free_endpoint};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+use steward_bridge::BridgeConfig;
+use steward_bridge::keys::Keys;
+use zenoh::{Session, Wait};
+
+const WAIT: Duration = Duration::from_secs(60);
+
+/// The robot's microphone and speaker, as the test hears and speaks them: a Zenoh
+/// session of its own that puts what people say on `speech/heard` and keeps what
+/// steward says on `speech/say`.
+struct Room {
+    session: Session,
+    keys: Keys,
+    said: Arc<Mutex<Vec<String>>>,
+    _speaker: zenoh::pubsub::Subscriber<()>,
+}
+
+impl Room {
+    fn connect(endpoint: &str) -> Room {
+        let session = steward_bridge::session::open(&BridgeConfig::connect_to(endpoint))
+            .expect("a session on loopback");
+        let keys = Keys::default();
+        let said = Arc::new(Mutex::new(Vec::new()));
+        let kept = Arc::clone(&said);
+        let speaker = session
+            .declare_subscriber(keys.say())
+            .callback(move |s| {
+                let text = String::from_utf8_lossy(&s.payload().to_bytes()).into_owned();
+                kept.lock().unwrap().push(text);
+            })
+            .wait()
+            .expect("a subscriber to speech/say");
+        Room {
+            session,
+            keys,
+            said,
+            _speaker: speaker,
+        }
+    }
+
+    /// `who` says `text` (once steward listens: a put before is lost).
+    fn hear(&self, who: &str, text: &str) {
+        let key = self.keys.heard();
+        let publisher = self
+            .session
+            .declare_publisher(key.clone())
+            .wait()
+            .expect("a publisher");
+        let deadline = Instant::now() + WAIT;
+        while !publisher
+            .matching_status()
+            .wait()
+            .expect("a matching status")
+            .matching()
+        {
+            assert!(
+                Instant::now() < deadline,
+                "steward never subscribed to {key}"
+            );
+            std::thread::sleep(Duration::from_millis(5));
+        }
+        let message = format!(r#"{{"v":1,"speaker":"{who}","text":"{text}"}}"#);
+        publisher.put(message).wait().expect("the put");
+    }
+
+    /// Whether steward said something containing `text` on `speech/say`, to `to`.
+    fn said(&self, to: &str, text: &str) -> bool {
+        self.said
+            .lock()
+            .unwrap()
+            .iter()
+            .any(|m| m.contains(text) && m.contains(&format!(r#""to":"{to}""#)))
+    }
+}
+
+#[test]
+fn serve_takes_two_orders_heard_stops_one_midway_and_serves_the_other() {
+    let ep = free_endpoint();
+    let mut robot = Steward::start(&["sim", "--listen", &ep, "--no-answers", "--speed", "10"]);
+    robot.wait_for("ready under", WAIT);
+    // steward also listens, for the test's microphone and speaker to connect to (Zenoh
+    // peers connected to the robot alone do not route to each other).
+    let own = free_endpoint();
+    let mut serve = Steward::start(&["serve", "--connect", &ep, "--listen", &own, "--no-memory"]);
+    // As under systemd: nothing on stdin, which ends at once.
+    serve.close_input();
+    serve.wait_for("serving under", WAIT);
+    let room = Room::connect(&own);
+
+    room.hear("alice", "bring me a pepsi");
+    serve.wait_for("robot: Alice, where is the pepsi?", WAIT);
+    room.hear("alice", "on the end table");
+    serve.wait_for("robot: OK, I will look on the end table.", WAIT);
+    serve.wait_for("(going to the end table)", WAIT);
+    // Midway, she changes her mind.
+    room.hear("alice", "stop");
+    serve.wait_for("robot: OK, Alice, I stopped that order.", WAIT);
+    serve.wait_for("order 1 abandoned", WAIT);
+
+    room.hear("bob", "bring me a coke");
+    serve.wait_for("robot: Bob, where is the coke?", WAIT);
+    room.hear("bob", "on the side table");
+    serve.wait_for("robot: Here is your coke, Bob.", WAIT);
+    serve.wait_for("order 2 done", WAIT);
+    // Still serving: it did not end at the end of its input.
+    room.hear("bob", "hello");
+    serve.wait_for("robot: Hello, Bob.", WAIT);
+    serve.kill();
+    robot.kill();
+
+    let t = serve.text();
+    // Alice's pepsi was never handed over, and she was asked only once.
+    assert!(!t.contains("Here is your pepsi"), "{t}");
+    assert_eq!(t.matches("where is the pepsi?").count(), 1, "{t}");
+    // The log has levels and timestamps (the first word a date: 2026-01-31T...).
+    let logged = serve
+        .log
+        .iter()
+        .find(|l| l.contains("serving under"))
+        .expect("logged");
+    assert!(logged.contains(" INFO "), "{logged}");
+    assert!(
+        logged.as_bytes()[..4].iter().all(u8::is_ascii_digit),
+        "{logged}"
+    );
+    // Every reply went out through the robot, to the person it was for.
+    for (to, text) in [
+        ("alice", "OK, I will look on the end table."),
+        ("alice", "OK, Alice, I stopped that order."),
+        ("bob", "Here is your coke, Bob."),
+        ("bob", "Hello, Bob."),
+    ] {
+        assert!(room.said(to, text), "not said to {to}: {text}\n{t}");
+    }
+}
