@@ -10,10 +10,12 @@ use std::time::{Duration, Instant};
 const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data");
 
 /// Runs a conversation and returns its transcript. Every line is an utterance or a
-/// `:` command; `:world` at the end shows what really happened.
+/// `:` command; `:world` at the end shows what really happened. With `-v`: these tests
+/// read the planner's reasoning (each action's end, what was seen and told).
 fn converse(args: &[&str], script: &str) -> String {
     let mut child = Command::new(env!("CARGO_BIN_EXE_steward"))
         .args(args)
+        .arg("-v")
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
