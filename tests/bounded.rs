@@ -20,7 +20,8 @@ fn laws(name: &str) -> String {
 /// A scripted conversation with the built-in simulated robot: its transcript, after it
 /// ended by itself with success.
 fn converse(args: &[&str], lines: &[&str]) -> Steward {
-    let mut chat = Steward::start(args);
+    // With -v: these tests read what the robot was told.
+    let mut chat = Steward::start(&[args, &["-v"]].concat());
     for line in lines {
         chat.send(line);
     }

@@ -161,5 +161,8 @@ fn the_ways_of_saying_stop_are_one_kind() {
             assert_eq!(i.utterance, Utterance::Stop, "{text}");
         }
     }
-    assert_eq!(p.parse("not that", &Context::new()).kind, UtteranceKind::Deny);
+    assert_eq!(
+        p.parse("not that", &Context::new()).kind,
+        UtteranceKind::Deny
+    );
 }

@@ -79,7 +79,7 @@ impl<'a> English<'a> {
                 self.replan(last)
             )),
             Abandoned::Failed { kind, reasons } => {
-                let story: Vec<String> = reasons.iter().map(|r| self.replan(r)).collect();
+                let story: Vec<String> = reasons.iter().map(|r| self.failure(r)).collect();
                 let story = story.join("; then ");
                 match kind {
                     Some(k) => format!("I could not bring you the {}: {story}.", self.names.kind(k)),

@@ -96,9 +96,10 @@ fn reasoning(note: &Note, en: &English) -> Option<Vec<String>> {
             }
             out
         }
-        Note::Started { id, action } => {
-            vec![format!("  [{id}] {action} ... ({})", en.doing(action))]
-        }
+        Note::Started { id, action } => vec![
+            format!("  ({})", en.doing(action)),
+            format!("  [{id}] {action} ..."),
+        ],
         Note::Ended {
             id,
             action,

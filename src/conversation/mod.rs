@@ -482,6 +482,22 @@ impl Conversation {
             self.speak(Some(speaker), &line);
             return;
         }
+        // What the executive made of it first: an answer set aside (it said why, to
+        // them) is not acknowledged.
+        let notes = self.exec.notes();
+        let set_aside = notes.iter().any(|n| match n {
+            Note::Said { to, .. } => to.as_deref() == Some(speaker),
+            Note::Replanning { reason, .. } => {
+                matches!(reason, Replan::AnswerContradicts { .. })
+            }
+            _ => false,
+        });
+        for n in notes {
+            self.note(n);
+        }
+        if set_aside {
+            return;
+        }
         let ack = {
             let names = &English::of(&self.exec).names;
             match facts.first() {
