@@ -115,6 +115,11 @@ fn serve_takes_two_orders_heard_stops_one_midway_and_serves_the_other() {
     // Still serving: it did not end at the end of its input.
     room.hear("bob", "hello");
     serve.wait_for("robot: Hello, Bob.", WAIT);
+    // What was said reaches the robot's speaker a moment after the log line.
+    let deadline = Instant::now() + WAIT;
+    while !room.said("bob", "Hello, Bob.") && Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(20));
+    }
     serve.kill();
     robot.kill();
 
