@@ -225,3 +225,37 @@ fn a_home_without_people_or_kinds_is_refused_for_the_experiment() {
         assert!(err.contains(what), "{name}: {err}");
     }
 }
+
+/// `steward eval --gpsr`: GPSR commands, each in a world set up for it, carried out
+/// against the simulated robot across the bridge and judged from the simulator's truth;
+/// `--json` prints one document with the tallies and every command's record.
+#[test]
+fn gpsr_commands_are_carried_out_and_judged() {
+    let out = steward(&[
+        "eval",
+        "--gpsr",
+        "tests/corpus/gpsr/eindhoven.tsv",
+        "--home",
+        "scenarios/arenas/eindhoven2024.json",
+        "--commands",
+        "2",
+        "--seed",
+        "1",
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&out).expect("one JSON document");
+    assert_eq!(v["all"]["total"], 2, "{v}");
+    assert_eq!(v["all"]["understood"], 2, "{v}");
+    let commands = v["commands"].as_array().expect("the commands");
+    assert_eq!(commands.len(), 2);
+    for c in commands {
+        assert_eq!(c["category"], "goToLoc");
+        // Done, or not done with the reason recorded.
+        assert!(
+            c["done"] == true || c["failure"].is_string(),
+            "a failure without its reason: {c}"
+        );
+        assert!(c["actions"].as_u64().unwrap_or(0) >= 1, "{c}");
+    }
+    assert!(v["all"]["done"].as_u64().unwrap_or(0) >= 1, "{v}");
+}
