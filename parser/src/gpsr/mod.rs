@@ -302,7 +302,7 @@ mod tests {
         };
         let good = command(
             "findPrsInRoom",
-            "Find a waving person in the kitchen and follow them",
+            "Find a waving person in the living room and follow them",
         );
         assert_eq!(checker.check(&parser, &ctx, &good).verdict, Verdict::Passed);
         let i = parser.parse(&good.text, &ctx);
@@ -311,8 +311,8 @@ mod tests {
         };
         for wrong in [
             "Find a waving person in the office and follow them",
-            "Find a sitting person in the kitchen and follow them",
-            "Find a waving person in the kitchen and follow them to the exit",
+            "Find a sitting person in the living room and follow them",
+            "Find a waving person in the living room and follow them to the exit",
         ] {
             let v = checker.verdict(&command("findPrsInRoom", wrong), &goal, &ctx);
             assert!(matches!(v, Verdict::Wrong(_)), "{wrong}: {v:?}");
