@@ -10,7 +10,7 @@ use crate::roles::{ActionRole, FluentRole, Roles};
 use crate::speech::Names;
 use serde::Deserialize;
 use std::time::{SystemTime, UNIX_EPOCH};
-use steward_core::home::{Home, Property};
+use steward_core::home::Home;
 use steward_core::robot::ActionCall;
 use steward_reasoner::asp::Term;
 use steward_reasoner::state::State;
@@ -318,18 +318,8 @@ impl Teller<'_> {
     /// The kind of the thing on a placement (of a class) that is the most of a
     /// superlative, by the arena's properties of kinds.
     fn extreme(&self, superlative: &str, class: &str, placement: &str) -> Option<String> {
-        let (property, most) = match superlative {
-            "heaviest" => ("weight", true),
-            "lightest" => ("weight", false),
-            "biggest" | "largest" => ("size", true),
-            "smallest" => ("size", false),
-            "thinnest" => ("width", false),
-            _ => return None,
-        };
-        let value = |kind: &str| match self.home.kind(kind)?.properties.get(property)? {
-            Property::Number(n) => Some(*n),
-            Property::Word(_) => None,
-        };
+        let (property, most) = steward_core::home::superlative(superlative)?;
+        let value = |kind: &str| self.home.number(kind, property);
         let mut found: Vec<(f64, String)> = self
             .things_on(placement, class)
             .into_iter()

@@ -82,14 +82,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     }
     let n = args.trials.unwrap_or(45);
     anyhow::ensure!(n >= 1, "--trials must be at least 1");
-    let profile = match &args.profile {
-        Some(p) => {
-            let text =
-                std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
-            Profile::parse(&text, &p.display().to_string())?
-        }
-        None => Profile::parse(eval::PAPER_PROFILE, "scenarios/profile.json")?,
-    };
+    let profile = profile(args.profile.as_deref())?;
     let arena = match &args.home {
         Some(p) => Arena::load(Some(p))?,
         None => Arena::parse(eval::EXPERIMENT_HOME, "scenarios/experiment_home.json")?,
@@ -218,14 +211,7 @@ fn gpsr(args: &Args, file: &std::path::Path, reasoner: &Reasoner) -> anyhow::Res
     }
     let arena = Arena::load(args.home.as_deref())?;
     let home = g::with_operator(&arena.home);
-    let profile = match &args.profile {
-        Some(p) => {
-            let text =
-                std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
-            Profile::parse(&text, &p.display().to_string())?
-        }
-        None => Profile::parse(eval::PAPER_PROFILE, "scenarios/profile.json")?,
-    };
+    let profile = profile(args.profile.as_deref())?;
     let parser = steward_parser::Parser::from_home(&home)?;
     let checker = steward_parser::gpsr::Checker::new(&parser);
     // The simulator runs at 2000 simulated seconds a wall second.
@@ -286,4 +272,16 @@ fn gpsr(args: &Args, file: &std::path::Path, reasoner: &Reasoner) -> anyhow::Res
         }
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The fault profile of `--profile`, or the experiment's.
+fn profile(path: Option<&std::path::Path>) -> anyhow::Result<Profile> {
+    match path {
+        Some(p) => {
+            let text =
+                std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
+            Profile::parse(&text, &p.display().to_string())
+        }
+        None => Profile::parse(eval::PAPER_PROFILE, "scenarios/profile.json"),
+    }
 }

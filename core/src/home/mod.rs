@@ -331,6 +331,14 @@ impl Home {
         out
     }
 
+    /// A kind's property as a number ("weight" of `milk`: 1.05), if the arena gives one.
+    pub fn number(&self, kind: &str, property: &str) -> Option<f64> {
+        match self.kind(kind)?.properties.get(property)? {
+            Property::Number(n) => Some(*n),
+            Property::Word(_) => None,
+        }
+    }
+
     /// Where things of `kind` are usually kept: its category's placement, or the
     /// nearest one above it that has one.
     pub fn default_placement(&self, kind: &str) -> Option<&Location> {
@@ -360,6 +368,19 @@ pub(crate) fn paper() -> &'static (Home, World) {
         let (home, world) =
             Home::read(DEFAULT_HOME, "<built-in home.json>").expect("the built-in home is valid");
         (home, world.unwrap_or_default())
+    })
+}
+
+/// What a superlative of a command compares: the kinds' property, and whether the most
+/// of it is the answer ("heaviest": weight, the most; "thinnest": width, the least).
+pub fn superlative(word: &str) -> Option<(&'static str, bool)> {
+    Some(match word {
+        "heaviest" => ("weight", true),
+        "lightest" => ("weight", false),
+        "biggest" | "largest" => ("size", true),
+        "smallest" => ("size", false),
+        "thinnest" => ("width", false),
+        _ => return None,
     })
 }
 

@@ -3,7 +3,6 @@
 
 use super::{Judge, Judged, Who};
 use crate::sim::world::Whereabouts;
-use steward_core::home::Property;
 
 impl Judge<'_> {
     /// The things of a class on a placement at the start (ids and kinds).
@@ -98,18 +97,8 @@ impl Judge<'_> {
 
     /// The kinds of the things of a class on a placement with the superlative's value.
     pub(super) fn extreme(&self, superlative: &str, class: &str, on: &str) -> Option<Vec<String>> {
-        let (property, most) = match superlative {
-            "heaviest" => ("weight", true),
-            "lightest" => ("weight", false),
-            "biggest" | "largest" => ("size", true),
-            "smallest" => ("size", false),
-            "thinnest" => ("width", false),
-            _ => return None,
-        };
-        let value = |kind: &str| match self.home.kind(kind)?.properties.get(property)? {
-            Property::Number(n) => Some(*n),
-            Property::Word(_) => None,
-        };
+        let (property, most) = steward_core::home::superlative(superlative)?;
+        let value = |kind: &str| self.home.number(kind, property);
         let found: Vec<(f64, String)> = self
             .things_on(class, on)
             .into_iter()
