@@ -22,11 +22,6 @@ use steward_reasoner::planner::{Limits, Outcome, Planner};
 use steward_reasoner::state::State;
 use steward_reasoner::translate::translate;
 
-/// The categories whose commands the laws cannot plan yet (in general), and why. Meeting a person
-/// and then finding them again in another room needs the person to walk there on their
-/// own, which the laws do not model (people move only when followed or guided).
-const NOT_YET: &[&str] = &["meetNameAtLocThenFindInRm"];
-
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
@@ -118,23 +113,18 @@ fn plans_every_category(arena: &str, corpus: &str) {
     let sampled = sample(&root().join(corpus), 1);
     for (category, commands) in &sampled {
         for text in commands {
-            match (
-                plan(&home, &d, &parser, text),
-                NOT_YET.contains(&category.as_str()),
-            ) {
-                (Ok(actions), false) => {
+            match plan(&home, &d, &parser, text) {
+                Ok(actions) => {
                     assert!(!actions.is_empty(), "{category}: {text}: an empty plan");
                     planned += 1;
                 }
-                (Err(why), false) => failed.push(format!("{category}: {text}: {why}")),
-                // It may plan where the meeting place is in the room searched.
-                (_, true) => {}
+                Err(why) => failed.push(format!("{category}: {text}: {why}")),
             }
         }
     }
     assert!(failed.is_empty(), "{}", failed.join("\n"));
     assert!(sampled.len() >= 20, "only {} categories", sampled.len());
-    assert!(planned >= 20, "only {planned} commands planned");
+    assert_eq!(planned, sampled.len(), "a command of every category plans");
 }
 
 #[test]

@@ -264,6 +264,7 @@ impl Executive {
                 m,
                 arg,
                 from,
+                report.percept.as_ref(),
                 &self.state,
                 &self.home,
                 &self.roles,
@@ -271,9 +272,16 @@ impl Executive {
             ),
             (Some(ActionRole::Meet), _, None) if report.outcome != ActOutcome::Succeeded => {
                 // Asked around and the person did not answer: not there.
+                // (Called in a room, nobody answered from any of its places either.)
                 let mut f = State::new();
-                if let Some(s) = from {
-                    if let Some(c) = self.roles.term(FluentRole::BelievedPersonAt, &[arg, s]) {
+                let spots = |s: &str| {
+                    let within = self.home.locations.iter().filter(|l| l.room == s);
+                    std::iter::once(s.to_string())
+                        .chain(within.map(|l| l.id.clone()))
+                        .collect::<Vec<_>>()
+                };
+                for s in from.map(spots).unwrap_or_default() {
+                    if let Some(c) = self.roles.term(FluentRole::BelievedPersonAt, &[arg, &s]) {
                         f.set(c, Term::sym("false"));
                     }
                     if let Some(c) = self.roles.term(FluentRole::PersonAt, &[arg]) {
@@ -349,6 +357,7 @@ impl Executive {
         if let Err(e) = self.apply(&obs.facts, &kept, Some(effects)) {
             self.notes.push(Note::Problem(e));
         }
+        self.progress_goal();
         if !obs.seen.is_empty() {
             self.notes.push(Note::Learned(obs.seen.clone()));
         }
@@ -460,6 +469,24 @@ impl Executive {
             answer_of: r.asked.as_ref().map(|(person, _)| person.clone()),
             differs,
         });
+    }
+
+    /// The parts of the current order's goal that hold now are done: dropped from it, so
+    /// that a replan does not go back for them ("meet Hayley at the couch, then find
+    /// them in the kitchen": once met, she may leave the couch).
+    fn progress_goal(&mut self) {
+        let Some(c) = self.current.as_mut() else {
+            return;
+        };
+        let Some(next) = c
+            .order
+            .goal
+            .progress(&self.description, &self.state, &State::new())
+        else {
+            return;
+        };
+        c.order.goal = next;
+        self.cache.forget_goal(c.order.id);
     }
 
     /// Whether the rest of the current plan reaches the goal from the current state.

@@ -66,6 +66,13 @@ impl Cache {
         self.entries.clear();
     }
 
+    /// The order's goal has changed: each focused domain adds it again when asked.
+    pub fn forget_goal(&mut self, order: u64) {
+        for e in &mut self.entries {
+            e.goals.remove(&order);
+        }
+    }
+
     /// The focused domain keeping exactly `kept`, made if need be.
     pub fn get(
         &mut self,

@@ -113,24 +113,52 @@ pub fn looked(
         }
         seen.push(format!("{who} is not at {s}"));
     }
+    // The guests not seen yet (a plan supposes one of them here, as the person it looks
+    // for): not here, and nothing of them seen, whatever the plan supposed the look
+    // would show of them; the people seen have symbols of their own.
     for g in people.unseen().cloned().collect::<Vec<_>>() {
-        if let Some(c) = roles.term(FluentRole::PersonAt, &[&g]) {
-            facts.exclude(c.clone(), Term::sym(site));
-            for l in home.locations.iter().filter(|l| l.room == site) {
-                facts.exclude(c.clone(), Term::sym(l.id.clone()));
+        set(&mut facts, FluentRole::Observed, &[&g], false);
+        let sites = std::iter::once(site.to_string()).chain(
+            home.locations
+                .iter()
+                .filter(|l| l.room == site)
+                .map(|l| l.id.clone()),
+        );
+        for s in sites {
+            set(&mut facts, FluentRole::BelievedPersonAt, &[&g, &s], false);
+            if let Some(c) = roles.term(FluentRole::PersonAt, &[&g]) {
+                facts.exclude(c, Term::sym(s));
             }
         }
     }
     facts
 }
 
+/// Where within `site` the camera sees the person of `track`: the location of the site
+/// (or the site itself) that their position is at; the site when they are not seen, or
+/// seen somewhere else.
+fn spot_of_track(percept: Option<&Percept>, track: &str, site: &str, home: &Home) -> String {
+    let seen = percept
+        .into_iter()
+        .flat_map(|p| p.people.iter().map(move |s| (p, s)))
+        .find(|(_, s)| s.track == track && s.position.coords.iter().all(|c| c.is_finite()));
+    let within = |s: &str| s == site || home.location(s).is_some_and(|l| l.room == site);
+    seen.and_then(|(p, s)| site_at(home, &(p.camera * s.position)))
+        .filter(|s| within(s))
+        .unwrap_or_else(|| site.to_string())
+}
+
 /// What a person answering to a name says: the track is `person` (a person of the arena
-/// the robot asked for, or the name a guest gave), at the site the robot asked at; what
-/// the robot saw of the track before is now known of the person.
+/// the robot asked for, or the name a guest gave), at the site the robot asked at (the
+/// spot of that site where the camera then sees them, when it does: asked for in a room,
+/// they stand at one of its locations); what the robot saw of the track before is now
+/// known of the person.
+#[allow(clippy::too_many_arguments)]
 pub fn met(
     m: &Met,
     asked_for: &str,
     site: Option<&str>,
+    percept: Option<&Percept>,
     state: &State,
     home: &Home,
     roles: &Roles,
@@ -150,7 +178,11 @@ pub fn met(
     if let Some(c) = roles.term(FluentRole::Identified, &[&who]) {
         facts.set(c, truth(true));
     }
-    if let Some(s) = site
+    // (Asked in front of a person, their name says nothing new of where they are.)
+    let spot = site
+        .filter(|s| home.room(s).is_some() || home.location(s).is_some())
+        .map(|s| spot_of_track(percept, &m.track, s, home));
+    if let Some(s) = spot.as_deref()
         && let Some(c) = roles.term(FluentRole::BelievedPersonAt, &[&who, s])
     {
         facts.set(c, truth(true));

@@ -110,19 +110,17 @@ impl Closer {
     /// answer sets at step 0, given what `state` says. `None` when no answer set exists:
     /// the state contradicts the laws.
     pub fn close(&mut self, state: &State) -> Result<Option<State>, PlanError> {
-        let mut ctl = self
-            .ctl
-            .take()
-            .ok_or_else(|| PlanError::Clingo("an earlier solve failed".into()))?;
-        let result = assign_state(
-            &mut ctl,
+        // A state the laws do not know (a fluent value of no constant) is refused before
+        // the control is taken out, so that it is there for the next state.
+        assign_state(
+            self.ctl.as_mut().ok_or_else(earlier_failed)?,
             &self.init,
             &self.initnot,
             state,
             &mut self.assigned,
-        )
-        .and_then(|()| cautious(ctl));
-        let (atoms, ctl) = result?;
+        )?;
+        let ctl = self.ctl.take().ok_or_else(earlier_failed)?;
+        let (atoms, ctl) = cautious(ctl)?;
         self.ctl = Some(ctl);
         Ok(atoms.map(|atoms| {
             let mut s = state.clone();
@@ -160,6 +158,11 @@ fn assign_state(
     }
     *assigned = want;
     Ok(())
+}
+
+/// What a control that a failed solve consumed says when it is asked for again.
+fn earlier_failed() -> PlanError {
+    PlanError::Clingo("an earlier solve failed".into())
 }
 
 /// Enumerates cautiously; the last model is the intersection of all answer sets.
@@ -241,22 +244,20 @@ impl Progressor {
         state: &State,
         action: Option<&ActionCall>,
     ) -> Result<Option<State>, PlanError> {
-        let mut ctl = self
-            .ctl
-            .take()
-            .ok_or_else(|| PlanError::Clingo("an earlier solve failed".into()))?;
         let mut lits = Vec::new();
         if let Some(a) = action {
             let lit = self.planned.get(&action_term(a)).copied();
             lits.push(lit.ok_or_else(|| PlanError::UnknownFluent(format!("the action {a}")))?);
         }
+        // As in `close`: a state the laws do not know leaves the control in place.
         assign_state(
-            &mut ctl,
+            self.ctl.as_mut().ok_or_else(earlier_failed)?,
             &self.init,
             &self.initnot,
             state,
             &mut self.assigned,
         )?;
+        let mut ctl = self.ctl.take().ok_or_else(earlier_failed)?;
         ctl.assign_external(self.fixing, TruthValue::True)?;
         for l in &lits {
             ctl.assign_external(*l, TruthValue::True)?;

@@ -22,6 +22,7 @@ use crate::bc::syntax::Cursor;
 
 mod check;
 pub mod holds;
+mod progress;
 mod read;
 mod typed;
 

@@ -214,10 +214,13 @@ fn gpsr(args: &Args, file: &std::path::Path, reasoner: &Reasoner) -> anyhow::Res
     let profile = profile(args.profile.as_deref())?;
     let parser = steward_parser::Parser::from_home(&home)?;
     let checker = steward_parser::gpsr::Checker::new(&parser);
-    // The simulator runs at 2000 simulated seconds a wall second.
-    // Wall time: planning takes wall time while the simulated clock runs fast, so the
-    // limit is the simulated one at the simulator's speed plus the reasoning's own minute.
-    let limit = std::time::Duration::from_secs_f64(args.time_limit as f64 / 2000.0 + 60.0);
+    // The time limit is the simulated one: the simulator's clock stands while steward
+    // reasons, so a loaded machine does not change what is done. The wall clock only
+    // stops a run that hangs (the simulator runs at 2000 simulated seconds a wall second).
+    let limit = g::Limits {
+        simulated: args.time_limit as f64,
+        wall: std::time::Duration::from_secs_f64(args.time_limit as f64 / 2000.0 + 900.0),
+    };
     let next = AtomicUsize::new(0);
     let out = Mutex::new(Vec::new());
     let threads = std::thread::available_parallelism().map_or(2, |n| n.get());

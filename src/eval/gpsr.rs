@@ -56,6 +56,14 @@ pub fn with_operator(home: &Home) -> Home {
     h
 }
 
+/// How long a command may take: simulated seconds (the rules' limit), and the wall
+/// time after which a run that hangs is stopped.
+#[derive(Debug, Clone, Copy)]
+pub struct Limits {
+    pub simulated: f64,
+    pub wall: Duration,
+}
+
 /// Runs one command in a world of its own, made from `seed`.
 pub fn command(
     home: &Home,
@@ -64,7 +72,7 @@ pub fn command(
     reasoner: &Reasoner,
     c: &Command,
     seed: u64,
-    limit: Duration,
+    limit: Limits,
 ) -> anyhow::Result<CommandRecord> {
     let mut rec = CommandRecord {
         line: c.line,
@@ -111,7 +119,7 @@ pub fn command(
         OPERATOR,
         &c.text,
         "",
-        limit,
+        limit.wall,
     );
     let after = bench.robot.sim_world();
     let _ = bench.sim.shutdown();
@@ -132,8 +140,14 @@ pub fn command(
     match after {
         Ok(after) => {
             let j = judge(home, &world, &after, &refereed.task);
-            rec.done = j.done;
-            if !j.done {
+            let late = rec.sim_seconds > limit.simulated;
+            rec.done = j.done && !late;
+            if late {
+                rec.failure = Some(format!(
+                    "over the time limit: {:.0} of {:.0} simulated seconds",
+                    rec.sim_seconds, limit.simulated
+                ));
+            } else if !j.done {
                 rec.failure = Some(match (&order.gave_up, j.why) {
                     (Some(g), _) if !rec.understood => format!("not understood: {g}"),
                     (Some(g), _) => format!("gave up: {g}"),

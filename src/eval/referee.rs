@@ -105,7 +105,20 @@ impl Chain<'_> {
                 let who = self.person(&Who::Named(name.clone()), &at);
                 Task::Meet { who }
             }
-            Clause::FindThem { .. } => Task::FindPerson { who: self.them()? },
+            Clause::FindThem { room } => {
+                let who = self.them()?;
+                // Met somewhere else, they walk to the room once the robot leaves them,
+                // as a referee sends them there.
+                let home = self.home;
+                let in_room =
+                    |s: &str| s == room || home.location(s).is_some_and(|l| l.room == *room);
+                if let Some(need) = self.needs.people.last_mut()
+                    && !in_room(&need.at)
+                {
+                    need.then = Some(room.clone());
+                }
+                Task::FindPerson { who }
+            }
             Clause::TakeIt => Task::Take {
                 class: self.it()?,
                 from: None,
@@ -228,12 +241,7 @@ impl Chain<'_> {
 
     /// Somebody at a site, whoever they are ("the person at the lamp").
     fn anyone(&mut self, at: &str) -> Judged {
-        self.needs.people.push(PersonNeed {
-            name: None,
-            looks: Vec::new(),
-            at: at.to_string(),
-            count: 1,
-        });
+        self.needs.people.push(PersonNeed::anyone(at));
         Judged::Described {
             look: None,
             at: at.to_string(),

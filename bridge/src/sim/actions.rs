@@ -104,6 +104,7 @@ fn plan_action(sim: &mut Sim, r: &mut Running) -> Result<(), String> {
     let body = sim.body;
     match call.name.as_str() {
         "moveto" => {
+            sim.walk_off();
             let request = r.request.clone();
             plan_moveto(sim, r, &request, &arg(0))
         }

@@ -38,6 +38,23 @@ pub(super) fn at_site(home: &Home, pose: &Pose2, site: &str) -> bool {
 }
 
 impl Sim {
+    /// The robot drives off: the people it met who have somewhere to go next go there
+    /// (the referee's "then find them in the kitchen").
+    pub(super) fn walk_off(&mut self) {
+        let met: Vec<String> = self
+            .world
+            .record
+            .met
+            .iter()
+            .map(|m| m.person.clone())
+            .collect();
+        for p in self.world.people.iter_mut().filter(|p| met.contains(&p.id)) {
+            if let Some(to) = p.then.take() {
+                p.pose = to;
+            }
+        }
+    }
+
     /// The robot's track of a person, given the first time it is needed: `t1`, `t2`, ...
     pub(super) fn track_of(&mut self, id: &str) -> String {
         if let Some(t) = self.tracks.get(id) {

@@ -192,6 +192,7 @@ fn person_state(home: &Home, p: &steward_core::world::PersonTruth) -> PersonStat
             .iter()
             .map(|c| (look_term(&c.colour), look_term(&c.garment)))
             .collect(),
+        then: p.then,
     }
 }
 

@@ -179,6 +179,9 @@ pub struct PersonState {
     pub posture: Option<String>,
     #[serde(default)]
     pub clothes: Vec<(String, String)>,
+    /// Where they go once the robot has met them and drives away.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub then: Option<Pose2>,
 }
 
 /// One handover: who got which thing, of what kind, and what the robot meant to give.

@@ -87,6 +87,7 @@ pub(super) fn read(text: &str, file: &str) -> Result<(Home, World), DataError> {
                 gesture: None,
                 posture: None,
                 clothes: Vec::new(),
+                then: None,
             })
             .collect(),
         robot: None,

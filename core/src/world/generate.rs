@@ -201,6 +201,7 @@ fn people(home: &Home, draw: &mut Draw) -> Vec<PersonTruth> {
                 colour: draw.pick(COLOURS).to_string(),
                 garment: draw.pick(GARMENTS).to_string(),
             }],
+            then: None,
         }
     };
     for p in &home.people {

@@ -71,6 +71,10 @@ pub struct PersonTruth {
     pub posture: Option<String>,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub clothes: Vec<Clothing>,
+    /// Where they go once the robot has met them and drives away from them (a referee's
+    /// "meet them at the couch, then find them in the kitchen").
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub then: Option<Pose2>,
 }
 
 /// A garment and its colour: a "blue jacket".

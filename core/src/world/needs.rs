@@ -55,13 +55,15 @@ pub struct ThingNeed {
 }
 
 /// `count` people at `at` (a room or a location), each with `name` (a person of the
-/// arena, or the name a guest gives) when given, and every look of `looks`.
+/// arena, or the name a guest gives) when given, and every look of `looks`; and, when
+/// `then` says, a site they go to once the robot has met them and left.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PersonNeed {
     pub name: Option<String>,
     pub looks: Vec<Look>,
     pub at: String,
     pub count: usize,
+    pub then: Option<String>,
 }
 
 /// How a person can be seen to look, in the laws' words.
@@ -95,20 +97,33 @@ impl PersonNeed {
     pub fn named(name: &str, at: &str) -> PersonNeed {
         PersonNeed {
             name: Some(name.to_string()),
-            looks: Vec::new(),
-            at: at.to_string(),
-            count: 1,
+            ..PersonNeed::anyone(at)
         }
     }
 
     /// Someone who looks so at a site.
     pub fn looking(look: Look, at: &str) -> PersonNeed {
         PersonNeed {
-            name: None,
             looks: vec![look],
+            ..PersonNeed::anyone(at)
+        }
+    }
+
+    /// Anyone at a site.
+    pub fn anyone(at: &str) -> PersonNeed {
+        PersonNeed {
+            name: None,
+            looks: Vec::new(),
             at: at.to_string(),
             count: 1,
+            then: None,
         }
+    }
+
+    /// Once met and left, they go to `site`.
+    pub fn then(mut self, site: &str) -> PersonNeed {
+        self.then = Some(site.to_string());
+        self
     }
 
     pub fn with(mut self, look: Look) -> PersonNeed {

@@ -222,7 +222,7 @@ fn show_binding(b: &Binding) -> String {
 }
 
 /// Where the search for a rule's bindings stopped.
-enum Stuck {
+pub(super) enum Stuck {
     /// No binding satisfies the literal at this index, given those found before it.
     At(usize, Vec<Binding>),
     /// No literal can be evaluated: a variable is never bound.
@@ -314,7 +314,11 @@ impl Goal {
 
 /// Every binding of a rule's variables under which its body holds in the run; or where
 /// the search got stuck.
-fn solutions(r: &GoalRule, run: &Run, labels: &BTreeSet<Term>) -> Result<Vec<Binding>, Stuck> {
+pub(super) fn solutions(
+    r: &GoalRule,
+    run: &Run,
+    labels: &BTreeSet<Term>,
+) -> Result<Vec<Binding>, Stuck> {
     let mut pending: Vec<usize> = (0..r.body.len()).collect();
     let mut found = vec![Binding::new()];
     let mut bound: BTreeSet<String> = BTreeSet::new();

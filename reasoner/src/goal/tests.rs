@@ -1,6 +1,7 @@
 //! The goal and fact readers and the check part, on a small domain.
 
 use super::*;
+use crate::state::State;
 
 fn domain() -> Description {
     crate::bc::parse_str(
@@ -86,4 +87,65 @@ fn facts_read_positive_and_negative() {
     assert_eq!(f.len(), 3);
     assert!(f[0].holds && !f[1].holds);
     assert_eq!(f[2].value, Term::sym("kitchen1"));
+}
+
+/// A chain's part that holds now is done: dropped, its variables bound in the rest; a
+/// part its comparisons put after another waits for it; the end's part stays.
+#[test]
+fn a_goal_progresses_past_the_parts_that_hold_now() {
+    let d = crate::bc::parse_str(
+        ":- sorts place >> room; person.\n\
+         :- objects kitchen1, office1 :: room; alice, bob :: person.\n\
+         :- constants roboloc :: inertialFluent(place); met(person) :: inertialFluent; \
+            greeted(person) :: inertialFluent.\n",
+        "d.bc",
+    )
+    .unwrap();
+    let g = Goal::parse(
+        "goal(1) :- roboloc(kitchen1,T1), met(P,T1), person(P), greeted(P,T2), T1 < T2, \
+         roboloc(office1,maxstep).\n:- not goal(1).",
+        &d,
+    )
+    .unwrap();
+    let term = |s: &str| crate::asp::Term::sym(s);
+    let mut now = State::new();
+    now.set(term("roboloc"), term("kitchen1"));
+    now.set(
+        crate::asp::Term::app("met", vec![term("bob")]),
+        term("true"),
+    );
+    now.set(
+        crate::asp::Term::app("met", vec![term("alice")]),
+        term("false"),
+    );
+    let next = g
+        .progress(&d, &now, &State::new())
+        .expect("the first part holds");
+    let body = &next.rules[0].body;
+    let fluents: Vec<String> = body
+        .iter()
+        .filter_map(|l| match l {
+            GoalLit::Fluent { holds, step, .. } => Some(format!("{:?}{:?}", holds.args, step)),
+            _ => None,
+        })
+        .collect();
+    // roboloc and met at T1 are gone; greeted is of bob now, at T2; the end stays.
+    assert_eq!(fluents.len(), 2, "{fluents:?}");
+    assert!(
+        fluents[0].contains("bob") && fluents[0].contains("T2"),
+        "{fluents:?}"
+    );
+    assert!(
+        !body.iter().any(|l| matches!(l, GoalLit::Compare(..))),
+        "{body:?}"
+    );
+    // Nothing else holds: no further progress.
+    assert!(next.progress(&d, &now, &State::new()).is_none());
+    // A part whose comparison puts it after another waits: greeted(bob) alone is not it.
+    let mut greeted = State::new();
+    greeted.set(
+        crate::asp::Term::app("greeted", vec![term("bob")]),
+        term("true"),
+    );
+    assert!(g.progress(&d, &greeted, &State::new()).is_none());
 }

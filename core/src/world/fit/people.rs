@@ -28,6 +28,9 @@ pub(in crate::world) fn people(
     };
     for (i, need) in needs.people.iter().enumerate() {
         check_site(home, &need.at, &format!("people[{i}].at"))?;
+        if let Some(then) = &need.then {
+            check_site(home, then, &format!("people[{i}].then"))?;
+        }
         let asked: Vec<Look> = asked_at(home, needs, &need.at)
             .into_iter()
             .filter(|l| !need.looks.contains(l))
@@ -40,12 +43,7 @@ pub(in crate::world) fn people(
     sites.dedup();
     for site in sites {
         let asked = asked_at(home, needs, site);
-        let nobody = PersonNeed {
-            name: None,
-            looks: Vec::new(),
-            at: site.to_string(),
-            count: 1,
-        };
+        let nobody = PersonNeed::anyone(site);
         for _ in 0..needs.bystanders {
             crowd.add(&nobody, &asked, usize::MAX)?;
         }
@@ -70,6 +68,7 @@ pub(in crate::world) fn people(
             gesture: None,
             posture: None,
             clothes: Vec::new(),
+            then: None,
         });
     }
     Ok(crowd.out)
@@ -112,6 +111,7 @@ impl Crowd<'_, '_> {
         let posture = self.posture(need, avoid);
         let clothes = self.clothes(need, avoid);
         let pose = self.stand(&need.at);
+        let then = need.then.as_deref().map(|s| self.stand(s));
         self.out.push(PersonTruth {
             id,
             name,
@@ -119,6 +119,7 @@ impl Crowd<'_, '_> {
             gesture,
             posture,
             clothes,
+            then,
         });
         Ok(())
     }
