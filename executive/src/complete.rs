@@ -321,7 +321,15 @@ impl Executive {
             c.order.slipped = true;
         }
         self.people_in(&r.call, &report, r.from.as_deref(), &mut obs);
-        let rejected = self.take_answer(&r, &mut obs);
+        let rejected = match self.silence_of(&r) {
+            Some((facts, why)) => {
+                for (c, v) in facts.values() {
+                    obs.facts.set(c.clone(), v.clone());
+                }
+                Some(why)
+            }
+            None => self.take_answer(&r, &mut obs),
+        };
         let failure = failure_of(&r, &report.outcome, obs.failed.clone(), rejected);
         let outcome = match (&report.outcome, &failure) {
             (_, None) => ActionEnd::Succeeded,

@@ -20,12 +20,13 @@ pub mod ground;
 mod lifecycle;
 pub mod memory;
 mod notes;
-pub use notes::{Abandoned, ActionEnd, Difference, Note, Replan, Served};
+pub use notes::{Abandoned, ActionEnd, AfterSilence, Difference, Note, Replan, Served};
 pub mod observe;
 pub mod observe_people;
 pub mod people;
 mod presence;
 mod remember;
+mod unanswered;
 pub mod report;
 pub use remember::Restored;
 pub mod roles;
@@ -33,6 +34,7 @@ pub use roles::{ActionRole, FluentRole, ObjectRole, RoleError, Roles};
 #[cfg(test)]
 mod ablation_tests;
 pub mod speech;
+pub mod strangers;
 pub mod symbols;
 #[cfg(test)]
 mod testing;
@@ -75,6 +77,10 @@ pub struct ExecConfig {
     /// How long the robot may take to answer a cancel before the executive stops
     /// waiting for it and plans on without the action's result.
     pub cancel_grace: Duration,
+    /// How long a person asked a question may take to answer, from the moment the robot
+    /// has asked it: past it the robot asks again, and after a second silence takes
+    /// that nobody answered (`unanswered.rs`).
+    pub answer_wait: Duration,
 }
 
 impl Default for ExecConfig {
@@ -89,6 +95,7 @@ impl Default for ExecConfig {
             remember: true,
             action_timeout: Duration::from_secs(300),
             cancel_grace: Duration::from_secs(10),
+            answer_wait: Duration::from_secs(20),
         }
     }
 }
@@ -116,6 +123,10 @@ pub enum ExecError {
     /// A memory that does not fit this home or these laws.
     #[error("the memory does not fit: {0}")]
     Memory(String),
+    /// A name a person gave that cannot be a person's symbol (no letter to start it, or
+    /// the name of something else of the home).
+    #[error("'{0}' cannot be the name of a new person here")]
+    Name(String),
 }
 
 /// Why an order cannot be stopped.
@@ -238,6 +249,9 @@ struct Running {
     /// For `askobjloc`: the person asked, the answer once given.
     asked: Option<(String, String)>,
     answer: Option<State>,
+    /// While the answer is awaited: since when, and whether the question was asked
+    /// again; `unanswered` once nobody answered it twice.
+    silence: unanswered::Silence,
     /// Where the robot stood when it began.
     from: Option<String>,
     /// Why the executive cancelled it, and when, if it did.
@@ -258,7 +272,10 @@ struct Current {
 }
 
 pub struct Executive {
+    /// The arena, with the people of this run it did not know (`strangers`) added.
     home: Home,
+    /// People met in this run whom the arena does not know (`strangers.rs`).
+    strangers: Vec<steward_core::home::Person>,
     laws: Laws,
     config: ExecConfig,
     robot: Box<dyn Robot>,
@@ -340,6 +357,7 @@ impl Executive {
         let validator = config.validate.then(validate::Validator::start);
         Ok(Executive {
             home,
+            strangers: Vec::new(),
             laws,
             config,
             robot,
@@ -682,6 +700,7 @@ impl Executive {
             }
         }
         self.verdicts();
+        self.check_unanswered();
         self.check_timeout();
         self.check_resync();
         self.advance();

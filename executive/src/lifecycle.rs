@@ -275,6 +275,7 @@ impl Executive {
             report: None,
             asked,
             answer: None,
+            silence: Default::default(),
             from,
             cancelled_because: None,
             cancelled_at: None,
@@ -510,10 +511,15 @@ impl Executive {
 
     /// Remakes the domain when the robot made symbols for things or planes it saw.
     pub(super) fn remake_domain(&mut self) {
-        let made = self.symbols.made + self.people.made;
-        if made == self.made {
-            return;
+        if self.symbols.made + self.people.made != self.made {
+            self.redescribe();
         }
+    }
+
+    /// Makes the domain again from the home (with the people of this run), the laws and
+    /// the symbols made so far.
+    pub(super) fn redescribe(&mut self) {
+        let made = self.symbols.made + self.people.made;
         let mut extra = self.symbols.beyond(&self.home);
         extra.guests = self.people.guests.clone();
         match described(&self.home, &self.laws, &extra) {

@@ -38,6 +38,17 @@ pub struct Memory {
     /// result would come to no one.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub running: Option<u64>,
+    /// The people met in this run whom the arena does not know, in the order met.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub people: Vec<PersonMemory>,
+}
+
+/// A person the arena does not know: their symbol and the name they gave.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PersonMemory {
+    pub symbol: String,
+    pub name: String,
 }
 
 /// A thing symbol and where it was last seen.
@@ -210,6 +221,7 @@ mod tests {
                 spread: Some(0.02),
                 votes: 12,
             }],
+            people: vec![],
             planes: vec![],
             orders: vec![OrderMemory {
                 id: 1,

@@ -23,6 +23,15 @@ pub enum Note {
         thing: String,
         kind: String,
     },
+    /// Nobody answered the robot's question (asked twice): `person` was asked where
+    /// `thing` (of `kind`) is, for the order of `speaker`; what the robot does `then`.
+    Unanswered {
+        person: String,
+        thing: String,
+        kind: String,
+        speaker: String,
+        then: AfterSilence,
+    },
     /// A plan was made for an order.
     Planned {
         order: u64,
@@ -83,6 +92,15 @@ pub enum Note {
     Skipped(String),
 }
 
+/// What the robot does after a question nobody answered: asks this other person, searches
+/// (whatever the new plan does first that is not asking), or gives the order up.
+#[derive(Debug, Clone, PartialEq)]
+pub enum AfterSilence {
+    Ask(String),
+    Search,
+    GiveUp,
+}
+
 /// How an action ended.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ActionEnd {
@@ -128,6 +146,8 @@ pub enum Replan {
     TooSlow { limit: Duration },
     /// A person's answer contradicts what the robot knows.
     AnswerContradicts { person: String },
+    /// The person asked did not answer, asked twice.
+    Unanswered { person: String },
     /// A person stopped the order.
     Stopped { by: String },
     /// The robot came back after it was gone (`percept`: it said where it stands).

@@ -4,7 +4,7 @@
 
 use super::symbols::{Plane, Symbols, Thing};
 use super::{ExecError, Executive, Note};
-use crate::memory::{FORM, Memory, OrderMemory, PlaneMemory, ThingMemory};
+use crate::memory::{FORM, Memory, OrderMemory, PersonMemory, PlaneMemory, ThingMemory};
 use nalgebra::Point3;
 use steward_reasoner::asp::Term;
 use steward_reasoner::bc::Description;
@@ -80,6 +80,14 @@ impl Executive {
                 .as_ref()
                 .and_then(|c| c.running.as_ref())
                 .map(|r| r.id.0),
+            people: self
+                .strangers
+                .iter()
+                .map(|p| PersonMemory {
+                    symbol: p.id.clone(),
+                    name: p.names.first().cloned().unwrap_or_else(|| p.id.clone()),
+                })
+                .collect(),
         }
     }
 
@@ -95,16 +103,17 @@ impl Executive {
                 m.home, self.home.name
             )));
         }
+        let strangers = strangers_of(m, &self.home).map_err(unfit)?;
+        let home = super::strangers::with_strangers(&self.home, &strangers);
         let symbols = self.symbols_of(m).map_err(unfit)?;
-        let extra = symbols.beyond(&self.home);
-        let description = steward_reasoner::domain::described(&self.home, &self.laws, &extra)
+        let extra = symbols.beyond(&home);
+        let description = steward_reasoner::domain::described(&home, &self.laws, &extra)
             .map_err(|e| unfit(format!("its symbols do not fit the laws: {e}")))?;
-        let state =
-            beliefs_of(m, &description, &self.roles, &self.home.robot.start).map_err(unfit)?;
+        let state = beliefs_of(m, &description, &self.roles, &home.robot.start).map_err(unfit)?;
         for o in &m.orders {
             Goal::parse(&o.goal, &description)
                 .map_err(|e| unfit(format!("order {} ({:?}): {e}", o.id, o.text)))?;
-            if self.home.person(&o.speaker).is_none() {
+            if home.person(&o.speaker).is_none() {
                 return Err(unfit(format!(
                     "order {} was given by '{}', who is not of this home",
                     o.id, o.speaker
@@ -121,6 +130,8 @@ impl Executive {
             let _ = self.robot.cancel_left(steward_core::robot::ActionId(id));
         }
         self.orders.clear();
+        self.home = home;
+        self.strangers = strangers;
         self.made = symbols.made;
         self.symbols = symbols;
         self.description = description;
@@ -394,4 +405,32 @@ mod tests {
         assert!(e.to_string().contains("not a symbol"), "{e}");
         assert_eq!(a.memory(), before);
     }
+}
+
+/// The people of a memory whom the arena does not know, each with a symbol that fits.
+fn strangers_of(
+    m: &Memory,
+    home: &steward_core::home::Home,
+) -> Result<Vec<steward_core::home::Person>, String> {
+    let mut out: Vec<steward_core::home::Person> = Vec::new();
+    for p in &m.people {
+        let fits = super::strangers::symbol_for(&p.symbol).as_deref() == Some(p.symbol.as_str());
+        if !fits || p.name.trim().is_empty() {
+            return Err(format!(
+                "people: '{}' ({:?}) is not a person's symbol and name",
+                p.symbol, p.name
+            ));
+        }
+        if home.person(&p.symbol).is_some() || out.iter().any(|o| o.id == p.symbol) {
+            return Err(format!(
+                "people: '{}' is a person of the arena, or listed twice",
+                p.symbol
+            ));
+        }
+        out.push(steward_core::home::Person {
+            id: p.symbol.clone(),
+            names: vec![p.name.clone()],
+        });
+    }
+    Ok(out)
 }

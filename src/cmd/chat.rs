@@ -39,6 +39,8 @@ pub struct Args {
     /// Do not check the rest of the plan in the background when percepts arrive.
     #[arg(long)]
     pub no_validation: bool,
+    #[command(flatten)]
+    pub patience: Patience,
     /// The built-in simulated robot's settings.
     #[command(flatten)]
     pub sim: SimOptions,
@@ -118,7 +120,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         Duration::from_secs(10)
     })
     .context("the robot did not appear")?;
-    let config = exec_config(&args.reasoning, args.no_validation, args.max_replans);
+    let config = exec_config(
+        &args.reasoning,
+        args.no_validation,
+        args.max_replans,
+        args.patience,
+    )?;
     let parser = Parser::from_home(home)?;
     // The executive owns the link; the conversation keeps a handle for `:world`.
     let (robot, prefix) = (link.commander(), link.prefix().to_string());
@@ -140,16 +147,34 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
+/// How long the robot waits for people.
+#[derive(clap::Args, Default, Clone, Copy)]
+pub struct Patience {
+    /// How long a person asked a question may take to answer, in seconds (default
+    /// 20): then the robot asks again, and after as long again in silence it says so
+    /// and searches (or asks someone else the laws allow).
+    #[arg(long, value_name = "SECONDS")]
+    pub answer_wait: Option<f64>,
+}
+
 /// The executive's settings from the command line's.
 pub(super) fn exec_config(
     reasoning: &Reasoning,
     no_validation: bool,
     max_replans: Option<u32>,
-) -> ExecConfig {
+    patience: Patience,
+) -> anyhow::Result<ExecConfig> {
     let mut config = ExecConfig {
         validate: !no_validation,
         ..ExecConfig::default()
     };
+    if let Some(s) = patience.answer_wait {
+        anyhow::ensure!(
+            s.is_finite() && s > 0.0 && s < 1e6,
+            "--answer-wait {s}: give a number of seconds above 0"
+        );
+        config.answer_wait = Duration::from_secs_f64(s);
+    }
     if let Some(n) = max_replans {
         config.max_replans = n;
     }
@@ -157,7 +182,7 @@ pub(super) fn exec_config(
         m.switch_off(&mut config);
     }
     config.limits.budget = reasoning.budget();
-    config
+    Ok(config)
 }
 
 /// Who speaks when nobody said: `--speaker`, else the home's first person.

@@ -7,7 +7,7 @@
 //! memory file, so a restart of steward itself loses nothing.
 
 use super::arena::Arena;
-use super::chat::{default_memory, exec_config, first_speaker};
+use super::chat::{Patience, default_memory, exec_config, first_speaker};
 use super::reasoning::Reasoning;
 use super::sim::ZenohArgs;
 use crate::conversation::Conversation;
@@ -45,6 +45,8 @@ pub struct Args {
     /// Do not check the rest of the plan in the background when percepts arrive.
     #[arg(long)]
     pub no_validation: bool,
+    #[command(flatten)]
+    pub patience: Patience,
     /// Keep what the robot learns and the orders it owes in FILE (default
     /// $XDG_STATE_HOME/steward/PREFIX.json).
     #[arg(long, value_name = "FILE", conflicts_with = "no_memory")]
@@ -80,7 +82,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let link = connect(&bridge);
     let prefix = link.prefix().to_string();
     wait_for_robot(&link);
-    let config = exec_config(&args.reasoning, args.no_validation, args.max_replans);
+    let config = exec_config(
+        &args.reasoning,
+        args.no_validation,
+        args.max_replans,
+        args.patience,
+    )?;
     let parser = Parser::from_home(home)?;
     let robot = link.commander();
     let exec = Executive::new(home.clone(), args.reasoning.laws(), Box::new(link), config)?;

@@ -5,7 +5,8 @@
 use steward_core::robot::ActionCall;
 use steward_executive::speech::{Names, duration, sentence};
 use steward_executive::{
-    Abandoned, ActionEnd, ActionRole, Difference, Executive, FluentRole, Replan, Served,
+    Abandoned, ActionEnd, ActionRole, AfterSilence, Difference, Executive, FluentRole, Replan,
+    Served,
 };
 use steward_reasoner::asp::Term;
 use steward_reasoner::state::show;
@@ -130,6 +131,9 @@ impl<'a> English<'a> {
                 self.names.person(person)
             ),
             Replan::Stopped { by } => format!("{} told me to stop", self.names.person(by)),
+            Replan::Unanswered { person } => {
+                format!("{} did not answer my question", self.names.person(person))
+            }
             Replan::RobotBack { percept: true } => {
                 "the robot came back, and I plan again from where it is".into()
             }
@@ -256,6 +260,22 @@ impl<'a> English<'a> {
             self.names.at(not_at),
             self.names.place(next)
         )
+    }
+}
+
+impl English<'_> {
+    /// What the robot says when nobody answered its question: "Alice did not answer; I
+    /// will ask Bob." when it asks someone else next, "Alice did not answer; I will look
+    /// for it myself." when it searches, "Alice did not answer." when it gives up.
+    pub fn unanswered(&self, person: &str, then: &AfterSilence) -> String {
+        let who = self.names.person(person);
+        match then {
+            AfterSilence::Ask(other) => {
+                format!("{who} did not answer; I will ask {}.", self.names.person(other))
+            }
+            AfterSilence::Search => format!("{who} did not answer; I will look for it myself."),
+            AfterSilence::GiveUp => format!("{who} did not answer."),
+        }
     }
 }
 

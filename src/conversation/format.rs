@@ -16,7 +16,9 @@ pub struct Speech {
 
 /// Which of the executive's notes the robot says aloud (through `Robot::say`), and
 /// what: an order served ("Here is your coke, Alice."), an order given up and why, an
-/// order queued behind others, each to the person whose order it is. The executive
+/// order queued behind others, a question nobody answered and what the robot does
+/// instead ("Alice did not answer; I will look for it myself."), each to the person
+/// whose order it is. The executive
 /// speaks for itself only where speaking is part of an action (a question, the answer
 /// to a question asked during one, a report): those come as `Note::Said`, already
 /// spoken. The conversation speaks, besides, every reply to what a person says
@@ -30,6 +32,12 @@ pub fn spoken(note: &Note, en: &English) -> Option<Speech> {
             speaker, served, ..
         } => (speaker, en.served(served)),
         Note::GaveUp { speaker, why, .. } => (speaker, en.abandoned(why)),
+        Note::Unanswered {
+            person,
+            speaker,
+            then,
+            ..
+        } => (speaker, en.unanswered(person, then)),
         Note::Queued { speaker, ahead, .. } => {
             let before = match ahead {
                 1 => "the order before it".to_string(),

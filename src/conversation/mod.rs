@@ -245,7 +245,13 @@ impl Conversation {
 
     fn note(&mut self, note: Note) {
         if let Note::Heard { speaker, text } = &note {
-            let who = speaker.clone().unwrap_or_else(|| self.speaker());
+            let who = match speaker {
+                Some(s) => match self.known_as(s) {
+                    Some(p) => p,
+                    None => return,
+                },
+                None => self.speaker(),
+            };
             self.say(&format!("{who} (heard): {text}"));
             self.utterance(&who, text);
             return;
@@ -322,22 +328,12 @@ impl Conversation {
             .split_once(char::is_whitespace)
             .map_or((command, ""), |(a, b)| (a, b.trim()));
         match name {
-            "as" => match self.person(arg) {
-                Some(p) => *self.speaker.lock().unwrap_or_else(|e| e.into_inner()) = p,
-                None => {
-                    let people: Vec<String> = self
-                        .exec
-                        .home()
-                        .people
-                        .iter()
-                        .map(|p| p.id.clone())
-                        .collect();
-                    self.say(&format!(
-                        "steward: no person '{arg}' in this home; the people are {}",
-                        people.join(", ")
-                    ));
+            "as" if arg.is_empty() => self.say("steward: ':as NAME': say who speaks"),
+            "as" => {
+                if let Some(p) = self.known_as(arg) {
+                    *self.speaker.lock().unwrap_or_else(|e| e.into_inner()) = p;
                 }
-            },
+            }
             "beliefs" => {
                 let b = self.exec.beliefs();
                 if b.is_empty() {
@@ -401,15 +397,29 @@ impl Conversation {
         self.say(&format!("  {line}"));
     }
 
-    /// A person of the home by id or name.
-    fn person(&self, name: &str) -> Option<String> {
-        let name = name.trim().to_lowercase();
-        self.exec
-            .home()
-            .people
-            .iter()
-            .find(|p| p.id == name || p.names.iter().any(|n| n.to_lowercase() == name))
-            .map(|p| p.id.clone())
+    /// The person a speaker's name is: of the home, of this run, or a stranger, who
+    /// is greeted and becomes a person of this run. `None` (and said why) for a name
+    /// that cannot be one.
+    fn known_as(&mut self, name: &str) -> Option<String> {
+        match self.exec.person_called(name) {
+            Ok((p, false)) => Some(p),
+            Ok((p, true)) => {
+                self.say(&format!(
+                    "steward: {p} is new to me: a person of this run from now on"
+                ));
+                let line = format!(
+                    "Hello, {}. I have not met you before.",
+                    English::of(&self.exec).names.person(&p)
+                );
+                self.speak(Some(&p), &line);
+                self.keep();
+                Some(p)
+            }
+            Err(e) => {
+                self.log(&format!("steward: a speaker called '{name}': {e}"));
+                None
+            }
+        }
     }
 
     /// What a person said: parsed, and acted on or answered, every reply spoken to them.
@@ -567,7 +577,8 @@ const HELP: &str = "\
 Say what you want, as you would to a robot: \"bring me a pepsi\", \"go to the kitchen\",
 \"find the water in the dining room\". When the robot asks where something is, answer:
 \"on the side table\", \"in the kitchen\", \"I don't know\". Commands:
-  :as NAME    speak as another person of the home (the prompt shows who speaks)
+  :as NAME    speak as another person (the prompt shows who speaks); a name the
+              home does not know is a new person of this run
   :beliefs    what the robot believes: where things are, what it searched
   :plan       the plan being carried out, and the orders waiting
   :cancel [N] stop the order being served (or order N, served or waiting); saying

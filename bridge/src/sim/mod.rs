@@ -26,6 +26,7 @@ mod people;
 mod perception;
 pub mod schedule;
 mod script;
+mod strangers;
 pub mod talk;
 mod walk;
 pub mod world;
