@@ -56,6 +56,11 @@ impl People {
         before.filter(|b| b != symbol)
     }
 
+    /// The person symbol a track is bound to, if the robot has seen it.
+    pub fn of_track(&self, track: &str) -> Option<&str> {
+        self.by_track.get(track).map(String::as_str)
+    }
+
     /// The robot's track of a person, if it has one.
     pub fn track(&self, symbol: &str) -> Option<&str> {
         self.tracks.get(symbol).map(String::as_str)

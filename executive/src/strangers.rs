@@ -54,14 +54,20 @@ pub(super) fn with_strangers(home: &Home, strangers: &[Person]) -> Home {
 
 impl Executive {
     /// The person a speaker called `name` is: a person of the arena or of this run
-    /// known by that id or name, else a stranger, who becomes a person of this run
-    /// (the domain is remade with them). Returns their symbol, and whether they are new.
+    /// known by that id or name (or a guest symbol, or a track of the robot's, as
+    /// given), else a stranger, who becomes a person of this run (the domain is remade
+    /// with them). Returns their symbol, and whether they are new.
     pub fn person_called(&mut self, name: &str) -> Result<(String, bool), ExecError> {
         let wanted = name.trim().to_lowercase();
         if let Some(p) = self.home.people.iter().find(|p| {
             p.id == wanted || p.names.iter().any(|n| n.to_lowercase() == wanted)
         }) {
             return Ok((p.id.clone(), false));
+        }
+        // A guest symbol steward gave, or the robot's track of a person it has seen:
+        // whom the robot already knows by them.
+        if self.people.guests.iter().any(|g| g == name) || self.people.of_track(name).is_some() {
+            return Ok((name.to_string(), false));
         }
         let symbol = symbol_for(name).ok_or_else(|| ExecError::Name(name.to_string()))?;
         if self.home.person(&symbol).is_some() {

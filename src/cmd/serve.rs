@@ -30,7 +30,9 @@ pub struct Args {
     /// The arena (JSON, docs/home.md); the paper's home if not given.
     #[arg(long, value_name = "FILE")]
     pub home: Option<PathBuf>,
-    /// Whose words a `heard` message without a speaker is (a person of the home).
+    /// Whose words a `heard` message without a speaker is (a person of the home). Without
+    /// it, the robot asks such a speaker their name first, and takes later speech with
+    /// no speaker for theirs.
     #[arg(long, value_name = "NAME")]
     pub speaker: Option<String>,
     /// Log the planner's reasoning too (plans, assumptions, percepts, in ASP). The log's
@@ -91,7 +93,11 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let parser = Parser::from_home(home)?;
     let robot = link.commander();
     let exec = Executive::new(home.clone(), args.reasoning.laws(), Box::new(link), config)?;
-    let speaker = first_speaker(home, args.speaker.as_deref())?;
+    // Without --speaker, speech heard with no speaker is from someone to ask the name of.
+    let speaker = match &args.speaker {
+        Some(s) => first_speaker(home, Some(s))?,
+        None => String::new(),
+    };
     let mut conversation = Conversation::new(exec, parser, robot, &speaker, args.verbose);
     let memory = match (&args.memory, args.no_memory) {
         (Some(path), _) => Some(path.clone()),

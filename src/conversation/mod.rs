@@ -6,6 +6,7 @@ mod english;
 pub mod format;
 mod input;
 mod keep;
+mod names;
 mod reply;
 
 pub use english::English;
@@ -51,6 +52,11 @@ pub struct Conversation {
     not_found: Option<(String, String)>,
     /// Run as a service (`steward serve`): the console's lines go to the log.
     service: bool,
+    /// What a speaker the robot could not name said, kept until they give their name
+    /// (`names.rs`); whether the robot asked it; the stranger it welcomed last.
+    nameless: Option<String>,
+    asked_name: bool,
+    welcomed: Option<String>,
 }
 
 impl Conversation {
@@ -74,6 +80,9 @@ impl Conversation {
             last_replan: None,
             not_found: None,
             service: false,
+            nameless: None,
+            asked_name: false,
+            welcomed: None,
         }
     }
 
@@ -250,6 +259,7 @@ impl Conversation {
                     Some(p) => p,
                     None => return,
                 },
+                None if self.speaker().is_empty() => return self.unnamed(text),
                 None => self.speaker(),
             };
             self.say(&format!("{who} (heard): {text}"));
@@ -412,6 +422,7 @@ impl Conversation {
                     English::of(&self.exec).names.person(&p)
                 );
                 self.speak(Some(&p), &line);
+                self.welcomed = Some(p.clone());
                 self.keep();
                 Some(p)
             }

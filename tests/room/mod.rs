@@ -46,6 +46,17 @@ impl Room {
 
     /// `who` says `text` (once steward listens: a put before is lost).
     pub fn hear(&self, who: &str, text: &str) {
+        self.put(&format!(r#"{{"v":1,"speaker":"{who}","text":"{text}"}}"#));
+    }
+
+    /// Someone says `text`, and the recogniser does not say who.
+    #[allow(dead_code)]
+    pub fn hear_unnamed(&self, text: &str) {
+        self.put(&format!(r#"{{"v":1,"text":"{text}"}}"#));
+    }
+
+    /// Puts a `heard` message once steward subscribes.
+    fn put(&self, message: &str) {
         let key = self.keys.heard();
         let publisher = self
             .session
@@ -65,7 +76,6 @@ impl Room {
             );
             std::thread::sleep(Duration::from_millis(5));
         }
-        let message = format!(r#"{{"v":1,"speaker":"{who}","text":"{text}"}}"#);
         publisher.put(message).wait().expect("the put");
     }
 

@@ -1,0 +1,134 @@
+//! People as a robot meets them: those who do not answer, and those the arena does not
+//! know. `steward serve` drives the simulated robot (`steward sim`, whose people do not
+//! answer by themselves: the test speaks for them) over Zenoh on loopback, and hears
+//! what people say on the robot's `speech/heard` key, as its speech recogniser would.
+
+mod process;
+mod room;
+
+use process::{Steward, free_endpoint};
+use room::Room;
+use std::time::{Duration, Instant};
+
+const WAIT: Duration = Duration::from_secs(90);
+
+/// The simulated robot, and `steward serve` connected to it with `args` besides;
+/// returns them with the room the test speaks and listens in.
+fn start(args: &[&str]) -> (Steward, Steward, Room) {
+    let ep = free_endpoint();
+    let mut robot = Steward::start(&["sim", "--listen", &ep, "--no-answers", "--speed", "20"]);
+    robot.wait_for("ready under", WAIT);
+    let own = free_endpoint();
+    let mut all = vec!["serve", "--connect", &ep, "--listen", &own];
+    all.extend_from_slice(args);
+    let mut serve = Steward::start(&all);
+    serve.close_input();
+    serve.wait_for("serving under", WAIT);
+    let room = Room::connect(&own);
+    (robot, serve, room)
+}
+
+/// Waits until steward has said `text` to `to` on the robot's speaker.
+fn said_to(room: &Room, to: &str, text: &str) -> bool {
+    let deadline = Instant::now() + Duration::from_secs(10);
+    while !room.said(to, text) && Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    room.said(to, text)
+}
+
+/// Alice asks for a pepsi and then says nothing: the robot asks her again after the
+/// wait, then says she did not answer and searches the home itself, and brings it.
+#[test]
+fn an_unanswered_question_is_asked_again_then_searched() {
+    let (mut robot, mut serve, room) = start(&["--no-memory", "--answer-wait", "1"]);
+    room.hear("alice", "bring me a pepsi");
+    serve.wait_for("robot: Alice, where is the pepsi?", WAIT);
+    // Silence: the same question again, then the robot gives up on the answer.
+    serve.wait_for("robot: Alice, where is the pepsi?", WAIT);
+    serve.wait_for(
+        "robot: Alice did not answer; I will look for it myself.",
+        WAIT,
+    );
+    serve.wait_for("robot: Here is your pepsi, Alice.", WAIT);
+    serve.wait_for("order 1 done", WAIT);
+    assert!(
+        said_to(&room, "alice", "Alice did not answer; I will look for it myself."),
+        "{}",
+        serve.text()
+    );
+    serve.kill();
+    robot.kill();
+    let t = serve.text();
+    // Asked twice, not a third time in the new plan: she was asked, and did not answer.
+    assert_eq!(t.matches("where is the pepsi?").count(), 2, "{t}");
+}
+
+/// Carol, whom the arena does not know, speaks to the robot: she is greeted, becomes a
+/// person of this run, and her order is planned and served, handed over to her.
+#[test]
+fn a_stranger_is_served() {
+    let (mut robot, mut serve, room) = start(&["--no-memory"]);
+    room.hear("carol", "bring me a coke");
+    serve.wait_for("robot: Hello, Carol. I have not met you before.", WAIT);
+    serve.wait_for("robot: Carol, where is the coke?", WAIT);
+    room.hear("carol", "on the side table");
+    serve.wait_for("robot: Here is your coke, Carol.", WAIT);
+    serve.wait_for("order 1 done", WAIT);
+    assert!(
+        said_to(&room, "carol", "Here is your coke, Carol."),
+        "{}",
+        serve.text()
+    );
+    serve.kill();
+    robot.kill();
+    let t = serve.text();
+    assert!(!t.contains("unknown object carol"), "{t}");
+}
+
+/// A stranger met before a restart is still a person of the run after it: the memory
+/// keeps them, and their second order needs no new welcome.
+#[test]
+fn a_stranger_is_remembered_across_restarts() {
+    let dir = std::env::temp_dir().join(format!("steward-people-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temporary directory");
+    let memory = dir.join("memory.json");
+    let memory = memory.to_str().expect("a UTF-8 path");
+    let (mut robot, mut serve, room) = start(&["--memory", memory]);
+    room.hear("dave", "hello");
+    serve.wait_for("robot: Hello, Dave. I have not met you before.", WAIT);
+    serve.wait_for("robot: Hello, Dave.", WAIT);
+    serve.kill();
+    let kept = std::fs::read_to_string(memory).expect("the memory was saved");
+    assert!(kept.contains(r#""symbol": "dave""#), "{kept}");
+    drop(room);
+    robot.kill();
+
+    let (mut robot, mut serve, room) = start(&["--memory", memory]);
+    room.hear("dave", "bring me a coke");
+    serve.wait_for("robot: Dave, where is the coke?", WAIT);
+    serve.kill();
+    robot.kill();
+    let t = serve.text();
+    assert!(!t.contains("I have not met you before"), "{t}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Speech with no speaker, and steward told nobody's it is: the robot asks the
+/// speaker's name, keeps the order meanwhile, and serves it as theirs once it has the
+/// name; what they say later without a speaker is theirs too.
+#[test]
+fn a_speaker_without_a_name_is_asked_it_then_served() {
+    let (mut robot, mut serve, room) = start(&["--no-memory"]);
+    room.hear_unnamed("bring me a coke");
+    serve.wait_for("robot: Hello. I do not know you yet: what is your name?", WAIT);
+    room.hear_unnamed("my name is Erin");
+    serve.wait_for("robot: Hello, Erin. I have not met you before.", WAIT);
+    serve.wait_for("robot: Erin, where is the coke?", WAIT);
+    room.hear_unnamed("on the side table");
+    serve.wait_for("robot: Here is your coke, Erin.", WAIT);
+    serve.kill();
+    robot.kill();
+    let t = serve.text();
+    assert_eq!(t.matches("what is your name?").count(), 1, "{t}");
+}
