@@ -15,8 +15,15 @@ const WAIT: Duration = Duration::from_secs(90);
 /// The simulated robot, and `steward serve` connected to it with `args` besides;
 /// returns them with the room the test speaks and listens in.
 fn start(args: &[&str]) -> (Steward, Steward, Room) {
+    start_with(&["--no-answers"], args)
+}
+
+/// As `start`, with `sim` the simulated robot's arguments besides.
+fn start_with(sim: &[&str], args: &[&str]) -> (Steward, Steward, Room) {
     let ep = free_endpoint();
-    let mut robot = Steward::start(&["sim", "--listen", &ep, "--no-answers", "--speed", "20"]);
+    let mut all = vec!["sim", "--listen", &ep, "--speed", "20"];
+    all.extend_from_slice(sim);
+    let mut robot = Steward::start(&all);
     robot.wait_for("ready under", WAIT);
     let own = free_endpoint();
     let mut all = vec!["serve", "--connect", &ep, "--listen", &own];
@@ -62,6 +69,37 @@ fn an_unanswered_question_is_asked_again_then_searched() {
     let t = serve.text();
     // Asked twice, not a third time in the new plan: she was asked, and did not answer.
     assert_eq!(t.matches("where is the pepsi?").count(), 2, "{t}");
+}
+
+/// The simulator's own people answer, but its schedule makes Alice silent: asked
+/// twice, she says nothing, and the robot searches.
+#[test]
+fn a_silent_person_of_the_simulator_is_not_waited_for_for_ever() {
+    let dir = std::env::temp_dir().join(format!("steward-silent-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temporary directory");
+    let schedule = dir.join("silent.json");
+    std::fs::write(
+        &schedule,
+        r#"{"version": 1, "rules": [{"when": {"action": "askobjloc", "args": ["pepsi", "alice"]},
+            "then": [{"answer": {"person": "alice", "style": "silent"}}]}]}"#,
+    )
+    .expect("the schedule is written");
+    let schedule = schedule.to_str().expect("a UTF-8 path");
+    let (mut robot, mut serve, room) = start_with(
+        &["--schedule", schedule],
+        &["--no-memory", "--answer-wait", "1"],
+    );
+    room.hear("alice", "bring me a pepsi");
+    serve.wait_for(
+        "robot: Alice did not answer; I will look for it myself.",
+        WAIT,
+    );
+    serve.wait_for("robot: Here is your pepsi, Alice.", WAIT);
+    serve.kill();
+    robot.kill();
+    let t = serve.text();
+    assert_eq!(t.matches("where is the pepsi?").count(), 2, "{t}");
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// Carol, whom the arena does not know, speaks to the robot: she is greeted, becomes a
@@ -131,4 +169,20 @@ fn a_speaker_without_a_name_is_asked_it_then_served() {
     robot.kill();
     let t = serve.text();
     assert_eq!(t.matches("what is your name?").count(), 1, "{t}");
+}
+
+/// At the REPL, `:as carol` (a name the arena does not know) makes Carol a person of
+/// this run: her order is served by the simulated robot, handed over to her.
+#[test]
+fn a_stranger_at_the_keyboard_is_served() {
+    let mut chat = Steward::start(&[]);
+    for line in [":as carol", "bring me a coke", "on the side table"] {
+        chat.send(line);
+    }
+    chat.close_input();
+    chat.wait_for("robot: Hello, Carol. I have not met you before.", WAIT);
+    chat.wait_for("robot: Carol, where is the coke?", WAIT);
+    chat.wait_for("robot: Here is your coke, Carol.", WAIT);
+    assert!(chat.wait_exit(WAIT).success(), "{}", chat.text());
+    assert!(!chat.text().contains("no person 'carol'"), "{}", chat.text());
 }

@@ -97,3 +97,63 @@ impl Executive {
         &self.strangers
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::testing::Still;
+    use super::super::{ExecConfig, ExecError, Executive};
+    use steward_core::home::Home;
+
+    fn executive() -> Executive {
+        let config = ExecConfig {
+            validate: false,
+            ..ExecConfig::default()
+        };
+        Executive::new(Home::paper(), Default::default(), Box::new(Still), config).unwrap()
+    }
+
+    const CAROLS_COKE: &str = "goal(1) :- obtained(O,carol,maxstep), coke(O).\n:- not goal(1).";
+
+    /// Guards the error a stranger's order gave before: "unknown object carol".
+    #[test]
+    fn a_stranger_is_a_person_of_the_run_who_can_order() {
+        let mut e = executive();
+        assert!(matches!(
+            e.order_text(CAROLS_COKE, "carol", "bring me a coke"),
+            Err(ExecError::Goal(_))
+        ));
+        assert_eq!(e.person_called("Carol").unwrap(), ("carol".into(), true));
+        assert_eq!(e.person_called("carol").unwrap(), ("carol".into(), false));
+        assert_eq!(e.person_called("Alice").unwrap(), ("alice".into(), false));
+        assert_eq!(e.home().person("carol").unwrap().names, ["Carol"]);
+        e.order_text(CAROLS_COKE, "carol", "bring me a coke")
+            .expect("carol's order fits the domain now");
+    }
+
+    #[test]
+    fn a_name_that_is_something_else_of_the_home_is_refused() {
+        let mut e = executive();
+        assert_eq!(
+            e.person_called("kitchen1"),
+            Err(ExecError::Name("kitchen1".into()))
+        );
+        assert_eq!(e.person_called("42"), Err(ExecError::Name("42".into())));
+        assert!(e.strangers().is_empty());
+    }
+
+    #[test]
+    fn a_stranger_is_kept_in_the_memory_and_taken_back() {
+        let mut e = executive();
+        e.person_called("Carol").unwrap();
+        e.order_text(CAROLS_COKE, "carol", "bring me a coke")
+            .unwrap();
+        let m = e.memory();
+        assert_eq!(m.people.len(), 1);
+        assert_eq!((m.people[0].symbol.as_str(), m.people[0].name.as_str()), ("carol", "Carol"));
+        let mut again = executive();
+        let restored = again.restore(&m).expect("the memory fits");
+        assert_eq!(restored.orders.len(), 1);
+        assert_eq!(again.strangers().len(), 1);
+        assert_eq!(again.person_called("carol").unwrap(), ("carol".into(), false));
+    }
+}

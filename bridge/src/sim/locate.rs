@@ -184,7 +184,8 @@ pub(super) fn around(
 
 impl Sim {
     /// What a person answers when asked where a thing of `kind` is; `None` with
-    /// simulated answers off (a person at the keyboard answers instead).
+    /// simulated answers off (a person at the keyboard answers instead), or when the
+    /// schedule makes the person silent.
     pub(super) fn answer(&mut self, kind: &str, person: &str) -> Option<String> {
         if !self.answers {
             return None;
@@ -195,6 +196,6 @@ impl Sim {
             .iter()
             .position(|(p, _)| p.as_deref().is_none_or(|p| p == person))
             .map(|i| self.armed.answers.remove(i).1);
-        Some(super::people::answer(self, kind, forced))
+        super::people::answer(self, kind, forced)
     }
 }

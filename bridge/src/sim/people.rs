@@ -1,6 +1,7 @@
 //! The simulated people's answers to "where is X?": precise ("on the end table"),
 //! vague ("in the dining room"), wrong (another piece of furniture) or "I don't know",
-//! by the configured odds, or as the schedule forces.
+//! by the configured odds, or as the schedule forces; or, as a schedule may force,
+//! nothing at all.
 
 use super::engine::{Forced, Sim};
 use super::locate::first;
@@ -8,12 +9,18 @@ use super::schedule::AnswerStyle;
 use super::world::Whereabouts;
 use rand::Rng;
 
-pub(super) fn answer(sim: &mut Sim, kind: &str, forced: Option<Forced>) -> String {
+pub(super) fn answer(sim: &mut Sim, kind: &str, forced: Option<Forced>) -> Option<String> {
     let style = match forced {
-        Some(Forced::Text(text)) => return text,
+        Some(Forced::Text(text)) => return Some(text),
+        Some(Forced::Style(AnswerStyle::Silent, _)) => return None,
         Some(Forced::Style(style, furniture)) => (style, furniture),
         None => (random_style(sim), None),
     };
+    Some(said(sim, kind, style))
+}
+
+/// The answer of a style (and, for `wrong`, the furniture to name).
+fn said(sim: &mut Sim, kind: &str, style: (AnswerStyle, Option<String>)) -> String {
     let truth = sim.world.objects.iter().find_map(|o| match &o.location {
         Whereabouts::On { furniture, .. } if o.kind == kind => Some(furniture.clone()),
         _ => None,
@@ -50,6 +57,8 @@ pub(super) fn answer(sim: &mut Sim, kind: &str, forced: Option<Forced>) -> Strin
         }
         // Nobody can say where a thing is that is on no furniture.
         ((AnswerStyle::Precise | AnswerStyle::Vague, _), None) => "I don't know".into(),
+        // (Taken before: a silent person says nothing.)
+        ((AnswerStyle::Silent, _), _) => String::new(),
     }
 }
 

@@ -112,6 +112,8 @@ pub enum AnswerStyle {
     Vague,
     Wrong,
     Unknown,
+    /// No answer at all: the person says nothing.
+    Silent,
 }
 
 /// What a rule does. Effects on an action ("the grasp fails") apply to the triggering
