@@ -60,7 +60,11 @@ fn an_unanswered_question_is_asked_again_then_searched() {
     serve.wait_for("robot: Here is your pepsi, Alice.", WAIT);
     serve.wait_for("order 1 done", WAIT);
     assert!(
-        said_to(&room, "alice", "Alice did not answer; I will look for it myself."),
+        said_to(
+            &room,
+            "alice",
+            "Alice did not answer; I will look for it myself."
+        ),
         "{}",
         serve.text()
     );
@@ -159,7 +163,10 @@ fn a_stranger_is_remembered_across_restarts() {
 fn a_speaker_without_a_name_is_asked_it_then_served() {
     let (mut robot, mut serve, room) = start(&["--no-memory"]);
     room.hear_unnamed("bring me a coke");
-    serve.wait_for("robot: Hello. I do not know you yet: what is your name?", WAIT);
+    serve.wait_for(
+        "robot: Hello. I do not know you yet: what is your name?",
+        WAIT,
+    );
     room.hear_unnamed("my name is Erin");
     serve.wait_for("robot: Hello, Erin. I have not met you before.", WAIT);
     serve.wait_for("robot: Erin, where is the coke?", WAIT);
@@ -184,5 +191,9 @@ fn a_stranger_at_the_keyboard_is_served() {
     chat.wait_for("robot: Carol, where is the coke?", WAIT);
     chat.wait_for("robot: Here is your coke, Carol.", WAIT);
     assert!(chat.wait_exit(WAIT).success(), "{}", chat.text());
-    assert!(!chat.text().contains("no person 'carol'"), "{}", chat.text());
+    assert!(
+        !chat.text().contains("no person 'carol'"),
+        "{}",
+        chat.text()
+    );
 }

@@ -302,6 +302,34 @@ fn beliefs_of(
     Ok(state)
 }
 
+/// The people of a memory whom the arena does not know, each with a symbol that fits.
+fn strangers_of(
+    m: &Memory,
+    home: &steward_core::home::Home,
+) -> Result<Vec<steward_core::home::Person>, String> {
+    let mut out: Vec<steward_core::home::Person> = Vec::new();
+    for p in &m.people {
+        let fits = super::strangers::symbol_for(&p.symbol).as_deref() == Some(p.symbol.as_str());
+        if !fits || p.name.trim().is_empty() {
+            return Err(format!(
+                "people: '{}' ({:?}) is not a person's symbol and name",
+                p.symbol, p.name
+            ));
+        }
+        if home.person(&p.symbol).is_some() || out.iter().any(|o| o.id == p.symbol) {
+            return Err(format!(
+                "people: '{}' is a person of the arena, or listed twice",
+                p.symbol
+            ));
+        }
+        out.push(steward_core::home::Person {
+            id: p.symbol.clone(),
+            names: vec![p.name.clone()],
+        });
+    }
+    Ok(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -405,32 +433,4 @@ mod tests {
         assert!(e.to_string().contains("not a symbol"), "{e}");
         assert_eq!(a.memory(), before);
     }
-}
-
-/// The people of a memory whom the arena does not know, each with a symbol that fits.
-fn strangers_of(
-    m: &Memory,
-    home: &steward_core::home::Home,
-) -> Result<Vec<steward_core::home::Person>, String> {
-    let mut out: Vec<steward_core::home::Person> = Vec::new();
-    for p in &m.people {
-        let fits = super::strangers::symbol_for(&p.symbol).as_deref() == Some(p.symbol.as_str());
-        if !fits || p.name.trim().is_empty() {
-            return Err(format!(
-                "people: '{}' ({:?}) is not a person's symbol and name",
-                p.symbol, p.name
-            ));
-        }
-        if home.person(&p.symbol).is_some() || out.iter().any(|o| o.id == p.symbol) {
-            return Err(format!(
-                "people: '{}' is a person of the arena, or listed twice",
-                p.symbol
-            ));
-        }
-        out.push(steward_core::home::Person {
-            id: p.symbol.clone(),
-            names: vec![p.name.clone()],
-        });
-    }
-    Ok(out)
 }

@@ -28,7 +28,11 @@ fn spoken_name(name: &str) -> String {
         .map(|w| {
             let mut c = w.chars();
             c.next()
-                .map(|f| f.to_uppercase().chain(c.flat_map(char::to_lowercase)).collect())
+                .map(|f| {
+                    f.to_uppercase()
+                        .chain(c.flat_map(char::to_lowercase))
+                        .collect()
+                })
                 .unwrap_or_default()
         })
         .collect::<Vec<String>>()
@@ -59,9 +63,12 @@ impl Executive {
     /// with them). Returns their symbol, and whether they are new.
     pub fn person_called(&mut self, name: &str) -> Result<(String, bool), ExecError> {
         let wanted = name.trim().to_lowercase();
-        if let Some(p) = self.home.people.iter().find(|p| {
-            p.id == wanted || p.names.iter().any(|n| n.to_lowercase() == wanted)
-        }) {
+        if let Some(p) = self
+            .home
+            .people
+            .iter()
+            .find(|p| p.id == wanted || p.names.iter().any(|n| n.to_lowercase() == wanted))
+        {
             return Ok((p.id.clone(), false));
         }
         // A guest symbol steward gave, or the robot's track of a person it has seen:
@@ -149,11 +156,17 @@ mod tests {
             .unwrap();
         let m = e.memory();
         assert_eq!(m.people.len(), 1);
-        assert_eq!((m.people[0].symbol.as_str(), m.people[0].name.as_str()), ("carol", "Carol"));
+        assert_eq!(
+            (m.people[0].symbol.as_str(), m.people[0].name.as_str()),
+            ("carol", "Carol")
+        );
         let mut again = executive();
         let restored = again.restore(&m).expect("the memory fits");
         assert_eq!(restored.orders.len(), 1);
         assert_eq!(again.strangers().len(), 1);
-        assert_eq!(again.person_called("carol").unwrap(), ("carol".into(), false));
+        assert_eq!(
+            again.person_called("carol").unwrap(),
+            ("carol".into(), false)
+        );
     }
 }

@@ -271,7 +271,10 @@ impl English<'_> {
         let who = self.names.person(person);
         match then {
             AfterSilence::Ask(other) => {
-                format!("{who} did not answer; I will ask {}.", self.names.person(other))
+                format!(
+                    "{who} did not answer; I will ask {}.",
+                    self.names.person(other)
+                )
             }
             AfterSilence::Search => format!("{who} did not answer; I will look for it myself."),
             AfterSilence::GiveUp => format!("{who} did not answer."),

@@ -88,4 +88,3 @@ impl Room {
             .any(|m| m.contains(text) && m.contains(&format!(r#""to":"{to}""#)))
     }
 }
-

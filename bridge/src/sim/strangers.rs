@@ -25,12 +25,19 @@ fn unknown(sim: &Sim, symbol: &str) -> bool {
         && h.kind(symbol).is_none()
         && !h.planes().any(|(p, _, _)| p == symbol)
         && sim.world.person(symbol).is_none()
-        && !sim.world.objects.iter().any(|o| o.called.as_deref() == Some(symbol))
+        && !sim
+            .world
+            .objects
+            .iter()
+            .any(|o| o.called.as_deref() == Some(symbol))
 }
 
 /// A symbol a person could be called by: lower-case letters and digits, a letter first.
 fn person_like(symbol: &str) -> bool {
-    symbol.chars().next().is_some_and(|c| c.is_ascii_lowercase())
+    symbol
+        .chars()
+        .next()
+        .is_some_and(|c| c.is_ascii_lowercase())
         && symbol
             .chars()
             .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit())
