@@ -129,7 +129,8 @@ fn a_stranger_is_served() {
 }
 
 /// A stranger met before a restart is still a person of the run after it: the memory
-/// keeps them, and their second order needs no new welcome.
+/// keeps them (and what the robot heard them as, so that it finds them again), and
+/// their order after the restart needs no new welcome and is served.
 #[test]
 fn a_stranger_is_remembered_across_restarts() {
     let dir = std::env::temp_dir().join(format!("steward-people-{}", std::process::id()));
@@ -149,6 +150,8 @@ fn a_stranger_is_remembered_across_restarts() {
     let (mut robot, mut serve, room) = start(&["--memory", memory]);
     room.hear("dave", "bring me a coke");
     serve.wait_for("robot: Dave, where is the coke?", WAIT);
+    room.hear("dave", "on the side table");
+    serve.wait_for("robot: Here is your coke, Dave.", WAIT);
     serve.kill();
     robot.kill();
     let t = serve.text();

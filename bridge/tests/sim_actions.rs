@@ -370,3 +370,27 @@ fn percepts_while_driving_say_so_and_standing_still_sees_near_things_surely() {
     assert!(still.objects.iter().all(|o| o.confidence > 0.85));
     assert_eq!(still.hand.as_ref().map(|h| h.pressure), Some(0.0));
 }
+
+/// A person the world did not hold, named by the brain with a track that is none of
+/// the simulator's (a stranger who spoke to the robot, as the robot heard them), stands
+/// in front of the robot: the robot goes up to them and asks them. A symbol the world
+/// does not hold with no such track is a place the robot does not know.
+#[test]
+fn a_stranger_the_brain_names_stands_in_front_of_the_robot() {
+    let mut sim = sim();
+    let heard = |mut r: steward_core::robot::ActionRequest| {
+        r.tracks.insert("carol".into(), "Carol".into());
+        r
+    };
+    assert!(sim.world().person("carol").is_none());
+    succeeded(&mut sim, heard(request("moveto", &["carol"])));
+    let world = sim.world();
+    assert_eq!(world.person("carol").unwrap().name.as_deref(), Some("Carol"));
+    assert_eq!(world.robot.place, "carol");
+    succeeded(
+        &mut sim,
+        heard(about(request("askobjloc", &["coke1", "carol"]), "coke", None)),
+    );
+    failed(&mut sim, request("moveto", &["dave"]));
+    assert!(sim.world().person("dave").is_none());
+}

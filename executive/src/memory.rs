@@ -43,12 +43,15 @@ pub struct Memory {
     pub people: Vec<PersonMemory>,
 }
 
-/// A person the arena does not know: their symbol and the name they gave.
+/// A person the arena does not know: their symbol, the name to say, and what the robot
+/// heard them as (its track of them).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PersonMemory {
     pub symbol: String,
     pub name: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub heard_as: Option<String>,
 }
 
 /// A thing symbol and where it was last seen.

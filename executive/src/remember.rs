@@ -86,6 +86,7 @@ impl Executive {
                 .map(|p| PersonMemory {
                     symbol: p.id.clone(),
                     name: p.names.first().cloned().unwrap_or_else(|| p.id.clone()),
+                    heard_as: self.people.track(&p.id).map(str::to_string),
                 })
                 .collect(),
         }
@@ -132,6 +133,11 @@ impl Executive {
         self.orders.clear();
         self.home = home;
         self.strangers = strangers;
+        for p in &m.people {
+            if let Some(t) = &p.heard_as {
+                self.people.bind(t, &p.symbol);
+            }
+        }
         self.made = symbols.made;
         self.symbols = symbols;
         self.description = description;

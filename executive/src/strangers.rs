@@ -2,8 +2,10 @@
 //! robot's `heard` key, or `:as carol` at the REPL) becomes a person of this run: an
 //! object of the laws' person sort, added to the domain beside the arena's people, who
 //! can order, be asked and be served, and who is kept in the memory file, so that a
-//! steward started again still knows them. The executive's home is the arena with these
-//! people added; the arena file is never changed.
+//! steward started again still knows them. What the robot heard them as (the speaker
+//! of `heard`: "carol", "Mary Ann") is its track of them, which every request about them
+//! carries, so that the robot knows whom a `moveto(maryann)` means. The executive's home
+//! is the arena with these people added; the arena file is never changed.
 
 use super::{ExecError, Executive};
 use steward_core::home::{Home, Person};
@@ -73,7 +75,10 @@ impl Executive {
         }
         // A guest symbol steward gave, or the robot's track of a person it has seen:
         // whom the robot already knows by them.
-        if self.people.guests.iter().any(|g| g == name) || self.people.of_track(name).is_some() {
+        if let Some(p) = self.people.of_track(name) {
+            return Ok((p.to_string(), false));
+        }
+        if self.people.guests.iter().any(|g| g == name) {
             return Ok((name.to_string(), false));
         }
         let symbol = symbol_for(name).ok_or_else(|| ExecError::Name(name.to_string()))?;
@@ -96,12 +101,20 @@ impl Executive {
             self.strangers.pop();
             return Err(ExecError::Name(name.to_string()));
         }
+        // What the robot heard them as is its own track of them: requests about them
+        // carry it, so that the robot knows whom they mean.
+        self.people.bind(name.trim(), &symbol);
         Ok((symbol, true))
     }
 
     /// The people of this run whom the arena does not know, in the order met.
     pub fn strangers(&self) -> &[Person] {
         &self.strangers
+    }
+
+    /// What the robot heard a stranger as (their track), if it did.
+    pub fn heard_as(&self, symbol: &str) -> Option<&str> {
+        self.people.track(symbol)
     }
 }
 
@@ -133,6 +146,9 @@ mod tests {
         assert_eq!(e.person_called("carol").unwrap(), ("carol".into(), false));
         assert_eq!(e.person_called("Alice").unwrap(), ("alice".into(), false));
         assert_eq!(e.home().person("carol").unwrap().names, ["Carol"]);
+        assert_eq!(e.heard_as("carol"), Some("Carol"));
+        assert_eq!(e.person_called("Mary Ann").unwrap(), ("maryann".into(), true));
+        assert_eq!(e.person_called("Mary Ann").unwrap(), ("maryann".into(), false));
         e.order_text(CAROLS_COKE, "carol", "bring me a coke")
             .expect("carol's order fits the domain now");
     }

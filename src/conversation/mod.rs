@@ -254,11 +254,9 @@ impl Conversation {
 
     fn note(&mut self, note: Note) {
         if let Note::Heard { speaker, text } = &note {
-            let who = match speaker {
-                Some(s) => match self.known_as(s) {
-                    Some(p) => p,
-                    None => return,
-                },
+            // A speaker whose name cannot be a person's is taken as one not named.
+            let who = match speaker.as_deref().and_then(|s| self.known_as(s)) {
+                Some(p) => p,
                 None if self.speaker().is_empty() => return self.unnamed(text),
                 None => self.speaker(),
             };
@@ -477,6 +475,17 @@ impl Conversation {
             (_, Utterance::Unsupported(u)) => {
                 let s = steward_executive::speech::sentence(&u.to_string());
                 self.speak(Some(speaker), &format!("{s}."));
+            }
+            // "I am Carol", a name the home does not know: a person of this run.
+            (_, Utterance::Unknown(_)) if names::name_in(text, false).is_some() => {
+                let name = names::name_in(text, false).unwrap_or_default();
+                if let Some(p) = self.known_as(&name) {
+                    *self.speaker.lock().unwrap_or_else(|e| e.into_inner()) = p.clone();
+                    if self.welcomed.as_deref() != Some(p.as_str()) {
+                        let line = format!("Hello, {}.", English::of(&self.exec).names.person(&p));
+                        self.speak(Some(&p), &line);
+                    }
+                }
             }
             (_, Utterance::Unknown(why)) => {
                 self.speak(Some(speaker), &format!("I did not understand that: {why}."));

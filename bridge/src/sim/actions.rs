@@ -87,7 +87,7 @@ pub(super) fn plan(sim: &mut Sim, request: ActionRequest) -> Running {
 
 fn plan_action(sim: &mut Sim, r: &mut Running) -> Result<(), String> {
     // A person the world did not hold, named by the brain, has come up to the robot.
-    super::strangers::welcome(sim, &r.request.call);
+    super::strangers::welcome(sim, &r.request);
     if let Some(planned) = super::gpsr::plan(sim, r) {
         return planned;
     }

@@ -1,16 +1,15 @@
 //! People the simulated world did not hold. The brain may meet a person the arena does
 //! not know (a stranger who spoke to the robot: `heard` from "carol"); on a real robot
 //! that person stands in front of it. The simulator has no microphone of its own, so it
-//! learns of them from the first action that names them in a person's or a place's
-//! slot (`moveto(carol)`, `askobjloc(coke1,carol)`, `handover(coke1,carol)`) with a
-//! symbol nothing of its home is: they are then a person of its world, standing a
-//! metre in front of the robot and facing it, who gives their name when asked.
+//! learns of them from the first request that names them (`moveto(carol)`) with a track
+//! that is none of its own (steward's track of a stranger is what the robot heard them
+//! as, "Carol"): they are then a person of its world, of that name, standing a metre in
+//! front of the robot and facing it.
 
 use super::engine::Sim;
-use super::schedule::{Sort, signature};
 use super::world::PersonState;
 use steward_core::home::{Person, Pose2};
-use steward_core::robot::ActionCall;
+use steward_core::robot::ActionRequest;
 
 /// How far in front of the robot a stranger stands.
 const IN_FRONT: f64 = 1.0;
@@ -32,36 +31,25 @@ fn unknown(sim: &Sim, symbol: &str) -> bool {
             .any(|o| o.called.as_deref() == Some(symbol))
 }
 
-/// A symbol a person could be called by: lower-case letters and digits, a letter first.
-fn person_like(symbol: &str) -> bool {
-    symbol
-        .chars()
-        .next()
-        .is_some_and(|c| c.is_ascii_lowercase())
-        && symbol
-            .chars()
-            .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit())
-}
-
-/// Makes the strangers an action names people of the world, in front of the robot.
-pub(super) fn welcome(sim: &mut Sim, call: &ActionCall) {
-    let Some(sorts) = signature(&call.name) else {
-        return;
-    };
-    for (arg, sort) in call.args.iter().zip(sorts) {
-        let slot = matches!(sort, Sort::Person | Sort::Place);
-        if slot && person_like(arg) && unknown(sim, arg) {
-            arrive(sim, arg);
+/// Makes the strangers a request names people of the world, in front of the robot: a
+/// symbol the world does not hold, with a track that is none of the simulator's own
+/// (what the robot heard the person as).
+pub(super) fn welcome(sim: &mut Sim, request: &ActionRequest) {
+    for (symbol, track) in &request.tracks {
+        let ours = sim.tracks.values().any(|t| t == track);
+        if !ours && request.call.args.contains(symbol) && unknown(sim, symbol) {
+            arrive(sim, symbol, track);
         }
     }
 }
 
 /// `id` stands in front of the robot, facing it.
-fn arrive(sim: &mut Sim, id: &str) {
+fn arrive(sim: &mut Sim, id: &str, track: &str) {
     let base = sim.base();
     let at = base * nalgebra::Point2::new(IN_FRONT, 0.0);
     let heading = base.rotation.angle() + std::f64::consts::PI;
-    let name = capitalised(id);
+    let name = track.to_string();
+    sim.tracks.insert(id.to_string(), track.to_string());
     sim.home.people.push(Person {
         id: id.to_string(),
         names: vec![name.clone()],
@@ -78,11 +66,4 @@ fn arrive(sim: &mut Sim, id: &str) {
         posture: None,
         clothes: Vec::new(),
     });
-}
-
-fn capitalised(id: &str) -> String {
-    let mut c = id.chars();
-    c.next()
-        .map(|f| f.to_uppercase().chain(c).collect())
-        .unwrap_or_default()
 }
