@@ -294,11 +294,12 @@ fn an_order_given_while_another_runs_is_served_next() {
 fn the_repl_commands_answer() {
     let t = converse(
         &[],
-        ":help\n:as carol\n:as Bob\n:beliefs\n:plan\n:nonsense\nwhere is the pepsi?\nwhat are you doing?\n:quit\nbring me a pepsi\n",
+        ":help\n:as kitchen1\n:as Bob\n:beliefs\n:plan\n:nonsense\nwhere is the pepsi?\nwhat are you doing?\n:quit\nbring me a pepsi\n",
     );
     assert!(t.contains(":beliefs"), "help lists the commands:\n{t}");
+    // (A name the home does not know is a new person: `tests/people.rs`.)
     assert!(
-        t.contains("no person 'carol' in this home; the people are alice, bob"),
+        t.contains("':as kitchen1': 'kitchen1' cannot be the name of a new person here"),
         "{t}"
     );
     assert!(

@@ -385,11 +385,18 @@ fn a_stranger_the_brain_names_stands_in_front_of_the_robot() {
     assert!(sim.world().person("carol").is_none());
     succeeded(&mut sim, heard(request("moveto", &["carol"])));
     let world = sim.world();
-    assert_eq!(world.person("carol").unwrap().name.as_deref(), Some("Carol"));
+    assert_eq!(
+        world.person("carol").unwrap().name.as_deref(),
+        Some("Carol")
+    );
     assert_eq!(world.robot.place, "carol");
     succeeded(
         &mut sim,
-        heard(about(request("askobjloc", &["coke1", "carol"]), "coke", None)),
+        heard(about(
+            request("askobjloc", &["coke1", "carol"]),
+            "coke",
+            None,
+        )),
     );
     failed(&mut sim, request("moveto", &["dave"]));
     assert!(sim.world().person("dave").is_none());

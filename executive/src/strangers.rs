@@ -147,8 +147,14 @@ mod tests {
         assert_eq!(e.person_called("Alice").unwrap(), ("alice".into(), false));
         assert_eq!(e.home().person("carol").unwrap().names, ["Carol"]);
         assert_eq!(e.heard_as("carol"), Some("Carol"));
-        assert_eq!(e.person_called("Mary Ann").unwrap(), ("maryann".into(), true));
-        assert_eq!(e.person_called("Mary Ann").unwrap(), ("maryann".into(), false));
+        assert_eq!(
+            e.person_called("Mary Ann").unwrap(),
+            ("maryann".into(), true)
+        );
+        assert_eq!(
+            e.person_called("Mary Ann").unwrap(),
+            ("maryann".into(), false)
+        );
         e.order_text(CAROLS_COKE, "carol", "bring me a coke")
             .expect("carol's order fits the domain now");
     }

@@ -84,17 +84,23 @@ impl Executive {
         self.notes.insert(at, note);
     }
 
-    /// What the plan made after a silence does first: ask someone (else), or search;
-    /// or, with the order no longer served, nothing.
+    /// What the plan made after a silence does first, of asking someone (else) and
+    /// looking; or, with the order no longer served, nothing.
     fn after_silence(&self, order: u64) -> AfterSilence {
         let Some(c) = self.current.as_ref().filter(|c| c.order.id == order) else {
             return AfterSilence::GiveUp;
         };
-        c.plan
-            .steps()
-            .find(|(_, a)| self.roles.is(&a.name, ActionRole::AskWhere))
-            .and_then(|(_, a)| a.args.get(1).cloned())
-            .map_or(AfterSilence::Search, AfterSilence::Ask)
+        let first = c.plan.steps().find(|(_, a)| {
+            self.roles.is(&a.name, ActionRole::AskWhere) || self.roles.is(&a.name, ActionRole::Look)
+        });
+        match first {
+            Some((_, a)) if self.roles.is(&a.name, ActionRole::AskWhere) => a
+                .args
+                .get(1)
+                .cloned()
+                .map_or(AfterSilence::Search, AfterSilence::Ask),
+            _ => AfterSilence::Search,
+        }
     }
 
     /// The question once more, through the robot's speaker, to the person asked.

@@ -255,7 +255,14 @@ impl Conversation {
     fn note(&mut self, note: Note) {
         if let Note::Heard { speaker, text } = &note {
             // A speaker whose name cannot be a person's is taken as one not named.
-            let who = match speaker.as_deref().and_then(|s| self.known_as(s)) {
+            let named = speaker.as_deref().and_then(|s| match self.known_as(s) {
+                Ok(p) => Some(p),
+                Err(e) => {
+                    self.log(&format!("steward: a speaker called '{s}': {e}"));
+                    None
+                }
+            });
+            let who = match named {
                 Some(p) => p,
                 None if self.speaker().is_empty() => return self.unnamed(text),
                 None => self.speaker(),
@@ -337,11 +344,10 @@ impl Conversation {
             .map_or((command, ""), |(a, b)| (a, b.trim()));
         match name {
             "as" if arg.is_empty() => self.say("steward: ':as NAME': say who speaks"),
-            "as" => {
-                if let Some(p) = self.known_as(arg) {
-                    *self.speaker.lock().unwrap_or_else(|e| e.into_inner()) = p;
-                }
-            }
+            "as" => match self.known_as(arg) {
+                Ok(p) => *self.speaker.lock().unwrap_or_else(|e| e.into_inner()) = p,
+                Err(e) => self.say(&format!("steward: ':as {arg}': {e}")),
+            },
             "beliefs" => {
                 let b = self.exec.beliefs();
                 if b.is_empty() {
@@ -406,12 +412,12 @@ impl Conversation {
     }
 
     /// The person a speaker's name is: of the home, of this run, or a stranger, who
-    /// is greeted and becomes a person of this run. `None` (and said why) for a name
-    /// that cannot be one.
-    fn known_as(&mut self, name: &str) -> Option<String> {
-        match self.exec.person_called(name) {
-            Ok((p, false)) => Some(p),
-            Ok((p, true)) => {
+    /// is greeted and becomes a person of this run; an error for a name that cannot be
+    /// a person's.
+    fn known_as(&mut self, name: &str) -> Result<String, steward_executive::ExecError> {
+        match self.exec.person_called(name)? {
+            (p, false) => Ok(p),
+            (p, true) => {
                 self.say(&format!(
                     "steward: {p} is new to me: a person of this run from now on"
                 ));
@@ -422,11 +428,7 @@ impl Conversation {
                 self.speak(Some(&p), &line);
                 self.welcomed = Some(p.clone());
                 self.keep();
-                Some(p)
-            }
-            Err(e) => {
-                self.log(&format!("steward: a speaker called '{name}': {e}"));
-                None
+                Ok(p)
             }
         }
     }
@@ -479,7 +481,7 @@ impl Conversation {
             // "I am Carol", a name the home does not know: a person of this run.
             (_, Utterance::Unknown(_)) if names::name_in(text, false).is_some() => {
                 let name = names::name_in(text, false).unwrap_or_default();
-                if let Some(p) = self.known_as(&name) {
+                if let Ok(p) = self.known_as(&name) {
                     *self.speaker.lock().unwrap_or_else(|e| e.into_inner()) = p.clone();
                     if self.welcomed.as_deref() != Some(p.as_str()) {
                         let line = format!("Hello, {}.", English::of(&self.exec).names.person(&p));

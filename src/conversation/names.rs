@@ -61,7 +61,7 @@ impl Conversation {
             return;
         };
         self.welcomed = None;
-        let Some(person) = self.known_as(&name) else {
+        let Ok(person) = self.known_as(&name) else {
             self.nameless = held;
             self.speak(None, AGAIN);
             return;
