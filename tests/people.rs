@@ -200,3 +200,24 @@ fn a_stranger_at_the_keyboard_is_served() {
         chat.text()
     );
 }
+
+/// At the REPL, "my name is Carol" makes Carol a person of this run who speaks now;
+/// "I am hungry" is not taken for a name.
+#[test]
+fn a_stranger_who_gives_their_name_is_served() {
+    let mut chat = Steward::start(&[]);
+    for line in [
+        "I am hungry",
+        "my name is Carol",
+        "bring me a coke",
+        "on the side table",
+    ] {
+        chat.send(line);
+    }
+    chat.close_input();
+    chat.wait_for("robot: Hello, Carol. I have not met you before.", WAIT);
+    chat.wait_for("carol> bring me a coke", WAIT);
+    chat.wait_for("robot: Here is your coke, Carol.", WAIT);
+    assert!(chat.wait_exit(WAIT).success(), "{}", chat.text());
+    assert!(!chat.text().contains("Hungry"), "{}", chat.text());
+}

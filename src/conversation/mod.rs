@@ -478,7 +478,7 @@ impl Conversation {
                 let s = steward_executive::speech::sentence(&u.to_string());
                 self.speak(Some(speaker), &format!("{s}."));
             }
-            // "I am Carol", a name the home does not know: a person of this run.
+            // "My name is Carol", a name the home does not know: a person of this run.
             (_, Utterance::Unknown(_)) if names::name_in(text, false).is_some() => {
                 let name = names::name_in(text, false).unwrap_or_default();
                 if let Ok(p) = self.known_as(&name) {

@@ -11,24 +11,17 @@ use super::Conversation;
 const WHAT_NAME: &str = "Hello. I do not know you yet: what is your name?";
 const AGAIN: &str = "I did not catch your name. What is your name?";
 
-/// The words that introduce a name: "my name is Erin", "I am Erin", "call me Erin".
-const INTRODUCTIONS: &[&str] = &[
-    "my name is ",
-    "my name's ",
-    "i am ",
-    "i'm ",
-    "im ",
-    "call me ",
-    "it is ",
-    "it's ",
-    "this is ",
-    "they call me ",
-];
+/// The words that introduce a name beyond doubt: "my name is Erin", "call me Erin".
+const INTRODUCTIONS: &[&str] = &["my name is ", "my name's ", "call me ", "they call me "];
 
-/// The name in what a person said: after words that introduce one, or (`bare`, in
-/// answer to "what is your name?") the whole of it: one to three words of letters,
-/// at most 40 letters in all.
-pub(super) fn name_in(text: &str, bare: bool) -> Option<String> {
+/// Words that introduce a name in answer to "what is your name?" ("I am Erin", "it's
+/// Erin"), which otherwise say other things ("I am hungry").
+const ANSWERS: &[&str] = &["i am ", "i'm ", "im ", "it is ", "it's ", "this is "];
+
+/// The name in what a person said: after words that introduce one, or, when `asked`
+/// (in answer to "what is your name?"), after words that answer with one or the whole
+/// of it: one to three words of letters, at most 40 letters in all.
+pub(super) fn name_in(text: &str, asked: bool) -> Option<String> {
     let t = text
         .trim()
         .trim_end_matches(['.', '!', ',', '?'])
@@ -36,8 +29,9 @@ pub(super) fn name_in(text: &str, bare: bool) -> Option<String> {
         .to_lowercase();
     let rest = INTRODUCTIONS
         .iter()
+        .chain(ANSWERS.iter().filter(|_| asked))
         .find_map(|i| t.strip_prefix(i))
-        .or(bare.then_some(t.as_str()))?;
+        .or(asked.then_some(t.as_str()))?;
     let words: Vec<&str> = rest.split_whitespace().collect();
     let letters = words.iter().map(|w| w.chars().count()).sum::<usize>();
     let fits = (1..=3).contains(&words.len())
@@ -94,11 +88,17 @@ mod tests {
     #[test]
     fn a_name_is_what_follows_the_words_that_introduce_it() {
         assert_eq!(name_in("My name is Erin.", false).as_deref(), Some("erin"));
-        assert_eq!(name_in("I'm Mary Ann", false).as_deref(), Some("mary ann"));
+        assert_eq!(
+            name_in("call me Mary Ann", false).as_deref(),
+            Some("mary ann")
+        );
+        assert_eq!(name_in("I'm Mary Ann", true).as_deref(), Some("mary ann"));
         assert_eq!(name_in("Erin", true).as_deref(), Some("erin"));
         assert_eq!(name_in("Erin", false), None);
+        // Unasked, "I am ..." says other things than a name.
+        assert_eq!(name_in("I am hungry", false), None);
         assert_eq!(name_in("bring me a coke", true), None);
-        assert_eq!(name_in("i am 42", false), None);
+        assert_eq!(name_in("my name is 42", false), None);
         assert_eq!(name_in("", true), None);
     }
 }
