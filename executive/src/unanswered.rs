@@ -143,3 +143,76 @@ impl Executive {
         ))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::testing::Scripted;
+    use super::super::{AfterSilence, ExecConfig, Executive, Note};
+    use std::time::{Duration, Instant};
+    use steward_core::home::Home;
+    use steward_core::robot::{ActionId, ActionReport, Outcome, RobotEvent};
+    use steward_reasoner::asp::Term;
+
+    /// Polls until a note matches, or five seconds pass; returns every note seen.
+    fn until(e: &mut Executive, found: impl Fn(&Note) -> bool) -> Vec<Note> {
+        let mut notes = e.notes();
+        let start = Instant::now();
+        while !notes.iter().any(&found) && start.elapsed() < Duration::from_secs(5) {
+            notes.extend(e.poll(Duration::from_millis(5)));
+        }
+        notes
+    }
+
+    /// The question nobody answers: asked again once, then over, with what its silence
+    /// teaches in the state, and the order planned again.
+    #[test]
+    fn a_question_nobody_answers_is_asked_again_then_taken_as_unanswered() {
+        let robot = Scripted::default();
+        let config = ExecConfig {
+            validate: false,
+            answer_wait: Duration::from_millis(20),
+            ..ExecConfig::default()
+        };
+        let mut e = Executive::new(
+            Home::paper(),
+            Default::default(),
+            Box::new(robot.clone()),
+            config,
+        )
+        .unwrap();
+        let goal = "goal(1) :- obtained(O,alice,maxstep), pepsi(O).\n:- not goal(1).";
+        e.order_text(goal, "alice", "bring me a pepsi").unwrap();
+        robot.push(RobotEvent::Result(ActionReport {
+            id: ActionId(1),
+            outcome: Outcome::Succeeded,
+            place: None,
+            percept: None,
+            met: None,
+        }));
+        let notes = until(&mut e, |n| matches!(n, Note::Unanswered { .. }));
+        let again = notes
+            .iter()
+            .filter(
+                |n| matches!(n, Note::Said { text, .. } if text == "Alice, where is the pepsi?"),
+            )
+            .count();
+        assert_eq!(again, 2, "asked, then asked again: {notes:#?}");
+        let silence = notes.iter().find_map(|n| match n {
+            Note::Unanswered { person, then, .. } => Some((person.clone(), then.clone())),
+            _ => None,
+        });
+        assert_eq!(
+            silence,
+            Some(("alice".into(), AfterSilence::Search)),
+            "{notes:#?}"
+        );
+        let truth = Term::sym("true");
+        let asked = Term::app("asked", vec![Term::sym("pepsi1"), Term::sym("alice")]);
+        let search = Term::app("needsearch", vec![Term::sym("pepsi1")]);
+        assert_eq!(e.state().get(&asked), Some(&truth));
+        assert_eq!(e.state().get(&search), Some(&truth));
+        // The new plan does not ask her again.
+        let doing = e.doing().expect("the order goes on");
+        assert_ne!(doing.action.name, "askobjloc", "{notes:#?}");
+    }
+}
