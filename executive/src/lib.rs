@@ -127,6 +127,9 @@ pub enum ExecError {
     /// the name of something else of the home).
     #[error("'{0}' cannot be the name of a new person here")]
     Name(String),
+    /// The run has met as many people the arena does not know as it may.
+    #[error("I have met {0} new people already, and can keep no more in mind")]
+    TooManyPeople(usize),
 }
 
 /// Why an order cannot be stopped.

@@ -314,6 +314,13 @@ fn strangers_of(
     home: &steward_core::home::Home,
 ) -> Result<Vec<steward_core::home::Person>, String> {
     let mut out: Vec<steward_core::home::Person> = Vec::new();
+    if m.people.len() > super::strangers::MAX_STRANGERS {
+        return Err(format!(
+            "people: {} listed, more than the {} a run may meet",
+            m.people.len(),
+            super::strangers::MAX_STRANGERS
+        ));
+    }
     for p in &m.people {
         let fits = super::strangers::symbol_for(&p.symbol).as_deref() == Some(p.symbol.as_str());
         if !fits || p.name.trim().is_empty() {

@@ -12,6 +12,10 @@ use steward_core::home::{Home, Person};
 use steward_reasoner::asp::Term;
 use steward_reasoner::bc::Description;
 
+/// How many people the arena does not know a run may meet: each makes the domain
+/// larger, and a flood of made-up speakers must not make planning slow.
+pub const MAX_STRANGERS: usize = 64;
+
 /// The symbol for a person called `name`: its letters and digits, lower case, starting
 /// with a letter ("Mary Ann" -> `maryann`); `None` if it has none to start with.
 pub fn symbol_for(name: &str) -> Option<String> {
@@ -87,6 +91,9 @@ impl Executive {
         }
         if taken(&self.description, &symbol) {
             return Err(ExecError::Name(name.to_string()));
+        }
+        if self.strangers.len() >= MAX_STRANGERS {
+            return Err(ExecError::TooManyPeople(MAX_STRANGERS));
         }
         let person = Person {
             id: symbol.clone(),
@@ -167,6 +174,8 @@ mod tests {
             Err(ExecError::Name("kitchen1".into()))
         );
         assert_eq!(e.person_called("42"), Err(ExecError::Name("42".into())));
+        assert_eq!(e.person_called(""), Err(ExecError::Name("".into())));
+        assert!(e.person_called(&"a".repeat(100_000)).is_err());
         assert!(e.strangers().is_empty());
     }
 
