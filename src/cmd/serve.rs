@@ -7,7 +7,7 @@
 //! memory file, so a restart of steward itself loses nothing.
 
 use super::arena::Arena;
-use super::chat::{default_memory, exec_config, first_speaker};
+use super::chat::{Patience, default_memory, exec_config, first_speaker};
 use super::reasoning::Reasoning;
 use super::sim::ZenohArgs;
 use crate::conversation::Conversation;
@@ -30,7 +30,9 @@ pub struct Args {
     /// The arena (JSON, docs/home.md); the paper's home if not given.
     #[arg(long, value_name = "FILE")]
     pub home: Option<PathBuf>,
-    /// Whose words a `heard` message without a speaker is (a person of the home).
+    /// Whose words a `heard` message without a speaker is (a person of the home). Without
+    /// it, the robot asks such a speaker their name first, and takes later speech with
+    /// no speaker for theirs.
     #[arg(long, value_name = "NAME")]
     pub speaker: Option<String>,
     /// Log the planner's reasoning too (plans, assumptions, percepts, in ASP). The log's
@@ -45,6 +47,8 @@ pub struct Args {
     /// Do not check the rest of the plan in the background when percepts arrive.
     #[arg(long)]
     pub no_validation: bool,
+    #[command(flatten)]
+    pub patience: Patience,
     /// Keep what the robot learns and the orders it owes in FILE (default
     /// $XDG_STATE_HOME/steward/PREFIX.json).
     #[arg(long, value_name = "FILE", conflicts_with = "no_memory")]
@@ -80,11 +84,20 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let link = connect(&bridge);
     let prefix = link.prefix().to_string();
     wait_for_robot(&link);
-    let config = exec_config(&args.reasoning, args.no_validation, args.max_replans);
+    let config = exec_config(
+        &args.reasoning,
+        args.no_validation,
+        args.max_replans,
+        args.patience,
+    )?;
     let parser = Parser::from_home(home)?;
     let robot = link.commander();
     let exec = Executive::new(home.clone(), args.reasoning.laws(), Box::new(link), config)?;
-    let speaker = first_speaker(home, args.speaker.as_deref())?;
+    // Without --speaker, speech heard with no speaker is from someone to ask the name of.
+    let speaker = match &args.speaker {
+        Some(s) => first_speaker(home, Some(s))?,
+        None => String::new(),
+    };
     let mut conversation = Conversation::new(exec, parser, robot, &speaker, args.verbose);
     let memory = match (&args.memory, args.no_memory) {
         (Some(path), _) => Some(path.clone()),

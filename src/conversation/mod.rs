@@ -6,6 +6,7 @@ mod english;
 pub mod format;
 mod input;
 mod keep;
+mod names;
 mod reply;
 
 pub use english::English;
@@ -51,6 +52,11 @@ pub struct Conversation {
     not_found: Option<(String, String)>,
     /// Run as a service (`steward serve`): the console's lines go to the log.
     service: bool,
+    /// What a speaker the robot could not name said, kept until they give their name
+    /// (`names.rs`); whether the robot asked it; the stranger it welcomed last.
+    nameless: Option<String>,
+    asked_name: bool,
+    welcomed: Option<String>,
 }
 
 impl Conversation {
@@ -74,6 +80,9 @@ impl Conversation {
             last_replan: None,
             not_found: None,
             service: false,
+            nameless: None,
+            asked_name: false,
+            welcomed: None,
         }
     }
 
@@ -245,7 +254,19 @@ impl Conversation {
 
     fn note(&mut self, note: Note) {
         if let Note::Heard { speaker, text } = &note {
-            let who = speaker.clone().unwrap_or_else(|| self.speaker());
+            // A speaker whose name cannot be a person's is taken as one not named.
+            let named = speaker.as_deref().and_then(|s| match self.known_as(s) {
+                Ok(p) => Some(p),
+                Err(e) => {
+                    self.log(&format!("steward: a speaker called '{s}': {e}"));
+                    None
+                }
+            });
+            let who = match named {
+                Some(p) => p,
+                None if self.speaker().is_empty() => return self.unnamed(text),
+                None => self.speaker(),
+            };
             self.say(&format!("{who} (heard): {text}"));
             self.utterance(&who, text);
             return;
@@ -322,21 +343,10 @@ impl Conversation {
             .split_once(char::is_whitespace)
             .map_or((command, ""), |(a, b)| (a, b.trim()));
         match name {
-            "as" => match self.person(arg) {
-                Some(p) => *self.speaker.lock().unwrap_or_else(|e| e.into_inner()) = p,
-                None => {
-                    let people: Vec<String> = self
-                        .exec
-                        .home()
-                        .people
-                        .iter()
-                        .map(|p| p.id.clone())
-                        .collect();
-                    self.say(&format!(
-                        "steward: no person '{arg}' in this home; the people are {}",
-                        people.join(", ")
-                    ));
-                }
+            "as" if arg.is_empty() => self.say("steward: ':as NAME': say who speaks"),
+            "as" => match self.known_as(arg) {
+                Ok(p) => *self.speaker.lock().unwrap_or_else(|e| e.into_inner()) = p,
+                Err(e) => self.say(&format!("steward: ':as {arg}': {e}")),
             },
             "beliefs" => {
                 let b = self.exec.beliefs();
@@ -401,15 +411,26 @@ impl Conversation {
         self.say(&format!("  {line}"));
     }
 
-    /// A person of the home by id or name.
-    fn person(&self, name: &str) -> Option<String> {
-        let name = name.trim().to_lowercase();
-        self.exec
-            .home()
-            .people
-            .iter()
-            .find(|p| p.id == name || p.names.iter().any(|n| n.to_lowercase() == name))
-            .map(|p| p.id.clone())
+    /// The person a speaker's name is: of the home, of this run, or a stranger, who
+    /// is greeted and becomes a person of this run; an error for a name that cannot be
+    /// a person's.
+    fn known_as(&mut self, name: &str) -> Result<String, steward_executive::ExecError> {
+        match self.exec.person_called(name)? {
+            (p, false) => Ok(p),
+            (p, true) => {
+                self.say(&format!(
+                    "steward: {p} is new to me: a person of this run from now on"
+                ));
+                let line = format!(
+                    "Hello, {}. I have not met you before.",
+                    English::of(&self.exec).names.person(&p)
+                );
+                self.speak(Some(&p), &line);
+                self.welcomed = Some(p.clone());
+                self.keep();
+                Ok(p)
+            }
+        }
     }
 
     /// What a person said: parsed, and acted on or answered, every reply spoken to them.
@@ -456,6 +477,17 @@ impl Conversation {
             (_, Utterance::Unsupported(u)) => {
                 let s = steward_executive::speech::sentence(&u.to_string());
                 self.speak(Some(speaker), &format!("{s}."));
+            }
+            // "My name is Carol", a name the home does not know: a person of this run.
+            (_, Utterance::Unknown(_)) if names::name_in(text, false).is_some() => {
+                let name = names::name_in(text, false).unwrap_or_default();
+                if let Ok(p) = self.known_as(&name) {
+                    *self.speaker.lock().unwrap_or_else(|e| e.into_inner()) = p.clone();
+                    if self.welcomed.as_deref() != Some(p.as_str()) {
+                        let line = format!("Hello, {}.", English::of(&self.exec).names.person(&p));
+                        self.speak(Some(&p), &line);
+                    }
+                }
             }
             (_, Utterance::Unknown(why)) => {
                 self.speak(Some(speaker), &format!("I did not understand that: {why}."));
@@ -567,7 +599,8 @@ const HELP: &str = "\
 Say what you want, as you would to a robot: \"bring me a pepsi\", \"go to the kitchen\",
 \"find the water in the dining room\". When the robot asks where something is, answer:
 \"on the side table\", \"in the kitchen\", \"I don't know\". Commands:
-  :as NAME    speak as another person of the home (the prompt shows who speaks)
+  :as NAME    speak as another person (the prompt shows who speaks); a name the
+              home does not know is a new person of this run
   :beliefs    what the robot believes: where things are, what it searched
   :plan       the plan being carried out, and the orders waiting
   :cancel [N] stop the order being served (or order N, served or waiting); saying
