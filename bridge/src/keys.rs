@@ -55,6 +55,10 @@ impl Keys {
     pub fn result(&self) -> String {
         format!("{}/action/result", self.prefix)
     }
+    /// In (version 3): the robot is still at an action and needs this much longer.
+    pub fn progress(&self) -> String {
+        format!("{}/action/progress", self.prefix)
+    }
     /// In: the percept stream while the robot acts.
     pub fn percept(&self) -> String {
         format!("{}/percept", self.prefix)

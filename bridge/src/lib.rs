@@ -39,6 +39,7 @@
 
 pub mod config;
 pub mod error;
+pub mod inbox;
 pub mod keys;
 pub mod link;
 pub mod session;

@@ -2,10 +2,12 @@
 //!
 //! Sending waits (up to the configured robot timeout) until the robot's subscriber is
 //! matched, because Zenoh drops a put made before the remote subscriber is known.
-//! Everything that comes back arrives as [`RobotEvent`]s on one channel, in arrival
+//! Everything that comes back arrives as [`RobotEvent`]s in one queue, in arrival
 //! order: the robot's arrival and loss (its liveliness token), action results, the
-//! percept stream, recognised speech, and a [`RobotEvent::Skipped`] with a sentence for
-//! every message that could not be used. A result that says whom the robot met for an
+//! robot's progress on long actions, the percept stream, recognised speech, and a
+//! [`RobotEvent::Skipped`] with a sentence for every message that could not be used.
+//! Percepts alone may be dropped, the oldest first, when more wait than the executive
+//! reads ([`crate::inbox`]): a flood never buries a result. A result that says whom the robot met for an
 //! action that meets nobody (only `meet` and `askname` do) loses that `met`, with a
 //! sentence of its own, and still ends its action. Nothing from the wire can panic this
 //! side.
@@ -16,12 +18,16 @@
 
 use crate::config::BridgeConfig;
 use crate::error::BridgeError;
+use crate::inbox::Inbox;
 use crate::keys::Keys;
 use crate::sim::World;
-use crate::wire::convert::{heard_from_wire, percept_from_wire, report_from_wire, request_to_wire};
-use crate::wire::{self, CancelMsg, HeardMsg, PerceptMsg, ResultMsg, SayMsg, WIRE_VERSION};
+use crate::wire::convert::{
+    heard_from_wire, percept_from_wire, progress_from_wire, report_from_wire, request_to_wire,
+};
+use crate::wire::{
+    self, CancelMsg, HeardMsg, PerceptMsg, ProgressMsg, ResultMsg, SayMsg, WIRE_VERSION,
+};
 use std::collections::{BTreeMap, VecDeque};
-use std::sync::mpsc::{Receiver, Sender, channel};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
 use steward_core::robot::{ActionId, ActionReport, ActionRequest, Robot, RobotError, RobotEvent};
@@ -42,7 +48,7 @@ const MEETING: [&str; 2] = ["meet", "askname"];
 pub struct Link {
     session: Session,
     out: Arc<Outbox>,
-    events: Receiver<RobotEvent>,
+    events: Arc<Inbox>,
     _subscribers: Vec<Subscriber<()>>,
     query_timeout: Duration,
 }
@@ -98,8 +104,8 @@ impl Link {
         let keys = config.keys()?;
         let session = crate::session::open(config)?;
         let shared = Arc::new(Shared::default());
-        let (tx, events) = channel();
-        let subscribers = subscribe(&session, &keys, &shared, &tx)?;
+        let events = Arc::new(Inbox::default());
+        let subscribers = subscribe(&session, &keys, &shared, &events)?;
         let publisher = |key: String| -> Result<Publisher<'static>, BridgeError> {
             session
                 .declare_publisher(key.clone())
@@ -200,19 +206,14 @@ impl Link {
         self.out.shared.lock().pending.keys().copied().collect()
     }
 
-    /// The channel of everything that comes back from the robot.
-    pub fn events(&self) -> &Receiver<RobotEvent> {
-        &self.events
-    }
-
     /// The next event, waiting at most `timeout`.
     pub fn recv_timeout(&self, timeout: Duration) -> Option<RobotEvent> {
-        self.events.recv_timeout(timeout).ok()
+        self.events.pop(timeout)
     }
 
     /// The next event if one is waiting.
     pub fn try_recv(&self) -> Option<RobotEvent> {
-        self.events.try_recv().ok()
+        self.events.pop(Duration::ZERO)
     }
 
     /// The truth of the simulated robot's world, asked over the wire. Only the
@@ -404,7 +405,7 @@ fn subscribe(
     session: &Session,
     keys: &Keys,
     shared: &Arc<Shared>,
-    tx: &Sender<RobotEvent>,
+    tx: &Arc<Inbox>,
 ) -> Result<Vec<Subscriber<()>>, BridgeError> {
     let mut subscribers = Vec::new();
     let declare_error =
@@ -422,7 +423,7 @@ fn subscribe(
                     Ok(report) => accept_result(&s, report),
                 };
                 for event in events {
-                    let _ = t.send(event);
+                    t.push(event);
                 }
             })
             .wait()
@@ -444,7 +445,28 @@ fn subscribe(
                     Err(e) => skipped(&k, &e.to_string()),
                     Ok(percept) => RobotEvent::Percept(percept),
                 };
-                let _ = t.send(event);
+                t.push(event);
+            })
+            .wait()
+            .map_err(|e| declare_error(&key, e))?,
+    );
+
+    let key = keys.progress();
+    let (t, s, k) = (tx.clone(), shared.clone(), key.clone());
+    subscribers.push(
+        session
+            .declare_subscriber(key.clone())
+            .callback(move |sample| {
+                let payload = sample.payload().to_bytes();
+                let event = match wire::decode::<ProgressMsg>(&payload).and_then(progress_from_wire)
+                {
+                    Err(e) => skipped(&k, &e.to_string()),
+                    Ok((id, _)) if !s.lock().pending.contains_key(&id) => RobotEvent::Skipped(
+                        format!("progress on action {id}, which is not running; skipped"),
+                    ),
+                    Ok((id, left)) => RobotEvent::Progress { id, left },
+                };
+                t.push(event);
             })
             .wait()
             .map_err(|e| declare_error(&key, e))?,
@@ -461,7 +483,7 @@ fn subscribe(
                     Err(e) => skipped(&k, &e.to_string()),
                     Ok(heard) => RobotEvent::Heard(heard),
                 };
-                let _ = t.send(event);
+                t.push(event);
             })
             .wait()
             .map_err(|e| declare_error(&key, e))?,
@@ -484,7 +506,7 @@ fn subscribe(
                 };
                 s.changed.notify_all();
                 if changed {
-                    let _ = t.send(if arrived {
+                    t.push(if arrived {
                         RobotEvent::Arrived
                     } else {
                         RobotEvent::Lost

@@ -8,7 +8,9 @@
 //! - [`robot`]: the types the reasoner exchanges with a robot, and [`Robot`], the port
 //!   it reaches one through;
 //! - [`data`]: the one error of every data file steward reads, and [`json`] where in a
-//!   JSON text an error is.
+//!   JSON text an error is;
+//! - [`text`]: text from outside cut to a sane length and shown without its control
+//!   characters being obeyed.
 //!
 //! It knows no clingo, no Zenoh and no parser, so that the bridge and the simulator
 //! build without the solver.
@@ -17,6 +19,7 @@ pub mod data;
 pub mod home;
 pub mod json;
 pub mod robot;
+pub mod text;
 pub mod world;
 
 pub use data::DataError;

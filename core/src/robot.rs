@@ -229,6 +229,12 @@ pub enum RobotEvent {
     Result(ActionReport),
     Percept(Percept),
     Heard(Heard),
+    /// The robot is still at an action and says how much longer it needs: the
+    /// action's deadline moves to at least `left` from now (protocol version 3).
+    Progress {
+        id: ActionId,
+        left: Duration,
+    },
     /// A message from the robot that could not be used (garbage, unknown version, a
     /// result for an unknown action); the text says which and why. It was skipped.
     Skipped(String),

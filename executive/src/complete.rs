@@ -207,10 +207,14 @@ impl Executive {
         if !self.presence.ready() {
             return;
         }
-        let timeout = self.config.action_timeout;
         let grace = self.config.cancel_grace;
         let running = self.current.as_ref().and_then(|c| c.running.as_ref());
-        let late = running.is_some_and(|r| r.report.is_none() && r.started.elapsed() > timeout);
+        let late = running.and_then(|r| {
+            (r.report.is_none() && r.deadline.passed()).then(|| Replan::NoAnswer {
+                action: r.call.clone(),
+                waited: r.deadline.given,
+            })
+        });
         let unanswered = running.is_some_and(|r| {
             r.report.is_none() && r.cancelled_at.is_some_and(|t| t.elapsed() > grace)
         });
@@ -226,14 +230,15 @@ impl Executive {
                 r.call,
                 grace.as_secs_f64()
             )));
-            let reason = r
-                .cancelled_because
-                .unwrap_or(Replan::TooSlow { limit: timeout });
-            self.replan(reason);
+            let reason = r.cancelled_because.clone().unwrap_or(Replan::NoAnswer {
+                action: r.call.clone(),
+                waited: r.deadline.given,
+            });
+            self.failed(&r, reason);
             return;
         }
-        if late {
-            self.interrupt(Replan::TooSlow { limit: timeout });
+        if let Some(why) = late {
+            self.interrupt(why);
         }
     }
 
@@ -413,7 +418,13 @@ impl Executive {
         if c.order.failures.last() != Some(&why) {
             c.order.failures.push(why.clone());
         }
-        if !again || r.cancelled_because.is_some() {
+        // An action the executive cancelled to plan better is no failure; one that
+        // went unanswered is, and twice unanswered the robot cannot get past it.
+        let counts = r
+            .cancelled_because
+            .as_ref()
+            .is_none_or(|w| matches!(w, Replan::NoAnswer { .. }));
+        if !again || !counts {
             self.replan(why);
             return;
         }
@@ -529,7 +540,7 @@ mod tests {
     fn a_cancel_the_robot_never_answers_does_not_hold_the_order() {
         let config = ExecConfig {
             validate: false,
-            action_timeout: Duration::from_millis(30),
+            deadlines: super::super::Deadlines::all(Duration::from_millis(30)),
             cancel_grace: Duration::from_millis(30),
             ..ExecConfig::default()
         };

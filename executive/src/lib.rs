@@ -15,6 +15,7 @@
 
 mod complete;
 mod contradiction;
+pub mod deadline;
 mod focused;
 pub mod ground;
 mod lifecycle;
@@ -38,6 +39,7 @@ pub mod symbols;
 mod testing;
 pub mod validate;
 
+use deadline::{Deadline, Deadlines};
 use ground::GroundConfig;
 use std::collections::{BTreeSet, VecDeque};
 use std::time::{Duration, Instant};
@@ -50,6 +52,9 @@ use steward_reasoner::goal::{Goal, GoalError, facts_from, parse_facts_named};
 use steward_reasoner::planner::{Limits, Plan, PlanError};
 use steward_reasoner::state::{State, show};
 use symbols::Symbols;
+
+/// The longest [`Executive::poll`] works through the robot's events in one call.
+pub const POLL_WORK: Duration = Duration::from_millis(50);
 
 /// The executive's settings.
 #[derive(Debug, Clone)]
@@ -70,8 +75,9 @@ pub struct ExecConfig {
     /// Carry what was learned from one order to the next; off, each order starts from
     /// the initial beliefs, with only the robot's own state kept.
     pub remember: bool,
-    /// How long an action may run before it is cancelled as failed.
-    pub action_timeout: Duration,
+    /// How long each kind of action may run without a word from the robot before it is
+    /// cancelled as unanswered.
+    pub deadlines: Deadlines,
     /// How long the robot may take to answer a cancel before the executive stops
     /// waiting for it and plans on without the action's result.
     pub cancel_grace: Duration,
@@ -87,7 +93,7 @@ impl Default for ExecConfig {
             observe: true,
             cautious: true,
             remember: true,
-            action_timeout: Duration::from_secs(300),
+            deadlines: Deadlines::default(),
             cancel_grace: Duration::from_secs(10),
         }
     }
@@ -233,7 +239,8 @@ pub enum Awaiting {
 struct Running {
     id: ActionId,
     call: ActionCall,
-    started: Instant,
+    /// When its silence becomes no answer.
+    deadline: Deadline,
     report: Option<ActionReport>,
     /// For `askobjloc`: the person asked, the answer once given.
     asked: Option<(String, String)>,
@@ -670,15 +677,22 @@ impl Executive {
     }
 
     /// Handles what the robot sent, waiting up to `wait` for the first event, and
-    /// returns what happened since the last call.
+    /// returns what happened since the last call. It returns within [`POLL_WORK`] of
+    /// the first event even while the robot floods, so that the caller still hears its
+    /// own person (`:quit`); what is left waits for the next call.
     pub fn poll(&mut self, wait: Duration) -> Vec<Note> {
         let mut first = true;
+        let mut until = None;
         loop {
             let timeout = if first { wait } else { Duration::ZERO };
             first = false;
             match self.robot.next_event(timeout) {
                 Some(e) => self.event(e),
                 None => break,
+            }
+            let until = *until.get_or_insert_with(|| Instant::now() + POLL_WORK);
+            if Instant::now() >= until {
+                break;
             }
         }
         self.verdicts();

@@ -15,7 +15,7 @@ use steward_reasoner::goal::GoalLit;
 use steward_reasoner::planner::{Outcome, Plan, PlanError};
 use steward_reasoner::state::{State, show};
 
-use std::time::Instant;
+use super::Deadline;
 
 impl Executive {
     /// Starts what can be started: the next order when none is served, the next action
@@ -270,8 +270,8 @@ impl Executive {
         let c = self.current.as_mut().expect("checked above");
         c.running = Some(Running {
             id,
+            deadline: Deadline::new(self.config.deadlines.of(role, &self.home)),
             call,
-            started: Instant::now(),
             report: None,
             asked,
             answer: None,
@@ -357,6 +357,17 @@ impl Executive {
                         speaker: h.speaker,
                         text: h.text,
                     })
+                }
+            }
+            RobotEvent::Progress { id, left } => {
+                // Only the action running, still unanswered, can be moved.
+                if let Some(r) = self
+                    .current
+                    .as_mut()
+                    .and_then(|c| c.running.as_mut())
+                    .filter(|r| r.id == id && r.report.is_none())
+                {
+                    r.deadline.extend(left);
                 }
             }
             RobotEvent::Skipped(why) => self.notes.push(Note::Skipped(why)),

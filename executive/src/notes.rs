@@ -124,8 +124,13 @@ pub enum Replan {
     PlanBroken { seen: Vec<String> },
     /// The background check found a shorter plan.
     Shorter,
-    /// The action ran longer than the executive allows.
-    TooSlow { limit: Duration },
+    /// The robot gave no answer to the action within its deadline (`waited`, the
+    /// deadline of its kind, or later if the robot said it was still at it): what it
+    /// did is unknown, and nothing it did not see meanwhile is evidence.
+    NoAnswer {
+        action: ActionCall,
+        waited: Duration,
+    },
     /// A person's answer contradicts what the robot knows.
     AnswerContradicts { person: String },
     /// A person stopped the order.

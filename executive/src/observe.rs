@@ -320,7 +320,11 @@ fn looked(
             ));
             f.distance(thing, s.distance);
         }
-        None if report.outcome == Outcome::Succeeded || role == Some(ActionRole::Look) => {
+        // A look cancelled (unanswered, or cut short to plan again) is no evidence: the
+        // robot may not have looked at all.
+        None if report.outcome == Outcome::Succeeded
+            || (role == Some(ActionRole::Look) && report.outcome != Outcome::Cancelled) =>
+        {
             // Standing and looking for it, and it is not there.
             if let Some(fu) = at.filter(|a| home.furniture(a).is_some()) {
                 f.set(FluentRole::BelievedAt, &[thing, fu], t(FALSE));

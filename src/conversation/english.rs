@@ -122,9 +122,11 @@ impl<'a> English<'a> {
                 format!("I saw that {}, so my plan cannot work now", seen.join("; "))
             }
             Replan::Shorter => "I saw a shorter way".into(),
-            Replan::TooSlow { limit } => {
-                format!("the robot took longer than {}", duration(*limit))
-            }
+            Replan::NoAnswer { action, waited } => format!(
+                "the robot gave no answer to {} in {}",
+                self.doing(action),
+                duration(*waited)
+            ),
             Replan::AnswerContradicts { person } => format!(
                 "{}'s answer contradicts what I know",
                 self.names.person(person)

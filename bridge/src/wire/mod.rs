@@ -1,12 +1,14 @@
 //! The messages on the wire: versioned JSON, one serde type per key of [`crate::Keys`].
 //!
-//! Every message carries its protocol version, `"v": 2` as this build writes it, and
+//! Every message carries its protocol version, `"v": 3` as this build writes it, and
 //! every action message the id that ties a result to its request. Version 2 added what
 //! the GPSR tasks need: a request's `tracks` and `report`, a result's `met`, a
-//! percept's `people`, each optional. Version 1 messages are still read, as version 2
-//! messages without those fields (a robot written for version 1 keeps sending
-//! readable percepts, results and speech; a steward of version 1 still drives the
-//! simulator); anything else is refused by its version before its shape is looked at.
+//! percept's `people`, each optional. Version 3 added one message, [`ProgressMsg`]: a
+//! robot still at a long action says how much longer it needs, which moves the
+//! action's deadline. Versions 1 and 2 are still read, as version 3 messages without
+//! what came later (a robot written for version 1 keeps sending readable percepts,
+//! results and speech; a steward of version 1 still drives the simulator); anything
+//! else is refused by its version before its shape is looked at.
 //!
 //! Receivers ignore fields they do not know, so a robot may send more than this page
 //! asks; a known field of the wrong type, a missing one, another version or plain
@@ -20,10 +22,11 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
 /// The protocol version this build speaks: the `"v"` of every message it writes.
-pub const WIRE_VERSION: u32 = 2;
+pub const WIRE_VERSION: u32 = 3;
 
-/// The oldest version this build still reads. Version 2 only added optional fields, so
-/// a version 1 message reads as a version 2 one that leaves them out.
+/// The oldest version this build still reads. Versions 2 and 3 only added optional
+/// fields and one message, so a version 1 message reads as a version 3 one that leaves
+/// them out.
 pub const OLDEST_READ: u32 = 1;
 
 /// Out, on `<prefix>/action/request`: do this action.
@@ -214,6 +217,20 @@ pub struct HandMsg {
     pub pressure: f64,
 }
 
+/// In, on `<prefix>/action/progress` (version 3): the robot is still at the action
+/// with this id and needs about `left_s` seconds more. steward's deadline for the
+/// action moves to at least that far from now; a robot that says nothing is given the
+/// deadline of the action's kind.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ProgressMsg {
+    pub v: u32,
+    pub id: u64,
+    pub left_s: f64,
+    /// What the robot is doing, for a log ("driving, 4.2 m to go").
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub doing: Option<String>,
+}
+
 /// In, on `<prefix>/speech/heard`: what the speech recogniser heard, and who said it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct HeardMsg {
@@ -322,7 +339,7 @@ mod tests {
 
     #[test]
     fn another_version_is_named_as_such() {
-        for v in ["3", "0", "99", "2.5", "-1", "\"2\""] {
+        for v in ["4", "0", "99", "2.5", "-1", "\"2\""] {
             let text = format!(r#"{{"v":{v},"id":1}}"#);
             let err = decode::<CancelMsg>(text.as_bytes()).unwrap_err();
             assert_eq!(err, WireError::Version { found: v.into() });
@@ -331,10 +348,10 @@ mod tests {
         assert_eq!(err, WireError::NoVersion);
     }
 
-    /// The decision of version 2: a version 1 message still reads, as one without the
-    /// fields version 2 added.
+    /// The decisions of versions 2 and 3: a version 1 or 2 message still reads, as one
+    /// without the fields later versions added.
     #[test]
-    fn version_one_is_still_read_and_version_two_is_written() {
+    fn older_versions_are_still_read_and_version_three_is_written() {
         let old: RequestMsg =
             decode(br#"{"v":1,"id":4,"action":{"name":"moveto","args":["kitchen1"]}}"#).unwrap();
         assert!(old.tracks.is_empty() && old.report.is_none());
@@ -347,7 +364,9 @@ mod tests {
             v: WIRE_VERSION,
             id: 4,
         });
-        assert_eq!(written, r#"{"v":2,"id":4}"#);
+        assert_eq!(written, r#"{"v":3,"id":4}"#);
+        let progress: ProgressMsg = decode(br#"{"v":3,"id":4,"left_s":12.5}"#).unwrap();
+        assert_eq!((progress.id, progress.left_s), (4, 12.5));
     }
 
     #[test]

@@ -95,8 +95,9 @@ pub fn report_from_wire(msg: ResultMsg) -> Result<ActionReport, WireError> {
         Status::Succeeded => Outcome::Succeeded,
         Status::Cancelled => Outcome::Cancelled,
         Status::Failed => Outcome::Failed {
+            // Cut on receipt: a reason of megabytes is not kept whole.
             reason: match msg.reason {
-                Some(r) if !r.trim().is_empty() => r,
+                Some(r) if !r.trim().is_empty() => cut(r),
                 _ => NO_REASON.to_string(),
             },
         },
@@ -139,10 +140,49 @@ pub fn heard_from_wire(msg: HeardMsg) -> Result<Heard, WireError> {
     if msg.text.trim().is_empty() {
         return Err(WireError::Invalid("the heard text is empty".into()));
     }
+    // Cut on receipt: ten megabytes of "speech" are not kept, parsed or printed whole.
     Ok(Heard {
-        speaker: msg.speaker.filter(|s| !s.trim().is_empty()),
-        text: msg.text,
+        speaker: msg
+            .speaker
+            .filter(|s| !s.trim().is_empty())
+            .map(|s| cut(s).trim().to_string()),
+        text: cut(msg.text),
     })
+}
+
+/// A text from the wire, cut to [`steward_core::text::MAX_TEXT`] bytes if longer.
+fn cut(text: String) -> String {
+    match steward_core::text::cut(&text) {
+        std::borrow::Cow::Borrowed(_) => text,
+        std::borrow::Cow::Owned(short) => short,
+    }
+}
+
+/// What a robot says of an action still running: its id, and how much longer it
+/// needs (a time that is not a finite number of seconds at least 0 cannot stand).
+pub fn progress_from_wire(msg: ProgressMsg) -> Result<(ActionId, std::time::Duration), WireError> {
+    if !(msg.left_s.is_finite() && msg.left_s >= 0.0) {
+        return Err(WireError::Invalid(format!(
+            "left_s is {}, not a number of seconds",
+            msg.left_s
+        )));
+    }
+    // A robot may not hold an action for longer than a day by one message.
+    let left = msg.left_s.min(86_400.0);
+    Ok((ActionId(msg.id), std::time::Duration::from_secs_f64(left)))
+}
+
+pub fn progress_to_wire(
+    id: ActionId,
+    left: std::time::Duration,
+    doing: Option<&str>,
+) -> ProgressMsg {
+    ProgressMsg {
+        v: WIRE_VERSION,
+        id: id.0,
+        left_s: left.as_secs_f64(),
+        doing: doing.map(str::to_string),
+    }
 }
 
 #[cfg(test)]
