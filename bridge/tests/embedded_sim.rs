@@ -33,7 +33,7 @@ fn act(link: &Link, r: ActionRequest) -> (ActionReport, Vec<Heard>, usize) {
             }
             Some(RobotEvent::Heard(h)) => heard.push(h),
             Some(RobotEvent::Percept(_)) => percepts += 1,
-            Some(RobotEvent::Arrived) => {}
+            Some(RobotEvent::Arrived | RobotEvent::Progress { .. }) => {}
             Some(other) => panic!("{}: unexpected {other:?}", r.call),
             None => panic!("{}: no result within {WAIT:?}", r.call),
         }
@@ -284,4 +284,71 @@ fn a_link_in_client_mode_reaches_a_listening_simulator() {
     link.wait_for_robot(WAIT).unwrap();
     let report = ok(&link, request("moveto", &["bob"]));
     assert_eq!(report.place.as_deref(), Some("bob"));
+}
+
+/// A long action says how it goes: progress messages (protocol version 3) for its id,
+/// each needing less than the one before, then its result.
+#[test]
+fn a_long_drive_sends_progress_until_its_result() {
+    let (robot, link) = start(SimConfig {
+        speed: 20.0,
+        ..SimConfig::default()
+    });
+    let r = request("moveto", &["sideboard1"]);
+    link.start(&r).unwrap();
+    let mut lefts = Vec::new();
+    let report = loop {
+        match link.recv_timeout(WAIT) {
+            Some(RobotEvent::Progress { id, left }) => {
+                assert_eq!(id, r.id);
+                lefts.push(left);
+            }
+            Some(RobotEvent::Result(report)) => break report,
+            Some(_) => {}
+            None => panic!("no result of the drive"),
+        }
+    };
+    assert_eq!(report.outcome, Outcome::Succeeded);
+    assert!(!lefts.is_empty(), "no progress on a long drive");
+    assert!(lefts.windows(2).all(|w| w[1] < w[0]), "{lefts:?}");
+    robot.shutdown().unwrap();
+}
+
+/// The schedule's `silent`: the robot stays, sends percepts, and never ends the look;
+/// a cancel ends it, cancelled.
+#[test]
+fn a_silent_action_ends_only_when_cancelled() {
+    let home = steward_core::Home::paper();
+    let world = steward_core::World::paper();
+    let text = r#"{"version": 1, "rules": [{"when": {"action": "checkdistance"},
+        "then": [{"silent": {}}]}]}"#;
+    let schedule = sim::Schedule::parse(text, "<test>", &home, &world).unwrap();
+    let (robot, link) = start(SimConfig {
+        speed: 50.0,
+        schedule,
+        ..SimConfig::default()
+    });
+    let r = about(request("checkdistance", &["pepsi1"]), "pepsi", None);
+    link.start(&r).unwrap();
+    let mut percepts = 0;
+    let until = Instant::now() + Duration::from_millis(600);
+    while Instant::now() < until {
+        match link.recv_timeout(Duration::from_millis(50)) {
+            Some(RobotEvent::Percept(_)) => percepts += 1,
+            Some(RobotEvent::Result(r)) => panic!("a silent look ended: {r:?}"),
+            Some(RobotEvent::Progress { .. }) => panic!("a silent look sent progress"),
+            _ => {}
+        }
+    }
+    assert!(percepts > 0, "the silent robot sent no percepts");
+    link.cancel(r.id).unwrap();
+    let report = loop {
+        match link.recv_timeout(WAIT) {
+            Some(RobotEvent::Result(report)) => break report,
+            Some(_) => {}
+            None => panic!("no result after the cancel"),
+        }
+    };
+    assert_eq!(report.outcome, Outcome::Cancelled);
+    robot.shutdown().unwrap();
 }

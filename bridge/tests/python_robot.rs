@@ -92,7 +92,7 @@ fn act(link: &Link, r: ActionRequest) -> (ActionReport, Vec<Heard>) {
         match link.recv_timeout(deadline.saturating_duration_since(Instant::now())) {
             Some(RobotEvent::Result(report)) if report.id == r.id => return (report, heard),
             Some(RobotEvent::Heard(h)) => heard.push(h),
-            Some(RobotEvent::Percept(_) | RobotEvent::Arrived) => {}
+            Some(RobotEvent::Percept(_) | RobotEvent::Arrived | RobotEvent::Progress { .. }) => {}
             Some(other) => panic!("{}: unexpected {other:?}", r.call),
             None => panic!(
                 "{}: no result from the Python robot within {WAIT:?}",
@@ -373,7 +373,7 @@ fn a_question_asked_and_answered(link: &Link) {
                 assert_eq!(report.outcome, Outcome::Succeeded);
                 return;
             }
-            Some(RobotEvent::Percept(_)) => {}
+            Some(RobotEvent::Percept(_) | RobotEvent::Progress { .. }) => {}
             other => panic!("answerquestion: {other:?}"),
         }
     }

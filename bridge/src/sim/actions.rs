@@ -69,7 +69,14 @@ pub(super) fn plan(sim: &mut Sim, request: ActionRequest) -> Running {
         finish: Finish::Fail(String::new()),
         sweep: false,
         cancelled: false,
+        silent: None,
     };
+    if let Some(i) = sim.armed.silent.iter().position(|(a, _)| *a == name) {
+        let (_, ignore_cancel) = sim.armed.silent.remove(i);
+        running.duration = f64::INFINITY;
+        running.silent = Some(ignore_cancel);
+        return running;
+    }
     if let Some(i) = sim.armed.fail.iter().position(|(a, _)| *a == name) {
         let (_, reason) = sim.armed.fail.remove(i);
         running.duration = 1.0;

@@ -26,8 +26,15 @@ use steward_core::robot::{ActionId, ActionReport, ActionRequest, Heard, Met, Out
 pub enum Output {
     Percept(Percept),
     Heard(Heard),
+    /// The action with this id runs on and needs about this many simulated seconds more.
+    Progress(ActionId, f64),
     Result(ActionReport),
 }
+
+/// Actions longer than this (simulated seconds) say how they progress ...
+const PROGRESS_FROM: f64 = 8.0;
+/// ... every this many simulated seconds.
+const PROGRESS_EVERY: f64 = 4.0;
 
 /// The simulated robot.
 pub struct Sim {
@@ -68,6 +75,8 @@ pub(super) struct Armed {
     pub answers: Vec<(Option<String>, Forced)>,
     pub stand: Vec<(String, Side, bool)>,
     pub fail: Vec<(String, String)>,
+    /// Actions that will never end, and whether each ignores a cancel too.
+    pub silent: Vec<(String, bool)>,
 }
 
 /// A forced answer: its text, or its style (and for `wrong`, the furniture to name).
@@ -108,6 +117,8 @@ pub(super) struct Running {
     /// The camera sweeps the plane (checkdistance, detplane): a wider field of view.
     pub sweep: bool,
     pub cancelled: bool,
+    /// A scheduled silence: the action never ends (and, if true, ignores a cancel).
+    pub silent: Option<bool>,
 }
 
 pub(super) enum Mid {
@@ -317,6 +328,10 @@ impl Sim {
     /// Asks the running action to stop; it ends with the next step.
     pub fn cancel(&mut self, id: ActionId) {
         match &mut self.running {
+            Some(r) if r.request.id == id && r.silent == Some(true) => {
+                let note = format!("a cancel for {id}, which is silent, was ignored");
+                self.note(note);
+            }
             Some(r) if r.request.id == id => r.cancelled = true,
             _ => self.note(format!(
                 "a cancel for {id}, which is not running, was ignored"
@@ -342,8 +357,17 @@ impl Sim {
             self.end(r, None);
             return std::mem::take(&mut self.out);
         }
+        let before = r.elapsed;
         r.elapsed += self.tick;
         self.world.time += self.tick;
+        let (every, left) = (PROGRESS_EVERY, r.duration - r.elapsed);
+        if r.silent.is_none()
+            && r.duration > PROGRESS_FROM
+            && left > 0.0
+            && (before / every).floor() < (r.elapsed / every).floor()
+        {
+            self.out.push(Output::Progress(r.request.id, left));
+        }
         let moving = self.drive(&r);
         while r
             .events

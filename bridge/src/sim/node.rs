@@ -9,7 +9,9 @@ use super::{SimConfig, world_to_wire};
 use crate::config::BridgeConfig;
 use crate::error::BridgeError;
 use crate::keys::Keys;
-use crate::wire::convert::{heard_to_wire, percept_to_wire, report_to_wire, request_from_wire};
+use crate::wire::convert::{
+    heard_to_wire, percept_to_wire, progress_to_wire, report_to_wire, request_from_wire,
+};
 use crate::wire::{self, CancelMsg, PerceptMsg, RequestMsg, SayMsg, WIRE_VERSION};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{Receiver, RecvTimeoutError, Sender, channel};
@@ -83,6 +85,7 @@ pub fn spawn(bridge: &BridgeConfig, config: SimConfig) -> Result<SimHandle, Brid
     };
     let outlets = Outlets {
         result: publisher(keys.result(), true)?,
+        progress: publisher(keys.progress(), true)?,
         percept: publisher(keys.percept(), false)?,
         heard: publisher(keys.heard(), true)?,
     };
@@ -313,8 +316,12 @@ fn subscribe(
     Ok(declared)
 }
 
+/// The robot's publishers. Results, progress and speech block when the network is
+/// congested (Zenoh's reliable default, never dropped); percepts are dropped rather
+/// than wait: a newer one will say the same.
 struct Outlets {
     result: Publisher<'static>,
+    progress: Publisher<'static>,
     percept: Publisher<'static>,
     heard: Publisher<'static>,
 }
@@ -458,6 +465,13 @@ impl Node {
                         h.text
                     ));
                     let _ = self.out.heard.put(wire::encode(&heard_to_wire(&h))).wait();
+                }
+                Output::Progress(id, left) => {
+                    let wall = Duration::try_from_secs_f64((left / self.speed).max(0.0))
+                        .unwrap_or(MAX_WAIT)
+                        .min(MAX_WAIT);
+                    let msg = progress_to_wire(id, wall, None);
+                    let _ = self.out.progress.put(wire::encode(&msg)).wait();
                 }
                 Output::Result(r) => {
                     let how = match &r.outcome {

@@ -192,6 +192,13 @@ impl Sim {
                 Some(a) => self.armed.fail.push((a, reason)),
                 None => self.note(format!("fail: no action to fail ({reason})")),
             },
+            Effect::Silent {
+                action: named,
+                ignore_cancel,
+            } => match named.or(action.map(str::to_string)) {
+                Some(a) => self.armed.silent.push((a, ignore_cancel)),
+                None => self.note("silent: no action to keep silent".into()),
+            },
             Effect::Say { person, text } => self.out.push(super::engine::Output::Heard(Heard {
                 speaker: Some(person),
                 text,

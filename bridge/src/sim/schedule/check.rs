@@ -218,6 +218,15 @@ fn check_effect(
                 return Err(c.invalid(format!("{at}.fail.action"), format!("unknown action '{a}'")));
             }
         }
+        Effect::Silent {
+            action: Some(a), ..
+        } if signature(a).is_none() => {
+            return Err(c.invalid(
+                format!("{at}.silent.action"),
+                format!("unknown action '{a}'"),
+            ));
+        }
+        Effect::Silent { .. } => {}
         Effect::Say { person: p, text } => {
             person("say.person", p)?;
             if text.trim().is_empty() {

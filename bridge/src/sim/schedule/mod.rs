@@ -205,6 +205,15 @@ pub enum Effect {
         #[serde(default, skip_serializing_if = "Option::is_none")]
         action: Option<String>,
     },
+    /// The next run of `action` (the triggering one if not given) never ends: the robot
+    /// stays alive, keeps sending percepts and sends no result and no progress. It
+    /// answers a cancel (`"cancelled"`) unless `ignore_cancel`.
+    Silent {
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        action: Option<String>,
+        #[serde(default)]
+        ignore_cancel: bool,
+    },
     /// A person says something now (it is heard on `speech/heard`).
     Say { person: String, text: String },
     /// The arm works again.
@@ -309,6 +318,7 @@ mod tests {
             "answer",
             "stand",
             "fail",
+            "silent",
             "say",
             "unstick",
             "move_person",
