@@ -384,10 +384,12 @@ impl Executive {
             return false;
         }
         let asked = r.call.args.first().cloned().unwrap_or_default();
+        // Names match as people say them: "Alice", "ALICE" and alice are one.
+        let same = |a: Option<&str>, b: &str| a.is_some_and(|a| a.eq_ignore_ascii_case(b));
         let from_them = h.speaker.as_deref().is_none_or(|s| {
-            s == asked
-                || self.people.track(&asked) == Some(s)
-                || self.people.name(&asked) == Some(s)
+            same(Some(&asked), s)
+                || same(self.people.track(&asked), s)
+                || same(self.people.name(&asked), s)
         });
         if !from_them {
             return false;

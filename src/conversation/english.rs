@@ -112,6 +112,7 @@ impl<'a> English<'a> {
                 )
             }
             Replan::Failed { action, reason } => {
+                let reason = steward_core::text::shown(reason);
                 format!("{} did not work: {reason}", self.doing(action))
             }
             Replan::FailedAgain(first) => format!("{}, again", self.replan(first)),

@@ -9,21 +9,44 @@ use rustyline::hint::Hinter;
 use rustyline::history::DefaultHistory;
 use rustyline::validate::Validator;
 use rustyline::{Config, Context, Editor, ExternalPrinter, Helper};
+use std::borrow::Cow;
 use std::io::BufRead;
 use std::path::PathBuf;
-use std::sync::mpsc::{Receiver, Sender, channel};
+use std::sync::mpsc::{Receiver, Sender, channel, sync_channel};
 use std::sync::{Arc, Mutex};
+use steward_core::text::{MAX_TEXT, cut_note, shown};
 
-/// A line, or the end of input.
+/// A line, one that could not be read (and why, for the log), or the end of input.
 pub enum Line {
     Text(String),
+    Unreadable(String),
     End,
 }
 
 /// Prints above the prompt when a prompt is shown, else to stdout.
 pub type Printer = Arc<Mutex<Option<Box<dyn ExternalPrinter + Send>>>>;
 
+/// `text` as it may reach a terminal: each of its lines shown with its control
+/// characters written out and cut at [`steward_core::text::MAX_TEXT`] bytes (the line
+/// breaks of a text of several lines are kept; a break inside something from outside
+/// was written out where it was put in the line).
+pub fn safe(text: &str) -> Cow<'_, str> {
+    let any = text.split('\n').any(|l| matches!(shown(l), Cow::Owned(_)));
+    if !any {
+        return Cow::Borrowed(text);
+    }
+    Cow::Owned(
+        text.split('\n')
+            .map(|l| shown(l).into_owned())
+            .collect::<Vec<_>>()
+            .join("\n"),
+    )
+}
+
+/// Prints a line of the conversation, made [`safe`], above the prompt when a prompt is
+/// shown, else to stdout.
 pub fn print(printer: &Printer, text: &str) {
+    let text = safe(text);
     let mut guard = printer.lock().unwrap_or_else(|e| e.into_inner());
     match guard.as_mut() {
         Some(p) => {
@@ -39,6 +62,7 @@ pub fn print(printer: &Printer, text: &str) {
 /// goes above the prompt, as the conversation's do, so as not to break the line being
 /// typed.
 pub fn log(printer: &Printer, text: &str) {
+    let text = safe(text);
     let mut guard = printer.lock().unwrap_or_else(|e| e.into_inner());
     match guard.as_mut() {
         Some(p) if std::io::IsTerminal::is_terminal(&std::io::stderr()) => {
@@ -153,37 +177,93 @@ pub fn terminal(
     Ok((rx, printer, taken_tx))
 }
 
-/// Reads lines from stdin (a script) on a thread of its own, one each time `ready` says
-/// the conversation can take the next.
-pub fn script() -> (Receiver<Line>, Sender<()>) {
-    let (tx, rx) = channel();
-    let (ready_tx, ready_rx) = channel::<()>();
+/// Reads lines from stdin (a script) on a thread of its own, a line or two ahead of
+/// the conversation (so that it sees a `:quit` coming while the robot still works). A
+/// line is kept to [`steward_core::text::MAX_TEXT`] bytes, the rest of it read and
+/// dropped with a note, so a line of megabytes costs no memory; a line that is not
+/// UTF-8 is [`Line::Unreadable`], and the lines after it are read on.
+pub fn script() -> Receiver<Line> {
+    let (tx, rx) = sync_channel(1);
     std::thread::Builder::new()
         .name("steward-script".into())
         .spawn(move || {
             let stdin = std::io::stdin();
-            let mut lines = stdin.lock().lines();
-            while ready_rx.recv().is_ok() {
-                match lines.next() {
-                    Some(Ok(l)) => {
-                        if tx.send(Line::Text(l)).is_err() {
-                            return;
-                        }
-                    }
-                    Some(Err(e)) => {
+            let mut input = stdin.lock();
+            for number in 1.. {
+                let line = match read_line(&mut input, MAX_TEXT) {
+                    Ok(Some(bytes)) => decode(bytes, number),
+                    Ok(None) => Line::End,
+                    Err(e) => {
                         eprintln!("steward: cannot read stdin: {e}");
-                        let _ = tx.send(Line::End);
-                        return;
+                        Line::End
                     }
-                    None => {
-                        let _ = tx.send(Line::End);
-                        return;
-                    }
+                };
+                let end = matches!(line, Line::End);
+                if tx.send(line).is_err() || end {
+                    return;
                 }
             }
         })
         .expect("the script thread starts");
-    (rx, ready_tx)
+    rx
+}
+
+/// A line read: its first bytes (at most the most kept), and how many more were dropped.
+struct Read {
+    kept: Vec<u8>,
+    dropped: usize,
+}
+
+/// Reads up to the next line break, keeping at most `max` bytes; `None` at the end.
+fn read_line(input: &mut impl BufRead, max: usize) -> std::io::Result<Option<Read>> {
+    let mut line = Read {
+        kept: Vec::new(),
+        dropped: 0,
+    };
+    let mut any = false;
+    loop {
+        let buf = input.fill_buf()?;
+        if buf.is_empty() {
+            return Ok(any.then_some(line));
+        }
+        any = true;
+        let (part, done) = match buf.iter().position(|b| *b == b'\n') {
+            Some(i) => (&buf[..i], Some(i + 1)),
+            None => (buf, None),
+        };
+        let room = max.saturating_sub(line.kept.len()).min(part.len());
+        line.kept.extend_from_slice(&part[..room]);
+        line.dropped += part.len() - room;
+        let used = done.unwrap_or(part.len());
+        input.consume(used);
+        if done.is_some() {
+            if line.kept.last() == Some(&b'\r') {
+                line.kept.pop();
+            }
+            return Ok(Some(line));
+        }
+    }
+}
+
+/// A line's bytes as text: cut ones end with a note of how much was cut; bytes that are
+/// not UTF-8 make the line unreadable, with where.
+fn decode(mut line: Read, number: usize) -> Line {
+    if line.dropped > 0
+        && let Err(e) = std::str::from_utf8(&line.kept)
+        && e.error_len().is_none()
+    {
+        // Cut inside a character: the character goes with the rest.
+        line.dropped += line.kept.len() - e.valid_up_to();
+        line.kept.truncate(e.valid_up_to());
+    }
+    match String::from_utf8(line.kept) {
+        Ok(text) if line.dropped == 0 => Line::Text(text),
+        Ok(text) => Line::Text(format!("{text} {}", cut_note(line.dropped))),
+        Err(e) => Line::Unreadable(format!(
+            "line {number} of the input is not UTF-8 (at byte {}); it is skipped",
+            e.utf8_error().valid_up_to() + 1
+        )),
+    }
 }
 
 /// Where the history is kept: `$STEWARD_HISTORY`, else `~/.local/share/steward/history`.

@@ -19,6 +19,7 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 use steward_bridge::Commander;
 use steward_core::robot::ActionCall;
+use steward_core::text::shown;
 use steward_executive::{ActionEnd, ActionRole, Executive, Note, Replan};
 use steward_parser::{Belief, Parser, Unsupported, Utterance, UtteranceKind};
 
@@ -96,7 +97,7 @@ impl Conversation {
     /// Prints a line of the console (not spoken); a service logs it.
     fn say(&self, text: &str) {
         if self.service {
-            tracing::info!("{}", text.trim_start());
+            tracing::info!("{}", input::safe(text.trim_start()));
         } else {
             input::print(&self.printer, text);
         }
@@ -105,7 +106,7 @@ impl Conversation {
     /// Writes a line to the log.
     fn log(&self, text: &str) {
         if self.service {
-            tracing::warn!("{}", text.trim_start_matches("steward: "));
+            tracing::warn!("{}", input::safe(text.trim_start_matches("steward: ")));
         } else {
             input::log(&self.printer, text);
         }
@@ -173,6 +174,10 @@ impl Conversation {
                         self.line(&l);
                         let _ = taken.send(());
                     }
+                    Ok(Line::Unreadable(why)) => {
+                        self.log(&format!("steward: {why}"));
+                        let _ = taken.send(());
+                    }
                     Ok(Line::End) | Err(std::sync::mpsc::TryRecvError::Disconnected) => {
                         ended = true;
                         break;
@@ -188,34 +193,51 @@ impl Conversation {
         for line in std::mem::take(&mut self.preface) {
             self.say(&line);
         }
-        let (lines, ready) = input::script();
-        let _ = ready.send(());
-        loop {
-            self.pump(Duration::from_millis(20));
-            match lines.try_recv() {
-                Ok(Line::Text(l)) => {
-                    self.line(&l);
-                    if self.quit {
-                        break;
-                    }
-                    self.wait_until_ready(options.drain);
-                    let _ = ready.send(());
-                }
-                Ok(Line::End) | Err(std::sync::mpsc::TryRecvError::Disconnected) => break,
-                Err(std::sync::mpsc::TryRecvError::Empty) => {}
-            }
-        }
-        self.wait_until_idle(options.drain);
+        self.script(options.drain);
         Ok(())
     }
 
-    /// For a script: the robot is ready for the next line when it serves no order, or
-    /// waits for an answer.
-    fn wait_until_ready(&mut self, limit: Duration) {
-        let start = Instant::now();
-        while self.exec.busy() && self.exec.question().is_none() && start.elapsed() < limit {
+    /// Runs a script: each line when the robot is ready for it (it serves no order, or
+    /// waits for an answer, or `drain` has passed since the last line), except `:quit`,
+    /// which is answered at once, even while the robot works or floods.
+    fn script(&mut self, drain: Duration) {
+        use std::sync::mpsc::TryRecvError;
+        let lines = input::script();
+        let mut next: Option<Line> = None;
+        let mut since = Instant::now();
+        loop {
             self.pump(Duration::from_millis(20));
+            if next.is_none() {
+                next = match lines.try_recv() {
+                    Ok(l) => Some(l),
+                    Err(TryRecvError::Disconnected) => Some(Line::End),
+                    Err(TryRecvError::Empty) => None,
+                };
+            }
+            let ready =
+                !self.exec.busy() || self.exec.question().is_some() || since.elapsed() >= drain;
+            match next.take() {
+                Some(Line::Text(l)) if is_quit(&l) => {
+                    self.line(&l);
+                    if self.exec.busy() {
+                        self.say("steward: stopping with an order unfinished.");
+                    }
+                    return;
+                }
+                Some(Line::End) => break,
+                Some(l) if !ready => next = Some(l),
+                Some(Line::Text(l)) => {
+                    self.line(&l);
+                    since = Instant::now();
+                }
+                Some(Line::Unreadable(why)) => {
+                    self.log(&format!("steward: {why}"));
+                    since = Instant::now();
+                }
+                None => {}
+            }
         }
+        self.wait_until_idle(drain);
     }
 
     fn wait_until_idle(&mut self, limit: Duration) {
@@ -245,8 +267,12 @@ impl Conversation {
 
     fn note(&mut self, note: Note) {
         if let Note::Heard { speaker, text } = &note {
-            let who = speaker.clone().unwrap_or_else(|| self.speaker());
-            self.say(&format!("{who} (heard): {text}"));
+            // A speaker is who `:as` would take them for: "Alice" and "ALICE" are alice.
+            let who = match speaker {
+                Some(s) => self.person(s).unwrap_or_else(|| s.clone()),
+                None => self.speaker(),
+            };
+            self.say(&format!("{} (heard): {}", shown(&who), shown(text)));
             self.utterance(&who, text);
             return;
         }
@@ -300,6 +326,8 @@ impl Conversation {
     }
 
     fn line(&mut self, line: &str) {
+        // A line pasted at the terminal is cut as a script's is on reading.
+        let line = steward_core::text::cut(line);
         let line = line.trim();
         if line.is_empty() {
             return;
@@ -333,7 +361,8 @@ impl Conversation {
                         .map(|p| p.id.clone())
                         .collect();
                     self.say(&format!(
-                        "steward: no person '{arg}' in this home; the people are {}",
+                        "steward: no person '{}' in this home; the people are {}",
+                        shown(arg),
                         people.join(", ")
                     ));
                 }
@@ -365,7 +394,8 @@ impl Conversation {
             "help" => self.say(HELP),
             "quit" | "exit" | "q" => self.quit = true,
             other => self.say(&format!(
-                "steward: unknown command ':{other}'; ':help' lists them"
+                "steward: unknown command ':{}'; ':help' lists them",
+                shown(other)
             )),
         }
     }
@@ -378,7 +408,10 @@ impl Conversation {
             match arg.trim_start_matches('#').parse::<u64>() {
                 Ok(n) => Some(n),
                 Err(_) => {
-                    self.say(&format!("steward: ':cancel {arg}': not an order number"));
+                    self.say(&format!(
+                        "steward: ':cancel {}': not an order number",
+                        shown(arg)
+                    ));
                     return;
                 }
             }
@@ -561,6 +594,13 @@ impl Conversation {
         w.dedup();
         w
     }
+}
+
+/// Whether a line is `:quit` (or `:exit`, `:q`).
+fn is_quit(line: &str) -> bool {
+    line.trim()
+        .strip_prefix(':')
+        .is_some_and(|c| matches!(c.trim(), "quit" | "exit" | "q"))
 }
 
 const HELP: &str = "\
