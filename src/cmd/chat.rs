@@ -157,6 +157,7 @@ pub(super) fn exec_config(
         m.switch_off(&mut config);
     }
     config.limits.budget = reasoning.budget();
+    config.deadlines.scale = reasoning.deadline_scale;
     config
 }
 

@@ -33,6 +33,21 @@ pub struct Reasoning {
     /// one order to the next).
     #[arg(long = "without", value_name = "MECHANISM", value_enum)]
     pub without: Vec<Mechanism>,
+    /// How long the robot may be silent at an action before it counts as no answer,
+    /// as a multiple (0.01 to 100) of its kind's deadline (a look 20 s, the arm 60 s, a
+    /// drive 30 s and 4 s a metre of the arena's diagonal; docs/protocol.md): more for
+    /// a slow robot. A robot may also extend one action's by sending progress.
+    #[arg(long, value_name = "X", default_value_t = 1.0, value_parser = deadline_scale)]
+    pub deadline_scale: f64,
+}
+
+/// `--deadline-scale`: a finite multiple from 0.01 to 100.
+fn deadline_scale(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(x) if (0.01..=100.0).contains(&x) => Ok(x),
+        Ok(x) => Err(format!("{x} is not between 0.01 and 100")),
+        Err(e) => Err(e.to_string()),
+    }
 }
 
 /// A mechanism of the paper's framework that `--without` switches off.
@@ -79,6 +94,7 @@ impl Default for Reasoning {
             budget_ms: DEFAULT_BUDGET_MS,
             laws: None,
             without: Vec::new(),
+            deadline_scale: 1.0,
         }
     }
 }

@@ -32,6 +32,10 @@ pub struct Args {
     /// Do not log each action to stderr.
     #[arg(long)]
     pub quiet: bool,
+    /// Also publish the camera's picture RATE times a second, besides the percepts of
+    /// the actions: a robot whose perception floods (for testing a brain under load).
+    #[arg(long, value_name = "RATE")]
+    pub flood: Option<f64>,
 }
 
 /// How the simulated robot behaves: the flags `steward sim` and the built-in robot of
@@ -159,6 +163,10 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     if !connect.is_empty() {
         line += &format!(", connecting to {}", connect.join(", "));
     }
+    let flood = match args.flood {
+        Some(rate) => Some(robot.stream_percepts(rate).context("--flood")?),
+        None => None,
+    };
     println!("{line} (seed {seed}, speed {speed}x); Ctrl-C to stop");
     std::io::stdout().flush().ok();
 
@@ -177,6 +185,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         while robot.is_running() {
             std::thread::sleep(Duration::from_millis(200));
         }
+    }
+    if let Some(stream) = flood {
+        stream.stop()?;
     }
     robot.shutdown()?;
     Ok(ExitCode::SUCCESS)

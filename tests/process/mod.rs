@@ -155,6 +155,11 @@ impl Steward {
         }
     }
 
+    /// The process id, to read what the system says of it (its memory).
+    pub fn pid(&self) -> u32 {
+        self.child.id()
+    }
+
     /// The transcript as one text.
     pub fn text(&self) -> String {
         self.transcript.join("\n")
