@@ -77,7 +77,14 @@ fn a_robot_that_never_answers_is_no_evidence() {
 #[test]
 fn a_result_is_not_lost_in_a_flood() {
     let ep = free_endpoint();
-    let flood = ["--speed", "100", "--flood", "5000", "--quiet", "--no-answers"];
+    let flood = [
+        "--speed",
+        "100",
+        "--flood",
+        "5000",
+        "--quiet",
+        "--no-answers",
+    ];
     let _robot = sim(&ep, &flood);
     let mut chat = Steward::start(&["chat", "--connect", &ep, "--no-memory"]);
     chat.send("bring me a pepsi");
@@ -96,7 +103,14 @@ fn quit_is_at_once_during_a_flood() {
     let ep = free_endpoint();
     let _robot = sim(
         &ep,
-        &["--speed", "0.05", "--flood", "5000", "--quiet", "--no-answers"],
+        &[
+            "--speed",
+            "0.05",
+            "--flood",
+            "5000",
+            "--quiet",
+            "--no-answers",
+        ],
     );
     let mut chat = Steward::start(&["chat", "--connect", &ep, "--no-memory", "-v"]);
     chat.send("bring me a pepsi");

@@ -92,6 +92,13 @@ impl Steward {
         stdin.flush().expect("steward reads its input");
     }
 
+    /// Types bytes as they are (text that is not UTF-8, a line of megabytes).
+    pub fn send_bytes(&mut self, bytes: &[u8]) {
+        let stdin = self.stdin.as_mut().expect("stdin still open");
+        stdin.write_all(bytes).expect("steward reads its input");
+        stdin.flush().expect("steward reads its input");
+    }
+
     /// Ends the input, as Ctrl-D would.
     pub fn close_input(&mut self) {
         drop(self.stdin.take());
