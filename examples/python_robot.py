@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
-"""A toy robot for steward, written from docs/protocol.md alone (protocol version 2).
+"""A toy robot for steward, written from docs/protocol.md alone (protocol version 3).
 
 It speaks the protocol with the eclipse-zenoh package (pip install eclipse-zenoh==1.10.0)
 and pretends to do every action of the serve-drink laws and of the GPSR laws at once. It
 keeps track of where it is, what its gripper holds and what is in its basket; it has
 people of its own (where they are, how they look, their names, its tracks of them) and
 things on furniture; people answer "where is X?" with a fixed sentence, and ask a fixed
-question when invited to. It sends a percept with every result.
+question when invited to. It sends a percept with every result, and progress every
+two seconds while an action lasts (waiting for a person's question, say).
 
     python3 examples/python_robot.py --connect tcp/127.0.0.1:7447   # steward chat --listen ...
     python3 examples/python_robot.py --listen tcp/127.0.0.1:7447    # steward chat --connect ...
@@ -27,8 +28,13 @@ try:
 except ImportError:
     sys.exit("python_robot: the zenoh package is missing: pip install eclipse-zenoh==1.10.0")
 
-VERSION = 2
-READS = (1, 2)
+VERSION = 3
+READS = (1, 2, 3)
+
+# While an action lasts, progress goes out this often (seconds), saying it needs this
+# much longer: steward then waits past the deadline of the action's kind.
+PROGRESS_EVERY = 2.0
+PROGRESS_LEFT = 10.0
 
 # The robot's people: its track of each, the name they give, where they are (a site,
 # and the room it is in), and how they look in the laws' words. `alice` and `bob` are
@@ -342,9 +348,13 @@ def main():
     p = opts.prefix
     session = open_session(opts)
 
-    results = session.declare_publisher(f"{p}/action/result")
-    percepts = session.declare_publisher(f"{p}/percept")
-    heard = session.declare_publisher(f"{p}/speech/heard")
+    # Results, progress and speech must arrive: they wait when the network is busy.
+    # Percepts may be dropped: a newer one says the same.
+    block, drop = zenoh.CongestionControl.BLOCK, zenoh.CongestionControl.DROP
+    results = session.declare_publisher(f"{p}/action/result", congestion_control=block)
+    progress = session.declare_publisher(f"{p}/action/progress", congestion_control=block)
+    percepts = session.declare_publisher(f"{p}/percept", congestion_control=drop)
+    heard = session.declare_publisher(f"{p}/speech/heard", congestion_control=block)
 
     def put(publisher, message):
         # A put before steward's subscriber is known is lost: give it a moment.
@@ -425,7 +435,20 @@ def main():
         if stop:
             put(results, {"v": VERSION, "id": rid, "outcome": "cancelled", "place": robot.place})
             return
-        outcome, reason, percept, met = robot.act(msg)
+        done = threading.Event()
+
+        def still_at_it():
+            while not done.wait(PROGRESS_EVERY):
+                name = msg.get("action", {}).get("name")
+                put(progress, {"v": VERSION, "id": rid, "left_s": PROGRESS_LEFT, "doing": name})
+
+        ticker = threading.Thread(target=still_at_it, daemon=True)
+        ticker.start()
+        try:
+            outcome, reason, percept, met = robot.act(msg)
+        finally:
+            done.set()
+            ticker.join()
         put(percepts, dict(percept, v=VERSION))
         result = {"v": VERSION, "id": rid, "outcome": outcome, "place": robot.place, "percept": percept}
         if reason:
