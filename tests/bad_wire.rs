@@ -130,7 +130,7 @@ fn bad_messages_mid_order_are_logged_and_skipped_and_the_pepsi_is_served() {
         (
             k.result(),
             br#"{"v":99,"id":1,"outcome":"succeeded"}"#,
-            "protocol version 99, but this steward speaks version 2 (and reads version 1)",
+            "protocol version 99, but this steward speaks version 3 (and reads version 1)",
         ),
         (
             k.result(),
@@ -179,8 +179,8 @@ fn bad_messages_mid_order_are_logged_and_skipped_and_the_pepsi_is_served() {
         ),
         (
             k.heard(),
-            br#"{"v":3,"speaker":"alice","text":"bring me a coke"}"#,
-            "speech/heard could not be read (protocol version 3",
+            br#"{"v":4,"speaker":"alice","text":"bring me a coke"}"#,
+            "speech/heard could not be read (protocol version 4",
         ),
         (k.percept(), out_of_range.as_bytes(), "number out of range)"),
         (

@@ -263,8 +263,8 @@ fn what_cannot_be_read_is_reported_and_skipped_and_the_link_goes_on() {
         ),
         (
             robot.keys.percept(),
-            br#"{"v":3,"time":0}"#.to_vec(),
-            "protocol version 3",
+            br#"{"v":4,"time":0}"#.to_vec(),
+            "protocol version 4",
         ),
         (
             robot.keys.heard(),
