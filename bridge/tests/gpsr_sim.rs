@@ -748,8 +748,10 @@ fn a_gpsr_run(seed: u64) -> Vec<Output> {
     }
     // Request ids differ from run to run of the tests, not of the simulator.
     for o in &mut all {
-        if let Output::Result(r) = o {
-            r.id = steward_core::robot::ActionId(0);
+        match o {
+            Output::Result(r) => r.id = steward_core::robot::ActionId(0),
+            Output::Progress(id, _) => *id = steward_core::robot::ActionId(0),
+            _ => {}
         }
     }
     all
