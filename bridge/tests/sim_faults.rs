@@ -468,6 +468,7 @@ fn one_order(seed: u64) -> Vec<Output> {
                 r.id = steward_core::robot::ActionId(0);
                 Output::Result(r)
             }
+            Output::Progress(_, left) => Output::Progress(steward_core::robot::ActionId(0), left),
             other => other,
         }));
     }

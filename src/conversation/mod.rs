@@ -197,14 +197,16 @@ impl Conversation {
         Ok(())
     }
 
-    /// Runs a script: each line when the robot is ready for it (it serves no order, or
-    /// waits for an answer, or `drain` has passed since the last line), except `:quit`,
-    /// which is answered at once, even while the robot works or floods.
+    /// Runs a script: the first line at once, and each after it once the robot is ready
+    /// after the line before (it serves no order, or waits for an answer, or `drain`
+    /// has passed), except `:quit`, which is answered at once, even while the robot
+    /// works or floods.
     fn script(&mut self, drain: Duration) {
         use std::sync::mpsc::TryRecvError;
         let lines = input::script();
         let mut next: Option<Line> = None;
-        let mut since = Instant::now();
+        // Since when the robot works on the last line taken, until it is ready again.
+        let mut working: Option<Instant> = None;
         loop {
             self.pump(Duration::from_millis(20));
             if next.is_none() {
@@ -214,8 +216,12 @@ impl Conversation {
                     Err(TryRecvError::Empty) => None,
                 };
             }
-            let ready =
-                !self.exec.busy() || self.exec.question().is_some() || since.elapsed() >= drain;
+            if working.is_some_and(|since| {
+                !self.exec.busy() || self.exec.question().is_some() || since.elapsed() >= drain
+            }) {
+                working = None;
+            }
+            let ready = working.is_none();
             match next.take() {
                 Some(Line::Text(l)) if is_quit(&l) => {
                     self.line(&l);
@@ -228,12 +234,9 @@ impl Conversation {
                 Some(l) if !ready => next = Some(l),
                 Some(Line::Text(l)) => {
                     self.line(&l);
-                    since = Instant::now();
+                    working = Some(Instant::now());
                 }
-                Some(Line::Unreadable(why)) => {
-                    self.log(&format!("steward: {why}"));
-                    since = Instant::now();
-                }
+                Some(Line::Unreadable(why)) => self.log(&format!("steward: {why}")),
                 None => {}
             }
         }
