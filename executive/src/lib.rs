@@ -293,6 +293,9 @@ pub struct Executive {
     /// Without cautious reasoning: the fluents whose values were observed (the others a
     /// static law could derive are left open).
     observed: BTreeSet<steward_reasoner::asp::Term>,
+    /// The robot's time of the percept in the last result: a percept taken before it
+    /// (a camera thread's, published late) says nothing of the world after that action.
+    last_result_time: Option<f64>,
     notes: Vec<Note>,
 }
 
@@ -367,6 +370,7 @@ impl Executive {
             last_learned: Vec::new(),
             presence: Presence::Here,
             observed: BTreeSet::new(),
+            last_result_time: None,
             notes: Vec::new(),
         })
     }

@@ -284,8 +284,16 @@ impl Executive {
 
     pub(super) fn event(&mut self, e: RobotEvent) {
         match e {
-            RobotEvent::Arrived => self.robot_arrived(),
+            RobotEvent::Arrived => {
+                // A robot that restarted starts its clock again.
+                self.last_result_time = None;
+                self.robot_arrived();
+            }
             RobotEvent::Lost => self.robot_lost(),
+            RobotEvent::Percept(p) if self.last_result_time.is_some_and(|t| p.time < t) => {
+                // Older than the last action's end (a camera thread's picture that went
+                // out after the result): the result's own percept is newer evidence.
+            }
             RobotEvent::Result(report) => {
                 let Some(r) = self
                     .current
@@ -303,6 +311,9 @@ impl Executive {
                     )));
                     return;
                 };
+                if let Some(p) = &report.percept {
+                    self.last_result_time = Some(p.time);
+                }
                 let waits = r.asked.is_some()
                     && r.answer.is_none()
                     && report.outcome == ActOutcome::Succeeded;
