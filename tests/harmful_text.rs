@@ -72,13 +72,18 @@ impl Recogniser {
     }
 }
 
-/// A schedule file of rules, in a directory of the test's own.
-fn schedule(name: &str, rules: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("steward-harm-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(name);
-    std::fs::write(&path, format!(r#"{{"version": 1, "rules": [{rules}]}}"#)).unwrap();
-    path
+/// A schedule file of rules, removed when dropped.
+fn schedule(rules: &str) -> tempfile::NamedTempFile {
+    let file = tempfile::Builder::new()
+        .suffix(".json")
+        .tempfile()
+        .expect("a temporary file");
+    std::fs::write(
+        file.path(),
+        format!(r#"{{"version": 1, "rules": [{rules}]}}"#),
+    )
+    .expect("the schedule is written");
+    file
 }
 
 /// The most memory the process ever held, in kB (Linux's VmHWM).
@@ -98,11 +103,10 @@ fn peak_kb(pid: u32) -> u64 {
 fn escape_sequences_are_shown_not_obeyed() {
     let (ep, own) = (free_endpoint(), free_endpoint());
     let fail = schedule(
-        "fail.json",
         r#"{"when": {"action": "moveto", "args": ["endtable1"]},
             "then": [{"fail": {"reason": "\u001b[2Jno path\u001b]0;owned\u0007"}}]}"#,
     );
-    let _robot = sim(&ep, &["--schedule", fail.to_str().unwrap()]);
+    let _robot = sim(&ep, &["--schedule", fail.path().to_str().unwrap()]);
     let mut chat = chat(&ep, &own);
     let ear = Recogniser::connect(&own);
     chat.send(":as \u{1b}[2Jbob");
@@ -132,14 +136,14 @@ fn escape_sequences_are_shown_not_obeyed() {
 fn a_ten_megabyte_utterance_is_cut() {
     let (ep, own) = (free_endpoint(), free_endpoint());
     let huge = "a".repeat(10 << 20);
-    let fail = schedule(
-        "huge.json",
-        &format!(
-            r#"{{"when": {{"action": "moveto", "args": ["endtable1"]}},
+    let fail = schedule(&format!(
+        r#"{{"when": {{"action": "moveto", "args": ["endtable1"]}},
                 "then": [{{"fail": {{"reason": "{huge}"}}}}]}}"#
-        ),
+    ));
+    let _robot = sim(
+        &ep,
+        &["--schedule", fail.path().to_str().unwrap(), "--quiet"],
     );
-    let _robot = sim(&ep, &["--schedule", fail.to_str().unwrap(), "--quiet"]);
     let mut chat = chat(&ep, &own);
     let ear = Recogniser::connect(&own);
     ear.hear("alice", &format!("bring me {huge}"));
@@ -161,6 +165,7 @@ fn a_ten_megabyte_utterance_is_cut() {
         "{}",
         &t[..t.len().min(20_000)]
     );
+    eprintln!("steward's peak resident memory: {peak} kB");
     assert!(peak < 200 * 1024, "steward held {peak} kB at its peak");
 }
 

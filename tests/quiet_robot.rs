@@ -19,13 +19,18 @@ fn sim(ep: &str, extra: &[&str]) -> Steward {
     s
 }
 
-/// A schedule file of one rule, written beside the test's other temporary files.
-fn schedule(name: &str, rule: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("steward-quiet-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(name);
-    std::fs::write(&path, format!(r#"{{"version": 1, "rules": [{rule}]}}"#)).unwrap();
-    path
+/// A schedule file of rules, removed when dropped.
+fn schedule(rules: &str) -> tempfile::NamedTempFile {
+    let file = tempfile::Builder::new()
+        .suffix(".json")
+        .tempfile()
+        .expect("a temporary file");
+    std::fs::write(
+        file.path(),
+        format!(r#"{{"version": 1, "rules": [{rules}]}}"#),
+    )
+    .expect("the schedule is written");
+    file
 }
 
 /// Guards the silence taken as evidence: a robot alive but silent at `checkdistance`
@@ -35,10 +40,7 @@ fn schedule(name: &str, rule: &str) -> std::path::PathBuf {
 #[test]
 fn a_robot_that_never_answers_is_no_evidence() {
     let ep = free_endpoint();
-    let silent = schedule(
-        "silent.json",
-        r#"{"when": {"action": "checkdistance"}, "then": [{"silent": {}}]}"#,
-    );
+    let silent = schedule(r#"{"when": {"action": "checkdistance"}, "then": [{"silent": {}}]}"#);
     let _robot = sim(
         &ep,
         &[
@@ -46,7 +48,7 @@ fn a_robot_that_never_answers_is_no_evidence() {
             "50",
             "--no-answers",
             "--schedule",
-            silent.to_str().unwrap(),
+            silent.path().to_str().unwrap(),
         ],
     );
     let mut chat = Steward::start(&[

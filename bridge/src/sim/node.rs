@@ -516,7 +516,8 @@ impl Node {
 
     fn log(&self, line: String) {
         if self.log {
-            eprintln!("steward sim: {line}");
+            // Names and text from the wire are shown, not obeyed by the terminal.
+            eprintln!("steward sim: {}", steward_core::text::shown(&line));
         }
     }
 
