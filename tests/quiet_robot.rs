@@ -127,3 +127,42 @@ fn quit_is_at_once_during_a_flood() {
     assert!(t.contains("stopping with an order unfinished"), "{t}");
     assert!(!t.contains("Here is your pepsi"), "{t}");
 }
+
+/// A robot that never answers a grasp, however often asked, does not hold the order for
+/// ever, nor is it asked without end: the grasp unanswered twice, the order ends with a
+/// sentence that says so.
+#[test]
+fn a_grasp_never_answered_ends_the_order_with_a_sentence() {
+    let ep = free_endpoint();
+    let silent =
+        schedule(r#"{"when": {"action": "fetch", "repeat": true}, "then": [{"silent": {}}]}"#);
+    let _robot = sim(
+        &ep,
+        &[
+            "--speed",
+            "50",
+            "--no-answers",
+            "--schedule",
+            silent.path().to_str().unwrap(),
+        ],
+    );
+    let mut chat = Steward::start(&[
+        "chat",
+        "--connect",
+        &ep,
+        "--no-memory",
+        "--deadline-scale",
+        "0.1",
+    ]);
+    chat.send("bring me a pepsi");
+    chat.wait_for("robot: Alice, where is the pepsi?", WAIT);
+    chat.send("on the end table");
+    chat.close_input();
+    chat.wait_for(
+        "robot: I could not bring you the pepsi: the robot gave no answer to picking up the pepsi in 6 seconds.",
+        WAIT,
+    );
+    chat.wait_exit(WAIT);
+    let t = chat.text();
+    assert_eq!(t.matches("(picking up the pepsi)").count(), 2, "{t}");
+}
