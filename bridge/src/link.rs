@@ -451,26 +451,7 @@ fn subscribe(
             .map_err(|e| declare_error(&key, e))?,
     );
 
-    let key = keys.progress();
-    let (t, s, k) = (tx.clone(), shared.clone(), key.clone());
-    subscribers.push(
-        session
-            .declare_subscriber(key.clone())
-            .callback(move |sample| {
-                let payload = sample.payload().to_bytes();
-                let event = match wire::decode::<ProgressMsg>(&payload).and_then(progress_from_wire)
-                {
-                    Err(e) => skipped(&k, &e.to_string()),
-                    Ok((id, _)) if !s.lock().pending.contains_key(&id) => RobotEvent::Skipped(
-                        format!("progress on action {id}, which is not running; skipped"),
-                    ),
-                    Ok((id, left)) => RobotEvent::Progress { id, left },
-                };
-                t.push(event);
-            })
-            .wait()
-            .map_err(|e| declare_error(&key, e))?,
-    );
+    subscribers.push(subscribe_progress(session, keys, shared, tx)?);
 
     let key = keys.heard();
     let (t, k) = (tx.clone(), key.clone());
@@ -517,6 +498,32 @@ fn subscribe(
             .map_err(|e| declare_error(&key, e))?,
     );
     Ok(subscribers)
+}
+
+/// The robot's progress on an action (version 3), passed on for an action running.
+fn subscribe_progress(
+    session: &Session,
+    keys: &Keys,
+    shared: &Arc<Shared>,
+    tx: &Arc<Inbox>,
+) -> Result<Subscriber<()>, BridgeError> {
+    let key = keys.progress();
+    let (t, s, k) = (tx.clone(), shared.clone(), key.clone());
+    session
+        .declare_subscriber(key.clone())
+        .callback(move |sample| {
+            let payload = sample.payload().to_bytes();
+            let event = match wire::decode::<ProgressMsg>(&payload).and_then(progress_from_wire) {
+                Err(e) => skipped(&k, &e.to_string()),
+                Ok((id, _)) if !s.lock().pending.contains_key(&id) => RobotEvent::Skipped(format!(
+                    "progress on action {id}, which is not running; skipped"
+                )),
+                Ok((id, left)) => RobotEvent::Progress { id, left },
+            };
+            t.push(event);
+        })
+        .wait()
+        .map_err(|e| BridgeError::zenoh(format!("subscribing to {key}"), e))
 }
 
 /// A result is passed on once, for an action that was started; anything else is said
