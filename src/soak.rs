@@ -143,7 +143,11 @@ impl Robot for Counting {
         let e = self.link.next_event(timeout);
         if let Some(RobotEvent::Percept(_)) = &e {
             let handled = self.counters.handled.fetch_add(1, Ordering::Relaxed) + 1;
-            let waiting = self.link.percepts_received().saturating_sub(handled);
+            // Dropped unread (more waited than the bridge keeps) is not waiting.
+            let waiting = self
+                .link
+                .percepts_received()
+                .saturating_sub(handled + self.link.percepts_dropped());
             self.counters
                 .backlog_max
                 .fetch_max(waiting, Ordering::Relaxed);

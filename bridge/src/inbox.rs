@@ -33,6 +33,8 @@ struct Queue {
     percepts: usize,
     /// Percepts dropped and not yet said.
     dropped: u64,
+    /// Percepts dropped in all.
+    dropped_total: u64,
     said_drops: Option<Instant>,
 }
 
@@ -54,12 +56,18 @@ impl Inbox {
                 q.events.remove(at);
                 q.percepts -= 1;
                 q.dropped += 1;
+                q.dropped_total += 1;
             }
             q.percepts += 1;
         }
         q.events.push_back(event);
         drop(q);
         self.arrived.notify_one();
+    }
+
+    /// How many percepts were dropped unread, in all.
+    pub(crate) fn dropped_in_all(&self) -> u64 {
+        self.lock().dropped_total
     }
 
     /// The next event, waiting at most `timeout`.

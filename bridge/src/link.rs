@@ -201,6 +201,12 @@ impl Link {
         self.out.percepts_received()
     }
 
+    /// How many percepts were dropped unread because more waited than were read
+    /// ([`crate::inbox::MAX_PERCEPTS`]).
+    pub fn percepts_dropped(&self) -> u64 {
+        self.events.dropped_in_all()
+    }
+
     /// The actions started and not yet answered, oldest first.
     pub fn pending(&self) -> Vec<ActionId> {
         self.out.shared.lock().pending.keys().copied().collect()
