@@ -330,6 +330,31 @@ fn a_result_is_accepted_once_and_only_for_a_started_action() {
     assert!(matches!(link.cancel(r.id), Err(BridgeError::NotRunning(_))));
 }
 
+/// Progress (version 3) moves only an action that runs: progress for another id, or
+/// with a time that is no number of seconds, is said and skipped.
+#[test]
+fn progress_is_passed_on_only_for_an_action_running() {
+    let ep = endpoint();
+    let robot = BareRobot::listening(&ep);
+    let link = connected(&ep);
+    let progress = |id: u64, left: &str| format!(r#"{{"v":3,"id":{id},"left_s":{left}}}"#);
+    robot.put(&robot.keys.progress(), progress(999_999, "5"));
+    assert!(matches!(next(&link), RobotEvent::Skipped(t) if t.contains("not running")));
+    let r = request("moveto", &["kitchen1"]);
+    link.start(&r).unwrap();
+    robot.received();
+    robot.put(&robot.keys.progress(), progress(r.id.0, "-1"));
+    assert!(matches!(next(&link), RobotEvent::Skipped(t) if t.contains("left_s is -1")));
+    robot.put(&robot.keys.progress(), progress(r.id.0, "12.5"));
+    assert_eq!(
+        next(&link),
+        RobotEvent::Progress {
+            id: r.id,
+            left: Duration::from_secs_f64(12.5)
+        }
+    );
+}
+
 #[test]
 fn the_robots_loss_is_seen_within_a_second() {
     let ep = endpoint();
