@@ -263,8 +263,8 @@ fn what_cannot_be_read_is_reported_and_skipped_and_the_link_goes_on() {
         ),
         (
             robot.keys.percept(),
-            br#"{"v":3,"time":0}"#.to_vec(),
-            "protocol version 3",
+            br#"{"v":4,"time":0}"#.to_vec(),
+            "protocol version 4",
         ),
         (
             robot.keys.heard(),
@@ -328,6 +328,31 @@ fn a_result_is_accepted_once_and_only_for_a_started_action() {
     robot.put(&robot.keys.result(), result(r.id.0));
     assert!(matches!(next(&link), RobotEvent::Skipped(t) if t.contains("second result")));
     assert!(matches!(link.cancel(r.id), Err(BridgeError::NotRunning(_))));
+}
+
+/// Progress (version 3) moves only an action that runs: progress for another id, or
+/// with a time that is no number of seconds, is said and skipped.
+#[test]
+fn progress_is_passed_on_only_for_an_action_running() {
+    let ep = endpoint();
+    let robot = BareRobot::listening(&ep);
+    let link = connected(&ep);
+    let progress = |id: u64, left: &str| format!(r#"{{"v":3,"id":{id},"left_s":{left}}}"#);
+    robot.put(&robot.keys.progress(), progress(999_999, "5"));
+    assert!(matches!(next(&link), RobotEvent::Skipped(t) if t.contains("not running")));
+    let r = request("moveto", &["kitchen1"]);
+    link.start(&r).unwrap();
+    robot.received();
+    robot.put(&robot.keys.progress(), progress(r.id.0, "-1"));
+    assert!(matches!(next(&link), RobotEvent::Skipped(t) if t.contains("left_s is -1")));
+    robot.put(&robot.keys.progress(), progress(r.id.0, "12.5"));
+    assert_eq!(
+        next(&link),
+        RobotEvent::Progress {
+            id: r.id,
+            left: Duration::from_secs_f64(12.5)
+        }
+    );
 }
 
 #[test]

@@ -15,7 +15,7 @@ use steward_reasoner::goal::GoalLit;
 use steward_reasoner::planner::{Outcome, Plan, PlanError};
 use steward_reasoner::state::{State, show};
 
-use std::time::Instant;
+use super::Deadline;
 
 impl Executive {
     /// Starts what can be started: the next order when none is served, the next action
@@ -270,8 +270,8 @@ impl Executive {
         let c = self.current.as_mut().expect("checked above");
         c.running = Some(Running {
             id,
+            deadline: Deadline::new(self.config.deadlines.of(role, &self.home)),
             call,
-            started: Instant::now(),
             report: None,
             asked,
             answer: None,
@@ -285,8 +285,16 @@ impl Executive {
 
     pub(super) fn event(&mut self, e: RobotEvent) {
         match e {
-            RobotEvent::Arrived => self.robot_arrived(),
+            RobotEvent::Arrived => {
+                // A robot that restarted starts its clock again.
+                self.last_result_time = None;
+                self.robot_arrived();
+            }
             RobotEvent::Lost => self.robot_lost(),
+            RobotEvent::Percept(p) if self.last_result_time.is_some_and(|t| p.time < t) => {
+                // Older than the last action's end (a camera thread's picture that went
+                // out after the result): the result's own percept is newer evidence.
+            }
             RobotEvent::Result(report) => {
                 let Some(r) = self
                     .current
@@ -304,6 +312,9 @@ impl Executive {
                     )));
                     return;
                 };
+                if let Some(p) = &report.percept {
+                    self.last_result_time = Some(p.time);
+                }
                 let waits = r.asked.is_some()
                     && r.answer.is_none()
                     && report.outcome == ActOutcome::Succeeded;
@@ -360,6 +371,17 @@ impl Executive {
                     })
                 }
             }
+            RobotEvent::Progress { id, left } => {
+                // Only the action running, still unanswered, can be moved.
+                if let Some(r) = self
+                    .current
+                    .as_mut()
+                    .and_then(|c| c.running.as_mut())
+                    .filter(|r| r.id == id && r.report.is_none())
+                {
+                    r.deadline.extend(left);
+                }
+            }
             RobotEvent::Skipped(why) => self.notes.push(Note::Skipped(why)),
         }
     }
@@ -374,10 +396,12 @@ impl Executive {
             return false;
         }
         let asked = r.call.args.first().cloned().unwrap_or_default();
+        // Names match as people say them: "Alice", "ALICE" and alice are one.
+        let same = |a: Option<&str>, b: &str| a.is_some_and(|a| a.eq_ignore_ascii_case(b));
         let from_them = h.speaker.as_deref().is_none_or(|s| {
-            s == asked
-                || self.people.track(&asked) == Some(s)
-                || self.people.name(&asked) == Some(s)
+            same(Some(&asked), s)
+                || same(self.people.track(&asked), s)
+                || same(self.people.name(&asked), s)
         });
         if !from_them {
             return false;

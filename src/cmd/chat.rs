@@ -182,6 +182,7 @@ pub(super) fn exec_config(
         m.switch_off(&mut config);
     }
     config.limits.budget = reasoning.budget();
+    config.deadlines.scale = reasoning.deadline_scale;
     Ok(config)
 }
 

@@ -113,6 +113,7 @@ impl<'a> English<'a> {
                 )
             }
             Replan::Failed { action, reason } => {
+                let reason = steward_core::text::shown(reason);
                 format!("{} did not work: {reason}", self.doing(action))
             }
             Replan::FailedAgain(first) => format!("{}, again", self.replan(first)),
@@ -123,9 +124,11 @@ impl<'a> English<'a> {
                 format!("I saw that {}, so my plan cannot work now", seen.join("; "))
             }
             Replan::Shorter => "I saw a shorter way".into(),
-            Replan::TooSlow { limit } => {
-                format!("the robot took longer than {}", duration(*limit))
-            }
+            Replan::NoAnswer { action, waited } => format!(
+                "the robot gave no answer to {} in {}",
+                self.doing(action),
+                duration(*waited)
+            ),
             Replan::AnswerContradicts { person } => format!(
                 "{}'s answer contradicts what I know",
                 self.names.person(person)

@@ -20,6 +20,7 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 use steward_bridge::Commander;
 use steward_core::robot::ActionCall;
+use steward_core::text::shown;
 use steward_executive::{ActionEnd, ActionRole, Executive, Note, Replan};
 use steward_parser::{Belief, Parser, Unsupported, Utterance, UtteranceKind};
 
@@ -105,7 +106,7 @@ impl Conversation {
     /// Prints a line of the console (not spoken); a service logs it.
     fn say(&self, text: &str) {
         if self.service {
-            tracing::info!("{}", text.trim_start());
+            tracing::info!("{}", input::safe(text.trim_start()));
         } else {
             input::print(&self.printer, text);
         }
@@ -114,7 +115,7 @@ impl Conversation {
     /// Writes a line to the log.
     fn log(&self, text: &str) {
         if self.service {
-            tracing::warn!("{}", text.trim_start_matches("steward: "));
+            tracing::warn!("{}", input::safe(text.trim_start_matches("steward: ")));
         } else {
             input::log(&self.printer, text);
         }
@@ -182,6 +183,10 @@ impl Conversation {
                         self.line(&l);
                         let _ = taken.send(());
                     }
+                    Ok(Line::Unreadable(why)) => {
+                        self.log(&format!("steward: {why}"));
+                        let _ = taken.send(());
+                    }
                     Ok(Line::End) | Err(std::sync::mpsc::TryRecvError::Disconnected) => {
                         ended = true;
                         break;
@@ -197,34 +202,54 @@ impl Conversation {
         for line in std::mem::take(&mut self.preface) {
             self.say(&line);
         }
-        let (lines, ready) = input::script();
-        let _ = ready.send(());
-        loop {
-            self.pump(Duration::from_millis(20));
-            match lines.try_recv() {
-                Ok(Line::Text(l)) => {
-                    self.line(&l);
-                    if self.quit {
-                        break;
-                    }
-                    self.wait_until_ready(options.drain);
-                    let _ = ready.send(());
-                }
-                Ok(Line::End) | Err(std::sync::mpsc::TryRecvError::Disconnected) => break,
-                Err(std::sync::mpsc::TryRecvError::Empty) => {}
-            }
-        }
-        self.wait_until_idle(options.drain);
+        self.script(options.drain);
         Ok(())
     }
 
-    /// For a script: the robot is ready for the next line when it serves no order, or
-    /// waits for an answer.
-    fn wait_until_ready(&mut self, limit: Duration) {
-        let start = Instant::now();
-        while self.exec.busy() && self.exec.question().is_none() && start.elapsed() < limit {
+    /// Runs a script: the first line at once, and each after it once the robot is ready
+    /// after the line before (it serves no order, or waits for an answer, or `drain`
+    /// has passed), except `:quit`, which is answered at once, even while the robot
+    /// works or floods.
+    fn script(&mut self, drain: Duration) {
+        use std::sync::mpsc::TryRecvError;
+        let lines = input::script();
+        let mut next: Option<Line> = None;
+        // Since when the robot works on the last line taken, until it is ready again.
+        let mut working: Option<Instant> = None;
+        loop {
             self.pump(Duration::from_millis(20));
+            if next.is_none() {
+                next = match lines.try_recv() {
+                    Ok(l) => Some(l),
+                    Err(TryRecvError::Disconnected) => Some(Line::End),
+                    Err(TryRecvError::Empty) => None,
+                };
+            }
+            if working.is_some_and(|since| {
+                !self.exec.busy() || self.exec.question().is_some() || since.elapsed() >= drain
+            }) {
+                working = None;
+            }
+            let ready = working.is_none();
+            match next.take() {
+                Some(Line::Text(l)) if is_quit(&l) => {
+                    self.line(&l);
+                    if self.exec.busy() {
+                        self.say("steward: stopping with an order unfinished.");
+                    }
+                    return;
+                }
+                Some(Line::End) => break,
+                Some(l) if !ready => next = Some(l),
+                Some(Line::Text(l)) => {
+                    self.line(&l);
+                    working = Some(Instant::now());
+                }
+                Some(Line::Unreadable(why)) => self.log(&format!("steward: {why}")),
+                None => {}
+            }
         }
+        self.wait_until_idle(drain);
     }
 
     fn wait_until_idle(&mut self, limit: Duration) {
@@ -258,7 +283,7 @@ impl Conversation {
             let named = speaker.as_deref().and_then(|s| match self.known_as(s) {
                 Ok(p) => Some(p),
                 Err(e) => {
-                    self.log(&format!("steward: a speaker called '{s}': {e}"));
+                    self.log(&format!("steward: a speaker called '{}': {e}", shown(s)));
                     None
                 }
             });
@@ -267,7 +292,7 @@ impl Conversation {
                 None if self.speaker().is_empty() => return self.unnamed(text),
                 None => self.speaker(),
             };
-            self.say(&format!("{who} (heard): {text}"));
+            self.say(&format!("{} (heard): {}", shown(&who), shown(text)));
             self.utterance(&who, text);
             return;
         }
@@ -321,6 +346,8 @@ impl Conversation {
     }
 
     fn line(&mut self, line: &str) {
+        // A line pasted at the terminal is cut as a script's is on reading.
+        let line = steward_core::text::cut(line);
         let line = line.trim();
         if line.is_empty() {
             return;
@@ -346,7 +373,7 @@ impl Conversation {
             "as" if arg.is_empty() => self.say("steward: ':as NAME': say who speaks"),
             "as" => match self.known_as(arg) {
                 Ok(p) => *self.speaker.lock().unwrap_or_else(|e| e.into_inner()) = p,
-                Err(e) => self.say(&format!("steward: ':as {arg}': {e}")),
+                Err(e) => self.say(&format!("steward: ':as {}': {e}", shown(arg))),
             },
             "beliefs" => {
                 let b = self.exec.beliefs();
@@ -375,7 +402,8 @@ impl Conversation {
             "help" => self.say(HELP),
             "quit" | "exit" | "q" => self.quit = true,
             other => self.say(&format!(
-                "steward: unknown command ':{other}'; ':help' lists them"
+                "steward: unknown command ':{}'; ':help' lists them",
+                shown(other)
             )),
         }
     }
@@ -388,7 +416,10 @@ impl Conversation {
             match arg.trim_start_matches('#').parse::<u64>() {
                 Ok(n) => Some(n),
                 Err(_) => {
-                    self.say(&format!("steward: ':cancel {arg}': not an order number"));
+                    self.say(&format!(
+                        "steward: ':cancel {}': not an order number",
+                        shown(arg)
+                    ));
                     return;
                 }
             }
@@ -593,6 +624,13 @@ impl Conversation {
         w.dedup();
         w
     }
+}
+
+/// Whether a line is `:quit` (or `:exit`, `:q`).
+fn is_quit(line: &str) -> bool {
+    line.trim()
+        .strip_prefix(':')
+        .is_some_and(|c| matches!(c.trim(), "quit" | "exit" | "q"))
 }
 
 const HELP: &str = "\

@@ -65,5 +65,6 @@ fn arrive(sim: &mut Sim, id: &str, track: &str) {
         gesture: None,
         posture: None,
         clothes: Vec::new(),
+        then: None,
     });
 }
