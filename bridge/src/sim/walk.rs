@@ -119,15 +119,17 @@ pub(super) fn guide(sim: &mut Sim, r: &mut Running, called: &str, to: &str) -> R
     let goal = spot(sim, to).ok_or_else(|| format!("there is no site '{to}' in this home"))?;
     let start = geometry::pose(&sim.base());
     let heading = (goal.y - start.y).atan2(goal.x - start.x);
-    let robot_end = Isometry2::new(Vector2::new(goal.x, goal.y), heading);
+    // At the site the robot steps aside, so that the person behind it comes up to
+    // where it was leading them (the person's stop before the location).
+    let aside = Vector2::new(-heading.sin(), heading.cos()) * BEHIND;
+    let robot_end = Isometry2::new(Vector2::new(goal.x, goal.y) + aside, heading);
     let stopped = sim.chance_fault(sim.rates.people.stop_following);
     let person_end = if stopped {
         between(&from, &goal, STOPPED_AT)
     } else {
         Pose2 {
-            x: goal.x - BEHIND * heading.cos(),
-            y: goal.y - BEHIND * heading.sin(),
             theta: heading,
+            ..goal
         }
     };
     walk_path(sim, r, robot_end, &from, &goal);
