@@ -35,6 +35,43 @@ pub fn site_at(home: &Home, at: &Point3<f64>) -> Option<String> {
         .map(|r| r.id.clone())
 }
 
+/// A person of the arena the robot believes at `site` and has no track of (the operator
+/// who gave the command where the robot stood), when the one track seen there that is
+/// nobody's yet is theirs: it is bound to them, not made a new guest.
+fn known_there(
+    person: &SeenPerson,
+    site: &str,
+    seen: &[(&SeenPerson, String)],
+    state: &State,
+    home: &Home,
+    roles: &Roles,
+    people: &mut People,
+) -> Option<String> {
+    if people.of_track(&person.track).is_some() {
+        return None;
+    }
+    let strangers_there = seen
+        .iter()
+        .filter(|(s, w)| w == site && people.of_track(&s.track).is_none())
+        .count();
+    let believed: Vec<String> = state
+        .values()
+        .filter(|(c, v)| roles.plays(c, FluentRole::BelievedPersonAt) && v.name() == Some("true"))
+        .filter_map(|(c, _)| match c.args() {
+            [who, s] if s.to_string() == site => Some(who.to_string()),
+            _ => None,
+        })
+        .filter(|who| home.person(who).is_some() && people.track(who).is_none())
+        .collect();
+    match (strangers_there, believed.as_slice()) {
+        (1, [who]) => {
+            people.bind(&person.track, who);
+            Some(who.clone())
+        }
+        _ => None,
+    }
+}
+
 /// The looks of a person seen, as the laws' terms: their gesture, posture and garments.
 pub fn looks(p: &SeenPerson) -> Vec<Term> {
     let mut out = Vec::new();
@@ -67,13 +104,20 @@ pub fn looked(
         }
     };
     let mut here: Vec<String> = Vec::new();
-    for person in p.people.iter().filter(|s| s.confidence >= MIN_CONFIDENCE) {
-        if !person.position.coords.iter().all(|c| c.is_finite()) {
-            continue;
-        }
-        let at = p.camera * person.position;
-        let where_ = site_at(home, &at).unwrap_or_else(|| site.to_string());
-        let symbol = people.sighting(&person.track);
+    let sightings: Vec<(&SeenPerson, String)> = p
+        .people
+        .iter()
+        .filter(|s| s.confidence >= MIN_CONFIDENCE)
+        .filter(|s| s.position.coords.iter().all(|c| c.is_finite()))
+        .map(|s| {
+            let at = p.camera * s.position;
+            (s, site_at(home, &at).unwrap_or_else(|| site.to_string()))
+        })
+        .collect();
+    for (person, where_) in &sightings {
+        let where_ = where_.clone();
+        let symbol = known_there(person, &where_, &sightings, state, home, roles, people)
+            .unwrap_or_else(|| people.sighting(&person.track));
         set(
             &mut facts,
             FluentRole::BelievedPersonAt,
