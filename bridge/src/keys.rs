@@ -67,6 +67,10 @@ impl Keys {
     pub fn alive(&self) -> String {
         format!("{}/alive", self.prefix)
     }
+    /// A query the robot answers with its account of itself (`StateMsg`).
+    pub fn state(&self) -> String {
+        format!("{}/robot/state", self.prefix)
+    }
     /// A query the simulator answers with the truth of its world.
     pub fn world(&self) -> String {
         format!("{}/sim/world", self.prefix)

@@ -24,7 +24,9 @@ use std::collections::{BTreeMap, VecDeque};
 use std::sync::mpsc::{Receiver, Sender, channel};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
-use steward_core::robot::{ActionId, ActionReport, ActionRequest, Robot, RobotError, RobotEvent};
+use steward_core::robot::{
+    ActionId, ActionReport, ActionRequest, Robot, RobotError, RobotEvent, RobotState,
+};
 use zenoh::pubsub::{Publisher, Subscriber};
 use zenoh::qos::CongestionControl;
 use zenoh::sample::SampleKind;
@@ -258,6 +260,38 @@ impl Commander {
     /// simulator answers this; a real robot leaves it to time out.
     pub fn sim_world(&self) -> Result<World, BridgeError> {
         let key = self.out.keys.world();
+        let payload = self
+            .query(&key)?
+            .ok_or_else(|| BridgeError::Query {
+                key: key.clone(),
+                message: "no answer: is the robot a steward simulator?".into(),
+            })?;
+        crate::sim::world_from_wire(&payload).map_err(|e| BridgeError::Query {
+            key,
+            message: e.to_string(),
+        })
+    }
+
+    /// The robot's account of itself (`robot/state`); `None` when no robot answers the
+    /// query (one written before it was in the protocol).
+    pub fn robot_state(&self) -> Result<Option<RobotState>, BridgeError> {
+        let key = self.out.keys.state();
+        let Some(payload) = self.query(&key)? else {
+            return Ok(None);
+        };
+        wire::decode::<wire::StateMsg>(&payload)
+            .and_then(crate::wire::convert::state_from_wire)
+            .map(Some)
+            .map_err(|e| BridgeError::Query {
+                key,
+                message: format!("the robot's state could not be read: {e}"),
+            })
+    }
+
+    /// The payload of the first reply to a query on `key`; `None` when the query ended
+    /// with no reply.
+    fn query(&self, key: &str) -> Result<Option<Vec<u8>>, BridgeError> {
+        let key = key.to_string();
         let query_error = |message: String| BridgeError::Query {
             key: key.clone(),
             message,
@@ -271,13 +305,14 @@ impl Commander {
         // The query's own timeout ends the reply stream; the margin only guards it.
         let reply = replies
             .recv_timeout(self.query_timeout + Duration::from_millis(500))
-            .map_err(|e| query_error(crate::error::first_line(&e.to_string())))?
-            .ok_or_else(|| query_error("no answer: is the robot a steward simulator?".into()))?;
+            .map_err(|e| query_error(crate::error::first_line(&e.to_string())))?;
+        let Some(reply) = reply else {
+            return Ok(None);
+        };
         let sample = reply
             .into_result()
             .map_err(|e| query_error(format!("the robot answered with an error: {e:?}")))?;
-        crate::sim::world_from_wire(&sample.payload().to_bytes())
-            .map_err(|e| query_error(e.to_string()))
+        Ok(Some(sample.payload().to_bytes().into_owned()))
     }
 }
 
@@ -298,6 +333,10 @@ impl Robot for Link {
 
     fn say(&mut self, text: &str, to: Option<&str>) -> Result<(), RobotError> {
         Link::say(self, text, to).map_err(RobotError::from)
+    }
+
+    fn state(&mut self) -> Result<Option<RobotState>, RobotError> {
+        self.commander().robot_state().map_err(RobotError::from)
     }
 
     fn next_event(&mut self, timeout: Duration) -> Option<RobotEvent> {

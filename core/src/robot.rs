@@ -22,6 +22,12 @@ pub trait Robot {
         self.cancel(id)
     }
     fn say(&mut self, text: &str, to: Option<&str>) -> Result<(), RobotError>;
+    /// What the robot says of itself, asked now (the protocol's `robot/state` query):
+    /// where it stands, what it holds and carries, what it handed over. `Ok(None)` for
+    /// a robot that cannot be asked; the executive then waits for a percept instead.
+    fn state(&mut self) -> Result<Option<RobotState>, RobotError> {
+        Ok(None)
+    }
     /// The next event from the robot, waiting at most `timeout`.
     fn next_event(&mut self, timeout: Duration) -> Option<RobotEvent>;
 }
@@ -82,6 +88,36 @@ impl fmt::Display for ActionCall {
         }
         Ok(())
     }
+}
+
+/// The robot's own account of itself, whole: what an executive that starts again (or
+/// finds the robot restarted) takes in place of what its memory says. Things are named
+/// by the executive's symbols, which the robot keeps for the things it was asked about
+/// (`pepsi1`); a thing it holds under no symbol is `None` in `holding` and left out of
+/// `basket`, and counted in `unnamed`.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct RobotState {
+    /// The place symbol it stands at (a room, a location or a person), when it knows it.
+    pub place: Option<String>,
+    /// Its base on the map, for finding the room when `place` is not given.
+    pub base: Option<Isometry2<f64>>,
+    /// The plane its lifter is set to, if any.
+    pub lifter: Option<String>,
+    /// What the gripper holds is lifted clear of its plane; the robot stepped back.
+    pub lifted: bool,
+    pub stepped_back: bool,
+    /// The thing in the gripper.
+    pub holding: Option<String>,
+    /// The gripper holds something (named in `holding` or not).
+    pub hand_full: bool,
+    /// The things in the basket.
+    pub basket: Vec<String>,
+    /// Things it holds or carries that have no symbol of the executive's.
+    pub unnamed: u32,
+    /// Every handover it made since it started: (thing, person).
+    pub handed: Vec<(String, String)>,
+    /// The action it is doing now, if any.
+    pub running: Option<ActionId>,
 }
 
 /// The thing an action is about, as the robot can find it: the kind its recogniser

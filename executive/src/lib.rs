@@ -26,6 +26,7 @@ pub mod observe_people;
 pub mod people;
 mod presence;
 mod remember;
+mod resume;
 pub mod report;
 pub use remember::Restored;
 pub mod roles;

@@ -38,6 +38,15 @@ pub struct Memory {
     /// result would come to no one.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub running: Option<u64>,
+    /// That action, as the laws write it (`handover(pepsi1,alice)`): a steward that
+    /// starts again, told by the robot that the action was done, knows what it did.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub running_call: Option<String>,
+    /// The answer to that action's question, if it was heard before the action ended,
+    /// as facts (`believeobjloc(pepsi1,endtable1).`): told again at restore, so that
+    /// the question is not asked twice.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub answers: Vec<String>,
 }
 
 /// A thing symbol and where it was last seen.
@@ -179,6 +188,50 @@ pub fn save_atomically(path: &Path, bytes: &[u8]) -> Result<(), DataError> {
     written.map_err(io)
 }
 
+/// Removes the temporary files that saves killed halfway left beside the memory in
+/// `path` (`.NAME.PID.tmp`): those of a process no longer alive, or older than the
+/// memory itself. Returns how many were removed. A save in progress by a live steward
+/// (a newer file of a live pid) is left alone.
+pub fn remove_stale_temporaries(path: &Path) -> usize {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let Some(name) = path.file_name().map(|n| n.to_string_lossy().into_owned()) else {
+        return 0;
+    };
+    let prefix = format!(".{name}.");
+    let modified = |p: &Path| fs::metadata(p).and_then(|m| m.modified()).ok();
+    let memory_time = modified(path);
+    let Ok(entries) = fs::read_dir(&dir) else {
+        return 0;
+    };
+    let mut removed = 0;
+    for entry in entries.flatten() {
+        let file = entry.file_name().to_string_lossy().into_owned();
+        let Some(pid) = file
+            .strip_prefix(&prefix)
+            .and_then(|rest| rest.strip_suffix(".tmp"))
+            .and_then(|pid| pid.parse::<u32>().ok())
+        else {
+            continue;
+        };
+        let tmp = entry.path();
+        let older = matches!((modified(&tmp), memory_time), (Some(t), Some(m)) if t < m);
+        let stale = pid != std::process::id() && (!alive(pid) || older);
+        if stale && fs::remove_file(&tmp).is_ok() {
+            removed += 1;
+        }
+    }
+    removed
+}
+
+/// Whether a process of this id runs (where `/proc` says; elsewhere it is taken to).
+fn alive(pid: u32) -> bool {
+    let proc = Path::new("/proc");
+    !proc.is_dir() || proc.join(pid.to_string()).exists()
+}
+
 /// Moves an unusable memory file out of the way, to `FILE.bad` (or `FILE.bad.2`, …, so
 /// that no earlier one is overwritten), and says where it went.
 pub fn keep_aside(path: &Path) -> Result<PathBuf, DataError> {
@@ -220,6 +273,8 @@ mod tests {
             next_order: 2,
             next_action: 5,
             running: Some(4),
+            running_call: Some("fetch(pepsi1)".into()),
+            answers: vec![],
         }
     }
 
@@ -269,6 +324,31 @@ mod tests {
         let wrong = Memory::read(text.as_bytes(), p).unwrap_err();
         assert!(wrong.to_string().contains("nxt_order"), "{wrong}");
         assert!(broken.is_unusable() && foreign.is_unusable());
+    }
+
+    /// Guards the 159 `.mem.json.<pid>.tmp` files 200 kills during saves left behind:
+    /// those of dead processes, and those older than the memory, go at start.
+    #[test]
+    fn stale_temporary_files_of_killed_saves_are_removed_at_start() {
+        let d = dir("stale");
+        let path = d.join("m.json");
+        // No process has this id (above the kernel's pid limit).
+        let dead = d.join(".m.json.4194999.tmp");
+        fs::write(&dead, "half a memo").unwrap();
+        // A live process's, older than the memory: a save that will never finish.
+        let old_live = d.join(".m.json.1.tmp");
+        fs::write(&old_live, "older").unwrap();
+        std::thread::sleep(std::time::Duration::from_millis(20));
+        memory().save(&path).unwrap();
+        // A live process's, newer than the memory: a save in progress, kept.
+        let mine = d.join(format!(".m.json.{}.tmp", std::process::id()));
+        fs::write(&mine, "mine").unwrap();
+        let other = d.join(".other.json.4194999.tmp");
+        fs::write(&other, "another file's").unwrap();
+        assert_eq!(remove_stale_temporaries(&path), 2);
+        assert!(!dead.exists() && !old_live.exists());
+        assert!(mine.exists() && other.exists());
+        fs::remove_dir_all(&d).unwrap();
     }
 
     #[test]

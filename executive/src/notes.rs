@@ -74,6 +74,10 @@ pub enum Note {
     },
     RobotLost,
     RobotBack,
+    /// What the robot said of itself (asked at start, or on its return) where it
+    /// differs from what the executive knew: taken over the memory, each a phrase in
+    /// the first person ("the pepsi (pepsi1) is in my gripper").
+    RobotsWord(Vec<String>),
     /// A fault worth a warning: planning that failed inside, a cancel that could not be
     /// sent.
     Problem(String),

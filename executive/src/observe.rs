@@ -109,7 +109,7 @@ pub fn held(state: &State, roles: &Roles) -> Vec<String> {
 }
 
 /// The things `state` says are in one of the robot's holders.
-fn in_holder(state: &State, roles: &Roles, holder: ObjectRole) -> Vec<String> {
+pub(super) fn in_holder(state: &State, roles: &Roles, holder: ObjectRole) -> Vec<String> {
     let Some(h) = roles.object(holder) else {
         return Vec::new();
     };
@@ -410,11 +410,24 @@ fn lost_from_basket(o: &mut Observed, basket: &[String], n: usize, ctx: &Context
 /// Where a percept says the robot stands: the place it names, else the room its base is
 /// in. Distances measured from elsewhere no longer hold when that is news.
 pub fn whereabouts(p: &Percept, state: &State, home: &Home, roles: &Roles) -> Observed {
+    let base = (p.base.translation.x, p.base.translation.y);
+    whereabouts_at(p.place.as_deref(), Some(base), state, home, roles)
+}
+
+/// Where the robot stands, from the place it names, else the room its base `(x, y)` is
+/// in; nothing when neither says.
+pub fn whereabouts_at(
+    place: Option<&str>,
+    base: Option<(f64, f64)>,
+    state: &State,
+    home: &Home,
+    roles: &Roles,
+) -> Observed {
     let names = super::speech::Names { home, roles };
     let mut o = Observed::default();
-    let named = p.place.clone().filter(|pl| home.is_place(pl));
-    let (x, y) = (p.base.translation.x, p.base.translation.y);
+    let named = place.map(str::to_string).filter(|pl| home.is_place(pl));
     let place = named.or_else(|| {
+        let (x, y) = base?;
         home.rooms
             .iter()
             .find(|r| (r.min.x..=r.max.x).contains(&x) && (r.min.y..=r.max.y).contains(&y))

@@ -30,7 +30,11 @@ impl Executive {
         if let Some(r) = self.current.as_mut().and_then(|c| c.running.take()) {
             let _ = self.robot.cancel(r.id);
         }
-        self.await_whereabouts();
+        // Its own account of itself, if it can give one (else its first percept).
+        self.take_robots_word(None, None);
+        if self.presence == Presence::Here {
+            self.resume(true);
+        }
     }
 
     /// Holds planning until a percept says where the robot stands (or until a short

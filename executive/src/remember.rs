@@ -9,7 +9,7 @@ use nalgebra::Point3;
 use steward_reasoner::asp::Term;
 use steward_reasoner::bc::Description;
 use steward_reasoner::goal::{Goal, parse_facts};
-use steward_reasoner::state::State;
+use steward_reasoner::state::{State, show};
 
 /// What a restored memory brought back, for the person told at start.
 #[derive(Debug, Clone, PartialEq)]
@@ -33,6 +33,18 @@ impl Executive {
                 .exclusions()
                 .map(|(c, v)| fact(&self.description, c, v, false)),
         );
+        // An answer heard while its question's action has not ended yet is kept too:
+        // a steward killed before the action's result must not ask again.
+        let running = self.current.as_ref().and_then(|c| c.running.as_ref());
+        let answers = running
+            .and_then(|r| r.answer.as_ref())
+            .map(|a| {
+                a.values()
+                    .map(|(c, v)| fact(&self.description, c, v, true))
+                    .chain(a.exclusions().map(|(c, v)| fact(&self.description, c, v, false)))
+                    .collect()
+            })
+            .unwrap_or_default();
         let orders = self
             .current
             .iter()
@@ -75,11 +87,9 @@ impl Executive {
             orders,
             next_order: self.next_order,
             next_action: self.next_action,
-            running: self
-                .current
-                .as_ref()
-                .and_then(|c| c.running.as_ref())
-                .map(|r| r.id.0),
+            running: running.map(|r| r.id.0),
+            running_call: running.map(|r| r.call.to_string()),
+            answers,
         }
     }
 
@@ -117,8 +127,9 @@ impl Executive {
             let _ = self.robot.cancel(r.id);
         }
         // What the robot was doing for the steward that saved this memory.
-        if let Some(id) = m.running {
-            let _ = self.robot.cancel_left(steward_core::robot::ActionId(id));
+        let left = m.running.map(steward_core::robot::ActionId);
+        if let Some(id) = left {
+            let _ = self.robot.cancel_left(id);
         }
         self.orders.clear();
         self.made = symbols.made;
@@ -156,8 +167,24 @@ impl Executive {
         let highest = m.orders.iter().map(|o| o.id + 1).max().unwrap_or(1);
         self.next_order = m.next_order.max(highest).max(1);
         self.next_action = self.next_action.max(m.next_action);
-        // The robot may have moved, or been restarted, while the executive was down.
-        self.await_whereabouts();
+        // An answer heard before the saving steward's question had ended: told now,
+        // as it would have been then, so that the question is not asked again.
+        if !m.answers.is_empty() {
+            let mut told = State::new();
+            for b in &m.answers {
+                for f in parse_facts(b, &self.description).map_err(|e| unfit(e.message))? {
+                    told.apply(&self.description, &f);
+                }
+            }
+            let lines = told.values().map(|(c, v)| show(c, v)).collect();
+            self.learn(&told, lines);
+        }
+        // The robot may have moved, or been restarted, or finished the action it was
+        // doing, while the executive was down: its word is taken over the memory's.
+        let done = self.take_robots_word(left, m.running_call.as_deref());
+        if let Some(served) = done {
+            restored.orders.retain(|(id, _, _)| *id != served);
+        }
         Ok(restored)
     }
 
@@ -351,7 +378,13 @@ mod tests {
         // The first order's first action was started, and is cancelled, not taken back:
         // the restored executive starts it again once the robot said where it is.
         assert_eq!(m.running, Some(1));
-        let m = Memory { running: None, ..m };
+        assert_eq!(m.running_call.as_deref(), Some("askobjloc(pepsi1,alice)"));
+        let m = Memory {
+            running: None,
+            running_call: None,
+            answers: Vec::new(),
+            ..m
+        };
         assert_eq!(b.memory(), m);
         assert!(b.busy());
         // The next order gets a number of its own.

@@ -211,10 +211,15 @@ pub enum FluentRole {
     /// placement (1).
     LookedAt,
     Surveyed,
+    /// Definite: the plane the lifter is set to (`lifterheight = Pl`, or `none`); what
+    /// the gripper holds is lifted; the robot stepped back from the furniture.
+    LifterAt,
+    Lifted,
+    SteppedBack,
 }
 
 impl FluentRole {
-    pub const ALL: [FluentRole; 22] = [
+    pub const ALL: [FluentRole; 25] = [
         FluentRole::RobotAt,
         FluentRole::HandEmpty,
         FluentRole::Obtained,
@@ -237,6 +242,9 @@ impl FluentRole {
         FluentRole::Observed,
         FluentRole::LookedAt,
         FluentRole::Surveyed,
+        FluentRole::LifterAt,
+        FluentRole::Lifted,
+        FluentRole::SteppedBack,
     ];
 
     /// The role's name in a declaration, and the name the convention looks for.
@@ -264,12 +272,19 @@ impl FluentRole {
             FluentRole::Observed => "observed",
             FluentRole::LookedAt => "lookedat",
             FluentRole::Surveyed => "surveyed",
+            FluentRole::LifterAt => "lifterheight",
+            FluentRole::Lifted => "lifted",
+            FluentRole::SteppedBack => "steppedback",
         }
     }
 
     pub fn arity(self) -> usize {
         match self {
-            FluentRole::RobotAt | FluentRole::HandEmpty => 0,
+            FluentRole::RobotAt
+            | FluentRole::HandEmpty
+            | FluentRole::LifterAt
+            | FluentRole::Lifted
+            | FluentRole::SteppedBack => 0,
             FluentRole::Obtained
             | FluentRole::BelievedAt
             | FluentRole::BelievedDistance
@@ -287,7 +302,11 @@ impl FluentRole {
     pub fn boolean(self) -> bool {
         !matches!(
             self,
-            FluentRole::RobotAt | FluentRole::Located | FluentRole::Distance | FluentRole::PersonAt
+            FluentRole::RobotAt
+                | FluentRole::Located
+                | FluentRole::Distance
+                | FluentRole::PersonAt
+                | FluentRole::LifterAt
         )
     }
 

@@ -72,6 +72,10 @@ pub fn note(note: &Note, en: &English, verbose: bool, speaker: &str) -> Vec<Stri
         Note::GaveUp { order, .. } => vec![format!("  order {order} abandoned")],
         Note::RobotLost => vec!["  the robot is gone: the order waits until it is back".into()],
         Note::RobotBack => vec!["  the robot is back".into()],
+        Note::RobotsWord(said) => vec![format!(
+            "  the robot's own account differs from what I remembered, and I take its word: {}",
+            said.join("; ")
+        )],
         _ => vec![],
     }
 }

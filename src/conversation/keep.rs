@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 use steward_executive::Executive;
-use steward_executive::memory::{Memory, keep_aside, save_atomically};
+use steward_executive::memory::{Memory, keep_aside, remove_stale_temporaries, save_atomically};
 
 pub struct Keeper {
     path: PathBuf,
@@ -29,6 +29,12 @@ impl Keeper {
             ));
             Ok(())
         };
+        let stale = remove_stale_temporaries(path);
+        if stale > 0 {
+            told.push(format!(
+                "steward: removed {stale} temporary file(s) that saves cut short left beside {shown}."
+            ));
+        }
         match Memory::load(path) {
             Ok(None) => told.push(format!("steward: remembering in {shown} (a new memory).")),
             Ok(Some(m)) => {

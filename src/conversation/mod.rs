@@ -51,6 +51,9 @@ pub struct Conversation {
     not_found: Option<(String, String)>,
     /// Run as a service (`steward serve`): the console's lines go to the log.
     service: bool,
+    /// The echo of what was just said (a script's line, speech heard), printed once
+    /// the memory holds what it brought: an order, an answer.
+    echo: Option<String>,
 }
 
 impl Conversation {
@@ -74,6 +77,7 @@ impl Conversation {
             last_replan: None,
             not_found: None,
             service: false,
+            echo: None,
         }
     }
 
@@ -93,8 +97,18 @@ impl Conversation {
         }
     }
 
+    /// Prints the echo of what was said, after saving what it brought: an order or an
+    /// answer shown is one a steward killed at once still has.
+    fn flush_echo(&mut self) {
+        if let Some(echo) = self.echo.take() {
+            self.keep();
+            self.say(&echo);
+        }
+    }
+
     /// Prints a line of the console (not spoken); a service logs it.
-    fn say(&self, text: &str) {
+    fn say(&mut self, text: &str) {
+        self.flush_echo();
         if self.service {
             tracing::info!("{}", text.trim_start());
         } else {
@@ -237,7 +251,10 @@ impl Conversation {
 
     /// Lets the executive handle what the robot sent, and prints what happened.
     fn pump(&mut self, wait: Duration) {
-        for note in self.exec.poll(wait) {
+        let notes = self.exec.poll(wait);
+        // What the notes show (an action started, a question asked) is saved first.
+        self.keep();
+        for note in notes {
             self.note(note);
         }
         self.keep();
@@ -246,8 +263,9 @@ impl Conversation {
     fn note(&mut self, note: Note) {
         if let Note::Heard { speaker, text } = &note {
             let who = speaker.clone().unwrap_or_else(|| self.speaker());
-            self.say(&format!("{who} (heard): {text}"));
+            self.echo = Some(format!("{who} (heard): {text}"));
             self.utterance(&who, text);
+            self.flush_echo();
             return;
         }
         self.progress(&note);
@@ -306,14 +324,16 @@ impl Conversation {
         }
         if !std::io::IsTerminal::is_terminal(&std::io::stdin()) {
             // Echo a script's lines, so that a transcript reads as a conversation.
-            self.say(&format!("{}> {line}", self.speaker()));
+            self.echo = Some(format!("{}> {line}", self.speaker()));
         }
         if let Some(command) = line.strip_prefix(':') {
+            self.flush_echo();
             self.command(command.trim());
             return;
         }
         let speaker = self.speaker();
         self.utterance(&speaker, line);
+        self.flush_echo();
         self.keep();
     }
 

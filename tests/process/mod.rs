@@ -121,6 +121,33 @@ impl Steward {
         }
     }
 
+    /// Reads what it prints for `span`, or until it ends by itself; whether it ended.
+    pub fn read_for(&mut self, span: Duration) -> bool {
+        let deadline = Instant::now() + span;
+        loop {
+            let left = deadline.saturating_duration_since(Instant::now());
+            if left.is_zero() {
+                return false;
+            }
+            match self.lines.recv_timeout(left.min(Duration::from_millis(50))) {
+                Ok(received) => {
+                    self.keep(received);
+                }
+                Err(RecvTimeoutError::Timeout) => {}
+                Err(RecvTimeoutError::Disconnected) => {
+                    let _ = self.child.wait();
+                    return true;
+                }
+            }
+            if let Ok(Some(_)) = self.child.try_wait() {
+                while let Ok(received) = self.lines.recv_timeout(Duration::from_millis(200)) {
+                    self.keep(received);
+                }
+                return true;
+            }
+        }
+    }
+
     /// Waits for the process to end by itself and reads what it printed to the end.
     pub fn wait_exit(&mut self, limit: Duration) -> std::process::ExitStatus {
         let deadline = Instant::now() + limit;

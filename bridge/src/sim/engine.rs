@@ -258,6 +258,45 @@ impl Sim {
         self.running.as_ref().map(|r| r.request.id)
     }
 
+    /// The robot's account of itself, as a real robot knows itself: where it stands,
+    /// its lifter, what it holds and carries under the reasoner's symbols, the
+    /// handovers it made, the action it is doing. Not the world's truth of anything else.
+    pub fn robot_state(&self) -> steward_core::robot::RobotState {
+        let r = &self.world.robot;
+        let called = |id: &String| {
+            self.world
+                .objects
+                .iter()
+                .find(|o| &o.id == id)
+                .and_then(|o| o.called.clone())
+        };
+        let holding = r.holding.as_ref().and_then(called);
+        let basket: Vec<String> = r.basket.iter().filter_map(called).collect();
+        let carried = r.basket.len() + usize::from(r.holding.is_some());
+        let named = basket.len() + usize::from(holding.is_some());
+        steward_core::robot::RobotState {
+            place: Some(r.place.clone()),
+            base: Some(Isometry2::new(
+                nalgebra::Vector2::new(r.pose.x, r.pose.y),
+                r.pose.theta,
+            )),
+            lifter: r.lifter.clone(),
+            lifted: r.lifted,
+            stepped_back: r.stepped_back,
+            hand_full: r.holding.is_some(),
+            holding,
+            basket,
+            unnamed: u32::try_from(carried - named).unwrap_or(u32::MAX),
+            handed: self
+                .world
+                .deliveries
+                .iter()
+                .map(|d| (d.called.clone(), d.person.clone()))
+                .collect(),
+            running: self.running(),
+        }
+    }
+
     /// Simulated seconds since start.
     pub fn time(&self) -> f64 {
         self.world.time

@@ -9,7 +9,9 @@ use super::{SimConfig, world_to_wire};
 use crate::config::BridgeConfig;
 use crate::error::BridgeError;
 use crate::keys::Keys;
-use crate::wire::convert::{heard_to_wire, percept_to_wire, report_to_wire, request_from_wire};
+use crate::wire::convert::{
+    heard_to_wire, percept_to_wire, report_to_wire, request_from_wire, state_to_wire,
+};
 use crate::wire::{self, CancelMsg, PerceptMsg, RequestMsg, SayMsg, WIRE_VERSION};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{Receiver, RecvTimeoutError, Sender, channel};
@@ -35,6 +37,7 @@ pub struct SimHandle {
     token: Option<LivelinessToken>,
     declared: Vec<Subscriber<()>>,
     queryable: Option<Queryable<()>>,
+    state: Option<Queryable<()>>,
     endpoint: Option<String>,
     prefix: String,
 }
@@ -111,6 +114,15 @@ pub fn spawn(bridge: &BridgeConfig, config: SimConfig) -> Result<SimHandle, Brid
         })
         .wait()
         .map_err(|e| BridgeError::zenoh(format!("declaring the queryable {}", keys.world()), e))?;
+    let state_sim = sim.clone();
+    let state = session
+        .declare_queryable(keys.state())
+        .callback(move |query| {
+            let payload = wire::encode(&state_to_wire(&lock(&state_sim).robot_state()));
+            let _ = query.reply(query.key_expr().clone(), payload).wait();
+        })
+        .wait()
+        .map_err(|e| BridgeError::zenoh(format!("declaring the queryable {}", keys.state()), e))?;
     // The token comes last: whoever sees it can send at once.
     let token = session
         .liveliness()
@@ -148,6 +160,7 @@ pub fn spawn(bridge: &BridgeConfig, config: SimConfig) -> Result<SimHandle, Brid
         token: Some(token),
         declared,
         queryable: Some(queryable),
+        state: Some(state),
         endpoint: bridge.listen.as_ref().and_then(|l| l.first().cloned()),
         prefix: keys.prefix().to_string(),
     })
@@ -239,6 +252,7 @@ impl SimHandle {
         }
         drop(self.token.take());
         drop(self.queryable.take());
+        drop(self.state.take());
         self.declared.clear();
         match self.session.take() {
             Some(session) => session

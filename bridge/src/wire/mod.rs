@@ -223,6 +223,52 @@ pub struct HeardMsg {
     pub text: String,
 }
 
+/// In, the reply to a query on `<prefix>/robot/state`: the robot's whole account of
+/// itself, which a steward that starts again takes in place of its memory.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StateMsg {
+    pub v: u32,
+    /// The place symbol it stands at, when it knows it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub place: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub base: Option<Pose2Msg>,
+    /// The plane the lifter is set to.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lifter: Option<String>,
+    #[serde(default)]
+    pub lifted: bool,
+    #[serde(default)]
+    pub stepped_back: bool,
+    /// What the gripper holds: `{"thing": "pepsi1"}`, `{}` for a thing steward named
+    /// not; absent when the gripper is empty.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub holding: Option<HeldMsg>,
+    /// The things in the basket.
+    #[serde(default)]
+    pub basket: Vec<HeldMsg>,
+    /// Every handover since the robot started.
+    #[serde(default)]
+    pub handed: Vec<HandedMsg>,
+    /// The id of the action running now.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub running: Option<u64>,
+}
+
+/// A thing the robot holds, by the symbol steward gave it, if any.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct HeldMsg {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub thing: Option<String>,
+}
+
+/// A handover: the thing (steward's symbol) and the person it went to.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct HandedMsg {
+    pub thing: String,
+    pub person: String,
+}
+
 /// Why a message from the wire could not be used.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]

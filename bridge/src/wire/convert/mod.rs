@@ -5,8 +5,10 @@
 //! results and speech are here; percepts, with their poses and people, in [`percept`].
 
 mod percept;
+mod state;
 
 pub use percept::{percept_from_wire, percept_to_wire};
+pub use state::{state_from_wire, state_to_wire};
 
 use super::*;
 use percept::point;

@@ -1,0 +1,276 @@
+//! Taking the robot's word for the robot. A steward that starts again on a memory, or
+//! sees the robot come back, asks the robot for its whole account of itself (where it
+//! stands, its lifter, what it holds and carries, what it handed over) and takes it
+//! over what it remembered: the robot may have finished the action the last steward
+//! died in, or been restarted empty-handed. Where the two differ the person is told.
+//! A robot that cannot be asked is waited for as before: its first percept says where
+//! it is.
+
+use super::observe::{in_holder, whereabouts_at};
+use super::roles::{ActionRole, FluentRole, ObjectRole};
+use super::{Executive, Note, Presence, Served};
+use std::time::{Duration, Instant};
+use steward_core::robot::{ActionId, RobotState};
+use steward_reasoner::asp::Term;
+use steward_reasoner::state::State;
+
+/// How long to wait for the robot to end an action the last steward left running.
+const SETTLE: Duration = Duration::from_secs(3);
+
+impl Executive {
+    /// Asks the robot for its state and takes it; `left` is the action the steward
+    /// that saved the memory left running, `left_call` what it was. Returns the order
+    /// the robot turns out to have served meanwhile (a handover it finished), which is
+    /// then done. A robot that does not answer is waited for (`await_whereabouts`).
+    pub(super) fn take_robots_word(
+        &mut self,
+        left: Option<ActionId>,
+        left_call: Option<&str>,
+    ) -> Option<u64> {
+        let Some(robot) = self.ask_robot(left) else {
+            self.await_whereabouts();
+            return None;
+        };
+        let carried: Vec<String> = [ObjectRole::Gripper, ObjectRole::Basket]
+            .into_iter()
+            .flat_map(|h| in_holder(&self.state, &self.roles, h))
+            .collect();
+        let (facts, said) = self.robots_word(&robot, &carried);
+        // Where it stands is also what it sees of itself, as a percept would say.
+        let seen: Vec<String> = said
+            .iter()
+            .filter(|l| l.starts_with("I am at "))
+            .cloned()
+            .collect();
+        if !said.is_empty() {
+            self.notes.push(Note::RobotsWord(said));
+        }
+        if !facts.is_empty() {
+            self.learn(&facts, seen);
+        }
+        self.presence = Presence::Here;
+        self.served_meanwhile(&robot, left_call, &carried)
+    }
+
+    /// The robot's state once the action it is doing has ended (or after a short
+    /// wait); `None` when the robot cannot be asked. Nothing this executive started
+    /// runs yet, so an action running is one a steward before it left (perhaps one
+    /// it started after its memory was last saved): it is cancelled, and its id is
+    /// not given again.
+    fn ask_robot(&mut self, left: Option<ActionId>) -> Option<RobotState> {
+        let until = Instant::now() + SETTLE;
+        let mut cancelled = left;
+        loop {
+            match self.robot.state() {
+                Ok(Some(s)) if s.running.is_some() && Instant::now() < until => {
+                    if let Some(id) = s.running {
+                        self.next_action = self.next_action.max(id.0 + 1);
+                        if cancelled != Some(id) {
+                            let _ = self.robot.cancel_left(id);
+                            cancelled = Some(id);
+                        }
+                    }
+                    std::thread::sleep(Duration::from_millis(50));
+                }
+                Ok(s) => return s,
+                Err(e) => {
+                    self.notes.push(Note::Problem(format!(
+                        "the robot could not say what state it is in ({e}); I wait for a percept"
+                    )));
+                    return None;
+                }
+            }
+        }
+    }
+
+    /// The facts the robot's account sets where it differs from the belief state, and
+    /// a phrase for each difference.
+    fn robots_word(&self, robot: &RobotState, carried: &[String]) -> (State, Vec<String>) {
+        let base = robot
+            .base
+            .map(|b| (b.translation.x, b.translation.y));
+        let mut o = whereabouts_at(
+            robot.place.as_deref(),
+            base,
+            &self.state,
+            &self.home,
+            &self.roles,
+        );
+        let mut w = Word {
+            exec: self,
+            facts: std::mem::take(&mut o.facts),
+            said: o.seen,
+        };
+        let holders = [
+            (ObjectRole::Gripper, robot.holding.iter().cloned().collect::<Vec<_>>()),
+            (ObjectRole::Basket, robot.basket.clone()),
+        ];
+        for (holder, held) in &holders {
+            w.holder(*holder, held);
+        }
+        for (thing, person) in &robot.handed {
+            if carried.contains(thing) && self.home.person(person).is_some() {
+                w.handed(thing, person);
+            }
+        }
+        w.set_if(FluentRole::HandEmpty, t(bool_word(!robot.hand_full)), || {
+            if robot.hand_full {
+                "my gripper holds something".into()
+            } else {
+                "my gripper is empty".into()
+            }
+        });
+        let lifter = robot.lifter.clone().unwrap_or_else(|| NONE.to_string());
+        w.set_if(FluentRole::LifterAt, t(&lifter), || {
+            format!("my lifter is set to {lifter}")
+        });
+        w.set_if(FluentRole::Lifted, t(bool_word(robot.lifted)), String::new);
+        w.set_if(
+            FluentRole::SteppedBack,
+            t(bool_word(robot.stepped_back)),
+            String::new,
+        );
+        if robot.unnamed > 0 {
+            w.said.push(format!(
+                "I carry {} thing(s) I was not asked for",
+                robot.unnamed
+            ));
+        }
+        (w.facts, w.said)
+    }
+
+    /// The order being served when the last steward died, if the robot handed over,
+    /// meanwhile, a thing that steward believed it carried: a carried thing is carried
+    /// for the order being served (the first remembered), and handing it over was that
+    /// order's last action. The handover the memory says was running (`left_call`), if
+    /// it says one, must be that one.
+    fn served_meanwhile(
+        &mut self,
+        robot: &RobotState,
+        left_call: Option<&str>,
+        carried: &[String],
+    ) -> Option<u64> {
+        let (thing, person) = robot
+            .handed
+            .iter()
+            .find(|(t, p)| carried.contains(t) && self.home.person(p).is_some())?
+            .clone();
+        if let Some((name, args)) = left_call.and_then(|c| c.split_once('('))
+            && self.roles.is(name, ActionRole::HandOver)
+            && args.trim_end_matches(')') != format!("{thing},{person}")
+        {
+            return None;
+        }
+        let order = self.orders.pop_front()?;
+        self.served(&order, Served::Delivered { thing, person });
+        Some(order.id)
+    }
+}
+
+/// The value the BC language gives a fluent of `sort+none` when it has none.
+const NONE: &str = "none";
+
+fn t(s: &str) -> Term {
+    Term::sym(s.to_string())
+}
+
+fn bool_word(b: bool) -> &'static str {
+    if b { "true" } else { "false" }
+}
+
+/// The facts of the robot's word, being made, and what it said that differs.
+struct Word<'a> {
+    exec: &'a Executive,
+    facts: State,
+    said: Vec<String>,
+}
+
+impl Word<'_> {
+    /// Sets a fluent of a role to `value` where the belief state says otherwise; `say`
+    /// is the phrase for it (none when empty).
+    fn set_if(&mut self, role: FluentRole, value: Term, say: impl FnOnce() -> String) {
+        let Some(c) = self.exec.roles.term(role, &[]) else {
+            return;
+        };
+        if self.exec.state.get(&c) != Some(&value) && self.facts.get(&c).is_none() {
+            let line = say();
+            if !line.is_empty() {
+                self.said.push(line);
+            }
+            self.facts.set(c, value);
+        }
+    }
+
+    /// The things in a holder (the gripper or the basket) are `held`, no more.
+    fn holder(&mut self, holder: ObjectRole, held: &[String]) {
+        let Some(h) = self.exec.roles.object(holder).map(str::to_string) else {
+            return;
+        };
+        let names = super::speech::Names {
+            home: &self.exec.home,
+            roles: &self.exec.roles,
+        };
+        let believed = in_holder(&self.exec.state, &self.exec.roles, holder);
+        for thing in believed.iter().filter(|b| !held.contains(b)) {
+            self.believe(thing, None);
+            self.said.push(format!(
+                "the {} ({thing}) is not in my {h}",
+                names.kind(thing)
+            ));
+        }
+        let known = |x: &String| self.exec.symbols.things.iter().any(|t| &t.symbol == x);
+        for thing in held.iter().filter(|x| !believed.contains(x) && known(x)) {
+            self.believe(thing, Some(&h));
+            self.said
+                .push(format!("the {} ({thing}) is in my {h}", names.kind(thing)));
+        }
+    }
+
+    /// A thing the robot handed to a person while no steward listened.
+    fn handed(&mut self, thing: &str, person: &str) {
+        self.believe(thing, Some(person));
+        if let Some(c) = self.exec.roles.term(FluentRole::Obtained, &[thing, person]) {
+            self.facts.set(c, t("true"));
+        }
+        let names = super::speech::Names {
+            home: &self.exec.home,
+            roles: &self.exec.roles,
+        };
+        self.said.push(format!(
+            "I handed the {} ({thing}) to {}",
+            names.kind(thing),
+            names.person(person)
+        ));
+    }
+
+    /// The thing is at `at` and believed there, and believed nowhere else; `None`:
+    /// where it is nobody knows, but not in a holder of the robot's.
+    fn believe(&mut self, thing: &str, at: Option<&str>) {
+        let roles = &self.exec.roles;
+        for (c, v) in self.exec.state.values() {
+            let about = c.args().first().is_some_and(|a| a.to_string() == thing);
+            let elsewhere = c.args().get(1).is_some_and(|l| Some(l.to_string().as_str()) != at);
+            if roles.plays(c, FluentRole::BelievedAt) && about && elsewhere && v.name() == Some("true") {
+                self.facts.set(c.clone(), t("false"));
+            }
+        }
+        let Some(located) = roles.term(FluentRole::Located, &[thing]) else {
+            return;
+        };
+        match at {
+            Some(at) => {
+                self.facts.set(located, t(at));
+                if let Some(c) = roles.term(FluentRole::BelievedAt, &[thing, at]) {
+                    self.facts.set(c, t("true"));
+                }
+            }
+            None => {
+                for holder in [ObjectRole::Gripper, ObjectRole::Basket] {
+                    if let Some(h) = roles.object(holder) {
+                        self.facts.exclude(located.clone(), t(h));
+                    }
+                }
+            }
+        }
+    }
+}
