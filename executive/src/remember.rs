@@ -379,13 +379,27 @@ mod tests {
         // the restored executive starts it again once the robot said where it is.
         assert_eq!(m.running, Some(1));
         assert_eq!(m.running_call.as_deref(), Some("askobjloc(pepsi1,alice)"));
+        // Alice's answer came while her question's action ran: kept apart, and told to
+        // the restored executive, which believes it (with what follows from it).
+        let answer = "believeobjloc(water2,diningtable1).".to_string();
+        assert_eq!(m.answers, vec![answer.clone()]);
+        assert!(!m.beliefs.contains(&answer));
+        let restored = b.memory();
+        assert!(restored.beliefs.contains(&answer), "{restored:?}");
         let m = Memory {
             running: None,
             running_call: None,
             answers: Vec::new(),
+            beliefs: Vec::new(),
             ..m
         };
-        assert_eq!(b.memory(), m);
+        assert_eq!(
+            Memory {
+                beliefs: Vec::new(),
+                ..restored
+            },
+            m
+        );
         assert!(b.busy());
         // The next order gets a number of its own.
         assert_eq!(
