@@ -63,6 +63,9 @@ class Robot:
         self.holding = None  # steward's symbol of what the gripper holds
         self.lifted = False
         self.basket = []  # steward's symbols of what is in the basket
+        self.stepped_back = False
+        self.handed = []  # every handover: (thing, person)
+        self.running = None  # the id of the action being done
         self.facing = None  # the track of the person in front of the robot
         self.people = [dict(p) for p in PEOPLE]
         self.answer = answer
@@ -75,6 +78,20 @@ class Robot:
         self.met = None  # whom the current action met
 
     # -- what the robot senses ------------------------------------------------------
+
+    def state(self):
+        """The robot's account of itself, for the robot/state query (without "v")."""
+        return {
+            "place": self.place,
+            "base": {"x": self.x, "y": self.y, "theta": self.theta},
+            "lifter": self.lifter,
+            "lifted": self.lifted,
+            "stepped_back": self.stepped_back,
+            "holding": {"thing": self.holding} if self.holding is not None else None,
+            "basket": [{"thing": t} for t in self.basket],
+            "handed": [{"thing": t, "person": p} for t, p in self.handed],
+            "running": self.running,
+        }
 
     def percept(self, seen=(), people=()):
         """A percept body (without "v"): base, camera and gripper poses, what is seen."""
@@ -156,6 +173,7 @@ class Robot:
             raise Failed("the gripper holds something: put it in the basket first")
         p = self.person(where, msg.get("tracks") or {})
         self.place, self.facing = where, p["track"] if p else None
+        self.stepped_back = False
         self.x += 1.0
         if p is not None:
             self.sighted = ((), (p,))
@@ -199,6 +217,7 @@ class Robot:
 
     def stepback(self, msg):
         self.x -= 0.25
+        self.stepped_back = True
 
     def putinbasket(self, msg, thing):
         if self.holding is None:
@@ -217,6 +236,7 @@ class Robot:
         if thing not in self.basket:
             raise Failed("the basket is empty" if not self.basket else f"{thing} is not in the basket")
         self.basket.remove(thing)
+        self.handed.append((thing, who))
 
     # GPSR: finding people.
 
@@ -425,7 +445,9 @@ def main():
         if stop:
             put(results, {"v": VERSION, "id": rid, "outcome": "cancelled", "place": robot.place})
             return
+        robot.running = rid
         outcome, reason, percept, met = robot.act(msg)
+        robot.running = None
         put(percepts, dict(percept, v=VERSION))
         result = {"v": VERSION, "id": rid, "outcome": outcome, "place": robot.place, "percept": percept}
         if reason:
@@ -450,6 +472,11 @@ def main():
         session.declare_subscriber(f"{p}/action/cancel", on_cancel),
         session.declare_subscriber(f"{p}/speech/say", on_say),
     ]
+    # A steward that starts again asks what the robot holds, carries and handed over.
+    def on_state(query):
+        query.reply(query.key_expr, json.dumps(dict(robot.state(), v=VERSION)))
+
+    state = session.declare_queryable(f"{p}/robot/state", on_state)
     token = session.liveliness().declare_token(f"{p}/alive")
     print(f"python_robot: ready under '{p}'", flush=True)
 
@@ -461,6 +488,7 @@ def main():
     work.put(None)
     thread.join(timeout=2.0)
     token.undeclare()
+    state.undeclare()
     matching.undeclare()
     for s in subscribers:
         s.undeclare()

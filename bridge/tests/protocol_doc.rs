@@ -7,9 +7,11 @@
 use steward_bridge::BridgeConfig;
 use steward_bridge::sim::{FaultRates, Schedule, World};
 use steward_bridge::wire::convert::{
-    heard_from_wire, percept_from_wire, report_from_wire, request_from_wire,
+    heard_from_wire, percept_from_wire, report_from_wire, request_from_wire, state_from_wire,
 };
-use steward_bridge::wire::{self, CancelMsg, HeardMsg, PerceptMsg, RequestMsg, ResultMsg, SayMsg};
+use steward_bridge::wire::{
+    self, CancelMsg, HeardMsg, PerceptMsg, RequestMsg, ResultMsg, SayMsg, StateMsg,
+};
 
 use steward_core::home::Home;
 
@@ -71,6 +73,12 @@ fn reads_as(text: &str) -> Option<&'static str> {
             }
             return serde_json::from_str::<WorldMsg>(text).ok().map(|_| "world");
         }
+        if value.get("handed").is_some() {
+            return wire::decode::<StateMsg>(b)
+                .ok()
+                .and_then(|m| state_from_wire(m).ok())
+                .map(|_| "state");
+        }
         if value.get("camera").is_some() {
             return wire::decode::<PerceptMsg>(b)
                 .ok()
@@ -125,6 +133,7 @@ fn every_json_example_of_the_protocol_page_reads_as_what_it_shows() {
         "result",
         "percept",
         "heard",
+        "state",
         "world",
         "faults",
         "schedule",

@@ -200,6 +200,16 @@ fn the_python_robot_answers_every_serve_drink_action_through_the_bridge() {
         about(request("handover", &["pepsi1", "alice"]), "pepsi", None),
     );
     assert_eq!(report.percept.unwrap().basket, Some(0));
+    // Its account of itself, as a steward that starts again asks for it.
+    let state = link
+        .commander()
+        .robot_state()
+        .unwrap()
+        .expect("the Python robot answers robot/state");
+    assert_eq!(state.place.as_deref(), Some("alice"));
+    assert_eq!(state.handed, vec![("pepsi1".into(), "alice".into())]);
+    assert!(state.basket.is_empty() && state.holding.is_none() && !state.hand_full);
+    assert_eq!(state.lifter.as_deref(), Some("diningtable1_plane1"));
 
     ok(&link, request("moveto", &["sidetable1"]));
     ok(&link, about(request("fetch", &["coke1"]), "coke", None));
