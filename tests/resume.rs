@@ -198,9 +198,18 @@ fn killed_at_random_moments_of_three_orders_steward_serves_them_all_and_asks_not
     live(&ep, &memory, &mut talk, None);
     talk.check_no_question_twice();
     for (text, kind) in ORDERS {
-        assert!(talk.served(kind), "{text:?} was not served:\n{}", talk.text());
+        assert!(
+            talk.served(kind),
+            "{text:?} was not served:\n{}",
+            talk.text()
+        );
     }
-    assert_eq!(memory_orders(&memory), Vec::<String>::new(), "{}", talk.text());
+    assert_eq!(
+        memory_orders(&memory),
+        Vec::<String>::new(),
+        "{}",
+        talk.text()
+    );
     // The simulator's truth: Alice got each drink.
     robot.send("world");
     for (_, kind) in ORDERS {
@@ -242,7 +251,12 @@ fn killed_when(moment: &str) -> String {
     second.wait_exit(WAIT);
     talk.lives.push(second.text());
     talk.check_no_question_twice();
-    assert_eq!(memory_orders(&memory), Vec::<String>::new(), "{}", talk.text());
+    assert_eq!(
+        memory_orders(&memory),
+        Vec::<String>::new(),
+        "{}",
+        talk.text()
+    );
     let t = second.text();
     assert!(!t.contains("abandoned"), "{}", talk.text());
     assert!(!t.contains("contradicts"), "{}", talk.text());

@@ -260,12 +260,10 @@ impl Commander {
     /// simulator answers this; a real robot leaves it to time out.
     pub fn sim_world(&self) -> Result<World, BridgeError> {
         let key = self.out.keys.world();
-        let payload = self
-            .query(&key)?
-            .ok_or_else(|| BridgeError::Query {
-                key: key.clone(),
-                message: "no answer: is the robot a steward simulator?".into(),
-            })?;
+        let payload = self.query(&key)?.ok_or_else(|| BridgeError::Query {
+            key: key.clone(),
+            message: "no answer: is the robot a steward simulator?".into(),
+        })?;
         crate::sim::world_from_wire(&payload).map_err(|e| BridgeError::Query {
             key,
             message: e.to_string(),

@@ -41,7 +41,10 @@ impl Executive {
             .map(|a| {
                 a.values()
                     .map(|(c, v)| fact(&self.description, c, v, true))
-                    .chain(a.exclusions().map(|(c, v)| fact(&self.description, c, v, false)))
+                    .chain(
+                        a.exclusions()
+                            .map(|(c, v)| fact(&self.description, c, v, false)),
+                    )
                     .collect()
             })
             .unwrap_or_default();

@@ -86,9 +86,7 @@ impl Executive {
     /// The facts the robot's account sets where it differs from the belief state, and
     /// a phrase for each difference.
     fn robots_word(&self, robot: &RobotState, carried: &[String]) -> (State, Vec<String>) {
-        let base = robot
-            .base
-            .map(|b| (b.translation.x, b.translation.y));
+        let base = robot.base.map(|b| (b.translation.x, b.translation.y));
         let mut o = whereabouts_at(
             robot.place.as_deref(),
             base,
@@ -102,7 +100,10 @@ impl Executive {
             said: o.seen,
         };
         let holders = [
-            (ObjectRole::Gripper, robot.holding.iter().cloned().collect::<Vec<_>>()),
+            (
+                ObjectRole::Gripper,
+                robot.holding.iter().cloned().collect::<Vec<_>>(),
+            ),
             (ObjectRole::Basket, robot.basket.clone()),
         ];
         for (holder, held) in &holders {
@@ -113,13 +114,17 @@ impl Executive {
                 w.handed(thing, person);
             }
         }
-        w.set_if(FluentRole::HandEmpty, t(bool_word(!robot.hand_full)), || {
-            if robot.hand_full {
-                "my gripper holds something".into()
-            } else {
-                "my gripper is empty".into()
-            }
-        });
+        w.set_if(
+            FluentRole::HandEmpty,
+            t(bool_word(!robot.hand_full)),
+            || {
+                if robot.hand_full {
+                    "my gripper holds something".into()
+                } else {
+                    "my gripper is empty".into()
+                }
+            },
+        );
         let lifter = robot.lifter.clone().unwrap_or_else(|| NONE.to_string());
         w.set_if(FluentRole::LifterAt, t(&lifter), || {
             format!("my lifter is set to {lifter}")
@@ -249,8 +254,15 @@ impl Word<'_> {
         let roles = &self.exec.roles;
         for (c, v) in self.exec.state.values() {
             let about = c.args().first().is_some_and(|a| a.to_string() == thing);
-            let elsewhere = c.args().get(1).is_some_and(|l| Some(l.to_string().as_str()) != at);
-            if roles.plays(c, FluentRole::BelievedAt) && about && elsewhere && v.name() == Some("true") {
+            let elsewhere = c
+                .args()
+                .get(1)
+                .is_some_and(|l| Some(l.to_string().as_str()) != at);
+            if roles.plays(c, FluentRole::BelievedAt)
+                && about
+                && elsewhere
+                && v.name() == Some("true")
+            {
                 self.facts.set(c.clone(), t("false"));
             }
         }

@@ -51,9 +51,7 @@ pub fn state_from_wire(msg: StateMsg) -> Result<RobotState, WireError> {
             Some(Isometry2::new(Vector2::new(b.x, b.y), b.theta))
         }
         Some(_) => {
-            return Err(WireError::Invalid(
-                "base is not a finite pose".to_string(),
-            ));
+            return Err(WireError::Invalid("base is not a finite pose".to_string()));
         }
         None => None,
     };
