@@ -126,9 +126,12 @@ impl Executive {
             },
         );
         let lifter = robot.lifter.clone().unwrap_or_else(|| NONE.to_string());
-        w.set_if(FluentRole::LifterAt, t(&lifter), || {
-            format!("my lifter is set to {lifter}")
-        });
+        let plane = |p: &str| p == NONE || self.symbols.planes.iter().any(|x| x.symbol == p);
+        if plane(&lifter) {
+            w.set_if(FluentRole::LifterAt, t(&lifter), || {
+                format!("my lifter is set to {lifter}")
+            });
+        }
         w.set_if(FluentRole::Lifted, t(bool_word(robot.lifted)), String::new);
         w.set_if(
             FluentRole::SteppedBack,
@@ -284,5 +287,162 @@ impl Word<'_> {
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ExecConfig;
+    use steward_core::home::Home;
+    use steward_core::robot::{ActionRequest, Robot, RobotError, RobotEvent};
+
+    /// A robot that takes every request and, asked for its state, gives this one.
+    struct Says(RobotState);
+
+    impl Robot for Says {
+        fn start(&mut self, _: &ActionRequest) -> Result<(), RobotError> {
+            Ok(())
+        }
+        fn cancel(&mut self, _: ActionId) -> Result<(), RobotError> {
+            Ok(())
+        }
+        fn say(&mut self, _: &str, _: Option<&str>) -> Result<(), RobotError> {
+            Ok(())
+        }
+        fn state(&mut self) -> Result<Option<RobotState>, RobotError> {
+            Ok(Some(self.0.clone()))
+        }
+        fn next_event(&mut self, timeout: Duration) -> Option<RobotEvent> {
+            std::thread::sleep(timeout.min(Duration::from_millis(5)));
+            None
+        }
+    }
+
+    fn executive(robot: RobotState) -> Executive {
+        let config = ExecConfig {
+            validate: false,
+            ..ExecConfig::default()
+        };
+        Executive::new(
+            Home::paper(),
+            Default::default(),
+            Box::new(Says(robot)),
+            config,
+        )
+        .expect("the paper's domain")
+    }
+
+    /// A memory of an order for a pepsi believed on the end table.
+    fn memory() -> crate::memory::Memory {
+        let mut a = executive(RobotState::default());
+        a.order_text(
+            "goal(1) :- obtained(O,alice,maxstep), pepsi(O).\n:- not goal(1).",
+            "alice",
+            "bring me a pepsi",
+        )
+        .unwrap();
+        a.tell_text("believeobjloc(pepsi1,endtable1).", "alice")
+            .unwrap();
+        a.memory()
+    }
+
+    fn said(notes: &[Note]) -> String {
+        notes
+            .iter()
+            .filter_map(|n| match n {
+                Note::RobotsWord(s) => Some(s.join("; ")),
+                _ => None,
+            })
+            .collect()
+    }
+
+    /// Guards "killed during fetch: it plans fetch again, the gripper already holds
+    /// something": the robot finished the grasp while no steward listened.
+    #[test]
+    fn a_thing_the_robot_grasped_meanwhile_is_believed_in_its_gripper() {
+        let mut b = executive(RobotState {
+            place: Some("endtable1".into()),
+            lifter: Some("endtable1_plane1".into()),
+            holding: Some("pepsi1".into()),
+            hand_full: true,
+            ..RobotState::default()
+        });
+        let r = b.restore(&memory()).unwrap();
+        assert_eq!(r.orders.len(), 1);
+        let s = b.state();
+        assert_eq!(s.get(&Term::sym("roboloc")), Some(&t("endtable1")));
+        assert_eq!(
+            s.get(&Term::sym("lifterheight")),
+            Some(&t("endtable1_plane1"))
+        );
+        assert_eq!(s.get(&Term::sym("gripperempty")), Some(&t("false")));
+        let objloc = Term::app("objloc".to_string(), vec![t("pepsi1")]);
+        assert_eq!(s.get(&objloc), Some(&t("gripper")));
+        let notes = b.notes();
+        let line = said(&notes);
+        assert!(
+            line.contains("the pepsi (pepsi1) is in my gripper"),
+            "{notes:?}"
+        );
+        assert!(line.contains("I am at the end table"), "{notes:?}");
+    }
+
+    /// Guards "killed during handover: the pepsi was delivered, but what I know
+    /// contradicts the laws": the handover the robot finished serves the order.
+    #[test]
+    fn a_handover_the_robot_finished_meanwhile_serves_the_order() {
+        let mut m = memory();
+        m.beliefs
+            .retain(|b| !b.contains("(pepsi1,basket)") && b != "gripperempty.");
+        m.beliefs.extend(
+            [
+                "objloc(pepsi1,basket).",
+                "believeobjloc(pepsi1,basket).",
+                "roboloc(alice).",
+            ]
+            .map(String::from),
+        );
+        m.running = Some(9);
+        m.running_call = Some("handover(pepsi1,alice)".into());
+        let mut b = executive(RobotState {
+            place: Some("alice".into()),
+            handed: vec![("pepsi1".into(), "alice".into())],
+            ..RobotState::default()
+        });
+        let r = b.restore(&m).unwrap();
+        assert_eq!(r.orders, vec![]);
+        assert!(!b.busy());
+        let notes = b.notes();
+        assert!(
+            notes.iter().any(|n| matches!(
+                n,
+                Note::Finished {
+                    order: 1,
+                    served: Served::Delivered { .. },
+                    ..
+                }
+            )),
+            "{notes:?}"
+        );
+        assert!(
+            said(&notes).contains("I handed the pepsi (pepsi1) to Alice"),
+            "{notes:?}"
+        );
+        let obtained = Term::app("obtained".to_string(), vec![t("pepsi1"), t("alice")]);
+        assert_eq!(b.state().get(&obtained), Some(&t("true")));
+    }
+
+    /// A robot that names a plane this home has not is not believed about its lifter.
+    #[test]
+    fn a_robot_that_names_no_plane_of_the_home_leaves_the_lifter_as_remembered() {
+        let mut b = executive(RobotState {
+            place: Some("alice".into()),
+            lifter: Some("moon_plane1".into()),
+            ..RobotState::default()
+        });
+        b.restore(&memory()).unwrap();
+        assert_eq!(b.state().get(&Term::sym("lifterheight")), Some(&t("none")));
+        assert!(!said(&b.notes()).contains("moon"));
     }
 }
