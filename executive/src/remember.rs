@@ -125,6 +125,15 @@ impl Executive {
             }
         }
 
+        let mut told = State::new();
+        for (i, b) in m.answers.iter().enumerate() {
+            let facts = parse_facts(b, &description)
+                .map_err(|e| unfit(format!("answer {} ({b:?}): {}", i + 1, e.message)))?;
+            for f in &facts {
+                told.apply(&description, f);
+            }
+        }
+
         // All of it fits: take it.
         if let Some(r) = self.current.take().and_then(|c| c.running) {
             let _ = self.robot.cancel(r.id);
@@ -147,24 +156,7 @@ impl Executive {
             symbols: self.symbols.made,
             orders: Vec::new(),
         };
-        for o in &m.orders {
-            let rename = |n: &str| self.roles.rename(n);
-            let goal =
-                steward_reasoner::goal::Goal::parse_named(&o.goal, &self.description, &rename)
-                    .map_err(super::ExecError::Goal);
-            match goal.and_then(|g| self.make_order(o.id, g, &o.speaker, &o.text)) {
-                Ok(order) => {
-                    restored
-                        .orders
-                        .push((o.id, o.speaker.clone(), o.text.clone()));
-                    self.orders.push_back(order);
-                }
-                Err(e) => self.notes.push(Note::Problem(format!(
-                    "order {} ({:?}) could not be taken back: {e}",
-                    o.id, o.text
-                ))),
-            }
-        }
+        restored.orders = self.take_back_orders(&m.orders);
         // A fresh symbol an order needed changes the domain once more.
         self.remake_domain();
         let highest = m.orders.iter().map(|o| o.id + 1).max().unwrap_or(1);
@@ -172,13 +164,7 @@ impl Executive {
         self.next_action = self.next_action.max(m.next_action);
         // An answer heard before the saving steward's question had ended: told now,
         // as it would have been then, so that the question is not asked again.
-        if !m.answers.is_empty() {
-            let mut told = State::new();
-            for b in &m.answers {
-                for f in parse_facts(b, &self.description).map_err(|e| unfit(e.message))? {
-                    told.apply(&self.description, &f);
-                }
-            }
+        if !told.is_empty() {
             let lines = told.values().map(|(c, v)| show(c, v)).collect();
             self.learn(&told, lines);
         }
@@ -189,6 +175,29 @@ impl Executive {
             restored.orders.retain(|(id, _, _)| *id != served);
         }
         Ok(restored)
+    }
+
+    /// Queues the orders of a memory, each read against the laws; one that cannot be
+    /// is a problem said, not an error. Returns those taken: (id, speaker, text).
+    fn take_back_orders(&mut self, orders: &[OrderMemory]) -> Vec<(u64, String, String)> {
+        let mut taken = Vec::new();
+        for o in orders {
+            let rename = |n: &str| self.roles.rename(n);
+            let goal =
+                steward_reasoner::goal::Goal::parse_named(&o.goal, &self.description, &rename)
+                    .map_err(super::ExecError::Goal);
+            match goal.and_then(|g| self.make_order(o.id, g, &o.speaker, &o.text)) {
+                Ok(order) => {
+                    taken.push((o.id, o.speaker.clone(), o.text.clone()));
+                    self.orders.push_back(order);
+                }
+                Err(e) => self.notes.push(Note::Problem(format!(
+                    "order {} ({:?}) could not be taken back: {e}",
+                    o.id, o.text
+                ))),
+            }
+        }
+        taken
     }
 
     /// The symbols of a memory, each checked against the home.
