@@ -156,6 +156,9 @@ pub struct Order {
     last_failure: Option<(ActionCall, Replan)>,
     /// Why actions failed, in order, for the sentence that gives up.
     failures: Vec<Replan>,
+    /// Taken back from a memory as the order being served: whom it asked about what
+    /// still holds (it is no new order that may ask again).
+    resumed: bool,
 }
 
 /// What the robot is doing: an order, and the action of its plan now.
@@ -494,6 +497,7 @@ impl Executive {
             slipped: false,
             last_failure: None,
             failures: Vec::new(),
+            resumed: false,
         })
     }
 

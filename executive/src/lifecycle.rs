@@ -43,11 +43,12 @@ impl Executive {
                 return;
             };
             // Whom the robot asked about what is bookkeeping of one order: a new order
-            // may ask again.
+            // may ask again (an order taken back from a memory is not new).
             let asked: Vec<Term> = self
                 .state
                 .values()
                 .filter(|(c, v)| self.roles.plays(c, FluentRole::Asked) && v.name() == Some("true"))
+                .filter(|_| !order.resumed)
                 .map(|(c, _)| c.clone())
                 .collect();
             for c in asked {

@@ -2,6 +2,7 @@
 //! restoring of one at start. A memory is checked whole against the home and the laws
 //! before any of it is taken, so a memory that does not fit changes nothing.
 
+use super::roles::FluentRole;
 use super::symbols::{Plane, Symbols, Thing};
 use super::{ExecError, Executive, Note};
 use crate::memory::{FORM, Memory, OrderMemory, PlaneMemory, ThingMemory};
@@ -36,7 +37,7 @@ impl Executive {
         // An answer heard while its question's action has not ended yet is kept too:
         // a steward killed before the action's result must not ask again.
         let running = self.current.as_ref().and_then(|c| c.running.as_ref());
-        let answers = running
+        let mut answers: Vec<String> = running
             .and_then(|r| r.answer.as_ref())
             .map(|a| {
                 a.values()
@@ -48,6 +49,14 @@ impl Executive {
                     .collect()
             })
             .unwrap_or_default();
+        // And that the question was asked, as its action's effect would have said.
+        if let Some((person, thing)) = running
+            .filter(|r| r.answer.is_some())
+            .and_then(|r| r.asked.as_ref())
+            && let Some(c) = self.roles.term(FluentRole::Asked, &[thing, person])
+        {
+            answers.push(format!("{c}."));
+        }
         let orders = self
             .current
             .iter()
@@ -187,7 +196,9 @@ impl Executive {
                 steward_reasoner::goal::Goal::parse_named(&o.goal, &self.description, &rename)
                     .map_err(super::ExecError::Goal);
             match goal.and_then(|g| self.make_order(o.id, g, &o.speaker, &o.text)) {
-                Ok(order) => {
+                Ok(mut order) => {
+                    // The first was being served: what it asked is still asked.
+                    order.resumed = taken.is_empty();
                     taken.push((o.id, o.speaker.clone(), o.text.clone()));
                     self.orders.push_back(order);
                 }
@@ -394,10 +405,13 @@ mod tests {
         // Alice's answer came while her question's action ran: kept apart, and told to
         // the restored executive, which believes it (with what follows from it).
         let answer = "believeobjloc(water2,diningtable1).".to_string();
-        assert_eq!(m.answers, vec![answer.clone()]);
+        let asked = "asked(pepsi1,alice).".to_string();
+        assert_eq!(m.answers, vec![answer.clone(), asked.clone()]);
         assert!(!m.beliefs.contains(&answer));
         let restored = b.memory();
         assert!(restored.beliefs.contains(&answer), "{restored:?}");
+        // The order taken back is no new order: what it asked stays asked.
+        assert!(restored.beliefs.contains(&asked), "{restored:?}");
         let m = Memory {
             running: None,
             running_call: None,
