@@ -169,7 +169,12 @@ impl Executive {
         {
             return None;
         }
-        let order = self.orders.pop_front()?;
+        // On the robot's return the order is the current one; at start, the first
+        // taken back.
+        let order = match self.current.take() {
+            Some(c) => c.order,
+            None => self.orders.pop_front()?,
+        };
         self.served(&order, Served::Delivered { thing, person });
         Some(order.id)
     }
