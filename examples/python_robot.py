@@ -82,6 +82,7 @@ class Robot:
     def state(self):
         """The robot's account of itself, for the robot/state query (without "v")."""
         return {
+            "time": self.clock,
             "place": self.place,
             "base": {"x": self.x, "y": self.y, "theta": self.theta},
             "lifter": self.lifter,

@@ -97,6 +97,9 @@ impl fmt::Display for ActionCall {
 /// `basket`, and counted in `unnamed`.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct RobotState {
+    /// The robot's clock when it answered, as its percepts count time: a percept of an
+    /// earlier time, still on its way, says less than this account.
+    pub time: Option<f64>,
     /// The place symbol it stands at (a room, a location or a person), when it knows it.
     pub place: Option<String>,
     /// Its base on the map, for finding the room when `place` is not given.

@@ -291,6 +291,9 @@ pub struct Executive {
     /// static law could derive are left open).
     observed: BTreeSet<steward_reasoner::asp::Term>,
     notes: Vec<Note>,
+    /// The robot's clock when it last gave its account of itself: a percept of an
+    /// earlier time, still on its way then, is stale.
+    robots_word_at: Option<f64>,
 }
 
 /// An order for a drink wants a new one: what the person obtained before does not count.
@@ -365,6 +368,7 @@ impl Executive {
             presence: Presence::Here,
             observed: BTreeSet::new(),
             notes: Vec::new(),
+            robots_word_at: None,
         })
     }
 

@@ -284,6 +284,17 @@ impl Executive {
     }
 
     pub(super) fn event(&mut self, e: RobotEvent) {
+        if let RobotEvent::Percept(p) = &e
+            && self.robots_word_at.is_some_and(|t| p.time < t)
+        {
+            // Sensed before the robot gave its account of itself (the percept sent when
+            // this executive began to listen, say), and received after: stale.
+            self.notes.push(Note::Skipped(format!(
+                "a percept of time {:.2}, before the robot's account of itself; skipped",
+                p.time
+            )));
+            return;
+        }
         match e {
             RobotEvent::Arrived => self.robot_arrived(),
             RobotEvent::Lost => self.robot_lost(),

@@ -27,6 +27,8 @@ impl Executive {
         left: Option<ActionId>,
         left_call: Option<&str>,
     ) -> Option<u64> {
+        // A robot that went away may come back with its clock started again.
+        self.robots_word_at = None;
         let Some(robot) = self.ask_robot(left) else {
             self.await_whereabouts();
             return None;
@@ -49,6 +51,7 @@ impl Executive {
             self.learn(&facts, seen);
         }
         self.presence = Presence::Here;
+        self.robots_word_at = robot.time;
         self.served_meanwhile(&robot, left_call, &carried)
     }
 

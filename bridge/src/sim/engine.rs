@@ -275,6 +275,7 @@ impl Sim {
         let carried = r.basket.len() + usize::from(r.holding.is_some());
         let named = basket.len() + usize::from(holding.is_some());
         steward_core::robot::RobotState {
+            time: Some(self.world.time),
             place: Some(r.place.clone()),
             base: Some(Isometry2::new(
                 nalgebra::Vector2::new(r.pose.x, r.pose.y),

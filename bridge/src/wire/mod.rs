@@ -228,6 +228,9 @@ pub struct HeardMsg {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct StateMsg {
     pub v: u32,
+    /// The robot's clock when it answered (seconds, as a percept's `time`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub time: Option<f64>,
     /// The place symbol it stands at, when it knows it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub place: Option<String>,

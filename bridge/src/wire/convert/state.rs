@@ -14,6 +14,7 @@ pub fn state_to_wire(s: &RobotState) -> StateMsg {
     basket.extend((unnamed_held..s.unnamed).map(|_| HeldMsg { thing: None }));
     StateMsg {
         v: WIRE_VERSION,
+        time: s.time,
         place: s.place.clone(),
         base: s.base.map(|b| Pose2Msg {
             x: b.translation.x,
@@ -55,6 +56,11 @@ pub fn state_from_wire(msg: StateMsg) -> Result<RobotState, WireError> {
         }
         None => None,
     };
+    if msg.time.is_some_and(|t| !t.is_finite()) {
+        return Err(WireError::Invalid(
+            "time is not a finite number".to_string(),
+        ));
+    }
     let mut unnamed = 0;
     let mut basket = Vec::new();
     for (i, h) in msg.basket.into_iter().enumerate() {
@@ -76,6 +82,7 @@ pub fn state_from_wire(msg: StateMsg) -> Result<RobotState, WireError> {
         handed.push((thing, person));
     }
     Ok(RobotState {
+        time: msg.time,
         place: symbol(msg.place, "place")?,
         base,
         lifter: symbol(msg.lifter, "lifter")?,
