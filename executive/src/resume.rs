@@ -64,14 +64,17 @@ impl Executive {
         let until = Instant::now() + SETTLE;
         let mut cancelled = left;
         loop {
-            match self.robot.state() {
+            let state = self.robot.state();
+            if let Ok(Some(id)) = state.as_ref().map(|s| s.as_ref().and_then(|s| s.running)) {
+                self.next_action = self.next_action.max(id.0 + 1);
+            }
+            match state {
                 Ok(Some(s)) if s.running.is_some() && Instant::now() < until => {
-                    if let Some(id) = s.running {
-                        self.next_action = self.next_action.max(id.0 + 1);
-                        if cancelled != Some(id) {
-                            let _ = self.robot.cancel_left(id);
-                            cancelled = Some(id);
-                        }
+                    if let Some(id) = s.running
+                        && cancelled != Some(id)
+                    {
+                        let _ = self.robot.cancel_left(id);
+                        cancelled = Some(id);
                     }
                     std::thread::sleep(Duration::from_millis(50));
                 }
