@@ -8,9 +8,10 @@ use steward_bridge::BridgeConfig;
 use steward_bridge::sim::{FaultRates, Schedule, World};
 use steward_bridge::wire::convert::{
     heard_from_wire, percept_from_wire, progress_from_wire, report_from_wire, request_from_wire,
+    state_from_wire,
 };
 use steward_bridge::wire::{
-    self, CancelMsg, HeardMsg, PerceptMsg, ProgressMsg, RequestMsg, ResultMsg, SayMsg,
+    self, CancelMsg, HeardMsg, PerceptMsg, ProgressMsg, RequestMsg, ResultMsg, SayMsg, StateMsg,
 };
 
 use steward_core::home::Home;
@@ -79,6 +80,12 @@ fn reads_as(text: &str) -> Option<&'static str> {
                 .and_then(|m| progress_from_wire(m).ok())
                 .map(|_| "progress");
         }
+        if value.get("handed").is_some() {
+            return wire::decode::<StateMsg>(b)
+                .ok()
+                .and_then(|m| state_from_wire(m).ok())
+                .map(|_| "state");
+        }
         if value.get("camera").is_some() {
             return wire::decode::<PerceptMsg>(b)
                 .ok()
@@ -134,6 +141,7 @@ fn every_json_example_of_the_protocol_page_reads_as_what_it_shows() {
         "progress",
         "percept",
         "heard",
+        "state",
         "world",
         "faults",
         "schedule",

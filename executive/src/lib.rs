@@ -28,6 +28,7 @@ pub mod people;
 mod presence;
 mod remember;
 pub mod report;
+mod resume;
 mod unanswered;
 pub use remember::Restored;
 pub mod roles;
@@ -175,6 +176,9 @@ pub struct Order {
     last_failure: Option<(ActionCall, Replan)>,
     /// Why actions failed, in order, for the sentence that gives up.
     failures: Vec<Replan>,
+    /// Taken back from a memory as the order being served: whom it asked about what
+    /// still holds (it is no new order that may ask again).
+    resumed: bool,
 }
 
 /// What the robot is doing: an order, and the action of its plan now.
@@ -317,6 +321,9 @@ pub struct Executive {
     /// (a camera thread's, published late) says nothing of the world after that action.
     last_result_time: Option<f64>,
     notes: Vec<Note>,
+    /// The robot's clock when it last gave its account of itself: a percept of an
+    /// earlier time, still on its way then, is stale.
+    robots_word_at: Option<f64>,
 }
 
 /// An order for a drink wants a new one: what the person obtained before does not count.
@@ -393,6 +400,7 @@ impl Executive {
             observed: BTreeSet::new(),
             last_result_time: None,
             notes: Vec::new(),
+            robots_word_at: None,
         })
     }
 
@@ -525,6 +533,7 @@ impl Executive {
             slipped: false,
             last_failure: None,
             failures: Vec::new(),
+            resumed: false,
         })
     }
 

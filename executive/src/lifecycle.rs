@@ -43,11 +43,12 @@ impl Executive {
                 return;
             };
             // Whom the robot asked about what is bookkeeping of one order: a new order
-            // may ask again.
+            // may ask again (an order taken back from a memory is not new).
             let asked: Vec<Term> = self
                 .state
                 .values()
                 .filter(|(c, v)| self.roles.plays(c, FluentRole::Asked) && v.name() == Some("true"))
+                .filter(|_| !order.resumed)
                 .map(|(c, _)| c.clone())
                 .collect();
             for c in asked {
@@ -284,6 +285,17 @@ impl Executive {
     }
 
     pub(super) fn event(&mut self, e: RobotEvent) {
+        if let RobotEvent::Percept(p) = &e
+            && self.robots_word_at.is_some_and(|t| p.time < t)
+        {
+            // Sensed before the robot gave its account of itself (the percept sent when
+            // this executive began to listen, say), and received after: stale.
+            self.notes.push(Note::Skipped(format!(
+                "a percept of time {:.2}, before the robot's account of itself; skipped",
+                p.time
+            )));
+            return;
+        }
         match e {
             RobotEvent::Arrived => {
                 // A robot that restarted starts its clock again.

@@ -2,6 +2,7 @@
 //! restoring of one at start. A memory is checked whole against the home and the laws
 //! before any of it is taken, so a memory that does not fit changes nothing.
 
+use super::roles::FluentRole;
 use super::symbols::{Plane, Symbols, Thing};
 use super::{ExecError, Executive, Note};
 use crate::memory::{FORM, Memory, OrderMemory, PersonMemory, PlaneMemory, ThingMemory};
@@ -9,7 +10,7 @@ use nalgebra::Point3;
 use steward_reasoner::asp::Term;
 use steward_reasoner::bc::Description;
 use steward_reasoner::goal::{Goal, parse_facts};
-use steward_reasoner::state::State;
+use steward_reasoner::state::{State, show};
 
 /// What a restored memory brought back, for the person told at start.
 #[derive(Debug, Clone, PartialEq)]
@@ -33,6 +34,29 @@ impl Executive {
                 .exclusions()
                 .map(|(c, v)| fact(&self.description, c, v, false)),
         );
+        // An answer heard while its question's action has not ended yet is kept too:
+        // a steward killed before the action's result must not ask again.
+        let running = self.current.as_ref().and_then(|c| c.running.as_ref());
+        let mut answers: Vec<String> = running
+            .and_then(|r| r.answer.as_ref())
+            .map(|a| {
+                a.values()
+                    .map(|(c, v)| fact(&self.description, c, v, true))
+                    .chain(
+                        a.exclusions()
+                            .map(|(c, v)| fact(&self.description, c, v, false)),
+                    )
+                    .collect()
+            })
+            .unwrap_or_default();
+        // And that the question was asked, as its action's effect would have said.
+        if let Some((person, thing)) = running
+            .filter(|r| r.answer.is_some())
+            .and_then(|r| r.asked.as_ref())
+            && let Some(c) = self.roles.term(FluentRole::Asked, &[thing, person])
+        {
+            answers.push(format!("{c}."));
+        }
         let orders = self
             .current
             .iter()
@@ -75,11 +99,9 @@ impl Executive {
             orders,
             next_order: self.next_order,
             next_action: self.next_action,
-            running: self
-                .current
-                .as_ref()
-                .and_then(|c| c.running.as_ref())
-                .map(|r| r.id.0),
+            running: running.map(|r| r.id.0),
+            running_call: running.map(|r| r.call.to_string()),
+            answers,
             people: self
                 .strangers
                 .iter()
@@ -122,13 +144,23 @@ impl Executive {
             }
         }
 
+        let mut told = State::new();
+        for (i, b) in m.answers.iter().enumerate() {
+            let facts = parse_facts(b, &description)
+                .map_err(|e| unfit(format!("answer {} ({b:?}): {}", i + 1, e.message)))?;
+            for f in &facts {
+                told.apply(&description, f);
+            }
+        }
+
         // All of it fits: take it.
         if let Some(r) = self.current.take().and_then(|c| c.running) {
             let _ = self.robot.cancel(r.id);
         }
         // What the robot was doing for the steward that saved this memory.
-        if let Some(id) = m.running {
-            let _ = self.robot.cancel_left(steward_core::robot::ActionId(id));
+        let left = m.running.map(steward_core::robot::ActionId);
+        if let Some(id) = left {
+            let _ = self.robot.cancel_left(id);
         }
         self.orders.clear();
         self.home = home;
@@ -150,16 +182,41 @@ impl Executive {
             symbols: self.symbols.made,
             orders: Vec::new(),
         };
-        for o in &m.orders {
+        restored.orders = self.take_back_orders(&m.orders);
+        // A fresh symbol an order needed changes the domain once more.
+        self.remake_domain();
+        let highest = m.orders.iter().map(|o| o.id + 1).max().unwrap_or(1);
+        self.next_order = m.next_order.max(highest).max(1);
+        self.next_action = self.next_action.max(m.next_action);
+        // An answer heard before the saving steward's question had ended: told now,
+        // as it would have been then, so that the question is not asked again.
+        if !told.is_empty() {
+            let lines = told.values().map(|(c, v)| show(c, v)).collect();
+            self.learn(&told, lines);
+        }
+        // The robot may have moved, or been restarted, or finished the action it was
+        // doing, while the executive was down: its word is taken over the memory's.
+        let done = self.take_robots_word(left, m.running_call.as_deref());
+        if let Some(served) = done {
+            restored.orders.retain(|(id, _, _)| *id != served);
+        }
+        Ok(restored)
+    }
+
+    /// Queues the orders of a memory, each read against the laws; one that cannot be
+    /// is a problem said, not an error. Returns those taken: (id, speaker, text).
+    fn take_back_orders(&mut self, orders: &[OrderMemory]) -> Vec<(u64, String, String)> {
+        let mut taken = Vec::new();
+        for o in orders {
             let rename = |n: &str| self.roles.rename(n);
             let goal =
                 steward_reasoner::goal::Goal::parse_named(&o.goal, &self.description, &rename)
                     .map_err(super::ExecError::Goal);
             match goal.and_then(|g| self.make_order(o.id, g, &o.speaker, &o.text)) {
-                Ok(order) => {
-                    restored
-                        .orders
-                        .push((o.id, o.speaker.clone(), o.text.clone()));
+                Ok(mut order) => {
+                    // The first was being served: what it asked is still asked.
+                    order.resumed = taken.is_empty();
+                    taken.push((o.id, o.speaker.clone(), o.text.clone()));
                     self.orders.push_back(order);
                 }
                 Err(e) => self.notes.push(Note::Problem(format!(
@@ -168,14 +225,7 @@ impl Executive {
                 ))),
             }
         }
-        // A fresh symbol an order needed changes the domain once more.
-        self.remake_domain();
-        let highest = m.orders.iter().map(|o| o.id + 1).max().unwrap_or(1);
-        self.next_order = m.next_order.max(highest).max(1);
-        self.next_action = self.next_action.max(m.next_action);
-        // The robot may have moved, or been restarted, while the executive was down.
-        self.await_whereabouts();
-        Ok(restored)
+        taken
     }
 
     /// The symbols of a memory, each checked against the home.
@@ -403,8 +453,31 @@ mod tests {
         // The first order's first action was started, and is cancelled, not taken back:
         // the restored executive starts it again once the robot said where it is.
         assert_eq!(m.running, Some(1));
-        let m = Memory { running: None, ..m };
-        assert_eq!(b.memory(), m);
+        assert_eq!(m.running_call.as_deref(), Some("askobjloc(pepsi1,alice)"));
+        // Alice's answer came while her question's action ran: kept apart, and told to
+        // the restored executive, which believes it (with what follows from it).
+        let answer = "believeobjloc(water2,diningtable1).".to_string();
+        let asked = "asked(pepsi1,alice).".to_string();
+        assert_eq!(m.answers, vec![answer.clone(), asked.clone()]);
+        assert!(!m.beliefs.contains(&answer));
+        let restored = b.memory();
+        assert!(restored.beliefs.contains(&answer), "{restored:?}");
+        // The order taken back is no new order: what it asked stays asked.
+        assert!(restored.beliefs.contains(&asked), "{restored:?}");
+        let m = Memory {
+            running: None,
+            running_call: None,
+            answers: Vec::new(),
+            beliefs: Vec::new(),
+            ..m
+        };
+        assert_eq!(
+            Memory {
+                beliefs: Vec::new(),
+                ..restored
+            },
+            m
+        );
         assert!(b.busy());
         // The next order gets a number of its own.
         assert_eq!(

@@ -58,6 +58,9 @@ pub struct Conversation {
     nameless: Option<String>,
     asked_name: bool,
     welcomed: Option<String>,
+    /// The echo of what was just said (a script's line, speech heard), printed once
+    /// the memory holds what it brought: an order, an answer.
+    echo: Option<String>,
 }
 
 impl Conversation {
@@ -84,6 +87,7 @@ impl Conversation {
             nameless: None,
             asked_name: false,
             welcomed: None,
+            echo: None,
         }
     }
 
@@ -103,8 +107,18 @@ impl Conversation {
         }
     }
 
+    /// Prints the echo of what was said, after saving what it brought: an order or an
+    /// answer shown is one a steward killed at once still has.
+    fn flush_echo(&mut self) {
+        if let Some(echo) = self.echo.take() {
+            self.keep();
+            self.say(&echo);
+        }
+    }
+
     /// Prints a line of the console (not spoken); a service logs it.
-    fn say(&self, text: &str) {
+    fn say(&mut self, text: &str) {
+        self.flush_echo();
         if self.service {
             tracing::info!("{}", input::safe(text.trim_start()));
         } else {
@@ -271,7 +285,10 @@ impl Conversation {
 
     /// Lets the executive handle what the robot sent, and prints what happened.
     fn pump(&mut self, wait: Duration) {
-        for note in self.exec.poll(wait) {
+        let notes = self.exec.poll(wait);
+        // What the notes show (an action started, a question asked) is saved first.
+        self.keep();
+        for note in notes {
             self.note(note);
         }
         self.keep();
@@ -292,8 +309,9 @@ impl Conversation {
                 None if self.speaker().is_empty() => return self.unnamed(text),
                 None => self.speaker(),
             };
-            self.say(&format!("{} (heard): {}", shown(&who), shown(text)));
+            self.echo = Some(format!("{} (heard): {}", shown(&who), shown(text)));
             self.utterance(&who, text);
+            self.flush_echo();
             return;
         }
         self.progress(&note);
@@ -354,14 +372,16 @@ impl Conversation {
         }
         if !std::io::IsTerminal::is_terminal(&std::io::stdin()) {
             // Echo a script's lines, so that a transcript reads as a conversation.
-            self.say(&format!("{}> {line}", self.speaker()));
+            self.echo = Some(format!("{}> {line}", self.speaker()));
         }
         if let Some(command) = line.strip_prefix(':') {
+            self.flush_echo();
             self.command(command.trim());
             return;
         }
         let speaker = self.speaker();
         self.utterance(&speaker, line);
+        self.flush_echo();
         self.keep();
     }
 
