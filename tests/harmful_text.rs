@@ -110,7 +110,7 @@ fn escape_sequences_are_shown_not_obeyed() {
     let mut chat = chat(&ep, &own);
     let ear = Recogniser::connect(&own);
     chat.send(":as \u{1b}[2Jbob");
-    chat.wait_for("no person", WAIT);
+    chat.wait_for("cannot be the name of a new person", WAIT);
     ear.hear("alice", "\u{1b}]0;owned\u{7}hello\u{1b}[2J");
     chat.wait_for("(heard)", WAIT);
     chat.send("bring me a pepsi");
@@ -125,7 +125,7 @@ fn escape_sequences_are_shown_not_obeyed() {
         t.contains("alice (heard): \\x1b]0;owned\\x07hello\\x1b[2J"),
         "{t}"
     );
-    assert!(t.contains("no person '\\x1b[2Jbob'"), "{t}");
+    assert!(t.contains("':as \\x1b[2Jbob'"), "{t}");
     assert!(t.contains("\\x1b[2Jno path\\x1b]0;owned\\x07"), "{t}");
 }
 
