@@ -6,11 +6,11 @@
 //! error for that line alone.
 
 mod process;
+mod room;
 
-use process::{Steward, free_endpoint};
-use std::time::{Duration, Instant};
-use steward_bridge::{BridgeConfig, Keys};
-use zenoh::{Session, Wait};
+use process::{Steward, free_endpoint, schedule};
+use room::Room;
+use std::time::Duration;
 
 const WAIT: Duration = Duration::from_secs(90);
 
@@ -36,56 +36,6 @@ fn chat(robot: &str, own: &str) -> Steward {
     ])
 }
 
-/// A speech recogniser of the test's own: a session that puts heard text.
-struct Recogniser {
-    session: Session,
-}
-
-impl Recogniser {
-    fn connect(endpoint: &str) -> Recogniser {
-        let session = steward_bridge::session::open(&BridgeConfig::connect_to(endpoint))
-            .expect("a session on loopback");
-        Recogniser { session }
-    }
-
-    /// Puts a heard message once steward's subscriber is known (a put before is lost).
-    fn hear(&self, speaker: &str, text: &str) {
-        let payload = serde_json::json!({"v": 3, "speaker": speaker, "text": text}).to_string();
-        let publisher = self
-            .session
-            .declare_publisher(Keys::default().heard())
-            // As a robot's speech must go: whole, waiting when the network is busy.
-            .congestion_control(zenoh::qos::CongestionControl::Block)
-            .wait()
-            .expect("a publisher");
-        let deadline = Instant::now() + WAIT;
-        while !publisher
-            .matching_status()
-            .wait()
-            .expect("a status")
-            .matching()
-        {
-            assert!(Instant::now() < deadline, "steward never subscribed");
-            std::thread::sleep(Duration::from_millis(5));
-        }
-        publisher.put(payload).wait().expect("the put");
-    }
-}
-
-/// A schedule file of rules, removed when dropped.
-fn schedule(rules: &str) -> tempfile::NamedTempFile {
-    let file = tempfile::Builder::new()
-        .suffix(".json")
-        .tempfile()
-        .expect("a temporary file");
-    std::fs::write(
-        file.path(),
-        format!(r#"{{"version": 1, "rules": [{rules}]}}"#),
-    )
-    .expect("the schedule is written");
-    file
-}
-
 /// The most memory the process ever held, in kB (Linux's VmHWM).
 fn peak_kb(pid: u32) -> u64 {
     let status = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap_or_default();
@@ -108,7 +58,7 @@ fn escape_sequences_are_shown_not_obeyed() {
     );
     let _robot = sim(&ep, &["--schedule", fail.path().to_str().unwrap()]);
     let mut chat = chat(&ep, &own);
-    let ear = Recogniser::connect(&own);
+    let ear = Room::connect(&own);
     chat.send(":as \u{1b}[2Jbob");
     chat.wait_for("cannot be the name of a new person", WAIT);
     ear.hear("alice", "\u{1b}]0;owned\u{7}hello\u{1b}[2J");
@@ -145,7 +95,7 @@ fn a_ten_megabyte_utterance_is_cut() {
         &["--schedule", fail.path().to_str().unwrap(), "--quiet"],
     );
     let mut chat = chat(&ep, &own);
-    let ear = Recogniser::connect(&own);
+    let ear = Room::connect(&own);
     ear.hear("alice", &format!("bring me {huge}"));
     chat.wait_for("(heard)", WAIT);
     chat.send_bytes(format!("go to {huge}\n").as_bytes());
@@ -176,7 +126,7 @@ fn speaker_names_ignore_case() {
     let (ep, own) = (free_endpoint(), free_endpoint());
     let _robot = sim(&ep, &[]);
     let mut chat = chat(&ep, &own);
-    let ear = Recogniser::connect(&own);
+    let ear = Room::connect(&own);
     ear.hear("ALICE", "bring me a pepsi");
     chat.wait_for("robot: Alice, where is the pepsi?", WAIT);
     ear.hear("Alice", "on the end table");

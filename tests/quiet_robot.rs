@@ -6,7 +6,7 @@
 
 mod process;
 
-use process::{Steward, free_endpoint};
+use process::{Steward, free_endpoint, schedule};
 use std::time::Duration;
 
 const WAIT: Duration = Duration::from_secs(90);
@@ -17,20 +17,6 @@ fn sim(ep: &str, extra: &[&str]) -> Steward {
     let mut s = Steward::start(&args);
     s.wait_for("ready under", WAIT);
     s
-}
-
-/// A schedule file of rules, removed when dropped.
-fn schedule(rules: &str) -> tempfile::NamedTempFile {
-    let file = tempfile::Builder::new()
-        .suffix(".json")
-        .tempfile()
-        .expect("a temporary file");
-    std::fs::write(
-        file.path(),
-        format!(r#"{{"version": 1, "rules": [{rules}]}}"#),
-    )
-    .expect("the schedule is written");
-    file
 }
 
 /// Guards the silence taken as evidence: a robot alive but silent at `checkdistance`

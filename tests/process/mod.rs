@@ -208,3 +208,17 @@ impl Drop for Steward {
         }
     }
 }
+
+/// A fault schedule file of `rules` (`docs/protocol.md`), removed when dropped.
+pub fn schedule(rules: &str) -> tempfile::NamedTempFile {
+    let file = tempfile::Builder::new()
+        .suffix(".json")
+        .tempfile()
+        .expect("a temporary file");
+    std::fs::write(
+        file.path(),
+        format!(r#"{{"version": 1, "rules": [{rules}]}}"#),
+    )
+    .expect("the schedule is written");
+    file
+}

@@ -2,6 +2,8 @@
 //! loopback that publishes what people say on `speech/heard`, as a speech recogniser
 //! would, and keeps what steward says on `speech/say`.
 
+#![allow(dead_code)]
+
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 use steward_bridge::BridgeConfig;
@@ -46,13 +48,12 @@ impl Room {
 
     /// `who` says `text` (once steward listens: a put before is lost).
     pub fn hear(&self, who: &str, text: &str) {
-        self.put(&format!(r#"{{"v":1,"speaker":"{who}","text":"{text}"}}"#));
+        self.put(&serde_json::json!({"v": 1, "speaker": who, "text": text}).to_string());
     }
 
     /// Someone says `text`, and the recogniser does not say who.
-    #[allow(dead_code)]
     pub fn hear_unnamed(&self, text: &str) {
-        self.put(&format!(r#"{{"v":1,"text":"{text}"}}"#));
+        self.put(&serde_json::json!({"v": 1, "text": text}).to_string());
     }
 
     /// Puts a `heard` message once steward subscribes.
@@ -61,6 +62,8 @@ impl Room {
         let publisher = self
             .session
             .declare_publisher(key.clone())
+            // As a robot's speech must go: whole, waiting when the network is busy.
+            .congestion_control(zenoh::qos::CongestionControl::Block)
             .wait()
             .expect("a publisher");
         let deadline = Instant::now() + WAIT;
