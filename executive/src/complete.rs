@@ -252,19 +252,33 @@ impl Executive {
         from: Option<&str>,
         obs: &mut super::observe::Observed,
     ) {
-        use super::observe_people::{looked, met};
+        use super::observe_people::{looked, met, unsure};
         let role = self.roles.role_of(&call.name);
         let arg = call.args.first().map(String::as_str).unwrap_or_default();
         let facts = match (role, &report.percept, &report.met) {
-            (Some(ActionRole::LookForPeople), Some(p), _) => looked(
-                p,
-                arg,
-                &self.state,
-                &self.home,
-                &self.roles,
-                &mut self.people,
-                &mut obs.seen,
-            ),
+            (Some(ActionRole::LookForPeople), Some(p), _) => {
+                let mut f = looked(
+                    p,
+                    arg,
+                    &self.state,
+                    &self.home,
+                    &self.roles,
+                    &mut self.people,
+                    &mut obs.seen,
+                );
+                // A look unsure of someone it saw is made again, once a site an order:
+                // what it read of them may be wrong (a miscount, a wrong pose).
+                let again = unsure(p)
+                    && self
+                        .current
+                        .as_mut()
+                        .is_some_and(|c| c.order.relooked.insert(arg.to_string()));
+                if again && let Some(c) = self.roles.term(FluentRole::LookedAt, &[arg]) {
+                    f.set(c, Term::sym("false"));
+                    obs.seen.push(format!("unsure of someone at {arg}: I look again"));
+                }
+                f
+            }
             (Some(ActionRole::Meet | ActionRole::AskName), _, Some(m)) => met(
                 m,
                 arg,
@@ -295,6 +309,11 @@ impl Executive {
                 }
                 f
             }
+            (Some(ActionRole::Follow | ActionRole::Guide), _, _)
+                if report.outcome != ActOutcome::Succeeded =>
+            {
+                self.lost(arg)
+            }
             _ => return,
         };
         for (c, v) in facts.values() {
@@ -304,6 +323,37 @@ impl Executive {
             obs.facts.exclude(c.clone(), v.clone());
         }
         self.remake_domain();
+    }
+
+    /// A person the robot walked with and lost (it lost sight of them, or they stopped
+    /// following): they are not where the robot believed them, and the looks before
+    /// are out of date, so that a plan looks for them again, anywhere (`forget_where`
+    /// then leaves where they are open).
+    fn lost(&self, who: &str) -> State {
+        let mut f = State::new();
+        for (c, v) in self.state.values() {
+            let believed = self.roles.plays(c, FluentRole::BelievedPersonAt)
+                && v.name() == Some("true")
+                && c.args().first().is_some_and(|p| p.to_string() == who);
+            let looked = self.roles.plays(c, FluentRole::LookedAt) && v.name() == Some("true");
+            if believed || looked {
+                f.set(c.clone(), Term::sym("false"));
+            }
+        }
+        f
+    }
+
+    /// After a walk with a person failed: where they are is open again.
+    fn forget_where(&mut self, call: &ActionCall) {
+        let walked = matches!(
+            self.roles.role_of(&call.name),
+            Some(ActionRole::Follow | ActionRole::Guide)
+        );
+        if let (true, Some(who)) = (walked, call.args.first())
+            && let Some(c) = self.roles.term(FluentRole::PersonAt, &[who])
+        {
+            self.state.forget(&c);
+        }
     }
 
     /// The current action's result (and answer) are in: ground, progress, compare.
@@ -369,6 +419,9 @@ impl Executive {
         };
         if let Err(e) = self.apply(&obs.facts, &kept, Some(effects)) {
             self.notes.push(Note::Problem(e));
+        }
+        if failure.is_some() {
+            self.forget_where(&r.call);
         }
         self.progress_goal();
         if !obs.seen.is_empty() {

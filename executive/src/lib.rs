@@ -172,6 +172,8 @@ pub struct Order {
     stopped: Option<String>,
     /// Something this order carried slipped out of the basket.
     slipped: bool,
+    /// The sites whose look at people was unsure of someone, and so made again.
+    relooked: BTreeSet<String>,
     /// The last action that failed, and why: the same failure twice means giving up.
     last_failure: Option<(ActionCall, Replan)>,
     /// Why actions failed, in order, for the sentence that gives up.
@@ -531,6 +533,7 @@ impl Executive {
             reasons: Vec::new(),
             stopped: None,
             slipped: false,
+            relooked: BTreeSet::new(),
             last_failure: None,
             failures: Vec::new(),
             resumed: false,

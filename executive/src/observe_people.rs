@@ -9,6 +9,7 @@ use crate::roles::{FluentRole, Roles};
 use nalgebra::{Isometry2, Point2, Point3, Vector2};
 use steward_core::home::Home;
 use steward_core::robot::{Met, Percept, SeenPerson};
+use steward_core::world::{GESTURES, POSTURES};
 use steward_reasoner::asp::Term;
 use steward_reasoner::state::State;
 
@@ -17,6 +18,18 @@ const AT_MARGIN: f64 = 0.8;
 
 /// The least confidence of the camera in a person for them to count as seen.
 const MIN_CONFIDENCE: f64 = 0.5;
+
+/// The least confidence of the camera in a person for what it saw of them to be sure:
+/// a look less sure of someone is made again (once a site, an order).
+const SURE: f64 = 0.8;
+
+/// Whether a deliberate look was unsure of someone it saw: what it read of their
+/// gesture or posture may be wrong, so a count or a description from it may be too.
+pub fn unsure(p: &Percept) -> bool {
+    p.people
+        .iter()
+        .any(|s| (MIN_CONFIDENCE..SURE).contains(&s.confidence))
+}
 
 /// The site a map point is at: a location whose footprint (with a margin) holds it, else
 /// the room it is in.
@@ -128,12 +141,35 @@ pub fn looked(
         if let Some(c) = roles.term(FluentRole::PersonAt, &[&symbol]) {
             facts.set(c, Term::sym(where_.clone()));
         }
-        for l in looks(person) {
-            if let Some(name) = roles.fluent(FluentRole::BelievedLooks) {
+        if let Some(name) = roles.fluent(FluentRole::BelievedLooks) {
+            let believe = |facts: &mut State, l: Term, v: bool| {
                 facts.set(
                     Term::app(name.to_string(), vec![Term::sym(symbol.clone()), l]),
-                    Term::sym("true"),
+                    Term::sym(if v { "true" } else { "false" }),
                 );
+            };
+            // A gesture or posture seen now is the only one of its kind: what an
+            // earlier look read otherwise is no longer believed.
+            let seen_kinds = [
+                (GESTURES, person.gesture.as_deref()),
+                (POSTURES, person.posture.as_deref()),
+            ];
+            let before: Vec<String> = state
+                .values()
+                .filter(|(c, v)| c.name() == Some(name) && v.name() == Some("true"))
+                .filter_map(|(c, _)| match c.args() {
+                    [p, l] if p.to_string() == symbol => Some(l.to_string()),
+                    _ => None,
+                })
+                .collect();
+            for (words, seen) in seen_kinds {
+                let Some(seen) = seen else { continue };
+                for w in before.iter().filter(|w| words.contains(&w.as_str()) && *w != seen) {
+                    believe(&mut facts, Term::sym(w.clone()), false);
+                }
+            }
+            for l in looks(person) {
+                believe(&mut facts, l, true);
             }
         }
         seen.push(format!("{symbol} at {where_}"));

@@ -6,7 +6,7 @@
 use crate::conversation::{English, context, format};
 use std::time::{Duration, Instant};
 use steward_bridge::Commander;
-use steward_executive::{Executive, Note};
+use steward_executive::{ActionEnd, Executive, Note, Replan};
 use steward_parser::{Parser, Utterance};
 
 /// What became of one order.
@@ -24,6 +24,8 @@ pub struct OrderRecord {
     pub replans: usize,
     /// Why the robot gave up, in its words.
     pub gave_up: Option<String>,
+    /// The actions that failed on the way, each `action: the robot's reason`.
+    pub setbacks: Vec<String>,
     /// Simulated seconds the order took.
     pub sim_seconds: f64,
     pub wall_ms: f64,
@@ -57,6 +59,7 @@ pub fn serve(
         questions: 0,
         replans: 0,
         gave_up: None,
+        setbacks: Vec::new(),
         sim_seconds: 0.0,
         wall_ms: 0.0,
         plan_ms: Vec::new(),
@@ -95,6 +98,11 @@ pub fn serve(
                         rec.plan_ms.push(*millis);
                     }
                 }
+                Note::Ended {
+                    action,
+                    outcome: ActionEnd::Failed(Replan::Failed { reason, .. }),
+                    ..
+                } => rec.setbacks.push(format!("{action}: {reason}")),
                 Note::GaveUp { why, .. } => {
                     rec.gave_up = Some(English::of(exec).abandoned(why));
                 }

@@ -29,6 +29,9 @@ pub struct CommandRecord {
     pub actions: usize,
     pub questions: usize,
     pub replans: usize,
+    /// The actions that failed on the way (`action: the robot's reason`): the faults
+    /// a command done recovered from.
+    pub setbacks: Vec<String>,
     pub sim_seconds: f64,
     /// From the command to the first plan, ms.
     pub first_plan_ms: Option<f64>,
@@ -84,6 +87,7 @@ pub fn command(
         actions: 0,
         questions: 0,
         replans: 0,
+        setbacks: Vec::new(),
         sim_seconds: 0.0,
         first_plan_ms: None,
         transcript: Vec::new(),
@@ -129,6 +133,7 @@ pub fn command(
         .is_some_and(|g| g.starts_with("the order was not understood"));
     rec.questions = order.questions;
     rec.replans = order.replans;
+    rec.setbacks = order.setbacks.clone();
     rec.sim_seconds = order.sim_seconds;
     rec.first_plan_ms = order.plan_ms.first().copied();
     rec.actions = order

@@ -4,6 +4,7 @@
 //! (by its track, else by id), and who stands at a site.
 
 use super::engine::Sim;
+use super::faults::PeopleFault;
 use super::world::PersonState;
 use nalgebra::{Isometry2, Isometry3, Point2, Point3, Vector2};
 use rand::Rng;
@@ -124,7 +125,7 @@ impl Sim {
                 ((far - range) / (far - v.sure_range - 1.0)).clamp(0.0, 1.0)
             };
             let detect = sure * if moving { v.moving_detect } else { 1.0 };
-            if let Some(seen) = self.sighting(i, camera, detect) {
+            if let Some(seen) = self.sighting(i, camera, detect, false) {
                 out.push(seen);
             }
         }
@@ -132,12 +133,17 @@ impl Sim {
     }
 
     /// The people at a site, as a deliberate look around it sees them (the robot turns
-    /// to take in the whole room, or everyone near the location).
+    /// to take in the whole room, or everyone near the location); one of the first
+    /// looks the faults file says miss or misread (`people.first`) misses everyone, or
+    /// misreads everyone it sees.
     pub(super) fn people_at(&mut self, site: &str, camera: &Isometry3<f64>) -> Vec<SeenPerson> {
+        let missed = self.first_occasion(PeopleFault::Miss);
+        let misread = self.first_occasion(PeopleFault::Misread);
         let mut out = Vec::new();
         for i in 0..self.world.people.len() {
-            if at_site(&self.home, &self.world.people[i].pose, site)
-                && let Some(seen) = self.sighting(i, camera, 1.0)
+            if !missed
+                && at_site(&self.home, &self.world.people[i].pose, site)
+                && let Some(seen) = self.sighting(i, camera, 1.0, misread)
             {
                 out.push(seen);
             }
@@ -146,8 +152,14 @@ impl Sim {
     }
 
     /// One sighting of person `i`, seen with chance `detect` before the profile's
-    /// misses; their looks, one perhaps misread.
-    fn sighting(&mut self, i: usize, camera: &Isometry3<f64>, detect: f64) -> Option<SeenPerson> {
+    /// misses; their looks, perhaps misread (for sure with `misread`).
+    fn sighting(
+        &mut self,
+        i: usize,
+        camera: &Isometry3<f64>,
+        detect: f64,
+        misread: bool,
+    ) -> Option<SeenPerson> {
         let faults = self.rates.people.clone();
         let rng = &mut self.rng_crowd;
         let roll: f64 = rng.random();
@@ -156,7 +168,7 @@ impl Sim {
         }
         let p: PersonState = self.world.people[i].clone();
         let (mut gesture, mut posture) = (p.gesture.clone(), p.posture.clone());
-        let misread = rng.random::<f64>() < faults.misread;
+        let misread = rng.random::<f64>() < faults.misread || misread;
         if misread {
             match &gesture {
                 Some(g) => gesture = Some(other(rng, GESTURES, g)),

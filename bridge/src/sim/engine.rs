@@ -8,7 +8,7 @@
 //! only while an action runs, so the same seed and requests give the same run.
 
 use super::SimConfig;
-use super::faults::FaultRates;
+use super::faults::{FaultRates, PeopleFault};
 use super::geometry::{self, Body};
 use super::schedule::{AnswerStyle, At, Report, Until};
 use super::script::Script;
@@ -50,6 +50,8 @@ pub struct Sim {
     /// The camera's view of people: a stream of its own, so that people in view do not
     /// change what it sees of things.
     pub(super) rng_crowd: ChaCha8Rng,
+    /// How many occasions of each kind of people's fault there have been.
+    people_occasions: BTreeMap<PeopleFault, u32>,
     /// The robot's track of each person it has seen or met, by the person's id.
     pub(super) tracks: BTreeMap<String, String>,
     /// Whom the action ending now met (`meet`, `askname`).
@@ -240,6 +242,7 @@ impl Sim {
             rng_faults: stream(2),
             rng_people: stream(3),
             rng_crowd: stream(4),
+            people_occasions: BTreeMap::new(),
             tracks: BTreeMap::new(),
             met: None,
             looking: None,
@@ -551,6 +554,22 @@ impl Sim {
     pub(super) fn chance_fault(&mut self, p: f64) -> bool {
         use rand::Rng;
         p > 0.0 && self.rng_faults.random::<f64>() < p
+    }
+
+    /// Whether an occasion of a people's fault fails: by its rate, drawn as every fault
+    /// is, or for sure as one of the first occasions the faults file says fail.
+    pub(super) fn people_fault(&mut self, kind: PeopleFault) -> bool {
+        let forced = self.first_occasion(kind);
+        let drawn = self.chance_fault(self.rates.people.rate(kind));
+        drawn || forced
+    }
+
+    /// Counts an occasion of a people's fault; whether it is one of the first that
+    /// fail for sure (`people.first`).
+    pub(super) fn first_occasion(&mut self, kind: PeopleFault) -> bool {
+        let n = self.people_occasions.entry(kind).or_insert(0);
+        *n += 1;
+        *n <= self.rates.people.first.of(kind)
     }
 
     pub(super) fn base(&self) -> Isometry2<f64> {

@@ -54,6 +54,67 @@ pub struct PeopleFaults {
     pub lose: f64,
     /// Per `guide`: the person stops following the robot on the way.
     pub stop_following: f64,
+    /// Of each kind, how many of its first occasions fail for sure, before its rate
+    /// applies: a fault that happens exactly when a test wants it.
+    pub first: PeopleFirst,
+}
+
+/// How many of the first occasions of each kind of people's fault fail for sure. For
+/// `miss` and `misread` an occasion is a deliberate look at people (`lookforpeople`):
+/// the first N looks miss everyone at the site, or misread everyone they see; for the
+/// others, an action of its kind (`meet`, `askname`, `follow`, `guide`).
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PeopleFirst {
+    pub miss: u32,
+    pub misread: u32,
+    pub no_answer: u32,
+    pub refuse_name: u32,
+    pub wrong_name: u32,
+    pub lose: u32,
+    pub stop_following: u32,
+}
+
+/// A kind of people's fault, as [`PeopleFaults`] and [`PeopleFirst`] name them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum PeopleFault {
+    Miss,
+    Misread,
+    NoAnswer,
+    RefuseName,
+    WrongName,
+    Lose,
+    StopFollowing,
+}
+
+impl PeopleFaults {
+    /// The chance of a fault of this kind per occasion.
+    pub fn rate(&self, kind: PeopleFault) -> f64 {
+        match kind {
+            PeopleFault::Miss => self.miss,
+            PeopleFault::Misread => self.misread,
+            PeopleFault::NoAnswer => self.no_answer,
+            PeopleFault::RefuseName => self.refuse_name,
+            PeopleFault::WrongName => self.wrong_name,
+            PeopleFault::Lose => self.lose,
+            PeopleFault::StopFollowing => self.stop_following,
+        }
+    }
+}
+
+impl PeopleFirst {
+    /// How many first occasions of this kind fail for sure.
+    pub fn of(&self, kind: PeopleFault) -> u32 {
+        match kind {
+            PeopleFault::Miss => self.miss,
+            PeopleFault::Misread => self.misread,
+            PeopleFault::NoAnswer => self.no_answer,
+            PeopleFault::RefuseName => self.refuse_name,
+            PeopleFault::WrongName => self.wrong_name,
+            PeopleFault::Lose => self.lose,
+            PeopleFault::StopFollowing => self.stop_following,
+        }
+    }
 }
 
 impl Default for PeopleFaults {
@@ -66,6 +127,7 @@ impl Default for PeopleFaults {
             wrong_name: 0.0,
             lose: 0.0,
             stop_following: 0.0,
+            first: PeopleFirst::default(),
         }
     }
 }
@@ -263,5 +325,22 @@ mod tests {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/faults_gpsr.json");
         let rates = FaultRates::load(&path).unwrap();
         assert!(rates.people.miss > 0.0 && rates.people.stop_following > 0.0);
+    }
+
+    #[test]
+    fn the_first_occasions_of_a_kind_are_counted_and_a_misspelt_kind_is_refused() {
+        let rates = FaultRates::parse(
+            r#"{"version": 1, "people": {"first": {"refuse_name": 1}}}"#,
+            "f.json",
+        )
+        .unwrap();
+        assert_eq!(rates.people.first.of(PeopleFault::RefuseName), 1);
+        assert_eq!(rates.people.first.of(PeopleFault::Lose), 0);
+        let err = FaultRates::parse(
+            r#"{"version": 1, "people": {"first": {"refuse": 1}}}"#,
+            "f.json",
+        )
+        .unwrap_err();
+        assert!(err.to_string().contains("refuse"), "{err}");
     }
 }

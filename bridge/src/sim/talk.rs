@@ -8,6 +8,7 @@
 
 use super::crowd::at_site;
 use super::engine::{Finish, Running, Sim};
+use super::faults::PeopleFault;
 use super::gpsr::Deed;
 use super::world::{Meeting as Met, Question, Told};
 use rand::Rng;
@@ -90,7 +91,7 @@ pub(super) fn meet(sim: &mut Sim, r: &mut Running, called: &str) -> Result<(), S
             && at_site(home, &p.pose, &site)
     });
     sim.say(format!("{name}, are you here?"), None);
-    let answers = there.filter(|_| !sim.chance_fault(sim.rates.people.no_answer));
+    let answers = there.filter(|_| !sim.people_fault(PeopleFault::NoAnswer));
     let Some(i) = answers else {
         r.duration = 4.0;
         r.finish = Finish::Fail(format!("nobody answered to {called} here"));
@@ -115,12 +116,12 @@ pub(super) fn askname(sim: &mut Sim, r: &mut Running, called: &str) -> Result<()
         .unwrap_or_else(|| "What is your name?".into());
     sim.say(text, Some(called.to_string()));
     r.duration = 3.0;
-    if sim.chance_fault(sim.rates.people.refuse_name) {
+    if sim.people_fault(PeopleFault::RefuseName) {
         r.finish = Finish::Fail("they would not tell me their name".into());
         return Ok(());
     }
     let own = given_name(sim, i);
-    let name = if sim.chance_fault(sim.rates.people.wrong_name) {
+    let name = if sim.people_fault(PeopleFault::WrongName) {
         wrong_name(sim, &own)
     } else {
         own

@@ -2,10 +2,11 @@
 //! there together at the person's pace), `follow(P, none)` (the person walks to a site
 //! of their choosing and says "stop" there), and `guide(P, site)` (the person walks
 //! behind the robot). The faults: the follower loses the person, the person stops
-//! following; either ends the action failed with the person and the robot where they
-//! got to.
+//! following (the robot waits for them at the site a while, in vain); either ends the
+//! action failed with the person and the robot where they got to.
 
 use super::engine::{Finish, Mid, Running, Sim};
+use super::faults::PeopleFault;
 use super::geometry;
 use super::gpsr::Deed;
 use super::world::Walk;
@@ -23,6 +24,9 @@ const STOP_OFF: f64 = 0.5;
 /// How far along the way a person is lost, or stops following.
 const LOST_AT: f64 = 0.6;
 const STOPPED_AT: f64 = 0.4;
+/// How long the robot waits at the site for a guided person who stopped following,
+/// before it says they did (simulated seconds; they do not come).
+const WAIT_FOR: f64 = 10.0;
 
 /// How a walk went, for the deed at its end.
 pub(super) struct Walking {
@@ -85,7 +89,7 @@ pub(super) fn follow(sim: &mut Sim, r: &mut Running, called: &str, to: &str) -> 
         (to.to_string(), Some(to.to_string()))
     };
     let end = spot(sim, &site).ok_or_else(|| format!("there is no site '{site}' in this home"))?;
-    let lost = sim.chance_fault(sim.rates.people.lose);
+    let lost = sim.people_fault(PeopleFault::Lose);
     // The robot keeps a person's distance behind them, heading where they go.
     let behind = |p: &Pose2| {
         let h = (p.y - from.y).atan2(p.x - from.x);
@@ -123,7 +127,7 @@ pub(super) fn guide(sim: &mut Sim, r: &mut Running, called: &str, to: &str) -> R
     // where it was leading them (the person's stop before the location).
     let aside = Vector2::new(-heading.sin(), heading.cos()) * BEHIND;
     let robot_end = Isometry2::new(Vector2::new(goal.x, goal.y) + aside, heading);
-    let stopped = sim.chance_fault(sim.rates.people.stop_following);
+    let stopped = sim.people_fault(PeopleFault::StopFollowing);
     let person_end = if stopped {
         between(&from, &goal, STOPPED_AT)
     } else {
@@ -133,6 +137,9 @@ pub(super) fn guide(sim: &mut Sim, r: &mut Running, called: &str, to: &str) -> R
         }
     };
     walk_path(sim, r, robot_end, &from, &goal);
+    if stopped {
+        r.duration += WAIT_FOR;
+    }
     let ended = if stopped {
         let p = nalgebra::Point2::new(person_end.x, person_end.y);
         geometry::room_at(&sim.home, &p).unwrap_or(to).to_string()

@@ -1,0 +1,122 @@
+//! Wrong or missing information about people, recovered from: each test carries one GPSR
+//! command out end to end (`steward eval --gpsr`, a world the referee sets up over the
+//! Eindhoven arena, the simulated robot across the real bridge on loopback) with a
+//! robot whose people fail it exactly once, at a chosen occasion (`people.first` of the
+//! faults file, `tests/data/profiles/first_*.json`), and asserts that the fault happened
+//! and that the simulator's judge still finds the task done. A fault that cannot be
+//! recovered from by nature (a person who never answers) is a failure whose reason the
+//! record says.
+
+use serde_json::Value;
+use std::process::Command;
+
+/// The record of the one command of `corpus` (under `tests/corpus/gpsr/recovery/`) run
+/// with `profile` (under `tests/data/profiles/`).
+fn run(corpus: &str, profile: &str) -> Value {
+    let out = Command::new(env!("CARGO_BIN_EXE_steward"))
+        .args([
+            "eval",
+            "--gpsr",
+            &format!("tests/corpus/gpsr/recovery/{corpus}.tsv"),
+            "--home",
+            "scenarios/arenas/eindhoven2024.json",
+            "--profile",
+            &format!("tests/data/profiles/{profile}.json"),
+            "--seed",
+            "1",
+            "--json",
+            "--verbose",
+        ])
+        .output()
+        .expect("steward runs");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stdout}\n{stderr}");
+    let v: Value = serde_json::from_str(&stdout).expect("one JSON document");
+    let commands = v["commands"].as_array().expect("the commands");
+    assert_eq!(commands.len(), 1, "{v}");
+    let mut c = commands[0].clone();
+    // The transcript (on stderr with --verbose), for a failure's message.
+    c["transcript"] = Value::String(stderr.into_owned());
+    c
+}
+
+/// Asserts the command was judged done, with what happened if not.
+fn assert_done(c: &Value) {
+    assert!(
+        c["done"] == true,
+        "not done: {}\n{}",
+        c["failure"],
+        c["transcript"].as_str().unwrap_or_default()
+    );
+}
+
+/// Asserts that an action failed on the way with a reason containing `reason`.
+fn assert_setback(c: &Value, reason: &str) {
+    let setbacks: Vec<&str> = c["setbacks"]
+        .as_array()
+        .map(|s| s.iter().filter_map(Value::as_str).collect())
+        .unwrap_or_default();
+    assert!(
+        setbacks.iter().any(|s| s.contains(reason)),
+        "no setback '{reason}' in {setbacks:?}\n{}",
+        c["transcript"].as_str().unwrap_or_default()
+    );
+}
+
+/// A person not where the robot first looks: the first look at the living room misses
+/// everyone, so the waving person the command names is not seen there; the robot looks
+/// again and takes them to the desk.
+#[test]
+fn a_person_the_first_look_misses_is_looked_for_again() {
+    let c = run("person_not_where_said", "first_look_misses");
+    assert_done(&c);
+    assert!(c["replans"].as_u64().unwrap_or(0) >= 1, "{c}");
+}
+
+/// A name refused: the person at the entrance will not say their name the first time
+/// they are asked; the robot asks again and tells the operator.
+#[test]
+fn a_name_refused_is_asked_again() {
+    let c = run("name_refused", "first_name_refused");
+    assert_setback(&c, "would not tell me their name");
+    assert_done(&c);
+}
+
+/// A follower who wanders off: the robot loses John on the way to the hallway; it looks
+/// for him, finds him, and follows him there.
+#[test]
+fn a_person_lost_while_followed_is_looked_for_and_followed_again() {
+    let c = run("follower_lost", "first_follow_lost");
+    assert_setback(&c, "I lost sight of");
+    assert_done(&c);
+}
+
+/// A person who stops following: Harrie stops on the way to the couch; the robot waits
+/// for her there, then goes looking for her, finds her, and guides her to the couch.
+#[test]
+fn a_guided_person_who_stops_following_is_waited_for_looked_for_and_guided_again() {
+    let c = run("guided_stops", "first_guide_stopped");
+    assert_setback(&c, "stopped following me");
+    assert_done(&c);
+}
+
+/// A miscount caught by a second look: the first look at the living room misreads
+/// everyone's gesture (less sure of each), so the robot looks again before it tells
+/// how many people raise their right arm, and the count it tells is the true one.
+#[test]
+fn a_miscount_from_a_misread_look_is_caught_by_a_second_look() {
+    let c = run("miscount", "first_look_misreads");
+    assert_done(&c);
+    assert!(c["replans"].as_u64().unwrap_or(0) >= 1, "{c}");
+}
+
+/// A person who never answers to their name cannot be met, by nature: the command is
+/// not done, and the record says why.
+#[test]
+fn a_person_who_never_answers_is_a_failure_that_says_so() {
+    let c = run("nobody_answers", "nobody_answers");
+    assert!(c["done"] == false, "{c}");
+    let failure = c["failure"].as_str().unwrap_or_default();
+    assert!(failure.contains("nobody answered to"), "{failure}");
+}
