@@ -74,6 +74,17 @@ fn a_person_the_first_look_misses_is_looked_for_again() {
     assert!(c["replans"].as_u64().unwrap_or(0) >= 1, "{c}");
 }
 
+/// A person every look misses until every place is ruled out: people move, so the
+/// robot forgets what ruled the places out and looks again, and finds them (it does not
+/// loop on a world it cannot reconcile, nor move to a person it never saw).
+#[test]
+fn a_person_missed_everywhere_is_looked_for_again_where_the_robot_looked() {
+    let c = run("person_not_where_said", "first_looks_miss_everywhere");
+    assert_done(&c);
+    let t = c["transcript"].as_str().unwrap_or_default();
+    assert!(t.contains("people move, so I look again"), "{t}");
+}
+
 /// A name refused: the person at the entrance will not say their name the first time
 /// they are asked; the robot asks again and tells the operator.
 #[test]

@@ -15,6 +15,50 @@ use steward_reasoner::asp::Term;
 use steward_reasoner::focus::{mentioned_in, narrow};
 use steward_reasoner::state::{State, show};
 
+/// A state in which the people that `facts` say something of may be anywhere again:
+/// what ruled out their sites (where they are, `personat`) forgotten, and every site not
+/// yet looked at. The people, by symbol; none when the facts are of nobody.
+fn people_move(before: &State, facts: &State, roles: &super::roles::Roles) -> (State, Vec<String>) {
+    let of_person = |c: &Term| {
+        (roles.plays(c, FluentRole::PersonAt) || roles.plays(c, FluentRole::BelievedPersonAt))
+            .then(|| c.args().first().map(Term::to_string))
+            .flatten()
+    };
+    let mut who: Vec<String> = facts
+        .values()
+        .map(|(c, _)| c)
+        .chain(facts.exclusions().map(|(c, _)| c))
+        .filter_map(of_person)
+        .collect();
+    who.sort();
+    who.dedup();
+    let mut open = State::new();
+    for (c, v) in before.values() {
+        let moved = roles.plays(c, FluentRole::PersonAt)
+            && c.args()
+                .first()
+                .is_some_and(|p| who.contains(&p.to_string()));
+        if moved {
+            continue;
+        }
+        if roles.plays(c, FluentRole::LookedAt) && !who.is_empty() {
+            open.set(c.clone(), Term::sym("false"));
+        } else {
+            open.set(c.clone(), v.clone());
+        }
+    }
+    for (c, v) in before.exclusions() {
+        let moved = roles.plays(c, FluentRole::PersonAt)
+            && c.args()
+                .first()
+                .is_some_and(|p| who.contains(&p.to_string()));
+        if !moved {
+            open.exclude(c.clone(), v.clone());
+        }
+    }
+    (open, who)
+}
+
 impl Executive {
     /// Applies facts to the state, closed under the static laws; `kept` adds things to
     /// reason about beyond those the facts mention.
@@ -66,15 +110,39 @@ impl Executive {
             self.open_derivable();
             return Ok(());
         }
+        let mut moved = Vec::new();
         let after = match f.closer.update(&before, &all).map_err(|e| e.to_string())? {
             Some(s) => s,
             // The effects and what was seen disagree: what was seen wins.
-            None => f
-                .closer
-                .update(&before, facts)
-                .map_err(|e| e.to_string())?
-                .ok_or_else(|| format!("what I observed contradicts what I know: {facts}"))?,
+            None => match f.closer.update(&before, facts).map_err(|e| e.to_string())? {
+                Some(s) => s,
+                None => {
+                    // Still no world: a person can be at no site the robot has not
+                    // ruled out. People move, and looks miss: what ruled those sites
+                    // out is forgotten, and every site may be looked at again.
+                    let (reopened, who) = people_move(&before, facts, &self.roles);
+                    moved = who;
+                    f.closer
+                        .update(&reopened, facts)
+                        .map_err(|e| e.to_string())?
+                        .filter(|_| !moved.is_empty())
+                        .ok_or_else(|| {
+                            format!("what I observed contradicts what I know: {facts}")
+                        })?
+                }
+            },
         };
+        for who in &moved {
+            if let Some(c) = self.roles.term(FluentRole::PersonAt, &[who]) {
+                self.state.forget(&c);
+            }
+        }
+        if !moved.is_empty() {
+            self.notes.push(Note::Learned(vec![format!(
+                "I have ruled out every place for {}: people move, so I look again",
+                moved.join(" and ")
+            )]));
+        }
         for (c, _) in before.values() {
             if after.get(c).is_none() {
                 self.state.forget(c);
@@ -252,12 +320,28 @@ impl Executive {
         from: Option<&str>,
         obs: &mut super::observe::Observed,
     ) {
-        use super::observe_people::{looked, met, unsure};
+        use super::observe_people::{looked, met, saw_nobody, unsure};
         let role = self.roles.role_of(&call.name);
         let arg = call.args.first().map(String::as_str).unwrap_or_default();
         let facts = match (role, &report.percept, &report.met) {
             (Some(ActionRole::LookForPeople), Some(p), _) => {
-                let mut f = looked(
+                // A look unsure of someone it saw, or that saw nobody at all, is made
+                // again, once a site an order: what it read of people may be wrong (a
+                // miscount, a wrong pose), and a person may have been missed. Nothing
+                // of what it showed of people is taken then: the second look says it.
+                let doubt = if unsure(p) {
+                    Some("unsure of someone")
+                } else if saw_nobody(p) {
+                    Some("I saw nobody")
+                } else {
+                    None
+                };
+                let again = doubt.is_some()
+                    && self
+                        .current
+                        .as_mut()
+                        .is_some_and(|c| c.order.relooked.insert(arg.to_string()));
+                let f = looked(
                     p,
                     arg,
                     &self.state,
@@ -266,18 +350,28 @@ impl Executive {
                     &mut self.people,
                     &mut obs.seen,
                 );
-                // A look unsure of someone it saw is made again, once a site an order:
-                // what it read of them may be wrong (a miscount, a wrong pose).
-                let again = unsure(p)
-                    && self
-                        .current
-                        .as_mut()
-                        .is_some_and(|c| c.order.relooked.insert(arg.to_string()));
-                if again && let Some(c) = self.roles.term(FluentRole::LookedAt, &[arg]) {
-                    f.set(c, Term::sym("false"));
-                    obs.seen.push(format!("unsure of someone at {arg}: I look again"));
+                match (again, doubt, self.roles.term(FluentRole::LookedAt, &[arg])) {
+                    (true, Some(why), Some(c)) => {
+                        // Only that it did not see people: no belief of them from it
+                        // (where the laws would say it saw someone, it did not), and
+                        // nothing ruled out of where they are.
+                        let mut f: State = f
+                            .values()
+                            .filter(|(c, v)| {
+                                v.name() == Some("false")
+                                    && (self.roles.plays(c, FluentRole::BelievedPersonAt)
+                                        || self.roles.plays(c, FluentRole::Observed))
+                            })
+                            .fold(State::new(), |mut s, (c, v)| {
+                                s.set(c.clone(), v.clone());
+                                s
+                            });
+                        f.set(c, Term::sym("false"));
+                        obs.seen.push(format!("{why} at {arg}: I look again"));
+                        f
+                    }
+                    _ => f,
                 }
-                f
             }
             (Some(ActionRole::Meet | ActionRole::AskName), _, Some(m)) => met(
                 m,

@@ -31,6 +31,12 @@ pub fn unsure(p: &Percept) -> bool {
         .any(|s| (MIN_CONFIDENCE..SURE).contains(&s.confidence))
 }
 
+/// Whether a deliberate look saw nobody at all: in a home where people are, a person
+/// may have been missed (turned away, hidden), so the look is worth making again.
+pub fn saw_nobody(p: &Percept) -> bool {
+    !p.people.iter().any(|s| s.confidence >= MIN_CONFIDENCE)
+}
+
 /// The site a map point is at: a location whose footprint (with a margin) holds it, else
 /// the room it is in.
 pub fn site_at(home: &Home, at: &Point3<f64>) -> Option<String> {
@@ -164,7 +170,10 @@ pub fn looked(
                 .collect();
             for (words, seen) in seen_kinds {
                 let Some(seen) = seen else { continue };
-                for w in before.iter().filter(|w| words.contains(&w.as_str()) && *w != seen) {
+                for w in before
+                    .iter()
+                    .filter(|w| words.contains(&w.as_str()) && *w != seen)
+                {
                     believe(&mut facts, Term::sym(w.clone()), false);
                 }
             }
