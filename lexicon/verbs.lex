@@ -47,3 +47,15 @@ tell | say                                  := S[imp]/S[emb] : \s. say(s)
 say | tell                                  := (S[imp]/PP[to])/NP : \x p. tell(p, x)
 say | tell                                  := (S[imp]/PP[to])/S[emb] : \s p. tell(p, s)
 answer | respond to | reply to              := S[imp]/NP : \q. answer(q)
+
+# What the robot cannot do, understood so that it can say so, and what it can instead
+# ("I cannot open the door. I can bring things, ..."): the verb is data.
+open | open up                              := S[imp]/NP : \x. cannot(open, x)
+close | shut                                := S[imp]/NP : \x. cannot(close, x)
+clean | wipe | dust | mop | vacuum | tidy up | tidy := S[imp]/NP : \x. cannot(clean, x)
+wash                                        := S[imp]/NP : \x. cannot(wash, x)
+cook | prepare | make                       := S[imp]/NP : \x. cannot(cook, x)
+repair | fix                                := S[imp]/NP : \x. cannot(repair, x)
+lock                                        := S[imp]/NP : \x. cannot(lock, x)
+unlock                                      := S[imp]/NP : \x. cannot(unlock, x)
+fold                                        := S[imp]/NP : \x. cannot(fold, x)

@@ -326,11 +326,84 @@ fn what_is_not_understood_is_said_and_the_conversation_goes_on() {
         &[],
         "blorp the flibber\ntell me a joke\nbring me a pepsi\non the frobnicator\non the end table\n:world\n",
     );
+    assert!(t.contains("robot: What is a blorp?"), "{t}");
     assert!(t.contains("robot: I did not understand that"), "{t}");
     assert!(t.contains("robot: I cannot tell that yet;"), "{t}");
     // A bad answer: the robot says so and asks again.
     assert!(t.matches("Alice, where is the pepsi?").count() >= 2, "{t}");
     assert!(t.contains("alice got pepsi_can (pepsi)"), "{t}");
+}
+
+/// Issue 14: a word the robot does not know is asked about ("What is a florp?"), the
+/// answer teaches it, and the order it held is served with it; what the robot says
+/// has no column in it.
+#[test]
+fn a_word_taught_in_answer_to_what_is_it_serves_the_order_held() {
+    let t = converse(
+        &[],
+        "bring me a florp\na florp is a pepsi\non the end table\n:world\n",
+    );
+    assert!(t.contains("robot: What is a florp?"), "{t}");
+    assert!(t.contains("robot: OK, a florp is a pepsi."), "{t}");
+    assert!(t.contains("robot: Alice, where is the pepsi?"), "{t}");
+    assert!(t.contains("robot: Here is your pepsi, Alice."), "{t}");
+    assert!(t.contains("alice got pepsi_can (pepsi)"), "{t}");
+    assert!(!t.contains("column"), "{t}");
+}
+
+/// A name the parser will not take for a word is refused in plain words, and the
+/// question and the sentence stay: the next answer teaches it, and the order goes on.
+#[test]
+fn a_word_refused_keeps_the_question_and_the_next_answer_teaches_it() {
+    let t = converse(
+        &[],
+        "bring me a florp\na florp is the kitchen\nit is a coke\non the side table\n:world\n",
+    );
+    assert!(
+        t.contains("robot: I learn words only for things, and kitchen is one of the rooms. What is a florp?"),
+        "{t}"
+    );
+    assert!(t.contains("robot: OK, a florp is a coke."), "{t}");
+    assert!(t.contains("robot: Alice, where is the coke?"), "{t}");
+    assert!(t.contains("alice got coke_can (coke)"), "{t}");
+}
+
+/// "Did you mean pepsi?" and "yes": the sentence with the word suggested is ordered
+/// and served; "no" lets the sentence go and orders nothing.
+#[test]
+fn yes_to_did_you_mean_orders_the_sentence_with_the_suggestion() {
+    let t = converse(
+        &[],
+        "bring me a peppsi\nyes\non the end table\n:world\n",
+    );
+    assert!(t.contains("robot: Did you mean pepsi?"), "{t}");
+    assert!(t.contains("robot: OK: bring me a pepsi."), "{t}");
+    assert!(t.contains("robot: Here is your pepsi, Alice."), "{t}");
+    assert!(t.contains("alice got pepsi_can (pepsi)"), "{t}");
+    let t = converse(&[], "bring me a peppsi\nno\n:plan\n");
+    assert!(t.contains("robot: Did you mean pepsi?"), "{t}");
+    assert!(
+        t.contains("robot: All right. Please say it again in other words."),
+        "{t}"
+    );
+    assert!(t.contains("(no plan: the robot is idle)"), "{t}");
+}
+
+/// A command understood but not supported is told so, with what the robot can do
+/// instead; "what can you do?" gets the same list.
+#[test]
+fn a_command_it_cannot_do_is_told_with_what_it_can() {
+    let t = converse(&[], "clean the dining table\nwhat can you do?\n");
+    let said: Vec<&str> = t
+        .lines()
+        .filter_map(|l| l.strip_prefix("robot: "))
+        .collect();
+    let cannot = said
+        .iter()
+        .find(|l| l.starts_with("I cannot clean the dining table. I can bring things"))
+        .unwrap_or_else(|| panic!("{t}"));
+    let can = cannot.trim_start_matches("I cannot clean the dining table. ");
+    assert!(said.contains(&can), "what it can do, asked:\n{t}");
 }
 
 /// `steward sim --listen EP` in one process and `steward chat --connect EP` in another

@@ -146,3 +146,35 @@ fn a_memory_that_names_what_this_home_has_not_is_refused_saying_what() {
     );
     assert!(dir.path().join("memory.json.bad").exists(), "{t}");
 }
+
+/// Issue 14: a word taught is kept in the memory file, and a steward started again on
+/// it knows the word (it does not ask what it is).
+#[test]
+fn a_word_taught_is_known_again_after_a_restart_on_the_same_memory() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let path = dir.path().join("memory.json");
+    let mut first = steward(&path);
+    first.wait_for("remembering in", WAIT);
+    first.send("where is the florp?");
+    first.wait_for("robot: What is a florp?", WAIT);
+    first.send("it is a pepsi");
+    first.wait_for("robot: I do not know where the pepsi is.", WAIT);
+    first.close_input();
+    first.wait_exit(WAIT);
+    let m = memory_json(&path);
+    assert_eq!(m["steward_memory"], 2, "{m:#}");
+    assert_eq!(
+        m["words"],
+        serde_json::json!([{"word": "florp", "symbol": "pepsi"}]),
+        "{m:#}"
+    );
+
+    let mut second = steward(&path);
+    second.wait_for("words I was taught: florp (pepsi)", WAIT);
+    second.send("where is the florp?");
+    second.wait_for("robot: I do not know where the pepsi is.", WAIT);
+    second.close_input();
+    second.wait_exit(WAIT);
+    let t = second.text();
+    assert!(!t.contains("What is a florp?"), "it asked again:\n{t}");
+}

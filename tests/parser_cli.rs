@@ -98,6 +98,26 @@ fn a_sentence_not_understood_exits_1_and_names_its_words() {
     assert_eq!(lines[1]["kind"], "affirm");
 }
 
+/// `--json` says why a sentence understood is not supported, as the robot would say
+/// it, with no column in it.
+#[test]
+fn json_gives_the_reason_of_an_unsupported_sentence() {
+    let out = steward_parse(
+        &["--json", "--speaker", "alice"],
+        "clean the dining table\nbring me the drinks\n",
+    );
+    assert_eq!(out.status.code(), Some(0));
+    let lines = json_lines(&out);
+    assert_eq!(lines[0]["kind"], "unsupported");
+    assert_eq!(lines[0]["why"], "I cannot clean the dining table");
+    assert_eq!(lines[1]["kind"], "unsupported");
+    assert_eq!(lines[1]["why"], "I can bring only one thing at a time");
+    let unknown = steward_parse(&["--json"], "bring me a peppsi\n");
+    let v = &json_lines(&unknown)[0];
+    assert_eq!(v["why"], "unknown words: 'peppsi'");
+    assert_eq!(v["question"], "did you mean pepsi?");
+}
+
 #[test]
 fn without_a_speaker_me_is_reported_not_guessed() {
     let out = steward_parse(&[], "bring me a pepsi\n");

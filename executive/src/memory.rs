@@ -13,8 +13,12 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use steward_core::DataError;
 
-/// The version of the file's form this steward writes and reads.
-pub const FORM: u32 = 1;
+/// The version of the file's form this steward writes. Form 2 added `words`; a file of
+/// form 1 (no words) is read as it is.
+pub const FORM: u32 = 2;
+
+/// The forms this steward reads.
+pub const READS: std::ops::RangeInclusive<u32> = 1..=FORM;
 
 /// A snapshot of what the robot learned.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -50,6 +54,19 @@ pub struct Memory {
     /// The people met in this run whom the arena does not know, in the order met.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub people: Vec<PersonMemory>,
+    /// The words people taught the robot ("a florp is a soda"), in the order taught:
+    /// the conversation teaches them to its parser again at start. The executive
+    /// neither writes nor reads them (it knows no parser).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub words: Vec<WordMemory>,
+}
+
+/// A word taught: the name as the parser writes it, and the kind or category it names.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WordMemory {
+    pub word: String,
+    pub symbol: String,
 }
 
 /// A person the arena does not know: their symbol, the name to say, and what the robot
@@ -146,10 +163,14 @@ impl Memory {
                     "not a steward memory (it has no \"steward_memory\" field)",
                 ));
             }
-            Some(v) if v != u64::from(FORM) => {
+            Some(v) if !u32::try_from(v).is_ok_and(|v| READS.contains(&v)) => {
                 return Err(DataError::version(
                     &file,
-                    format!("a steward memory of form {v}; this steward reads form {FORM}"),
+                    format!(
+                        "a steward memory of form {v}; this steward reads forms {} to {}",
+                        READS.start(),
+                        READS.end()
+                    ),
                 ));
             }
             Some(_) => {}
@@ -290,6 +311,10 @@ mod tests {
             running: Some(4),
             running_call: Some("fetch(pepsi1)".into()),
             answers: vec![],
+            words: vec![WordMemory {
+                word: "florp".into(),
+                symbol: "pepsi".into(),
+            }],
         }
     }
 
@@ -339,6 +364,19 @@ mod tests {
         let wrong = Memory::read(text.as_bytes(), p).unwrap_err();
         assert!(wrong.to_string().contains("nxt_order"), "{wrong}");
         assert!(broken.is_unusable() && foreign.is_unusable());
+    }
+
+    /// Guards the memories written before words were kept: form 1, with no `words`,
+    /// still reads, as a memory that taught no word.
+    #[test]
+    fn a_memory_of_form_1_reads_with_no_words() {
+        let mut m = memory();
+        m.words.clear();
+        let text = m.to_json().replace("\"steward_memory\": 2", "\"steward_memory\": 1");
+        let read = Memory::read(text.as_bytes(), Path::new("m.json")).unwrap();
+        assert_eq!(read.steward_memory, 1);
+        assert!(read.words.is_empty());
+        assert_eq!(read.beliefs, m.beliefs);
     }
 
     /// Guards the 159 `.mem.json.<pid>.tmp` files 200 kills during saves left behind:

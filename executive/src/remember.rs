@@ -111,6 +111,8 @@ impl Executive {
                     heard_as: self.people.track(&p.id).map(str::to_string),
                 })
                 .collect(),
+            // The conversation's, added by it: the executive knows no parser.
+            words: Vec::new(),
         }
     }
 

@@ -77,6 +77,8 @@ pub const TELL: &str = "tell";
 /// Telling with no one named: to the person the command is about, else the speaker.
 pub const SAY: &str = "say";
 pub const ANSWER: &str = "answer";
+/// A thing to do that the robot cannot do: `cannot(open, x)`, its verb as data.
+pub const CANNOT: &str = "cannot";
 
 /// A filler of speech ("uh", "please"), dropped before parsing.
 pub const FILLER: &str = "filler";
@@ -121,7 +123,7 @@ pub const CONSTANTS: &[&str] = &[
     FROM, WITH, NOT, AND, THEN, BRING, TAKE, FIND, GO, PUT, FOLLOW, GUIDE, MEET, GREET, INTRODUCE,
     COUNT, TELL, SAY, ANSWER, IS, BE, HAS, DONTKNOW, YES, NO, HELLO, THANKS, BYE, STOP, WHEREIS,
     DOING, KNOWLEDGE, ABILITIES, IDENTITY, HAVE, SEEN, ISAT, HOWMANY, UP, AS, OBJECT, DESC,
-    GESTURE, POSTURE, DRESS, GARMENT, INFO, QUESTIONOF, TOPIC, MOST, WHICH, FILLER,
+    GESTURE, POSTURE, DRESS, GARMENT, INFO, QUESTIONOF, TOPIC, MOST, WHICH, FILLER, CANNOT,
 ];
 
 /// The arguments of a constant that are data, not constants of the logical form: the
@@ -130,7 +132,7 @@ pub const CONSTANTS: &[&str] = &[
 /// as they are. Their positions, counted from 0.
 pub fn data_args(head: &str) -> &'static [usize] {
     match head {
-        GESTURE | POSTURE | TOPIC | GARMENT | INFO | MOST | DRESS => &[0],
+        GESTURE | POSTURE | TOPIC | GARMENT | INFO | MOST | DRESS | CANNOT => &[0],
         _ => &[],
     }
 }

@@ -52,7 +52,7 @@ pub use context::{Context, Question};
 pub use error::{LexiconError, VocabularyError};
 pub use goal::{Arg, Condition, Goal, Look, Part, SortAtom, Step};
 pub use interpret::Top;
-pub use learn::{LearnError, Learned, MAX_NAME_WORDS};
+pub use learn::{LearnError, Learned, MAX_NAME_WORDS, Meaning};
 pub use parser::{Analysis, Interpretation, MAX_WORDS, Parser, rules};
 pub use utterance::{
     Belief, NotUnderstood, Place, PlaceSort, Query, Reason, Referent, Suggestion, UnplacedWord,

@@ -224,10 +224,11 @@ pub enum Query {
 #[derive(Clone, Debug, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum Unsupported {
-    /// A command the reasoner has no goal for yet: follow, guide, meet, greet,
-    /// introduce, count, tell, answer.
+    /// A command the robot has no goal for: "open the door", "clean the table" (the
+    /// verb), with what it is to be done to, described, when the sentence says.
     Action {
         verb: String,
+        what: Option<String>,
     },
     /// A command it has a goal for, but not with this argument ("go to the pepsi").
     Argument {
@@ -266,17 +267,11 @@ impl fmt::Display for Unsupported {
     /// kind.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Unsupported::Action { verb } => {
-                let what = match verb.as_str() {
-                    "follow" | "guide" | "meet" | "greet" => format!("{verb} people"),
-                    "introduce" => "introduce myself".to_string(),
-                    "count" => "count things".to_string(),
-                    "tell" => "tell or say things".to_string(),
-                    "answer" => "answer questions".to_string(),
-                    other => other.to_string(),
-                };
-                write!(f, "I cannot {what} yet")
-            }
+            Unsupported::Action {
+                verb,
+                what: Some(what),
+            } => write!(f, "I cannot {verb} {what}"),
+            Unsupported::Action { verb, what: None } => write!(f, "I cannot {verb} things"),
             Unsupported::Argument { problem, .. } => f.write_str(problem),
             Unsupported::Plural { verb } => write!(f, "I can {verb} only one thing at a time"),
             Unsupported::Place { what } => write!(f, "name the place: {what} could be any"),

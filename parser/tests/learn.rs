@@ -101,3 +101,40 @@ fn a_word_that_cannot_be_learned_says_why() {
     let i = p.parse("bring me the coke", &alice());
     assert_eq!(i.asp[0], "goal(1) :- obtained(O,alice,maxstep), coke(O).");
 }
+
+/// What people answer to "what is a florp?", in the forms a person would, names the
+/// symbol; an answer of another kind names nothing, so that it is read as itself.
+#[test]
+fn an_answer_to_what_is_it_names_the_kind_or_category() {
+    let p = parser();
+    let meant = |answer: &str| p.meaning_in(answer, "florp").map(|m| (m.symbol, m.name));
+    let pepsi = Some(("pepsi".to_string(), "pepsi".to_string()));
+    for answer in [
+        "a florp is a pepsi",
+        "florp is pepsi",
+        "it is a pepsi",
+        "it's a kind of pepsi",
+        "that is a pepsi",
+        "a pepsi",
+        "Pepsi.",
+        "uh, a pepsi",
+        "no, it is a pepsi",
+        "florps are pepsis",
+    ] {
+        let want = if answer.contains("pepsis") {
+            Some(("pepsi".to_string(), "pepsis".to_string()))
+        } else {
+            pepsi.clone()
+        };
+        assert_eq!(meant(answer), want, "{answer}");
+    }
+    assert_eq!(
+        meant("a florp is a drink"),
+        Some(("drink".to_string(), "drink".to_string()))
+    );
+    // A room is named too: `learn` says why it cannot take the word.
+    assert_eq!(meant("it is the kitchen").map(|m| m.0).as_deref(), Some("kitchen1"));
+    for other in ["bring me a coke", "yes", "no", "a florp is a banana", "on the end table"] {
+        assert_eq!(meant(other), None, "{other}");
+    }
+}

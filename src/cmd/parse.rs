@@ -29,7 +29,8 @@ understood (did not pass), 2 on an error.")]
 pub struct Args {
     /// The sentence; without it, each non-blank line of stdin is one.
     text: Vec<String>,
-    /// One JSON object a line: text, kind, logical_form, asp, unknown_words.
+    /// One JSON object a line: text, kind, logical_form, asp, unknown_words, and for
+    /// a sentence not understood or not supported, why (and question: what to ask).
     #[arg(long)]
     json: bool,
     /// Who is speaking: a person of the home, by name or symbol ("Alice", "alice").
@@ -214,6 +215,10 @@ struct JsonLine<'a> {
     /// For a sentence not understood, what the robot would ask ("did you mean pepsi?").
     #[serde(skip_serializing_if = "Option::is_none")]
     question: Option<String>,
+    /// For a sentence understood but not supported, and one not understood, why, as the
+    /// robot would say it ("I cannot open the door"; "unknown words: 'florp'").
+    #[serde(skip_serializing_if = "Option::is_none")]
+    why: Option<String>,
 }
 
 fn json(i: &Interpretation) -> String {
@@ -225,6 +230,11 @@ fn json(i: &Interpretation) -> String {
         unknown_words: &i.unknown_words,
         question: match &i.utterance {
             Utterance::Unknown(nu) => nu.question(),
+            _ => None,
+        },
+        why: match &i.utterance {
+            Utterance::Unsupported(u) => Some(u.to_string()),
+            Utterance::Unknown(nu) => Some(nu.to_string()),
             _ => None,
         },
     };

@@ -286,6 +286,37 @@ impl English<'_> {
 }
 
 /// "on a", "on a and b", "on a, b and c".
+impl English<'_> {
+    /// What the robot can do, by the actions its laws have: "I can bring things, find
+    /// things, go places, ...". Said for "what can you do?" and after what it cannot.
+    pub fn can_do(&self) -> String {
+        let roles = self.exec.roles();
+        let has = |r: ActionRole| roles.action(r).is_some();
+        let can: Vec<&str> = [
+            (has(ActionRole::HandOver), "bring things"),
+            (has(ActionRole::Look), "find things"),
+            (has(ActionRole::PutDown), "put things on furniture"),
+            (has(ActionRole::MoveTo), "go to a room, a piece of furniture or a person"),
+            (has(ActionRole::LookForPeople), "find people"),
+            (
+                has(ActionRole::Follow) && has(ActionRole::Guide),
+                "follow and guide people",
+            ),
+            (has(ActionRole::Meet) && has(ActionRole::Greet), "meet and greet people"),
+            (has(ActionRole::TellCount), "count things and people"),
+            (has(ActionRole::TellInfo), "tell what I see"),
+        ]
+        .into_iter()
+        .filter_map(|(has, what)| has.then_some(what))
+        .collect();
+        match can.as_slice() {
+            [] => "I can do nothing with these laws.".into(),
+            [one] => format!("I can {one}."),
+            [init @ .., last] => format!("I can {}, and {last}.", init.join(", ")),
+        }
+    }
+}
+
 fn on_list(places: &[String]) -> String {
     match places {
         [] => String::new(),

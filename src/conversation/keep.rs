@@ -1,10 +1,15 @@
 //! Keeping the executive's memory in a file: restored at start, saved after every
 //! change. A file that cannot be used is moved aside (never overwritten) and the robot
 //! starts afresh; a save that fails is said once, and tried again on the next change.
+//! The memory holds the executive's beliefs and orders and the words people taught the
+//! parser, which are taught to it again at start.
 
 use std::path::{Path, PathBuf};
 use steward_executive::Executive;
-use steward_executive::memory::{Memory, keep_aside, remove_stale_temporaries, save_atomically};
+use steward_executive::memory::{
+    Memory, WordMemory, keep_aside, remove_stale_temporaries, save_atomically,
+};
+use steward_parser::Parser;
 
 pub struct Keeper {
     path: PathBuf,
@@ -15,10 +20,16 @@ pub struct Keeper {
 }
 
 impl Keeper {
-    /// Restores the memory in `path` into `exec`, and returns the keeper with what to
-    /// tell the person. A file that is broken, foreign, or does not fit this home is moved
-    /// aside; one that cannot be read at all is an error, so that nothing is lost.
-    pub fn open(path: &Path, exec: &mut Executive) -> anyhow::Result<(Keeper, Vec<String>)> {
+    /// Restores the memory in `path` into `exec` and its words into `parser`, and
+    /// returns the keeper with what to tell the person. A file that is broken, foreign,
+    /// or does not fit this home is moved aside; one that cannot be read at all is an
+    /// error, so that nothing is lost. A word the parser will not take again (its
+    /// lexicon has the word now) is said and left out.
+    pub fn open(
+        path: &Path,
+        exec: &mut Executive,
+        parser: &mut Parser,
+    ) -> anyhow::Result<(Keeper, Vec<String>)> {
         let mut told = Vec::new();
         let shown = path.display();
         let unusable = |why: String, told: &mut Vec<String>| -> anyhow::Result<()> {
@@ -50,6 +61,7 @@ impl Keeper {
                         for (id, speaker, text) in &r.orders {
                             told.push(format!("steward: resuming order {id} ({speaker}): {text}"));
                         }
+                        told.extend(teach(parser, &m.words));
                     }
                     Err(e) => unusable(format!("{shown}: {e}"), &mut told)?,
                 }
@@ -66,15 +78,24 @@ impl Keeper {
             saved: String::new(),
             failing: false,
         };
-        if let Some(line) = keeper.keep(exec) {
+        if let Some(line) = keeper.keep(exec, parser) {
             told.push(line);
         }
         Ok((keeper, told))
     }
 
     /// Saves the memory if it changed; returns what to tell the person, if anything.
-    pub fn keep(&mut self, exec: &Executive) -> Option<String> {
-        let text = exec.memory().to_json();
+    pub fn keep(&mut self, exec: &Executive, parser: &Parser) -> Option<String> {
+        let mut memory = exec.memory();
+        memory.words = parser
+            .learned()
+            .iter()
+            .map(|l| WordMemory {
+                word: l.word.clone(),
+                symbol: l.symbol.clone(),
+            })
+            .collect();
+        let text = memory.to_json();
         if text == self.saved {
             return None;
         }
@@ -97,4 +118,29 @@ impl Keeper {
             Err(_) => None,
         }
     }
+}
+
+/// Teaches `parser` the words of a memory again; returns what to tell of it.
+fn teach(parser: &mut Parser, words: &[WordMemory]) -> Vec<String> {
+    let mut told = Vec::new();
+    for w in words {
+        if let Err(e) = parser.learn(&w.word, &w.symbol) {
+            told.push(format!(
+                "steward: the word '{}' taught before is not taught again: {e}",
+                w.word
+            ));
+        }
+    }
+    if !parser.learned().is_empty() {
+        let list: Vec<String> = parser
+            .learned()
+            .iter()
+            .map(|l| format!("{} ({})", l.word, l.symbol))
+            .collect();
+        told.push(format!(
+            "steward: words I was taught: {}.",
+            list.join(", ")
+        ));
+    }
+    told
 }

@@ -8,6 +8,7 @@ mod input;
 mod keep;
 mod names;
 mod reply;
+mod teach;
 
 pub use english::English;
 pub use format::context;
@@ -61,6 +62,8 @@ pub struct Conversation {
     /// The echo of what was just said (a script's line, speech heard), printed once
     /// the memory holds what it brought: an order, an answer.
     echo: Option<String>,
+    /// The question asked about a word not known, with the sentence held (`teach.rs`).
+    unknown: Option<teach::Pending>,
 }
 
 impl Conversation {
@@ -88,13 +91,14 @@ impl Conversation {
             asked_name: false,
             welcomed: None,
             echo: None,
+            unknown: None,
         }
     }
 
     /// Keeps what the robot learns in `path`: restores what is there now, and saves
     /// after every change.
     pub fn remember_in(&mut self, path: &Path) -> anyhow::Result<()> {
-        let (keeper, told) = Keeper::open(path, &mut self.exec)?;
+        let (keeper, told) = Keeper::open(path, &mut self.exec, &mut self.parser)?;
         self.memory = Some(keeper);
         self.preface.extend(told);
         Ok(())
@@ -102,7 +106,8 @@ impl Conversation {
 
     /// Saves the memory if it changed.
     fn keep(&mut self) {
-        if let Some(line) = self.memory.as_mut().and_then(|k| k.keep(&self.exec)) {
+        let (exec, parser) = (&self.exec, &self.parser);
+        if let Some(line) = self.memory.as_mut().and_then(|k| k.keep(exec, parser)) {
             self.say(&line);
         }
     }
@@ -486,6 +491,9 @@ impl Conversation {
 
     /// What a person said: parsed, and acted on or answered, every reply spoken to them.
     fn utterance(&mut self, speaker: &str, text: &str) {
+        if self.answer_word(speaker, text) {
+            return;
+        }
         let ctx = context(&self.exec, speaker);
         let interp = self.parser.parse(text, &ctx);
         match (interp.kind, interp.utterance) {
@@ -525,6 +533,12 @@ impl Conversation {
                 let line = format!("Hello, {}.", English::of(&self.exec).names.person(speaker));
                 self.speak(Some(speaker), &line);
             }
+            // "Open the door": what it cannot, and what it can instead.
+            (_, Utterance::Unsupported(u @ Unsupported::Action { .. })) => {
+                let s = steward_executive::speech::sentence(&u.to_string());
+                let can = English::of(&self.exec).can_do();
+                self.speak(Some(speaker), &format!("{s}. {can}"));
+            }
             (_, Utterance::Unsupported(u)) => {
                 let s = steward_executive::speech::sentence(&u.to_string());
                 self.speak(Some(speaker), &format!("{s}."));
@@ -540,6 +554,11 @@ impl Conversation {
                     }
                 }
             }
+            // A word not known, in an order or a question (not in an answer to where a
+            // thing is: places learn no names): asked about, the sentence held.
+            (_, Utterance::Unknown(nu))
+                if self.exec.question().is_none_or(|(p, _)| p != speaker)
+                    && self.ask_about(speaker, text, &nu) => {}
             (_, Utterance::Unknown(why)) => {
                 self.speak(Some(speaker), &format!("I did not understand that: {why}."));
                 if let Some((person, thing)) = self.exec.question()

@@ -91,7 +91,7 @@ pub fn answer(q: &Query, exec: &Executive, _speaker: &str) -> String {
             let b = exec.beliefs();
             if b.is_empty() { "Nothing yet.".into() } else { format!("I know that {}.", b.join("; ")) }
         }
-        Query::WhatCanDo => "I can bring or give you a drink, fetch one, find one, put one on furniture, and go to a room, furniture or person.".into(),
+        Query::WhatCanDo => super::English::of(exec).can_do(),
         Query::WhoAreYou => "I am steward, a service robot.".into(),
         Query::Holding { what: r } => {
             let held: Vec<String> = things(r, exec)

@@ -17,7 +17,7 @@ use super::refer::{self, Np, Sort};
 use super::{Problem, Reader};
 use crate::goal::{Arg, Condition, Goal, SortAtom};
 use crate::lf;
-use crate::utterance::{Place, Utterance};
+use crate::utterance::{Place, Unsupported, Utterance};
 use steward_grammar::Term;
 
 /// The clauses of a chain, in order: `and` and `then` both sequence.
@@ -150,6 +150,16 @@ impl Builder<'_, '_> {
             (lf::SAY, [x]) => self.tell(None, x)?,
             (lf::COUNT, [x]) => self.count_things(x)?,
             (lf::ANSWER, [q]) => self.answer(q)?,
+            (lf::CANNOT, [verb, x]) => {
+                let what = refer::np(x, self.r.vocab)
+                    .ok()
+                    .map(|n| refer::describe(&n, self.r.vocab));
+                return Err(Unsupported::Action {
+                    verb: verb.to_string(),
+                    what,
+                }
+                .into());
+            }
             _ => return Err(Problem::Meaningless(a.to_string())),
         };
         let mut part = part;
