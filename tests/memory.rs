@@ -84,8 +84,11 @@ fn a_broken_memory_is_kept_aside_and_the_robot_starts_afresh() {
     );
     let aside = dir.path().join("memory.json.bad");
     assert_eq!(std::fs::read_to_string(aside).expect("kept aside"), broken);
-    // A fresh memory took its place.
-    assert_eq!(memory_json(&path)["steward_memory"], 1);
+    // A fresh memory took its place, of the form this steward writes.
+    assert_eq!(
+        memory_json(&path)["steward_memory"],
+        steward_executive::memory::FORM
+    );
 }
 
 #[test]
@@ -162,7 +165,7 @@ fn a_word_taught_is_known_again_after_a_restart_on_the_same_memory() {
     first.close_input();
     first.wait_exit(WAIT);
     let m = memory_json(&path);
-    assert_eq!(m["steward_memory"], 2, "{m:#}");
+    assert_eq!(m["steward_memory"], steward_executive::memory::FORM, "{m:#}");
     assert_eq!(
         m["words"],
         serde_json::json!([{"word": "florp", "symbol": "pepsi"}]),
