@@ -351,6 +351,25 @@ fn a_word_taught_in_answer_to_what_is_it_serves_the_order_held() {
     assert!(!t.contains("column"), "{t}");
 }
 
+/// Issue 14, done when: a word taught in one exchange is a word of the next order.
+/// "Where is the florp?" is asked about and answered; "bring me a florp" after it is
+/// understood at once (no second question about the word) and served with the pepsi.
+#[test]
+fn a_word_taught_is_used_in_the_next_order() {
+    let t = converse(
+        &[],
+        "where is the florp?\nit is a pepsi\nbring me a florp\non the end table\n:world\n",
+    );
+    assert!(t.contains("robot: OK, a florp is a pepsi."), "{t}");
+    assert!(t.contains("robot: I do not know where the pepsi is."), "{t}");
+    assert_eq!(t.matches("What is a florp?").count(), 1, "asked twice:\n{t}");
+    let order = t.find("alice> bring me a florp").unwrap_or_else(|| panic!("{t}"));
+    let after = &t[order..];
+    assert!(after.contains("robot: Alice, where is the pepsi?"), "{t}");
+    assert!(after.contains("robot: Here is your pepsi, Alice."), "{t}");
+    assert!(after.contains("alice got pepsi_can (pepsi)"), "{t}");
+}
+
 /// A name the parser will not take for a word is refused in plain words, and the
 /// question and the sentence stay: the next answer teaches it, and the order goes on.
 #[test]

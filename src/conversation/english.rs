@@ -285,10 +285,9 @@ impl English<'_> {
     }
 }
 
-/// "on a", "on a and b", "on a, b and c".
 impl English<'_> {
     /// What the robot can do, by the actions its laws have: "I can bring things, find
-    /// things, go places, ...". Said for "what can you do?" and after what it cannot.
+    /// things, ...". Said for "what can you do?" and after what it cannot do.
     pub fn can_do(&self) -> String {
         let roles = self.exec.roles();
         let has = |r: ActionRole| roles.action(r).is_some();
@@ -317,6 +316,7 @@ impl English<'_> {
     }
 }
 
+/// "on a", "on a and b", "on a, b and c".
 fn on_list(places: &[String]) -> String {
     match places {
         [] => String::new(),
