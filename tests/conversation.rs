@@ -361,9 +361,18 @@ fn a_word_taught_is_used_in_the_next_order() {
         "where is the florp?\nit is a pepsi\nbring me a florp\non the end table\n:world\n",
     );
     assert!(t.contains("robot: OK, a florp is a pepsi."), "{t}");
-    assert!(t.contains("robot: I do not know where the pepsi is."), "{t}");
-    assert_eq!(t.matches("What is a florp?").count(), 1, "asked twice:\n{t}");
-    let order = t.find("alice> bring me a florp").unwrap_or_else(|| panic!("{t}"));
+    assert!(
+        t.contains("robot: I do not know where the pepsi is."),
+        "{t}"
+    );
+    assert_eq!(
+        t.matches("What is a florp?").count(),
+        1,
+        "asked twice:\n{t}"
+    );
+    let order = t
+        .find("alice> bring me a florp")
+        .unwrap_or_else(|| panic!("{t}"));
     let after = &t[order..];
     assert!(after.contains("robot: Alice, where is the pepsi?"), "{t}");
     assert!(after.contains("robot: Here is your pepsi, Alice."), "{t}");
@@ -391,10 +400,7 @@ fn a_word_refused_keeps_the_question_and_the_next_answer_teaches_it() {
 /// and served; "no" lets the sentence go and orders nothing.
 #[test]
 fn yes_to_did_you_mean_orders_the_sentence_with_the_suggestion() {
-    let t = converse(
-        &[],
-        "bring me a peppsi\nyes\non the end table\n:world\n",
-    );
+    let t = converse(&[], "bring me a peppsi\nyes\non the end table\n:world\n");
     assert!(t.contains("robot: Did you mean pepsi?"), "{t}");
     assert!(t.contains("robot: OK: bring me a pepsi."), "{t}");
     assert!(t.contains("robot: Here is your pepsi, Alice."), "{t}");

@@ -165,7 +165,11 @@ fn a_word_taught_is_known_again_after_a_restart_on_the_same_memory() {
     first.close_input();
     first.wait_exit(WAIT);
     let m = memory_json(&path);
-    assert_eq!(m["steward_memory"], steward_executive::memory::FORM, "{m:#}");
+    assert_eq!(
+        m["steward_memory"],
+        steward_executive::memory::FORM,
+        "{m:#}"
+    );
     assert_eq!(
         m["words"],
         serde_json::json!([{"word": "florp", "symbol": "pepsi"}]),

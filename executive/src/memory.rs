@@ -372,7 +372,9 @@ mod tests {
     fn a_memory_of_form_1_reads_with_no_words() {
         let mut m = memory();
         m.words.clear();
-        let text = m.to_json().replace("\"steward_memory\": 2", "\"steward_memory\": 1");
+        let text = m
+            .to_json()
+            .replace("\"steward_memory\": 2", "\"steward_memory\": 1");
         let read = Memory::read(text.as_bytes(), Path::new("m.json")).unwrap();
         assert_eq!(read.steward_memory, 1);
         assert!(read.words.is_empty());

@@ -134,7 +134,12 @@ impl Parser {
     /// symbol can take a new name is for [`Parser::learn`] to say. `None` when the
     /// answer is not of this form, so that it can be read as something else.
     pub fn meaning_in(&self, answer: &str, word: &str) -> Option<Meaning> {
-        let said: Vec<String> = self.words(answer).words.into_iter().map(|t| t.text).collect();
+        let said: Vec<String> = self
+            .words(answer)
+            .words
+            .into_iter()
+            .map(|t| t.text)
+            .collect();
         let mut rest: &[String] = &said;
         while rest.len() > 1 && OPENING.contains(&rest[0].as_str()) {
             rest = &rest[1..];
@@ -174,7 +179,11 @@ impl Parser {
 
 /// The rest of an answer after its subject and verb: "a florp is", "florps are", "it
 /// is", "that means"; `None` when it has none.
-fn strip_subject<'a>(said: &'a [String], word: &[String], plural: &[String]) -> Option<&'a [String]> {
+fn strip_subject<'a>(
+    said: &'a [String],
+    word: &[String],
+    plural: &[String],
+) -> Option<&'a [String]> {
     const PRONOUNS: &[&str] = &["it", "that", "this", "they", "those", "these"];
     const VERBS: &[&str] = &["is", "are", "means", "mean"];
     let subject = ["a", "an", "the"]

@@ -133,8 +133,17 @@ fn an_answer_to_what_is_it_names_the_kind_or_category() {
         Some(("drink".to_string(), "drink".to_string()))
     );
     // A room is named too: `learn` says why it cannot take the word.
-    assert_eq!(meant("it is the kitchen").map(|m| m.0).as_deref(), Some("kitchen1"));
-    for other in ["bring me a coke", "yes", "no", "a florp is a banana", "on the end table"] {
+    assert_eq!(
+        meant("it is the kitchen").map(|m| m.0).as_deref(),
+        Some("kitchen1")
+    );
+    for other in [
+        "bring me a coke",
+        "yes",
+        "no",
+        "a florp is a banana",
+        "on the end table",
+    ] {
         assert_eq!(meant(other), None, "{other}");
     }
 }

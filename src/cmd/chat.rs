@@ -49,7 +49,8 @@ pub struct Args {
     #[arg(long)]
     pub sim_answers: bool,
     /// Keep what the robot learns (where things are, the planes and symbols it made, the
-    /// orders it still owes) in FILE, saved after every change and restored at start.
+    /// words it was taught, the orders it still owes) in FILE, saved after every change
+    /// and restored at start.
     /// By default a real robot (--connect, --listen, --config) remembers in
     /// $XDG_STATE_HOME/steward/PREFIX.json; the built-in simulated robot, which starts
     /// afresh each time, remembers nothing.

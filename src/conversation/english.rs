@@ -295,13 +295,19 @@ impl English<'_> {
             (has(ActionRole::HandOver), "bring things"),
             (has(ActionRole::Look), "find things"),
             (has(ActionRole::PutDown), "put things on furniture"),
-            (has(ActionRole::MoveTo), "go to a room, a piece of furniture or a person"),
+            (
+                has(ActionRole::MoveTo),
+                "go to a room, a piece of furniture or a person",
+            ),
             (has(ActionRole::LookForPeople), "find people"),
             (
                 has(ActionRole::Follow) && has(ActionRole::Guide),
                 "follow and guide people",
             ),
-            (has(ActionRole::Meet) && has(ActionRole::Greet), "meet and greet people"),
+            (
+                has(ActionRole::Meet) && has(ActionRole::Greet),
+                "meet and greet people",
+            ),
             (has(ActionRole::TellCount), "count things and people"),
             (has(ActionRole::TellInfo), "tell what I see"),
         ]

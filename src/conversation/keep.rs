@@ -137,10 +137,7 @@ fn teach(parser: &mut Parser, words: &[WordMemory]) -> Vec<String> {
             .iter()
             .map(|l| format!("{} ({})", l.word, l.symbol))
             .collect();
-        told.push(format!(
-            "steward: words I was taught: {}.",
-            list.join(", ")
-        ));
+        told.push(format!("steward: words I was taught: {}.", list.join(", ")));
     }
     told
 }

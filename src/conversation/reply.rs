@@ -69,7 +69,10 @@ pub fn answer(q: &Query, exec: &Executive, _speaker: &str) -> String {
     };
     match q {
         Query::WhereIs { what: r } => {
-            let found: Vec<String> = things(r, exec).iter().filter_map(|t| whereabouts(t, exec)).collect();
+            let found: Vec<String> = things(r, exec)
+                .iter()
+                .filter_map(|t| whereabouts(t, exec))
+                .collect();
             match found.first() {
                 Some(at) => format!("I believe {} is {at}.", what(r, exec)),
                 None => format!("I do not know where {} is.", what(r, exec)),
@@ -89,7 +92,11 @@ pub fn answer(q: &Query, exec: &Executive, _speaker: &str) -> String {
         },
         Query::WhatKnow { .. } => {
             let b = exec.beliefs();
-            if b.is_empty() { "Nothing yet.".into() } else { format!("I know that {}.", b.join("; ")) }
+            if b.is_empty() {
+                "Nothing yet.".into()
+            } else {
+                format!("I know that {}.", b.join("; "))
+            }
         }
         Query::WhatCanDo => super::English::of(exec).can_do(),
         Query::WhoAreYou => "I am steward, a service robot.".into(),
@@ -99,12 +106,17 @@ pub fn answer(q: &Query, exec: &Executive, _speaker: &str) -> String {
                 .filter(|t| {
                     exec.state().values().any(|(c, v)| {
                         exec.roles().plays(c, FluentRole::Located)
-                            && c.args().first().map(ToString::to_string).as_deref() == Some(t.as_str())
+                            && c.args().first().map(ToString::to_string).as_deref()
+                                == Some(t.as_str())
                             && v.name().is_some_and(|h| exec.roles().is_carrier(h))
                     })
                 })
                 .collect();
-            if held.is_empty() { format!("No, I do not have {}.", what(r, exec)) } else { format!("Yes, I have {}.", what(r, exec)) }
+            if held.is_empty() {
+                format!("No, I do not have {}.", what(r, exec))
+            } else {
+                format!("Yes, I have {}.", what(r, exec))
+            }
         }
         Query::Seen { what: r } => {
             let seen = things(r, exec).iter().find_map(|t| whereabouts(t, exec));

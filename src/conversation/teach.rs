@@ -104,7 +104,10 @@ impl Conversation {
     /// heard for another name silently into this one.
     fn take_suggestion(&mut self, speaker: &str, p: &Pending, s: &Suggestion) {
         let text = replaced(&p.text, p.column, &p.source, &s.phrase);
-        self.speak(Some(speaker), &format!("OK: {}.", text.trim_end_matches(['.', '!', '?'])));
+        self.speak(
+            Some(speaker),
+            &format!("OK: {}.", text.trim_end_matches(['.', '!', '?'])),
+        );
         self.utterance(speaker, &text);
     }
 
@@ -114,7 +117,12 @@ impl Conversation {
         match self.parser.learn(&p.word, &m.symbol) {
             Ok(()) => {
                 let name = self.canonical(m);
-                let line = format!("OK, {}{} is {}{name}.", article(&p.word), p.word, article(&name));
+                let line = format!(
+                    "OK, {}{} is {}{name}.",
+                    article(&p.word),
+                    p.word,
+                    article(&name)
+                );
                 self.speak(Some(speaker), &line);
                 self.keep();
                 self.utterance(speaker, &p.text);
@@ -173,7 +181,10 @@ fn replaced(text: &str, column: usize, source: &str, phrase: &str) -> String {
     let chars: Vec<char> = text.chars().collect();
     let start = column.saturating_sub(1);
     let end = start + source.chars().count();
-    if chars.get(start..end).is_some_and(|w| w.iter().collect::<String>() == source) {
+    if chars
+        .get(start..end)
+        .is_some_and(|w| w.iter().collect::<String>() == source)
+    {
         let before: String = chars[..start].iter().collect();
         let after: String = chars[end..].iter().collect();
         return format!("{before}{phrase}{after}");
@@ -190,7 +201,10 @@ mod tests {
 
     #[test]
     fn the_misheard_word_is_replaced_where_it_was_said() {
-        assert_eq!(replaced("bring me a Peppsi!", 12, "Peppsi", "pepsi"), "bring me a pepsi!");
+        assert_eq!(
+            replaced("bring me a Peppsi!", 12, "Peppsi", "pepsi"),
+            "bring me a pepsi!"
+        );
         // A column that does not hold the word: its first whole occurrence.
         assert_eq!(replaced("a peppsi", 9, "peppsi", "pepsi"), "a pepsi");
     }
