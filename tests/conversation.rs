@@ -415,10 +415,14 @@ fn yes_to_did_you_mean_orders_the_sentence_with_the_suggestion() {
 }
 
 /// A command understood but not supported is told so, with what the robot can do
-/// instead; "what can you do?" gets the same list.
+/// instead; "what can you do?" gets the same list. So is a GPSR command the paper's
+/// laws have no task for ("follow bob"), in plain words: no goal, no column.
 #[test]
 fn a_command_it_cannot_do_is_told_with_what_it_can() {
-    let t = converse(&[], "clean the dining table\nwhat can you do?\n");
+    let t = converse(
+        &[],
+        "clean the dining table\nwhat can you do?\nfollow bob\n",
+    );
     let said: Vec<&str> = t
         .lines()
         .filter_map(|l| l.strip_prefix("robot: "))
@@ -429,6 +433,13 @@ fn a_command_it_cannot_do_is_told_with_what_it_can() {
         .unwrap_or_else(|| panic!("{t}"));
     let can = cannot.trim_start_matches("I cannot clean the dining table. ");
     assert!(said.contains(&can), "what it can do, asked:\n{t}");
+    let no_task = format!("I understood that, but my laws have no way to do it. {can}");
+    assert!(said.contains(&no_task.as_str()), "{t}");
+    assert!(
+        said.iter()
+            .all(|l| !l.contains("goal(") && !l.contains("column")),
+        "{t}"
+    );
 }
 
 /// `steward sim --listen EP` in one process and `steward chat --connect EP` in another

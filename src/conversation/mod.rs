@@ -22,7 +22,7 @@ use std::time::{Duration, Instant};
 use steward_bridge::Commander;
 use steward_core::robot::ActionCall;
 use steward_core::text::shown;
-use steward_executive::{ActionEnd, ActionRole, Executive, Note, Replan};
+use steward_executive::{ActionEnd, ActionRole, ExecError, Executive, Note, Replan};
 use steward_parser::{Belief, Parser, Unsupported, Utterance, UtteranceKind};
 
 /// How the conversation runs.
@@ -512,9 +512,21 @@ impl Conversation {
                     }
                     None => speaker.to_string(),
                 };
-                if let Err(e) = self.exec.order(&goal.rules(), &speaker, text) {
-                    let line = format!("I understood that, but I cannot plan it: {e}");
-                    self.speak(Some(&speaker), &line);
+                match self.exec.order(&goal.rules(), &speaker, text) {
+                    Ok(_) => {}
+                    // "Follow Bob" with laws that have no following: said in plain
+                    // words, with what the robot can do; the goal and why in the log.
+                    Err(e @ ExecError::Goal(_)) => {
+                        self.log(&format!("steward: order not taken: {e}"));
+                        let can = English::of(&self.exec).can_do();
+                        let line =
+                            format!("I understood that, but my laws have no way to do it. {can}");
+                        self.speak(Some(&speaker), &line);
+                    }
+                    Err(e) => {
+                        let line = format!("I understood that, but I cannot plan it: {e}");
+                        self.speak(Some(&speaker), &line);
+                    }
                 }
             }
             (_, Utterance::Answer { facts }) => self.answer(speaker, &facts),
