@@ -160,6 +160,43 @@ proptest! {
     }
 }
 
+/// Answers to "what is a florp?" to mutate: the forms `meaning_in` reads, and others.
+const ANSWERS: &[&str] = &[
+    "a florp is a pepsi",
+    "florps are drinks",
+    "it's a kind of coke",
+    "no, that is the kitchen",
+    "uh, a dining table",
+    "bring me a coke",
+    "yes",
+];
+
+proptest! {
+    #![proptest_config(config(100))]
+
+    /// Whatever a person answers to "what is a WORD?", for whatever word, the reading
+    /// ends in time, and what it names is a symbol of the home, by a name it has.
+    #[test]
+    fn any_answer_to_what_is_it_names_a_symbol_of_the_home_or_nothing(
+        answer in prop_oneof![
+            "\\PC{0,40}",
+            mutated(ANSWERS.iter().map(|a| a.to_string()).collect(), PIECES),
+            prop::collection::vec(prop::sample::select(WORDS), 0..8).prop_map(|w| w.join(" ")),
+        ],
+        word in prop_oneof![Just(String::new()), Just("florp".to_string()), "\\PC{0,12}"],
+    ) {
+        let (a, w) = (answer.clone(), word.clone());
+        let meant = within(CASE_LIMIT, "meaning_in", move || parser().meaning_in(&a, &w));
+        if let Some(m) = meant {
+            let n = parser().vocabulary().get(&m.symbol);
+            prop_assert!(
+                n.is_some_and(|n| n.names.iter().chain(&n.plurals).any(|x| steward_parser::token::tokenize(x).texts().join(" ") == m.name)),
+                "{answer:?} named {m:?}"
+            );
+        }
+    }
+}
+
 proptest! {
     #![proptest_config(config(24))]
 
