@@ -6,6 +6,11 @@
 a | an | any | some | one | another         := NP[sg]/N[sg] : \n. a(n)
 the | this | that                           := NP[sg]/N[sg] : \n. the(n)
 the | these | those | all the | all         := NP[pl]/N[pl] : \n. all(n)
+# A number of things, each a thing of its own: "two cokes".
+two | a couple of | a pair of               := NP[pl]/N[pl] : \n. number(two, n)
+three                                       := NP[pl]/N[pl] : \n. number(three, n)
+four                                        := NP[pl]/N[pl] : \n. number(four, n)
+five                                        := NP[pl]/N[pl] : \n. number(five, n)
 # Containers are the thing they hold: "a can of coke".
 can of | bottle of | glass of | cup of | box of | carton of | pack of | packet of := N[sg]/N[sg] : \n. n
 

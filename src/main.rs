@@ -86,11 +86,36 @@ fn main() -> ExitCode {
         Some(Command::Soak(args)) => cmd::soak::run(args),
         None => cmd::chat::run(*cli.chat),
     };
-    match result {
+    let code = match result {
         Ok(code) => code,
         Err(e) => {
             eprintln!("steward: {e:#}");
             ExitCode::from(2)
         }
+    };
+    #[cfg(unix)]
+    if steward_reasoner::planner::grounding_abandoned() {
+        end_now(code);
     }
+    code
 }
+
+/// Ends the process at once, without the exit handlers: a grounding given up on at its
+/// budget still runs in its thread, and clingo's static tables, destroyed at a normal
+/// exit, are still in its use.
+#[cfg(unix)]
+fn end_now(code: ExitCode) -> ! {
+    use std::io::Write;
+    let _ = std::io::stdout().flush();
+    let _ = std::io::stderr().flush();
+    let status = if code == ExitCode::SUCCESS {
+        0
+    } else if code == ExitCode::from(2) {
+        2
+    } else {
+        1
+    };
+    // SAFETY: _exit ends the process; nothing of this process runs after it.
+    unsafe { libc::_exit(status) }
+}
+

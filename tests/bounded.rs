@@ -230,3 +230,59 @@ fn plan_and_eval_take_the_same_budget() {
         }
     }
 }
+
+/// The paper's home with 299 planes on each placement, written to `dir`: it took 9.8 s
+/// to ground under a budget of 3 s before grounding was bounded (issue 17).
+fn home_of_many_planes(dir: &std::path::Path) -> String {
+    let home = steward_reasoner::homegen::with_planes(&steward_core::home::Home::paper(), 299);
+    let path = dir.join("planes.json");
+    std::fs::write(&path, home.to_json()).expect("the home is written");
+    path.display().to_string()
+}
+
+/// Guards "`--budget-ms 3000` on a home with 299 planes per furniture: `steward plan`
+/// takes 17.4 s (grounding 9.8 s)": the budget bounds the grounding too, and the
+/// search ends with the timeout, not a plan found late.
+#[test]
+fn one_budget_bounds_all_reasoning_steward_plan_on_a_home_of_many_planes() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let home = home_of_many_planes(dir.path());
+    let out = Command::new(env!("CARGO_BIN_EXE_steward"))
+        .args(["plan", "--home", &home, "--goal", "obtained(O,alice), pepsi(O)"])
+        .args(["--budget-ms", "500"])
+        .stdin(std::process::Stdio::null())
+        .output()
+        .expect("steward runs");
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(out.status.code(), Some(1), "{text}");
+    assert!(text.contains("Planning timed out after 500 ms"), "{text}");
+}
+
+/// The same home in a conversation: the order that cannot be worked out in the budget
+/// is said so, the conversation goes on, and what Alice told the robot before it is
+/// still known after it.
+#[test]
+fn one_budget_bounds_all_reasoning_and_the_conversation_goes_on() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let home = home_of_many_planes(dir.path());
+    let chat = converse(
+        &["--home", &home, "--budget-ms", "500"],
+        &[
+            "the pepsi is on the end table",
+            "bring me a pepsi",
+            "where is the pepsi?",
+        ],
+    );
+    let t = chat.text();
+    let timed_out = "robot: I could not work out how to do that in 500 milliseconds.";
+    assert_eq!(t.matches(timed_out).count(), 1, "{t}");
+    let rest = after(&t, timed_out);
+    assert!(
+        rest.contains("robot: The pepsi is on the end table."),
+        "{t}"
+    );
+}

@@ -27,7 +27,7 @@ impl Executive {
         let (keep, before) = self.narrowed_to(facts, kept);
         let f = self
             .cache
-            .get(&self.description, &keep)
+            .get(&self.description, &keep, deadline)
             .map_err(|e| e.to_string())?;
         let mut all = State::new();
         // The action's effects are what it changes in regular fluents; the values it
@@ -138,7 +138,7 @@ impl Executive {
         let order_id = c.order.id;
         let goal = c.order.goal.clone();
         let state = narrow(&self.description, &kept, &self.state).state;
-        let Ok(f) = self.cache.get(&self.description, &kept) else {
+        let Ok(f) = self.cache.get(&self.description, &kept, self.reasoning_deadline()) else {
             return;
         };
         self.generation += 1;
@@ -518,7 +518,7 @@ impl Executive {
         );
         let goal = c.order.goal.clone();
         let state = narrow(&self.description, &kept, &self.state).state;
-        let Ok(f) = self.cache.get(&self.description, &kept) else {
+        let Ok(f) = self.cache.get(&self.description, &kept, self.reasoning_deadline()) else {
             return false;
         };
         let g = match f.goals.get(&order_id) {

@@ -14,10 +14,15 @@ use steward_reasoner::bc::Description;
 use steward_reasoner::cautious::Closer;
 use steward_reasoner::focus::{mentioned_in, narrow};
 use steward_reasoner::state::{State, show};
+use steward_reasoner::planner::{Deadline, PlanError};
 use steward_reasoner::translate::translate;
+use std::time::Duration;
 
-/// Checks that some state satisfies the laws of `d` given `state`; `laws` names the
-/// file for the error (the built-in laws when `None`).
+/// Checks that some state satisfies the laws of `d` given `state`, within `budget`;
+/// `laws` names the file for the error (the built-in laws when `None`). A check that
+/// runs past the budget gives up: steward starts without it, and the warning returned
+/// says so (an order the laws cannot serve then says so itself, and laws too big to
+/// check in the budget are too big to plan with in it: each order says that).
 ///
 /// The check grounds the domain narrowed to one thing and one person (and what `state`
 /// mentions), as planning does: laws that contradict themselves do so there too, and
@@ -29,18 +34,29 @@ pub(super) fn check_laws(
     home: &Home,
     state: &State,
     laws: &steward_reasoner::domain::Laws,
-) -> Result<(), ExecError> {
+    budget: Duration,
+) -> Result<Option<String>, ExecError> {
+    let deadline = Deadline::after(budget);
     let file = laws.name();
     let mut keep = mentioned_in(d, state, &[]);
     keep.extend(home.kinds.first().map(|k| Term::sym(k.instance())));
     keep.extend(home.people.first().map(|p| Term::sym(p.id.clone())));
     let narrowed = narrow(d, &keep, state);
-    let closed = Closer::new(&narrowed.description, &translate(&narrowed.description))
-        .and_then(|mut closer| closer.close(&narrowed.state))
-        .map_err(ExecError::Plan)?;
+    let closed = Closer::within(
+        &narrowed.description,
+        &translate(&narrowed.description),
+        deadline,
+    )
+    .and_then(|mut closer| closer.close_within(&narrowed.state, deadline));
     match closed {
-        Some(_) => Ok(()),
-        None => Err(ExecError::Inconsistent { file }),
+        Ok(Some(_)) => Ok(None),
+        Ok(None) => Err(ExecError::Inconsistent { file }),
+        Err(PlanError::OutOfTime { .. }) => Ok(Some(format!(
+            "I could not check within {} that the laws of {file} fit the home and the robot's \
+             starting state; I start without that check",
+            super::speech::duration(budget)
+        ))),
+        Err(e) => Err(ExecError::Plan(e)),
     }
 }
 
@@ -48,10 +64,11 @@ impl Executive {
     /// Whether `facts` fit what the robot knows, under the static laws; `kept` adds
     /// things to reason about beyond those the facts mention.
     pub(super) fn fits(&mut self, facts: &State, kept: &BTreeSet<Term>) -> Result<bool, String> {
+        let deadline = self.reasoning_deadline();
         let (keep, before) = self.narrowed_to(facts, kept);
         let f = self
             .cache
-            .get(&self.description, &keep)
+            .get(&self.description, &keep, deadline)
             .map_err(|e| e.to_string())?;
         let after = f.closer.update(&before, facts).map_err(|e| e.to_string())?;
         Ok(after.is_some())

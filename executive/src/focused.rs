@@ -8,7 +8,7 @@ use steward_reasoner::asp::Term;
 use steward_reasoner::bc::Description;
 use steward_reasoner::cautious::{Closer, Progressor};
 use steward_reasoner::focus::narrow;
-use steward_reasoner::planner::{GoalId, PlanError, Planner};
+use steward_reasoner::planner::{Deadline, GoalId, PlanError, Planner};
 use steward_reasoner::state::State;
 use steward_reasoner::translate::{Program, translate};
 
@@ -24,18 +24,30 @@ pub struct Focused {
 }
 
 impl Focused {
-    pub fn new(d: &Description, kept: BTreeSet<Term>) -> Result<Focused, PlanError> {
+    /// The domain narrowed to `kept`, its closer and progressor grounded by `deadline`
+    /// (or [`PlanError::OutOfTime`]).
+    pub fn new(
+        d: &Description,
+        kept: BTreeSet<Term>,
+        deadline: Deadline,
+    ) -> Result<Focused, PlanError> {
         let narrowed = narrow(d, &kept, &State::new()).description;
         let program = translate(&narrowed);
         Ok(Focused {
             planner: Planner::new(&narrowed, &program)?,
-            closer: Closer::new(&narrowed, &program)?,
-            progressor: Progressor::new(&program)?,
+            closer: Closer::within(&narrowed, &program, deadline)?,
+            progressor: Progressor::within(&program, deadline)?,
             kept,
             description: Arc::new(narrowed),
             program: Arc::new(program),
             goals: HashMap::new(),
         })
+    }
+
+    /// Whether a grounding given up on took a control: the planner, the closer or the
+    /// progressor cannot reason again, and the domain is made anew when next asked for.
+    pub fn is_spent(&self) -> bool {
+        self.planner.is_spent() || self.closer.is_spent() || self.progressor.is_spent()
     }
 
     /// A key naming the kept things, for the validator.
@@ -73,19 +85,22 @@ impl Cache {
         }
     }
 
-    /// The focused domain keeping exactly `kept`, made if need be.
+    /// The focused domain keeping exactly `kept`, made if need be, within `deadline`.
     pub fn get(
         &mut self,
         d: &Description,
         kept: &BTreeSet<Term>,
+        deadline: Deadline,
     ) -> Result<&mut Focused, PlanError> {
+        // One whose grounding was given up on is made again.
+        self.entries.retain(|e| !e.is_spent());
         let pos = match self.entries.iter().position(|e| &e.kept == kept) {
             Some(p) => p,
             None => {
                 if self.entries.len() >= self.capacity {
                     self.entries.remove(0);
                 }
-                self.entries.push(Focused::new(d, kept.clone())?);
+                self.entries.push(Focused::new(d, kept.clone(), deadline)?);
                 self.entries.len() - 1
             }
         };

@@ -327,6 +327,27 @@ pub struct Executive {
 }
 
 /// An order for a drink wants a new one: what the person obtained before does not count.
+/// The sort of each variable the goal's sort atoms name, once a variable: `coke(O),
+/// coke(O1)` is coke twice.
+fn sort_per_variable(goal: &Goal) -> Vec<usize> {
+    use steward_reasoner::goal::GoalLit;
+    let mut seen: Vec<(usize, &steward_reasoner::asp::Term)> = Vec::new();
+    for r in &goal.rules {
+        for l in &r.body {
+            if let GoalLit::Sort {
+                sort,
+                term,
+                negated: false,
+            } = l
+                && !seen.contains(&(*sort, term))
+            {
+                seen.push((*sort, term));
+            }
+        }
+    }
+    seen.into_iter().map(|(s, _)| s).collect()
+}
+
 /// Every `obtained(O,P)` the goal asks for at the end must not have held at the start.
 fn new_deliveries(goal: &mut Goal, d: &Description, roles: &Roles) {
     let Some(obtained) = roles.fluent(FluentRole::Obtained) else {
@@ -357,6 +378,11 @@ fn new_deliveries(goal: &mut Goal, d: &Description, roles: &Roles) {
 }
 
 impl Executive {
+    /// When reasoning begun now must end: one budget for grounding and solving.
+    pub(crate) fn reasoning_deadline(&self) -> steward_reasoner::planner::Deadline {
+        steward_reasoner::planner::Deadline::after(self.config.limits.budget)
+    }
+
     /// An executive for the serve-drink domain in `home` (with the laws of `laws`, or
     /// the built-in ones), driving `robot`.
     pub fn new(
@@ -373,7 +399,12 @@ impl Executive {
             roles.robot_at(),
             steward_reasoner::asp::Term::sym(home.robot.start.clone()),
         );
-        contradiction::check_laws(&description, &home, &state, &laws)?;
+        let checked =
+            contradiction::check_laws(&description, &home, &state, &laws, config.limits.budget)?;
+        let mut notes = Vec::new();
+        if let Some(warning) = checked {
+            notes.push(Note::Problem(warning));
+        }
         let validator = config.validate.then(validate::Validator::start);
         Ok(Executive {
             home,
@@ -399,7 +430,7 @@ impl Executive {
             presence: Presence::Here,
             observed: BTreeSet::new(),
             last_result_time: None,
-            notes: Vec::new(),
+            notes,
             robots_word_at: None,
         })
     }
@@ -547,7 +578,7 @@ impl Executive {
         // One guest for each person the goal describes ("tell the pose of the person at
         // the couch to the person at the exit" describes two).
         let guests_wanted = guest.map_or(0, |g| described_people(goal, &self.description, g));
-        for s in goal.sorts() {
+        for s in sort_per_variable(goal) {
             if guest.is_some_and(|g| self.description.is_subsort(g, s)) {
                 continue;
             }
@@ -569,7 +600,16 @@ impl Executive {
             self.people.fresh();
             made = true;
         }
+        // As many things of a kind as the goal has variables of it: "two cokes" plans
+        // with two, the second a hypothetical one if the robot knows of one only.
+        let mut wanted: Vec<(String, usize)> = Vec::new();
         for kind in kinds {
+            match wanted.iter_mut().find(|(k, _)| *k == kind) {
+                Some((_, n)) => *n += 1,
+                None => wanted.push((kind, 1)),
+            }
+        }
+        for (kind, n) in wanted {
             let given = |t: &str| {
                 self.state.values().any(|(c, v)| {
                     self.roles.plays(c, FluentRole::Located)
@@ -577,8 +617,14 @@ impl Executive {
                         && self.home.person(&v.to_string()).is_some()
                 })
             };
-            if self.symbols.of_kind(&kind).all(|t| given(&t.symbol)) {
+            let mut left = self
+                .symbols
+                .of_kind(&kind)
+                .filter(|t| !given(&t.symbol))
+                .count();
+            while left < n {
                 self.symbols.fresh(&kind);
+                left += 1;
                 made = true;
             }
         }

@@ -12,7 +12,8 @@ use steward_reasoner::asp::Term;
 use steward_reasoner::domain::described;
 use steward_reasoner::focus::{narrow, needed};
 use steward_reasoner::goal::GoalLit;
-use steward_reasoner::planner::{Outcome, Plan, PlanError};
+use std::time::Instant;
+use steward_reasoner::planner::{Limits, Outcome, Plan, PlanError};
 use steward_reasoner::state::{State, show};
 
 use super::Deadline;
@@ -73,9 +74,13 @@ impl Executive {
     fn plan_for(&mut self, order: &Order) -> Option<(Plan, BTreeSet<Term>)> {
         let kept = needed(&self.description, &order.goal, &self.state);
         let narrowed = narrow(&self.description, &kept, &self.state).state;
-        let limits = self.config.limits;
+        // One budget for the whole: grounding the focused domain, then the search in
+        // what is left of it.
+        let start = Instant::now();
+        let deadline = self.reasoning_deadline();
+        let budget = self.config.limits.budget;
         let result = (|| {
-            let f = self.cache.get(&self.description, &kept)?;
+            let f = self.cache.get(&self.description, &kept, deadline)?;
             let goal = match f.goals.get(&order.id) {
                 Some(g) => *g,
                 None => {
@@ -84,9 +89,17 @@ impl Executive {
                     g
                 }
             };
+            let limits = Limits {
+                budget: budget.saturating_sub(start.elapsed()),
+                ..self.config.limits
+            };
             f.planner.plan(goal, &narrowed, &limits)
         })();
         match result {
+            Ok(Outcome::Timeout { .. }) | Err(PlanError::OutOfTime { .. }) => {
+                self.give_up(order, Abandoned::Timeout { budget });
+                None
+            }
             Ok(Outcome::Plan(plan)) => {
                 self.notes.push(Note::Planned {
                     order: order.id,

@@ -138,6 +138,13 @@ impl Executive {
                 format!("my lifter is set to {lifter}")
             });
         }
+        // A lifter set to a plane says the plane is there and found: the robot set it
+        // to a plane it detected, perhaps while no steward listened.
+        if lifter != NONE && plane(&lifter) {
+            for role in [FluentRole::PlaneThere, FluentRole::PlaneBelieved] {
+                w.set_on(role, &lifter, || format!("{lifter} is there"));
+            }
+        }
         w.set_if(FluentRole::Lifted, t(bool_word(robot.lifted)), String::new);
         w.set_if(
             FluentRole::SteppedBack,
@@ -217,6 +224,21 @@ impl Word<'_> {
                 self.said.push(line);
             }
             self.facts.set(c, value);
+        }
+    }
+
+    /// Sets a Boolean fluent of a role about `arg` true where the belief state does not
+    /// say so; `say` is the phrase for it, said once.
+    fn set_on(&mut self, role: FluentRole, arg: &str, say: impl FnOnce() -> String) {
+        let Some(c) = self.exec.roles.term(role, &[arg]) else {
+            return;
+        };
+        if self.exec.state.get(&c) != Some(&t("true")) && self.facts.get(&c).is_none() {
+            let line = say();
+            if !self.said.contains(&line) {
+                self.said.push(line);
+            }
+            self.facts.set(c, t("true"));
         }
     }
 

@@ -228,6 +228,8 @@ pub struct Goal {
     /// In order; the last at `maxstep`.
     pub parts: Vec<Part>,
     pub sorts: Vec<SortAtom>,
+    /// Pairs of variables that are distinct things: "two cokes" is `O!=O1`.
+    pub distinct: Vec<(String, String)>,
 }
 
 impl Goal {
@@ -247,7 +249,12 @@ impl Goal {
                 conditions,
             })
             .collect();
-        Goal { id, parts, sorts }
+        Goal {
+            id,
+            parts,
+            sorts,
+            distinct: Vec::new(),
+        }
     }
 
     /// `goal(N) :- conditions, order, sorts.` and `:- not goal(N).`
@@ -271,6 +278,13 @@ impl Goal {
             if let [a, b] = pair {
                 body.push(BodyLit::Cmp(CompareOp::Lt, a.term(), b.term()));
             }
+        }
+        for (a, b) in &self.distinct {
+            body.push(BodyLit::Cmp(
+                CompareOp::Ne,
+                Term::Var(a.clone()),
+                Term::Var(b.clone()),
+            ));
         }
         for s in &self.sorts {
             let atom = Atom::new(&s.sort, vec![Term::Var(s.var.clone())]);

@@ -19,6 +19,10 @@ pub const HIM: &str = "him";
 pub const HER: &str = "her";
 pub const LOC: &str = "loc";
 pub const EXCEPT: &str = "except";
+/// A number of things, `number(two, n)`: as many distinct things of the noun.
+pub const NUMBER: &str = "number";
+/// The number words `number` takes, and their values.
+pub const NUMBERS: &[(&str, usize)] = &[("two", 2), ("three", 3), ("four", 4), ("five", 5)];
 
 /// Nouns of the domain's sorts ("a person", "a room", "a piece of furniture"), and
 /// any thing at all ("the biggest object").
@@ -121,7 +125,7 @@ pub const CONSTANTS: &[&str] = &[
     FROM, WITH, NOT, AND, THEN, BRING, TAKE, FIND, GO, PUT, FOLLOW, GUIDE, MEET, GREET, INTRODUCE,
     COUNT, TELL, SAY, ANSWER, IS, BE, HAS, DONTKNOW, YES, NO, HELLO, THANKS, BYE, STOP, WHEREIS,
     DOING, KNOWLEDGE, ABILITIES, IDENTITY, HAVE, SEEN, ISAT, HOWMANY, UP, AS, OBJECT, DESC,
-    GESTURE, POSTURE, DRESS, GARMENT, INFO, QUESTIONOF, TOPIC, MOST, WHICH, FILLER,
+    GESTURE, POSTURE, DRESS, GARMENT, INFO, QUESTIONOF, TOPIC, MOST, WHICH, FILLER, NUMBER,
 ];
 
 /// The arguments of a constant that are data, not constants of the logical form: the
@@ -130,7 +134,7 @@ pub const CONSTANTS: &[&str] = &[
 /// as they are. Their positions, counted from 0.
 pub fn data_args(head: &str) -> &'static [usize] {
     match head {
-        GESTURE | POSTURE | TOPIC | GARMENT | INFO | MOST | DRESS => &[0],
+        GESTURE | POSTURE | TOPIC | GARMENT | INFO | MOST | DRESS | NUMBER => &[0],
         _ => &[],
     }
 }

@@ -1,7 +1,8 @@
 //! Planning benchmarks: the first plan for a serve-drink goal at the paper's home and at
 //! homes scaled 10 and 30 times; the incremental planner against solving one-shot at
 //! the known horizon and against re-grounding from scratch at every horizon (as BWI's
-//! planner searched); a replan on the same grounding against planning afresh.
+//! planner searched); a replan on the same grounding against planning afresh; what a
+//! budget costs grounding the paper's home.
 //!
 //! `cargo bench -p steward-reasoner --bench planning`
 
@@ -14,7 +15,7 @@ use steward_reasoner::domain::serve_drink;
 use steward_reasoner::focus::focus;
 use steward_reasoner::goal::Goal;
 use steward_reasoner::homegen::scaled;
-use steward_reasoner::planner::{Limits, Outcome, Planner, program_text};
+use steward_reasoner::planner::{Deadline, Limits, Outcome, Planner, program_text};
 use steward_reasoner::state::State;
 use steward_reasoner::translate::translate;
 
@@ -228,5 +229,37 @@ fn bench_replan(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench_first_plan, bench_horizons, bench_replan);
+/// What the budget costs where nothing runs past it: the paper's home, focused on the
+/// goal, grounded to step 12 in the caller's thread (no deadline) and in a thread of its
+/// own that the caller waits for (a deadline, as every plan search has).
+fn bench_budget_checks(c: &mut Criterion) {
+    let (d, s) = setup(1);
+    let goal = Goal::parse(GOAL, &d).unwrap();
+    let f = focus(&d, &goal, &s);
+    let program = translate(&f.description);
+    let mut group = c.benchmark_group("budget_checks");
+    group
+        .sample_size(30)
+        .measurement_time(Duration::from_secs(10));
+    for (name, deadline) in [("none", None), ("10s", Some(Duration::from_secs(10)))] {
+        group.bench_function(BenchmarkId::new("ground_to_12", name), |b| {
+            b.iter(|| {
+                let (mut p, _) =
+                    Planner::for_target(&f.description, &program, goal.clone()).unwrap();
+                let deadline = deadline.map_or(Deadline::NEVER, Deadline::after);
+                p.ground_within(12, deadline).unwrap();
+                p.horizon()
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    bench_first_plan,
+    bench_horizons,
+    bench_replan,
+    bench_budget_checks
+);
 criterion_main!(benches);

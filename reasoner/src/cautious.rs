@@ -7,12 +7,13 @@ use crate::asp::ClingoTerm;
 use crate::asp::Term;
 use crate::bc::model::{ConstKind, Description};
 use crate::planner::{
-    PlanError, action_term, add_text, clingo_lock, externals, ground, new_control, start_solve,
+    Deadline, PlanError, action_term, add_text, clingo_lock, externals, ground_within,
+    new_control, start_solve,
 };
 use crate::robot::ActionCall;
 use crate::state::State;
 use crate::translate::Program;
-use clingo::{Control, Part, ShowType, SolveMode, SolverLiteral, TruthValue};
+use clingo::{Control, ShowType, SolveMode, SolverLiteral, TruthValue};
 use std::collections::HashMap;
 
 /// The base part of a domain grounded once, for closing one state after another.
@@ -27,9 +28,16 @@ pub struct Closer {
 
 impl Closer {
     pub fn new(d: &Description, program: &Program) -> Result<Closer, PlanError> {
-        let mut ctl = new_control(&["--enum-mode=cautious", "0"])?;
-        add_text(&mut ctl, "base", &program.text())?;
-        ground(&mut ctl, &[Part::new("base", vec![])?])?;
+        Closer::within(d, program, Deadline::NEVER)
+    }
+
+    /// A closer whose grounding ends by `deadline`, or [`PlanError::OutOfTime`].
+    pub fn within(
+        d: &Description,
+        program: &Program,
+        deadline: Deadline,
+    ) -> Result<Closer, PlanError> {
+        let ctl = grounded(program, &[("base", vec![])], deadline)?;
         let init = externals(&ctl, "init")?;
         let initnot = externals(&ctl, "initnot")?;
         // The fluents a static law can derive: their values follow from others.
@@ -58,6 +66,11 @@ impl Closer {
             initnot,
             assigned: Vec::new(),
         })
+    }
+
+    /// Whether the closer has lost its control (a failed solve): make a new one.
+    pub fn is_spent(&self) -> bool {
+        self.ctl.is_none()
     }
 
     /// Whether a fluent is regular (inertial or simple): one that keeps or takes a
@@ -110,6 +123,16 @@ impl Closer {
     /// answer sets at step 0, given what `state` says. `None` when no answer set exists:
     /// the state contradicts the laws.
     pub fn close(&mut self, state: &State) -> Result<Option<State>, PlanError> {
+        self.close_within(state, Deadline::NEVER)
+    }
+
+    /// As [`Closer::close`], the search ending by `deadline` or [`PlanError::OutOfTime`]
+    /// (the closer stays usable).
+    pub fn close_within(
+        &mut self,
+        state: &State,
+        deadline: Deadline,
+    ) -> Result<Option<State>, PlanError> {
         // A state the laws do not know (a fluent value of no constant) is refused before
         // the control is taken out, so that it is there for the next state.
         assign_state(
@@ -120,8 +143,9 @@ impl Closer {
             &mut self.assigned,
         )?;
         let ctl = self.ctl.take().ok_or_else(earlier_failed)?;
-        let (atoms, ctl) = cautious(ctl)?;
+        let (atoms, ctl) = cautious(ctl, deadline)?;
         self.ctl = Some(ctl);
+        let atoms = atoms?;
         Ok(atoms.map(|atoms| {
             let mut s = state.clone();
             for (c, v) in values_at(&atoms, 0) {
@@ -130,6 +154,19 @@ impl Closer {
             s
         }))
     }
+}
+
+/// A cautious control for `program` with `parts` grounded within `deadline`.
+fn grounded(
+    program: &Program,
+    parts: &[(&str, Vec<clingo::Symbol>)],
+    deadline: Deadline,
+) -> Result<Control, PlanError> {
+    let mut ctl = new_control(&["--enum-mode=cautious", "0"])?;
+    add_text(&mut ctl, "base", &program.text())?;
+    let mut ctl = Some(ctl);
+    ground_within(&mut ctl, parts, deadline)?;
+    ctl.ok_or_else(earlier_failed)
 }
 
 /// Sets the `init`/`initnot` externals to a state, switching off those set before.
@@ -165,19 +202,42 @@ fn earlier_failed() -> PlanError {
     PlanError::Clingo("an earlier solve failed".into())
 }
 
-/// Enumerates cautiously; the last model is the intersection of all answer sets.
+/// Enumerates cautiously; the last model is the intersection of all answer sets. The
+/// control comes back whatever the result; the search stops at `deadline`, with
+/// [`PlanError::OutOfTime`] as the result.
 #[allow(clippy::type_complexity)]
-fn cautious(ctl: Control) -> Result<(Option<Vec<clingo::Symbol>>, Control), PlanError> {
-    let mut handle = start_solve(ctl, SolveMode::YIELD)?;
-    let mut last = None;
-    loop {
-        handle.resume()?;
-        match handle.model()? {
-            Some(m) => last = Some(m.symbols(ShowType::SHOWN)?),
-            None => break,
+fn cautious(
+    ctl: Control,
+    deadline: Deadline,
+) -> Result<(Result<Option<Vec<clingo::Symbol>>, PlanError>, Control), PlanError> {
+    if deadline.is_never() {
+        let mut handle = start_solve(ctl, SolveMode::YIELD)?;
+        let mut last = None;
+        loop {
+            handle.resume()?;
+            match handle.model()? {
+                Some(m) => last = Some(m.symbols(ShowType::SHOWN)?),
+                None => break,
+            }
         }
+        return Ok((Ok(last), handle.close()?));
     }
-    Ok((last, handle.close()?))
+    let mut handle = start_solve(ctl, SolveMode::ASYNC | SolveMode::YIELD)?;
+    let mut last = None;
+    let result = loop {
+        if !handle.wait(deadline.left()) {
+            handle.cancel()?;
+            break Err(deadline.out_of_time("closing the state under the laws"));
+        }
+        match handle.model()? {
+            Some(m) => {
+                last = Some(m.symbols(ShowType::SHOWN)?);
+                handle.resume()?;
+            }
+            None => break Ok(last),
+        }
+    };
+    Ok((result, handle.close()?))
 }
 
 /// The `h(C,V,step)` atoms of a model, as fluent and value.
@@ -207,13 +267,13 @@ pub struct Progressor {
 
 impl Progressor {
     pub fn new(program: &Program) -> Result<Progressor, PlanError> {
-        let mut ctl = new_control(&["--enum-mode=cautious", "0"])?;
-        add_text(&mut ctl, "base", &program.text())?;
+        Progressor::within(program, Deadline::NEVER)
+    }
+
+    /// A progressor whose grounding ends by `deadline`, or [`PlanError::OutOfTime`].
+    pub fn within(program: &Program, deadline: Deadline) -> Result<Progressor, PlanError> {
         let one = clingo::Symbol::create_number(1);
-        ground(
-            &mut ctl,
-            &[Part::new("base", vec![])?, Part::new("step", vec![one])?],
-        )?;
+        let mut ctl = grounded(program, &[("base", vec![]), ("step", vec![one])], deadline)?;
         let init = externals(&ctl, "init")?;
         let initnot = externals(&ctl, "initnot")?;
         let planned = externals(&ctl, "planned")?
@@ -234,6 +294,11 @@ impl Progressor {
             fixing,
             assigned: Vec::new(),
         })
+    }
+
+    /// Whether the progressor has lost its control (a failed solve): make a new one.
+    pub fn is_spent(&self) -> bool {
+        self.ctl.is_none()
     }
 
     /// The fluent values after `action` (or after doing nothing, for `None`) from
@@ -262,7 +327,8 @@ impl Progressor {
         for l in &lits {
             ctl.assign_external(*l, TruthValue::True)?;
         }
-        let (atoms, mut ctl) = cautious(ctl)?;
+        let (atoms, mut ctl) = cautious(ctl, Deadline::NEVER)?;
+        let atoms = atoms?;
         for l in &lits {
             ctl.assign_external(*l, TruthValue::False)?;
         }

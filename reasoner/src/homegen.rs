@@ -1,5 +1,6 @@
 //! Larger homes made from the paper's, for measuring how planning grows: `k` copies of
-//! its rooms, locations, kinds of drink and people, laid out side by side.
+//! its rooms, locations, kinds of drink and people, laid out side by side; or its
+//! placements with many planes each.
 
 use crate::home::{Home, Kind, Location, Person, Point2, Pose2, Room, counted};
 
@@ -79,6 +80,21 @@ pub fn scaled(base: &Home, k: usize) -> Home {
     home
 }
 
+/// The home with `n` planes (n >= 1) on every placement, evenly from 0.3 m to 1.5 m:
+/// a home that grounds slowly (every plane is an object of the laws), for measuring
+/// and for bounding the grounding by the budget.
+pub fn with_planes(base: &Home, n: usize) -> Home {
+    let n = n.max(1);
+    let mut home = base.clone();
+    home.name = format!("{} ({n} planes a placement)", base.name);
+    for l in home.locations.iter_mut().filter(|l| l.placement) {
+        l.planes = (0..n)
+            .map(|i| 0.3 + 1.2 * i as f64 / n.max(2).saturating_sub(1) as f64)
+            .collect();
+    }
+    home
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -99,5 +115,13 @@ mod tests {
                 ..base.clone()
             }
         );
+    }
+
+    #[test]
+    fn a_home_of_many_planes_is_a_valid_home() {
+        let many = with_planes(&Home::paper(), 299);
+        let many = Home::parse(&many.to_json(), "planes.json").unwrap_or_else(|e| panic!("{e}"));
+        assert!(many.placements().all(|f| f.planes.len() == 299));
+        assert_eq!(many.planes().count(), 299 * Home::paper().placements().count());
     }
 }

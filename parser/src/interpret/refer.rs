@@ -174,6 +174,30 @@ pub(crate) fn np(t: &Term, vocab: &Vocabulary) -> Result<Np, Problem> {
             }
             _ => Err(meaningless(t)),
         },
+        // "Two cokes": as many indefinite things, each a thing of its own (a conjunction
+        // of the same indefinite twice is two things, `Builder::things`).
+        (lf::NUMBER, [count, noun]) => {
+            let word = data(count)?;
+            let k = lf::NUMBERS
+                .iter()
+                .find(|(w, _)| *w == word)
+                .map(|(_, k)| *k)
+                .ok_or_else(|| meaningless(t))?;
+            let one = Term::app(Term::constant(lf::A), (*noun).clone());
+            let (head, looks) = noun_head(noun, lf::A, vocab)?;
+            if !matches!(head, Head::Things(_)) {
+                return Err(Problem::Unsupported(Unsupported::Plural {
+                    verb: "count people".into(),
+                }));
+            }
+            let item = Np {
+                head,
+                restrictions: Vec::new(),
+                looks,
+                term: one,
+            };
+            simple(Head::Many(vec![item; k]))
+        }
         (det @ (lf::A | lf::THE | lf::ALL), [noun]) => {
             let (head, looks) = noun_head(noun, det, vocab)?;
             Ok(Np {

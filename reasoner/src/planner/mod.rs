@@ -13,12 +13,15 @@ use clingo::{Control, Part, ShowType, SolveMode, SolverLiteral, Symbol, TruthVal
 use std::collections::HashMap;
 use std::time::{Duration, Instant};
 
+mod budget;
 mod clingo_io;
 mod outcome;
 mod project;
 mod replay;
 mod target;
 
+pub use budget::{ClingoGuard, Deadline, clingo_lock, grounding_abandoned};
+pub(crate) use budget::ground_within;
 pub use clingo_io::{action_term, externals};
 pub(crate) use clingo_io::{atom_literal, query_literal, read_plan};
 pub use outcome::{Limits, Outcome, Plan, PlanError, Stats};
@@ -34,23 +37,6 @@ pub fn program_text(program: &Program, check: &[Block]) -> String {
     text
 }
 
-/// One lock for everything that makes clingo symbols, in every thread of the process.
-///
-/// The clingo built here (5.6.2) keeps one table of symbols and strings for the whole
-/// process, and making a new one while another thread makes one can corrupt it: the
-/// table's mutex lets go of the new entry before its maker has read it
-/// (potassco/clingo#641; `reasoner/tests/planning.rs` crashed in about one run in ten
-/// while its tests planned in parallel). Parsing a program, grounding, starting a solve
-/// and making a symbol or a signature each take this lock for their call; waiting for
-/// a solve and reading a model do not, so a search in one thread goes on while another
-/// thread grounds.
-pub fn clingo_lock() -> std::sync::MutexGuard<'static, ()> {
-    static LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
-    // A panic while holding it leaves nothing half done on our side.
-    LOCK.lock()
-        .unwrap_or_else(std::sync::PoisonError::into_inner)
-}
-
 /// Makes a clingo control that keeps its warnings to itself.
 pub fn new_control(extra: &[&str]) -> Result<Control, PlanError> {
     let mut args = vec!["--warn=none".to_string()];
@@ -63,12 +49,6 @@ pub fn new_control(extra: &[&str]) -> Result<Control, PlanError> {
 pub(crate) fn add_text(ctl: &mut Control, name: &str, text: &str) -> Result<(), PlanError> {
     let _lock = clingo_lock();
     Ok(ctl.add(name, &[], text)?)
-}
-
-/// Grounds parts of a control, under [`clingo_lock`].
-pub(crate) fn ground(ctl: &mut Control, parts: &[Part]) -> Result<(), PlanError> {
-    let _lock = clingo_lock();
-    Ok(ctl.ground(parts)?)
 }
 
 /// Starts a solve, under [`clingo_lock`] (only the start: the search runs free).
@@ -187,11 +167,8 @@ impl Planner {
         if let Some(k) = self.grounded {
             let part_name = self.goals[id.0].part.clone();
             for t in 0..=k {
-                let parts = [Part::new(
-                    &part_name,
-                    vec![Symbol::create_number(t as i32)],
-                )?];
-                ground(self.ctl()?, &parts)?;
+                let parts = [(part_name.as_str(), vec![Symbol::create_number(t as i32)])];
+                ground_within(&mut self.ctl, &parts, Deadline::NEVER)?;
                 self.collect_goal(id.0, t)?;
             }
         }
@@ -228,12 +205,25 @@ impl Planner {
 
     /// Grounds up to step `t`, the base part first, with every live goal.
     pub fn ground_to(&mut self, t: u32) -> Result<(), PlanError> {
+        self.ground_within(t, Deadline::NEVER)
+    }
+
+    /// Whether the planner has lost its control (a solve failed, or a grounding ran
+    /// past its deadline and was abandoned): it cannot plan again, make a new one.
+    pub fn is_spent(&self) -> bool {
+        self.ctl.is_none()
+    }
+
+    /// Grounds up to step `t` within `deadline`; when the time runs out the planner is
+    /// spent ([`Planner::is_spent`]), or unchanged if it ran out before grounding began.
+    pub fn ground_within(&mut self, t: u32, deadline: Deadline) -> Result<(), PlanError> {
         if self.grounded.is_none() {
-            let mut parts = vec![Part::new("base", vec![])?];
+            let zero = Symbol::create_number(0);
+            let mut parts = vec![("base", vec![])];
             for g in self.goals.iter().filter(|g| !g.retired) {
-                parts.push(Part::new(&g.part, vec![Symbol::create_number(0)])?);
+                parts.push((g.part.as_str(), vec![zero]));
             }
-            ground(self.ctl()?, &parts)?;
+            ground_within(&mut self.ctl, &parts, deadline)?;
             let (init, initnot) = {
                 let ctl = self.ctl()?;
                 (externals(ctl, "init")?, externals(ctl, "initnot")?)
@@ -255,12 +245,12 @@ impl Planner {
             let mut parts = Vec::new();
             for k in from..=t {
                 let n = Symbol::create_number(k as i32);
-                parts.push(Part::new("step", vec![n])?);
+                parts.push(("step", vec![n]));
                 for g in self.goals.iter().filter(|g| !g.retired) {
-                    parts.push(Part::new(&g.part, vec![n])?);
+                    parts.push((g.part.as_str(), vec![n]));
                 }
             }
-            ground(self.ctl()?, &parts)?;
+            ground_within(&mut self.ctl, &parts, deadline)?;
             for k in from..=t {
                 self.grounded = Some(k);
                 self.collect_queries(k)?;
@@ -384,20 +374,37 @@ impl Planner {
             return Err(PlanError::Clingo("that goal was retired".into()));
         }
         let start = Instant::now();
+        let deadline = Deadline::from(start, limits.budget);
         let mut stats = Stats::default();
-        if let Some(ended) = self.initial_state(state, limits, start, &mut stats)? {
-            return Ok(ended);
-        }
+        // A grounding given up on may still hold clingo: its wait is part of the budget.
+        let waited = deadline.wait_for_clingo();
+        let first = waited.and_then(|()| self.initial_state(state, deadline, &mut stats));
+        let mut horizon = 0;
+        let mut searched = first.map(|ended| ended.ok_or(()));
         for t in limits.min_steps..=limits.max_steps {
-            if let Some(ended) = self.plan_of_length(goal, t, state, limits, start, &mut stats)? {
-                return Ok(ended);
+            if !matches!(searched, Ok(Err(()))) {
+                break;
             }
+            horizon = t;
+            searched = self
+                .plan_of_length(goal, t, state, limits, start, &mut stats)
+                .map(|ended| ended.ok_or(()));
         }
         stats.total = start.elapsed();
-        Ok(Outcome::NoPlan {
-            max_steps: limits.max_steps,
-            stats,
-        })
+        match searched {
+            Ok(Ok(ended)) => Ok(ended),
+            Ok(Err(())) => Ok(Outcome::NoPlan {
+                max_steps: limits.max_steps,
+                stats,
+            }),
+            // The budget ran out while grounding, or waiting for clingo.
+            Err(PlanError::OutOfTime { .. }) => Ok(Outcome::Timeout {
+                budget: limits.budget,
+                horizon,
+                stats,
+            }),
+            Err(e) => Err(e),
+        }
     }
 
     /// Solves step 0 with no query on, where an unsatisfiable program means that no
@@ -406,31 +413,28 @@ impl Planner {
     fn initial_state(
         &mut self,
         state: &State,
-        limits: &Limits,
-        start: Instant,
+        deadline: Deadline,
         stats: &mut Stats,
     ) -> Result<Option<Outcome>, PlanError> {
         let g = Instant::now();
-        self.ground_to(0)?;
+        let grounded = self.ground_within(0, deadline);
         stats.ground += g.elapsed();
+        grounded?;
         self.set_state(state)?;
         self.set_query(None, 0)?;
         self.set_horizon(0)?;
         let s = Instant::now();
-        let first = self.solve(limits.budget.saturating_sub(start.elapsed()))?;
+        let first = self.solve(deadline.left())?;
         stats.solve += s.elapsed();
-        if let Solved::Model(_) = first {
-            return Ok(None);
-        }
-        stats.total = start.elapsed();
-        Ok(Some(match first {
-            Solved::Timeout => Outcome::Timeout {
-                budget: limits.budget,
+        Ok(match first {
+            Solved::Model(_) => None,
+            Solved::Timeout => Some(Outcome::Timeout {
+                budget: deadline.budget(),
                 horizon: 0,
                 stats: *stats,
-            },
-            _ => Outcome::Inconsistent { stats: *stats },
-        }))
+            }),
+            Solved::Unsat => Some(Outcome::Inconsistent { stats: *stats }),
+        })
     }
 
     /// Looks for a plan of `t` steps for `goal`, grounding ahead as needed: the outcome
@@ -445,49 +449,50 @@ impl Planner {
         start: Instant,
         stats: &mut Stats,
     ) -> Result<Option<Outcome>, PlanError> {
-        let timeout = |stats: &mut Stats| {
-            stats.total = start.elapsed();
-            Outcome::Timeout {
-                budget: limits.budget,
-                horizon: t,
-                stats: *stats,
-            }
-        };
-        if start.elapsed() >= limits.budget {
-            return Ok(Some(timeout(stats)));
+        let deadline = Deadline::from(start, limits.budget);
+        if deadline.passed() {
+            return Err(deadline.out_of_time("searching"));
         }
         let g = Instant::now();
         if self.grounded.is_none_or(|k| k < t) {
             // A few steps ahead at a time; the horizons are still tried in order.
-            self.ground_to((t + GROUND_AHEAD - 1).min(limits.max_steps).max(t))?;
+            let ahead = (t + GROUND_AHEAD - 1).min(limits.max_steps).max(t);
+            let grounded = self.ground_within(ahead, deadline);
+            stats.ground += g.elapsed();
+            grounded?;
         }
-        stats.ground += g.elapsed();
         self.set_query(Some(goal), t)?;
         self.set_horizon(t)?;
         let s = Instant::now();
         let optimize = self.goals[goal.0].optimize;
-        let solved = self.solve_best(limits.budget.saturating_sub(start.elapsed()), optimize)?;
+        let solved = self.solve_best(deadline.left(), optimize)?;
         stats.solve += s.elapsed();
         stats.horizons += 1;
         match solved {
             Solved::Model(atoms) => {
                 let mut plan = read_plan(&atoms, t, state, &self.kinds, *stats);
                 let r = Instant::now();
-                self.replay(goal, state, &plan)?;
+                self.replay(goal, state, &plan, deadline)?;
                 plan.stats.replay = r.elapsed();
                 plan.stats.total = start.elapsed();
                 Ok(Some(Outcome::Plan(plan)))
             }
             Solved::Unsat => Ok(None),
-            Solved::Timeout => Ok(Some(timeout(stats))),
+            Solved::Timeout => Err(deadline.out_of_time("searching")),
         }
     }
 
     /// Replays a plan found for `goal` from `state` on a grounding of its own and checks
     /// the goal in the replayed states (`replay`): a plan that fails is the planner's bug.
-    fn replay(&mut self, goal: GoalId, state: &State, plan: &Plan) -> Result<(), PlanError> {
+    fn replay(
+        &mut self,
+        goal: GoalId,
+        state: &State,
+        plan: &Plan,
+        deadline: Deadline,
+    ) -> Result<(), PlanError> {
         if self.replayer.is_none() {
-            self.replayer = Some(replay::Replayer::new(&self.text)?);
+            self.replayer = Some(replay::Replayer::new(&self.text, deadline)?);
         }
         let replayer = self.replayer.as_mut().expect("made above");
         replayer.check(&self.description, &self.goals[goal.0].target, state, plan)

@@ -155,6 +155,13 @@ pub enum PlanError {
     /// the planner, never executed.
     #[error("a bug in the planner: the plan found for {target} fails its replay: {why}")]
     Unsound { target: String, why: String },
+    /// The budget ran out before the reasoning was done (while grounding, or waiting
+    /// for a grounding given up on to end).
+    #[error("the reasoning ran past its budget of {} ms while {doing}", budget.as_millis())]
+    OutOfTime {
+        budget: std::time::Duration,
+        doing: &'static str,
+    },
 }
 
 impl From<clingo::ClingoError> for PlanError {

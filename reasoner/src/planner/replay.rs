@@ -5,7 +5,7 @@
 //! search (a step grounded ahead and not switched off, a condition met past the end)
 //! makes wrong is caught here and reported as the bug it is, never executed.
 
-use super::{Plan, PlanError, Target, action_term, atom_literal, externals, new_control};
+use super::{Deadline, Plan, PlanError, Target, action_term, atom_literal, externals, new_control};
 use crate::asp::ClingoTerm;
 use crate::asp::Term;
 use crate::bc::model::Description;
@@ -13,7 +13,7 @@ use crate::goal::holds::Run;
 use crate::robot::ActionCall;
 use crate::state::{State, show};
 use crate::translate::BEYOND;
-use clingo::{Control, Part, ShowType, SolveMode, SolverLiteral, Symbol, TruthValue};
+use clingo::{Control, ShowType, SolveMode, SolverLiteral, Symbol, TruthValue};
 use std::collections::HashMap;
 
 /// The part that pins the state after the step: `next(C,V)` on means `C` has value `V`
@@ -46,18 +46,17 @@ enum Stepped {
 }
 
 impl Replayer {
-    /// A replayer for the program text of a translated domain.
-    pub(crate) fn new(program: &str) -> Result<Replayer, PlanError> {
+    /// A replayer for the program text of a translated domain, grounded within
+    /// `deadline`.
+    pub(crate) fn new(program: &str, deadline: Deadline) -> Result<Replayer, PlanError> {
         let mut ctl = new_control(&[])?;
         super::add_text(&mut ctl, "base", program)?;
         super::add_text(&mut ctl, "replay", REPLAY_PART)?;
         let one = Symbol::create_number(1);
-        let parts = [
-            Part::new("base", vec![])?,
-            Part::new("step", vec![one])?,
-            Part::new("replay", vec![])?,
-        ];
-        super::ground(&mut ctl, &parts)?;
+        let parts = [("base", vec![]), ("step", vec![one]), ("replay", vec![])];
+        let mut ctl = Some(ctl);
+        super::ground_within(&mut ctl, &parts, deadline)?;
+        let ctl = ctl.ok_or_else(|| PlanError::Clingo("the replay's control was lost".into()))?;
         let init = externals(&ctl, "init")?;
         let next = externals(&ctl, "next")?;
         let planned = externals(&ctl, "planned")?

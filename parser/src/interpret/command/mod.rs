@@ -6,7 +6,8 @@
 //! Things get variables `O`, `O1`, ..., people `P`, ..., with their kind, category or
 //! `person` as sort atoms; a pronoun refers to the last things (or person) mentioned;
 //! two definite descriptions of the same kind, or two identical indefinite ones, are one
-//! thing. A place belongs to the clause it is said in: "go to the kitchen then find a
+//! thing, except in one list ("a coke and another coke", "two cokes"): the things of a
+//! list are distinct things, `O!=O1`. A place belongs to the clause it is said in: "go to the kitchen then find a
 //! coke" finds the coke in the kitchen.
 
 mod people;
@@ -44,6 +45,7 @@ pub(super) fn read(r: &mut Reader<'_>, t: &Term) -> Result<Utterance, Problem> {
         restricted: Vec::new(),
         parts: Vec::new(),
         here: None,
+        distinct: Vec::new(),
     };
     for clause in clauses(t) {
         b.clause(clause)?;
@@ -54,7 +56,10 @@ pub(super) fn read(r: &mut Reader<'_>, t: &Term) -> Result<Utterance, Problem> {
     b.sorts.sort_by_key(|s| group(&s.var));
     Ok(Utterance::Command {
         speaker: None,
-        goal: Goal::chain(1, b.parts, b.sorts),
+        goal: Goal {
+            distinct: b.distinct,
+            ..Goal::chain(1, b.parts, b.sorts)
+        },
     })
 }
 
@@ -88,6 +93,8 @@ struct Builder<'r, 'a> {
     /// Where the last clause took the robot ("go to the kitchen"), for a search that
     /// follows it and names no place of its own.
     here: Option<Place>,
+    /// Variables of things that are distinct things: "two cokes".
+    distinct: Vec<(String, String)>,
 }
 
 impl Builder<'_, '_> {

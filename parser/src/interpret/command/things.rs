@@ -249,10 +249,28 @@ impl Builder<'_, '_> {
                     .collect()
             }
             Head::Many(items) => {
-                let mut all = Vec::new();
+                let mut all: Vec<(Arg, Vec<Restriction>)> = Vec::new();
+                let mut classes: Vec<Option<String>> = Vec::new();
                 for item in items {
-                    all.extend(self.things(item, verb)?);
+                    let mut got = self.things(item, verb)?;
+                    let described = match &item.head {
+                        Head::Things(d) => Some(d),
+                        _ => None,
+                    };
+                    for (arg, _) in &mut got {
+                        // "A coke and another coke", "two cokes": an indefinite thing
+                        // said again in one list is another thing.
+                        if let Some(d) = described
+                            && !d.definite
+                            && all.iter().any(|(a, _)| a == arg)
+                        {
+                            *arg = self.another_thing(d);
+                        }
+                        classes.push(described.map(|d| d.class.clone()));
+                    }
+                    all.extend(got);
                 }
+                self.as_many(&all, &classes);
                 all
             }
             _ => {
@@ -267,6 +285,30 @@ impl Builder<'_, '_> {
         Ok(out)
     }
 
+    /// The things of one list are as many things: each pair of variables that could
+    /// be one thing (all but things of two different kinds) is distinct, `O!=O1`.
+    fn as_many(&mut self, all: &[(Arg, Vec<Restriction>)], classes: &[Option<String>]) {
+        let vocab = self.r.vocab;
+        let kind = |c: Option<&Option<String>>| {
+            c.and_then(Option::as_deref)
+                .is_some_and(|c| matches!(vocab.class_of(c), Some(Class::Kind { .. })))
+        };
+        for (i, (a, _)) in all.iter().enumerate() {
+            for (j, (b, _)) in all.iter().enumerate().skip(i + 1) {
+                let (ca, cb) = (classes.get(i), classes.get(j));
+                if kind(ca) && kind(cb) && ca != cb {
+                    continue;
+                }
+                if let (Arg::Var(a), Arg::Var(b)) = (a, b)
+                    && a != b
+                    && !self.distinct.contains(&(a.clone(), b.clone()))
+                {
+                    self.distinct.push((a.clone(), b.clone()));
+                }
+            }
+        }
+    }
+
     /// The variable of a description: the same as an earlier one it corefers with.
     fn thing_var(&mut self, d: &Description, term: &Term) -> Arg {
         let key = if d.definite {
@@ -277,6 +319,16 @@ impl Builder<'_, '_> {
         if let Some((_, v)) = self.things.iter().find(|(k, _)| *k == key) {
             return Arg::Var(v.clone());
         }
+        let v = self.another_thing(d);
+        if let Arg::Var(name) = &v {
+            self.things.push((key, name.clone()));
+        }
+        v
+    }
+
+    /// A new variable for a thing of a description, with its sort atoms, that no later
+    /// description corefers with.
+    fn another_thing(&mut self, d: &Description) -> Arg {
         let v = self.fresh(Letter::Thing);
         // "An object" is any thing: the domain's root sort.
         let sort = if d.class == lf::OBJECT {
@@ -289,7 +341,6 @@ impl Builder<'_, '_> {
         for e in &d.except {
             self.sort(e, &v, true);
         }
-        self.things.push((key, v.clone()));
         Arg::Var(v)
     }
 }

@@ -1,0 +1,103 @@
+//! One budget bounds all reasoning (issue 17's "budgets that do not bound"): a home of
+//! 299 planes a placement took 9.8 s to ground under a budget of 3 s, because clingo
+//! does not interrupt a grounding. A grounding with a budget now runs in a thread of its
+//! own and is given up on at the budget: the plan search ends with `Outcome::Timeout`,
+//! the closing of a state with `PlanError::OutOfTime`, and reasoning goes on after it.
+//! The tests assert the outcome, never the time it took.
+
+use std::time::Duration;
+use steward_core::home::Home;
+use steward_reasoner::asp::Term;
+use steward_reasoner::cautious::Closer;
+use steward_reasoner::domain::serve_drink;
+use steward_reasoner::focus::focus;
+use steward_reasoner::goal::Goal;
+use steward_reasoner::homegen::with_planes;
+use steward_reasoner::planner::{Deadline, Limits, Outcome, PlanError, Planner};
+use steward_reasoner::state::State;
+use steward_reasoner::translate::translate;
+
+/// Far less than the seconds the home of many planes takes to ground.
+const BUDGET: Duration = Duration::from_millis(300);
+
+/// The paper's goal, planned from the paper's start in `home` within `budget`: the
+/// outcome, and whether the planner lost its control to a grounding given up on.
+fn plan_in(home: &Home, budget: Duration) -> (Outcome, bool) {
+    let d = serve_drink(home, None).unwrap_or_else(|e| panic!("{e}"));
+    let goal = Goal::parse("obtained(O,alice), pepsi(O)", &d).unwrap_or_else(|e| panic!("{e}"));
+    let mut state = State::initial(&d);
+    state.set(Term::sym("roboloc"), Term::sym(home.robot.start.clone()));
+    // Focused on the goal's things, as `steward plan` and the executive plan.
+    let f = focus(&d, &goal, &state);
+    let program = translate(&f.description);
+    let (mut p, g) = Planner::for_target(&f.description, &program, goal)
+        .unwrap_or_else(|e| panic!("{e}"));
+    let limits = Limits {
+        budget,
+        ..Limits::default()
+    };
+    let outcome = p.plan(g, &f.state, &limits).unwrap_or_else(|e| panic!("{e}"));
+    (outcome, p.is_spent())
+}
+
+#[test]
+fn one_budget_bounds_all_reasoning_grounding_included() {
+    let many = with_planes(&Home::paper(), 299);
+    let (outcome, spent) = plan_in(&many, BUDGET);
+    assert!(
+        matches!(outcome, Outcome::Timeout { budget, .. } if budget == BUDGET),
+        "{outcome:?}"
+    );
+    assert!(spent, "the grounding was given up on, with its control");
+
+    // Closing a state (the start-up check) is bounded the same way.
+    let d = serve_drink(&many, None).unwrap_or_else(|e| panic!("{e}"));
+    let closer = Closer::within(&d, &translate(&d), Deadline::after(BUDGET));
+    assert!(
+        matches!(closer, Err(PlanError::OutOfTime { budget, .. }) if budget == BUDGET),
+        "{:?}",
+        closer.err()
+    );
+
+    // Reasoning goes on: the paper's home plans, its budget covering the wait for the
+    // groundings given up on (they end by themselves; the budget is generous so that
+    // the wait never decides this test).
+    let (outcome, spent) = plan_in(&Home::paper(), Duration::from_secs(600));
+    assert!(matches!(outcome, Outcome::Plan(_)), "{outcome:?}");
+    assert!(!spent);
+}
+
+#[test]
+fn a_budget_that_runs_out_waiting_for_clingo_leaves_the_planner_as_it_was() {
+    // Whatever holds clingo (here: this test), a plan search that cannot start within
+    // its budget ends with a timeout and keeps its control: the next search plans.
+    let d = serve_drink(&Home::paper(), None).unwrap_or_else(|e| panic!("{e}"));
+    let goal = Goal::parse("obtained(O,alice), pepsi(O)", &d).unwrap_or_else(|e| panic!("{e}"));
+    let mut state = State::initial(&d);
+    state.set(Term::sym("roboloc"), Term::sym("alice"));
+    let f = focus(&d, &goal, &state);
+    let program = translate(&f.description);
+    let (mut p, g) = Planner::for_target(&f.description, &program, goal)
+        .unwrap_or_else(|e| panic!("{e}"));
+    let short = Limits {
+        budget: Duration::from_millis(50),
+        ..Limits::default()
+    };
+    let held = steward_reasoner::planner::clingo_lock();
+    let outcome = p.plan(g, &f.state, &short).unwrap_or_else(|e| panic!("{e}"));
+    drop(held);
+    assert!(
+        matches!(outcome, Outcome::Timeout { horizon: 0, .. }),
+        "{outcome:?}"
+    );
+    assert!(!p.is_spent());
+    // Generous: the other test's groundings given up on may hold clingo a while.
+    let long = Limits {
+        budget: Duration::from_secs(600),
+        ..Limits::default()
+    };
+    let outcome = p
+        .plan(g, &f.state, &long)
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert!(matches!(outcome, Outcome::Plan(_)), "{outcome:?}");
+}
