@@ -108,14 +108,14 @@ fn end_now(code: ExitCode) -> ! {
     use std::io::Write;
     let _ = std::io::stdout().flush();
     let _ = std::io::stderr().flush();
-    let status = if code == ExitCode::SUCCESS {
-        0
-    } else if code == ExitCode::from(2) {
-        2
-    } else {
-        1
-    };
+    // ExitCode hides its number: found by comparing with each one a process can end with.
+    let status = (0..=u8::MAX)
+        .find(|&n| ExitCode::from(n) == code)
+        .map_or(1, i32::from);
     // SAFETY: _exit ends the process; nothing of this process runs after it.
-    unsafe { libc::_exit(status) }
+    #[allow(unsafe_code)]
+    unsafe {
+        libc::_exit(status)
+    }
 }
 

@@ -50,11 +50,15 @@ fn one_budget_bounds_all_reasoning_grounding_included() {
     );
     assert!(spent, "the grounding was given up on, with its control");
 
-    // Closing a state (the start-up check) is bounded the same way.
+    // Closing a state (the start-up check) is bounded the same way: its own grounding,
+    // once the one given up on above has ended and let go of clingo.
+    Deadline::NEVER
+        .wait_for_clingo()
+        .unwrap_or_else(|e| panic!("{e}"));
     let d = serve_drink(&many, None).unwrap_or_else(|e| panic!("{e}"));
     let closer = Closer::within(&d, &translate(&d), Deadline::after(BUDGET));
     assert!(
-        matches!(closer, Err(PlanError::OutOfTime { budget, .. }) if budget == BUDGET),
+        matches!(closer, Err(PlanError::OutOfTime { budget, doing: "grounding" }) if budget == BUDGET),
         "{:?}",
         closer.err()
     );

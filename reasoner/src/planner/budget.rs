@@ -130,7 +130,8 @@ impl Deadline {
         match self.at {
             None => drop(clingo_lock()),
             Some((end, _)) => {
-                clingo_lock_until(end).ok_or_else(|| self.out_of_time("waiting for clingo"))?;
+                let free = clingo_lock_until(end);
+                drop(free.ok_or_else(|| self.out_of_time("waiting for clingo"))?);
             }
         }
         Ok(())
@@ -153,6 +154,7 @@ struct Moved(Control);
 // SAFETY: a clingo control has no tie to the thread that made it; it only must not be
 // used by two threads at once. It is moved whole to the grounding thread and back (or
 // freed there), and never touched by the sender in between.
+#[allow(unsafe_code)]
 unsafe impl Send for Moved {}
 
 /// Grounds `parts` (each a part's name and its arguments) of the control in `ctl`,

@@ -9,7 +9,7 @@ use crate::asp::Term;
 use crate::bc::model::{ConstKind, Description};
 use crate::state::{State, show};
 use crate::translate::{BEYOND, Block, Program, render_part};
-use clingo::{Control, Part, ShowType, SolveMode, SolverLiteral, Symbol, TruthValue};
+use clingo::{Control, ShowType, SolveMode, SolverLiteral, Symbol, TruthValue};
 use std::collections::HashMap;
 use std::time::{Duration, Instant};
 

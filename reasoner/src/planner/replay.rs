@@ -56,7 +56,8 @@ impl Replayer {
         let parts = [("base", vec![]), ("step", vec![one]), ("replay", vec![])];
         let mut ctl = Some(ctl);
         super::ground_within(&mut ctl, &parts, deadline)?;
-        let ctl = ctl.ok_or_else(|| PlanError::Clingo("the replay's control was lost".into()))?;
+        let mut ctl =
+            ctl.ok_or_else(|| PlanError::Clingo("the replay's control was lost".into()))?;
         let init = externals(&ctl, "init")?;
         let next = externals(&ctl, "next")?;
         let planned = externals(&ctl, "planned")?
