@@ -262,9 +262,10 @@ fn one_budget_bounds_all_reasoning_steward_plan_on_a_home_of_many_planes() {
     assert!(text.contains("Planning timed out after 500 ms"), "{text}");
 }
 
-/// The same home in a conversation: the order that cannot be worked out in the budget
-/// is said so, the conversation goes on, and what Alice told the robot before it is
-/// still known after it.
+/// The same home in a conversation: the start-up check gives up with a warning, what
+/// Alice tells the robot is taken as she said it (there is no time to close it under
+/// the laws), the order that cannot be worked out in the budget is said so, and the
+/// conversation goes on knowing what she said.
 #[test]
 fn one_budget_bounds_all_reasoning_and_the_conversation_goes_on() {
     let dir = tempfile::tempdir().expect("a temporary directory");
@@ -278,11 +279,19 @@ fn one_budget_bounds_all_reasoning_and_the_conversation_goes_on() {
         ],
     );
     let t = chat.text();
+    assert!(
+        t.contains("warning: I could not check within 500 milliseconds that the laws"),
+        "{t}"
+    );
+    assert!(
+        t.contains("I take what I observed as it is, without what the laws derive from it"),
+        "{t}"
+    );
     let timed_out = "robot: I could not work out how to do that in 500 milliseconds.";
     assert_eq!(t.matches(timed_out).count(), 1, "{t}");
     let rest = after(&t, timed_out);
     assert!(
-        rest.contains("robot: The pepsi is on the end table."),
+        rest.contains("robot: I believe the pepsi is on the end table."),
         "{t}"
     );
 }

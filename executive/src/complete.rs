@@ -13,6 +13,7 @@ use std::time::Instant;
 use steward_core::robot::{ActionCall, Outcome as ActOutcome};
 use steward_reasoner::asp::Term;
 use steward_reasoner::focus::{mentioned_in, narrow};
+use steward_reasoner::planner::PlanError;
 use steward_reasoner::state::{State, show};
 
 impl Executive {
@@ -24,11 +25,28 @@ impl Executive {
         kept: &BTreeSet<Term>,
         effects_of: Option<Option<&ActionCall>>,
     ) -> Result<(), String> {
+        let deadline = self.reasoning_deadline();
         let (keep, before) = self.narrowed_to(facts, kept);
-        let f = self
-            .cache
-            .get(&self.description, &keep, deadline)
-            .map_err(|e| e.to_string())?;
+        let f = match self.cache.get(&self.description, &keep, deadline) {
+            Ok(f) => f,
+            // Laws or a home too big to reason about in the budget: what was observed
+            // is still taken, as it is, and what the laws would derive is left open.
+            Err(e @ PlanError::OutOfTime { .. }) => {
+                self.notes.push(Note::Problem(format!(
+                    "{e}: I take what I observed as it is, without what the laws derive from it"
+                )));
+                let mut all = State::new();
+                for (c, v) in facts.values() {
+                    all.set(c.clone(), v.clone());
+                }
+                for (c, v) in facts.exclusions() {
+                    all.exclude(c.clone(), v.clone());
+                }
+                self.take_unclosed(&all);
+                return Ok(());
+            }
+            Err(e) => return Err(e.to_string()),
+        };
         let mut all = State::new();
         // The action's effects are what it changes in regular fluents; the values it
         // leaves as they were would only fight what was observed with them, and the
@@ -55,15 +73,7 @@ impl Executive {
             // Without cautious reasoning what was observed and the action's effects are
             // not closed under the static laws: what they would derive is left open, a
             // possible world the planner chooses.
-            for (c, v) in all.values() {
-                self.state.set(c.clone(), v.clone());
-                self.observed.insert(c.clone());
-            }
-            for (c, v) in all.exclusions() {
-                self.state.exclude(c.clone(), v.clone());
-                self.observed.insert(c.clone());
-            }
-            self.open_derivable();
+            self.take_unclosed(&all);
             return Ok(());
         }
         let after = match f.closer.update(&before, &all).map_err(|e| e.to_string())? {
@@ -87,6 +97,20 @@ impl Executive {
             self.state.exclude(c.clone(), v.clone());
         }
         Ok(())
+    }
+
+    /// Takes values into the state as they are, not closed under the static laws: what
+    /// those would derive is left open.
+    fn take_unclosed(&mut self, all: &State) {
+        for (c, v) in all.values() {
+            self.state.set(c.clone(), v.clone());
+            self.observed.insert(c.clone());
+        }
+        for (c, v) in all.exclusions() {
+            self.state.exclude(c.clone(), v.clone());
+            self.observed.insert(c.clone());
+        }
+        self.open_derivable();
     }
 
     /// What percepts or people told the robot: into the state, and the rest of the plan
