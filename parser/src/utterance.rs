@@ -234,7 +234,8 @@ pub enum Unsupported {
         verb: String,
         problem: String,
     },
-    /// More than one of a thing ("bring me the drinks").
+    /// All the things of a kind, however many ("bring me the drinks"); a number of them
+    /// ("two drinks") is understood.
     Plural {
         verb: String,
     },
@@ -278,7 +279,10 @@ impl fmt::Display for Unsupported {
                 write!(f, "I cannot {what} yet")
             }
             Unsupported::Argument { problem, .. } => f.write_str(problem),
-            Unsupported::Plural { verb } => write!(f, "I can {verb} only one thing at a time"),
+            Unsupported::Plural { verb } => write!(
+                f,
+                "say how many: I can {verb} two or more things (\"two cokes\"), not all there are"
+            ),
             Unsupported::Place { what } => write!(f, "name the place: {what} could be any"),
             Unsupported::Greeting => f.write_str("hello"),
             Unsupported::Thanks => f.write_str("you are welcome"),

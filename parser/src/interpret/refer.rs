@@ -186,9 +186,10 @@ pub(crate) fn np(t: &Term, vocab: &Vocabulary) -> Result<Np, Problem> {
             let one = Term::app(Term::constant(lf::A), (*noun).clone());
             let (head, looks) = noun_head(noun, lf::A, vocab)?;
             if !matches!(head, Head::Things(_)) {
-                return Err(Problem::Unsupported(Unsupported::Plural {
-                    verb: "count people".into(),
-                }));
+                return Err(Problem::argument(
+                    &word,
+                    "I can take a number of things, but not of people: name each person",
+                ));
             }
             let item = Np {
                 head,
