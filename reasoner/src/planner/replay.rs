@@ -329,7 +329,7 @@ mod tests {
         let Outcome::Plan(plan) = p.plan(g, &State::new(), &Limits::default()).unwrap() else {
             panic!("no plan")
         };
-        let replayer = Replayer::new(&program.text()).unwrap();
+        let replayer = Replayer::new(&program.text(), Deadline::NEVER).unwrap();
         (d, Target::Query(q), plan, replayer)
     }
 
@@ -399,7 +399,7 @@ mod tests {
         };
         plan.actions.pop();
         plan.states.pop();
-        let mut r = Replayer::new(&program.text()).unwrap();
+        let mut r = Replayer::new(&program.text(), Deadline::NEVER).unwrap();
         let why = why(r.check(&d, &Target::Goal(goal), &start, &plan).unwrap_err());
         assert!(
             why.starts_with(
