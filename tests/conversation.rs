@@ -379,3 +379,24 @@ fn chat_refuses_simulator_settings_for_a_remote_robot() {
         "{err}"
     );
 }
+
+/// Guards "'bring me a coke and another coke' becomes a goal for one coke" (issue 17):
+/// the quantity is kept in the goal, so the robot fetches and hands over two cokes, in
+/// a world that has two (both on the side table, which Alice says of each).
+#[test]
+fn quantities_a_coke_and_another_coke_are_two_cokes_handed_over() {
+    let world = format!("{DATA}/worlds/two_cokes.json");
+    let t = converse(
+        &["--world", &world],
+        "bring me a coke and another coke\non the side table\non the side table\n:world\n",
+    );
+    let handed: Vec<String> = done(&t)
+        .into_iter()
+        .filter(|a| a.starts_with("handover("))
+        .collect();
+    assert_eq!(handed.len(), 2, "{t}");
+    assert_ne!(handed[0], handed[1], "{t}");
+    assert!(t.contains("alice got coke_left (coke)"), "{t}");
+    assert!(t.contains("alice got coke_right (coke)"), "{t}");
+    assert!(t.contains("order 1 done"), "{t}");
+}
