@@ -53,3 +53,39 @@ fn a_robot_killed_mid_order_and_restarted_still_serves_the_order() {
     // Alice was asked once: what she said survived the robot's loss.
     assert_eq!(t.matches("where is the pepsi?").count(), 1, "{t}");
 }
+
+/// Guards "the lifter height and at(plane) are not resynced after a robot's restart"
+/// (issue 17): the robot dies with its lifter set to the end table's plane and comes
+/// back with it down, beside Alice. Steward takes the robot's word for the lifter too
+/// and plans to set it again before it looks for the pepsi, so nothing fails.
+#[test]
+fn a_robot_restarted_with_its_lifter_down_has_it_set_again() {
+    let ep = free_endpoint();
+    let mut robot = sim(&ep);
+    let mut chat = Steward::start(&["chat", "--connect", &ep, "--no-memory", "-v"]);
+    chat.send("bring me a pepsi");
+    chat.wait_for("robot: Alice, where is the pepsi?", WAIT);
+    chat.send("on the end table");
+    chat.close_input();
+    chat.wait_for("setlifterheight(endtable1_plane1): succeeded", WAIT);
+    robot.kill();
+    chat.wait_for("the robot is gone: the order waits until it is back", WAIT);
+    let _robot = sim(&ep);
+    chat.wait_for("the robot is back", WAIT);
+    chat.wait_for("robot: Here is your pepsi, Alice.", WAIT);
+    chat.wait_exit(WAIT);
+    let t = chat.text();
+    let back = t.find("the robot is back").expect("seen above");
+    let after = &t[back..];
+    assert!(after.contains("my lifter is down"), "{t}");
+    let plan = after
+        .lines()
+        .find(|l| l.contains("plan for order 1"))
+        .expect("a plan after the robot came back");
+    let set = plan
+        .find("setlifterheight(endtable1_plane1)")
+        .unwrap_or_else(|| panic!("the lifter is set again: {plan}"));
+    let look = plan.find("checkdistance(pepsi1)").expect("a look");
+    assert!(set < look, "{plan}");
+    assert!(!after.contains(": failed"), "{t}");
+}

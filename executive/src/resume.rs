@@ -135,7 +135,11 @@ impl Executive {
         let plane = |p: &str| p == NONE || self.symbols.planes.iter().any(|x| x.symbol == p);
         if plane(&lifter) {
             w.set_if(FluentRole::LifterAt, t(&lifter), || {
-                format!("my lifter is set to {lifter}")
+                if lifter == NONE {
+                    "my lifter is down".into()
+                } else {
+                    format!("my lifter is set to {lifter}")
+                }
             });
         }
         // A lifter set to a plane says the plane is there and found: the robot set it
@@ -464,6 +468,59 @@ mod tests {
         );
         let obtained = Term::app("obtained".to_string(), vec![t("pepsi1"), t("alice")]);
         assert_eq!(b.state().get(&obtained), Some(&t("true")));
+    }
+
+    /// Guards "the lifter height and at(plane) are not resynced": a lifter the robot set
+    /// to a plane while no steward listened says the plane is there and detected, and
+    /// the lifter's height is the robot's.
+    #[test]
+    fn a_lifter_set_meanwhile_resyncs_the_lifter_height_and_its_plane() {
+        let mut b = executive(RobotState {
+            place: Some("endtable1".into()),
+            lifter: Some("endtable1_plane1".into()),
+            ..RobotState::default()
+        });
+        b.restore(&memory()).unwrap();
+        let s = b.state();
+        assert_eq!(
+            s.get(&Term::sym("lifterheight")),
+            Some(&t("endtable1_plane1"))
+        );
+        for fluent in ["at", "believeplat"] {
+            let c = Term::app(fluent.to_string(), vec![t("endtable1_plane1")]);
+            assert_eq!(s.get(&c), Some(&t("true")), "{fluent}");
+        }
+        let line = said(&b.notes());
+        assert!(line.contains("my lifter is set to endtable1_plane1"), "{line}");
+    }
+
+    /// A robot restarted with its lifter down, where the memory has it at a plane: the
+    /// lifter is down, said so.
+    #[test]
+    fn a_lifter_down_after_a_restart_is_down() {
+        let mut m = memory();
+        m.beliefs.retain(|b| {
+            !(b.starts_with("lifterheight(")
+                || b.starts_with("roboloc(")
+                || b.contains("(endtable1_plane1)"))
+        });
+        m.beliefs.extend(
+            [
+                "lifterheight(endtable1_plane1).",
+                "at(endtable1_plane1).",
+                "believeplat(endtable1_plane1).",
+                "roboloc(endtable1).",
+            ]
+            .map(String::from),
+        );
+        let mut b = executive(RobotState {
+            place: Some("alice".into()),
+            lifter: None,
+            ..RobotState::default()
+        });
+        b.restore(&m).unwrap();
+        assert_eq!(b.state().get(&Term::sym("lifterheight")), Some(&t("none")));
+        assert!(said(&b.notes()).contains("my lifter is down"), "{:?}", b.notes());
     }
 
     /// A robot that names a plane this home has not is not believed about its lifter.
