@@ -11,6 +11,7 @@ use std::time::Duration;
 use steward_core::home::Home;
 use steward_reasoner::asp::Term;
 use steward_reasoner::bc::Description;
+use steward_reasoner::cautious::Closer;
 use steward_reasoner::domain::serve_drink;
 use steward_reasoner::focus::focus;
 use steward_reasoner::goal::Goal;
@@ -229,9 +230,11 @@ fn bench_replan(c: &mut Criterion) {
     group.finish();
 }
 
-/// What the budget costs where nothing runs past it: the paper's home, focused on the
-/// goal, grounded to step 12 in the caller's thread (no deadline) and in a thread of its
-/// own that the caller waits for (a deadline, as every plan search has).
+/// What the budget costs where nothing runs past it, on the paper's home focused on the
+/// goal: grounding to step 12 in the caller's thread (no deadline) against in a thread of
+/// its own that the caller waits for (a deadline, as every plan search has); and the
+/// check at start (a closer grounded, the starting state closed) with a plain solve
+/// against with one the deadline can interrupt.
 fn bench_budget_checks(c: &mut Criterion) {
     let (d, s) = setup(1);
     let goal = Goal::parse(GOAL, &d).unwrap();
@@ -239,16 +242,25 @@ fn bench_budget_checks(c: &mut Criterion) {
     let program = translate(&f.description);
     let mut group = c.benchmark_group("budget_checks");
     group
-        .sample_size(30)
-        .measurement_time(Duration::from_secs(10));
-    for (name, deadline) in [("none", None), ("10s", Some(Duration::from_secs(10)))] {
+        .sample_size(20)
+        .warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(5));
+    let deadlines = [("none", None), ("10s", Some(Duration::from_secs(10)))];
+    for (name, budget) in deadlines {
+        let deadline = || budget.map_or(Deadline::NEVER, Deadline::after);
         group.bench_function(BenchmarkId::new("ground_to_12", name), |b| {
             b.iter(|| {
                 let (mut p, _) =
                     Planner::for_target(&f.description, &program, goal.clone()).unwrap();
-                let deadline = deadline.map_or(Deadline::NEVER, Deadline::after);
-                p.ground_within(12, deadline).unwrap();
+                p.ground_within(12, deadline()).unwrap();
                 p.horizon()
+            })
+        });
+        group.bench_function(BenchmarkId::new("check_at_start", name), |b| {
+            b.iter(|| {
+                let deadline = deadline();
+                let mut closer = Closer::within(&f.description, &program, deadline).unwrap();
+                closer.close_within(&f.state, deadline).unwrap().is_some()
             })
         });
     }
