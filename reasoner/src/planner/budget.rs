@@ -160,7 +160,8 @@ unsafe impl Send for Moved {}
 /// Grounds `parts` (each a part's name and its arguments) of the control in `ctl`,
 /// under the clingo lock, within `deadline`. When the time runs out first the control
 /// is abandoned (`ctl` is left empty) and the error is [`PlanError::OutOfTime`]; when
-/// it runs out while waiting for the lock, `ctl` is left as it was.
+/// it runs out before grounding began (while waiting for the lock, or before the call),
+/// `ctl` is left as it was.
 pub(crate) fn ground_within(
     ctl: &mut Option<Control>,
     parts: &[(&str, Vec<Symbol>)],
@@ -172,6 +173,10 @@ pub(crate) fn ground_within(
         let _lock = clingo_lock();
         return Ok(c.ground(&parts)?);
     };
+    // No time left: a grounding started now would only be given up on at once.
+    if deadline.passed() {
+        return Err(deadline.out_of_time("grounding"));
+    }
     let Some(guard) = clingo_lock_until(end) else {
         return Err(deadline.out_of_time("waiting for clingo"));
     };
