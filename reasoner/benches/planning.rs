@@ -232,9 +232,9 @@ fn bench_replan(c: &mut Criterion) {
 
 /// What the budget costs where nothing runs past it, on the paper's home focused on the
 /// goal: grounding to step 12 in the caller's thread (no deadline) against in a thread of
-/// its own that the caller waits for (a deadline, as every plan search has); and the
-/// check at start (a closer grounded, the starting state closed) with a plain solve
-/// against with one the deadline can interrupt.
+/// its own that the caller waits for (a deadline, as every plan search has); a closer's
+/// grounding alone, the same way; and the whole check at start (a closer grounded, the
+/// starting state closed) with a plain solve against one the deadline can interrupt.
 fn bench_budget_checks(c: &mut Criterion) {
     let (d, s) = setup(1);
     let goal = Goal::parse(GOAL, &d).unwrap();
@@ -254,6 +254,13 @@ fn bench_budget_checks(c: &mut Criterion) {
                     Planner::for_target(&f.description, &program, goal.clone()).unwrap();
                 p.ground_within(12, deadline()).unwrap();
                 p.horizon()
+            })
+        });
+        group.bench_function(BenchmarkId::new("ground_closer", name), |b| {
+            b.iter(|| {
+                let deadline = deadline();
+                let closer = Closer::within(&f.description, &program, deadline).unwrap();
+                closer.is_spent()
             })
         });
         group.bench_function(BenchmarkId::new("check_at_start", name), |b| {

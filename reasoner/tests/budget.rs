@@ -105,3 +105,24 @@ fn a_budget_that_runs_out_waiting_for_clingo_leaves_the_planner_as_it_was() {
         .unwrap_or_else(|e| panic!("{e}"));
     assert!(matches!(outcome, Outcome::Plan(_)), "{outcome:?}");
 }
+
+#[test]
+fn a_state_closed_within_a_deadline_is_the_state_closed_without_one() {
+    // The check at start closes the starting state with a solve the deadline can
+    // interrupt; where it is not interrupted it finds what the plain solve finds.
+    let d = serve_drink(&Home::paper(), None).unwrap_or_else(|e| panic!("{e}"));
+    let program = translate(&d);
+    let mut state = State::initial(&d);
+    state.set(Term::sym("roboloc"), Term::sym("alice"));
+    let plain = Closer::new(&d, &program)
+        .and_then(|mut c| c.close(&state))
+        .unwrap_or_else(|e| panic!("{e}"))
+        .expect("the paper's start satisfies its laws");
+    let deadline = Deadline::after(Duration::from_secs(600));
+    let bounded = Closer::within(&d, &program, deadline)
+        .and_then(|mut c| c.close_within(&state, deadline))
+        .unwrap_or_else(|e| panic!("{e}"))
+        .expect("the paper's start satisfies its laws");
+    assert_eq!(plain, bounded);
+    assert!(plain.values().count() > state.values().count(), "{plain:?}");
+}
