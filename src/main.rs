@@ -118,4 +118,3 @@ fn end_now(code: ExitCode) -> ! {
         libc::_exit(status)
     }
 }
-

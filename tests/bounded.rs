@@ -248,7 +248,13 @@ fn one_budget_bounds_all_reasoning_steward_plan_on_a_home_of_many_planes() {
     let dir = tempfile::tempdir().expect("a temporary directory");
     let home = home_of_many_planes(dir.path());
     let out = Command::new(env!("CARGO_BIN_EXE_steward"))
-        .args(["plan", "--home", &home, "--goal", "obtained(O,alice), pepsi(O)"])
+        .args([
+            "plan",
+            "--home",
+            &home,
+            "--goal",
+            "obtained(O,alice), pepsi(O)",
+        ])
         .args(["--budget-ms", "500"])
         .stdin(std::process::Stdio::null())
         .output()

@@ -162,7 +162,10 @@ impl Executive {
         let order_id = c.order.id;
         let goal = c.order.goal.clone();
         let state = narrow(&self.description, &kept, &self.state).state;
-        let Ok(f) = self.cache.get(&self.description, &kept, self.reasoning_deadline()) else {
+        let Ok(f) = self
+            .cache
+            .get(&self.description, &kept, self.reasoning_deadline())
+        else {
             return;
         };
         self.generation += 1;
@@ -542,7 +545,10 @@ impl Executive {
         );
         let goal = c.order.goal.clone();
         let state = narrow(&self.description, &kept, &self.state).state;
-        let Ok(f) = self.cache.get(&self.description, &kept, self.reasoning_deadline()) else {
+        let Ok(f) = self
+            .cache
+            .get(&self.description, &kept, self.reasoning_deadline())
+        else {
             return false;
         };
         let g = match f.goals.get(&order_id) {

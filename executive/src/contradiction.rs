@@ -8,15 +8,15 @@ use super::roles::FluentRole;
 use super::speech::Names;
 use super::{ExecError, Executive, Note};
 use std::collections::BTreeSet;
+use std::time::Duration;
 use steward_core::home::Home;
 use steward_reasoner::asp::Term;
 use steward_reasoner::bc::Description;
 use steward_reasoner::cautious::Closer;
 use steward_reasoner::focus::{mentioned_in, narrow};
-use steward_reasoner::state::{State, show};
 use steward_reasoner::planner::{Deadline, PlanError};
+use steward_reasoner::state::{State, show};
 use steward_reasoner::translate::translate;
-use std::time::Duration;
 
 /// Checks that some state satisfies the laws of `d` given `state`, within `budget`;
 /// `laws` names the file for the error (the built-in laws when `None`). A check that

@@ -7,12 +7,12 @@ use super::speech::Names;
 
 use super::{Abandoned, Current, Executive, Note, Order, Replan, Running, Served};
 use std::collections::BTreeSet;
+use std::time::Instant;
 use steward_core::robot::{ActionCall, ActionRequest, Outcome as ActOutcome, RobotEvent, Target};
 use steward_reasoner::asp::Term;
 use steward_reasoner::domain::described;
 use steward_reasoner::focus::{narrow, needed};
 use steward_reasoner::goal::GoalLit;
-use std::time::Instant;
 use steward_reasoner::planner::{Limits, Outcome, Plan, PlanError};
 use steward_reasoner::state::{State, show};
 

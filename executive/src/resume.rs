@@ -491,7 +491,10 @@ mod tests {
             assert_eq!(s.get(&c), Some(&t("true")), "{fluent}");
         }
         let line = said(&b.notes());
-        assert!(line.contains("my lifter is set to endtable1_plane1"), "{line}");
+        assert!(
+            line.contains("my lifter is set to endtable1_plane1"),
+            "{line}"
+        );
     }
 
     /// A robot restarted with its lifter down, where the memory has it at a plane: the
@@ -520,7 +523,11 @@ mod tests {
         });
         b.restore(&m).unwrap();
         assert_eq!(b.state().get(&Term::sym("lifterheight")), Some(&t("none")));
-        assert!(said(&b.notes()).contains("my lifter is down"), "{:?}", b.notes());
+        assert!(
+            said(&b.notes()).contains("my lifter is down"),
+            "{:?}",
+            b.notes()
+        );
     }
 
     /// A robot that names a plane this home has not is not believed about its lifter.

@@ -7,8 +7,8 @@ use crate::asp::ClingoTerm;
 use crate::asp::Term;
 use crate::bc::model::{ConstKind, Description};
 use crate::planner::{
-    Deadline, PlanError, action_term, add_text, clingo_lock, externals, ground_within,
-    new_control, start_solve,
+    Deadline, PlanError, action_term, add_text, clingo_lock, externals, ground_within, new_control,
+    start_solve,
 };
 use crate::robot::ActionCall;
 use crate::state::State;

@@ -122,6 +122,9 @@ mod tests {
         let many = with_planes(&Home::paper(), 299);
         let many = Home::parse(&many.to_json(), "planes.json").unwrap_or_else(|e| panic!("{e}"));
         assert!(many.placements().all(|f| f.planes.len() == 299));
-        assert_eq!(many.planes().count(), 299 * Home::paper().placements().count());
+        assert_eq!(
+            many.planes().count(),
+            299 * Home::paper().placements().count()
+        );
     }
 }

@@ -30,13 +30,15 @@ fn plan_in(home: &Home, budget: Duration) -> (Outcome, bool) {
     // Focused on the goal's things, as `steward plan` and the executive plan.
     let f = focus(&d, &goal, &state);
     let program = translate(&f.description);
-    let (mut p, g) = Planner::for_target(&f.description, &program, goal)
-        .unwrap_or_else(|e| panic!("{e}"));
+    let (mut p, g) =
+        Planner::for_target(&f.description, &program, goal).unwrap_or_else(|e| panic!("{e}"));
     let limits = Limits {
         budget,
         ..Limits::default()
     };
-    let outcome = p.plan(g, &f.state, &limits).unwrap_or_else(|e| panic!("{e}"));
+    let outcome = p
+        .plan(g, &f.state, &limits)
+        .unwrap_or_else(|e| panic!("{e}"));
     (outcome, p.is_spent())
 }
 
@@ -81,14 +83,16 @@ fn a_budget_that_runs_out_waiting_for_clingo_leaves_the_planner_as_it_was() {
     state.set(Term::sym("roboloc"), Term::sym("alice"));
     let f = focus(&d, &goal, &state);
     let program = translate(&f.description);
-    let (mut p, g) = Planner::for_target(&f.description, &program, goal)
-        .unwrap_or_else(|e| panic!("{e}"));
+    let (mut p, g) =
+        Planner::for_target(&f.description, &program, goal).unwrap_or_else(|e| panic!("{e}"));
     let short = Limits {
         budget: Duration::from_millis(50),
         ..Limits::default()
     };
     let held = steward_reasoner::planner::clingo_lock();
-    let outcome = p.plan(g, &f.state, &short).unwrap_or_else(|e| panic!("{e}"));
+    let outcome = p
+        .plan(g, &f.state, &short)
+        .unwrap_or_else(|e| panic!("{e}"));
     drop(held);
     assert!(
         matches!(outcome, Outcome::Timeout { horizon: 0, .. }),
@@ -100,9 +104,7 @@ fn a_budget_that_runs_out_waiting_for_clingo_leaves_the_planner_as_it_was() {
         budget: Duration::from_secs(600),
         ..Limits::default()
     };
-    let outcome = p
-        .plan(g, &f.state, &long)
-        .unwrap_or_else(|e| panic!("{e}"));
+    let outcome = p.plan(g, &f.state, &long).unwrap_or_else(|e| panic!("{e}"));
     assert!(matches!(outcome, Outcome::Plan(_)), "{outcome:?}");
 }
 

@@ -51,7 +51,10 @@ static LOCK: Lock = Lock {
 pub fn clingo_lock() -> ClingoGuard {
     let mut busy = LOCK.busy.lock().unwrap_or_else(PoisonError::into_inner);
     while *busy {
-        busy = LOCK.freed.wait(busy).unwrap_or_else(PoisonError::into_inner);
+        busy = LOCK
+            .freed
+            .wait(busy)
+            .unwrap_or_else(PoisonError::into_inner);
     }
     *busy = true;
     ClingoGuard(())

@@ -20,8 +20,8 @@ mod project;
 mod replay;
 mod target;
 
-pub use budget::{ClingoGuard, Deadline, clingo_lock, grounding_abandoned};
 pub(crate) use budget::ground_within;
+pub use budget::{ClingoGuard, Deadline, clingo_lock, grounding_abandoned};
 pub use clingo_io::{action_term, externals};
 pub(crate) use clingo_io::{atom_literal, query_literal, read_plan};
 pub use outcome::{Limits, Outcome, Plan, PlanError, Stats};
