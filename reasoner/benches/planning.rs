@@ -245,27 +245,32 @@ fn bench_budget_checks(c: &mut Criterion) {
         .sample_size(20)
         .warm_up_time(Duration::from_secs(1))
         .measurement_time(Duration::from_secs(5));
+    // Each pair measured one after the other, so that a change in the machine's load
+    // falls on both alike.
     let deadlines = [("none", None), ("10s", Some(Duration::from_secs(10)))];
+    let deadline = |budget: Option<Duration>| budget.map_or(Deadline::NEVER, Deadline::after);
     for (name, budget) in deadlines {
-        let deadline = || budget.map_or(Deadline::NEVER, Deadline::after);
         group.bench_function(BenchmarkId::new("ground_to_12", name), |b| {
             b.iter(|| {
                 let (mut p, _) =
                     Planner::for_target(&f.description, &program, goal.clone()).unwrap();
-                p.ground_within(12, deadline()).unwrap();
+                p.ground_within(12, deadline(budget)).unwrap();
                 p.horizon()
             })
         });
+    }
+    for (name, budget) in deadlines {
         group.bench_function(BenchmarkId::new("ground_closer", name), |b| {
             b.iter(|| {
-                let deadline = deadline();
-                let closer = Closer::within(&f.description, &program, deadline).unwrap();
+                let closer = Closer::within(&f.description, &program, deadline(budget)).unwrap();
                 closer.is_spent()
             })
         });
+    }
+    for (name, budget) in deadlines {
         group.bench_function(BenchmarkId::new("check_at_start", name), |b| {
             b.iter(|| {
-                let deadline = deadline();
+                let deadline = deadline(budget);
                 let mut closer = Closer::within(&f.description, &program, deadline).unwrap();
                 closer.close_within(&f.state, deadline).unwrap().is_some()
             })

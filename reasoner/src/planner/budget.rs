@@ -1,8 +1,9 @@
 //! One budget bounds all reasoning, grounding included: clingo interrupts a solve but
-//! not a grounding, so a grounding with a deadline runs in a thread of its own and the
-//! caller stops waiting at the deadline. The control is then abandoned to that thread,
-//! which frees it when its grounding ends; the caller's planner, closer or progressor
-//! has lost its control and is made again for the next problem.
+//! not a grounding, so a grounding with a deadline runs in a thread kept for that (one
+//! for the process) and the caller stops waiting at the deadline. The control is then
+//! abandoned to that thread, which frees it when its grounding ends; the caller's
+//! planner, closer or progressor has lost its control and is made again for the next
+//! problem.
 //!
 //! The abandoned thread holds the clingo lock until its grounding ends, so reasoning
 //! after it waits for the lock, and a budgeted wait gives up at its own deadline (see
@@ -191,22 +192,12 @@ pub(crate) fn ground_within(
     // A rendezvous: the grounded control is handed over only to a caller still waiting
     // for it; given up on, it is freed in the grounding thread, still under the lock.
     let (tx, rx) = mpsc::sync_channel::<(Moved, Result<(), PlanError>)>(0);
-    let spawned = std::thread::Builder::new()
-        .name("clingo-ground".into())
-        .spawn(move || {
-            let mut moved = moved;
-            let result = grounded(&mut moved.0, &owned);
-            if let Err(mpsc::SendError(abandoned)) = tx.send((moved, result)) {
-                drop(abandoned);
-                ABANDONED.fetch_sub(1, Ordering::SeqCst);
-            }
-            drop(guard);
-        });
-    if let Err(e) = spawned {
-        return Err(PlanError::Clingo(format!(
-            "could not start a thread to ground in: {e}"
-        )));
-    }
+    hand_over(Job {
+        ctl: moved,
+        parts: owned,
+        guard,
+        reply: tx,
+    })?;
     match rx.recv_timeout(end.saturating_duration_since(Instant::now())) {
         Ok((Moved(c), result)) => {
             *ctl = Some(c);
@@ -223,6 +214,60 @@ pub(crate) fn ground_within(
             "the grounding thread ended without its control".into(),
         )),
     }
+}
+
+/// A grounding for the grounding thread: the control, its parts, the clingo lock taken
+/// for it, and where to hand the control back.
+struct Job {
+    ctl: Moved,
+    parts: Vec<(String, Vec<Symbol>)>,
+    guard: ClingoGuard,
+    reply: mpsc::SyncSender<(Moved, Result<(), PlanError>)>,
+}
+
+impl Job {
+    fn run(self) {
+        let Job {
+            mut ctl,
+            parts,
+            guard,
+            reply,
+        } = self;
+        let result = grounded(&mut ctl.0, &parts);
+        if let Err(mpsc::SendError(abandoned)) = reply.send((ctl, result)) {
+            drop(abandoned);
+            ABANDONED.fetch_sub(1, Ordering::SeqCst);
+        }
+        drop(guard);
+    }
+}
+
+/// The one thread that grounds with a deadline, started when first needed and kept:
+/// starting a thread for each grounding cost more than the grounding on a busy machine
+/// (`budget_checks` in `reasoner/benches/planning.rs`). One is enough, as a grounding
+/// holds the clingo lock: the next waits for it anyway.
+static GROUNDER: Mutex<Option<mpsc::Sender<Job>>> = Mutex::new(None);
+
+/// Gives a job to the grounding thread, starting it if there is none (or it ended).
+fn hand_over(job: Job) -> Result<(), PlanError> {
+    let mut grounder = GROUNDER.lock().unwrap_or_else(PoisonError::into_inner);
+    let job = match grounder.as_ref() {
+        Some(tx) => match tx.send(job) {
+            Ok(()) => return Ok(()),
+            // The thread ended (a grounding panicked): another is started.
+            Err(mpsc::SendError(job)) => job,
+        },
+        None => job,
+    };
+    let (tx, rx) = mpsc::channel::<Job>();
+    std::thread::Builder::new()
+        .name("clingo-ground".into())
+        .spawn(move || rx.into_iter().for_each(Job::run))
+        .map_err(|e| PlanError::Clingo(format!("could not start a thread to ground in: {e}")))?;
+    tx.send(job)
+        .map_err(|_| PlanError::Clingo("the grounding thread ended at once".into()))?;
+    *grounder = Some(tx);
+    Ok(())
 }
 
 fn grounded(ctl: &mut Control, parts: &[(String, Vec<Symbol>)]) -> Result<(), PlanError> {
