@@ -326,7 +326,6 @@ pub struct Executive {
     robots_word_at: Option<f64>,
 }
 
-/// An order for a drink wants a new one: what the person obtained before does not count.
 /// The sort of each variable the goal's sort atoms name, once a variable: `coke(O),
 /// coke(O1)` is coke twice.
 fn sort_per_variable(goal: &Goal) -> Vec<usize> {
@@ -348,6 +347,7 @@ fn sort_per_variable(goal: &Goal) -> Vec<usize> {
     seen.into_iter().map(|(s, _)| s).collect()
 }
 
+/// An order for a drink wants a new one: what the person obtained before does not count.
 /// Every `obtained(O,P)` the goal asks for at the end must not have held at the start.
 fn new_deliveries(goal: &mut Goal, d: &Description, roles: &Roles) {
     let Some(obtained) = roles.fluent(FluentRole::Obtained) else {
