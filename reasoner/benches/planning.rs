@@ -1,7 +1,8 @@
 //! Planning benchmarks: the first plan for a serve-drink goal at the paper's home and at
 //! homes scaled 10 and 30 times; the incremental planner against solving one-shot at
 //! the known horizon and against re-grounding from scratch at every horizon (as BWI's
-//! planner searched); a replan on the same grounding against planning afresh.
+//! planner searched); a replan on the same grounding against planning afresh; what a
+//! budget costs grounding the paper's home.
 //!
 //! `cargo bench -p steward-reasoner --bench planning`
 
@@ -10,11 +11,12 @@ use std::time::Duration;
 use steward_core::home::Home;
 use steward_reasoner::asp::Term;
 use steward_reasoner::bc::Description;
+use steward_reasoner::cautious::Closer;
 use steward_reasoner::domain::serve_drink;
 use steward_reasoner::focus::focus;
 use steward_reasoner::goal::Goal;
 use steward_reasoner::homegen::scaled;
-use steward_reasoner::planner::{Limits, Outcome, Planner, program_text};
+use steward_reasoner::planner::{Deadline, Limits, Outcome, Planner, program_text};
 use steward_reasoner::state::State;
 use steward_reasoner::translate::translate;
 
@@ -228,5 +230,60 @@ fn bench_replan(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench_first_plan, bench_horizons, bench_replan);
+/// What the budget costs where nothing runs past it, on the paper's home focused on the
+/// goal: grounding to step 12 in the caller's thread (no deadline) against in a thread of
+/// its own that the caller waits for (a deadline, as every plan search has); a closer's
+/// grounding alone, the same way; and the whole check at start (a closer grounded, the
+/// starting state closed) with a plain solve against one the deadline can interrupt.
+fn bench_budget_checks(c: &mut Criterion) {
+    let (d, s) = setup(1);
+    let goal = Goal::parse(GOAL, &d).unwrap();
+    let f = focus(&d, &goal, &s);
+    let program = translate(&f.description);
+    let mut group = c.benchmark_group("budget_checks");
+    group
+        .sample_size(20)
+        .warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(5));
+    // Each pair measured one after the other, so that a change in the machine's load
+    // falls on both alike.
+    let deadlines = [("none", None), ("10s", Some(Duration::from_secs(10)))];
+    let deadline = |budget: Option<Duration>| budget.map_or(Deadline::NEVER, Deadline::after);
+    for (name, budget) in deadlines {
+        group.bench_function(BenchmarkId::new("ground_to_12", name), |b| {
+            b.iter(|| {
+                let (mut p, _) =
+                    Planner::for_target(&f.description, &program, goal.clone()).unwrap();
+                p.ground_within(12, deadline(budget)).unwrap();
+                p.horizon()
+            })
+        });
+    }
+    for (name, budget) in deadlines {
+        group.bench_function(BenchmarkId::new("ground_closer", name), |b| {
+            b.iter(|| {
+                let closer = Closer::within(&f.description, &program, deadline(budget)).unwrap();
+                closer.is_spent()
+            })
+        });
+    }
+    for (name, budget) in deadlines {
+        group.bench_function(BenchmarkId::new("check_at_start", name), |b| {
+            b.iter(|| {
+                let deadline = deadline(budget);
+                let mut closer = Closer::within(&f.description, &program, deadline).unwrap();
+                closer.close_within(&f.state, deadline).unwrap().is_some()
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    bench_first_plan,
+    bench_horizons,
+    bench_replan,
+    bench_budget_checks
+);
 criterion_main!(benches);
