@@ -52,6 +52,10 @@ fn start(home: &Home, d: &Description) -> State {
 /// One command's figures: the first plan (focus, planner, plan) and the replan.
 struct Run {
     first: Duration,
+    /// Of the first plan: focusing the domain, translating it, making the planner.
+    focus: Duration,
+    translate: Duration,
+    planner: Duration,
     replan: Duration,
     stats: Stats,
     steps: usize,
@@ -60,8 +64,12 @@ struct Run {
 fn plan_once(d: &Description, goal: &Goal, s: &State, limits: &Limits) -> Result<Run, String> {
     let t = Instant::now();
     let f = focus(d, goal, s);
-    let (mut p, g) = Planner::for_target(&f.description, &translate(&f.description), goal.clone())
-        .map_err(|e| e.to_string())?;
+    let focused = t.elapsed();
+    let program = translate(&f.description);
+    let translated = t.elapsed();
+    let (mut p, g) =
+        Planner::for_target(&f.description, &program, goal.clone()).map_err(|e| e.to_string())?;
+    let made = t.elapsed();
     let plan = match p.plan(g, &f.state, limits).map_err(|e| e.to_string())? {
         Outcome::Plan(plan) => plan,
         other => return Err(other.sentence()),
@@ -74,6 +82,9 @@ fn plan_once(d: &Description, goal: &Goal, s: &State, limits: &Limits) -> Result
     }
     Ok(Run {
         first,
+        focus: focused,
+        translate: translated - focused,
+        planner: made - translated,
         replan: r.elapsed(),
         stats: plan.stats,
         steps: plan.actions.len(),
@@ -126,12 +137,24 @@ fn main() {
     let ctx = Context::new().speaker("operator");
     let (mut all_first, mut all_replan) = (Vec::new(), Vec::new());
     println!(
-        "{arena}: {per} commands a category, {runs} runs each; milliseconds\n{:<28} {:>8} {:>8} {:>8} {:>8} {:>7} {:>7} {:>7} {:>5}",
-        "category", "first", "p95", "replan", "p95", "ground", "solve", "replay", "steps"
+        "{arena}: {per} commands a category, {runs} runs each; milliseconds\n{:<28} {:>8} {:>8} {:>8} {:>8} {:>7} {:>7} {:>7} {:>7} {:>7} {:>7} {:>5}",
+        "category",
+        "first",
+        "p95",
+        "replan",
+        "p95",
+        "focus",
+        "transl",
+        "planr",
+        "ground",
+        "solve",
+        "replay",
+        "steps"
     );
     for (category, commands) in &by_category {
         let (mut first, mut replan) = (Vec::new(), Vec::new());
         let (mut ground, mut solve, mut replay, mut steps) = (0.0, 0.0, 0.0, 0);
+        let (mut focusing, mut translating, mut making) = (0.0, 0.0, 0.0);
         for command in commands {
             let i = parser.parse(command, &ctx);
             let goal = match Goal::parse(&i.asp.join("\n"), &d) {
@@ -146,6 +169,9 @@ fn main() {
                     Ok(r) => {
                         first.push(ms(r.first));
                         replan.push(ms(r.replan));
+                        focusing += ms(r.focus);
+                        translating += ms(r.translate);
+                        making += ms(r.planner);
                         ground += ms(r.stats.ground);
                         solve += ms(r.stats.solve);
                         replay += ms(r.stats.replay);
@@ -163,7 +189,10 @@ fn main() {
         all_replan.extend(replan.iter().copied());
         let ((f50, f95), (r50, r95)) = (spread(first), spread(replan));
         println!(
-            "{category:<28} {f50:>8.1} {f95:>8.1} {r50:>8.1} {r95:>8.1} {:>7.1} {:>7.1} {:>7.1} {steps:>5}",
+            "{category:<28} {f50:>8.1} {f95:>8.1} {r50:>8.1} {r95:>8.1} {:>7.1} {:>7.1} {:>7.1} {:>7.1} {:>7.1} {:>7.1} {steps:>5}",
+            focusing / n,
+            translating / n,
+            making / n,
             ground / n,
             solve / n,
             replay / n

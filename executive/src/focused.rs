@@ -2,12 +2,14 @@
 //! grounding serves every goal and replan on those things, a closer and a progressor.
 //! The executive keeps a few, by the set of things they keep.
 
+use crate::roles::{FluentRole, Roles};
 use std::collections::{BTreeSet, HashMap};
 use std::sync::Arc;
 use steward_reasoner::asp::Term;
 use steward_reasoner::bc::Description;
 use steward_reasoner::cautious::{Closer, Progressor};
-use steward_reasoner::focus::narrow;
+use steward_reasoner::focus::{narrow, needed};
+use steward_reasoner::goal::Goal;
 use steward_reasoner::planner::{Deadline, GoalId, PlanError, Planner};
 use steward_reasoner::state::State;
 use steward_reasoner::translate::{Program, translate};
@@ -60,6 +62,59 @@ impl Focused {
     }
 }
 
+/// The roles of fluents that say something of one thing alone: where it is or is
+/// believed, how far it is, whether it was searched for or found, where it was taken
+/// from. A thing the state knows only such things of, and that no carrier of the robot
+/// holds, changes no plan about other things.
+const OF_ONE_THING: [FluentRole; 9] = [
+    FluentRole::Located,
+    FluentRole::BelievedAt,
+    FluentRole::Distance,
+    FluentRole::BelievedDistance,
+    FluentRole::Searched,
+    FluentRole::NeedsSearch,
+    FluentRole::Found,
+    FluentRole::Holding,
+    FluentRole::FetchedFrom,
+];
+
+/// The objects a plan for `goal` from `state` reasons about: what the goal is about (as
+/// [`needed`] finds it), and of what the state knows, all but the things seen on the way
+/// and nowhere near the robot (on furniture, not in its gripper or basket), so that a
+/// replan after a look that saw a few things on a table reuses the grounding it had.
+/// Anything else the state mentions is kept, whatever it is.
+pub fn plan_kept(d: &Description, roles: &Roles, goal: &Goal, state: &State) -> BTreeSet<Term> {
+    let all = needed(d, goal, state);
+    let for_goal = needed(d, goal, &State::new());
+    let robot_at = state.get(&roles.robot_at()).cloned();
+    let held = |v: &Term| roles.is_carrier(&v.to_string());
+    // Whether the state says of `x` more than where one thing lies, far from the robot.
+    let tied = |x: &Term| {
+        let mentions = |t: &Term| t == x || t.args().iter().any(|a| a == x);
+        if robot_at.as_ref() == Some(x) {
+            return true;
+        }
+        let about = |c: &Term, v: &Term| {
+            if !mentions(c) && !mentions(v) {
+                return false;
+            }
+            let alone = c.args().first() == Some(x)
+                && OF_ONE_THING.iter().any(|r| roles.plays(c, *r))
+                && !c.args().iter().skip(1).any(held)
+                && !held(v)
+                && !mentions(v);
+            !alone
+        };
+        state.values().any(|(c, v)| about(c, v))
+            || state
+                .exclusions()
+                .any(|(c, v)| about(c, v) && !roles.plays(c, FluentRole::Located))
+    };
+    all.into_iter()
+        .filter(|x| for_goal.contains(x) || tied(x))
+        .collect()
+}
+
 /// A few focused domains, the most recently used kept.
 pub struct Cache {
     entries: Vec<Focused>,
@@ -76,6 +131,22 @@ impl Cache {
 
     pub fn clear(&mut self) {
         self.entries.clear();
+    }
+
+    /// The domain was made again with new objects (things or people the robot saw):
+    /// each focused domain whose program is the same in the new domain is kept, its
+    /// grounding good as it is (a thing seen on the way that none of them keeps changes
+    /// none of them); the others go.
+    pub fn redescribed(&mut self, d: &Description) {
+        self.entries.retain_mut(|e| {
+            let narrowed = narrow(d, &e.kept, &State::new()).description;
+            let program = translate(&narrowed);
+            let same = program.text() == e.program.text();
+            if same {
+                e.description = Arc::new(narrowed);
+            }
+            same
+        });
     }
 
     /// The order's goal has changed: each focused domain adds it again when asked.

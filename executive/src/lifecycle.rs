@@ -5,13 +5,14 @@
 use super::roles::{ActionRole, FluentRole};
 use super::speech::Names;
 
+use super::focused::plan_kept;
 use super::{Abandoned, Current, Executive, Note, Order, Replan, Running, Served};
 use std::collections::BTreeSet;
 use std::time::Instant;
 use steward_core::robot::{ActionCall, ActionRequest, Outcome as ActOutcome, RobotEvent, Target};
 use steward_reasoner::asp::Term;
 use steward_reasoner::domain::described;
-use steward_reasoner::focus::{narrow, needed};
+use steward_reasoner::focus::narrow;
 use steward_reasoner::goal::GoalLit;
 use steward_reasoner::planner::{Limits, Outcome, Plan, PlanError};
 use steward_reasoner::state::{State, show};
@@ -72,7 +73,7 @@ impl Executive {
 
     /// A plan for an order from the current state, or `None` after saying why not.
     fn plan_for(&mut self, order: &Order) -> Option<(Plan, BTreeSet<Term>)> {
-        let kept = needed(&self.description, &order.goal, &self.state);
+        let kept = plan_kept(&self.description, &self.roles, &order.goal, &self.state);
         let narrowed = narrow(&self.description, &kept, &self.state).state;
         // One budget for the whole: grounding the focused domain, then the search in
         // what is left of it.
@@ -478,7 +479,7 @@ impl Executive {
                     .and_then(Term::name)
                     .is_some_and(|h| self.roles.is_carrier(h))
         };
-        let initial = State::initial(&self.description);
+        let initial = State::initial_shared(&self.description);
         let forget: Vec<Term> = self
             .state
             .values()
@@ -578,8 +579,8 @@ impl Executive {
                         self.state.set(c.clone(), v.clone());
                     }
                 }
+                self.cache.redescribed(&d);
                 self.description = d;
-                self.cache.clear();
                 self.made = made;
             }
             Err(e) => self

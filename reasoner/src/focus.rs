@@ -90,9 +90,13 @@ pub fn needed(d: &Description, goal: &Goal, state: &State) -> BTreeSet<Term> {
 pub fn mentioned_in(d: &Description, state: &State, terms: &[&Term]) -> BTreeSet<Term> {
     let in_focus: BTreeSet<Term> = d.focus.iter().flat_map(|&f| d.objects(f)).collect();
     let mut keep = BTreeSet::new();
-    let defaults = State::initial(d);
+    let defaults = State::initial_shared(d);
+    // Both in the order of their fluents: one walk over the two, not a lookup a value.
+    let mut default = defaults.values().peekable();
     for (c, v) in state.values() {
-        if defaults.get(c) != Some(v) {
+        while default.next_if(|(dc, _)| *dc < c).is_some() {}
+        let was = default.peek().filter(|(dc, _)| *dc == c).map(|(_, dv)| *dv);
+        if was != Some(v) {
             mentioned(c, &in_focus, &mut keep);
             mentioned(v, &in_focus, &mut keep);
         }
@@ -127,24 +131,23 @@ pub fn narrow(d: &Description, keep: &BTreeSet<Term>, state: &State) -> Focused 
         description.sorts[*s].objects.retain(|o| keep.contains(o));
     }
     let dropped = in_focus.iter().filter(|o| !keep.contains(*o)).count();
-    let mut narrowed = State::new();
+    let dropped_objects: std::collections::HashSet<&Term> =
+        in_focus.iter().filter(|o| !keep.contains(*o)).collect();
     let drops = |t: &Term| {
         let mut found = false;
-        visit(t, &mut |x| {
-            found |= in_focus.contains(x) && !keep.contains(x)
-        });
+        visit(t, &mut |x| found |= dropped_objects.contains(x));
         found
     };
-    for (c, v) in state.values() {
-        if !drops(c) && !drops(v) {
-            narrowed.set(c.clone(), v.clone());
-        }
-    }
-    for (c, v) in state.exclusions() {
-        if !drops(c) && !drops(v) {
-            narrowed.exclude(c.clone(), v.clone());
-        }
-    }
+    let narrowed = State::from_parts(
+        state
+            .values()
+            .filter(|(c, v)| !drops(c) && !drops(v))
+            .map(|(c, v)| (c.clone(), v.clone())),
+        state
+            .exclusions()
+            .filter(|(c, v)| !drops(c) && !drops(v))
+            .cloned(),
+    );
     let kept = d
         .focus
         .iter()

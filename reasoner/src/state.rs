@@ -21,6 +21,18 @@ impl State {
         State::default()
     }
 
+    /// The state of these values and exclusions, taken as they are: the parts of a
+    /// state, which agree with each other (no value is also excluded).
+    pub(crate) fn from_parts(
+        values: impl Iterator<Item = (Term, Term)>,
+        excluded: impl Iterator<Item = (Term, Term)>,
+    ) -> State {
+        State {
+            values: values.collect(),
+            excluded: excluded.collect(),
+        }
+    }
+
     /// The fluent has this value (and no exclusion of it stands any more).
     pub fn set(&mut self, fluent: Term, value: Term) {
         self.excluded.retain(|(c, _)| c != &fluent);
@@ -149,6 +161,41 @@ impl State {
             s.extend_with(d, c);
         }
         s
+    }
+
+    /// The domain's `:- initial` state, shared: made once for a domain and kept (for a
+    /// few domains at a time), since a GPSR arena's has about 95,000 values and takes
+    /// a third of a second to make. A domain is known again by what the initial state
+    /// depends on: its sorts with their objects, its variables, its constants' names
+    /// and the `:- initial` literals.
+    pub fn initial_shared(d: &Description) -> std::sync::Arc<State> {
+        use std::hash::{Hash, Hasher};
+        use std::sync::{Arc, Mutex, PoisonError};
+        static KEPT: Mutex<Vec<(u64, Arc<State>)>> = Mutex::new(Vec::new());
+        const KEEP: usize = 4;
+        let mut h = std::collections::hash_map::DefaultHasher::new();
+        format!("{:?}", d.sorts).hash(&mut h);
+        format!("{:?}", d.variables).hash(&mut h);
+        format!("{:?}", d.initial).hash(&mut h);
+        for c in &d.constants {
+            c.name.hash(&mut h);
+        }
+        let key = h.finish();
+        let mut kept = KEPT.lock().unwrap_or_else(PoisonError::into_inner);
+        if let Some(pos) = kept.iter().position(|(k, _)| *k == key) {
+            let hit = kept.remove(pos);
+            let state = hit.1.clone();
+            kept.push(hit);
+            return state;
+        }
+        drop(kept);
+        let state = Arc::new(State::initial(d));
+        let mut kept = KEPT.lock().unwrap_or_else(PoisonError::into_inner);
+        if kept.len() >= KEEP {
+            kept.remove(0);
+        }
+        kept.push((key, state.clone()));
+        state
     }
 
     /// What of this state `known` does not say already: the values it lacks or has
