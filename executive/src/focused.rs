@@ -86,29 +86,36 @@ const OF_ONE_THING: [FluentRole; 9] = [
 pub fn plan_kept(d: &Description, roles: &Roles, goal: &Goal, state: &State) -> BTreeSet<Term> {
     let all = needed(d, goal, state);
     let for_goal = needed(d, goal, &State::new());
+    let defaults = State::initial_shared(d);
     let robot_at = state.get(&roles.robot_at()).cloned();
     let held = |v: &Term| roles.is_carrier(&v.to_string());
-    // Whether the state says of `x` more than where one thing lies, far from the robot.
+    let mentions = |t: &Term, x: &Term| t == x || t.args().iter().any(|a| a == x);
+    // What the state says of one thing alone, far from the robot: where it lies or is
+    // believed to, how far it is, that it was searched for.
+    let alone = |c: &Term, v: &Term, x: &Term| {
+        c.args().first() == Some(x)
+            && OF_ONE_THING.iter().any(|r| roles.plays(c, *r))
+            && !c.args().iter().skip(1).any(|a| held(a) || mentions(a, x))
+            && !held(v)
+            && !mentions(v, x)
+    };
+    let news: Vec<(&Term, &Term, bool)> = state
+        .values_beyond(&defaults)
+        .map(|(c, v)| (c, v, false))
+        .chain(
+            state
+                .exclusions_beyond(&defaults)
+                .map(|(c, v)| (c, v, true)),
+        )
+        .collect();
     let tied = |x: &Term| {
-        let mentions = |t: &Term| t == x || t.args().iter().any(|a| a == x);
-        if robot_at.as_ref() == Some(x) {
-            return true;
-        }
-        let about = |c: &Term, v: &Term| {
-            if !mentions(c) && !mentions(v) {
-                return false;
-            }
-            let alone = c.args().first() == Some(x)
-                && OF_ONE_THING.iter().any(|r| roles.plays(c, *r))
-                && !c.args().iter().skip(1).any(held)
-                && !held(v)
-                && !mentions(v);
-            !alone
-        };
-        state.values().any(|(c, v)| about(c, v))
-            || state
-                .exclusions()
-                .any(|(c, v)| about(c, v) && !roles.plays(c, FluentRole::Located))
+        robot_at.as_ref() == Some(x)
+            || news.iter().any(|(c, v, excluded)| {
+                (mentions(c, x) || mentions(v, x))
+                    // "Not in the gripper" ties it to nothing.
+                    && !(*excluded && roles.plays(c, FluentRole::Located))
+                    && !alone(c, v, x)
+            })
     };
     all.into_iter()
         .filter(|x| for_goal.contains(x) || tied(x))
@@ -178,5 +185,43 @@ impl Cache {
         let e = self.entries.remove(pos);
         self.entries.push(e);
         Ok(self.entries.last_mut().expect("just pushed"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use steward_core::home::Home;
+    use steward_reasoner::domain::serve_drink;
+
+    fn fact(state: &mut State, fluent: &str, args: &[&str], value: &str) {
+        let args = args.iter().map(|a| Term::sym(*a)).collect();
+        state.set(Term::app(fluent, args), Term::sym(value));
+    }
+
+    /// Guards the replan after a look that saw things on the way: a coke seen on a
+    /// table is no part of a plan for a pepsi (its grounding is the one the plan had),
+    /// but a coke in the gripper is (it must be put away first), and so is the pepsi.
+    #[test]
+    fn a_thing_seen_on_the_way_is_left_out_and_one_held_is_kept() {
+        let d = serve_drink(&Home::paper(), None).unwrap();
+        let roles = Roles::of(&d).unwrap();
+        let goal = Goal::parse("obtained(O,alice), pepsi(O)", &d).unwrap();
+        let mut s = State::initial(&d);
+        fact(&mut s, "roboloc", &[], "alice");
+        let plain = plan_kept(&d, &roles, &goal, &s);
+        fact(&mut s, "objloc", &["coke1"], "endtable1");
+        fact(&mut s, "believeobjloc", &["coke1", "endtable1"], "true");
+        fact(&mut s, "believedistance", &["coke1", "distgoto"], "true");
+        let seen = plan_kept(&d, &roles, &goal, &s);
+        assert_eq!(
+            seen, plain,
+            "a coke on the end table changed the plan's things"
+        );
+        assert!(seen.contains(&Term::sym("pepsi1")) && seen.contains(&Term::sym("alice")));
+        fact(&mut s, "objloc", &["coke1"], "gripper");
+        fact(&mut s, "believeobjloc", &["coke1", "gripper"], "true");
+        let held = plan_kept(&d, &roles, &goal, &s);
+        assert!(held.contains(&Term::sym("coke1")), "{held:?}");
     }
 }

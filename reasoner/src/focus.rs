@@ -91,15 +91,9 @@ pub fn mentioned_in(d: &Description, state: &State, terms: &[&Term]) -> BTreeSet
     let in_focus: BTreeSet<Term> = d.focus.iter().flat_map(|&f| d.objects(f)).collect();
     let mut keep = BTreeSet::new();
     let defaults = State::initial_shared(d);
-    // Both in the order of their fluents: one walk over the two, not a lookup a value.
-    let mut default = defaults.values().peekable();
-    for (c, v) in state.values() {
-        while default.next_if(|(dc, _)| *dc < c).is_some() {}
-        let was = default.peek().filter(|(dc, _)| *dc == c).map(|(_, dv)| *dv);
-        if was != Some(v) {
-            mentioned(c, &in_focus, &mut keep);
-            mentioned(v, &in_focus, &mut keep);
-        }
+    for (c, v) in state.values_beyond(&defaults) {
+        mentioned(c, &in_focus, &mut keep);
+        mentioned(v, &in_focus, &mut keep);
     }
     for (c, v) in state.exclusions() {
         mentioned(c, &in_focus, &mut keep);

@@ -163,6 +163,29 @@ impl State {
         s
     }
 
+    /// The values of this state that `defaults` has not (or has otherwise), in order:
+    /// one walk over both.
+    pub fn values_beyond<'a>(
+        &'a self,
+        defaults: &'a State,
+    ) -> impl Iterator<Item = (&'a Term, &'a Term)> + 'a {
+        let mut default = defaults.values.iter().peekable();
+        self.values.iter().filter(move |(c, v)| {
+            while default.next_if(|(dc, _)| dc < c).is_some() {}
+            default.peek().filter(|(dc, _)| dc == c).map(|(_, dv)| *dv) != Some(*v)
+        })
+    }
+
+    /// The exclusions of this state that `defaults` has not.
+    pub fn exclusions_beyond<'a>(
+        &'a self,
+        defaults: &'a State,
+    ) -> impl Iterator<Item = &'a (Term, Term)> + 'a {
+        self.excluded
+            .iter()
+            .filter(|e| !defaults.excluded.contains(*e))
+    }
+
     /// The domain's `:- initial` state, shared: made once for a domain and kept (for a
     /// few domains at a time), since a GPSR arena's has about 95,000 values and takes
     /// a third of a second to make. A domain is known again by what the initial state

@@ -28,7 +28,7 @@ pub use outcome::{Limits, Outcome, Plan, PlanError, Stats};
 pub use project::Projection;
 pub use target::Target;
 /// How many steps the planner grounds at once when it needs more.
-const GROUND_AHEAD: u32 = 3;
+const GROUND_AHEAD: u32 = 6;
 
 /// The whole program text for a problem: the domain and a `check(t)` part.
 pub fn program_text(program: &Program, check: &[Block]) -> String {
