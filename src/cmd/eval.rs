@@ -6,7 +6,7 @@ use super::arena::Arena;
 use super::reasoning::{Mechanism, Reasoning};
 use crate::eval::{self, Profile, Reasoner, stats};
 use anyhow::Context;
-use std::io::Write;
+use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
@@ -95,8 +95,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         for i in 0..n {
             let t = eval::trial(home, &world, &profile, args.seed, i as u64, reasoner)?;
             let served = t.iter().filter(|o| o.served).count();
-            eprint!("\r{label}trial {:>3}/{n}: {served} served{:20}", i + 1, "");
-            if args.verbose {
+            progress(
+                &format!("{label}trial {:>3}/{n}: {served} served", i + 1),
+                i + 1,
+                n,
+            );
+            if args.verbose && std::io::stderr().is_terminal() {
                 eprintln!();
                 for o in &t {
                     for l in &o.transcript {
@@ -107,7 +111,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             std::io::stderr().flush().ok();
             trials.push(t);
         }
-        eprintln!();
+        if std::io::stderr().is_terminal() {
+            eprintln!();
+        }
         let summary = stats::summarise(&trials, start.elapsed().as_secs_f64());
         Ok((trials, summary))
     };
@@ -239,12 +245,21 @@ fn gpsr(args: &Args, file: &std::path::Path, reasoner: &Reasoner) -> anyhow::Res
                         g::command(&home, &checker, &profile.faults, reasoner, c, seed, limit);
                     let mut out = out.lock().unwrap_or_else(|e| e.into_inner());
                     out.push(rec);
-                    eprint!("\rGPSR command {:>4}/{}", out.len(), commands.len());
+                    progress(
+                        &format!("GPSR command {:>4}/{}", out.len(), commands.len()),
+                        out.len(),
+                        commands.len(),
+                    );
                 }
             });
         }
     });
-    eprintln!(" ({:.0} s)", start.elapsed().as_secs_f64());
+    let took = start.elapsed().as_secs_f64();
+    if std::io::stderr().is_terminal() {
+        eprintln!(" ({took:.0} s)");
+    } else {
+        eprintln!("GPSR commands: {} in {took:.0} s", commands.len());
+    }
     let mut records = Vec::new();
     for r in out.into_inner().unwrap_or_else(|e| e.into_inner()) {
         records.push(r?);
@@ -286,5 +301,17 @@ fn profile(path: Option<&std::path::Path>) -> anyhow::Result<Profile> {
             Profile::parse(&text, &p.display().to_string())
         }
         None => Profile::parse(eval::PAPER_PROFILE, "scenarios/profile.json"),
+    }
+}
+
+/// Shows how far a long run is: on a terminal one line rewritten in place; otherwise (a
+/// log, a pipe) a line of its own every tenth of the run and at its end, so that the
+/// lines do not run together.
+fn progress(line: &str, done: usize, total: usize) {
+    if std::io::stderr().is_terminal() {
+        eprint!("\r{line}{:20}", "");
+        std::io::stderr().flush().ok();
+    } else if done == total || done % total.div_ceil(10).max(1) == 0 {
+        eprintln!("{line}");
     }
 }
