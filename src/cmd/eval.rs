@@ -311,7 +311,7 @@ fn progress(line: &str, done: usize, total: usize) {
     if std::io::stderr().is_terminal() {
         eprint!("\r{line}{:20}", "");
         std::io::stderr().flush().ok();
-    } else if done == total || done % total.div_ceil(10).max(1) == 0 {
+    } else if done == total || done.is_multiple_of(total.div_ceil(10).max(1)) {
         eprintln!("{line}");
     }
 }
