@@ -111,7 +111,10 @@ fn json_gives_the_reason_of_an_unsupported_sentence() {
     assert_eq!(lines[0]["kind"], "unsupported");
     assert_eq!(lines[0]["why"], "I cannot clean the dining table");
     assert_eq!(lines[1]["kind"], "unsupported");
-    assert_eq!(lines[1]["why"], "I can bring only one thing at a time");
+    assert_eq!(
+        lines[1]["why"],
+        "say how many: I can bring two or more things (\"two cokes\"), not all there are"
+    );
     let unknown = steward_parse(&["--json"], "bring me a peppsi\n");
     let v = &json_lines(&unknown)[0];
     assert_eq!(v["why"], "unknown words: 'peppsi'");
