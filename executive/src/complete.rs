@@ -61,6 +61,23 @@ fn people_move(before: &State, facts: &State, roles: &super::roles::Roles) -> (S
 }
 
 impl Executive {
+    /// Laws or a home too big to reason about in the budget: what was observed is still
+    /// taken, as it is, and what the laws would derive from it is left open.
+    fn unclosed_in_time(&mut self, e: &PlanError, facts: &State) -> Result<(), String> {
+        self.notes.push(Note::Problem(format!(
+            "{e}: I take what I observed as it is, without what the laws derive from it"
+        )));
+        let mut all = State::new();
+        for (c, v) in facts.values() {
+            all.set(c.clone(), v.clone());
+        }
+        for (c, v) in facts.exclusions() {
+            all.exclude(c.clone(), v.clone());
+        }
+        self.take_unclosed(&all);
+        Ok(())
+    }
+
     /// Applies facts to the state, closed under the static laws; `kept` adds things to
     /// reason about beyond those the facts mention.
     pub(super) fn apply(
@@ -75,32 +92,22 @@ impl Executive {
             Ok(f) => f,
             // Laws or a home too big to reason about in the budget: what was observed
             // is still taken, as it is, and what the laws would derive is left open.
-            Err(e @ PlanError::OutOfTime { .. }) => {
-                self.notes.push(Note::Problem(format!(
-                    "{e}: I take what I observed as it is, without what the laws derive from it"
-                )));
-                let mut all = State::new();
-                for (c, v) in facts.values() {
-                    all.set(c.clone(), v.clone());
-                }
-                for (c, v) in facts.exclusions() {
-                    all.exclude(c.clone(), v.clone());
-                }
-                self.take_unclosed(&all);
-                return Ok(());
-            }
+            Err(e @ PlanError::OutOfTime { .. }) => return self.unclosed_in_time(&e, facts),
             Err(e) => return Err(e.to_string()),
         };
         let mut all = State::new();
         // The action's effects are what it changes in regular fluents; the values it
         // leaves as they were would only fight what was observed with them, and the
         // statically determined ones follow again from the rest.
-        if let Some(action) = effects_of
-            && let Some(effects) = f
-                .progressor
-                .after(&before, action)
-                .map_err(|e| e.to_string())?
-        {
+        let progressed = match effects_of {
+            Some(action) => match f.progressor.after_within(&before, action, deadline) {
+                Ok(p) => p,
+                Err(e @ PlanError::OutOfTime { .. }) => return self.unclosed_in_time(&e, facts),
+                Err(e) => return Err(e.to_string()),
+            },
+            None => None,
+        };
+        if let Some(effects) = progressed {
             for (c, v) in effects.values() {
                 if before.get(c) != Some(v) && f.closer.is_regular(c) {
                     all.set(c.clone(), v.clone());
@@ -121,24 +128,34 @@ impl Executive {
             return Ok(());
         }
         let mut moved = Vec::new();
-        let after = match f.closer.update(&before, &all).map_err(|e| e.to_string())? {
+        let first = match f.closer.update_within(&before, &all, deadline) {
+            Ok(s) => s,
+            Err(e @ PlanError::OutOfTime { .. }) => return self.unclosed_in_time(&e, facts),
+            Err(e) => return Err(e.to_string()),
+        };
+        let after = match first {
             Some(s) => s,
             // The effects and what was seen disagree: what was seen wins.
-            None => match f.closer.update(&before, facts).map_err(|e| e.to_string())? {
-                Some(s) => s,
-                None => {
+            None => match f.closer.update_within(&before, facts, deadline) {
+                Err(e @ PlanError::OutOfTime { .. }) => return self.unclosed_in_time(&e, facts),
+                Err(e) => return Err(e.to_string()),
+                Ok(Some(s)) => s,
+                Ok(None) => {
                     // Still no world: a person can be at no site the robot has not
                     // ruled out. People move, and looks miss: what ruled those sites
                     // out is forgotten, and every site may be looked at again.
                     let (reopened, who) = people_move(&before, facts, &self.roles);
                     moved = who;
-                    f.closer
-                        .update(&reopened, facts)
-                        .map_err(|e| e.to_string())?
-                        .filter(|_| !moved.is_empty())
-                        .ok_or_else(|| {
-                            format!("what I observed contradicts what I know: {facts}")
-                        })?
+                    let again = match f.closer.update_within(&reopened, facts, deadline) {
+                        Ok(s) => s,
+                        Err(e @ PlanError::OutOfTime { .. }) => {
+                            return self.unclosed_in_time(&e, facts);
+                        }
+                        Err(e) => return Err(e.to_string()),
+                    };
+                    again.filter(|_| !moved.is_empty()).ok_or_else(|| {
+                        format!("what I observed contradicts what I know: {facts}")
+                    })?
                 }
             },
         };

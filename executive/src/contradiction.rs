@@ -61,8 +61,8 @@ pub(super) fn check_laws(
 }
 
 impl Executive {
-    /// Whether `facts` fit what the robot knows, under the static laws; `kept` adds
-    /// things to reason about beyond those the facts mention.
+    /// Whether `facts` fit what the robot knows, under the static laws, within the
+    /// budget; `kept` adds things to reason about beyond those the facts mention.
     pub(super) fn fits(&mut self, facts: &State, kept: &BTreeSet<Term>) -> Result<bool, String> {
         let deadline = self.reasoning_deadline();
         let (keep, before) = self.narrowed_to(facts, kept);
@@ -70,7 +70,12 @@ impl Executive {
             .cache
             .get(&self.description, &keep, deadline)
             .map_err(|e| e.to_string())?;
-        let after = f.closer.update(&before, facts).map_err(|e| e.to_string())?;
+        // Past the budget it is an error, which the callers take as fitting: what the
+        // robot was told is then taken as it is.
+        let after = f
+            .closer
+            .update_within(&before, facts, deadline)
+            .map_err(|e| e.to_string())?;
         Ok(after.is_some())
     }
 

@@ -88,6 +88,17 @@ impl Closer {
     /// dining room); those that nothing then decides keep their old value. `None` when
     /// the facts contradict the laws.
     pub fn update(&mut self, state: &State, facts: &State) -> Result<Option<State>, PlanError> {
+        self.update_within(state, facts, Deadline::NEVER)
+    }
+
+    /// As [`Closer::update`], its searches ending by `deadline`, or
+    /// [`PlanError::OutOfTime`] (the closer stays usable).
+    pub fn update_within(
+        &mut self,
+        state: &State,
+        facts: &State,
+        deadline: Deadline,
+    ) -> Result<Option<State>, PlanError> {
         let mut open = state.clone();
         let mut reopened = Vec::new();
         for (c, v) in state.values() {
@@ -103,7 +114,7 @@ impl Closer {
         for (c, v) in facts.exclusions() {
             open.exclude(c.clone(), v.clone());
         }
-        let Some(closed) = self.close(&open)? else {
+        let Some(closed) = self.close_within(&open, deadline)? else {
             return Ok(None);
         };
         let mut restored = closed.clone();
@@ -116,7 +127,9 @@ impl Closer {
         if restored == closed {
             return Ok(Some(closed));
         }
-        Ok(Some(self.close(&restored)?.unwrap_or(closed)))
+        Ok(Some(
+            self.close_within(&restored, deadline)?.unwrap_or(closed),
+        ))
     }
 
     /// The state closed under the static laws: every fluent value that holds in all
@@ -309,6 +322,17 @@ impl Progressor {
         state: &State,
         action: Option<&ActionCall>,
     ) -> Result<Option<State>, PlanError> {
+        self.after_within(state, action, Deadline::NEVER)
+    }
+
+    /// As [`Progressor::after`], the search ending by `deadline`, or
+    /// [`PlanError::OutOfTime`] (the progressor stays usable).
+    pub fn after_within(
+        &mut self,
+        state: &State,
+        action: Option<&ActionCall>,
+        deadline: Deadline,
+    ) -> Result<Option<State>, PlanError> {
         let mut lits = Vec::new();
         if let Some(a) = action {
             let lit = self.planned.get(&action_term(a)).copied();
@@ -327,12 +351,12 @@ impl Progressor {
         for l in &lits {
             ctl.assign_external(*l, TruthValue::True)?;
         }
-        let (atoms, mut ctl) = cautious(ctl, Deadline::NEVER)?;
-        let atoms = atoms?;
+        let (atoms, mut ctl) = cautious(ctl, deadline)?;
         for l in &lits {
             ctl.assign_external(*l, TruthValue::False)?;
         }
         self.ctl = Some(ctl);
+        let atoms = atoms?;
         Ok(atoms.map(|atoms| {
             let mut s = State::new();
             for (c, v) in values_at(&atoms, 1) {

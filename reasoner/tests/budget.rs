@@ -8,7 +8,7 @@
 use std::time::Duration;
 use steward_core::home::Home;
 use steward_reasoner::asp::Term;
-use steward_reasoner::cautious::Closer;
+use steward_reasoner::cautious::{Closer, Progressor};
 use steward_reasoner::domain::serve_drink;
 use steward_reasoner::focus::focus;
 use steward_reasoner::goal::Goal;
@@ -127,4 +127,48 @@ fn a_state_closed_within_a_deadline_is_the_state_closed_without_one() {
         .expect("the paper's start satisfies its laws");
     assert_eq!(plain, bounded);
     assert!(plain.values().count() > state.values().count(), "{plain:?}");
+}
+
+/// Guards the belief updates under the budget: a closer's update and a progressor's
+/// step within a deadline find what they find without one, and one whose time is up
+/// says so (or, done first, finds the same) and leaves its closer or progressor usable.
+#[test]
+fn updates_and_steps_within_a_deadline_find_the_same_and_stay_usable_when_it_passes() {
+    let d = serve_drink(&Home::paper(), None).unwrap_or_else(|e| panic!("{e}"));
+    let program = translate(&d);
+    let mut state = State::initial(&d);
+    state.set(Term::sym("roboloc"), Term::sym("alice"));
+    let mut told = State::new();
+    told.set(
+        Term::app(
+            "believeobjloc",
+            vec![Term::sym("pepsi1"), Term::sym("endtable1")],
+        ),
+        Term::sym("true"),
+    );
+    let mut closer = Closer::new(&d, &program).unwrap_or_else(|e| panic!("{e}"));
+    let plain = closer
+        .update(&state, &told)
+        .unwrap_or_else(|e| panic!("{e}"));
+    let long = Deadline::after(Duration::from_secs(600));
+    assert_eq!(closer.update_within(&state, &told, long).unwrap(), plain);
+    match closer.update_within(&state, &told, Deadline::after(Duration::ZERO)) {
+        Ok(s) => assert_eq!(s, plain),
+        Err(e) => assert!(matches!(e, PlanError::OutOfTime { .. }), "{e}"),
+    }
+    assert!(!closer.is_spent());
+    assert_eq!(closer.update(&state, &told).unwrap(), plain);
+
+    let mut progressor = Progressor::new(&program).unwrap_or_else(|e| panic!("{e}"));
+    let plain = progressor
+        .after(&state, None)
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert!(plain.is_some());
+    assert_eq!(progressor.after_within(&state, None, long).unwrap(), plain);
+    match progressor.after_within(&state, None, Deadline::after(Duration::ZERO)) {
+        Ok(s) => assert_eq!(s, plain),
+        Err(e) => assert!(matches!(e, PlanError::OutOfTime { .. }), "{e}"),
+    }
+    assert!(!progressor.is_spent());
+    assert_eq!(progressor.after(&state, None).unwrap(), plain);
 }
