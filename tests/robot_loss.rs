@@ -16,8 +16,9 @@ fn sim(ep: &str) -> Steward {
     s
 }
 
-#[test]
-fn a_robot_killed_mid_order_and_restarted_still_serves_the_order() {
+/// "Bring me a pepsi" (on the end table) with a robot killed once steward has printed
+/// `line`, and another started in its place: the transcript, once the pepsi is served.
+fn killed_after(line: &str) -> String {
     let ep = free_endpoint();
     let mut robot = sim(&ep);
     let mut chat = Steward::start(&["chat", "--connect", &ep, "--no-memory", "-v"]);
@@ -25,15 +26,20 @@ fn a_robot_killed_mid_order_and_restarted_still_serves_the_order() {
     chat.wait_for("robot: Alice, where is the pepsi?", WAIT);
     chat.send("on the end table");
     chat.close_input();
-    chat.wait_for("moveto(endtable1): succeeded", WAIT);
-    // At the end table, working at the pepsi: the robot dies.
+    chat.wait_for(line, WAIT);
     robot.kill();
     chat.wait_for("the robot is gone: the order waits until it is back", WAIT);
     let _robot = sim(&ep);
     chat.wait_for("the robot is back", WAIT);
     chat.wait_for("robot: Here is your pepsi, Alice.", WAIT);
     chat.wait_exit(WAIT);
-    let t = chat.text();
+    chat.text()
+}
+
+#[test]
+fn a_robot_killed_mid_order_and_restarted_still_serves_the_order() {
+    // At the end table, working at the pepsi: the robot dies.
+    let t = killed_after("moveto(endtable1): succeeded");
     let back = t.find("the robot is back").expect("seen above");
     let after = &t[back..];
     // The restarted robot stands where it starts, beside Alice, not at the end table,
@@ -60,21 +66,7 @@ fn a_robot_killed_mid_order_and_restarted_still_serves_the_order() {
 /// and plans to set it again before it looks for the pepsi, so nothing fails.
 #[test]
 fn a_robot_restarted_with_its_lifter_down_has_it_set_again() {
-    let ep = free_endpoint();
-    let mut robot = sim(&ep);
-    let mut chat = Steward::start(&["chat", "--connect", &ep, "--no-memory", "-v"]);
-    chat.send("bring me a pepsi");
-    chat.wait_for("robot: Alice, where is the pepsi?", WAIT);
-    chat.send("on the end table");
-    chat.close_input();
-    chat.wait_for("setlifterheight(endtable1_plane1): succeeded", WAIT);
-    robot.kill();
-    chat.wait_for("the robot is gone: the order waits until it is back", WAIT);
-    let _robot = sim(&ep);
-    chat.wait_for("the robot is back", WAIT);
-    chat.wait_for("robot: Here is your pepsi, Alice.", WAIT);
-    chat.wait_exit(WAIT);
-    let t = chat.text();
+    let t = killed_after("setlifterheight(endtable1_plane1): succeeded");
     let back = t.find("the robot is back").expect("seen above");
     let after = &t[back..];
     assert!(after.contains("my lifter is down"), "{t}");

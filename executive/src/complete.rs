@@ -33,13 +33,15 @@ fn people_move(before: &State, facts: &State, roles: &super::roles::Roles) -> (S
         .collect();
     who.sort();
     who.dedup();
-    let mut open = State::new();
-    for (c, v) in before.values() {
-        let moved = roles.plays(c, FluentRole::PersonAt)
+    let moved = |c: &Term| {
+        roles.plays(c, FluentRole::PersonAt)
             && c.args()
                 .first()
-                .is_some_and(|p| who.contains(&p.to_string()));
-        if moved {
+                .is_some_and(|p| who.contains(&p.to_string()))
+    };
+    let mut open = State::new();
+    for (c, v) in before.values() {
+        if moved(c) {
             continue;
         }
         if roles.plays(c, FluentRole::LookedAt) && !who.is_empty() {
@@ -48,14 +50,8 @@ fn people_move(before: &State, facts: &State, roles: &super::roles::Roles) -> (S
             open.set(c.clone(), v.clone());
         }
     }
-    for (c, v) in before.exclusions() {
-        let moved = roles.plays(c, FluentRole::PersonAt)
-            && c.args()
-                .first()
-                .is_some_and(|p| who.contains(&p.to_string()));
-        if !moved {
-            open.exclude(c.clone(), v.clone());
-        }
+    for (c, v) in before.exclusions().filter(|(c, _)| !moved(c)) {
+        open.exclude(c.clone(), v.clone());
     }
     (open, who)
 }
