@@ -142,3 +142,71 @@ fn a_command_of_every_gpsr_category_plans_in_the_boathouse() {
         "tests/corpus/gpsr/boathouse.tsv",
     );
 }
+
+/// A person the goal asks to be found in a room is found there, not brought there: when
+/// every site of the living room was looked at and showed no guest, "find a waving
+/// person in the living room" has no plan that guides (or follows) a guest in from
+/// elsewhere and looks again (a plan that would "reach" its goal without doing what
+/// the command asks).
+#[test]
+fn a_person_to_be_found_in_a_room_is_not_brought_there() {
+    let home = Home::load(&root().join("scenarios/arenas/eindhoven2024.json")).expect("the arena");
+    let parser = Parser::from_home(&home).expect("a parser over the arena");
+    let extra = Extra {
+        guests: vec!["guest1".into(), "guest2".into()],
+        people: vec!["operator".into()],
+        ..Extra::default()
+    };
+    let d = described(&home, &Laws::Gpsr, &extra).expect("the GPSR laws over the arena");
+    let room = "livingroom1";
+    let sites: Vec<String> = std::iter::once(room.to_string())
+        .chain(
+            home.locations
+                .iter()
+                .filter(|l| l.room == room)
+                .map(|l| l.id.clone()),
+        )
+        .collect();
+    assert!(sites.len() > 2, "the living room has places: {sites:?}");
+    let mut start = State::initial(&d);
+    start.set(Term::sym("roboloc"), Term::sym(home.robot.start.clone()));
+    for guest in ["guest1", "guest2"] {
+        for site in &sites {
+            start.exclude(
+                Term::app("personat", vec![Term::sym(guest)]),
+                Term::sym(site.clone()),
+            );
+        }
+    }
+    // The looks were made again once already: every site may be looked at once more.
+    let i = parser.parse(
+        "find a waving person in the living room and follow them",
+        &Context::new().speaker("operator"),
+    );
+    let goal = Goal::parse(&i.asp.join("\n"), &d).expect("the goal");
+    let f = focus(&d, &goal, &start);
+    let (mut p, id) =
+        Planner::for_target(&f.description, &translate(&f.description), goal).expect("a planner");
+    // The plan that brought a guest in took 7 actions; up to 9 finds it if it exists.
+    let limits = Limits {
+        max_steps: 9,
+        budget: Duration::from_secs(120),
+        ..Limits::default()
+    };
+    match p.plan(id, &f.state, &limits).expect("planning runs") {
+        Outcome::NoPlan { max_steps, .. } => assert_eq!(max_steps, 9),
+        Outcome::Plan(plan) => {
+            let actions: Vec<String> = plan
+                .actions
+                .iter()
+                .flatten()
+                .map(|a| a.to_string())
+                .collect();
+            panic!(
+                "a plan where none finds them in the room: {}",
+                actions.join(" ")
+            );
+        }
+        other => panic!("neither a plan nor none: {other:?}"),
+    }
+}
