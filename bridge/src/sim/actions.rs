@@ -110,82 +110,15 @@ fn plan_action(sim: &mut Sim, r: &mut Running) -> Result<(), String> {
         ));
     }
     let arg = |i: usize| call.args[i].clone();
-    let body = sim.body;
     match call.name.as_str() {
         "moveto" => {
             sim.walk_off();
             let request = r.request.clone();
             plan_moveto(sim, r, &request, &arg(0))
         }
-        "askorder" => {
-            let person = person_here(sim, &arg(0))?;
-            let text = r
-                .request
-                .say
-                .clone()
-                .unwrap_or_else(|| format!("What can I do for you, {person}?"));
-            sim.say(text, Some(arg(0)));
-            r.duration = 3.0;
-            r.finish = Finish::Done(Deed::Spoken);
-            Ok(())
-        }
-        "askobjloc" => {
-            let person = person_here(sim, &arg(1))?;
-            let kind = thing_kind(&r.request, &arg(0), &sim.home).ok_or_else(|| {
-                format!(
-                    "which thing is '{}'? the request names no kind the robot knows",
-                    arg(0)
-                )
-            })?;
-            let kind_name = sim
-                .home
-                .kind(&kind)
-                .map_or(kind.clone(), |k| first(&k.names, &k.id));
-            let question = r
-                .request
-                .say
-                .clone()
-                .unwrap_or_else(|| format!("{person}, where is the {kind_name}?"));
-            r.duration = 2.0 + 0.05 * question.len() as f64;
-            sim.say(question, Some(arg(1)));
-            if let Some(text) = sim.answer(&kind, &arg(1)) {
-                r.events.push((
-                    r.duration,
-                    Mid::Heard(Heard {
-                        speaker: Some(arg(1)),
-                        text,
-                    }),
-                ));
-                r.duration += 2.0;
-            }
-            r.finish = Finish::Done(Deed::Spoken);
-            Ok(())
-        }
-        "detplane" | "setlifterheight" => {
-            let plane = arg(0);
-            let (f, h) = sim
-                .home
-                .planes()
-                .find(|(p, _, _)| *p == plane)
-                .map(|(_, f, h)| (f.clone(), h))
-                .ok_or_else(|| format!("there is no plane '{plane}' in this home"))?;
-            if call.name == "detplane" {
-                if sim.world.robot.place != f.id {
-                    return Err(format!(
-                        "the robot is not at the {}, where {plane} is",
-                        first(&f.names, &f.id)
-                    ));
-                }
-                r.duration = 2.0;
-                r.sweep = true;
-                r.finish = Finish::Done(Deed::Plane);
-            } else {
-                let now = sim.lifter_height().unwrap_or(body.gripper_rest_height);
-                r.duration = 0.5 + (h - now).abs() / body.lifter_speed;
-                r.finish = Finish::Done(Deed::Lifter { plane });
-            }
-            Ok(())
-        }
+        "askorder" => plan_askorder(sim, r, &arg(0)),
+        "askobjloc" => plan_askobjloc(sim, r, &arg(0), &arg(1)),
+        "detplane" | "setlifterheight" => plan_plane(sim, r, &call.name, arg(0)),
         "checkdistance" => {
             let f = at_furniture(sim)?;
             lifter_on(sim, &f)?;
@@ -196,42 +129,7 @@ fn plan_action(sim: &mut Sim, r: &mut Running) -> Result<(), String> {
             r.finish = Finish::Done(Deed::Check);
             Ok(())
         }
-        "adjustpose" | "adjustgotopose" => {
-            let f = at_furniture(sim)?;
-            let i = find_target(sim, &r.request, &f)?;
-            let Whereabouts::On { offset, .. } = sim.world.objects[i].location.clone() else {
-                return Err("the thing is not on the furniture".into());
-            };
-            let here = sim
-                .world
-                .robot
-                .side
-                .unwrap_or_else(|| geometry::nearer_side(&f, &point2(&sim.base())));
-            let side = if call.name == "adjustpose" {
-                here
-            } else {
-                here.other()
-            };
-            let goal = geometry::standing_pose(
-                &f,
-                side,
-                geometry::lateral_for(&f, &offset),
-                body.standoff_close,
-            );
-            r.path = if side == here {
-                vec![sim.base(), goal]
-            } else {
-                around(&f, &sim.base(), here, &goal, &offset, &body)
-            };
-            r.drive_from = 0.5;
-            r.drive_time = geometry::drive_time(&body, &r.path);
-            r.duration = r.drive_time + 1.0;
-            r.finish = Finish::Done(Deed::Adjust {
-                object: sim.world.objects[i].id.clone(),
-                side,
-            });
-            Ok(())
-        }
+        "adjustpose" | "adjustgotopose" => plan_adjust(sim, r, &call.name),
         "fetch" => {
             let f = at_furniture(sim)?;
             plan_fetch(sim, r, &f)
@@ -245,23 +143,7 @@ fn plan_action(sim: &mut Sim, r: &mut Running) -> Result<(), String> {
             r.finish = Finish::Done(Deed::Lift);
             Ok(())
         }
-        "stepback" => {
-            if let Some(held) = &sim.world.robot.holding
-                && !sim.world.robot.lifted
-            {
-                return Err(format!(
-                    "the {} is still on the plane: lift it first",
-                    kind_of(sim, held)
-                ));
-            }
-            let base = sim.base();
-            let back = base * Isometry2::new(Vector2::new(-body.step_back, 0.0), 0.0);
-            r.path = vec![base, back];
-            r.drive_time = geometry::drive_time(&body, &r.path);
-            r.duration = r.drive_time + 0.5;
-            r.finish = Finish::Done(Deed::StepBack);
-            Ok(())
-        }
+        "stepback" => plan_stepback(sim, r),
         "putinbasket" => {
             arm_free(sim)?;
             if sim.world.robot.holding.is_none() {
@@ -279,20 +161,162 @@ fn plan_action(sim: &mut Sim, r: &mut Running) -> Result<(), String> {
             r.finish = Finish::Done(Deed::PutDown { called: arg(0) });
             Ok(())
         }
-        "handover" => {
-            arm_free(sim)?;
-            let i = sim.in_front(&r.request, &arg(1))?;
-            carried(sim, &arg(0))?;
-            r.duration = 4.0;
-            r.finish = Finish::Done(Deed::Handover {
-                called: arg(0),
-                person: sim.world.people[i].id.clone(),
-                wanted: r.request.target.as_ref().map(|t| t.kind.clone()),
-            });
-            Ok(())
-        }
+        "handover" => plan_handover(sim, r, arg(0), &arg(1)),
         other => Err(format!("this robot cannot '{other}'")),
     }
+}
+
+/// `askorder`: the robot asks the person in front of it what it can do for them.
+fn plan_askorder(sim: &mut Sim, r: &mut Running, person: &str) -> Result<(), String> {
+    let name = person_here(sim, person)?;
+    let text = r
+        .request
+        .say
+        .clone()
+        .unwrap_or_else(|| format!("What can I do for you, {name}?"));
+    sim.say(text, Some(person.to_string()));
+    r.duration = 3.0;
+    r.finish = Finish::Done(Deed::Spoken);
+    Ok(())
+}
+
+/// `askobjloc`: the robot asks a person where a thing is; a simulated person who
+/// answers is heard at the end of the question.
+fn plan_askobjloc(sim: &mut Sim, r: &mut Running, thing: &str, person: &str) -> Result<(), String> {
+    let name = person_here(sim, person)?;
+    let kind = thing_kind(&r.request, thing, &sim.home).ok_or_else(|| {
+        format!("which thing is '{thing}'? the request names no kind the robot knows")
+    })?;
+    let kind_name = sim
+        .home
+        .kind(&kind)
+        .map_or(kind.clone(), |k| first(&k.names, &k.id));
+    let question = r
+        .request
+        .say
+        .clone()
+        .unwrap_or_else(|| format!("{name}, where is the {kind_name}?"));
+    r.duration = 2.0 + 0.05 * question.len() as f64;
+    sim.say(question, Some(person.to_string()));
+    if let Some(text) = sim.answer(&kind, person) {
+        r.events.push((
+            r.duration,
+            Mid::Heard(Heard {
+                speaker: Some(person.to_string()),
+                text,
+            }),
+        ));
+        r.duration += 2.0;
+    }
+    r.finish = Finish::Done(Deed::Spoken);
+    Ok(())
+}
+
+/// `detplane` (at the furniture the plane belongs to) and `setlifterheight` (as long
+/// as the lifter takes to get there).
+fn plan_plane(sim: &mut Sim, r: &mut Running, name: &str, plane: String) -> Result<(), String> {
+    let body = sim.body;
+    let (f, h) = sim
+        .home
+        .planes()
+        .find(|(p, _, _)| *p == plane)
+        .map(|(_, f, h)| (f.clone(), h))
+        .ok_or_else(|| format!("there is no plane '{plane}' in this home"))?;
+    if name == "detplane" {
+        if sim.world.robot.place != f.id {
+            return Err(format!(
+                "the robot is not at the {}, where {plane} is",
+                first(&f.names, &f.id)
+            ));
+        }
+        r.duration = 2.0;
+        r.sweep = true;
+        r.finish = Finish::Done(Deed::Plane);
+    } else {
+        let now = sim.lifter_height().unwrap_or(body.gripper_rest_height);
+        r.duration = 0.5 + (h - now).abs() / body.lifter_speed;
+        r.finish = Finish::Done(Deed::Lifter { plane });
+    }
+    Ok(())
+}
+
+/// `adjustpose` (closer, on the side the robot is on) and `adjustgotopose` (closer,
+/// on the other side, driving around the furniture).
+fn plan_adjust(sim: &mut Sim, r: &mut Running, name: &str) -> Result<(), String> {
+    let body = sim.body;
+    let f = at_furniture(sim)?;
+    let i = find_target(sim, &r.request, &f)?;
+    let Whereabouts::On { offset, .. } = sim.world.objects[i].location.clone() else {
+        return Err("the thing is not on the furniture".into());
+    };
+    let here = sim
+        .world
+        .robot
+        .side
+        .unwrap_or_else(|| geometry::nearer_side(&f, &point2(&sim.base())));
+    let side = if name == "adjustpose" {
+        here
+    } else {
+        here.other()
+    };
+    let goal = geometry::standing_pose(
+        &f,
+        side,
+        geometry::lateral_for(&f, &offset),
+        body.standoff_close,
+    );
+    r.path = if side == here {
+        vec![sim.base(), goal]
+    } else {
+        around(&f, &sim.base(), here, &goal, &offset, &body)
+    };
+    r.drive_from = 0.5;
+    r.drive_time = geometry::drive_time(&body, &r.path);
+    r.duration = r.drive_time + 1.0;
+    r.finish = Finish::Done(Deed::Adjust {
+        object: sim.world.objects[i].id.clone(),
+        side,
+    });
+    Ok(())
+}
+
+/// `stepback`: the base backs off, once what the gripper holds is off the plane.
+fn plan_stepback(sim: &mut Sim, r: &mut Running) -> Result<(), String> {
+    let body = sim.body;
+    if let Some(held) = &sim.world.robot.holding
+        && !sim.world.robot.lifted
+    {
+        return Err(format!(
+            "the {} is still on the plane: lift it first",
+            kind_of(sim, held)
+        ));
+    }
+    let base = sim.base();
+    let back = base * Isometry2::new(Vector2::new(-body.step_back, 0.0), 0.0);
+    r.path = vec![base, back];
+    r.drive_time = geometry::drive_time(&body, &r.path);
+    r.duration = r.drive_time + 0.5;
+    r.finish = Finish::Done(Deed::StepBack);
+    Ok(())
+}
+
+/// `handover`: a thing carried, to the person in front of the robot.
+fn plan_handover(
+    sim: &mut Sim,
+    r: &mut Running,
+    called: String,
+    person: &str,
+) -> Result<(), String> {
+    arm_free(sim)?;
+    let i = sim.in_front(&r.request, person)?;
+    carried(sim, &called)?;
+    r.duration = 4.0;
+    r.finish = Finish::Done(Deed::Handover {
+        called,
+        person: sim.world.people[i].id.clone(),
+        wanted: r.request.target.as_ref().map(|t| t.kind.clone()),
+    });
+    Ok(())
 }
 
 fn plan_moveto(
