@@ -5,7 +5,7 @@ use super::{ACTIONS, Effect, Rule, Sort, Trigger, signature};
 use crate::sim::load::Checker;
 use steward_core::DataError;
 use steward_core::World;
-use steward_core::home::Home;
+use steward_core::home::{Home, Point2};
 
 pub(super) fn rules(
     rules: &[Rule],
@@ -86,6 +86,43 @@ fn pattern_fits(pattern: &str, sort: Sort, home: &Home) -> bool {
     }
 }
 
+/// Where in the schedule an effect is, to check the names it uses against the home.
+struct Names<'a> {
+    c: &'a Checker<'a>,
+    at: &'a str,
+    home: &'a Home,
+}
+
+impl Names<'_> {
+    fn kind(&self, field: &str, k: &str) -> Result<(), DataError> {
+        if self.home.kind(k).is_some() {
+            Ok(())
+        } else {
+            Err(self.invalid(field, format!("unknown kind '{k}'")))
+        }
+    }
+
+    fn furniture(&self, field: &str, f: &str) -> Result<(), DataError> {
+        if self.home.furniture(f).is_some() {
+            Ok(())
+        } else {
+            Err(self.invalid(field, format!("unknown furniture '{f}'")))
+        }
+    }
+
+    fn person(&self, field: &str, p: &str) -> Result<(), DataError> {
+        if self.home.person(p).is_some() {
+            Ok(())
+        } else {
+            Err(self.invalid(field, format!("unknown person '{p}'")))
+        }
+    }
+
+    fn invalid(&self, field: &str, message: impl Into<String>) -> DataError {
+        self.c.invalid(format!("{}.{field}", self.at), message)
+    }
+}
+
 fn check_effect(
     c: &Checker,
     at: &str,
@@ -93,27 +130,7 @@ fn check_effect(
     home: &Home,
     world: &World,
 ) -> Result<(), DataError> {
-    let kind = |field: &str, k: &str| -> Result<(), DataError> {
-        if home.kind(k).is_some() {
-            Ok(())
-        } else {
-            Err(c.invalid(format!("{at}.{field}"), format!("unknown kind '{k}'")))
-        }
-    };
-    let furniture = |field: &str, f: &str| -> Result<(), DataError> {
-        if home.furniture(f).is_some() {
-            Ok(())
-        } else {
-            Err(c.invalid(format!("{at}.{field}"), format!("unknown furniture '{f}'")))
-        }
-    };
-    let person = |field: &str, p: &str| -> Result<(), DataError> {
-        if home.person(p).is_some() {
-            Ok(())
-        } else {
-            Err(c.invalid(format!("{at}.{field}"), format!("unknown person '{p}'")))
-        }
-    };
+    let n = Names { c, at, home };
     match e {
         Effect::Misname {
             kind: k,
@@ -121,23 +138,23 @@ fn check_effect(
             on,
             ..
         } => {
-            kind("misname.kind", k)?;
-            kind("misname.as", as_kind)?;
-            on.iter().try_for_each(|f| furniture("misname.on", f))?;
+            n.kind("misname.kind", k)?;
+            n.kind("misname.as", as_kind)?;
+            on.iter().try_for_each(|f| n.furniture("misname.on", f))?;
         }
         Effect::Miss { kind: k, on, .. } => {
-            kind("miss.kind", k)?;
-            on.iter().try_for_each(|f| furniture("miss.on", f))?;
+            n.kind("miss.kind", k)?;
+            on.iter().try_for_each(|f| n.furniture("miss.on", f))?;
         }
         Effect::Hide {
             kind: k, range, on, ..
         } => {
-            kind("hide.kind", k)?;
+            n.kind("hide.kind", k)?;
             c.length(&format!("{at}.hide.range"), *range)?;
-            on.iter().try_for_each(|f| furniture("hide.on", f))?;
+            on.iter().try_for_each(|f| n.furniture("hide.on", f))?;
         }
         Effect::FailGrasp { .. } | Effect::Hit { .. } | Effect::Unstick {} => {}
-        Effect::Slip { kind: k } => k.iter().try_for_each(|k| kind("slip.kind", k))?,
+        Effect::Slip { kind: k } => k.iter().try_for_each(|k| n.kind("slip.kind", k))?,
         Effect::Move {
             object,
             kind: k,
@@ -146,46 +163,8 @@ fn check_effect(
             offset,
             plane,
         } => {
-            match (object, k) {
-                (Some(o), None) => {
-                    if !world.objects.iter().any(|x| &x.id == o) {
-                        return Err(c.invalid(
-                            format!("{at}.move.object"),
-                            format!("unknown object '{o}'"),
-                        ));
-                    }
-                }
-                (None, Some(k)) => kind("move.kind", k)?,
-                _ => {
-                    return Err(
-                        c.invalid(format!("{at}.move"), "name either \"object\" or \"kind\"")
-                    );
-                }
-            }
-            from.iter().try_for_each(|f| furniture("move.from", f))?;
-            furniture("move.to", to)?;
-            let f = home
-                .furniture(to)
-                .ok_or_else(|| c.invalid(format!("{at}.move.to"), "unknown furniture"))?;
-            if let Some(o) = offset
-                && (o.x.abs() > f.size.x / 2.0 || o.y.abs() > f.size.y / 2.0)
-            {
-                return Err(c.invalid(
-                    format!("{at}.move.offset"),
-                    format!(
-                        "({}, {}) is off the {} ({} x {} m)",
-                        o.x, o.y, to, f.size.x, f.size.y
-                    ),
-                ));
-            }
-            if let Some(p) = plane
-                && *p >= f.planes.len()
-            {
-                return Err(c.invalid(
-                    format!("{at}.move.plane"),
-                    format!("{to} has {} plane(s), counted from 0", f.planes.len()),
-                ));
-            }
+            check_moved(&n, object.as_deref(), k.as_deref(), world)?;
+            check_move_to(&n, from.as_deref(), to, offset.as_ref(), *plane)?;
         }
         Effect::Answer {
             person: p,
@@ -193,47 +172,96 @@ fn check_effect(
             style,
             furniture: f,
         } => {
-            p.iter().try_for_each(|p| person("answer.person", p))?;
+            p.iter().try_for_each(|p| n.person("answer.person", p))?;
             f.iter()
-                .try_for_each(|f| furniture("answer.furniture", f))?;
+                .try_for_each(|f| n.furniture("answer.furniture", f))?;
             match (text, style) {
                 (Some(t), None) if !t.trim().is_empty() => {}
                 (None, Some(_)) => {}
                 _ => {
-                    return Err(c.invalid(
-                        format!("{at}.answer"),
-                        "give either a \"text\" or a \"style\"",
-                    ));
+                    return Err(n.invalid("answer", "give either a \"text\" or a \"style\""));
                 }
             }
         }
-        Effect::Stand { at: f, .. } => furniture("stand.at", f)?,
+        Effect::Stand { at: f, .. } => n.furniture("stand.at", f)?,
         Effect::Fail { reason, action } => {
             if reason.trim().is_empty() {
-                return Err(c.invalid(format!("{at}.fail.reason"), "say why it fails"));
+                return Err(n.invalid("fail.reason", "say why it fails"));
             }
             if let Some(a) = action
                 && signature(a).is_none()
             {
-                return Err(c.invalid(format!("{at}.fail.action"), format!("unknown action '{a}'")));
+                return Err(n.invalid("fail.action", format!("unknown action '{a}'")));
             }
         }
         Effect::Silent {
             action: Some(a), ..
         } if signature(a).is_none() => {
-            return Err(c.invalid(
-                format!("{at}.silent.action"),
-                format!("unknown action '{a}'"),
-            ));
+            return Err(n.invalid("silent.action", format!("unknown action '{a}'")));
         }
         Effect::Silent { .. } => {}
         Effect::Say { person: p, text } => {
-            person("say.person", p)?;
+            n.person("say.person", p)?;
             if text.trim().is_empty() {
-                return Err(c.invalid(format!("{at}.say.text"), "say something"));
+                return Err(n.invalid("say.text", "say something"));
             }
         }
-        Effect::MovePerson { person: p, .. } => person("move_person.person", p)?,
+        Effect::MovePerson { person: p, .. } => n.person("move_person.person", p)?,
+    }
+    Ok(())
+}
+
+/// What a `move` moves: one object of the world, or things of a kind of the home.
+fn check_moved(
+    n: &Names,
+    object: Option<&str>,
+    kind: Option<&str>,
+    world: &World,
+) -> Result<(), DataError> {
+    match (object, kind) {
+        (Some(o), None) => {
+            if !world.objects.iter().any(|x| x.id == o) {
+                return Err(n.invalid("move.object", format!("unknown object '{o}'")));
+            }
+            Ok(())
+        }
+        (None, Some(k)) => n.kind("move.kind", k),
+        _ => Err(n.invalid("move", "name either \"object\" or \"kind\"")),
+    }
+}
+
+/// Where a `move` takes things: furniture of the home, and a place on it that is there.
+fn check_move_to(
+    n: &Names,
+    from: Option<&str>,
+    to: &str,
+    offset: Option<&Point2>,
+    plane: Option<usize>,
+) -> Result<(), DataError> {
+    from.iter().try_for_each(|f| n.furniture("move.from", f))?;
+    n.furniture("move.to", to)?;
+    let f = n
+        .home
+        .furniture(to)
+        .ok_or_else(|| n.invalid("move.to", "unknown furniture"))?;
+    if let Some(o) = offset
+        && (o.x.abs() > f.size.x / 2.0 || o.y.abs() > f.size.y / 2.0)
+    {
+        return Err(n.invalid(
+            "move.offset",
+            format!(
+                "({}, {}) is off the {} ({} x {} m)",
+                o.x, o.y, to, f.size.x, f.size.y
+            ),
+        ));
+    }
+    if let Some(p) = plane
+        && p >= f.planes.len()
+    {
+        return Err(n.invalid(
+            "move.plane",
+            format!("{to} has {} plane(s), counted from 0", f.planes.len()),
+        ));
     }
     Ok(())
 }
