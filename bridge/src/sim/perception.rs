@@ -4,9 +4,10 @@
 //! the schedule or the fault rates can make misname or miss a thing.
 
 use super::engine::{SeeingWhat, Sim};
+use super::faults::Vision;
 use super::geometry;
 use super::world::Whereabouts;
-use nalgebra::{Isometry2, Point3, Vector2};
+use nalgebra::{Isometry2, Isometry3, Point3, Vector2};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use steward_core::robot::{GripperState, Percept, SeenObject, SeenPlane};
@@ -21,100 +22,13 @@ impl Sim {
     pub(super) fn perceive(&mut self, moving: bool, sweep: bool) -> Percept {
         let base = self.base();
         let camera = self.camera(&base);
-        let vision = self.rates.vision.clone();
         let half_fov = if sweep && !moving {
             SWEEP_HALF_FOV
         } else {
-            vision.half_fov
+            self.rates.vision.half_fov
         };
-        let kinds: Vec<String> = self.home.kinds.iter().map(|k| k.id.clone()).collect();
-        let mut objects = Vec::new();
-        for i in 0..self.world.objects.len() {
-            let o = &self.world.objects[i];
-            let Some(p) = self.object_point(o) else {
-                continue;
-            };
-            let on = match &o.location {
-                Whereabouts::On { furniture, .. } => Some(furniture.clone()),
-                _ => None,
-            };
-            let kind = o.kind.clone();
-            let q = camera.inverse_transform_point(&p);
-            let Some(range) = in_view(&q, half_fov, vision.max_range) else {
-                continue;
-            };
-            let mut label = kind.clone();
-            let mut forced_label = false;
-            let mut hidden = false;
-            for effect in self.seeing_for(&kind, on.as_deref()) {
-                match effect {
-                    SeeingWhat::Miss => hidden = true,
-                    SeeingWhat::Hide(r) => hidden |= range > r,
-                    SeeingWhat::Misname(as_kind) => {
-                        if !forced_label {
-                            label = as_kind;
-                            forced_label = true;
-                        }
-                    }
-                }
-            }
-            let rng = &mut self.rng_vision;
-            let sure = range_factor(range, vision.sure_range, vision.max_range);
-            let detect =
-                sure * if moving { vision.moving_detect } else { 1.0 } * (1.0 - vision.miss);
-            let roll: f64 = rng.random();
-            if hidden || roll >= detect {
-                continue;
-            }
-            let misname = vision.misname * (0.5 + range / vision.sure_range);
-            let roll: f64 = rng.random();
-            if !forced_label && roll < misname && kinds.len() > 1 {
-                let others: Vec<&String> = kinds.iter().filter(|k| **k != kind).collect();
-                label = others[rng.random_range(0..others.len())].clone();
-            }
-            let sigma = vision.noise * range.max(0.3) * if moving { 3.0 } else { 1.0 };
-            let position = Point3::new(
-                q.x + gauss(rng, sigma),
-                q.y + gauss(rng, sigma),
-                q.z + gauss(rng, sigma),
-            );
-            let mut confidence = 0.6 + 0.35 * sure;
-            if moving {
-                confidence *= 0.85;
-            }
-            if label != kind {
-                confidence *= 0.8;
-            }
-            confidence = (confidence + rng.random_range(-0.04..=0.04)).clamp(0.05, 0.99);
-            objects.push(SeenObject {
-                label,
-                position,
-                confidence,
-            });
-        }
-        let mut planes = Vec::new();
-        for f in self.home.placements() {
-            for h in &f.planes {
-                let q = camera.inverse_transform_point(&Point3::new(f.pose.x, f.pose.y, *h));
-                let Some(range) = in_view(&q, half_fov, vision.max_range) else {
-                    continue;
-                };
-                let rng = &mut self.rng_vision;
-                let roll: f64 = rng.random();
-                if moving && roll >= 0.8 {
-                    continue;
-                }
-                let sigma = vision.noise * range.max(0.3);
-                planes.push(SeenPlane {
-                    centre: Point3::new(
-                        q.x + gauss(rng, sigma),
-                        q.y + gauss(rng, sigma),
-                        q.z + gauss(rng, sigma * 0.3),
-                    ),
-                    height: h + gauss(rng, 0.003),
-                });
-            }
-        }
+        let objects = self.see_objects(&camera, half_fov, moving);
+        let planes = self.see_planes(&camera, half_fov, moving);
         let holding = self.world.robot.holding.is_some();
         let pressure = if holding {
             (GRIP_PRESSURE + gauss(&mut self.rng_vision, 0.05)).max(0.0)
@@ -141,6 +55,106 @@ impl Sim {
             basket: Some(self.world.robot.basket.len() as u32),
             place: (!moving).then(|| self.world.robot.place.clone()),
         }
+    }
+
+    /// The things the recogniser finds in the camera's view, in the world's order.
+    fn see_objects(
+        &mut self,
+        camera: &Isometry3<f64>,
+        half_fov: f64,
+        moving: bool,
+    ) -> Vec<SeenObject> {
+        let vision = self.rates.vision.clone();
+        let kinds: Vec<String> = self.home.kinds.iter().map(|k| k.id.clone()).collect();
+        let mut objects = Vec::new();
+        for i in 0..self.world.objects.len() {
+            let o = &self.world.objects[i];
+            let Some(p) = self.object_point(o) else {
+                continue;
+            };
+            let on = match &o.location {
+                Whereabouts::On { furniture, .. } => Some(furniture.clone()),
+                _ => None,
+            };
+            let kind = o.kind.clone();
+            let q = camera.inverse_transform_point(&p);
+            let Some(range) = in_view(&q, half_fov, vision.max_range) else {
+                continue;
+            };
+            let sighting = self.scheduled_sight(kind, on.as_deref(), q, range);
+            if let Some(seen) = recognise(&mut self.rng_vision, &vision, &kinds, sighting, moving) {
+                objects.push(seen);
+            }
+        }
+        objects
+    }
+
+    /// A thing in view as the schedule's vision effects in force leave it: hidden, or
+    /// misnamed by the first effect that names it otherwise.
+    fn scheduled_sight(
+        &self,
+        kind: String,
+        on: Option<&str>,
+        q: Point3<f64>,
+        range: f64,
+    ) -> Sighting {
+        let mut label = kind.clone();
+        let mut forced_label = false;
+        let mut hidden = false;
+        for effect in self.seeing_for(&kind, on) {
+            match effect {
+                SeeingWhat::Miss => hidden = true,
+                SeeingWhat::Hide(r) => hidden |= range > r,
+                SeeingWhat::Misname(as_kind) => {
+                    if !forced_label {
+                        label = as_kind;
+                        forced_label = true;
+                    }
+                }
+            }
+        }
+        Sighting {
+            kind,
+            label,
+            forced_label,
+            hidden,
+            q,
+            range,
+        }
+    }
+
+    /// The planes of the furniture in the camera's view; while driving, some are lost.
+    fn see_planes(
+        &mut self,
+        camera: &Isometry3<f64>,
+        half_fov: f64,
+        moving: bool,
+    ) -> Vec<SeenPlane> {
+        let vision = &self.rates.vision;
+        let mut planes = Vec::new();
+        for f in self.home.placements() {
+            for h in &f.planes {
+                let q = camera.inverse_transform_point(&Point3::new(f.pose.x, f.pose.y, *h));
+                let Some(range) = in_view(&q, half_fov, vision.max_range) else {
+                    continue;
+                };
+                let rng = &mut self.rng_vision;
+                let roll: f64 = rng.random();
+                if moving && roll >= 0.8 {
+                    continue;
+                }
+                let sigma = vision.noise * range.max(0.3);
+                planes.push(SeenPlane {
+                    centre: Point3::new(
+                        q.x + gauss(rng, sigma),
+                        q.y + gauss(rng, sigma),
+                        q.z + gauss(rng, sigma * 0.3),
+                    ),
+                    height: h + gauss(rng, 0.003),
+                });
+            }
+        }
+        planes
     }
 
     /// What a camera faster than the simulator's own steps would see now: a percept
@@ -195,6 +209,69 @@ impl Sim {
             None => geometry::camera_pose(base, b.camera_ahead, b.camera_height, 0.35),
         }
     }
+}
+
+/// A thing in the camera's view (at `q` in the camera frame, `range` away), before the
+/// recogniser: its kind, the label the schedule forces (else its kind), and whether the
+/// schedule hides it.
+struct Sighting {
+    kind: String,
+    label: String,
+    forced_label: bool,
+    hidden: bool,
+    q: Point3<f64>,
+    range: f64,
+}
+
+/// What the recogniser makes of a thing in view: nothing (missed), or a label (now and
+/// then another kind's, unless the schedule forced one), a noisy position and a
+/// confidence.
+fn recognise(
+    rng: &mut ChaCha8Rng,
+    vision: &Vision,
+    kinds: &[String],
+    s: Sighting,
+    moving: bool,
+) -> Option<SeenObject> {
+    let Sighting {
+        kind,
+        mut label,
+        forced_label,
+        hidden,
+        q,
+        range,
+    } = s;
+    let sure = range_factor(range, vision.sure_range, vision.max_range);
+    let detect = sure * if moving { vision.moving_detect } else { 1.0 } * (1.0 - vision.miss);
+    let roll: f64 = rng.random();
+    if hidden || roll >= detect {
+        return None;
+    }
+    let misname = vision.misname * (0.5 + range / vision.sure_range);
+    let roll: f64 = rng.random();
+    if !forced_label && roll < misname && kinds.len() > 1 {
+        let others: Vec<&String> = kinds.iter().filter(|k| **k != kind).collect();
+        label = others[rng.random_range(0..others.len())].clone();
+    }
+    let sigma = vision.noise * range.max(0.3) * if moving { 3.0 } else { 1.0 };
+    let position = Point3::new(
+        q.x + gauss(rng, sigma),
+        q.y + gauss(rng, sigma),
+        q.z + gauss(rng, sigma),
+    );
+    let mut confidence = 0.6 + 0.35 * sure;
+    if moving {
+        confidence *= 0.85;
+    }
+    if label != kind {
+        confidence *= 0.8;
+    }
+    confidence = (confidence + rng.random_range(-0.04..=0.04)).clamp(0.05, 0.99);
+    Some(SeenObject {
+        label,
+        position,
+        confidence,
+    })
 }
 
 /// The planar range of a point in the camera frame if it is in the field of view.
