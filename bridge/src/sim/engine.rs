@@ -12,13 +12,13 @@ use super::faults::{FaultRates, PeopleFault};
 use super::geometry::{self, Body};
 use super::schedule::{AnswerStyle, At, Report, Until};
 use super::script::Script;
-use super::world::{ObjectState, PersonState, RobotTruth, Said, Side, Whereabouts, World};
-use nalgebra::{Isometry2, Point3};
+use super::world::{Said, Side, World};
+use nalgebra::Isometry2;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use std::collections::BTreeMap;
 use steward_core::DataError;
-use steward_core::home::{Home, Location, Pose2};
+use steward_core::home::Home;
 use steward_core::robot::{ActionId, ActionReport, ActionRequest, Heard, Met, Outcome, Percept};
 
 /// What the simulated robot sends, in order.
@@ -138,77 +138,6 @@ pub(super) enum Finish {
     Done(super::actions::Deed),
 }
 
-/// The simulator's world at its start: the robot at the world's start (else the
-/// arena's), the things and people where the arena's world (steward-core's) says,
-/// nothing delivered yet.
-fn first_world(home: &Home, truth: &steward_core::World) -> World {
-    let begin = truth.robot.as_ref().unwrap_or(&home.robot);
-    let start = geometry::iso(&begin.pose);
-    World {
-        time: 0.0,
-        robot: RobotTruth {
-            pose: geometry::pose(&start),
-            place: begin.start.clone(),
-            side: None,
-            lifter: None,
-            holding: None,
-            gripper_closed: false,
-            lifted: false,
-            stepped_back: false,
-            arm_extended: false,
-            arm_stuck: false,
-            basket: Vec::new(),
-            facing: None,
-        },
-        objects: truth
-            .objects
-            .iter()
-            .map(|o| ObjectState {
-                id: o.id.clone(),
-                kind: o.kind.clone(),
-                location: Whereabouts::On {
-                    furniture: o.on.clone(),
-                    plane: o.plane.unwrap_or_else(|| {
-                        home.furniture(&o.on)
-                            .map_or(0, |f| f.planes.len().saturating_sub(1))
-                    }),
-                    offset: o.offset,
-                },
-                called: None,
-            })
-            .collect(),
-        people: truth.people.iter().map(|p| person_state(home, p)).collect(),
-        deliveries: Vec::new(),
-        actions: 0,
-        said: Vec::new(),
-        running: None,
-        record: Default::default(),
-    }
-}
-
-/// A person of the world as the simulator keeps them: the name they give (a person of
-/// the arena gives their first), their looks in the laws' words.
-fn person_state(home: &Home, p: &steward_core::world::PersonTruth) -> PersonState {
-    use steward_core::world::look_term;
-    let name = p
-        .name
-        .clone()
-        .or_else(|| home.person(&p.id).and_then(|k| k.names.first().cloned()));
-    PersonState {
-        id: p.id.clone(),
-        pose: p.pose,
-        name,
-        gesture: p.gesture.as_deref().map(look_term),
-        posture: p.posture.as_deref().map(look_term),
-        clothes: p
-            .clothes
-            .iter()
-            .map(|c| (look_term(&c.colour), look_term(&c.garment)))
-            .collect(),
-        then: p.then,
-    }
-}
-
 impl Sim {
     pub fn new(config: &SimConfig) -> Result<Sim, DataError> {
         config.world.check(&config.home, "<world>")?;
@@ -229,7 +158,7 @@ impl Sim {
             rng.set_stream(n);
             rng
         };
-        let world = first_world(&home, &config.world);
+        let world = super::first::first_world(&home, &config.world);
         Ok(Sim {
             script: Script::new(config.schedule.rules.clone()),
             home,
@@ -570,69 +499,6 @@ impl Sim {
         let n = self.people_occasions.entry(kind).or_insert(0);
         *n += 1;
         *n <= self.rates.people.first.of(kind)
-    }
-
-    pub(super) fn base(&self) -> Isometry2<f64> {
-        geometry::iso(&self.world.robot.pose)
-    }
-
-    /// Where the person a request's symbol names stands now (by its track, else by id).
-    pub(super) fn person_pose(&self, request: &ActionRequest, symbol: &str) -> Option<Pose2> {
-        self.resolve(request, symbol)
-            .map(|i| self.world.people[i].pose)
-    }
-
-    /// The furniture the robot stands at.
-    pub(super) fn at_furniture(&self) -> Option<Location> {
-        self.home.furniture(&self.world.robot.place).cloned()
-    }
-
-    pub(super) fn object_index(&self, id: &str) -> Option<usize> {
-        self.world.objects.iter().position(|o| o.id == id)
-    }
-
-    /// Where a thing is on the map, when it is on furniture or the floor.
-    pub(super) fn object_point(&self, o: &ObjectState) -> Option<Point3<f64>> {
-        let h = self.body.object_half_height;
-        match &o.location {
-            Whereabouts::On {
-                furniture,
-                plane,
-                offset,
-            } => {
-                let f = self.home.furniture(furniture)?;
-                let p = geometry::on_map(f, offset);
-                let z = f.planes.get(*plane).copied().unwrap_or(0.0);
-                Some(Point3::new(p.x, p.y, z + h))
-            }
-            Whereabouts::Floor { x, y } => Some(Point3::new(*x, *y, h)),
-            _ => None,
-        }
-    }
-
-    /// The lifter's height, when set.
-    pub(super) fn lifter_height(&self) -> Option<f64> {
-        let plane = self.world.robot.lifter.as_deref()?;
-        self.home
-            .planes()
-            .find(|(p, _, _)| p == plane)
-            .map(|(_, _, h)| h)
-    }
-
-    /// The gripper's rest point on the map.
-    pub(super) fn gripper_point(&self) -> Point3<f64> {
-        let b = &self.body;
-        let ahead = if self.world.robot.arm_extended {
-            b.gripper_ahead_extended
-        } else {
-            b.gripper_ahead
-        };
-        let lift = if self.world.robot.lifted { 0.1 } else { 0.0 };
-        let height = self
-            .lifter_height()
-            .map_or(b.gripper_rest_height, |h| h + b.object_half_height)
-            + lift;
-        geometry::gripper_point(&self.base(), ahead, height)
     }
 
     /// The vision effect in force on a thing of `kind` on `on`, first given first.
