@@ -129,21 +129,7 @@ impl Sim {
             }),
             Effect::FailGrasp { report, reason } => self.armed.grasp = Some((report, reason)),
             Effect::Hit { reason, stuck } => self.armed.hit = Some((reason, stuck)),
-            Effect::Slip { kind } => {
-                // A slip armed while already driving happens on this drive.
-                let driving = self
-                    .running
-                    .as_ref()
-                    .is_some_and(|r| r.request.call.name == "moveto");
-                if driving && !self.world.robot.basket.is_empty() {
-                    if let Some(r) = &mut self.running {
-                        r.events.push((r.duration * 0.5, Mid::Slip(kind)));
-                        r.events.sort_by(|a, b| a.0.total_cmp(&b.0));
-                    }
-                } else {
-                    self.armed.slip = Some(kind);
-                }
-            }
+            Effect::Slip { kind } => self.arm_slip(kind),
             Effect::Move {
                 object,
                 kind,
@@ -151,26 +137,7 @@ impl Sim {
                 to,
                 offset,
                 plane,
-            } => {
-                let found = self.world.objects.iter().position(|o| {
-                    let on_from = match (&o.location, &from) {
-                        (Whereabouts::On { furniture, .. }, Some(f)) => furniture == f,
-                        (Whereabouts::On { .. } | Whereabouts::Floor { .. }, None) => true,
-                        _ => false,
-                    };
-                    on_from
-                        && (object.as_deref() == Some(o.id.as_str())
-                            || kind.as_deref() == Some(o.kind.as_str()))
-                });
-                match found {
-                    Some(i) => self.place_object(i, &to, offset, plane),
-                    None => self.note(format!(
-                        "move: no {} {}to move to {to}",
-                        object.or(kind).unwrap_or_default(),
-                        from.map(|f| format!("on {f} ")).unwrap_or_default()
-                    )),
-                }
-            }
+            } => self.scripted_move(object, kind, from, to, offset, plane),
             Effect::Answer {
                 person,
                 text,
@@ -209,6 +176,54 @@ impl Sim {
                     p.pose = pose;
                 }
             }
+        }
+    }
+
+    /// A slip armed while already driving (with something in the basket) happens on
+    /// this drive; otherwise on the next.
+    fn arm_slip(&mut self, kind: Option<String>) {
+        let driving = self
+            .running
+            .as_ref()
+            .is_some_and(|r| r.request.call.name == "moveto");
+        if driving && !self.world.robot.basket.is_empty() {
+            if let Some(r) = &mut self.running {
+                r.events.push((r.duration * 0.5, Mid::Slip(kind)));
+                r.events.sort_by(|a, b| a.0.total_cmp(&b.0));
+            }
+        } else {
+            self.armed.slip = Some(kind);
+        }
+    }
+
+    /// A scheduled `move`: the first thing that fits (the object, or one of the kind, on
+    /// `from` if given, else on any furniture or the floor) goes to `to`; none, a note.
+    fn scripted_move(
+        &mut self,
+        object: Option<String>,
+        kind: Option<String>,
+        from: Option<String>,
+        to: String,
+        offset: Option<Point2>,
+        plane: Option<usize>,
+    ) {
+        let found = self.world.objects.iter().position(|o| {
+            let on_from = match (&o.location, &from) {
+                (Whereabouts::On { furniture, .. }, Some(f)) => furniture == f,
+                (Whereabouts::On { .. } | Whereabouts::Floor { .. }, None) => true,
+                _ => false,
+            };
+            on_from
+                && (object.as_deref() == Some(o.id.as_str())
+                    || kind.as_deref() == Some(o.kind.as_str()))
+        });
+        match found {
+            Some(i) => self.place_object(i, &to, offset, plane),
+            None => self.note(format!(
+                "move: no {} {}to move to {to}",
+                object.or(kind).unwrap_or_default(),
+                from.map(|f| format!("on {f} ")).unwrap_or_default()
+            )),
         }
     }
 
