@@ -73,58 +73,10 @@ pub fn spawn(bridge: &BridgeConfig, config: SimConfig) -> Result<SimHandle, Brid
     let sim = Arc::new(Mutex::new(sim));
     let (tx, rx) = channel();
     let declared = subscribe(&session, &keys, &tx)?;
-    let publisher = |key: String, block: bool| -> Result<Publisher<'static>, BridgeError> {
-        let congestion = if block {
-            CongestionControl::Block
-        } else {
-            CongestionControl::Drop
-        };
-        session
-            .declare_publisher(key.clone())
-            .congestion_control(congestion)
-            .wait()
-            .map_err(|e| BridgeError::zenoh(format!("declaring a publisher on {key}"), e))
-    };
-    let outlets = Outlets {
-        result: publisher(keys.result(), true)?,
-        progress: publisher(keys.progress(), true)?,
-        percept: publisher(keys.percept(), false)?,
-        heard: publisher(keys.heard(), true)?,
-    };
-    // A reasoner that connects, or comes back after the network dropped, learns at once
-    // where the robot stands and what it carries, even while the robot is idle.
-    let listened = tx.clone();
-    outlets
-        .percept
-        .matching_listener()
-        .callback(move |status| {
-            if status.matching() {
-                let _ = listened.send(Incoming::Listened);
-            }
-        })
-        .background()
-        .wait()
-        .map_err(|e| {
-            BridgeError::zenoh(format!("watching who listens to {}", keys.percept()), e)
-        })?;
-    let world_sim = sim.clone();
-    let queryable = session
-        .declare_queryable(keys.world())
-        .callback(move |query| {
-            let payload = world_to_wire(&lock(&world_sim).world());
-            let _ = query.reply(query.key_expr().clone(), payload).wait();
-        })
-        .wait()
-        .map_err(|e| BridgeError::zenoh(format!("declaring the queryable {}", keys.world()), e))?;
-    let state_sim = sim.clone();
-    let state = session
-        .declare_queryable(keys.state())
-        .callback(move |query| {
-            let payload = wire::encode(&state_to_wire(&lock(&state_sim).robot_state()));
-            let _ = query.reply(query.key_expr().clone(), payload).wait();
-        })
-        .wait()
-        .map_err(|e| BridgeError::zenoh(format!("declaring the queryable {}", keys.state()), e))?;
+    let outlets = declare_outlets(&session, &keys)?;
+    tell_listeners(&outlets, &keys, &tx)?;
+    let queryable = answer_world(&session, &keys, &sim)?;
+    let state = answer_state(&session, &keys, &sim)?;
     // The token comes last: whoever sees it can send at once.
     let token = session
         .liveliness()
@@ -166,6 +118,84 @@ pub fn spawn(bridge: &BridgeConfig, config: SimConfig) -> Result<SimHandle, Brid
         endpoint: bridge.listen.as_ref().and_then(|l| l.first().cloned()),
         prefix: keys.prefix().to_string(),
     })
+}
+
+/// The publishers of what the robot sends: results, progress and speech wait for room;
+/// percepts are dropped when the network is congested.
+fn declare_outlets(session: &Session, keys: &Keys) -> Result<Outlets, BridgeError> {
+    let publisher = |key: String, block: bool| -> Result<Publisher<'static>, BridgeError> {
+        let congestion = if block {
+            CongestionControl::Block
+        } else {
+            CongestionControl::Drop
+        };
+        session
+            .declare_publisher(key.clone())
+            .congestion_control(congestion)
+            .wait()
+            .map_err(|e| BridgeError::zenoh(format!("declaring a publisher on {key}"), e))
+    };
+    Ok(Outlets {
+        result: publisher(keys.result(), true)?,
+        progress: publisher(keys.progress(), true)?,
+        percept: publisher(keys.percept(), false)?,
+        heard: publisher(keys.heard(), true)?,
+    })
+}
+
+/// A reasoner that connects, or comes back after the network dropped, learns at once
+/// where the robot stands and what it carries, even while the robot is idle.
+fn tell_listeners(
+    outlets: &Outlets,
+    keys: &Keys,
+    tx: &Sender<Incoming>,
+) -> Result<(), BridgeError> {
+    let listened = tx.clone();
+    outlets
+        .percept
+        .matching_listener()
+        .callback(move |status| {
+            if status.matching() {
+                let _ = listened.send(Incoming::Listened);
+            }
+        })
+        .background()
+        .wait()
+        .map_err(|e| BridgeError::zenoh(format!("watching who listens to {}", keys.percept()), e))
+}
+
+/// Answers a query for the world's truth (`sim/world`).
+fn answer_world(
+    session: &Session,
+    keys: &Keys,
+    sim: &Arc<Mutex<Sim>>,
+) -> Result<Queryable<()>, BridgeError> {
+    let world_sim = sim.clone();
+    session
+        .declare_queryable(keys.world())
+        .callback(move |query| {
+            let payload = world_to_wire(&lock(&world_sim).world());
+            let _ = query.reply(query.key_expr().clone(), payload).wait();
+        })
+        .wait()
+        .map_err(|e| BridgeError::zenoh(format!("declaring the queryable {}", keys.world()), e))
+}
+
+/// Answers a query for the robot's account of itself (`robot/state`).
+fn answer_state(
+    session: &Session,
+    keys: &Keys,
+    sim: &Arc<Mutex<Sim>>,
+) -> Result<Queryable<()>, BridgeError> {
+    let state_sim = sim.clone();
+    session
+        .declare_queryable(keys.state())
+        .callback(move |query| {
+            let payload = wire::encode(&state_to_wire(&lock(&state_sim).robot_state()));
+            let _ = query.reply(query.key_expr().clone(), payload).wait();
+        })
+        .wait()
+        .map_err(|e| BridgeError::zenoh(format!("declaring the queryable {}", keys.state()), e))
 }
 
 /// Starts the simulator in this process, listening on a free loopback port under the
