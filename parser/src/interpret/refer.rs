@@ -176,29 +176,7 @@ pub(crate) fn np(t: &Term, vocab: &Vocabulary) -> Result<Np, Problem> {
         },
         // "Two cokes": as many indefinite things, each a thing of its own (a conjunction
         // of the same indefinite twice is two things, `Builder::things`).
-        (lf::NUMBER, [count, noun]) => {
-            let word = data(count)?;
-            let k = lf::NUMBERS
-                .iter()
-                .find(|(w, _)| *w == word)
-                .map(|(_, k)| *k)
-                .ok_or_else(|| meaningless(t))?;
-            let one = Term::app(Term::constant(lf::A), (*noun).clone());
-            let (head, looks) = noun_head(noun, lf::A, vocab)?;
-            if !matches!(head, Head::Things(_)) {
-                return Err(Problem::argument(
-                    &word,
-                    "I can take a number of things, but not of people: name each person",
-                ));
-            }
-            let item = Np {
-                head,
-                restrictions: Vec::new(),
-                looks,
-                term: one,
-            };
-            simple(Head::Many(vec![item; k]))
-        }
+        (lf::NUMBER, [count, noun]) => simple(number(t, count, noun, vocab)?),
         (det @ (lf::A | lf::THE | lf::ALL), [noun]) => {
             let (head, looks) = noun_head(noun, det, vocab)?;
             Ok(Np {
@@ -206,38 +184,70 @@ pub(crate) fn np(t: &Term, vocab: &Vocabulary) -> Result<Np, Problem> {
                 ..simple(head)?
             })
         }
-        (lf::LOC, [inner, place]) => {
-            let mut base = np(inner, vocab)?;
-            // "The name of the person, in the kitchen": the person is in the kitchen.
-            let mut target = &mut base;
-            while let Head::Info { about: inner, .. } | Head::QuestionOf(inner) = &mut target.head {
-                target = inner;
-            }
-            let p = place_expr(place, vocab)?;
-            if p.negated {
-                return Err(Problem::Unsupported(Unsupported::Statement));
-            }
-            let place = resolve_place(&p.place).ok_or_else(|| Problem::place(&p.place, vocab))?;
-            target.restrictions.push(Restriction {
-                preposition: p.preposition,
-                place,
-            });
-            base.term = t.clone();
-            Ok(base)
-        }
-        (lf::AND, [l, r]) => {
-            let mut all = Vec::new();
-            for side in [l, r] {
-                let n = np(side, vocab)?;
-                match n.head {
-                    Head::Many(items) if n.restrictions.is_empty() => all.extend(items),
-                    _ => all.push(n),
-                }
-            }
-            simple(Head::Many(all))
-        }
+        (lf::LOC, [inner, place]) => located(t, inner, place, vocab),
+        (lf::AND, [l, r]) => simple(conjunction(l, r, vocab)?),
         _ => Err(meaningless(t)),
     }
+}
+
+/// `number(two, coke)`: so many things, each an indefinite thing of its own.
+fn number(t: &Term, count: &Term, noun: &Term, vocab: &Vocabulary) -> Result<Head, Problem> {
+    let word = data(count)?;
+    let k = lf::NUMBERS
+        .iter()
+        .find(|(w, _)| *w == word)
+        .map(|(_, k)| *k)
+        .ok_or_else(|| meaningless(t))?;
+    let one = Term::app(Term::constant(lf::A), noun.clone());
+    let (head, looks) = noun_head(noun, lf::A, vocab)?;
+    if !matches!(head, Head::Things(_)) {
+        return Err(Problem::argument(
+            &word,
+            "I can take a number of things, but not of people: name each person",
+        ));
+    }
+    let item = Np {
+        head,
+        restrictions: Vec::new(),
+        looks,
+        term: one,
+    };
+    Ok(Head::Many(vec![item; k]))
+}
+
+/// `loc(NP, PLACE)`: the noun phrase, restricted to the place.
+fn located(t: &Term, inner: &Term, place: &Term, vocab: &Vocabulary) -> Result<Np, Problem> {
+    let mut base = np(inner, vocab)?;
+    // "The name of the person, in the kitchen": the person is in the kitchen.
+    let mut target = &mut base;
+    while let Head::Info { about: inner, .. } | Head::QuestionOf(inner) = &mut target.head {
+        target = inner;
+    }
+    let p = place_expr(place, vocab)?;
+    if p.negated {
+        return Err(Problem::Unsupported(Unsupported::Statement));
+    }
+    let place = resolve_place(&p.place).ok_or_else(|| Problem::place(&p.place, vocab))?;
+    target.restrictions.push(Restriction {
+        preposition: p.preposition,
+        place,
+    });
+    base.term = t.clone();
+    Ok(base)
+}
+
+/// `and(x, y)`: the things and people of both sides, a side that is itself a list
+/// (with nothing said of where) flattened into it.
+fn conjunction(l: &Term, r: &Term, vocab: &Vocabulary) -> Result<Head, Problem> {
+    let mut all = Vec::new();
+    for side in [l, r] {
+        let n = np(side, vocab)?;
+        match n.head {
+            Head::Many(items) if n.restrictions.is_empty() => all.extend(items),
+            _ => all.push(n),
+        }
+    }
+    Ok(Head::Many(all))
 }
 
 /// A symbol of the lexicon's, where the laws' words stand (`topic(time)`).
