@@ -148,31 +148,7 @@ fn apply(doc: &mut Value, e: &Edit, extra: &[&str]) {
     pool.extend(extra.iter().map(|s| s.to_string()));
     match e {
         Edit::Remove(i) | Edit::Duplicate(i) | Edit::RenameKey(i, _) => {
-            let path = pick(i);
-            let Some((last, parent)) = path.split_last() else {
-                return;
-            };
-            let Some(parent) = get_mut(doc, parent) else {
-                return;
-            };
-            match (e, last, parent) {
-                (Edit::Remove(_), Step::Key(k), Value::Object(m)) => {
-                    m.remove(k);
-                }
-                (Edit::Remove(_), Step::At(i), Value::Array(a)) => {
-                    a.remove(*i);
-                }
-                (Edit::Duplicate(_), Step::At(i), Value::Array(a)) => {
-                    let copy = a[*i].clone();
-                    a.insert(*i, copy);
-                }
-                (Edit::RenameKey(_, k), Step::Key(old), Value::Object(m)) => {
-                    if let Some(v) = m.remove(old) {
-                        m.insert(pool[k.index(pool.len())].clone(), v);
-                    }
-                }
-                _ => {}
-            }
+            in_parent(doc, e, &pick(i), &pool)
         }
         Edit::Copy(to, from) => {
             let value = get(doc, &pick(from)).cloned().unwrap_or(Value::Null);
@@ -200,29 +176,70 @@ fn apply(doc: &mut Value, e: &Edit, extra: &[&str]) {
         Edit::Null(at) => set(doc, &pick(at), Value::Null),
         Edit::Flip(at) => {
             let path = pick(at);
-            let flipped = match get(doc, &path) {
-                Some(Value::Bool(b)) => Value::Bool(!b),
-                Some(Value::Number(_)) => Value::String("1".into()),
-                Some(Value::String(s)) => s
-                    .parse::<f64>()
-                    .ok()
-                    .and_then(serde_json::Number::from_f64)
-                    .map_or(Value::Bool(true), Value::Number),
-                Some(Value::Array(a)) => a.first().cloned().unwrap_or(Value::Null),
-                Some(Value::Object(_)) => Value::Array(vec![]),
-                Some(Value::Null) | None => Value::Bool(false),
-            };
+            let flipped = flipped(get(doc, &path));
             set(doc, &path, flipped);
         }
         Edit::Empty(at) => {
             let path = pick(at);
-            let empty = match get(doc, &path) {
-                Some(Value::Array(_)) => Value::Array(vec![]),
-                Some(Value::Object(_)) => Value::Object(Map::new()),
-                _ => Value::String(String::new()),
-            };
+            let empty = emptied(get(doc, &path));
             set(doc, &path, empty);
         }
+    }
+}
+
+/// The edits made in the parent of the value at `path`: the value removed, duplicated
+/// (in an array), or its key renamed to a string of `pool`.
+fn in_parent(doc: &mut Value, e: &Edit, path: &[Step], pool: &[String]) {
+    let Some((last, parent)) = path.split_last() else {
+        return;
+    };
+    let Some(parent) = get_mut(doc, parent) else {
+        return;
+    };
+    match (e, last, parent) {
+        (Edit::Remove(_), Step::Key(k), Value::Object(m)) => {
+            m.remove(k);
+        }
+        (Edit::Remove(_), Step::At(i), Value::Array(a)) => {
+            a.remove(*i);
+        }
+        (Edit::Duplicate(_), Step::At(i), Value::Array(a)) => {
+            let copy = a[*i].clone();
+            a.insert(*i, copy);
+        }
+        (Edit::RenameKey(_, k), Step::Key(old), Value::Object(m)) => {
+            if let Some(v) = m.remove(old) {
+                m.insert(pool[k.index(pool.len())].clone(), v);
+            }
+        }
+        _ => {}
+    }
+}
+
+/// The value as another type, or the other boolean: a numeral becomes its number (any
+/// other string `true`), a number `"1"`, a list its first item, a map an empty list,
+/// null `false`.
+fn flipped(v: Option<&Value>) -> Value {
+    match v {
+        Some(Value::Bool(b)) => Value::Bool(!b),
+        Some(Value::Number(_)) => Value::String("1".into()),
+        Some(Value::String(s)) => s
+            .parse::<f64>()
+            .ok()
+            .and_then(serde_json::Number::from_f64)
+            .map_or(Value::Bool(true), Value::Number),
+        Some(Value::Array(a)) => a.first().cloned().unwrap_or(Value::Null),
+        Some(Value::Object(_)) => Value::Array(vec![]),
+        Some(Value::Null) | None => Value::Bool(false),
+    }
+}
+
+/// The empty value of the same type (an empty string for anything but a list or a map).
+fn emptied(v: Option<&Value>) -> Value {
+    match v {
+        Some(Value::Array(_)) => Value::Array(vec![]),
+        Some(Value::Object(_)) => Value::Object(Map::new()),
+        _ => Value::String(String::new()),
     }
 }
 
