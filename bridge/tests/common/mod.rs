@@ -3,6 +3,8 @@
 
 #![allow(dead_code)]
 
+pub mod gpsr;
+
 use nalgebra::Point3;
 use std::sync::atomic::{AtomicU64, Ordering};
 use steward_bridge::sim::{Output, Sim, SimConfig};
