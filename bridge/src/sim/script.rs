@@ -2,7 +2,7 @@
 //! effects, and what each effect does to the simulated world.
 
 use super::engine::{Forced, Mid, Seeing, SeeingWhat, Sim};
-use super::schedule::{At, Effect, Rule, Sort, signature};
+use super::schedule::{AnswerStyle, At, Effect, Rule, Sort, signature};
 use super::world::Whereabouts;
 use rand::Rng;
 use steward_core::home::{Home, Point2};
@@ -143,14 +143,7 @@ impl Sim {
                 text,
                 style,
                 furniture,
-            } => {
-                let forced = match (text, style) {
-                    (Some(t), _) => Forced::Text(t),
-                    (None, Some(s)) => Forced::Style(s, furniture),
-                    (None, None) => return,
-                };
-                self.armed.answers.push((person, forced));
-            }
+            } => self.arm_answer(person, text, style, furniture),
             Effect::Stand { at, side, once } => self.armed.stand.push((at, side, once)),
             Effect::Fail {
                 reason,
@@ -194,6 +187,23 @@ impl Sim {
         } else {
             self.armed.slip = Some(kind);
         }
+    }
+
+    /// A forced answer, its text or its style, waits for the next person asked where a
+    /// thing is (`person` alone, if given); one with neither is no answer.
+    fn arm_answer(
+        &mut self,
+        person: Option<String>,
+        text: Option<String>,
+        style: Option<AnswerStyle>,
+        furniture: Option<String>,
+    ) {
+        let forced = match (text, style) {
+            (Some(t), _) => Forced::Text(t),
+            (None, Some(s)) => Forced::Style(s, furniture),
+            (None, None) => return,
+        };
+        self.armed.answers.push((person, forced));
     }
 
     /// A scheduled `move`: the first thing that fits (the object, or one of the kind, on

@@ -1,7 +1,7 @@
 //! Checking a schedule against the home: every kind, furniture, person, action and
 //! number it names, with the path to a bad one.
 
-use super::{ACTIONS, Effect, Rule, Sort, Trigger, signature};
+use super::{ACTIONS, AnswerStyle, Effect, Rule, Sort, Trigger, signature};
 use crate::sim::load::Checker;
 use steward_core::DataError;
 use steward_core::World;
@@ -171,18 +171,13 @@ fn check_effect(
             text,
             style,
             furniture: f,
-        } => {
-            p.iter().try_for_each(|p| n.person("answer.person", p))?;
-            f.iter()
-                .try_for_each(|f| n.furniture("answer.furniture", f))?;
-            match (text, style) {
-                (Some(t), None) if !t.trim().is_empty() => {}
-                (None, Some(_)) => {}
-                _ => {
-                    return Err(n.invalid("answer", "give either a \"text\" or a \"style\""));
-                }
-            }
-        }
+        } => check_answer(
+            &n,
+            p.as_deref(),
+            text.as_deref(),
+            style.as_ref(),
+            f.as_deref(),
+        )?,
         Effect::Stand { at: f, .. } => n.furniture("stand.at", f)?,
         Effect::Fail { reason, action } => {
             if reason.trim().is_empty() {
@@ -209,6 +204,27 @@ fn check_effect(
         Effect::MovePerson { person: p, .. } => n.person("move_person.person", p)?,
     }
     Ok(())
+}
+
+/// A forced answer: its person and furniture of the home, and a text or a style.
+fn check_answer(
+    n: &Names,
+    person: Option<&str>,
+    text: Option<&str>,
+    style: Option<&AnswerStyle>,
+    furniture: Option<&str>,
+) -> Result<(), DataError> {
+    person
+        .iter()
+        .try_for_each(|p| n.person("answer.person", p))?;
+    furniture
+        .iter()
+        .try_for_each(|f| n.furniture("answer.furniture", f))?;
+    match (text, style) {
+        (Some(t), None) if !t.trim().is_empty() => Ok(()),
+        (None, Some(_)) => Ok(()),
+        _ => Err(n.invalid("answer", "give either a \"text\" or a \"style\"")),
+    }
 }
 
 /// What a `move` moves: one object of the world, or things of a kind of the home.
