@@ -37,15 +37,24 @@ pub fn saw_nobody(p: &Percept) -> bool {
     !p.people.iter().any(|s| s.confidence >= MIN_CONFIDENCE)
 }
 
-/// The site a map point is at: a location whose footprint (with a margin) holds it, else
-/// the room it is in.
+/// The site a map point is at: of the locations whose footprint (with a margin) holds
+/// it, the one it is nearest to (two tables that face each other have people between
+/// them: each is at the one they stand before), else the room it is in.
 pub fn site_at(home: &Home, at: &Point3<f64>) -> Option<String> {
-    let spot = home.locations.iter().find(|l| {
+    let outside = |l: &steward_core::home::Location| {
         let pose = Isometry2::new(Vector2::new(l.pose.x, l.pose.y), l.pose.theta);
         let local = pose.inverse() * Point2::new(at.x, at.y);
-        local.x.abs() <= l.size.x / 2.0 + AT_MARGIN && local.y.abs() <= l.size.y / 2.0 + AT_MARGIN
-    });
-    if let Some(s) = spot {
+        let dx = (local.x.abs() - l.size.x / 2.0).max(0.0);
+        let dy = (local.y.abs() - l.size.y / 2.0).max(0.0);
+        dx.max(dy)
+    };
+    let spot = home
+        .locations
+        .iter()
+        .map(|l| (l, outside(l)))
+        .filter(|(_, d)| *d <= AT_MARGIN)
+        .min_by(|a, b| a.1.total_cmp(&b.1));
+    if let Some((s, _)) = spot {
         return Some(s.id.clone());
     }
     home.rooms
@@ -300,4 +309,48 @@ pub fn met(
     }
     facts.set(roles.robot_at(), Term::sym(who));
     facts
+}
+
+#[cfg(test)]
+mod tests {
+    use super::site_at;
+    use nalgebra::Point3;
+    use steward_core::home::Home;
+
+    /// In the Eindhoven arena the coffee table and the TV table face each other, a
+    /// metre and a bit apart: a person standing before either is within both's margin,
+    /// and is at the one they stand nearer to.
+    #[test]
+    fn a_person_between_two_tables_is_at_the_nearer() {
+        let file = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../scenarios/arenas/eindhoven2024.json"
+        );
+        let home = Home::load(std::path::Path::new(file)).expect("the arena");
+        let (coffee, tv) = (
+            home.location("coffeetable1").expect("a coffee table"),
+            home.location("tvtable1").expect("a TV table"),
+        );
+        // Half a metre before each front edge, on the line between the two.
+        let coffee_front = coffee.pose.y - coffee.size.y / 2.0 - 0.5;
+        let tv_front = tv.pose.y + tv.size.y / 2.0 + 0.5;
+        assert!(
+            (coffee_front - tv_front).abs() < 0.3,
+            "the arena's tables face each other: {coffee_front} {tv_front}"
+        );
+        let at = |y: f64| site_at(&home, &Point3::new(coffee.pose.x, y, 1.0));
+        assert_eq!(at(coffee_front).as_deref(), Some("coffeetable1"));
+        assert_eq!(at(tv_front).as_deref(), Some("tvtable1"));
+        // Far from every location, a point is in its room.
+        let room = home.room("livingroom1").expect("the living room");
+        assert_eq!(at(coffee.pose.y).as_deref(), Some("coffeetable1"));
+        assert_eq!(
+            site_at(
+                &home,
+                &Point3::new(room.min.x + 0.05, room.min.y + 0.05, 1.0)
+            )
+            .as_deref(),
+            Some("livingroom1")
+        );
+    }
 }
