@@ -95,7 +95,9 @@ pub struct Sighting {
 
 /// The objects of a percept, on the map and matched to symbols. Labels that are not
 /// kinds of the home, and recognitions too unsure, are left out. `held` names the
-/// things the robot carries: what is seen on furniture is none of them.
+/// things the robot carries: what is seen on furniture is none of them. Two things seen
+/// in one percept are two things (two spoons side by side in a rack), even where they
+/// stand closer than a thing seen twice may move between looks.
 pub fn sightings(
     p: &Percept,
     home: &Home,
@@ -104,7 +106,8 @@ pub fn sightings(
     cfg: &GroundConfig,
     look: Look,
 ) -> Vec<Sighting> {
-    let mut out = Vec::new();
+    let mut out: Vec<Sighting> = Vec::new();
+    let mut taken: Vec<String> = held.to_vec();
     for o in &p.objects {
         if o.confidence < cfg.min_confidence
             || home.kind(&o.label).is_none()
@@ -127,9 +130,10 @@ pub fn sightings(
         } else {
             look
         };
-        let Some(symbol) = symbols.sighting(&o.label, at, spread, held, look) else {
+        let Some(symbol) = symbols.sighting(&o.label, at, spread, &taken, look) else {
             continue;
         };
+        taken.push(symbol.clone());
         out.push(Sighting {
             symbol,
             kind: o.label.clone(),
@@ -239,6 +243,45 @@ mod tests {
                 "diningtable1".to_string()
             )]
         );
+    }
+
+    #[test]
+    fn two_things_of_a_kind_side_by_side_in_one_look_are_two() {
+        let home = Home::paper();
+        let mut symbols = Symbols::from_home(&home);
+        let yaw = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::FRAC_PI_2);
+        let camera = Isometry3::from_parts(Translation3::new(6.5, 1.0, 1.2), yaw);
+        let gripper = Isometry3::from_parts(Translation3::new(6.5, 1.3, 0.8), yaw);
+        let mut p = percept_at(camera, gripper);
+        // Two pepsis 6 cm apart on the dining table: closer than the tolerance within
+        // which a thing seen again is taken for the same.
+        for lateral in [0.0, 0.06] {
+            p.objects.push(SeenObject {
+                label: "pepsi".into(),
+                position: Point3::new(1.3, lateral, -0.4),
+                confidence: 0.9,
+            });
+        }
+        let look = |symbols: &mut Symbols| {
+            let seen = sightings(
+                &p,
+                &home,
+                symbols,
+                &[],
+                &GroundConfig::default(),
+                Look::Deliberate,
+            );
+            seen.into_iter().map(|s| s.symbol).collect::<Vec<_>>()
+        };
+        let first = look(&mut symbols);
+        assert_eq!(first.len(), 2);
+        assert_ne!(first[0], first[1], "two pepsis, two symbols: {first:?}");
+        // Seen again as they were, they are the same two.
+        let mut again = look(&mut symbols);
+        again.sort();
+        let mut first = first;
+        first.sort();
+        assert_eq!(again, first);
     }
 
     #[test]
