@@ -381,6 +381,12 @@ impl Executive {
                         .current
                         .as_mut()
                         .is_some_and(|c| c.order.relooked.insert(arg.to_string()));
+                let all_looks = self
+                    .roles
+                    .fluent(FluentRole::BelievedLooks)
+                    .and_then(|n| self.description.constant(n, 2))
+                    .map(|c| self.description.objects(c.args[1]))
+                    .unwrap_or_default();
                 let f = looked(
                     p,
                     arg,
@@ -388,6 +394,7 @@ impl Executive {
                     &self.home,
                     &self.roles,
                     &mut self.people,
+                    &all_looks,
                     &mut obs.seen,
                 );
                 match (again, doubt, self.roles.term(FluentRole::LookedAt, &[arg])) {

@@ -107,6 +107,7 @@ impl Executive {
                     actions: plan.steps().map(|(_, a)| a.to_string()).collect(),
                     assumed: plan.assumed.iter().map(|(c, v)| show(c, v)).collect(),
                     millis: plan.stats.total.as_secs_f64() * 1000.0,
+                    stats: plan.stats,
                 });
                 Some((plan, kept))
             }
@@ -466,6 +467,7 @@ impl Executive {
             FluentRole::Searched,
             FluentRole::PersonAt,
             FluentRole::BelievedPersonAt,
+            FluentRole::Looks,
             FluentRole::BelievedLooks,
             FluentRole::Identified,
             FluentRole::Observed,

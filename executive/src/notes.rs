@@ -38,6 +38,8 @@ pub enum Note {
         actions: Vec<String>,
         assumed: Vec<String>,
         millis: f64,
+        /// Where the planner's time went (grounding, solving, the replay's check).
+        stats: steward_reasoner::planner::Stats,
     },
     Started {
         id: ActionId,

@@ -6,15 +6,14 @@
 
 use crate::people::People;
 use crate::roles::{FluentRole, Roles};
-use nalgebra::{Isometry2, Point2, Point3, Vector2};
+use nalgebra::Point3;
 use steward_core::home::Home;
 use steward_core::robot::{Met, Percept, SeenPerson};
 use steward_core::world::{GESTURES, POSTURES};
 use steward_reasoner::asp::Term;
 use steward_reasoner::state::State;
 
-/// How far outside a location's footprint a person may stand and still be at it.
-const AT_MARGIN: f64 = 0.8;
+use steward_core::home::AT_MARGIN;
 
 /// The least confidence of the camera in a person for them to count as seen.
 const MIN_CONFIDENCE: f64 = 0.5;
@@ -37,30 +36,9 @@ pub fn saw_nobody(p: &Percept) -> bool {
     !p.people.iter().any(|s| s.confidence >= MIN_CONFIDENCE)
 }
 
-/// The site a map point is at: of the locations whose footprint (with a margin) holds
-/// it, the one it is nearest to (two tables that face each other have people between
-/// them: each is at the one they stand before), else the room it is in.
+/// The site a map point is at (`Home::site_at`, within the executive's margin).
 pub fn site_at(home: &Home, at: &Point3<f64>) -> Option<String> {
-    let outside = |l: &steward_core::home::Location| {
-        let pose = Isometry2::new(Vector2::new(l.pose.x, l.pose.y), l.pose.theta);
-        let local = pose.inverse() * Point2::new(at.x, at.y);
-        let dx = (local.x.abs() - l.size.x / 2.0).max(0.0);
-        let dy = (local.y.abs() - l.size.y / 2.0).max(0.0);
-        dx.max(dy)
-    };
-    let spot = home
-        .locations
-        .iter()
-        .map(|l| (l, outside(l)))
-        .filter(|(_, d)| *d <= AT_MARGIN)
-        .min_by(|a, b| a.1.total_cmp(&b.1));
-    if let Some((s, _)) = spot {
-        return Some(s.id.clone());
-    }
-    home.rooms
-        .iter()
-        .find(|r| (r.min.x..=r.max.x).contains(&at.x) && (r.min.y..=r.max.y).contains(&at.y))
-        .map(|r| r.id.clone())
+    home.site_at(at.x, at.y, AT_MARGIN).map(str::to_string)
 }
 
 /// A person of the arena the robot believes at `site` and has no track of (the operator
@@ -115,7 +93,10 @@ pub fn looks(p: &SeenPerson) -> Vec<Term> {
 
 /// What a deliberate look at the people of `site` shows: each person seen, where and
 /// how they look; and, of the people the state believes there (or supposed there), that
-/// those not seen are not. Lines for people to read go to `seen`.
+/// those not seen are not. What a person wears the camera sees whole: of `looks` (every
+/// look the laws know), the garments not seen on someone seen are not worn. Lines for
+/// people to read go to `seen`.
+#[allow(clippy::too_many_arguments)]
 pub fn looked(
     p: &Percept,
     site: &str,
@@ -123,6 +104,7 @@ pub fn looked(
     home: &Home,
     roles: &Roles,
     people: &mut People,
+    all_looks: &[Term],
     seen: &mut Vec<String>,
 ) -> State {
     let mut facts = State::new();
@@ -186,8 +168,29 @@ pub fn looked(
                     believe(&mut facts, Term::sym(w.clone()), false);
                 }
             }
-            for l in looks(person) {
-                believe(&mut facts, l, true);
+            let worn = looks(person);
+            for l in &worn {
+                believe(&mut facts, l.clone(), true);
+            }
+            // Garments: every look that is neither a gesture nor a posture. Without
+            // this, a plan could suppose a person seen in a blue shirt wears the orange
+            // t-shirt asked for as well, and a second look "show" it.
+            let garments = all_looks.iter().filter(|l| {
+                !l.name()
+                    .is_some_and(|n| GESTURES.contains(&n) || POSTURES.contains(&n))
+                    && !worn.contains(l)
+            });
+            for l in garments {
+                believe(&mut facts, l.clone(), false);
+                if let Some(looks) = roles.fluent(FluentRole::Looks) {
+                    facts.set(
+                        Term::app(
+                            looks.to_string(),
+                            vec![Term::sym(symbol.clone()), l.clone()],
+                        ),
+                        Term::sym("false"),
+                    );
+                }
             }
         }
         seen.push(format!("{symbol} at {where_}"));

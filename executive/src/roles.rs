@@ -202,6 +202,8 @@ pub enum FluentRole {
     PersonAt,
     /// Belief: a person (1) is believed at a site (2).
     BelievedPersonAt,
+    /// Possible world: a person (1) looks so (2); belief: they were seen to.
+    Looks,
     /// Belief: a person (1) was seen to look so (2: a gesture, a posture, a garment).
     BelievedLooks,
     /// Belief: the robot knows who a person is (it asked); it saw how they look.
@@ -219,7 +221,7 @@ pub enum FluentRole {
 }
 
 impl FluentRole {
-    pub const ALL: [FluentRole; 25] = [
+    pub const ALL: [FluentRole; 26] = [
         FluentRole::RobotAt,
         FluentRole::HandEmpty,
         FluentRole::Obtained,
@@ -237,6 +239,7 @@ impl FluentRole {
         FluentRole::Asked,
         FluentRole::PersonAt,
         FluentRole::BelievedPersonAt,
+        FluentRole::Looks,
         FluentRole::BelievedLooks,
         FluentRole::Identified,
         FluentRole::Observed,
@@ -267,6 +270,7 @@ impl FluentRole {
             FluentRole::Asked => "asked",
             FluentRole::PersonAt => "personat",
             FluentRole::BelievedPersonAt => "believepersonat",
+            FluentRole::Looks => "looks",
             FluentRole::BelievedLooks => "believelooks",
             FluentRole::Identified => "identified",
             FluentRole::Observed => "observed",
@@ -292,6 +296,7 @@ impl FluentRole {
             | FluentRole::FetchedFrom
             | FluentRole::Asked
             | FluentRole::BelievedPersonAt
+            | FluentRole::Looks
             | FluentRole::BelievedLooks => 2,
             _ => 1,
         }

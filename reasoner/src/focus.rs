@@ -4,8 +4,9 @@
 //! beyond the domain's initial defaults, are kept, and the others left out of the
 //! grounding. In a home with fifty kinds of drink, a plan for a pepsi grounds one.
 //!
-//! Leaving an object out is safe when nothing about it is known: it then behaves like
-//! every other unknown object, and no plan for the goal needs to touch it.
+//! Leaving an object out is safe when nothing about it is known, or only what it is not:
+//! it then behaves like every other unknown object, and no plan for the goal needs to
+//! touch it.
 
 use crate::asp::Term;
 use crate::bc::model::{Description, SortId};
@@ -91,7 +92,13 @@ pub fn mentioned_in(d: &Description, state: &State, terms: &[&Term]) -> BTreeSet
     let in_focus: BTreeSet<Term> = d.focus.iter().flat_map(|&f| d.objects(f)).collect();
     let mut keep = BTreeSet::new();
     let defaults = State::initial_shared(d);
+    // Only what holds of an object keeps it: that it is not so (a person seen is not
+    // wearing any of forty other garments) leaves it like every object not kept, which
+    // no plan can make so either.
     for (c, v) in state.values_beyond(&defaults) {
+        if v.name() == Some("false") {
+            continue;
+        }
         mentioned(c, &in_focus, &mut keep);
         mentioned(v, &in_focus, &mut keep);
     }

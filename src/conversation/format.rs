@@ -97,10 +97,17 @@ fn reasoning(note: &Note, en: &English) -> Option<Vec<String>> {
             actions,
             assumed,
             millis,
+            stats,
         } => {
+            let ms = |d: std::time::Duration| d.as_secs_f64() * 1000.0;
             let mut out = vec![format!(
-                "  plan for order {order} ({} actions, {millis:.0} ms): {}",
+                "  plan for order {order} ({} actions, {millis:.0} ms: grounding {:.0}, \
+                 solving {:.0}, checking {:.0}, {} horizons): {}",
                 actions.len(),
+                ms(stats.ground),
+                ms(stats.solve),
+                ms(stats.replay),
+                stats.horizons,
                 actions.join(", ")
             )];
             if !assumed.is_empty() {

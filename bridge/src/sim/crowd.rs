@@ -12,9 +12,7 @@ use steward_core::home::{Home, Pose2};
 use steward_core::robot::{ActionRequest, SeenPerson};
 use steward_core::world::{GESTURES, POSTURES};
 
-/// How far outside a location's footprint a person may stand and still be at it (the
-/// executive's own margin).
-pub(super) const AT_MARGIN: f64 = 0.8;
+pub(super) use steward_core::home::AT_MARGIN;
 
 /// How far from a person the robot counts as in front of them.
 const IN_FRONT: f64 = 1.5;

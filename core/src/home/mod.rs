@@ -160,6 +160,10 @@ pub const ARENA_MARGIN: f64 = 3.0;
 /// a flat or a hall, and a room at 1e300 would make every pose "inside" it.
 pub const MAX_COORDINATE: f64 = 1000.0;
 
+/// How far outside a location's footprint a person may stand and still be at it: the
+/// robot's reading of where it sees someone, and the simulator's of where they are.
+pub const AT_MARGIN: f64 = 0.8;
+
 /// The rectangle of the map that every pose of an arena lies in: the extent of its
 /// rooms, and [`ARENA_MARGIN`] about it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -228,6 +232,36 @@ impl Home {
 
     pub fn room(&self, id: &str) -> Option<&Room> {
         self.rooms.iter().find(|r| r.id == id)
+    }
+
+    /// How far a map point `(x, y)` lies outside a location's footprint, in metres
+    /// along the footprint's own axes (0 inside it).
+    pub fn outside(l: &Location, x: f64, y: f64) -> f64 {
+        let (dx, dy) = (x - l.pose.x, y - l.pose.y);
+        let (c, s) = (l.pose.theta.cos(), l.pose.theta.sin());
+        let (lx, ly) = (c * dx + s * dy, -s * dx + c * dy);
+        let ox = (lx.abs() - l.size.x.abs() / 2.0).max(0.0);
+        let oy = (ly.abs() - l.size.y.abs() / 2.0).max(0.0);
+        ox.max(oy)
+    }
+
+    /// The site a map point is at: of the locations within `margin` of it, the one
+    /// whose footprint it is nearest (two tables that face each other have people
+    /// between them: each is at the one they stand before), else the room it is in.
+    pub fn site_at(&self, x: f64, y: f64, margin: f64) -> Option<&str> {
+        let spot = self
+            .locations
+            .iter()
+            .map(|l| (l, Home::outside(l, x, y)))
+            .filter(|(_, d)| *d <= margin)
+            .min_by(|a, b| a.1.total_cmp(&b.1));
+        if let Some((l, _)) = spot {
+            return Some(&l.id);
+        }
+        self.rooms
+            .iter()
+            .find(|r| (r.min.x..=r.max.x).contains(&x) && (r.min.y..=r.max.y).contains(&y))
+            .map(|r| r.id.as_str())
     }
 
     /// A location, placement or not.

@@ -3,7 +3,7 @@
 
 use super::{OPERATOR_AHEAD, SPACING, STANDOFF};
 use crate::data::DataError;
-use crate::home::{Home, Location, Pose2, RobotStart};
+use crate::home::{AT_MARGIN, Home, Location, Pose2, RobotStart};
 use crate::world::generate::{
     COLOURS, Draw, GARMENTS, GESTURES, GUEST_NAMES, POSTURES, before_at, room_middle,
 };
@@ -291,17 +291,30 @@ impl Crowd<'_, '_> {
                 },
             );
         };
-        let k = self.at.entry(l.id.clone()).or_insert(0);
-        let mut pose = before_at(l, *k, STANDOFF, SPACING);
-        *k += 1;
-        if let Some(r) = room {
-            pose.x = pose
-                .x
-                .clamp(r.min.x + 0.3, (r.max.x - 0.3).max(r.min.x + 0.3));
-            pose.y = pose
-                .y
-                .clamp(r.min.y + 0.3, (r.max.y - 0.3).max(r.min.y + 0.3));
-        }
+        let slot = self.at.get(&l.id).copied().unwrap_or(0);
+        let inside = |mut pose: Pose2| {
+            if let Some(r) = room {
+                pose.x = pose
+                    .x
+                    .clamp(r.min.x + 0.3, (r.max.x - 0.3).max(r.min.x + 0.3));
+                pose.y = pose
+                    .y
+                    .clamp(r.min.y + 0.3, (r.max.y - 0.3).max(r.min.y + 0.3));
+            }
+            pose
+        };
+        // As a referee places them: before the location, and nearer it than any other,
+        // so that whoever sees them there takes them to be at it (an exit beside a
+        // shelf: half a metre before the exit is nearer the shelf's corner).
+        let there = |pose: &Pose2| home.site_at(pose.x, pose.y, AT_MARGIN) == Some(l.id.as_str());
+        let tries = [STANDOFF, 0.3, 0.15]
+            .into_iter()
+            .flat_map(|standoff| (slot..slot + 4).map(move |k| (standoff, k)));
+        let (pose, used) = tries
+            .map(|(standoff, k)| (inside(before_at(l, k, standoff, SPACING)), k))
+            .find(|(pose, _)| there(pose))
+            .unwrap_or_else(|| (inside(before_at(l, slot, STANDOFF, SPACING)), slot));
+        self.at.insert(l.id.clone(), used + 1);
         pose
     }
 }
