@@ -228,11 +228,17 @@ fn a_home_without_people_or_kinds_is_refused_for_the_experiment() {
 
 /// `steward eval --gpsr`: GPSR commands, each in a world set up for it, carried out
 /// against the simulated robot across the bridge and judged from the simulator's truth;
-/// `--json` prints one document with the tallies and every command's record.
+/// `--json` prints one document with the tallies and every command's record; `--plot`
+/// draws the done rate of each category.
 #[test]
 fn gpsr_commands_are_carried_out_and_judged() {
+    let dir = std::env::temp_dir().join(format!("steward-gpsr-plot-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a scratch directory");
+    let plot = dir.join("done.svg");
     let out = steward(&[
         "eval",
+        "--plot",
+        plot.to_str().expect("a UTF-8 path"),
         "--gpsr",
         "tests/corpus/gpsr/eindhoven.tsv",
         "--home",
@@ -258,4 +264,10 @@ fn gpsr_commands_are_carried_out_and_judged() {
         assert!(c["actions"].as_u64().unwrap_or(0) >= 1, "{c}");
     }
     assert!(v["all"]["done"].as_u64().unwrap_or(0) >= 1, "{v}");
+    let svg = std::fs::read_to_string(&plot).expect("the plot was written");
+    assert!(svg.starts_with("<svg"), "{svg}");
+    for label in ["goToLoc", "all", "commands done (%)"] {
+        assert!(svg.contains(label), "the plot names {label}: {svg}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }

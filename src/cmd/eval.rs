@@ -67,6 +67,9 @@ pub struct Args {
     /// few minutes a command).
     #[arg(long, value_name = "S", default_value_t = 300, requires = "gpsr")]
     time_limit: u64,
+    /// With --gpsr: also draw the done rate of each category as bars into this SVG file.
+    #[arg(long, value_name = "FILE.svg", requires = "gpsr")]
+    plot: Option<PathBuf>,
     #[command(flatten)]
     reasoning: Reasoning,
 }
@@ -273,6 +276,24 @@ fn gpsr(args: &Args, file: &std::path::Path, reasoner: &Reasoner) -> anyhow::Res
             }
             eprintln!("    => {}", r.failure.as_deref().unwrap_or("done"));
         }
+    }
+    if let Some(path) = &args.plot {
+        let (per, all) = g::tally(&records);
+        let mut rows: Vec<(String, usize, usize)> = per
+            .iter()
+            .map(|(c, t)| (c.clone(), t.done, t.total))
+            .collect();
+        rows.push(("all".to_string(), all.done, all.total));
+        let title = format!(
+            "GPSR: {} of {} commands done ({})",
+            all.done,
+            all.total,
+            file.file_name()
+                .map_or_else(String::new, |f| f.to_string_lossy().into_owned())
+        );
+        crate::eval::plot::done_rates(&rows, &title, path)
+            .with_context(|| format!("drawing {}", path.display()))?;
+        eprintln!("the done rate of each category: {}", path.display());
     }
     if args.json {
         let (per, all) = g::tally(&records);
