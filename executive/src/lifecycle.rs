@@ -576,11 +576,8 @@ impl Executive {
         extra.guests = self.people.guests.clone();
         match described(&self.home, &self.laws, &extra) {
             Ok(d) => {
-                for (c, v) in State::initial(&d).values() {
-                    if self.state.get(c).is_none() {
-                        self.state.set(c.clone(), v.clone());
-                    }
-                }
+                // The shared initial state: focusing the next plan needs it too.
+                self.state.fill_from(&State::initial_shared(&d));
                 self.cache.redescribed(&d);
                 self.description = d;
                 self.made = made;

@@ -176,6 +176,24 @@ impl State {
         })
     }
 
+    /// Takes from `defaults` the value of every fluent this state has none of (the
+    /// fluents of objects new to a domain), in one walk over both.
+    pub fn fill_from(&mut self, defaults: &State) {
+        let mut own = self.values.keys().peekable();
+        let missing: Vec<(Term, Term)> = defaults
+            .values
+            .iter()
+            .filter(|(c, _)| {
+                while own.next_if(|o| *o < *c).is_some() {}
+                own.peek() != Some(c)
+            })
+            .map(|(c, v)| (c.clone(), v.clone()))
+            .collect();
+        for (c, v) in missing {
+            self.set(c, v);
+        }
+    }
+
     /// The exclusions of this state that `defaults` has not.
     pub fn exclusions_beyond<'a>(
         &'a self,
@@ -357,5 +375,45 @@ impl fmt::Display for State {
             write!(f, "{c}!={v}")?;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::State;
+    use crate::asp::Term;
+
+    fn f(name: &str) -> Term {
+        Term::app("held", vec![Term::sym(name)])
+    }
+
+    #[test]
+    fn filling_from_defaults_takes_only_what_the_state_lacks() {
+        let (t, no) = (Term::sym("true"), Term::sym("false"));
+        let mut defaults = State::new();
+        for name in ["a", "b", "c", "d"] {
+            defaults.set(f(name), no.clone());
+        }
+        let mut s = State::new();
+        s.set(f("b"), t.clone());
+        s.set(f("e"), t.clone());
+        s.exclude(Term::sym("where"), Term::sym("kitchen"));
+        s.fill_from(&defaults);
+        let got: Vec<(String, String)> = s
+            .values()
+            .map(|(c, v)| (c.to_string(), v.to_string()))
+            .collect();
+        let want: Vec<(String, String)> = [
+            ("a", "false"),
+            ("b", "true"),
+            ("c", "false"),
+            ("d", "false"),
+            ("e", "true"),
+        ]
+        .iter()
+        .map(|(n, v)| (format!("held({n})"), v.to_string()))
+        .collect();
+        assert_eq!(got, want);
+        assert_eq!(s.exclusions().count(), 1, "what was excluded stays so");
     }
 }
