@@ -271,3 +271,46 @@ fn gpsr_commands_are_carried_out_and_judged() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `--per-category N` samples the first N commands of each category of the file, in the
+/// file's order (and `--commands` then takes the first of those).
+#[test]
+fn gpsr_per_category_takes_the_first_commands_of_each_kind() {
+    let file = "tests/corpus/gpsr/eindhoven.tsv";
+    let out = steward(&[
+        "eval",
+        "--gpsr",
+        file,
+        "--home",
+        "scenarios/arenas/eindhoven2024.json",
+        "--per-category",
+        "1",
+        "--commands",
+        "2",
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&out).expect("one JSON document");
+    let commands = v["commands"].as_array().expect("the commands");
+    let text = std::fs::read_to_string(file).expect("the corpus");
+    let mut firsts: Vec<(String, String)> = Vec::new();
+    for line in text
+        .lines()
+        .skip(1)
+        .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
+    {
+        let (category, command) = line.split_once('\t').expect("category<TAB>command");
+        if !firsts.iter().any(|(c, _)| c == category) {
+            firsts.push((category.to_string(), command.to_string()));
+        }
+    }
+    let got: Vec<(String, String)> = commands
+        .iter()
+        .map(|c| {
+            (
+                c["category"].as_str().unwrap_or_default().to_string(),
+                c["text"].as_str().unwrap_or_default().to_string(),
+            )
+        })
+        .collect();
+    assert_eq!(got, firsts[..2].to_vec(), "{v}");
+}

@@ -63,6 +63,10 @@ pub struct Args {
     /// With --gpsr: only the first N commands.
     #[arg(long, value_name = "N", requires = "gpsr")]
     commands: Option<usize>,
+    /// With --gpsr: only the first N commands of each category (before --commands), a
+    /// sample of every kind of command.
+    #[arg(long, value_name = "N", requires = "gpsr")]
+    per_category: Option<usize>,
     /// With --gpsr: the simulated seconds a command may take (RoboCup's GPSR gives a
     /// few minutes a command).
     #[arg(long, value_name = "S", default_value_t = 300, requires = "gpsr")]
@@ -215,6 +219,14 @@ fn gpsr(args: &Args, file: &std::path::Path, reasoner: &Reasoner) -> anyhow::Res
         std::fs::read_to_string(file).with_context(|| format!("cannot read {}", file.display()))?;
     let mut commands =
         steward_parser::gpsr::read(&text).with_context(|| file.display().to_string())?;
+    if let Some(n) = args.per_category {
+        let mut seen: std::collections::HashMap<String, usize> = Default::default();
+        commands.retain(|c| {
+            let k = seen.entry(c.category.clone()).or_default();
+            *k += 1;
+            *k <= n
+        });
+    }
     if let Some(n) = args.commands {
         commands.truncate(n);
     }
