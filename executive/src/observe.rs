@@ -178,7 +178,15 @@ pub fn result(
     {
         o.facts.set(roles.robot_at(), t(place));
     }
-    let held = held(state, roles);
+    // What a grasp just took is in the hand, whatever the state said before it: a
+    // thing of its kind seen where it stood is another one.
+    let mut held = held(state, roles);
+    if role == Some(ActionRole::Grasp)
+        && report.outcome == Outcome::Succeeded
+        && let Some(thing) = call.args.first()
+    {
+        held.push(thing.clone());
+    }
     let Some(p) = &report.percept else { return o };
     // Only a look for a thing, standing still, is believed at once; what the robot sees
     // on arriving somewhere is a glance like any percept.
@@ -449,4 +457,94 @@ pub fn whereabouts_at(
         }
     }
     o
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Context, result};
+    use crate::ground::GroundConfig;
+    use crate::roles::{FluentRole, Roles};
+    use crate::symbols::Symbols;
+    use nalgebra::{Isometry2, Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
+    use steward_core::home::Home;
+    use steward_core::robot::{
+        ActionCall, ActionId, ActionReport, GripperState, Outcome, Percept, SeenObject,
+    };
+    use steward_reasoner::asp::Term;
+    use steward_reasoner::domain::serve_drink;
+    use steward_reasoner::state::State;
+
+    /// After `fetch(pepsi1)` succeeds, a second pepsi that stood beside it, seen on the
+    /// table in the same percept, is not taken for the one in the hand (which pulled
+    /// the pepsi back onto the table, and the next grasp failed: the hand was full).
+    #[test]
+    fn a_thing_just_grasped_is_not_the_one_seen_where_it_stood() {
+        let home = Home::paper();
+        let d = serve_drink(&home, None).expect("the serve-drink laws");
+        let roles = Roles::of(&d).expect("the roles");
+        let cfg = GroundConfig::default();
+        let mut symbols = Symbols::from_home(&home);
+        // A camera south of the dining table, 1.2 m up, looking north: pepsi1 was seen
+        // 1.3 m ahead (map (6.5, 2.3, 0.8)), on the table.
+        let yaw = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::FRAC_PI_2);
+        let camera = Isometry3::from_parts(Translation3::new(6.5, 1.0, 1.2), yaw);
+        let at = Point3::new(6.5, 2.3, 0.8);
+        let first = symbols.sighting("pepsi", at, 0.0, &[], crate::symbols::Look::Deliberate);
+        assert_eq!(first.as_deref(), Some("pepsi1"));
+        let mut state = State::initial(&d);
+        let located = roles
+            .term(FluentRole::Located, &["pepsi1"])
+            .expect("objloc");
+        state.set(located, Term::sym("diningtable1"));
+        let seen_again = Percept {
+            time: 1.0,
+            moving: false,
+            base: Isometry2::identity(),
+            camera,
+            gripper: camera,
+            // Another pepsi, 4 cm from where pepsi1 stood.
+            objects: vec![SeenObject {
+                label: "pepsi".into(),
+                position: Point3::new(1.3, -0.04, -0.4),
+                confidence: 0.9,
+            }],
+            planes: vec![],
+            people: vec![],
+            hand: Some(GripperState {
+                closed: true,
+                pressure: 0.8,
+            }),
+            basket: None,
+            place: None,
+        };
+        let report = ActionReport {
+            id: ActionId(1),
+            outcome: Outcome::Succeeded,
+            place: None,
+            percept: Some(seen_again),
+            met: None,
+        };
+        let call = ActionCall {
+            name: "fetch".into(),
+            args: vec!["pepsi1".into()],
+        };
+        let ctx = Context {
+            home: &home,
+            roles: &roles,
+            cfg: &cfg,
+        };
+        let o = result(&call, &report, &state, None, &ctx, &mut symbols);
+        let on_table = |thing: &str| {
+            roles
+                .term(FluentRole::BelievedAt, &[thing, "diningtable1"])
+                .and_then(|c| o.facts.get(&c).cloned())
+        };
+        assert_eq!(
+            on_table("pepsi1"),
+            None,
+            "pepsi1 is in the hand: {:?}",
+            o.facts
+        );
+        assert_eq!(on_table("pepsi2"), Some(Term::sym("true")), "{:?}", o.facts);
+    }
 }
