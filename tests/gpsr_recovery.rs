@@ -74,15 +74,35 @@ fn a_person_the_first_look_misses_is_looked_for_again() {
     assert!(c["replans"].as_u64().unwrap_or(0) >= 1, "{c}");
 }
 
-/// A person every look misses until every place is ruled out: people move, so the
-/// robot forgets what ruled the places out and looks again, and finds them (it does not
-/// loop on a world it cannot reconcile, nor move to a person it never saw).
+/// A person the first four looks miss: the room the command names is ruled out, and no
+/// plan is left (a person found in the living room is one the robot did not bring
+/// there, so it looks for them in no other room); people move and looks miss, so it
+/// forgets where it did not find them and looks again, and finds them (it does not loop
+/// on a world it cannot reconcile, nor move to a person it never saw).
 #[test]
 fn a_person_missed_everywhere_is_looked_for_again_where_the_robot_looked() {
     let c = run("person_not_where_said", "first_looks_miss_everywhere");
     assert_done(&c);
     let t = c["transcript"].as_str().unwrap_or_default();
     assert!(t.contains("people move, so I look again"), "{t}");
+    let room = [
+        "livingroom1",
+        "coffeetable1",
+        "tvtable1",
+        "couch1",
+        "loungechair1",
+        "lamp1",
+    ];
+    // Five looks: the four that missed and the one that saw them.
+    let looks = t.matches("lookforpeople(").count();
+    assert!(looks >= 5, "{looks} looks: {t}");
+    for look in t.split("lookforpeople(").skip(1) {
+        let site = look.split(')').next().unwrap_or_default();
+        assert!(
+            room.contains(&site),
+            "a look outside the living room, at {site}: {t}"
+        );
+    }
 }
 
 /// A name refused: the person at the entrance will not say their name the first time

@@ -19,7 +19,11 @@ use steward_reasoner::state::{State, show};
 /// A state in which the people that `facts` say something of may be anywhere again:
 /// what ruled out their sites (where they are, `personat`) forgotten, and every site not
 /// yet looked at. The people, by symbol; none when the facts are of nobody.
-fn people_move(before: &State, facts: &State, roles: &super::roles::Roles) -> (State, Vec<String>) {
+pub(crate) fn people_move(
+    before: &State,
+    facts: &State,
+    roles: &super::roles::Roles,
+) -> (State, Vec<String>) {
     let of_person = |c: &Term| {
         (roles.plays(c, FluentRole::PersonAt) || roles.plays(c, FluentRole::BelievedPersonAt))
             .then(|| c.args().first().map(Term::to_string))

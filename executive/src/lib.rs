@@ -174,6 +174,9 @@ pub struct Order {
     slipped: bool,
     /// The sites whose look at people was unsure of someone, and so made again.
     relooked: BTreeSet<String>,
+    /// How often no plan was left and the robot forgot where it had not found people,
+    /// to look for them again (people move, looks miss).
+    looked_again: u32,
     /// The last action that failed, and why: the same failure twice means giving up.
     last_failure: Option<(ActionCall, Replan)>,
     /// Why actions failed, in order, for the sentence that gives up.
@@ -565,6 +568,7 @@ impl Executive {
             stopped: None,
             slipped: false,
             relooked: BTreeSet::new(),
+            looked_again: 0,
             last_failure: None,
             failures: Vec::new(),
             resumed: false,

@@ -19,6 +19,9 @@ use steward_reasoner::state::{State, show};
 
 use super::Deadline;
 
+/// How often an order may forget where it did not find people, to look again.
+const LOOK_AGAIN: u32 = 3;
+
 impl Executive {
     /// Starts what can be started: the next order when none is served, the next action
     /// when none runs.
@@ -41,7 +44,7 @@ impl Executive {
                 }
                 return;
             }
-            let Some(order) = self.orders.pop_front() else {
+            let Some(mut order) = self.orders.pop_front() else {
                 return;
             };
             // Whom the robot asked about what is bookkeeping of one order: a new order
@@ -59,7 +62,7 @@ impl Executive {
             // What was handed over while this order waited is no longer there to be
             // brought: the order may need a thing not seen yet.
             self.ensure_instances(&order.goal);
-            if let Some((plan, kept)) = self.plan_for(&order) {
+            if let Some((plan, kept)) = self.plan_for(&mut order) {
                 self.current = Some(Current {
                     order,
                     plan,
@@ -72,7 +75,7 @@ impl Executive {
     }
 
     /// A plan for an order from the current state, or `None` after saying why not.
-    fn plan_for(&mut self, order: &Order) -> Option<(Plan, BTreeSet<Term>)> {
+    fn plan_for(&mut self, order: &mut Order) -> Option<(Plan, BTreeSet<Term>)> {
         let kept = plan_kept(&self.description, &self.roles, &order.goal, &self.state);
         let narrowed = narrow(&self.description, &kept, &self.state).state;
         // One budget for the whole: grounding the focused domain, then the search in
@@ -111,6 +114,7 @@ impl Executive {
                 });
                 Some((plan, kept))
             }
+            Ok(Outcome::NoPlan { .. }) if self.look_again(order) => self.plan_for(order),
             Ok(outcome) => {
                 let why = self.why_not(order, &outcome);
                 self.give_up(order, why);
@@ -588,6 +592,32 @@ impl Executive {
         }
     }
 
+    /// No plan is left, and people the robot looked for are ruled out of sites: people
+    /// move and looks miss, so it forgets where it did not find them, and may look
+    /// everywhere again; at most [`LOOK_AGAIN`] times an order. Whether it did.
+    fn look_again(&mut self, order: &mut Order) -> bool {
+        if order.looked_again >= LOOK_AGAIN {
+            return false;
+        }
+        let mut ruled_out = State::new();
+        for (c, v) in self.state.exclusions() {
+            if self.roles.plays(c, FluentRole::PersonAt) && self.state.get(c).is_none() {
+                ruled_out.exclude(c.clone(), v.clone());
+            }
+        }
+        let (open, who) = crate::complete::people_move(&self.state, &ruled_out, &self.roles);
+        if who.is_empty() {
+            return false;
+        }
+        order.looked_again += 1;
+        self.state = open;
+        self.notes.push(Note::Learned(vec![format!(
+            "I have not found {} where I looked: people move, so I look again",
+            who.join(" or ")
+        )]));
+        true
+    }
+
     /// Plans the current order again from the current state.
     pub(super) fn replan(&mut self, reason: Replan) {
         let Some(mut c) = self.current.take() else {
@@ -613,7 +643,7 @@ impl Executive {
             self.give_up(&c.order, why);
             return;
         }
-        if let Some((plan, kept)) = self.plan_for(&c.order) {
+        if let Some((plan, kept)) = self.plan_for(&mut c.order) {
             self.current = Some(Current {
                 order: c.order,
                 plan,
