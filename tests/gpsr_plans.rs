@@ -98,16 +98,22 @@ fn plan(home: &Home, d: &Description, parser: &Parser, text: &str) -> Result<Vec
     }
 }
 
-fn plans_every_category(arena: &str, corpus: &str) {
+/// An arena, its parser, and the GPSR laws over it with two people not met yet (a
+/// command may describe two) and the operator.
+fn gpsr_at(arena: &str) -> (Home, Parser, Description) {
     let home = Home::load(&root().join(arena)).expect("the arena");
     let parser = Parser::from_home(&home).expect("a parser over the arena");
-    // Two people not met yet (a command may describe two), and the operator.
     let extra = Extra {
         guests: vec!["guest1".into(), "guest2".into()],
         people: vec!["operator".into()],
         ..Extra::default()
     };
     let d = described(&home, &Laws::Gpsr, &extra).expect("the GPSR laws over the arena");
+    (home, parser, d)
+}
+
+fn plans_every_category(arena: &str, corpus: &str) {
+    let (home, parser, d) = gpsr_at(arena);
     let mut failed = Vec::new();
     let mut planned = 0;
     let sampled = sample(&root().join(corpus), 1);
@@ -150,14 +156,7 @@ fn a_command_of_every_gpsr_category_plans_in_the_boathouse() {
 /// the command asks).
 #[test]
 fn a_person_to_be_found_in_a_room_is_not_brought_there() {
-    let home = Home::load(&root().join("scenarios/arenas/eindhoven2024.json")).expect("the arena");
-    let parser = Parser::from_home(&home).expect("a parser over the arena");
-    let extra = Extra {
-        guests: vec!["guest1".into(), "guest2".into()],
-        people: vec!["operator".into()],
-        ..Extra::default()
-    };
-    let d = described(&home, &Laws::Gpsr, &extra).expect("the GPSR laws over the arena");
+    let (home, parser, d) = gpsr_at("scenarios/arenas/eindhoven2024.json");
     let room = "livingroom1";
     let sites: Vec<String> = std::iter::once(room.to_string())
         .chain(

@@ -190,15 +190,20 @@ mod tests {
         }
     }
 
+    /// A percept of nothing yet, from a camera south of the paper home's dining table,
+    /// 1.2 m up, looking north (+y), the gripper 0.3 m ahead of it and lower.
+    fn before_the_dining_table() -> Percept {
+        let yaw = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::FRAC_PI_2);
+        let camera = Isometry3::from_parts(Translation3::new(6.5, 1.0, 1.2), yaw);
+        let gripper = Isometry3::from_parts(Translation3::new(6.5, 1.3, 0.8), yaw);
+        percept_at(camera, gripper)
+    }
+
     #[test]
     fn an_object_in_the_camera_frame_lands_on_the_table_with_its_distance() {
         let home = Home::paper();
         let mut symbols = Symbols::from_home(&home);
-        // A camera south of the dining table, 1.2 m up, looking north (+y).
-        let yaw = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::FRAC_PI_2);
-        let camera = Isometry3::from_parts(Translation3::new(6.5, 1.0, 1.2), yaw);
-        let gripper = Isometry3::from_parts(Translation3::new(6.5, 1.3, 0.8), yaw);
-        let mut p = percept_at(camera, gripper);
+        let mut p = before_the_dining_table();
         // 1.3 m ahead, 0.4 m down: map (6.5, 2.3, 0.8), on the table, 1.0 m from the gripper.
         p.objects.push(SeenObject {
             label: "pepsi".into(),
@@ -249,10 +254,7 @@ mod tests {
     fn two_things_of_a_kind_side_by_side_in_one_look_are_two() {
         let home = Home::paper();
         let mut symbols = Symbols::from_home(&home);
-        let yaw = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::FRAC_PI_2);
-        let camera = Isometry3::from_parts(Translation3::new(6.5, 1.0, 1.2), yaw);
-        let gripper = Isometry3::from_parts(Translation3::new(6.5, 1.3, 0.8), yaw);
-        let mut p = percept_at(camera, gripper);
+        let mut p = before_the_dining_table();
         // Two pepsis 6 cm apart on the dining table: closer than the tolerance within
         // which a thing seen again is taken for the same.
         for lateral in [0.0, 0.06] {
