@@ -345,6 +345,8 @@ ACTIONS = {
     ("answerquestion", 1): Robot.answerquestion,
     ("follow", 2): Robot.follow,
     ("guide", 2): Robot.guide,
+    # This robot's arm never sticks: a person asked to free it has nothing to do.
+    ("askhelp", 1): Robot.tell,
 }
 
 

@@ -3,7 +3,8 @@
 //! Eindhoven arena, the simulated robot across the real bridge on loopback) with a
 //! robot whose people fail it exactly once, at a chosen occasion (`people.first` of the
 //! faults file, `tests/data/profiles/first_*.json`), and asserts that the fault happened
-//! and that the simulator's judge still finds the task done. A fault that cannot be
+//! and that the simulator's judge still finds the task done (a stuck arm is the one
+//! fault of things here: `first_hits`). A fault that cannot be
 //! recovered from by nature (a person who never answers) is a failure whose reason the
 //! record says.
 
@@ -140,6 +141,24 @@ fn a_miscount_from_a_misread_look_is_caught_by_a_second_look() {
     let c = run("miscount", "first_look_misreads");
     assert_done(&c);
     assert!(c["replans"].as_u64().unwrap_or(0) >= 1, "{c}");
+}
+
+/// The paper's unrecoverable fault, recovered from: the first grasp hits the can and
+/// the arm stays stuck; the robot's hand says so, the laws forbid every use of the arm
+/// until a person frees it, so the robot goes to the operator, asks for help (the
+/// rules' human assistance, which costs half the task's points), and grasps again.
+#[test]
+fn a_stuck_arm_is_freed_by_a_person_the_robot_asks() {
+    let c = run("arm_stuck", "first_grasp_sticks");
+    assert_setback(&c, "stuck in its trajectory");
+    assert_done(&c);
+    assert_eq!(c["assists"], 1, "{c}");
+    let t = c["transcript"].as_str().unwrap_or_default();
+    assert!(
+        t.contains("my arm is stuck. Could you free it, please?"),
+        "{t}"
+    );
+    assert_eq!(c["score"], 50 + 100 + 125, "{c}");
 }
 
 /// A person who never answers to their name cannot be met, by nature: the command is

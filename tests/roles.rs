@@ -6,6 +6,7 @@
 use std::collections::BTreeSet;
 use std::path::Path;
 use std::process::Command;
+use steward_bridge::sim::GPSR_ACTIONS;
 use steward_bridge::sim::schedule::ACTIONS;
 use steward_core::home::Home;
 use steward_executive::{ActionRole, Roles};
@@ -68,6 +69,13 @@ fn the_simulated_robot_does_the_actions_of_the_roles() {
         .collect();
     assert!(sim.is_superset(&serve_drink), "{sim:?}");
     assert!(sim.is_subset(&roles), "{sim:?}");
+    // With the GPSR actions, the simulated robot does every role.
+    let all: BTreeSet<(&str, usize)> = sim
+        .iter()
+        .copied()
+        .chain(GPSR_ACTIONS.iter().copied())
+        .collect();
+    assert_eq!(all, roles);
     for laws in [Laws::ServeDrink, Laws::Gpsr] {
         let d = described(&Home::paper(), &laws, &Default::default()).unwrap();
         let r = Roles::of(&d).unwrap();

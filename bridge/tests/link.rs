@@ -154,6 +154,7 @@ fn percept() -> Percept {
         hand: Some(GripperState {
             closed: true,
             pressure: 2.47,
+            stuck: false,
         }),
         basket: Some(1),
         place: Some("diningtable1".into()),

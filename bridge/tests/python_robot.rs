@@ -350,6 +350,12 @@ fn telling(link: &Link) {
         "The heaviest thing on the dining table is the coke.",
         Some("coke"),
     );
+    tell(
+        "askhelp",
+        &["alice"],
+        "Alice, my arm is stuck. Could you free it, please?",
+        None,
+    );
     assert_eq!(failed(link, request("greet", &["bob"])), "bob is not here");
     assert_eq!(
         failed(link, request("greet", &["alice"])),

@@ -242,12 +242,14 @@ pub struct SeenPlane {
     pub height: f64,
 }
 
-/// The gripper's state: closed or open, and the pressure its sensor reads (0 with
-/// nothing between the fingers).
+/// The gripper's state: closed or open, the pressure its sensor reads (0 with nothing
+/// between the fingers), and whether the arm is stuck (it hit something and cannot
+/// move until a person frees it).
 #[derive(Debug, Clone, PartialEq)]
 pub struct GripperState {
     pub closed: bool,
     pub pressure: f64,
+    pub stuck: bool,
 }
 
 /// Something the robot heard a person say, as its speech recogniser gives it.

@@ -73,6 +73,8 @@ impl Deadlines {
         let base = match role {
             Some(Look | FindPlanes | Survey) => self.look,
             Some(Grasp | SetLifter | Lift | StepBack | Stow | PutDown | HandOver) => self.hands,
+            // A person frees the arm: as long as the arm's own work.
+            Some(AskHelp) => self.hands,
             Some(AskWhere | AskOrder | AskName | Greet | Say | TellInfo | TellCount) => self.talk,
             Some(TellPeopleCount | TellExtreme) => self.talk,
             Some(MoveTo | ApproachNear | ApproachFar | Meet) => {

@@ -201,6 +201,7 @@ pub fn result(
     }
     if let Some(hand) = &p.hand {
         hand_after(&mut o, hand, role, report, state, roles);
+        arm(&mut o, hand, state, roles);
     }
     let arg = |i: usize| call.args.get(i).map(String::as_str).unwrap_or_default();
     match role {
@@ -294,6 +295,30 @@ fn hand_after(
             f.set(FluentRole::HandEmpty, &[], t(TRUE));
         }
     }
+}
+
+/// What the hand says of the arm, when it is news: stuck (nothing can be grasped, put
+/// down or handed over until a person frees it), or free again.
+fn arm(o: &mut Observed, hand: &steward_core::robot::GripperState, state: &State, roles: &Roles) {
+    if roles.term(FluentRole::ArmStuck, &[]).is_none()
+        || is_true(state, roles, FluentRole::ArmStuck, &[]) == hand.stuck
+    {
+        return;
+    }
+    Facts {
+        roles,
+        facts: &mut o.facts,
+    }
+    .set(
+        FluentRole::ArmStuck,
+        &[],
+        t(if hand.stuck { TRUE } else { FALSE }),
+    );
+    o.seen.push(if hand.stuck {
+        "my arm is stuck".into()
+    } else {
+        "my arm is free again".into()
+    });
 }
 
 /// What a look for a thing (or a move towards it) showed: its distance, or, standing
@@ -513,6 +538,7 @@ mod tests {
             hand: Some(GripperState {
                 closed: true,
                 pressure: 0.8,
+                stuck: false,
             }),
             basket: None,
             place: None,

@@ -176,6 +176,12 @@ impl Teller<'_> {
             ActionRole::Greet => (format!("Hello, {to}. I am steward."), None),
             ActionRole::Say => (self.knowledge.topic(arg(1), SystemTime::now()), None),
             ActionRole::AnswerQuestion => (format!("{to}, what is your question?"), None),
+            ActionRole::AskHelp => (
+                super::speech::sentence(&format!(
+                    "{to}, my arm is stuck. Could you free it, please?"
+                )),
+                None,
+            ),
             ActionRole::TellInfo => self.info(arg(1), arg(2)),
             ActionRole::TellCount => {
                 let n = self.things_on(arg(2), arg(1)).len();

@@ -64,10 +64,12 @@ pub enum ActionRole {
     /// With a person: follows them to a site (or until they stop), leads them to one.
     Follow,
     Guide,
+    /// HRI: asks the person in front to free the robot's stuck arm.
+    AskHelp,
 }
 
 impl ActionRole {
-    pub const ALL: [ActionRole; 27] = [
+    pub const ALL: [ActionRole; 28] = [
         ActionRole::AskWhere,
         ActionRole::AskOrder,
         ActionRole::Look,
@@ -95,6 +97,7 @@ impl ActionRole {
         ActionRole::TellExtreme,
         ActionRole::Follow,
         ActionRole::Guide,
+        ActionRole::AskHelp,
     ];
 
     /// The robot's verb for it, which is also the role's name in a declaration and the
@@ -128,6 +131,7 @@ impl ActionRole {
             ActionRole::TellExtreme => "tellextreme",
             ActionRole::Follow => "follow",
             ActionRole::Guide => "guide",
+            ActionRole::AskHelp => "askhelp",
         }
     }
 
@@ -218,10 +222,12 @@ pub enum FluentRole {
     LifterAt,
     Lifted,
     SteppedBack,
+    /// Definite: the arm is stuck (the hand says so) until a person frees it.
+    ArmStuck,
 }
 
 impl FluentRole {
-    pub const ALL: [FluentRole; 26] = [
+    pub const ALL: [FluentRole; 27] = [
         FluentRole::RobotAt,
         FluentRole::HandEmpty,
         FluentRole::Obtained,
@@ -248,6 +254,7 @@ impl FluentRole {
         FluentRole::LifterAt,
         FluentRole::Lifted,
         FluentRole::SteppedBack,
+        FluentRole::ArmStuck,
     ];
 
     /// The role's name in a declaration, and the name the convention looks for.
@@ -279,6 +286,7 @@ impl FluentRole {
             FluentRole::LifterAt => "lifterheight",
             FluentRole::Lifted => "lifted",
             FluentRole::SteppedBack => "steppedback",
+            FluentRole::ArmStuck => "armstuck",
         }
     }
 
@@ -288,7 +296,8 @@ impl FluentRole {
             | FluentRole::HandEmpty
             | FluentRole::LifterAt
             | FluentRole::Lifted
-            | FluentRole::SteppedBack => 0,
+            | FluentRole::SteppedBack
+            | FluentRole::ArmStuck => 0,
             FluentRole::Obtained
             | FluentRole::BelievedAt
             | FluentRole::BelievedDistance

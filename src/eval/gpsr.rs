@@ -35,6 +35,11 @@ pub struct CommandRecord {
     pub sim_seconds: f64,
     /// From the command to the first plan, ms.
     pub first_plan_ms: Option<f64>,
+    /// How many times a person helped the robot (freed its stuck arm): the rules' human
+    /// assistance.
+    pub assists: usize,
+    /// The points of the rules' score sheet ([`score`]).
+    pub score: u32,
     #[serde(skip)]
     pub transcript: Vec<String>,
 }
@@ -45,6 +50,10 @@ pub struct Tally {
     pub total: usize,
     pub understood: usize,
     pub done: usize,
+    /// Done with a person's help.
+    pub assisted: usize,
+    /// The points of all its commands, of `MAX_SCORE` each.
+    pub score: u32,
 }
 
 /// The arena with the operator as one of its people: the person who gives the commands.
@@ -90,6 +99,8 @@ pub fn command(
         setbacks: Vec::new(),
         sim_seconds: 0.0,
         first_plan_ms: None,
+        assists: 0,
+        score: 0,
         transcript: Vec::new(),
     };
     let refereed = match checker.referee(&c.text).and_then(|cl| referee(home, &cl)) {
@@ -144,6 +155,7 @@ pub fn command(
     rec.transcript = order.transcript;
     match after {
         Ok(after) => {
+            rec.assists = after.record.assists.len();
             let j = judge(home, &world, &after, &refereed.task);
             let late = rec.sim_seconds > limit.simulated;
             rec.done = j.done && !late;
@@ -162,7 +174,25 @@ pub fn command(
         }
         Err(e) => rec.failure = Some(format!("the simulator's truth was not read: {e}")),
     }
+    rec.score = score(&rec);
     Ok(rec)
+}
+
+/// The most a command can score.
+pub const MAX_SCORE: u32 = 400;
+
+/// A command's points as the rules' GPSR score sheet gives them (RoboCup@Home 2024/25):
+/// 50 for understanding it, 100 for a plan made for it, 250 for the task done (within
+/// the time limit). Human assistance costs "a percentage penalty according to similar
+/// penalties in other tests", which the sheet leaves to the referee: here half the
+/// task's points each time a person freed the arm, at most all of them.
+pub fn score(r: &CommandRecord) -> u32 {
+    let task = if r.done {
+        250u32.saturating_sub(125 * r.assists.min(2) as u32)
+    } else {
+        0
+    };
+    50 * u32::from(r.understood) + 100 * u32::from(r.first_plan_ms.is_some()) + task
 }
 
 /// The tallies per category, and of all.
@@ -174,6 +204,8 @@ pub fn tally(records: &[CommandRecord]) -> (BTreeMap<String, Tally>, Tally) {
             t.total += 1;
             t.understood += usize::from(r.understood);
             t.done += usize::from(r.done);
+            t.assisted += usize::from(r.done && r.assists > 0);
+            t.score += r.score;
         }
     }
     (per, all)
@@ -183,17 +215,19 @@ pub fn tally(records: &[CommandRecord]) -> (BTreeMap<String, Tally>, Tally) {
 pub fn table(records: &[CommandRecord]) -> String {
     let (per, all) = tally(records);
     let mut out = format!(
-        "{:<30} {:>6} {:>11} {:>6} {:>7}\n",
-        "category", "total", "understood", "done", "done %"
+        "{:<30} {:>6} {:>11} {:>6} {:>7} {:>7} {:>7}\n",
+        "category", "total", "understood", "done", "done %", "helped", "score"
     );
     let line = |name: &str, t: &Tally| {
         format!(
-            "{:<30} {:>6} {:>11} {:>6} {:>6.1}%\n",
+            "{:<30} {:>6} {:>11} {:>6} {:>6.1}% {:>7} {:>6.1}%\n",
             name,
             t.total,
             t.understood,
             t.done,
-            100.0 * t.done as f64 / t.total.max(1) as f64
+            100.0 * t.done as f64 / t.total.max(1) as f64,
+            t.assisted,
+            100.0 * t.score as f64 / (MAX_SCORE as usize * t.total).max(1) as f64
         )
     };
     for (c, t) in &per {

@@ -415,9 +415,11 @@ fn plan_fetch(sim: &mut Sim, r: &mut Running, f: &Location) -> Result<(), String
         ));
     }
     r.duration = 6.0;
+    sim.fetches += 1;
+    let forced = sim.fetches <= sim.rates.first_hits;
     let hit = match sim.armed.hit.take() {
         Some(h) => Some(h),
-        None if sim.chance_fault(sim.rates.hit) => Some((None, sim.rates.hit_sticks)),
+        None if sim.chance_fault(sim.rates.hit) || forced => Some((None, sim.rates.hit_sticks)),
         None => None,
     };
     if let Some((reason, stuck)) = hit {

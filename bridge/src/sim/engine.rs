@@ -52,6 +52,8 @@ pub struct Sim {
     pub(super) rng_crowd: ChaCha8Rng,
     /// How many occasions of each kind of people's fault there have been.
     people_occasions: BTreeMap<PeopleFault, u32>,
+    /// How many fetches the robot began (for `first_hits`).
+    pub(super) fetches: u32,
     /// The robot's track of each person it has seen or met, by the person's id.
     pub(super) tracks: BTreeMap<String, String>,
     /// Whom the action ending now met (`meet`, `askname`).
@@ -172,6 +174,7 @@ impl Sim {
             rng_people: stream(3),
             rng_crowd: stream(4),
             people_occasions: BTreeMap::new(),
+            fetches: 0,
             tracks: BTreeMap::new(),
             met: None,
             looking: None,

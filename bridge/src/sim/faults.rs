@@ -23,8 +23,12 @@ pub struct FaultRates {
     pub grasp_fail: f64,
     /// Per fetch: the gripper hits the can and the fetch fails.
     pub hit: f64,
-    /// Whether a hit leaves the arm stuck (every manipulation fails from then on).
+    /// Whether a hit leaves the arm stuck (every manipulation fails until a person frees
+    /// it: `askhelp`).
     pub hit_sticks: bool,
+    /// How many of the first fetches hit for sure, before `hit` applies: a fault that
+    /// happens exactly when a test wants it.
+    pub first_hits: u32,
     /// Per drive with something in the basket: it slips out on the way.
     pub slip: f64,
     /// After each handover: a person moves a thing to another piece of furniture.
@@ -176,6 +180,7 @@ impl Default for FaultRates {
             grasp_fail: 0.0,
             hit: 0.0,
             hit_sticks: false,
+            first_hits: 0,
             slip: 0.0,
             move_between_orders: 0.0,
             move_during_order: 0.0,

@@ -8,7 +8,7 @@ use super::engine::{Running, Sim};
 use steward_core::robot::{ActionRequest, Outcome};
 
 /// The GPSR actions and their arities.
-const ACTIONS: &[(&str, usize)] = &[
+pub const ACTIONS: &[(&str, usize)] = &[
     ("lookforpeople", 1),
     ("survey", 1),
     ("meet", 1),
@@ -22,6 +22,7 @@ const ACTIONS: &[(&str, usize)] = &[
     ("tellextreme", 4),
     ("follow", 2),
     ("guide", 2),
+    ("askhelp", 1),
 ];
 
 /// What a GPSR action does at its end.
@@ -38,6 +39,8 @@ pub(super) enum Deed {
     Answer { person: usize, called: String },
     /// A walk with a person, as it went.
     Walk(super::walk::Walking),
+    /// A person asked to free the stuck arm (`askhelp`).
+    Helped { person: usize },
 }
 
 /// Plans a GPSR action; `None` for an action of another domain.
@@ -60,6 +63,7 @@ pub(super) fn plan(sim: &mut Sim, r: &mut Running) -> Option<Result<(), String>>
         "answerquestion" => super::talk::question(sim, r, &arg(0)),
         "follow" => super::walk::follow(sim, r, &arg(0), &arg(1)),
         "guide" => super::walk::guide(sim, r, &arg(0), &arg(1)),
+        "askhelp" => super::talk::help(sim, r, &arg(0)),
         _ => super::talk::tell(sim, r, &arg(0)),
     })
 }
@@ -81,6 +85,7 @@ pub(super) fn finish(sim: &mut Sim, request: &ActionRequest, deed: Deed) -> Outc
         Deed::Told(t) => super::talk::told(sim, request, t),
         Deed::Answer { person, called } => super::talk::answered(sim, person, &called),
         Deed::Walk(w) => super::walk::walked(sim, w),
+        Deed::Helped { person } => super::talk::helped(sim, person),
     }
 }
 

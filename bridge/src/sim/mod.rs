@@ -36,6 +36,7 @@ pub mod world;
 pub use camera::{FastCamera, Stream};
 pub use engine::{Output, Sim};
 pub use faults::FaultRates;
+pub use gpsr::ACTIONS as GPSR_ACTIONS;
 
 pub use node::{SimHandle, spawn, spawn_embedded};
 pub use schedule::Schedule;

@@ -51,6 +51,7 @@ impl Sim {
             hand: Some(GripperState {
                 closed: self.world.robot.gripper_closed,
                 pressure,
+                stuck: self.world.robot.arm_stuck,
             }),
             basket: Some(self.world.robot.basket.len() as u32),
             place: (!moving).then(|| self.world.robot.place.clone()),
@@ -194,6 +195,7 @@ impl Sim {
                 } else {
                     0.0
                 },
+                stuck: self.world.robot.arm_stuck,
             }),
             basket: Some(self.world.robot.basket.len() as u32),
             place: (!self.busy()).then(|| self.world.robot.place.clone()),

@@ -4,7 +4,8 @@
 //! `tellextreme`: the robot says the request's sentence to the person in front, and
 //! the record keeps what it reported), and `answerquestion` (the person asks one of
 //! the simulator's questions, `bridge/data/questions.json`, and waits for the robot to
-//! say an answer to them, which the record judges by its keyword).
+//! say an answer to them, which the record judges by its keyword), and `askhelp` (the
+//! person in front frees the robot's stuck arm).
 
 use super::crowd::at_site;
 use super::engine::{Finish, Running, Sim};
@@ -251,6 +252,36 @@ pub(super) fn met(sim: &mut Sim, m: Meeting) -> Outcome {
         track,
         person: m.name,
     });
+    Outcome::Succeeded
+}
+
+/// How long a person takes to free a stuck arm, in seconds.
+const FREEING: f64 = 20.0;
+
+/// `askhelp(P)`: the robot asks the person in front to free its stuck arm, and they do.
+pub(super) fn help(sim: &mut Sim, r: &mut Running, called: &str) -> Result<(), String> {
+    let i = sim.in_front(&r.request, called)?;
+    if let Some(text) = r.request.say.clone() {
+        sim.say(text, Some(called.to_string()));
+    }
+    r.duration = if sim.world.robot.arm_stuck {
+        FREEING
+    } else {
+        2.0
+    };
+    r.finish = Finish::Done(super::actions::Deed::Gpsr(Deed::Helped { person: i }));
+    Ok(())
+}
+
+/// The arm, freed; the record keeps who helped (the rules' human assistance).
+pub(super) fn helped(sim: &mut Sim, person: usize) -> Outcome {
+    if sim.world.robot.arm_stuck {
+        sim.world.robot.arm_stuck = false;
+        sim.world
+            .record
+            .assists
+            .push(sim.world.people[person].id.clone());
+    }
     Outcome::Succeeded
 }
 

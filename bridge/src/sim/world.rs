@@ -46,6 +46,9 @@ pub struct Record {
     pub walks: Vec<Walk>,
     /// The sites the robot looked at people at, and the placements it surveyed.
     pub looked: Vec<String>,
+    /// The people who freed the robot's stuck arm when it asked (the simulator's ids),
+    /// once each time: the rules' human assistance.
+    pub assists: Vec<String>,
 }
 
 /// A person met: who they are, the symbol the robot asked for, and the name they gave.

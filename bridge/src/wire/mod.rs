@@ -210,11 +210,14 @@ pub struct PlaneMsg {
     pub height: f64,
 }
 
-/// The gripper: closed or open, and its pressure sensor (0 with nothing held).
+/// The gripper: closed or open, its pressure sensor (0 with nothing held), and whether
+/// the arm is stuck (optional, false when left out).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct HandMsg {
     pub closed: bool,
     pub pressure: f64,
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub stuck: bool,
 }
 
 /// In, on `<prefix>/action/progress` (version 3): the robot is still at the action

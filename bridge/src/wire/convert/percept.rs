@@ -38,6 +38,7 @@ pub fn percept_to_wire(p: &Percept) -> PerceptBody {
         hand: p.hand.as_ref().map(|h| HandMsg {
             closed: h.closed,
             pressure: h.pressure,
+            stuck: h.stuck,
         }),
         basket: p.basket,
         place: p.place.clone(),
@@ -151,6 +152,7 @@ fn hand_from_wire(h: HandMsg) -> Result<GripperState, WireError> {
     Ok(GripperState {
         closed: h.closed,
         pressure,
+        stuck: h.stuck,
     })
 }
 
