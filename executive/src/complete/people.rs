@@ -4,7 +4,7 @@
 
 use crate::Executive;
 use crate::roles::{ActionRole, FluentRole};
-use steward_core::robot::{ActionCall, Outcome as ActOutcome};
+use steward_core::robot::{ActionCall, Outcome as ActOutcome, Percept};
 use steward_reasoner::asp::Term;
 use steward_reasoner::state::State;
 
@@ -63,65 +63,12 @@ impl Executive {
         from: Option<&str>,
         obs: &mut crate::observe::Observed,
     ) {
-        use crate::observe_people::{looked, met, saw_nobody, unsure};
+        use crate::observe_people::met;
         let role = self.roles.role_of(&call.name);
         let arg = call.args.first().map(String::as_str).unwrap_or_default();
         let facts = match (role, &report.percept, &report.met) {
             (Some(ActionRole::LookForPeople), Some(p), _) => {
-                // A look unsure of someone it saw, or that saw nobody at all, is made
-                // again, once a site an order: what it read of people may be wrong (a
-                // miscount, a wrong pose), and a person may have been missed. Nothing
-                // of what it showed of people is taken then: the second look says it.
-                let doubt = if unsure(p) {
-                    Some("unsure of someone")
-                } else if saw_nobody(p) {
-                    Some("I saw nobody")
-                } else {
-                    None
-                };
-                let again = doubt.is_some()
-                    && self
-                        .current
-                        .as_mut()
-                        .is_some_and(|c| c.order.relooked.insert(arg.to_string()));
-                let all_looks = self
-                    .roles
-                    .fluent(FluentRole::BelievedLooks)
-                    .and_then(|n| self.description.constant(n, 2))
-                    .map(|c| self.description.objects(c.args[1]))
-                    .unwrap_or_default();
-                let f = looked(
-                    p,
-                    arg,
-                    &self.state,
-                    &self.home,
-                    &self.roles,
-                    &mut self.people,
-                    &all_looks,
-                    &mut obs.seen,
-                );
-                match (again, doubt, self.roles.term(FluentRole::LookedAt, &[arg])) {
-                    (true, Some(why), Some(c)) => {
-                        // Only that it did not see people: no belief of them from it
-                        // (where the laws would say it saw someone, it did not), and
-                        // nothing ruled out of where they are.
-                        let mut f: State = f
-                            .values()
-                            .filter(|(c, v)| {
-                                v.name() == Some("false")
-                                    && (self.roles.plays(c, FluentRole::BelievedPersonAt)
-                                        || self.roles.plays(c, FluentRole::Observed))
-                            })
-                            .fold(State::new(), |mut s, (c, v)| {
-                                s.set(c.clone(), v.clone());
-                                s
-                            });
-                        f.set(c, Term::sym("false"));
-                        obs.seen.push(format!("{why} at {arg}: I look again"));
-                        f
-                    }
-                    _ => f,
-                }
+                self.looked_for_people(p, arg, &mut obs.seen)
             }
             (Some(ActionRole::Meet | ActionRole::AskName), _, Some(m)) => met(
                 m,
@@ -134,24 +81,7 @@ impl Executive {
                 &mut self.people,
             ),
             (Some(ActionRole::Meet), _, None) if report.outcome != ActOutcome::Succeeded => {
-                // Asked around and the person did not answer: not there.
-                // (Called in a room, nobody answered from any of its places either.)
-                let mut f = State::new();
-                let spots = |s: &str| {
-                    let within = self.home.locations.iter().filter(|l| l.room == s);
-                    std::iter::once(s.to_string())
-                        .chain(within.map(|l| l.id.clone()))
-                        .collect::<Vec<_>>()
-                };
-                for s in from.map(spots).unwrap_or_default() {
-                    if let Some(c) = self.roles.term(FluentRole::BelievedPersonAt, &[arg, &s]) {
-                        f.set(c, Term::sym("false"));
-                    }
-                    if let Some(c) = self.roles.term(FluentRole::PersonAt, &[arg]) {
-                        f.exclude(c, Term::sym(s));
-                    }
-                }
-                f
+                self.not_answered(arg, from)
             }
             (Some(ActionRole::Follow | ActionRole::Guide), _, _)
                 if report.outcome != ActOutcome::Succeeded =>
@@ -167,6 +97,91 @@ impl Executive {
             obs.facts.exclude(c.clone(), v.clone());
         }
         self.remake_domain();
+    }
+
+    /// What a deliberate look for people at `site` showed of them; lines for people to
+    /// read go to `seen`.
+    fn looked_for_people(&mut self, p: &Percept, site: &str, seen: &mut Vec<String>) -> State {
+        use crate::observe_people::{looked, saw_nobody, unsure};
+        // A look unsure of someone it saw, or that saw nobody at all, is made
+        // again, once a site an order: what it read of people may be wrong (a
+        // miscount, a wrong pose), and a person may have been missed. Nothing
+        // of what it showed of people is taken then: the second look says it.
+        let doubt = if unsure(p) {
+            Some("unsure of someone")
+        } else if saw_nobody(p) {
+            Some("I saw nobody")
+        } else {
+            None
+        };
+        let again = doubt.is_some()
+            && self
+                .current
+                .as_mut()
+                .is_some_and(|c| c.order.relooked.insert(site.to_string()));
+        let all_looks = self
+            .roles
+            .fluent(FluentRole::BelievedLooks)
+            .and_then(|n| self.description.constant(n, 2))
+            .map(|c| self.description.objects(c.args[1]))
+            .unwrap_or_default();
+        let f = looked(
+            p,
+            site,
+            &self.state,
+            &self.home,
+            &self.roles,
+            &mut self.people,
+            &all_looks,
+            seen,
+        );
+        match (again, doubt, self.roles.term(FluentRole::LookedAt, &[site])) {
+            (true, Some(why), Some(c)) => {
+                seen.push(format!("{why} at {site}: I look again"));
+                self.to_look_again(&f, c)
+            }
+            _ => f,
+        }
+    }
+
+    /// Of what a doubtful look `f` showed, only that it did not see people: no belief
+    /// of them from it (where the laws would say it saw someone, it did not), and
+    /// nothing ruled out of where they are; and the site, `looked_at`, not looked at.
+    fn to_look_again(&self, f: &State, looked_at: Term) -> State {
+        let mut f: State = f
+            .values()
+            .filter(|(c, v)| {
+                v.name() == Some("false")
+                    && (self.roles.plays(c, FluentRole::BelievedPersonAt)
+                        || self.roles.plays(c, FluentRole::Observed))
+            })
+            .fold(State::new(), |mut s, (c, v)| {
+                s.set(c.clone(), v.clone());
+                s
+            });
+        f.set(looked_at, Term::sym("false"));
+        f
+    }
+
+    /// Asked around and the person did not answer: not there.
+    /// (Called in a room, nobody answered from any of its places either.)
+    fn not_answered(&self, who: &str, from: Option<&str>) -> State {
+        let mut f = State::new();
+        let spots = |s: &str| {
+            let within = self.home.locations.iter().filter(|l| l.room == s);
+            std::iter::once(s.to_string())
+                .chain(within.map(|l| l.id.clone()))
+                .collect::<Vec<_>>()
+        };
+        for s in from.map(spots).unwrap_or_default() {
+            if let Some(c) = self.roles.term(FluentRole::BelievedPersonAt, &[who, &s]) {
+                f.set(c, Term::sym("false"));
+            }
+            if let Some(c) = self.roles.term(FluentRole::PersonAt, &[who]) {
+                f.exclude(c, Term::sym(s));
+            }
+        }
+        f
     }
 
     /// A person the robot walked with and lost (it lost sight of them, or they stopped
