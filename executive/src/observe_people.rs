@@ -108,14 +108,43 @@ pub fn looked(
     seen: &mut Vec<String>,
 ) -> State {
     let mut facts = State::new();
-    let set = |facts: &mut State, role: FluentRole, args: &[&str], v: bool| {
-        if let Some(c) = roles.term(role, args) {
-            facts.set(c, Term::sym(if v { "true" } else { "false" }));
-        }
-    };
     let mut here: Vec<String> = Vec::new();
-    let sightings: Vec<(&SeenPerson, String)> = p
-        .people
+    let sightings = sightings(p, site, home);
+    for (person, where_) in &sightings {
+        let where_ = where_.clone();
+        let symbol = known_there(person, &where_, &sightings, state, home, roles, people)
+            .unwrap_or_else(|| people.sighting(&person.track));
+        set_truth(
+            &mut facts,
+            roles,
+            FluentRole::BelievedPersonAt,
+            &[&symbol, &where_],
+            true,
+        );
+        set_truth(&mut facts, roles, FluentRole::Observed, &[&symbol], true);
+        if let Some(c) = roles.term(FluentRole::PersonAt, &[&symbol]) {
+            facts.set(c, Term::sym(where_.clone()));
+        }
+        believe_looks(&mut facts, person, &symbol, state, roles, all_looks);
+        seen.push(format!("{symbol} at {where_}"));
+        here.push(symbol);
+    }
+    not_seen_here(&mut facts, site, &here, state, home, roles, seen);
+    unseen_not_here(&mut facts, site, home, roles, people);
+    facts
+}
+
+/// Sets the fluent of `role` of `args` to `v` in `facts`, when the laws have one.
+fn set_truth(facts: &mut State, roles: &Roles, role: FluentRole, args: &[&str], v: bool) {
+    if let Some(c) = roles.term(role, args) {
+        facts.set(c, Term::sym(if v { "true" } else { "false" }));
+    }
+}
+
+/// The people a look sees surely enough, at a position that is one, each with the site
+/// they are at (the site looked at, when their position is at none).
+fn sightings<'p>(p: &'p Percept, site: &str, home: &Home) -> Vec<(&'p SeenPerson, String)> {
+    p.people
         .iter()
         .filter(|s| s.confidence >= MIN_CONFIDENCE)
         .filter(|s| s.position.coords.iter().all(|c| c.is_finite()))
@@ -123,80 +152,85 @@ pub fn looked(
             let at = p.camera * s.position;
             (s, site_at(home, &at).unwrap_or_else(|| site.to_string()))
         })
-        .collect();
-    for (person, where_) in &sightings {
-        let where_ = where_.clone();
-        let symbol = known_there(person, &where_, &sightings, state, home, roles, people)
-            .unwrap_or_else(|| people.sighting(&person.track));
-        set(
-            &mut facts,
-            FluentRole::BelievedPersonAt,
-            &[&symbol, &where_],
-            true,
+        .collect()
+}
+
+/// How the person seen as `symbol` looks, as beliefs: the gesture, posture and garments
+/// seen, and of the rest, what no longer holds.
+fn believe_looks(
+    facts: &mut State,
+    person: &SeenPerson,
+    symbol: &str,
+    state: &State,
+    roles: &Roles,
+    all_looks: &[Term],
+) {
+    let Some(name) = roles.fluent(FluentRole::BelievedLooks) else {
+        return;
+    };
+    let believe = |facts: &mut State, l: Term, v: bool| {
+        facts.set(
+            Term::app(name.to_string(), vec![Term::sym(symbol), l]),
+            Term::sym(if v { "true" } else { "false" }),
         );
-        set(&mut facts, FluentRole::Observed, &[&symbol], true);
-        if let Some(c) = roles.term(FluentRole::PersonAt, &[&symbol]) {
-            facts.set(c, Term::sym(where_.clone()));
+    };
+    // A gesture or posture seen now is the only one of its kind: what an
+    // earlier look read otherwise is no longer believed.
+    let seen_kinds = [
+        (GESTURES, person.gesture.as_deref()),
+        (POSTURES, person.posture.as_deref()),
+    ];
+    let before: Vec<String> = state
+        .values()
+        .filter(|(c, v)| c.name() == Some(name) && v.name() == Some("true"))
+        .filter_map(|(c, _)| match c.args() {
+            [p, l] if p.to_string() == symbol => Some(l.to_string()),
+            _ => None,
+        })
+        .collect();
+    for (words, seen) in seen_kinds {
+        let Some(seen) = seen else { continue };
+        for w in before
+            .iter()
+            .filter(|w| words.contains(&w.as_str()) && *w != seen)
+        {
+            believe(facts, Term::sym(w.clone()), false);
         }
-        if let Some(name) = roles.fluent(FluentRole::BelievedLooks) {
-            let believe = |facts: &mut State, l: Term, v: bool| {
-                facts.set(
-                    Term::app(name.to_string(), vec![Term::sym(symbol.clone()), l]),
-                    Term::sym(if v { "true" } else { "false" }),
-                );
-            };
-            // A gesture or posture seen now is the only one of its kind: what an
-            // earlier look read otherwise is no longer believed.
-            let seen_kinds = [
-                (GESTURES, person.gesture.as_deref()),
-                (POSTURES, person.posture.as_deref()),
-            ];
-            let before: Vec<String> = state
-                .values()
-                .filter(|(c, v)| c.name() == Some(name) && v.name() == Some("true"))
-                .filter_map(|(c, _)| match c.args() {
-                    [p, l] if p.to_string() == symbol => Some(l.to_string()),
-                    _ => None,
-                })
-                .collect();
-            for (words, seen) in seen_kinds {
-                let Some(seen) = seen else { continue };
-                for w in before
-                    .iter()
-                    .filter(|w| words.contains(&w.as_str()) && *w != seen)
-                {
-                    believe(&mut facts, Term::sym(w.clone()), false);
-                }
-            }
-            let worn = looks(person);
-            for l in &worn {
-                believe(&mut facts, l.clone(), true);
-            }
-            // Garments: every look that is neither a gesture nor a posture. Without
-            // this, a plan could suppose a person seen in a blue shirt wears the orange
-            // t-shirt asked for as well, and a second look "show" it.
-            let garments = all_looks.iter().filter(|l| {
-                !l.name()
-                    .is_some_and(|n| GESTURES.contains(&n) || POSTURES.contains(&n))
-                    && !worn.contains(l)
-            });
-            for l in garments {
-                believe(&mut facts, l.clone(), false);
-                if let Some(looks) = roles.fluent(FluentRole::Looks) {
-                    facts.set(
-                        Term::app(
-                            looks.to_string(),
-                            vec![Term::sym(symbol.clone()), l.clone()],
-                        ),
-                        Term::sym("false"),
-                    );
-                }
-            }
-        }
-        seen.push(format!("{symbol} at {where_}"));
-        here.push(symbol);
     }
-    // The people believed or supposed here, and not seen: not here.
+    let worn = looks(person);
+    for l in &worn {
+        believe(facts, l.clone(), true);
+    }
+    // Garments: every look that is neither a gesture nor a posture. Without
+    // this, a plan could suppose a person seen in a blue shirt wears the orange
+    // t-shirt asked for as well, and a second look "show" it.
+    let garments = all_looks.iter().filter(|l| {
+        !l.name()
+            .is_some_and(|n| GESTURES.contains(&n) || POSTURES.contains(&n))
+            && !worn.contains(l)
+    });
+    for l in garments {
+        believe(facts, l.clone(), false);
+        if let Some(looks) = roles.fluent(FluentRole::Looks) {
+            facts.set(
+                Term::app(looks.to_string(), vec![Term::sym(symbol), l.clone()]),
+                Term::sym("false"),
+            );
+        }
+    }
+}
+
+/// The people believed or supposed at `site` (or a location in it), and not seen
+/// among those `here`: not there.
+fn not_seen_here(
+    facts: &mut State,
+    site: &str,
+    here: &[String],
+    state: &State,
+    home: &Home,
+    roles: &Roles,
+    seen: &mut Vec<String>,
+) {
     let in_site = |s: &str| s == site || home.location(s).is_some_and(|l| l.room == site);
     let believed_here: Vec<(String, String)> = state
         .values()
@@ -208,17 +242,26 @@ pub fn looked(
         .filter(|(who, s)| in_site(s) && !here.contains(who))
         .collect();
     for (who, s) in believed_here {
-        set(&mut facts, FluentRole::BelievedPersonAt, &[&who, &s], false);
+        set_truth(
+            facts,
+            roles,
+            FluentRole::BelievedPersonAt,
+            &[&who, &s],
+            false,
+        );
         if let Some(c) = roles.term(FluentRole::PersonAt, &[&who]) {
             facts.exclude(c, Term::sym(s.clone()));
         }
         seen.push(format!("{who} is not at {s}"));
     }
-    // The guests not seen yet (a plan supposes one of them here, as the person it looks
-    // for): not here, and nothing of them seen, whatever the plan supposed the look
-    // would show of them; the people seen have symbols of their own.
+}
+
+/// The guests not seen yet (a plan supposes one of them here, as the person it looks
+/// for): not here, and nothing of them seen, whatever the plan supposed the look
+/// would show of them; the people seen have symbols of their own.
+fn unseen_not_here(facts: &mut State, site: &str, home: &Home, roles: &Roles, people: &People) {
     for g in people.unseen().cloned().collect::<Vec<_>>() {
-        set(&mut facts, FluentRole::Observed, &[&g], false);
+        set_truth(facts, roles, FluentRole::Observed, &[&g], false);
         let sites = std::iter::once(site.to_string()).chain(
             home.locations
                 .iter()
@@ -226,13 +269,12 @@ pub fn looked(
                 .map(|l| l.id.clone()),
         );
         for s in sites {
-            set(&mut facts, FluentRole::BelievedPersonAt, &[&g, &s], false);
+            set_truth(facts, roles, FluentRole::BelievedPersonAt, &[&g, &s], false);
             if let Some(c) = roles.term(FluentRole::PersonAt, &[&g]) {
                 facts.exclude(c, Term::sym(s));
             }
         }
     }
-    facts
 }
 
 /// Where within `site` the camera sees the person of `track`: the location of the site
