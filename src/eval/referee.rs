@@ -75,8 +75,42 @@ impl Chain<'_> {
             .ok_or_else(|| "'them' with no person before".to_string())
     }
 
+    /// A clause's task, and what it needs of the world: each group of kinds of clause
+    /// has a helper of its own.
     fn clause(&mut self, c: &Clause) -> Result<(), String> {
         let here = self.here.take();
+        let task = match c {
+            Clause::Go { .. }
+            | Clause::FindObj { .. }
+            | Clause::FindPrs { .. }
+            | Clause::Meet { .. }
+            | Clause::FindThem { .. } => self.finding(c, here)?,
+            Clause::TakeIt
+            | Clause::TakeFrom { .. }
+            | Clause::Place { .. }
+            | Clause::DeliverMe
+            | Clause::DeliverTo { .. }
+            | Clause::BringMe { .. } => self.handling(c)?,
+            Clause::CountObj { .. }
+            | Clause::CountPrs { .. }
+            | Clause::Extreme { .. }
+            | Clause::InfoToMe { .. }
+            | Clause::InfoRelay { .. } => self.telling(c)?,
+            Clause::TalkTo { .. } | Clause::AnswerOf { .. } => return self.talk_to_described(c),
+            Clause::Talk { .. } | Clause::Answer | Clause::Greet { .. } => self.talking(c)?,
+            Clause::FollowThem { .. }
+            | Clause::FollowName { .. }
+            | Clause::FollowPrs { .. }
+            | Clause::GuideThem { .. }
+            | Clause::Guide { .. } => self.walking(c)?,
+        };
+        self.tasks.push(task);
+        Ok(())
+    }
+
+    /// Going somewhere, and finding a thing or a person (where the robot went, `here`,
+    /// when the clause says nowhere).
+    fn finding(&mut self, c: &Clause, here: Option<String>) -> Result<Task, String> {
         let task = match c {
             Clause::Go { to } => {
                 self.here = Some(to.clone());
@@ -119,6 +153,14 @@ impl Chain<'_> {
                 }
                 Task::FindPerson { who }
             }
+            _ => return Err(format!("{} is not going or finding", c.kind())),
+        };
+        Ok(task)
+    }
+
+    /// Taking a thing, and placing or bringing it.
+    fn handling(&mut self, c: &Clause) -> Result<Task, String> {
+        let task = match c {
             Clause::TakeIt => Task::Take {
                 class: self.it()?,
                 from: None,
@@ -150,6 +192,14 @@ impl Chain<'_> {
                     to: Judged::Operator,
                 }
             }
+            _ => return Err(format!("{} is not handling a thing", c.kind())),
+        };
+        Ok(task)
+    }
+
+    /// Counting, and telling what is somewhere or of someone.
+    fn telling(&mut self, c: &Clause) -> Result<Task, String> {
+        let task = match c {
             Clause::CountObj { class, on } => {
                 self.thing(class, Some(on), 2);
                 Task::TellCount {
@@ -198,7 +248,14 @@ impl Chain<'_> {
                     to,
                 }
             }
-            Clause::TalkTo { .. } | Clause::AnswerOf { .. } => return self.talk_to_described(c),
+            _ => return Err(format!("{} is not telling", c.kind())),
+        };
+        Ok(task)
+    }
+
+    /// Talking to, answering or greeting the person last named or named now.
+    fn talking(&mut self, c: &Clause) -> Result<Task, String> {
+        let task = match c {
             Clause::Talk { topic } => Task::Say {
                 topic: topic.clone(),
                 to: self.them()?,
@@ -208,6 +265,14 @@ impl Chain<'_> {
                 let who = self.person(who, room);
                 Task::Greet { who }
             }
+            _ => return Err(format!("{} is not talking to someone", c.kind())),
+        };
+        Ok(task)
+    }
+
+    /// Following or guiding a person.
+    fn walking(&mut self, c: &Clause) -> Result<Task, String> {
+        let task = match c {
             Clause::FollowThem { to } => Task::Follow {
                 who: self.them()?,
                 to: to.clone(),
@@ -234,9 +299,9 @@ impl Chain<'_> {
                     to: to.clone(),
                 }
             }
+            _ => return Err(format!("{} is not walking with someone", c.kind())),
         };
-        self.tasks.push(task);
-        Ok(())
+        Ok(task)
     }
 
     /// Somebody at a site, whoever they are ("the person at the lamp").
