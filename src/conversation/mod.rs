@@ -2,6 +2,7 @@
 //! the executive, answers become its facts, questions to the robot are answered from its
 //! beliefs; what the robot does and says is printed as it happens.
 
+mod commands;
 mod english;
 pub mod format;
 mod input;
@@ -9,10 +10,12 @@ mod keep;
 mod names;
 mod reply;
 mod teach;
+mod utterance;
 
 pub use english::English;
 pub use format::context;
 
+use commands::is_quit;
 use input::{Line, Printer};
 use keep::Keeper;
 use std::path::Path;
@@ -22,8 +25,8 @@ use std::time::{Duration, Instant};
 use steward_bridge::Commander;
 use steward_core::robot::ActionCall;
 use steward_core::text::shown;
-use steward_executive::{ActionEnd, ActionRole, ExecError, Executive, Note, Replan};
-use steward_parser::{Belief, Parser, Unsupported, Utterance, UtteranceKind};
+use steward_executive::{ActionEnd, ActionRole, Executive, Note, Replan};
+use steward_parser::Parser;
 
 /// How the conversation runs.
 pub struct Options {
@@ -390,83 +393,6 @@ impl Conversation {
         self.keep();
     }
 
-    fn command(&mut self, command: &str) {
-        let (name, arg) = command
-            .split_once(char::is_whitespace)
-            .map_or((command, ""), |(a, b)| (a, b.trim()));
-        match name {
-            "as" if arg.is_empty() => self.say("steward: ':as NAME': say who speaks"),
-            "as" => match self.known_as(arg) {
-                Ok(p) => *self.speaker.lock().unwrap_or_else(|e| e.into_inner()) = p,
-                Err(e) => self.say(&format!("steward: ':as {}': {e}", shown(arg))),
-            },
-            "beliefs" => {
-                let b = self.exec.beliefs();
-                if b.is_empty() {
-                    self.say("  (no beliefs yet)");
-                }
-                for l in b {
-                    self.say(&format!("  {l}"));
-                }
-            }
-            "plan" => {
-                let p = self.exec.plan_lines();
-                if p.is_empty() {
-                    self.say("  (no plan: the robot is idle)");
-                }
-                for l in p {
-                    self.say(&format!("  {l}"));
-                }
-            }
-            "cancel" | "stop" => self.cancel_command(arg),
-            "why" => self.why(),
-            "world" => match self.robot.sim_world() {
-                Ok(w) => self.say(&w.describe()),
-                Err(e) => self.say(&format!("steward: no world to show: {e}")),
-            },
-            "help" => self.say(HELP),
-            "quit" | "exit" | "q" => self.quit = true,
-            other => self.say(&format!(
-                "steward: unknown command ':{}'; ':help' lists them",
-                shown(other)
-            )),
-        }
-    }
-
-    /// `:cancel` (the current order, else the last queued) or `:cancel N`.
-    fn cancel_command(&mut self, arg: &str) {
-        let which = if arg.is_empty() {
-            None
-        } else {
-            match arg.trim_start_matches('#').parse::<u64>() {
-                Ok(n) => Some(n),
-                Err(_) => {
-                    self.say(&format!(
-                        "steward: ':cancel {}': not an order number",
-                        shown(arg)
-                    ));
-                    return;
-                }
-            }
-        };
-        let speaker = self.speaker();
-        if let Err(e) = self.exec.cancel(which, &speaker) {
-            self.say(&format!("steward: {e}"));
-        }
-    }
-
-    /// `:why`: the last replan, in plain words.
-    fn why(&mut self) {
-        let line = match &self.last_replan {
-            Some((order, why)) => format!(
-                "I planned order {order} again because {}.",
-                English::of(&self.exec).replan(why)
-            ),
-            None => "I have not had to plan anything again.".into(),
-        };
-        self.say(&format!("  {line}"));
-    }
-
     /// The person a speaker's name is: of the home, of this run, or a stranger, who
     /// is greeted and becomes a person of this run; an error for a name that cannot be
     /// a person's.
@@ -488,213 +414,4 @@ impl Conversation {
             }
         }
     }
-
-    /// What a person said: parsed, and acted on or answered, every reply spoken to them.
-    fn utterance(&mut self, speaker: &str, text: &str) {
-        if self.answer_word(speaker, text) {
-            return;
-        }
-        let ctx = context(&self.exec, speaker);
-        let interp = self.parser.parse(text, &ctx);
-        match (interp.kind, interp.utterance) {
-            (
-                UtteranceKind::Command,
-                Utterance::Command {
-                    goal,
-                    speaker: said,
-                },
-            ) => {
-                // "I am Bob, bring me a coke": the order is Bob's, and Bob speaks now.
-                let speaker = match said {
-                    Some(s) => {
-                        *self.speaker.lock().unwrap_or_else(|e| e.into_inner()) = s.clone();
-                        s
-                    }
-                    None => speaker.to_string(),
-                };
-                match self.exec.order(&goal.rules(), &speaker, text) {
-                    Ok(_) => {}
-                    // "Follow Bob" with laws that have no following: said in plain
-                    // words, with what the robot can do; the goal and why in the log.
-                    Err(e @ ExecError::Goal(_)) => {
-                        self.log(&format!("steward: order not taken: {e}"));
-                        let can = English::of(&self.exec).can_do();
-                        let line =
-                            format!("I understood that, but my laws have no way to do it. {can}");
-                        self.speak(Some(&speaker), &line);
-                    }
-                    Err(e) => {
-                        let line = format!("I understood that, but I cannot plan it: {e}");
-                        self.speak(Some(&speaker), &line);
-                    }
-                }
-            }
-            (_, Utterance::Answer { facts }) => self.answer(speaker, &facts),
-            (_, Utterance::Stop) => self.stop(speaker),
-            (_, Utterance::Identity { person }) => {
-                *self.speaker.lock().unwrap_or_else(|e| e.into_inner()) = person.clone();
-                let line = format!("Hello, {}.", English::of(&self.exec).names.person(&person));
-                self.speak(Some(&person), &line);
-            }
-            (_, Utterance::Question(q)) => {
-                let answer = reply::answer(&q, &self.exec, speaker);
-                self.speak(Some(speaker), &answer);
-            }
-            (_, Utterance::Affirm | Utterance::Deny) => self.speak(Some(speaker), "OK."),
-            (_, Utterance::Unsupported(Unsupported::Greeting)) => {
-                let line = format!("Hello, {}.", English::of(&self.exec).names.person(speaker));
-                self.speak(Some(speaker), &line);
-            }
-            // "Open the door": what it cannot, and what it can instead.
-            (_, Utterance::Unsupported(u @ Unsupported::Action { .. })) => {
-                let s = steward_executive::speech::sentence(&u.to_string());
-                let can = English::of(&self.exec).can_do();
-                self.speak(Some(speaker), &format!("{s}. {can}"));
-            }
-            (_, Utterance::Unsupported(u)) => {
-                let s = steward_executive::speech::sentence(&u.to_string());
-                self.speak(Some(speaker), &format!("{s}."));
-            }
-            // "My name is Carol", a name the home does not know: a person of this run.
-            (_, Utterance::Unknown(_)) if names::name_in(text, false).is_some() => {
-                let name = names::name_in(text, false).unwrap_or_default();
-                if let Ok(p) = self.known_as(&name) {
-                    *self.speaker.lock().unwrap_or_else(|e| e.into_inner()) = p.clone();
-                    if self.welcomed.as_deref() != Some(p.as_str()) {
-                        let line = format!("Hello, {}.", English::of(&self.exec).names.person(&p));
-                        self.speak(Some(&p), &line);
-                    }
-                }
-            }
-            // A word not known, in an order or a question (not in an answer to where a
-            // thing is: places learn no names): asked about, the sentence held.
-            (_, Utterance::Unknown(nu))
-                if self.exec.question().is_none_or(|(p, _)| p != speaker)
-                    && self.ask_about(speaker, text, &nu) => {}
-            (_, Utterance::Unknown(why)) => {
-                self.speak(Some(speaker), &format!("I did not understand that: {why}."));
-                if let Some((person, thing)) = self.exec.question()
-                    && person == speaker
-                {
-                    let again = English::of(&self.exec).names.ask_where(&thing, &person);
-                    self.speak(Some(speaker), &again);
-                }
-            }
-            (kind, _) => self.speak(
-                Some(speaker),
-                &format!("I do not know what to do with that ({kind})."),
-            ),
-        }
-    }
-
-    /// An answer (or news of where a thing is): told to the executive, and acknowledged
-    /// ("OK, I will look on the end table.").
-    fn answer(&mut self, speaker: &str, facts: &[Belief]) {
-        let asp: Vec<_> = facts.iter().map(Belief::fact).collect();
-        if let Err(e) = self.exec.tell(&asp, speaker) {
-            let line = format!("I understood that, but it does not fit what I know: {e}");
-            self.speak(Some(speaker), &line);
-            return;
-        }
-        // What the executive made of it first: an answer set aside (it said why, to
-        // them) is not acknowledged.
-        let notes = self.exec.notes();
-        let set_aside = notes.iter().any(|n| match n {
-            Note::Said { to, .. } => to.as_deref() == Some(speaker),
-            Note::Replanning { reason, .. } => {
-                matches!(reason, Replan::AnswerContradicts { .. })
-            }
-            _ => false,
-        });
-        for n in notes {
-            self.note(n);
-        }
-        if set_aside {
-            return;
-        }
-        let ack = {
-            let names = &English::of(&self.exec).names;
-            match facts.first() {
-                Some(Belief::At { place, .. }) => {
-                    format!("OK, I will look {}.", names.at(&place.symbol))
-                }
-                Some(Belief::NeedSearch { .. }) => "OK, I will search for it.".to_string(),
-                _ => "OK.".to_string(),
-            }
-        };
-        self.speak(Some(speaker), &ack);
-    }
-
-    /// "stop", "never mind": the speaker's order stops (the action in flight is
-    /// cancelled on the robot); the executive says when it has.
-    fn stop(&mut self, speaker: &str) {
-        if self.exec.cancel(None, speaker).is_err() {
-            self.speak(Some(speaker), "There is nothing to stop.");
-        }
-    }
-
-    /// The words tab completion offers: commands, the lexicon's and the home's.
-    fn words(&self) -> Vec<String> {
-        let mut w: Vec<String> = [
-            ":as", ":beliefs", ":plan", ":cancel", ":why", ":world", ":help", ":quit",
-        ]
-        .map(String::from)
-        .to_vec();
-        w.extend(
-            self.parser
-                .lexicon()
-                .entries()
-                .iter()
-                .flat_map(|e| e.words.iter().cloned()),
-        );
-        // The home's names, word by word ("dining", "table"): rooms, locations, kinds,
-        // categories and people.
-        let home = self.exec.home();
-        let names = home
-            .rooms
-            .iter()
-            .flat_map(|r| &r.names)
-            .chain(home.locations.iter().flat_map(|l| &l.names))
-            .chain(
-                home.kinds
-                    .iter()
-                    .flat_map(|k| k.names.iter().chain(&k.plural)),
-            )
-            .chain(
-                home.categories
-                    .iter()
-                    .flat_map(|c| c.names.iter().chain(&c.plural)),
-            )
-            .chain(home.people.iter().flat_map(|p| &p.names));
-        w.extend(names.flat_map(|n| {
-            n.split_whitespace()
-                .map(str::to_lowercase)
-                .collect::<Vec<_>>()
-        }));
-        w.sort();
-        w.dedup();
-        w
-    }
 }
-
-/// Whether a line is `:quit` (or `:exit`, `:q`).
-fn is_quit(line: &str) -> bool {
-    line.trim()
-        .strip_prefix(':')
-        .is_some_and(|c| matches!(c.trim(), "quit" | "exit" | "q"))
-}
-
-const HELP: &str = "\
-Say what you want, as you would to a robot: \"bring me a pepsi\", \"go to the kitchen\",
-\"find the water in the dining room\". When the robot asks where something is, answer:
-\"on the side table\", \"in the kitchen\", \"I don't know\". Commands:
-  :as NAME    speak as another person (the prompt shows who speaks); a name the
-              home does not know is a new person of this run
-  :beliefs    what the robot believes: where things are, what it searched
-  :plan       the plan being carried out, and the orders waiting
-  :cancel [N] stop the order being served (or order N, served or waiting); saying
-              \"stop\", \"never mind\" or \"cancel the order\" does it too
-  :why        why the robot last planned again, in plain words
-  :world      the simulated world as it really is
-  :help       this text
-  :quit       leave (Ctrl-D too)";
