@@ -60,3 +60,19 @@ fn a_query_without_a_label_is_numbered_from_zero() {
         "the checker's own fluents are not shown: {text}"
     );
 }
+
+/// `--domain gpsr` plans with the built-in GPSR laws over an arena, for its operator.
+#[test]
+fn the_gpsr_laws_plan_for_the_operator_of_an_arena() {
+    let (code, text) = steward(&[
+        "plan",
+        "--domain",
+        "gpsr",
+        "--home",
+        "scenarios/arenas/eindhoven2024.json",
+        "--goal",
+        "obtained(O,operator), cola(O)",
+    ]);
+    assert_eq!(code, Some(0), "{text}");
+    assert!(text.contains("fetch(cola1)"), "{text}");
+}

@@ -174,3 +174,28 @@ fn bad_options_are_errors_that_say_why() {
         assert!(err.contains(needle), "{args:?}: {err}");
     }
 }
+
+/// The operator who gives GPSR commands is a speaker in any arena, as in `eval --gpsr`:
+/// `--speaker operator` was refused as "no such person in the home".
+#[test]
+fn the_operator_speaks_in_an_arena() {
+    let out = steward_parse(
+        &[
+            "--json",
+            "--home",
+            "scenarios/arenas/eindhoven2024.json",
+            "--speaker",
+            "operator",
+            "bring me a cola from the dinner table",
+        ],
+        "",
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", stdout(&out));
+    let v = &json_lines(&out)[0];
+    assert!(
+        v["asp"][0]
+            .as_str()
+            .is_some_and(|a| a.contains("obtained(O,operator,maxstep)")),
+        "{v}"
+    );
+}

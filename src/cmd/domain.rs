@@ -33,7 +33,13 @@ pub fn load_domain(args: &DomainArgs) -> anyhow::Result<Loaded> {
     let builtin = matches!(laws, None | Some(Laws::ServeDrink | Laws::Gpsr));
     let with_home = args.home.is_some() || (builtin && (args.home_always || laws.is_some()));
     let home = if with_home {
-        Some(load_home(&args.home)?)
+        let home = load_home(&args.home)?;
+        // The GPSR laws plan for commands the operator gives, as in `eval --gpsr`.
+        Some(if matches!(laws, Some(Laws::Gpsr)) {
+            crate::eval::gpsr::with_operator(&home)
+        } else {
+            home
+        })
     } else {
         None
     };

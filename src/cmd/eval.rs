@@ -67,8 +67,9 @@ pub struct Args {
     /// sample of every kind of command.
     #[arg(long, value_name = "N", requires = "gpsr")]
     per_category: Option<usize>,
-    /// With --gpsr: the simulated seconds a command may take (RoboCup's GPSR gives a
-    /// few minutes a command).
+    /// With --gpsr: the simulated seconds a command may take. The rules give the test 7
+    /// minutes for three commands (140 s each, the timer stopped between them); the
+    /// default is more lenient, so that a slow command is seen as slow, not lost.
     #[arg(long, value_name = "S", default_value_t = 300, requires = "gpsr")]
     time_limit: u64,
     /// With --gpsr: also draw the done rate of each category as bars into this SVG file.

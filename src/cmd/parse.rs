@@ -60,6 +60,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             let home = super::arena::Arena::load(Some(path))
                 .context("cannot read the home file")?
                 .home;
+            // In an arena the operator gives the commands, as in `eval --gpsr`: they can
+            // be `--speaker operator`.
+            let home = crate::eval::gpsr::with_operator(&home);
             Parser::from_home(&home).with_context(|| format!("the names of {}", path.display()))?
         }
         None => Parser::default_home().context("the built-in home and lexicon")?,

@@ -30,7 +30,8 @@ pub struct Args {
     /// and people (for measuring how planning grows).
     #[arg(long, value_name = "K")]
     scale: Option<usize>,
-    /// A BC file of laws instead of the built-in serve-drink domain.
+    /// A BC file of laws instead of the built-in serve-drink domain; `gpsr` for the
+    /// built-in GPSR laws (with `--home`, an arena).
     #[arg(long, value_name = "FILE.bc")]
     domain: Option<std::path::PathBuf>,
     /// Solve this query of the domain file instead of a goal.
