@@ -135,10 +135,37 @@ fn saw(o: &mut Observed, s: &Sighting, ctx: &Context, state: &State) {
         };
         f.set(FluentRole::BelievedAt, &[&s.symbol, fu], t(TRUE));
         f.set(FluentRole::Located, &[&s.symbol], t(fu));
+        for other in believed_elsewhere(state, ctx, &s.symbol, fu) {
+            f.set(FluentRole::BelievedAt, &[&s.symbol, &other], t(FALSE));
+        }
         if !known {
             o.seen.push(format!("{} {}", s.symbol, ctx.names().at(fu)));
         }
     }
+}
+
+/// Where else than on `fu` a thing seen there may be believed to be: the furniture and
+/// rooms the state believes it in, and the place the robot stands at (a look there,
+/// planned as finding it there, would otherwise leave that belief behind beside the
+/// sighting, and no plan starts from a thing believed in two places). Not `fu`'s room,
+/// nor the robot's holders.
+fn believed_elsewhere(state: &State, ctx: &Context, thing: &str, fu: &str) -> Vec<String> {
+    let roles = ctx.roles;
+    let room = ctx.home.location(fu).map(|l| l.room.as_str());
+    let here = state.get(&roles.robot_at()).and_then(Term::name);
+    let believed = state
+        .values()
+        .filter(|(c, v)| roles.plays(c, FluentRole::BelievedAt) && v.name() == Some(TRUE))
+        .filter(|(c, _)| c.args().first().is_some_and(|a| a.to_string() == thing))
+        .filter_map(|(c, _)| c.args().get(1).map(ToString::to_string));
+    let mut out: Vec<String> = believed
+        .chain(here.map(str::to_string))
+        .filter(|p| p != fu && Some(p.as_str()) != room && !roles.is_carrier(p))
+        .filter(|p| ctx.home.location(p).is_some() || ctx.home.room(p).is_some())
+        .collect();
+    out.sort();
+    out.dedup();
+    out
 }
 
 /// What observing needs to know: the home's names, the laws' roles, the grounding's
@@ -511,8 +538,7 @@ mod tests {
         let mut symbols = Symbols::from_home(&home);
         // A camera south of the dining table, 1.2 m up, looking north: pepsi1 was seen
         // 1.3 m ahead (map (6.5, 2.3, 0.8)), on the table.
-        let yaw = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::FRAC_PI_2);
-        let camera = Isometry3::from_parts(Translation3::new(6.5, 1.0, 1.2), yaw);
+        let camera = south_of_the_dining_table();
         let at = Point3::new(6.5, 2.3, 0.8);
         let first = symbols.sighting("pepsi", at, 0.0, &[], crate::symbols::Look::Deliberate);
         assert_eq!(first.as_deref(), Some("pepsi1"));
@@ -521,35 +547,8 @@ mod tests {
             .term(FluentRole::Located, &["pepsi1"])
             .expect("objloc");
         state.set(located, Term::sym("diningtable1"));
-        let seen_again = Percept {
-            time: 1.0,
-            moving: false,
-            base: Isometry2::identity(),
-            camera,
-            gripper: camera,
-            // Another pepsi, 4 cm from where pepsi1 stood.
-            objects: vec![SeenObject {
-                label: "pepsi".into(),
-                position: Point3::new(1.3, -0.04, -0.4),
-                confidence: 0.9,
-            }],
-            planes: vec![],
-            people: vec![],
-            hand: Some(GripperState {
-                closed: true,
-                pressure: 0.8,
-                stuck: false,
-            }),
-            basket: None,
-            place: None,
-        };
-        let report = ActionReport {
-            id: ActionId(1),
-            outcome: Outcome::Succeeded,
-            place: None,
-            percept: Some(seen_again),
-            met: None,
-        };
+        // Another pepsi, 4 cm from where pepsi1 stood.
+        let report = pepsi_seen(camera, Point3::new(1.3, -0.04, -0.4), true);
         let call = ActionCall {
             name: "fetch".into(),
             args: vec!["pepsi1".into()],
@@ -572,5 +571,102 @@ mod tests {
             o.facts
         );
         assert_eq!(on_table("pepsi2"), Some(Term::sym("true")), "{:?}", o.facts);
+    }
+
+    /// A camera south of the dining table, 1.2 m up, looking north.
+    fn south_of_the_dining_table() -> Isometry3<f64> {
+        let yaw = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::FRAC_PI_2);
+        Isometry3::from_parts(Translation3::new(6.5, 1.0, 1.2), yaw)
+    }
+
+    /// A successful action's report whose percept shows one pepsi at `position` in the
+    /// camera's frame, with the hand holding something or not.
+    fn pepsi_seen(camera: Isometry3<f64>, position: Point3<f64>, holding: bool) -> ActionReport {
+        let percept = Percept {
+            time: 1.0,
+            moving: false,
+            base: Isometry2::identity(),
+            camera,
+            gripper: camera,
+            objects: vec![SeenObject {
+                label: "pepsi".into(),
+                position,
+                confidence: 0.9,
+            }],
+            planes: vec![],
+            people: vec![],
+            hand: Some(GripperState {
+                closed: holding,
+                pressure: if holding { 0.8 } else { 0.0 },
+                stuck: false,
+            }),
+            basket: None,
+            place: None,
+        };
+        ActionReport {
+            id: ActionId(1),
+            outcome: Outcome::Succeeded,
+            place: None,
+            percept: Some(percept),
+            met: None,
+        }
+    }
+
+    /// A look for the pepsi at the end table sees it on the dining table: it is believed
+    /// there, and no longer at the end table. The look had been planned as finding it at
+    /// the end table, and that belief stayed beside the sighting: no plan starts from a
+    /// thing believed in two places ("look for a mayonaise in the living room", seen on
+    /// the coffee table from the TV table, ended "I could not find the mayonaise").
+    #[test]
+    fn a_thing_seen_elsewhere_is_not_believed_where_the_robot_looked() {
+        let home = Home::paper();
+        let d = serve_drink(&home, None).expect("the serve-drink laws");
+        let roles = Roles::of(&d).expect("the roles");
+        let cfg = GroundConfig::default();
+        let mut symbols = Symbols::from_home(&home);
+        let mut state = State::initial(&d);
+        state.set(roles.robot_at(), Term::sym("endtable1"));
+        let at_end_table = roles
+            .term(FluentRole::BelievedAt, &["pepsi1", "endtable1"])
+            .expect("believeobjloc");
+        state.set(at_end_table.clone(), Term::sym("true"));
+        // pepsi1 seen 1.3 m ahead of the camera: map (6.5, 2.3, 0.8), on the dining table.
+        let report = pepsi_seen(
+            south_of_the_dining_table(),
+            Point3::new(1.3, 0.0, -0.4),
+            false,
+        );
+        let call = ActionCall {
+            name: "checkdistance".into(),
+            args: vec!["pepsi1".into()],
+        };
+        let ctx = Context {
+            home: &home,
+            roles: &roles,
+            cfg: &cfg,
+        };
+        let o = result(
+            &call,
+            &report,
+            &state,
+            Some("endtable1"),
+            &ctx,
+            &mut symbols,
+        );
+        let on_table = roles
+            .term(FluentRole::BelievedAt, &["pepsi1", "diningtable1"])
+            .expect("believeobjloc");
+        assert_eq!(
+            o.facts.get(&on_table),
+            Some(&Term::sym("true")),
+            "{:?}",
+            o.facts
+        );
+        assert_eq!(
+            o.facts.get(&at_end_table),
+            Some(&Term::sym("false")),
+            "{:?}",
+            o.facts
+        );
     }
 }
