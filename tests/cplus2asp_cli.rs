@@ -76,3 +76,23 @@ fn the_gpsr_laws_plan_for_the_operator_of_an_arena() {
     assert_eq!(code, Some(0), "{text}");
     assert!(text.contains("fetch(cola1)"), "{text}");
 }
+
+/// A fact given with `--fact` is closed under the laws of the focused domain: the cola
+/// said to be on the dinner table is fetched from there. (Closing it in the whole
+/// arena's domain took minutes.)
+#[test]
+fn a_fact_steers_a_gpsr_plan() {
+    let (code, text) = steward(&[
+        "plan",
+        "--domain",
+        "gpsr",
+        "--home",
+        "scenarios/arenas/eindhoven2024.json",
+        "--goal",
+        "obtained(O,operator), cola(O)",
+        "--fact",
+        "believeobjloc(cola1,dinnertable1).",
+    ]);
+    assert_eq!(code, Some(0), "{text}");
+    assert!(text.contains("0  moveto(dinnertable1)"), "{text}");
+}

@@ -107,27 +107,35 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     {
         state.set(roles.robot_at(), Term::sym(home.robot.start.clone()));
     }
-    let program = translate(d);
-    if !args.fact.is_empty() {
-        let mut told = State::new();
-        for f in &args.fact {
-            let facts = parse_facts(f, d).map_err(|e| anyhow::anyhow!("--fact {e}"))?;
-            for fact in &facts {
-                told.apply(d, fact);
-            }
+    let mut told = State::new();
+    for f in &args.fact {
+        let facts = parse_facts(f, d).map_err(|e| anyhow::anyhow!("--fact {e}"))?;
+        for fact in &facts {
+            told.apply(d, fact);
         }
-        let mut closer = Closer::new(d, &program)?;
-        state = closer
-            .update(&state, &told)?
-            .context("the facts given with --fact contradict the domain's laws")?;
     }
+    // The focus keeps what the goal and the facts are about; the facts are then closed
+    // under the laws of the focused domain, as the executive does (closing them in a
+    // whole arena's domain took minutes).
     let (d, program, state) = match &goal {
         Some(g) if !args.no_focus => {
-            let f = focus(d, g, &state);
+            let mut seeded = state.clone();
+            for (c, v) in told.values() {
+                seeded.set(c.clone(), v.clone());
+            }
+            let f = focus(d, g, &seeded);
             let program = translate(&f.description);
             (f.description, program, f.state)
         }
-        _ => (d.clone(), program, state),
+        _ => (d.clone(), translate(d), state),
+    };
+    let state = if told.values().next().is_some() {
+        let mut closer = Closer::new(&d, &program)?;
+        closer
+            .update(&state, &told)?
+            .context("the facts given with --fact contradict the domain's laws")?
+    } else {
+        state
     };
     let (mut planner, goal_id) = Planner::for_target(&d, &program, target)?;
     let outcome = planner.plan(goal_id, &state, &limits)?;
