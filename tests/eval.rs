@@ -314,3 +314,42 @@ fn gpsr_per_category_takes_the_first_commands_of_each_kind() {
         .collect();
     assert_eq!(got, firsts[..2].to_vec(), "{v}");
 }
+
+/// `--ablation` with `--gpsr` runs the same commands with every mechanism and without
+/// each, on the same seeds: one variant a row, each judged.
+#[test]
+fn gpsr_ablation_runs_every_variant_on_the_same_commands() {
+    let out = steward(&[
+        "eval",
+        "--gpsr",
+        "tests/corpus/gpsr/recovery/arm_stuck.tsv",
+        "--home",
+        "scenarios/arenas/eindhoven2024.json",
+        "--profile",
+        "tests/data/profiles/first_grasp_sticks.json",
+        "--ablation",
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&out).expect("one JSON document");
+    let rows = v.as_array().expect("a row a variant");
+    let names: Vec<&str> = rows.iter().filter_map(|r| r["variant"].as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "all",
+            "without observation",
+            "without validation",
+            "without cautious",
+            "without memory"
+        ],
+        "{v}"
+    );
+    for r in rows {
+        let commands = r["commands"].as_array().expect("the commands");
+        assert_eq!(commands.len(), 1, "{r}");
+        assert_eq!(commands[0]["text"], "Bring me a cola from the dinner table");
+        // The stuck arm happened in every variant: the same seed, the same fault.
+        let setbacks = commands[0]["setbacks"].to_string();
+        assert!(setbacks.contains("stuck in its trajectory"), "{r}");
+    }
+}

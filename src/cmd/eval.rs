@@ -50,15 +50,15 @@ pub struct Args {
     /// Print every trial's conversation.
     #[arg(long, short)]
     verbose: bool,
-    /// Run the experiment once with every mechanism of the paper's framework and once
-    /// without each (see --without), on the same seeds, and print one table of what
-    /// each is worth.
+    /// Run the experiment (or, with --gpsr, the commands) once with every mechanism of
+    /// the paper's framework and once without each (see --without), on the same seeds,
+    /// and print one table of what each is worth.
     #[arg(long, conflicts_with = "scenario")]
     ablation: bool,
     /// Run the RoboCup@Home GPSR commands of FILE (the generator's format: a header
     /// 'category<TAB>command', then a command a line), each in a world set up for it from
     /// --home (an arena file, required) and the seed, judged by the simulator.
-    #[arg(long, value_name = "FILE.tsv", conflicts_with_all = ["scenario", "trials", "ablation"], requires = "home")]
+    #[arg(long, value_name = "FILE.tsv", conflicts_with_all = ["scenario", "trials"], requires = "home")]
     gpsr: Option<PathBuf>,
     /// With --gpsr: only the first N commands.
     #[arg(long, value_name = "N", requires = "gpsr")]
@@ -243,44 +243,52 @@ fn gpsr(args: &Args, file: &std::path::Path, reasoner: &Reasoner) -> anyhow::Res
         simulated: args.time_limit as f64,
         wall: std::time::Duration::from_secs_f64(args.time_limit as f64 / 2000.0 + 900.0),
     };
-    let next = AtomicUsize::new(0);
-    let out = Mutex::new(Vec::new());
-    let threads = std::thread::available_parallelism().map_or(2, |n| n.get());
-    let start = Instant::now();
-    std::thread::scope(|s| {
-        for _ in 0..threads {
-            s.spawn(|| {
-                loop {
-                    let i = next.fetch_add(1, Ordering::SeqCst);
-                    let Some(c) = commands.get(i) else { break };
-                    let seed = args
-                        .seed
-                        .wrapping_mul(1_000_003)
-                        .wrapping_add(c.line as u64);
-                    let rec =
-                        g::command(&home, &checker, &profile.faults, reasoner, c, seed, limit);
-                    let mut out = out.lock().unwrap_or_else(|e| e.into_inner());
-                    out.push(rec);
-                    progress(
-                        &format!("GPSR command {:>4}/{}", out.len(), commands.len()),
-                        out.len(),
-                        commands.len(),
-                    );
-                }
-            });
+    // Every command of the file, on the machine's cores, with one reasoner.
+    let run = |reasoner: &Reasoner, label: &str| -> anyhow::Result<Vec<g::CommandRecord>> {
+        let next = AtomicUsize::new(0);
+        let out = Mutex::new(Vec::new());
+        let threads = std::thread::available_parallelism().map_or(2, |n| n.get());
+        let start = Instant::now();
+        std::thread::scope(|s| {
+            for _ in 0..threads {
+                s.spawn(|| {
+                    loop {
+                        let i = next.fetch_add(1, Ordering::SeqCst);
+                        let Some(c) = commands.get(i) else { break };
+                        let seed = args
+                            .seed
+                            .wrapping_mul(1_000_003)
+                            .wrapping_add(c.line as u64);
+                        let rec =
+                            g::command(&home, &checker, &profile.faults, reasoner, c, seed, limit);
+                        let mut out = out.lock().unwrap_or_else(|e| e.into_inner());
+                        out.push(rec);
+                        progress(
+                            &format!("{label}GPSR command {:>4}/{}", out.len(), commands.len()),
+                            out.len(),
+                            commands.len(),
+                        );
+                    }
+                });
+            }
+        });
+        let took = start.elapsed().as_secs_f64();
+        if std::io::stderr().is_terminal() {
+            eprintln!(" ({took:.0} s)");
+        } else {
+            eprintln!("{label}GPSR commands: {} in {took:.0} s", commands.len());
         }
-    });
-    let took = start.elapsed().as_secs_f64();
-    if std::io::stderr().is_terminal() {
-        eprintln!(" ({took:.0} s)");
-    } else {
-        eprintln!("GPSR commands: {} in {took:.0} s", commands.len());
+        let mut records = Vec::new();
+        for r in out.into_inner().unwrap_or_else(|e| e.into_inner()) {
+            records.push(r?);
+        }
+        records.sort_by_key(|r| r.line);
+        Ok(records)
+    };
+    if args.ablation {
+        return gpsr_ablation(&run, reasoner, args.json);
     }
-    let mut records = Vec::new();
-    for r in out.into_inner().unwrap_or_else(|e| e.into_inner()) {
-        records.push(r?);
-    }
-    records.sort_by_key(|r| r.line);
+    let records = run(reasoner, "")?;
     if args.verbose {
         for r in &records {
             eprintln!("== line {} ({}): {}", r.line, r.category, r.text);
@@ -322,6 +330,35 @@ fn gpsr(args: &Args, file: &std::path::Path, reasoner: &Reasoner) -> anyhow::Res
                 r.failure.as_deref().unwrap_or("")
             );
         }
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The GPSR commands with every mechanism, then without each one, and the table.
+fn gpsr_ablation(
+    run: &dyn Fn(&Reasoner, &str) -> anyhow::Result<Vec<crate::eval::gpsr::CommandRecord>>,
+    reasoner: &Reasoner,
+    json: bool,
+) -> anyhow::Result<ExitCode> {
+    use crate::eval::gpsr as g;
+    let mut rows = vec![("all".to_string(), run(reasoner, "all mechanisms: ")?)];
+    for m in Mechanism::ALL {
+        let mut r = reasoner.clone();
+        m.switch_off(&mut r.config);
+        let label = format!("without {}: ", m.name());
+        rows.push((format!("without {}", m.name()), run(&r, &label)?));
+    }
+    if json {
+        let v: Vec<_> = rows
+            .iter()
+            .map(|(name, records)| {
+                let (per, all) = g::tally(records);
+                serde_json::json!({ "variant": name, "categories": per, "all": all, "commands": records })
+            })
+            .collect();
+        println!("{}", serde_json::to_string(&v)?);
+    } else {
+        print!("{}", g::ablation_table(&rows));
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -236,3 +236,26 @@ pub fn table(records: &[CommandRecord]) -> String {
     out.push_str(&line("all", &all));
     out
 }
+
+/// The ablation's table over GPSR commands: per variant, what was done and what it took.
+pub fn ablation_table(rows: &[(String, Vec<CommandRecord>)]) -> String {
+    let mut out = String::from(
+        "| variant | done | score | replans a command | questions a command | simulated s a command |\n|---|---:|---:|---:|---:|---:|\n",
+    );
+    for (name, records) in rows {
+        let (_, all) = tally(records);
+        let n = records.len().max(1) as f64;
+        let mean = |f: fn(&CommandRecord) -> f64| records.iter().map(f).sum::<f64>() / n;
+        out.push_str(&format!(
+            "| {name} | {} / {} ({:.1}%) | {:.1}% | {:.2} | {:.2} | {:.0} |\n",
+            all.done,
+            all.total,
+            100.0 * all.done as f64 / n,
+            100.0 * all.score as f64 / (MAX_SCORE as f64 * n),
+            mean(|r| r.replans as f64),
+            mean(|r| r.questions as f64),
+            mean(|r| r.sim_seconds),
+        ));
+    }
+    out
+}
