@@ -215,44 +215,10 @@ impl Executive {
         }
         let id = steward_core::robot::ActionId(self.next_action);
         self.next_action += 1;
-        let names = Names {
-            home: &self.home,
-            roles: &self.roles,
-        };
         let arg = |i: usize| call.args.get(i).cloned().unwrap_or_default();
         let role = self.roles.role_of(&call.name);
-        let (say, report) = match role {
-            Some(ActionRole::AskWhere) => (Some(names.ask_where(&arg(0), &arg(1))), None),
-            Some(ActionRole::AskOrder) => (Some(names.ask_order(&arg(0))), None),
-            _ => match self.teller().tell(&call) {
-                Some((said, value)) => (Some(said), value),
-                None => (None, None),
-            },
-        };
-        // The robot's own tracks of the people the action is about.
-        let tracks = call
-            .args
-            .iter()
-            .filter_map(|a| self.people.track(a).map(|t| (a.clone(), t.to_string())))
-            .collect();
-        let target = call
-            .args
-            .first()
-            .and_then(|a| self.symbols.thing(a))
-            .map(|t| Target {
-                kind: t.kind.clone(),
-                position: t.position,
-            });
-        // The robot knows the action by its role's verb, whatever the laws call it.
-        let wire = ActionCall::new(self.roles.verb(&call.name), call.args.clone());
-        let request = ActionRequest {
-            id,
-            call: wire,
-            say: say.clone(),
-            target,
-            tracks,
-            report,
-        };
+        let request = self.request(id, &call, role);
+        let say = request.say.clone();
         if let Err(e) = self.robot.start(&request) {
             self.notes
                 .push(Note::Problem(format!("could not start {call}: {e}")));
@@ -303,6 +269,54 @@ impl Executive {
         });
     }
 
+    /// What the robot is asked to do for a step: the action by its role's verb, what to
+    /// say and report, the robot's tracks of the people it is about, and the thing it
+    /// is about as the robot saw it.
+    fn request(
+        &self,
+        id: steward_core::robot::ActionId,
+        call: &ActionCall,
+        role: Option<ActionRole>,
+    ) -> ActionRequest {
+        let names = Names {
+            home: &self.home,
+            roles: &self.roles,
+        };
+        let arg = |i: usize| call.args.get(i).cloned().unwrap_or_default();
+        let (say, report) = match role {
+            Some(ActionRole::AskWhere) => (Some(names.ask_where(&arg(0), &arg(1))), None),
+            Some(ActionRole::AskOrder) => (Some(names.ask_order(&arg(0))), None),
+            _ => match self.teller().tell(call) {
+                Some((said, value)) => (Some(said), value),
+                None => (None, None),
+            },
+        };
+        // The robot's own tracks of the people the action is about.
+        let tracks = call
+            .args
+            .iter()
+            .filter_map(|a| self.people.track(a).map(|t| (a.clone(), t.to_string())))
+            .collect();
+        let target = call
+            .args
+            .first()
+            .and_then(|a| self.symbols.thing(a))
+            .map(|t| Target {
+                kind: t.kind.clone(),
+                position: t.position,
+            });
+        // The robot knows the action by its role's verb, whatever the laws call it.
+        let wire = ActionCall::new(self.roles.verb(&call.name), call.args.clone());
+        ActionRequest {
+            id,
+            call: wire,
+            say,
+            target,
+            tracks,
+            report,
+        }
+    }
+
     pub(super) fn event(&mut self, e: RobotEvent) {
         if let RobotEvent::Percept(p) = &e
             && self.robots_word_at.is_some_and(|t| p.time < t)
@@ -326,34 +340,7 @@ impl Executive {
                 // Older than the last action's end (a camera thread's picture that went
                 // out after the result): the result's own percept is newer evidence.
             }
-            RobotEvent::Result(report) => {
-                let Some(r) = self
-                    .current
-                    .as_mut()
-                    .and_then(|c| c.running.as_mut())
-                    .filter(|r| r.id == report.id)
-                else {
-                    // The bridge passes on a result for any action it sent and had no
-                    // answer to; one the executive stopped waiting for (cut off when
-                    // the robot was lost and came back) must not count as the current
-                    // action's.
-                    self.notes.push(Note::Skipped(format!(
-                        "a result for action {}, which I no longer wait for (it was cut off and cancelled); skipped",
-                        report.id
-                    )));
-                    return;
-                };
-                if let Some(p) = &report.percept {
-                    self.last_result_time = Some(p.time);
-                }
-                let waits = r.asked.is_some()
-                    && r.answer.is_none()
-                    && report.outcome == ActOutcome::Succeeded;
-                r.report = Some(report);
-                if !waits {
-                    self.complete_step();
-                }
-            }
+            RobotEvent::Result(report) => self.result(report),
             RobotEvent::Percept(p) if !self.config.observe => {
                 // Without continuous observation a percept only says where the robot is
                 // when it comes back.
@@ -361,39 +348,7 @@ impl Executive {
                     self.resynced(&p);
                 }
             }
-            RobotEvent::Percept(p) => {
-                let running = self
-                    .current
-                    .as_ref()
-                    .and_then(|c| c.running.as_ref())
-                    .map(|r| r.call.clone());
-                let ctx = super::observe::Context {
-                    home: &self.home,
-                    roles: &self.roles,
-                    cfg: &self.config.ground,
-                };
-                let obs = super::observe::percept(
-                    &p,
-                    running.as_ref(),
-                    &self.state,
-                    &ctx,
-                    &mut self.symbols,
-                );
-                if !obs.slipped.is_empty()
-                    && let Some(c) = self.current.as_mut()
-                {
-                    c.order.slipped = true;
-                }
-                // A stream of percepts mostly says again what is known: only news is
-                // worth the reasoning (and a stream at a kilohertz allows no more).
-                let news = obs.facts.news(&self.state);
-                if !news.is_empty() {
-                    self.learn(&news, obs.seen);
-                }
-                if self.presence.resyncing() {
-                    self.resynced(&p);
-                }
-            }
+            RobotEvent::Percept(p) => self.percept(&p),
             RobotEvent::Heard(h) => {
                 if !self.answer_question(&h) {
                     self.notes.push(Note::Heard {
@@ -414,6 +369,66 @@ impl Executive {
                 }
             }
             RobotEvent::Skipped(why) => self.notes.push(Note::Skipped(why)),
+        }
+    }
+
+    /// An action's result: the end of the step it ran, unless it asked a question whose
+    /// answer is still to come.
+    fn result(&mut self, report: steward_core::robot::ActionReport) {
+        let Some(r) = self
+            .current
+            .as_mut()
+            .and_then(|c| c.running.as_mut())
+            .filter(|r| r.id == report.id)
+        else {
+            // The bridge passes on a result for any action it sent and had no answer
+            // to; one the executive stopped waiting for (cut off when the robot was lost
+            // and came back) must not count as the current action's.
+            self.notes.push(Note::Skipped(format!(
+                "a result for action {}, which I no longer wait for (it was cut off and cancelled); skipped",
+                report.id
+            )));
+            return;
+        };
+        if let Some(p) = &report.percept {
+            self.last_result_time = Some(p.time);
+        }
+        let waits =
+            r.asked.is_some() && r.answer.is_none() && report.outcome == ActOutcome::Succeeded;
+        r.report = Some(report);
+        if !waits {
+            self.complete_step();
+        }
+    }
+
+    /// A percept streamed while the robot acts (with continuous observation): what it
+    /// shows that is news is learned at once.
+    fn percept(&mut self, p: &steward_core::robot::Percept) {
+        let running = self
+            .current
+            .as_ref()
+            .and_then(|c| c.running.as_ref())
+            .map(|r| r.call.clone());
+        let ctx = super::observe::Context {
+            home: &self.home,
+            roles: &self.roles,
+            cfg: &self.config.ground,
+        };
+        let obs =
+            super::observe::percept(p, running.as_ref(), &self.state, &ctx, &mut self.symbols);
+        if !obs.slipped.is_empty()
+            && let Some(c) = self.current.as_mut()
+        {
+            c.order.slipped = true;
+        }
+        // A stream of percepts mostly says again what is known: only news is worth the
+        // reasoning (and a stream at a kilohertz allows no more).
+        let news = obs.facts.news(&self.state);
+        if !news.is_empty() {
+            self.learn(&news, obs.seen);
+        }
+        if self.presence.resyncing() {
+            self.resynced(p);
         }
     }
 

@@ -247,55 +247,67 @@ pub fn result(
         Some(ActionRole::Look | ActionRole::ApproachNear | ActionRole::ApproachFar) => {
             looked(&mut o, arg(0), &seen, role, report, at, ctx, symbols);
         }
-        Some(ActionRole::FindPlanes) => {
-            let plane = arg(0);
-            let found = planes(p, home, symbols, ctx.cfg);
-            let mut f = Facts {
-                roles,
-                facts: &mut o.facts,
-            };
-            for (sym, _) in &found {
-                f.set(FluentRole::PlaneBelieved, &[sym], t(TRUE));
-                f.set(FluentRole::PlaneThere, &[sym], t(TRUE));
-            }
-            if !found.iter().any(|(s, _)| s == plane) && symbols.plane_of(plane).is_some() {
-                f.set(FluentRole::PlaneBelieved, &[plane], t(FALSE));
-                f.set(FluentRole::PlaneThere, &[plane], t(FALSE));
-                o.failed
-                    .get_or_insert_with(|| "I do not see that plane".into());
-            }
-        }
-        Some(ActionRole::Stow) => {
-            // The basket counts one more than before the action if the thing went in; if
-            // it counts fewer than the robot believes, something fell out before.
-            let mut before = in_basket(state, roles);
-            before.retain(|h| h != arg(0));
-            if let Some(n) = p.basket {
-                if report.outcome == Outcome::Succeeded && n == 0 && o.failed.is_none() {
-                    o.failed = Some("the basket is still empty".into());
-                }
-                let kept = (n as usize).saturating_sub(1);
-                lost_from_basket(&mut o, &before, kept, ctx);
-            }
-        }
-        Some(ActionRole::HandOver) => {
-            if let Some(n) = p.basket {
-                let before = in_basket(state, roles);
-                let given = arg(0);
-                let rest: Vec<String> = before.into_iter().filter(|h| h != given).collect();
-                lost_from_basket(&mut o, &rest, n as usize, ctx);
-                if report.outcome != Outcome::Succeeded && !rest.iter().any(|h| h == given) {
-                    lost_from_basket(&mut o, &[given.to_string()], 0, ctx);
-                }
-            }
-        }
+        Some(ActionRole::FindPlanes) => planes_found(&mut o, p, arg(0), ctx, symbols),
         _ => {
             if let Some(n) = p.basket {
-                lost_from_basket(&mut o, &in_basket(state, roles), n as usize, ctx);
+                basket_after(&mut o, n as usize, role, arg(0), report, state, ctx);
             }
         }
     }
     o
+}
+
+/// What finding the planes in front showed: the planes seen are there; the one looked
+/// for, if not among them, is not.
+fn planes_found(o: &mut Observed, p: &Percept, plane: &str, ctx: &Context, symbols: &mut Symbols) {
+    let found = planes(p, ctx.home, symbols, ctx.cfg);
+    let mut f = Facts {
+        roles: ctx.roles,
+        facts: &mut o.facts,
+    };
+    for (sym, _) in &found {
+        f.set(FluentRole::PlaneBelieved, &[sym], t(TRUE));
+        f.set(FluentRole::PlaneThere, &[sym], t(TRUE));
+    }
+    if !found.iter().any(|(s, _)| s == plane) && symbols.plane_of(plane).is_some() {
+        f.set(FluentRole::PlaneBelieved, &[plane], t(FALSE));
+        f.set(FluentRole::PlaneThere, &[plane], t(FALSE));
+        o.failed
+            .get_or_insert_with(|| "I do not see that plane".into());
+    }
+}
+
+/// What the basket's count of `n` after an action says: a thing put in that is not
+/// there, things that fell out before, a thing handed over that had gone.
+fn basket_after(
+    o: &mut Observed,
+    n: usize,
+    role: Option<ActionRole>,
+    thing: &str,
+    report: &ActionReport,
+    state: &State,
+    ctx: &Context,
+) {
+    let before = in_basket(state, ctx.roles);
+    match role {
+        Some(ActionRole::Stow) => {
+            // The basket counts one more than before the action if the thing went in; if
+            // it counts fewer than the robot believes, something fell out before.
+            let before: Vec<String> = before.into_iter().filter(|h| h != thing).collect();
+            if report.outcome == Outcome::Succeeded && n == 0 && o.failed.is_none() {
+                o.failed = Some("the basket is still empty".into());
+            }
+            lost_from_basket(o, &before, n.saturating_sub(1), ctx);
+        }
+        Some(ActionRole::HandOver) => {
+            let rest: Vec<String> = before.into_iter().filter(|h| h != thing).collect();
+            lost_from_basket(o, &rest, n, ctx);
+            if report.outcome != Outcome::Succeeded && !rest.iter().any(|h| h == thing) {
+                lost_from_basket(o, &[thing.to_string()], 0, ctx);
+            }
+        }
+        _ => lost_from_basket(o, &before, n, ctx),
+    }
 }
 
 /// What the hand reports after an action: it outweighs what the action claims.

@@ -216,21 +216,7 @@ fn gpsr(args: &Args, file: &std::path::Path, reasoner: &Reasoner) -> anyhow::Res
     use crate::eval::gpsr as g;
     use std::sync::Mutex;
     use std::sync::atomic::{AtomicUsize, Ordering};
-    let text =
-        std::fs::read_to_string(file).with_context(|| format!("cannot read {}", file.display()))?;
-    let mut commands =
-        steward_parser::gpsr::read(&text).with_context(|| file.display().to_string())?;
-    if let Some(n) = args.per_category {
-        let mut seen: std::collections::HashMap<String, usize> = Default::default();
-        commands.retain(|c| {
-            let k = seen.entry(c.category.clone()).or_default();
-            *k += 1;
-            *k <= n
-        });
-    }
-    if let Some(n) = args.commands {
-        commands.truncate(n);
-    }
+    let commands = gpsr_commands(args, file)?;
     let arena = Arena::load(args.home.as_deref())?;
     let home = g::with_operator(&arena.home);
     let profile = profile(args.profile.as_deref())?;
@@ -289,8 +275,43 @@ fn gpsr(args: &Args, file: &std::path::Path, reasoner: &Reasoner) -> anyhow::Res
         return gpsr_ablation(&run, reasoner, args.json);
     }
     let records = run(reasoner, "")?;
+    gpsr_report(args, file, &records)?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The commands of `--gpsr FILE` that `--per-category` and `--commands` take.
+fn gpsr_commands(
+    args: &Args,
+    file: &std::path::Path,
+) -> anyhow::Result<Vec<steward_parser::gpsr::Command>> {
+    let text =
+        std::fs::read_to_string(file).with_context(|| format!("cannot read {}", file.display()))?;
+    let mut commands =
+        steward_parser::gpsr::read(&text).with_context(|| file.display().to_string())?;
+    if let Some(n) = args.per_category {
+        let mut seen: std::collections::HashMap<String, usize> = Default::default();
+        commands.retain(|c| {
+            let k = seen.entry(c.category.clone()).or_default();
+            *k += 1;
+            *k <= n
+        });
+    }
+    if let Some(n) = args.commands {
+        commands.truncate(n);
+    }
+    Ok(commands)
+}
+
+/// What a GPSR run shows: the transcripts (`--verbose`), the plot, and the table or
+/// the JSON document.
+fn gpsr_report(
+    args: &Args,
+    file: &std::path::Path,
+    records: &[crate::eval::gpsr::CommandRecord],
+) -> anyhow::Result<()> {
+    use crate::eval::gpsr as g;
     if args.verbose {
-        for r in &records {
+        for r in records {
             eprintln!("== line {} ({}): {}", r.line, r.category, r.text);
             for l in &r.transcript {
                 eprintln!("    {l}");
@@ -299,7 +320,7 @@ fn gpsr(args: &Args, file: &std::path::Path, reasoner: &Reasoner) -> anyhow::Res
         }
     }
     if let Some(path) = &args.plot {
-        let (per, all) = g::tally(&records);
+        let (per, all) = g::tally(records);
         let mut rows: Vec<(String, usize, usize)> = per
             .iter()
             .map(|(c, t)| (c.clone(), t.done, t.total))
@@ -317,11 +338,11 @@ fn gpsr(args: &Args, file: &std::path::Path, reasoner: &Reasoner) -> anyhow::Res
         eprintln!("the done rate of each category: {}", path.display());
     }
     if args.json {
-        let (per, all) = g::tally(&records);
+        let (per, all) = g::tally(records);
         let v = serde_json::json!({ "seed": args.seed, "categories": per, "all": all, "commands": records });
         println!("{}", serde_json::to_string(&v)?);
     } else {
-        print!("{}", g::table(&records));
+        print!("{}", g::table(records));
         for r in records.iter().filter(|r| !r.done) {
             println!(
                 "  line {} ({}): {}",
@@ -331,7 +352,7 @@ fn gpsr(args: &Args, file: &std::path::Path, reasoner: &Reasoner) -> anyhow::Res
             );
         }
     }
-    Ok(ExitCode::SUCCESS)
+    Ok(())
 }
 
 /// The GPSR commands with every mechanism, then without each one, and the table.
