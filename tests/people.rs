@@ -107,15 +107,20 @@ fn a_silent_person_of_the_simulator_is_not_waited_for_for_ever() {
 }
 
 /// Carol, whom the arena does not know, speaks to the robot: she is greeted, becomes a
-/// person of this run, and her order is planned and served, handed over to her.
+/// person of this run, and her order is planned and served, handed over to her. (The
+/// robot asks her where the coke is, unless it catches sight of the coke on its way to
+/// her: a busy machine sends fewer percepts a drive, so either may come first.)
 #[test]
 fn a_stranger_is_served() {
     let (mut robot, mut serve, room) = start(&["--no-memory"]);
     room.hear("carol", "bring me a coke");
     serve.wait_for("robot: Hello, Carol. I have not met you before.", WAIT);
-    serve.wait_for("robot: Carol, where is the coke?", WAIT);
-    room.hear("carol", "on the side table");
-    serve.wait_for("robot: Here is your coke, Carol.", WAIT);
+    let here = "robot: Here is your coke, Carol.";
+    let (first, _) = serve.wait_for_any(&["robot: Carol, where is the coke?", here], WAIT);
+    if first == 0 {
+        room.hear("carol", "on the side table");
+        serve.wait_for(here, WAIT);
+    }
     serve.wait_for("order 1 done", WAIT);
     assert!(
         said_to(&room, "carol", "Here is your coke, Carol."),

@@ -106,22 +106,33 @@ impl Steward {
 
     /// Reads lines until one contains `text`; panics with the transcript after `limit`.
     pub fn wait_for(&mut self, text: &str, limit: Duration) -> String {
+        self.wait_for_any(&[text], limit).1
+    }
+
+    /// Reads lines until one contains one of `texts`: which, and the line; panics with
+    /// the transcript after `limit`.
+    pub fn wait_for_any(&mut self, texts: &[&str], limit: Duration) -> (usize, String) {
+        let text = texts
+            .iter()
+            .map(|t| format!("{t:?}"))
+            .collect::<Vec<_>>()
+            .join(" or ");
         let deadline = Instant::now() + limit;
         loop {
             let left = deadline.saturating_duration_since(Instant::now());
             match self.lines.recv_timeout(left) {
                 Ok(received) => {
                     let line = self.keep(received);
-                    if line.contains(text) {
-                        return line;
+                    if let Some(i) = texts.iter().position(|t| line.contains(t)) {
+                        return (i, line);
                     }
                 }
                 Err(RecvTimeoutError::Timeout) => panic!(
-                    "no line with {text:?} within {limit:?}:\n{}",
+                    "no line with {text} within {limit:?}:\n{}",
                     self.transcript.join("\n")
                 ),
                 Err(RecvTimeoutError::Disconnected) => panic!(
-                    "steward ended before a line with {text:?}:\n{}",
+                    "steward ended before a line with {text}:\n{}",
                     self.transcript.join("\n")
                 ),
             }
