@@ -44,6 +44,29 @@ pub struct CommandRecord {
     pub transcript: Vec<String>,
 }
 
+impl CommandRecord {
+    /// The record of a command before it is run: nothing done yet.
+    fn of(c: &Command) -> CommandRecord {
+        CommandRecord {
+            line: c.line,
+            category: c.category.clone(),
+            text: c.text.clone(),
+            understood: false,
+            done: false,
+            failure: None,
+            actions: 0,
+            questions: 0,
+            replans: 0,
+            setbacks: Vec::new(),
+            sim_seconds: 0.0,
+            first_plan_ms: None,
+            assists: 0,
+            score: 0,
+            transcript: Vec::new(),
+        }
+    }
+}
+
 /// Per category and overall.
 #[derive(Debug, Clone, Default, serde::Serialize)]
 pub struct Tally {
@@ -86,23 +109,7 @@ pub fn command(
     seed: u64,
     limit: Limits,
 ) -> anyhow::Result<CommandRecord> {
-    let mut rec = CommandRecord {
-        line: c.line,
-        category: c.category.clone(),
-        text: c.text.clone(),
-        understood: false,
-        done: false,
-        failure: None,
-        actions: 0,
-        questions: 0,
-        replans: 0,
-        setbacks: Vec::new(),
-        sim_seconds: 0.0,
-        first_plan_ms: None,
-        assists: 0,
-        score: 0,
-        transcript: Vec::new(),
-    };
+    let mut rec = CommandRecord::of(c);
     let refereed = match checker.referee(&c.text).and_then(|cl| referee(home, &cl)) {
         Ok(r) => r,
         Err(why) => {
@@ -157,25 +164,36 @@ pub fn command(
         Ok(after) => {
             rec.assists = after.record.assists.len();
             let j = judge(home, &world, &after, &refereed.task);
-            let late = rec.sim_seconds > limit.simulated;
-            rec.done = j.done && !late;
-            if late {
-                rec.failure = Some(format!(
-                    "over the time limit: {:.0} of {:.0} simulated seconds",
-                    rec.sim_seconds, limit.simulated
-                ));
-            } else if !j.done {
-                rec.failure = Some(match (&order.gave_up, j.why) {
-                    (Some(g), _) if !rec.understood => format!("not understood: {g}"),
-                    (Some(g), _) => format!("gave up: {g}"),
-                    (None, why) => format!("not done: {}", why.unwrap_or_default()),
-                });
-            }
+            judged(&mut rec, j.done, j.why, order.gave_up.as_deref(), limit);
         }
         Err(e) => rec.failure = Some(format!("the simulator's truth was not read: {e}")),
     }
     rec.score = score(&rec);
     Ok(rec)
+}
+
+/// The judge's verdict on a command, and the time limit's: done, or where it failed.
+fn judged(
+    rec: &mut CommandRecord,
+    done: bool,
+    why: Option<String>,
+    gave_up: Option<&str>,
+    limit: Limits,
+) {
+    let late = rec.sim_seconds > limit.simulated;
+    rec.done = done && !late;
+    if late {
+        rec.failure = Some(format!(
+            "over the time limit: {:.0} of {:.0} simulated seconds",
+            rec.sim_seconds, limit.simulated
+        ));
+    } else if !done {
+        rec.failure = Some(match (gave_up, why) {
+            (Some(g), _) if !rec.understood => format!("not understood: {g}"),
+            (Some(g), _) => format!("gave up: {g}"),
+            (None, why) => format!("not done: {}", why.unwrap_or_default()),
+        });
+    }
 }
 
 /// The most a command can score.
