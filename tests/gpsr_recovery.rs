@@ -161,6 +161,15 @@ fn a_stuck_arm_is_freed_by_a_person_the_robot_asks() {
     assert_eq!(c["score"], 50 + 100 + 125, "{c}");
 }
 
+/// A stuck arm freed, then stuck again by the next grasp: that is not the same failure
+/// twice (the robot gave the thing up), so it asks for help again and is done.
+#[test]
+fn an_arm_stuck_twice_is_freed_twice() {
+    let c = run("arm_stuck", "first_grasps_stick_twice");
+    assert_done(&c);
+    assert_eq!(c["assists"], 2, "{c}");
+}
+
 /// A person who never answers to their name cannot be met, by nature: the command is
 /// not done, and the record says why.
 #[test]

@@ -67,11 +67,11 @@ impl Names<'_> {
     }
 
     pub fn ask_where(&self, thing: &str, person: &str) -> String {
-        format!(
+        sentence(&format!(
             "{}, where is the {}?",
             self.person(person),
             self.kind(thing)
-        )
+        ))
     }
 
     pub fn ask_order(&self, person: &str) -> String {

@@ -3,7 +3,7 @@
 //! expected, or failed.
 
 use crate::lifecycle::goal_kinds;
-use crate::{Abandoned, ActionEnd, Difference, Executive, Note, Replan, Running};
+use crate::{Abandoned, ActionEnd, ActionRole, Difference, Executive, Note, Replan, Running};
 use steward_core::robot::Outcome as ActOutcome;
 use steward_reasoner::state::{State, show};
 
@@ -81,6 +81,14 @@ impl Executive {
         }
         if !obs.told.is_empty() {
             self.notes.push(Note::Told(obs.told.clone()));
+        }
+        // A person freed the arm: the grasp that stuck it may stick it again, and that is
+        // no longer the same failure twice (the robot can ask again).
+        if failure.is_none()
+            && self.roles.is(&r.call.name, ActionRole::AskHelp)
+            && let Some(c) = self.current.as_mut()
+        {
+            c.order.last_failure = None;
         }
         match failure {
             Some(why) => self.failed(&r, why),
