@@ -401,3 +401,43 @@ fn a_stranger_the_brain_names_stands_in_front_of_the_robot() {
     failed(&mut sim, request("moveto", &["dave"]));
     assert!(sim.world().person("dave").is_none());
 }
+
+/// On a shelf, the thing straight above the one the robot saw is another thing: a grasp
+/// aimed at the coke on the cabinet's upper shelf takes the coke, not the pepsi on the
+/// shelf under it. (The aim was taken on the floor plan: a fork on the shelf under a
+/// knife was grasped, and handed over, as the knife.)
+#[test]
+fn a_grasp_takes_the_thing_at_the_height_it_was_seen() {
+    let mut world = World::paper();
+    let on_shelf = |id: &str, kind: &str, plane: usize| ObjectTruth {
+        id: id.into(),
+        kind: kind.into(),
+        on: "cabinet1".into(),
+        offset: Point2 { x: 0.0, y: 0.0 },
+        plane: Some(plane),
+    };
+    world.objects = vec![on_shelf("lower", "pepsi", 0), on_shelf("upper", "coke", 1)];
+    let mut sim = Sim::new(&SimConfig {
+        world,
+        ..SimConfig::default()
+    })
+    .unwrap();
+    let upper = sim
+        .world()
+        .objects
+        .iter()
+        .find(|o| o.id == "upper")
+        .and_then(|o| sim.object_point(o))
+        .expect("the coke's place");
+    succeeded(&mut sim, request("moveto", &["cabinet1"]));
+    succeeded(&mut sim, request("setlifterheight", &["cabinet1_plane2"]));
+    succeeded(
+        &mut sim,
+        about(request("adjustpose", &["coke1"]), "coke", Some(upper)),
+    );
+    succeeded(
+        &mut sim,
+        about(request("fetch", &["coke1"]), "coke", Some(upper)),
+    );
+    assert_eq!(sim.world().robot.holding.as_deref(), Some("upper"));
+}

@@ -28,9 +28,12 @@ pub(super) fn find_target(
         .filter(|&i| matches!(&sim.world.objects[i].location, Whereabouts::On { furniture, .. } if *furniture == f.id))
         .collect();
     let gripper = sim.gripper_point();
+    // In space, not on the floor plan: on a shelf, the thing straight above or below the
+    // one the robot saw is another thing (a fork on the shelf under a knife was grasped
+    // as the knife).
     let dist = |i: usize, to: &nalgebra::Point3<f64>| {
         sim.object_point(&sim.world.objects[i])
-            .map_or(f64::INFINITY, |p| geometry::planar(&p, to))
+            .map_or(f64::INFINITY, |p| (p - to).norm())
     };
     let nearest = |candidates: Vec<usize>, to: &nalgebra::Point3<f64>| {
         candidates

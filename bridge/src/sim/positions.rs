@@ -29,7 +29,7 @@ impl Sim {
     }
 
     /// Where a thing is on the map, when it is on furniture or the floor.
-    pub(super) fn object_point(&self, o: &ObjectState) -> Option<Point3<f64>> {
+    pub fn object_point(&self, o: &ObjectState) -> Option<Point3<f64>> {
         let h = self.body.object_half_height;
         match &o.location {
             Whereabouts::On {
