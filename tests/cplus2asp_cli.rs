@@ -61,10 +61,10 @@ fn a_query_without_a_label_is_numbered_from_zero() {
     );
 }
 
-/// `--domain gpsr` plans with the built-in GPSR laws over an arena, for its operator.
-#[test]
-fn the_gpsr_laws_plan_for_the_operator_of_an_arena() {
-    let (code, text) = steward(&[
+/// `steward plan` with the built-in GPSR laws over the Eindhoven arena, for a cola
+/// brought to the operator, with `extra` arguments.
+fn gpsr_cola_plan(extra: &[&str]) -> (Option<i32>, String) {
+    let mut args = vec![
         "plan",
         "--domain",
         "gpsr",
@@ -72,7 +72,15 @@ fn the_gpsr_laws_plan_for_the_operator_of_an_arena() {
         "scenarios/arenas/eindhoven2024.json",
         "--goal",
         "obtained(O,operator), cola(O)",
-    ]);
+    ];
+    args.extend_from_slice(extra);
+    steward(&args)
+}
+
+/// `--domain gpsr` plans with the built-in GPSR laws over an arena, for its operator.
+#[test]
+fn the_gpsr_laws_plan_for_the_operator_of_an_arena() {
+    let (code, text) = gpsr_cola_plan(&[]);
     assert_eq!(code, Some(0), "{text}");
     assert!(text.contains("fetch(cola1)"), "{text}");
 }
@@ -82,17 +90,7 @@ fn the_gpsr_laws_plan_for_the_operator_of_an_arena() {
 /// arena's domain took minutes.)
 #[test]
 fn a_fact_steers_a_gpsr_plan() {
-    let (code, text) = steward(&[
-        "plan",
-        "--domain",
-        "gpsr",
-        "--home",
-        "scenarios/arenas/eindhoven2024.json",
-        "--goal",
-        "obtained(O,operator), cola(O)",
-        "--fact",
-        "believeobjloc(cola1,dinnertable1).",
-    ]);
+    let (code, text) = gpsr_cola_plan(&["--fact", "believeobjloc(cola1,dinnertable1)."]);
     assert_eq!(code, Some(0), "{text}");
     assert!(text.contains("0  moveto(dinnertable1)"), "{text}");
 }
