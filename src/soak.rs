@@ -232,11 +232,7 @@ fn run_phase(
     };
     let mut records: Vec<OrderRecord> = Vec::new();
     let mut last_report = Instant::now();
-    let label = match (phase.rate > 0.0, phase.errands) {
-        (true, false) => format!("{:.0} percepts/s", phase.rate),
-        (true, true) => format!("{:.0} percepts/s, errands", phase.rate),
-        (false, _) => "baseline".to_string(),
-    };
+    let label = phase_label(&phase);
     while Instant::now() < deadline {
         let (mut sim, mut rng) = trial_setup(home, world, &spec.profile, spec.seed, *trial_index);
         *trial_index += 1;
@@ -283,19 +279,41 @@ fn run_phase(
             let n = f.stop().context("the fast camera")?;
             counters.published.fetch_add(n, Ordering::Relaxed);
         }
-        let crate::eval::Bench {
-            sim, robot, exec, ..
-        } = bench;
-        drop(exec);
-        drop(robot);
-        let _ = sim.shutdown();
-        trim();
+        tear_down(bench);
         figures.rss_after_trials_mib.push(rss_mib());
         figures.trials += 1;
         records.extend(trial);
     }
     progress(&status(&label, start, &counters, 0, rss_mib()));
     figures.seconds = start.elapsed().as_secs_f64();
+    summarise(&mut figures, &records, &counters);
+    Ok(figures)
+}
+
+/// How a phase is named in its progress lines.
+fn phase_label(phase: &PhaseSpec) -> String {
+    match (phase.rate > 0.0, phase.errands) {
+        (true, false) => format!("{:.0} percepts/s", phase.rate),
+        (true, true) => format!("{:.0} percepts/s, errands", phase.rate),
+        (false, _) => "baseline".to_string(),
+    }
+}
+
+/// Ends a trial's robot: the executive first, then the link, then the simulator, and
+/// gives the memory they held back.
+fn tear_down(bench: Bench) {
+    let crate::eval::Bench {
+        sim, robot, exec, ..
+    } = bench;
+    drop(exec);
+    drop(robot);
+    let _ = sim.shutdown();
+    trim();
+}
+
+/// A phase's figures from its orders' records and the counters of its percepts, and
+/// the most memory it took.
+fn summarise(figures: &mut PhaseFigures, records: &[OrderRecord], counters: &Counters) {
     figures.orders = records.len();
     figures.served = records.iter().filter(|r| r.served).count();
     figures.percepts_published = counters.published.load(Ordering::Relaxed);
@@ -311,7 +329,6 @@ fn run_phase(
         .iter()
         .map(|(_, m)| *m)
         .fold(figures.rss_end_mib.max(figures.rss_start_mib), f64::max);
-    Ok(figures)
 }
 
 /// Errands for one robot until `more` says to stop: to each furniture and each person of

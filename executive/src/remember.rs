@@ -34,29 +34,8 @@ impl Executive {
                 .exclusions()
                 .map(|(c, v)| fact(&self.description, c, v, false)),
         );
-        // An answer heard while its question's action has not ended yet is kept too:
-        // a steward killed before the action's result must not ask again.
         let running = self.current.as_ref().and_then(|c| c.running.as_ref());
-        let mut answers: Vec<String> = running
-            .and_then(|r| r.answer.as_ref())
-            .map(|a| {
-                a.values()
-                    .map(|(c, v)| fact(&self.description, c, v, true))
-                    .chain(
-                        a.exclusions()
-                            .map(|(c, v)| fact(&self.description, c, v, false)),
-                    )
-                    .collect()
-            })
-            .unwrap_or_default();
-        // And that the question was asked, as its action's effect would have said.
-        if let Some((person, thing)) = running
-            .filter(|r| r.answer.is_some())
-            .and_then(|r| r.asked.as_ref())
-            && let Some(c) = self.roles.term(FluentRole::Asked, &[thing, person])
-        {
-            answers.push(format!("{c}."));
-        }
+        let answers = self.pending_answer();
         let orders = self
             .current
             .iter()
@@ -73,29 +52,8 @@ impl Executive {
             steward_memory: FORM,
             home: self.home.name.clone(),
             beliefs,
-            things: self
-                .symbols
-                .things
-                .iter()
-                .map(|t| ThingMemory {
-                    symbol: t.symbol.clone(),
-                    kind: t.kind.clone(),
-                    position: t.position.map(|p| [p.x, p.y, p.z]),
-                    spread: t.spread.is_finite().then_some(t.spread),
-                    votes: t.votes,
-                })
-                .collect(),
-            planes: self
-                .symbols
-                .planes
-                .iter()
-                .map(|p| PlaneMemory {
-                    symbol: p.symbol.clone(),
-                    furniture: p.furniture.clone(),
-                    height: p.height,
-                    seen: p.seen,
-                })
-                .collect(),
+            things: self.things_memory(),
+            planes: self.planes_memory(),
             orders,
             next_order: self.next_order,
             next_action: self.next_action,
@@ -114,6 +72,62 @@ impl Executive {
             // The conversation's, added by it: the executive knows no parser.
             words: Vec::new(),
         }
+    }
+
+    /// An answer heard while its question's action has not ended yet, as facts: a
+    /// steward killed before the action's result must not ask again. With it, that the
+    /// question was asked, as its action's effect would have said.
+    fn pending_answer(&self) -> Vec<String> {
+        let running = self.current.as_ref().and_then(|c| c.running.as_ref());
+        let mut answers: Vec<String> = running
+            .and_then(|r| r.answer.as_ref())
+            .map(|a| {
+                a.values()
+                    .map(|(c, v)| fact(&self.description, c, v, true))
+                    .chain(
+                        a.exclusions()
+                            .map(|(c, v)| fact(&self.description, c, v, false)),
+                    )
+                    .collect()
+            })
+            .unwrap_or_default();
+        if let Some((person, thing)) = running
+            .filter(|r| r.answer.is_some())
+            .and_then(|r| r.asked.as_ref())
+            && let Some(c) = self.roles.term(FluentRole::Asked, &[thing, person])
+        {
+            answers.push(format!("{c}."));
+        }
+        answers
+    }
+
+    /// The things the robot has symbols for, as remembered.
+    fn things_memory(&self) -> Vec<ThingMemory> {
+        self.symbols
+            .things
+            .iter()
+            .map(|t| ThingMemory {
+                symbol: t.symbol.clone(),
+                kind: t.kind.clone(),
+                position: t.position.map(|p| [p.x, p.y, p.z]),
+                spread: t.spread.is_finite().then_some(t.spread),
+                votes: t.votes,
+            })
+            .collect()
+    }
+
+    /// The planes the robot has symbols for, as remembered.
+    fn planes_memory(&self) -> Vec<PlaneMemory> {
+        self.symbols
+            .planes
+            .iter()
+            .map(|p| PlaneMemory {
+                symbol: p.symbol.clone(),
+                furniture: p.furniture.clone(),
+                height: p.height,
+                seen: p.seen,
+            })
+            .collect()
     }
 
     /// Takes back what a memory holds, in place of what the executive knows: its
@@ -135,25 +149,8 @@ impl Executive {
         let description = steward_reasoner::domain::described(&home, &self.laws, &extra)
             .map_err(|e| unfit(format!("its symbols do not fit the laws: {e}")))?;
         let state = beliefs_of(m, &description, &self.roles, &home.robot.start).map_err(unfit)?;
-        for o in &m.orders {
-            Goal::parse(&o.goal, &description)
-                .map_err(|e| unfit(format!("order {} ({:?}): {e}", o.id, o.text)))?;
-            if home.person(&o.speaker).is_none() {
-                return Err(unfit(format!(
-                    "order {} was given by '{}', who is not of this home",
-                    o.id, o.speaker
-                )));
-            }
-        }
-
-        let mut told = State::new();
-        for (i, b) in m.answers.iter().enumerate() {
-            let facts = parse_facts(b, &description)
-                .map_err(|e| unfit(format!("answer {} ({b:?}): {}", i + 1, e.message)))?;
-            for f in &facts {
-                told.apply(&description, f);
-            }
-        }
+        check_orders(m, &description, &home).map_err(unfit)?;
+        let told = answers_of(m, &description).map_err(unfit)?;
 
         // All of it fits: take it.
         if let Some(r) = self.current.take().and_then(|c| c.running) {
@@ -358,6 +355,39 @@ fn beliefs_of(
         state.apply(d, &facts[0]);
     }
     Ok(state)
+}
+
+/// Each order of a memory reads as a goal of these laws, given by a person of this home.
+fn check_orders(
+    m: &Memory,
+    description: &Description,
+    home: &steward_core::home::Home,
+) -> Result<(), String> {
+    for o in &m.orders {
+        Goal::parse(&o.goal, description)
+            .map_err(|e| format!("order {} ({:?}): {e}", o.id, o.text))?;
+        if home.person(&o.speaker).is_none() {
+            return Err(format!(
+                "order {} was given by '{}', who is not of this home",
+                o.id, o.speaker
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The answers a memory kept (heard before their question's action had ended), as
+/// facts of these laws.
+fn answers_of(m: &Memory, description: &Description) -> Result<State, String> {
+    let mut told = State::new();
+    for (i, b) in m.answers.iter().enumerate() {
+        let facts = parse_facts(b, description)
+            .map_err(|e| format!("answer {} ({b:?}): {}", i + 1, e.message))?;
+        for f in &facts {
+            told.apply(description, f);
+        }
+    }
+    Ok(told)
 }
 
 /// The people of a memory whom the arena does not know, each with a symbol that fits.

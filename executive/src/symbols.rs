@@ -184,6 +184,12 @@ impl Symbols {
         if look == Look::Glimpse {
             return None;
         }
+        Some(self.first_seen(kind, at, spread, held))
+    }
+
+    /// A thing of `kind` seen for the first time at `at`: the first of that kind not
+    /// seen yet (and not carried), else a new symbol.
+    fn first_seen(&mut self, kind: &str, at: Point3<f64>, spread: f64, held: &[String]) -> String {
         if let Some(t) = self
             .things
             .iter_mut()
@@ -192,7 +198,7 @@ impl Symbols {
             t.position = Some(at);
             t.spread = spread;
             t.votes = 1;
-            return Some(t.symbol.clone());
+            return t.symbol.clone();
         }
         let symbol = self.next_symbol(kind);
         self.things.push(Thing {
@@ -204,7 +210,7 @@ impl Symbols {
             misnamed: BTreeMap::new(),
         });
         self.made += 1;
-        Some(symbol)
+        symbol
     }
 
     /// A new thing of `kind` not seen yet: a hypothetical one, for a goal whose kind has

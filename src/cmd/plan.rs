@@ -76,30 +76,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         budget: Duration::from_millis(args.budget_ms),
         ..Limits::default()
     };
-    let mut goal = None;
-    let (target, goal_text): (Target, String) = match (&args.goal, &args.query) {
-        (Some(g), _) => {
-            let parsed = Goal::parse(g, d).map_err(|e| anyhow::anyhow!("--goal {e}"))?;
-            let text = parsed.text.clone();
-            goal = Some(parsed.clone());
-            (parsed.into(), text)
-        }
-        (None, Some(label)) => {
-            let q = d.query(label).with_context(|| {
-                let labels: Vec<&str> = d.queries.iter().map(|q| q.label.as_str()).collect();
-                format!(
-                    "the domain has no query '{label}' (it has: {})",
-                    labels.join(", ")
-                )
-            })?;
-            limits.min_steps = q.min_step;
-            if let Some(m) = q.max_step {
-                limits.max_steps = m;
-            }
-            (q.clone().into(), format!("query {label}"))
-        }
-        (None, None) => unreachable!("clap requires one"),
-    };
+    let (target, goal_text, goal) = target_of(&args, d, &mut limits)?;
     let mut state = State::initial(d);
     // Laws with a fluent of where the robot is start it where the home says.
     if let Some(home) = &loaded.home
@@ -107,13 +84,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     {
         state.set(roles.robot_at(), Term::sym(home.robot.start.clone()));
     }
-    let mut told = State::new();
-    for f in &args.fact {
-        let facts = parse_facts(f, d).map_err(|e| anyhow::anyhow!("--fact {e}"))?;
-        for fact in &facts {
-            told.apply(d, fact);
-        }
-    }
+    let told = told_facts(&args.fact, d)?;
     // The focus keeps what the goal and the facts are about; the facts are then closed
     // under the laws of the focused domain, as the executive does (closing them in a
     // whole arena's domain took minutes).
@@ -149,6 +120,49 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     } else {
         ExitCode::from(1)
     })
+}
+
+/// What to plan for: the goal given (with its text, and the goal itself for the
+/// focus), or the domain's query of that label (which may set the steps' range).
+fn target_of(
+    args: &Args,
+    d: &Description,
+    limits: &mut Limits,
+) -> anyhow::Result<(Target, String, Option<Goal>)> {
+    match (&args.goal, &args.query) {
+        (Some(g), _) => {
+            let parsed = Goal::parse(g, d).map_err(|e| anyhow::anyhow!("--goal {e}"))?;
+            let text = parsed.text.clone();
+            Ok((parsed.clone().into(), text, Some(parsed)))
+        }
+        (None, Some(label)) => {
+            let q = d.query(label).with_context(|| {
+                let labels: Vec<&str> = d.queries.iter().map(|q| q.label.as_str()).collect();
+                format!(
+                    "the domain has no query '{label}' (it has: {})",
+                    labels.join(", ")
+                )
+            })?;
+            limits.min_steps = q.min_step;
+            if let Some(m) = q.max_step {
+                limits.max_steps = m;
+            }
+            Ok((q.clone().into(), format!("query {label}"), None))
+        }
+        (None, None) => unreachable!("clap requires one"),
+    }
+}
+
+/// The facts given with `--fact`, each read against the domain.
+fn told_facts(facts: &[String], d: &Description) -> anyhow::Result<State> {
+    let mut told = State::new();
+    for f in facts {
+        let facts = parse_facts(f, d).map_err(|e| anyhow::anyhow!("--fact {e}"))?;
+        for fact in &facts {
+            told.apply(d, fact);
+        }
+    }
+    Ok(told)
 }
 
 /// The values of a state that the domain's `:- show` and `:- hide` let a plan show.

@@ -85,49 +85,7 @@ pub fn serve(
         };
         first = false;
         for note in notes {
-            match &note {
-                Note::Asking { .. } => rec.questions += 1,
-                Note::Replanning { .. } => {
-                    rec.replans += 1;
-                    replanning = true;
-                }
-                Note::Planned { millis, .. } => {
-                    if std::mem::take(&mut replanning) {
-                        rec.replan_ms.push(*millis);
-                    } else {
-                        rec.plan_ms.push(*millis);
-                    }
-                }
-                Note::Ended {
-                    action,
-                    outcome: ActionEnd::Failed(Replan::Failed { reason, .. }),
-                    ..
-                } => rec.setbacks.push(format!("{action}: {reason}")),
-                Note::GaveUp { why, .. } => {
-                    rec.gave_up = Some(English::of(exec).abandoned(why));
-                }
-                Note::Heard { speaker: who, text } => {
-                    let who = who.clone().unwrap_or_else(|| speaker.to_string());
-                    rec.transcript.push(format!("{who} (heard): {text}"));
-                    let answer = parser.parse(text, &context(exec, &who));
-                    if let Utterance::Answer { facts } = &answer.utterance
-                        && exec.tell(&beliefs(facts), &who).is_err()
-                    {
-                        rec.transcript
-                            .push("  warning: the answer did not fit".into());
-                    }
-                }
-                _ => {}
-            }
-            // The transcript is for finding out what went wrong: the planner's reasoning
-            // too.
-            let en = English::of(exec);
-            rec.transcript.extend(format::log_line(&note, true));
-            let spoken = format::spoken(&note, &en);
-            rec.transcript
-                .extend(spoken.map(|s| format!("robot: {}", s.text)));
-            rec.transcript
-                .extend(format::note(&note, &en, true, speaker));
+            take_note(&mut rec, &note, exec, parser, speaker, &mut replanning);
         }
     }
     if exec.busy() {
@@ -147,6 +105,61 @@ pub fn serve(
     }
     rec.wall_ms = start.elapsed().as_secs_f64() * 1000.0;
     rec
+}
+
+/// What a note of the order tells its record: a question, a replan and how long its
+/// plan took, a setback, giving up; an answer heard, told to the executive. Every
+/// note goes into the transcript, the planner's reasoning too (it is for finding out
+/// what went wrong).
+fn take_note(
+    rec: &mut OrderRecord,
+    note: &Note,
+    exec: &mut Executive,
+    parser: &Parser,
+    speaker: &str,
+    replanning: &mut bool,
+) {
+    match note {
+        Note::Asking { .. } => rec.questions += 1,
+        Note::Replanning { .. } => {
+            rec.replans += 1;
+            *replanning = true;
+        }
+        Note::Planned { millis, .. } => {
+            if std::mem::take(replanning) {
+                rec.replan_ms.push(*millis);
+            } else {
+                rec.plan_ms.push(*millis);
+            }
+        }
+        Note::Ended {
+            action,
+            outcome: ActionEnd::Failed(Replan::Failed { reason, .. }),
+            ..
+        } => rec.setbacks.push(format!("{action}: {reason}")),
+        Note::GaveUp { why, .. } => {
+            rec.gave_up = Some(English::of(exec).abandoned(why));
+        }
+        Note::Heard { speaker: who, text } => {
+            let who = who.clone().unwrap_or_else(|| speaker.to_string());
+            rec.transcript.push(format!("{who} (heard): {text}"));
+            let answer = parser.parse(text, &context(exec, &who));
+            if let Utterance::Answer { facts } = &answer.utterance
+                && exec.tell(&beliefs(facts), &who).is_err()
+            {
+                rec.transcript
+                    .push("  warning: the answer did not fit".into());
+            }
+        }
+        _ => {}
+    }
+    let en = English::of(exec);
+    rec.transcript.extend(format::log_line(note, true));
+    let spoken = format::spoken(note, &en);
+    rec.transcript
+        .extend(spoken.map(|s| format!("robot: {}", s.text)));
+    rec.transcript
+        .extend(format::note(note, &en, true, speaker));
 }
 
 /// The facts of an answer, as the executive takes them.

@@ -76,23 +76,28 @@ impl Executive {
             self.forget_where(&r.call);
         }
         self.progress_goal();
+        self.learned(&r, &obs, failure.is_none());
+        match failure {
+            Some(why) => self.failed(&r, why),
+            None => self.compare(&r, &obs, &expected),
+        }
+    }
+
+    /// What the step showed and was told, as notes; and after a person helped, the
+    /// failure before is forgotten: the grasp that stuck the arm may stick it again, and
+    /// that is no longer the same failure twice (the robot can ask again).
+    fn learned(&mut self, r: &Running, obs: &crate::observe::Observed, succeeded: bool) {
         if !obs.seen.is_empty() {
             self.notes.push(Note::Learned(obs.seen.clone()));
         }
         if !obs.told.is_empty() {
             self.notes.push(Note::Told(obs.told.clone()));
         }
-        // A person freed the arm: the grasp that stuck it may stick it again, and that is
-        // no longer the same failure twice (the robot can ask again).
-        if failure.is_none()
+        if succeeded
             && self.roles.is(&r.call.name, ActionRole::AskHelp)
             && let Some(c) = self.current.as_mut()
         {
             c.order.last_failure = None;
-        }
-        match failure {
-            Some(why) => self.failed(&r, why),
-            None => self.compare(&r, &obs, &expected),
         }
     }
 

@@ -132,27 +132,7 @@ fn check_effect(
 ) -> Result<(), DataError> {
     let n = Names { c, at, home };
     match e {
-        Effect::Misname {
-            kind: k,
-            as_kind,
-            on,
-            ..
-        } => {
-            n.kind("misname.kind", k)?;
-            n.kind("misname.as", as_kind)?;
-            on.iter().try_for_each(|f| n.furniture("misname.on", f))?;
-        }
-        Effect::Miss { kind: k, on, .. } => {
-            n.kind("miss.kind", k)?;
-            on.iter().try_for_each(|f| n.furniture("miss.on", f))?;
-        }
-        Effect::Hide {
-            kind: k, range, on, ..
-        } => {
-            n.kind("hide.kind", k)?;
-            c.length(&format!("{at}.hide.range"), *range)?;
-            on.iter().try_for_each(|f| n.furniture("hide.on", f))?;
-        }
+        Effect::Misname { .. } | Effect::Miss { .. } | Effect::Hide { .. } => check_vision(&n, e)?,
         Effect::FailGrasp { .. } | Effect::Hit { .. } | Effect::Unstick {} => {}
         Effect::Slip { kind: k } => k.iter().try_for_each(|k| n.kind("slip.kind", k))?,
         Effect::Move {
@@ -202,6 +182,36 @@ fn check_effect(
             }
         }
         Effect::MovePerson { person: p, .. } => n.person("move_person.person", p)?,
+    }
+    Ok(())
+}
+
+/// A fault of the camera's: the kinds and furniture it names of the home, and a range
+/// that is a length.
+fn check_vision(n: &Names, e: &Effect) -> Result<(), DataError> {
+    match e {
+        Effect::Misname {
+            kind: k,
+            as_kind,
+            on,
+            ..
+        } => {
+            n.kind("misname.kind", k)?;
+            n.kind("misname.as", as_kind)?;
+            on.iter().try_for_each(|f| n.furniture("misname.on", f))?;
+        }
+        Effect::Miss { kind: k, on, .. } => {
+            n.kind("miss.kind", k)?;
+            on.iter().try_for_each(|f| n.furniture("miss.on", f))?;
+        }
+        Effect::Hide {
+            kind: k, range, on, ..
+        } => {
+            n.kind("hide.kind", k)?;
+            n.c.length(&format!("{}.hide.range", n.at), *range)?;
+            on.iter().try_for_each(|f| n.furniture("hide.on", f))?;
+        }
+        _ => {}
     }
     Ok(())
 }
