@@ -3,8 +3,9 @@
 //! Eindhoven arena, the simulated robot across the real bridge on loopback) with a
 //! robot whose people fail it exactly once, at a chosen occasion (`people.first` of the
 //! faults file, `tests/data/profiles/first_*.json`), and asserts that the fault happened
-//! and that the simulator's judge still finds the task done (a stuck arm is the one
-//! fault of things here: `first_hits`). A fault that cannot be
+//! and that the simulator's judge still finds the task done (a stuck arm and a thing
+//! slipped out of the basket are the faults of things here: `first_hits`,
+//! `first_slips`). A fault that cannot be
 //! recovered from by nature (a person who never answers) is a failure whose reason the
 //! record says.
 
@@ -156,6 +157,24 @@ fn a_stuck_arm_is_freed_by_a_person_the_robot_asks() {
     let t = c["transcript"].as_str().unwrap_or_default();
     assert!(
         t.contains("my arm is stuck. Could you free it, please?"),
+        "{t}"
+    );
+    assert_eq!(c["score"], 50 + 100 + 125, "{c}");
+}
+
+/// The paper's dropped drink, recovered from: the cola slips out of the basket on the
+/// way to the operator. The basket's count says so, the laws know the thing lies on
+/// the floor where no grasp reaches it, so the robot asks the person it reaches to put
+/// it back (human assistance again), and hands it over.
+#[test]
+fn a_thing_that_slipped_out_of_the_basket_is_put_back_by_a_person_the_robot_asks() {
+    let c = run("slipped", "first_laden_drive_slips");
+    assert_done(&c);
+    assert_eq!(c["assists"], 1, "{c}");
+    let t = c["transcript"].as_str().unwrap_or_default();
+    assert!(t.contains("slipped out of my basket"), "{t}");
+    assert!(
+        t.contains("the cola slipped out of my basket. Could you put it back, please?"),
         "{t}"
     );
     assert_eq!(c["score"], 50 + 100 + 125, "{c}");

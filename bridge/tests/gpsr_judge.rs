@@ -1,6 +1,7 @@
 //! The judge's verdicts on GPSR tasks that report or deliver, right and wrong: a count
 //! of people, a telling to the wrong person, the heaviest thing and a count of things,
-//! a delivery, what is told of a person; on the simulator's core (no Zenoh).
+//! a delivery, what is told of a person, a thing taken and put back where it stood; on
+//! the simulator's core (no Zenoh).
 
 mod common;
 
@@ -220,4 +221,43 @@ fn what_is_told_of_a_person_is_judged_against_how_they_really_look() {
         "{:?}",
         j.why
     );
+}
+
+/// "Get it and place it on the end table", for a pepsi that stood on the end table: the
+/// robot took it (its grasp is in the record) and put it back where it stood, and that
+/// is taken and placed; before the grasp it was neither.
+#[test]
+fn a_thing_taken_and_put_back_where_it_stood_was_taken_and_placed() {
+    let home = Home::paper();
+    let before = World::paper();
+    let mut sim = sim();
+    let take = Task::Take {
+        class: "pepsi".into(),
+        from: Some("endtable1".into()),
+    };
+    let place = Task::Place {
+        class: "pepsi".into(),
+        on: "endtable1".into(),
+    };
+    let j = judge(&home, &before, &sim.world(), &take);
+    assert_eq!(j.why.as_deref(), Some("no pepsi was taken"));
+    let report = look(&mut sim, "endtable1", "pepsi");
+    let (at, _) = sighting(report.percept.as_ref().unwrap(), "pepsi").expect("the pepsi is seen");
+    succeeded(
+        &mut sim,
+        about(request("fetch", &["pepsi1"]), "pepsi", Some(at)),
+    );
+    succeeded(&mut sim, request("liftup", &[]));
+    succeeded(&mut sim, request("stepback", &[]));
+    succeeded(
+        &mut sim,
+        about(request("putinbasket", &["pepsi1"]), "pepsi", None),
+    );
+    succeeded(
+        &mut sim,
+        about(request("putdown", &["pepsi1"]), "pepsi", None),
+    );
+    let record = sim.world();
+    let j = judge(&home, &before, &record, &Task::All(vec![take, place]));
+    assert!(j.done, "{:?}", j.why);
 }

@@ -6,7 +6,7 @@
 //! and the answers from a knowledge base a team can extend (`executive/data/knowledge.json`).
 
 use crate::people::People;
-use crate::roles::{ActionRole, FluentRole, Roles};
+use crate::roles::{ActionRole, FluentRole, ObjectRole, Roles};
 use crate::speech::Names;
 use serde::Deserialize;
 use std::time::{SystemTime, UNIX_EPOCH};
@@ -165,6 +165,35 @@ impl Teller<'_> {
         }
     }
 
+    /// What the robot asks of the person it asks for help: to free its arm, to put
+    /// back what fell out of its basket, or both.
+    fn help(&self, to: &str) -> String {
+        let names = self.names();
+        let stuck = self
+            .roles
+            .term(FluentRole::ArmStuck, &[])
+            .is_some_and(|c| self.state.is_true(&c));
+        let fallen: Vec<String> =
+            super::observe::in_holder(self.state, self.roles, ObjectRole::Floor)
+                .iter()
+                .map(|h| format!("the {}", names.kind(h)))
+                .collect();
+        let what = super::speech::and_list(&fallen);
+        let one = fallen.len() == 1;
+        let text = match (stuck, fallen.is_empty()) {
+            (_, true) => format!("{to}, my arm is stuck. Could you free it, please?"),
+            (false, false) => format!(
+                "{to}, {what} slipped out of my basket. Could you put {} back, please?",
+                if one { "it" } else { "them" }
+            ),
+            (true, false) => format!(
+                "{to}, my arm is stuck and {what} slipped out of my basket. Could you free my arm and put {} back, please?",
+                if one { "it" } else { "them" }
+            ),
+        };
+        super::speech::sentence(&text)
+    }
+
     /// What a telling action says, and the value it reports; `None` for an action that
     /// tells nothing.
     pub fn tell(&self, call: &ActionCall) -> Option<(String, Option<String>)> {
@@ -176,12 +205,7 @@ impl Teller<'_> {
             ActionRole::Greet => (format!("Hello, {to}. I am steward."), None),
             ActionRole::Say => (self.knowledge.topic(arg(1), SystemTime::now()), None),
             ActionRole::AnswerQuestion => (format!("{to}, what is your question?"), None),
-            ActionRole::AskHelp => (
-                super::speech::sentence(&format!(
-                    "{to}, my arm is stuck. Could you free it, please?"
-                )),
-                None,
-            ),
+            ActionRole::AskHelp => (self.help(&to), None),
             ActionRole::TellInfo => self.info(arg(1), arg(2)),
             ActionRole::TellCount => {
                 let n = self.things_on(arg(2), arg(1)).len();

@@ -103,10 +103,18 @@ impl Names<'_> {
 
 /// "on a", "on a and b", "on a, b and c".
 fn on_list(places: &[String]) -> String {
-    match places {
+    if places.is_empty() {
+        return String::new();
+    }
+    format!("on {}", and_list(places))
+}
+
+/// "a", "a and b", "a, b and c".
+pub fn and_list(items: &[String]) -> String {
+    match items {
         [] => String::new(),
-        [one] => format!("on {one}"),
-        [init @ .., last] => format!("on {} and {last}", init.join(", ")),
+        [one] => one.clone(),
+        [init @ .., last] => format!("{} and {last}", init.join(", ")),
     }
 }
 

@@ -225,7 +225,7 @@ impl<'a> English<'a> {
             Some(ActionRole::Guide) => {
                 format!("guiding {} to {}", n.person(arg(0)), n.place(arg(1)))
             }
-            Some(ActionRole::AskHelp) => format!("asking {} to free my arm", n.person(arg(0))),
+            Some(ActionRole::AskHelp) => format!("asking {} for help", n.person(arg(0))),
             Some(
                 ActionRole::Say
                 | ActionRole::AnswerQuestion

@@ -383,9 +383,11 @@ fn plan_moveto(
     let basket = !sim.world.robot.basket.is_empty();
     if basket {
         let scheduled = sim.armed.slip.take();
+        sim.laden_drives += 1;
+        let forced = sim.laden_drives <= sim.rates.first_slips;
         let slips = match scheduled {
             Some(kind) => Some(kind),
-            None if sim.chance_fault(sim.rates.slip) => Some(None),
+            None if sim.chance_fault(sim.rates.slip) || forced => Some(None),
             None => None,
         };
         if let Some(kind) = slips {

@@ -124,8 +124,9 @@ fn fetched(
             let o = &mut sim.world.objects[i];
             o.location = Whereabouts::Gripper;
             o.called = called;
-            sim.world.robot.holding = Some(object);
+            sim.world.robot.holding = Some(object.clone());
             sim.world.robot.gripper_closed = true;
+            sim.world.record.grasped.push(object);
         }
     }
     Outcome::Succeeded

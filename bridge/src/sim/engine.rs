@@ -54,6 +54,8 @@ pub struct Sim {
     people_occasions: BTreeMap<PeopleFault, u32>,
     /// How many fetches the robot began (for `first_hits`).
     pub(super) fetches: u32,
+    /// How many drives the robot began with something in its basket (`first_slips`).
+    pub(super) laden_drives: u32,
     /// The robot's track of each person it has seen or met, by the person's id.
     pub(super) tracks: BTreeMap<String, String>,
     /// Whom the action ending now met (`meet`, `askname`).
@@ -175,6 +177,7 @@ impl Sim {
             rng_crowd: stream(4),
             people_occasions: BTreeMap::new(),
             fetches: 0,
+            laden_drives: 0,
             tracks: BTreeMap::new(),
             met: None,
             looking: None,

@@ -31,6 +31,9 @@ pub struct FaultRates {
     pub first_hits: u32,
     /// Per drive with something in the basket: it slips out on the way.
     pub slip: f64,
+    /// How many of the first drives with something in the basket slip for sure, before
+    /// `slip` applies.
+    pub first_slips: u32,
     /// After each handover: a person moves a thing to another piece of furniture.
     pub move_between_orders: f64,
     /// Per action: a person moves a thing while the robot acts.
@@ -181,6 +184,7 @@ impl Default for FaultRates {
             hit: 0.0,
             hit_sticks: false,
             first_hits: 0,
+            first_slips: 0,
             slip: 0.0,
             move_between_orders: 0.0,
             move_during_order: 0.0,

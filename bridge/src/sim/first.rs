@@ -24,6 +24,7 @@ pub(super) fn first_world(home: &Home, truth: &steward_core::World) -> World {
             arm_extended: false,
             arm_stuck: false,
             basket: Vec::new(),
+            fallen: Vec::new(),
             facing: None,
         },
         objects: truth

@@ -357,6 +357,7 @@ impl Sim {
                 y: behind.y,
             };
         }
+        self.world.robot.fallen.push(id.clone());
         self.note(format!("{id} slipped out of the basket"));
     }
 }

@@ -11,7 +11,7 @@ use super::crowd::at_site;
 use super::engine::{Finish, Running, Sim};
 use super::faults::PeopleFault;
 use super::gpsr::Deed;
-use super::world::{Meeting as Met, Question, Told};
+use super::world::{Meeting as Met, Question, Told, Whereabouts};
 use rand::Rng;
 use serde::Deserialize;
 use steward_core::robot::{ActionRequest, Heard, Outcome};
@@ -258,25 +258,52 @@ pub(super) fn met(sim: &mut Sim, m: Meeting) -> Outcome {
 /// How long a person takes to free a stuck arm, in seconds.
 const FREEING: f64 = 20.0;
 
-/// `askhelp(P)`: the robot asks the person in front to free its stuck arm, and they do.
+/// How fast a person walks to fetch what fell out of the basket, in metres a second.
+const FETCHING: f64 = 1.0;
+
+/// `askhelp(P)`: the robot asks the person in front to free its stuck arm, or to put
+/// back into the basket what fell out of it, and they do: freeing the arm takes a
+/// while, fetching a fallen thing as long as walking there and back.
 pub(super) fn help(sim: &mut Sim, r: &mut Running, called: &str) -> Result<(), String> {
     let i = sim.in_front(&r.request, called)?;
     if let Some(text) = r.request.say.clone() {
         sim.say(text, Some(called.to_string()));
     }
-    r.duration = if sim.world.robot.arm_stuck {
+    let here = super::locate::point2(&sim.base());
+    let walk: f64 = sim
+        .world
+        .robot
+        .fallen
+        .iter()
+        .filter_map(|id| sim.world.objects.iter().find(|o| &o.id == id))
+        .filter_map(|o| sim.object_point(o))
+        .map(|p| 2.0 * (nalgebra::Point2::new(p.x, p.y) - here).norm() / FETCHING)
+        .sum();
+    let freeing = if sim.world.robot.arm_stuck {
         FREEING
     } else {
-        2.0
+        0.0
     };
+    r.duration = (freeing + walk).max(2.0);
     r.finish = Finish::Done(super::actions::Deed::Gpsr(Deed::Helped { person: i }));
     Ok(())
 }
 
-/// The arm, freed; the record keeps who helped (the rules' human assistance).
+/// The arm, freed, and what fell, back in the basket; the record keeps who helped (the
+/// rules' human assistance), once for each time they did something.
 pub(super) fn helped(sim: &mut Sim, person: usize) -> Outcome {
-    if sim.world.robot.arm_stuck {
-        sim.world.robot.arm_stuck = false;
+    let fallen = std::mem::take(&mut sim.world.robot.fallen);
+    let helped = sim.world.robot.arm_stuck || !fallen.is_empty();
+    sim.world.robot.arm_stuck = false;
+    for id in fallen {
+        if let Some(o) = sim.object_index(&id)
+            && matches!(sim.world.objects[o].location, Whereabouts::Floor { .. })
+        {
+            sim.world.objects[o].location = Whereabouts::Basket;
+            sim.world.robot.basket.push(id);
+        }
+    }
+    if helped {
         sim.world
             .record
             .assists

@@ -46,9 +46,13 @@ pub struct Record {
     pub walks: Vec<Walk>,
     /// The sites the robot looked at people at, and the placements it surveyed.
     pub looked: Vec<String>,
-    /// The people who freed the robot's stuck arm when it asked (the simulator's ids),
-    /// once each time: the rules' human assistance.
+    /// The people who freed the robot's stuck arm or put back what fell out of its
+    /// basket when it asked (the simulator's ids), once each time: the rules' human
+    /// assistance.
     pub assists: Vec<String>,
+    /// The things the robot grasped (the simulator's ids), in order: a thing taken and
+    /// put back where it stood was taken all the same.
+    pub grasped: Vec<String>,
 }
 
 /// A person met: who they are, the symbol the robot asked for, and the name they gave.
@@ -111,6 +115,10 @@ pub struct RobotTruth {
     /// The arm is stuck after hitting something; manipulation fails until unstuck.
     pub arm_stuck: bool,
     pub basket: Vec<String>,
+    /// What slipped out of the basket and lies on the floor, until a person puts it
+    /// back (`askhelp`).
+    #[serde(default)]
+    pub fallen: Vec<String>,
     /// The person the robot stands in front of (the simulator's id).
     #[serde(default)]
     pub facing: Option<String>,

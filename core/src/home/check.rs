@@ -55,6 +55,8 @@ pub const RESERVED: &[&str] = &[
     "superlative",
     "class",
     "object",
+    "ground",
+    "floor",
 ];
 
 /// Checks a home as read from a file of the version `paths` describes.

@@ -36,8 +36,12 @@ impl Judge<'_> {
         })
     }
 
-    /// Whether a thing left the placement it started on.
+    /// Whether a thing left the placement it started on: the robot grasped it (and may
+    /// have put it back there), or it ended elsewhere.
     pub(super) fn moved(&self, id: &str) -> bool {
+        if self.end.record.grasped.iter().any(|g| g == id) {
+            return true;
+        }
         let start = self
             .before
             .objects
