@@ -252,6 +252,17 @@ pub fn result(
             looked(&mut o, arg(0), &seen, role, report, at, ctx, symbols);
         }
         Some(ActionRole::FindPlanes) => planes_found(&mut o, p, arg(0), ctx, symbols),
+        // The person asked found nothing fallen to put back: what the robot believed on
+        // the floor is not there (it may never have been in the basket at all).
+        Some(ActionRole::AskHelp) if o.failed.is_some() => {
+            let mut f = Facts {
+                roles,
+                facts: &mut o.facts,
+            };
+            for h in in_holder(state, roles, ObjectRole::Floor) {
+                f.gone_from(&h, ObjectRole::Floor);
+            }
+        }
         _ => {
             if let Some(n) = p.basket {
                 basket_after(&mut o, n as usize, role, arg(0), report, state, ctx);

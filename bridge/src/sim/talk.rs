@@ -263,11 +263,15 @@ const FETCHING: f64 = 1.0;
 
 /// `askhelp(P)`: the robot asks the person in front to free its stuck arm, or to put
 /// back into the basket what fell out of it, and they do: freeing the arm takes a
-/// while, fetching a fallen thing as long as walking there and back.
+/// while, fetching a fallen thing as long as walking there and back. With the arm free
+/// and nothing fallen there is nothing to do, and the person says so.
 pub(super) fn help(sim: &mut Sim, r: &mut Running, called: &str) -> Result<(), String> {
     let i = sim.in_front(&r.request, called)?;
     if let Some(text) = r.request.say.clone() {
         sim.say(text, Some(called.to_string()));
+    }
+    if !sim.world.robot.arm_stuck && sim.world.robot.fallen.is_empty() {
+        return Err("the arm is not stuck and nothing fell out of the basket".into());
     }
     let here = super::locate::point2(&sim.base());
     let walk: f64 = sim
