@@ -24,6 +24,19 @@ fn tell_operator(sim: &mut Sim, action: &str, args: &[&str], report: &str) {
     succeeded(sim, r);
 }
 
+/// The paper's pepsi on the end table looked at, grasped, lifted and put in the basket.
+fn pepsi_in_the_basket(sim: &mut Sim) {
+    let report = look(sim, "endtable1", "pepsi");
+    let (at, _) = sighting(report.percept.as_ref().unwrap(), "pepsi").expect("the pepsi is seen");
+    succeeded(sim, about(request("fetch", &["pepsi1"]), "pepsi", Some(at)));
+    succeeded(sim, request("liftup", &[]));
+    succeeded(sim, request("stepback", &[]));
+    succeeded(
+        sim,
+        about(request("putinbasket", &["pepsi1"]), "pepsi", None),
+    );
+}
+
 #[test]
 fn a_count_of_people_is_right_only_when_it_is_the_true_count() {
     let needs = Needs {
@@ -150,18 +163,7 @@ fn a_delivery_counts_only_in_the_right_hands() {
     };
     let j = judge(&home, &before, &sim.world(), &deliver("alice"));
     assert_eq!(j.why.as_deref(), Some("no pepsi was delivered to alice"));
-    let report = look(&mut sim, "endtable1", "pepsi");
-    let (at, _) = sighting(report.percept.as_ref().unwrap(), "pepsi").expect("the pepsi is seen");
-    succeeded(
-        &mut sim,
-        about(request("fetch", &["pepsi1"]), "pepsi", Some(at)),
-    );
-    succeeded(&mut sim, request("liftup", &[]));
-    succeeded(&mut sim, request("stepback", &[]));
-    succeeded(
-        &mut sim,
-        about(request("putinbasket", &["pepsi1"]), "pepsi", None),
-    );
+    pepsi_in_the_basket(&mut sim);
     succeeded(&mut sim, request("moveto", &["alice"]));
     succeeded(
         &mut sim,
@@ -241,18 +243,7 @@ fn a_thing_taken_and_put_back_where_it_stood_was_taken_and_placed() {
     };
     let j = judge(&home, &before, &sim.world(), &take);
     assert_eq!(j.why.as_deref(), Some("no pepsi was taken"));
-    let report = look(&mut sim, "endtable1", "pepsi");
-    let (at, _) = sighting(report.percept.as_ref().unwrap(), "pepsi").expect("the pepsi is seen");
-    succeeded(
-        &mut sim,
-        about(request("fetch", &["pepsi1"]), "pepsi", Some(at)),
-    );
-    succeeded(&mut sim, request("liftup", &[]));
-    succeeded(&mut sim, request("stepback", &[]));
-    succeeded(
-        &mut sim,
-        about(request("putinbasket", &["pepsi1"]), "pepsi", None),
-    );
+    pepsi_in_the_basket(&mut sim);
     succeeded(
         &mut sim,
         about(request("putdown", &["pepsi1"]), "pepsi", None),
