@@ -243,17 +243,23 @@ fn describe_fluent(role: FluentRole) -> &'static str {
     }
 }
 
+/// The laws' constant `name` of `arity` arguments; else why not (another arity, or no
+/// such `what` at all).
+fn constant_for<'d>(
+    d: &'d Description,
+    name: &str,
+    arity: usize,
+    what: &str,
+) -> Result<&'d steward_reasoner::bc::Constant, String> {
+    d.constant(name, arity)
+        .ok_or_else(|| match d.constants.iter().find(|c| c.name == name) {
+            Some(c) => format!("it takes {} arguments, and the role {arity}", c.args.len()),
+            None => format!("the laws declare no such {what}"),
+        })
+}
+
 fn fits_action(d: &Description, name: &str, role: ActionRole) -> Result<(), String> {
-    let c = d.constant(name, role.arity()).ok_or_else(|| {
-        match d.constants.iter().find(|c| c.name == name) {
-            Some(c) => format!(
-                "it takes {} arguments, and the role {}",
-                c.args.len(),
-                role.arity()
-            ),
-            None => "the laws declare no such action".to_string(),
-        }
-    })?;
+    let c = constant_for(d, name, role.arity(), "action")?;
     if c.kind != ConstKind::Action {
         return Err(format!("it is a {}, not an action", c.kind.word()));
     }
@@ -261,16 +267,7 @@ fn fits_action(d: &Description, name: &str, role: ActionRole) -> Result<(), Stri
 }
 
 fn fits_fluent(d: &Description, name: &str, role: FluentRole) -> Result<(), String> {
-    let c = d.constant(name, role.arity()).ok_or_else(|| {
-        match d.constants.iter().find(|c| c.name == name) {
-            Some(c) => format!(
-                "it takes {} arguments, and the role {}",
-                c.args.len(),
-                role.arity()
-            ),
-            None => "the laws declare no such fluent".to_string(),
-        }
-    })?;
+    let c = constant_for(d, name, role.arity(), "fluent")?;
     if !c.kind.is_fluent() {
         return Err(format!("it is a {}, not a fluent", c.kind.word()));
     }
