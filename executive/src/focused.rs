@@ -6,7 +6,7 @@ use crate::roles::{FluentRole, Roles};
 use std::collections::{BTreeSet, HashMap};
 use std::sync::Arc;
 use steward_reasoner::asp::Term;
-use steward_reasoner::bc::Description;
+use steward_reasoner::bc::{ConstKind, Description};
 use steward_reasoner::cautious::{Closer, Progressor};
 use steward_reasoner::focus::{narrow, needed};
 use steward_reasoner::goal::Goal;
@@ -99,6 +99,14 @@ pub fn plan_kept(d: &Description, roles: &Roles, goal: &Goal, state: &State) -> 
             && !held(v)
             && !mentions(v, x)
     };
+    // What the laws derive (statically determined fluents) follows from the rest of the
+    // state and the defaults: it ties a thing to nothing of its own ("a fruit no one has
+    // hinted at may be on any furniture not searched" holds of every fruit).
+    let derived = |c: &Term| {
+        c.name()
+            .and_then(|n| d.constant(n, c.args().len()))
+            .is_some_and(|k| k.kind == ConstKind::SdFluent)
+    };
     let news: Vec<(&Term, &Term, bool)> = state
         .values_beyond(&defaults)
         .map(|(c, v)| (c, v, false))
@@ -107,6 +115,7 @@ pub fn plan_kept(d: &Description, roles: &Roles, goal: &Goal, state: &State) -> 
                 .exclusions_beyond(&defaults)
                 .map(|(c, v)| (c, v, true)),
         )
+        .filter(|(c, _, _)| !derived(c))
         .collect();
     let tied = |x: &Term| {
         robot_at.as_ref() == Some(x)
@@ -223,5 +232,30 @@ mod tests {
         fact(&mut s, "believeobjloc", &["coke1", "gripper"], "true");
         let held = plan_kept(&d, &roles, &goal, &s);
         assert!(held.contains(&Term::sym("coke1")), "{held:?}");
+    }
+
+    /// Guards the planning timeouts of the GPSR searches: after a look that saw no
+    /// fruit, every thing not seen is "not on the kitchen counter", and the laws then
+    /// derive `candidate(X, F)` of every thing of the home. Those derived values tied
+    /// every thing to the plan, which grounded the whole home again at each replan (3
+    /// to 8 s a plan where 1 s did).
+    #[test]
+    fn what_the_laws_derive_of_a_thing_does_not_keep_it() {
+        let d = serve_drink(&Home::paper(), None).unwrap();
+        let roles = Roles::of(&d).unwrap();
+        let goal = Goal::parse("obtained(O,alice), pepsi(O)", &d).unwrap();
+        let mut s = State::initial(&d);
+        fact(&mut s, "roboloc", &[], "endtable1");
+        let plain = plan_kept(&d, &roles, &goal, &s);
+        s.exclude(
+            Term::app("objloc", vec![Term::sym("coke1")]),
+            Term::sym("endtable1"),
+        );
+        fact(&mut s, "searched", &["coke1", "endtable1"], "true");
+        fact(&mut s, "exhausted", &["coke1"], "true");
+        fact(&mut s, "candidate", &["coke1", "diningtable1"], "true");
+        let derived = plan_kept(&d, &roles, &goal, &s);
+        assert!(!derived.contains(&Term::sym("coke1")), "{derived:?}");
+        assert_eq!(derived, plain);
     }
 }

@@ -250,6 +250,9 @@ pub fn result(
         }
         Some(ActionRole::Look | ActionRole::ApproachNear | ActionRole::ApproachFar) => {
             looked(&mut o, arg(0), &seen, role, report, at, ctx, symbols);
+            if role == Some(ActionRole::Look) && report.outcome != Outcome::Cancelled {
+                swept(&mut o, arg(0), &seen, &held, at, state, ctx, symbols);
+            }
         }
         Some(ActionRole::FindPlanes) => planes_found(&mut o, p, arg(0), ctx, symbols),
         // The person asked found nothing fallen to put back: what the robot believed on
@@ -426,6 +429,45 @@ fn looked(
             }
         }
         None => {}
+    }
+}
+
+/// What a look standing at furniture showed of the things it was not for: the sweep
+/// covers the furniture, so a thing not in it is not there (one look for an apple that
+/// saw no fruit is as good as a look for each fruit). Only news: a thing the state
+/// believes there, one the robot carries, and the one looked for (see [`looked`]) are
+/// left as they are.
+#[allow(clippy::too_many_arguments)]
+fn swept(
+    o: &mut Observed,
+    looked_for: &str,
+    seen: &[Sighting],
+    held: &[String],
+    at: Option<&str>,
+    state: &State,
+    ctx: &Context,
+    symbols: &Symbols,
+) {
+    let Some(fu) = at.filter(|a| ctx.home.furniture(a).is_some()) else {
+        return;
+    };
+    let mut f = Facts {
+        roles: ctx.roles,
+        facts: &mut o.facts,
+    };
+    let unseen = symbols
+        .things
+        .iter()
+        .map(|x| x.symbol.as_str())
+        .filter(|x| {
+            *x != looked_for
+                && !seen.iter().any(|s| s.symbol == *x)
+                && !held.iter().any(|h| h == x)
+                && !is_true(state, ctx.roles, FluentRole::BelievedAt, &[x, fu])
+        });
+    for thing in unseen {
+        f.set(FluentRole::Searched, &[thing, fu], t(TRUE));
+        f.exclude(FluentRole::Located, &[thing], t(fu));
     }
 }
 

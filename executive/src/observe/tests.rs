@@ -156,3 +156,77 @@ fn a_thing_seen_elsewhere_is_not_believed_where_the_robot_looked() {
         o.facts
     );
 }
+
+/// A look for the pepsi at the end table that saw nothing there says that no other
+/// thing is there either (a look for an apple that saw no fruit is a look for every
+/// fruit: "look for a fruit in the kitchen" checked seven fruits one by one on each
+/// table, and gave up after 13 replans). A thing believed there stays believed.
+#[test]
+fn a_look_that_saw_nothing_is_a_look_for_every_thing() {
+    let home = Home::paper();
+    let d = serve_drink(&home, None).expect("the serve-drink laws");
+    let roles = Roles::of(&d).expect("the roles");
+    let cfg = GroundConfig::default();
+    let mut symbols = Symbols::from_home(&home);
+    let mut state = State::initial(&d);
+    state.set(roles.robot_at(), Term::sym("endtable1"));
+    let believed = |thing: &str| {
+        roles
+            .term(FluentRole::BelievedAt, &[thing, "endtable1"])
+            .expect("believeobjloc")
+    };
+    state.set(believed("coke2"), Term::sym("true"));
+    let mut report = pepsi_seen(
+        south_of_the_dining_table(),
+        Point3::new(1.3, 0.0, -0.4),
+        false,
+    );
+    if let Some(p) = report.percept.as_mut() {
+        p.objects.clear();
+    }
+    report.outcome = Outcome::Failed {
+        reason: "no pepsi in view".into(),
+    };
+    let call = ActionCall {
+        name: "checkdistance".into(),
+        args: vec!["pepsi1".into()],
+    };
+    let ctx = Context {
+        home: &home,
+        roles: &roles,
+        cfg: &cfg,
+    };
+    let o = result(
+        &call,
+        &report,
+        &state,
+        Some("endtable1"),
+        &ctx,
+        &mut symbols,
+    );
+    let located = |thing: &str| roles.term(FluentRole::Located, &[thing]).expect("objloc");
+    let searched = |thing: &str| {
+        roles
+            .term(FluentRole::Searched, &[thing, "endtable1"])
+            .expect("searched")
+    };
+    let excluded = |thing: &str| {
+        o.facts
+            .exclusions()
+            .any(|(c, v)| *c == located(thing) && *v == Term::sym("endtable1"))
+    };
+    for thing in ["pepsi1", "coke1", "water1"] {
+        assert!(
+            excluded(thing),
+            "{thing} may still be on the end table: {:?}",
+            o.facts
+        );
+        assert_eq!(
+            o.facts.get(&searched(thing)),
+            Some(&Term::sym("true")),
+            "{thing}"
+        );
+    }
+    assert!(!excluded("coke2"), "{:?}", o.facts);
+    assert_eq!(o.facts.get(&searched("coke2")), None);
+}
