@@ -5,7 +5,7 @@
 //! faults file, `tests/data/profiles/first_*.json`), and asserts that the fault happened
 //! and that the simulator's judge still finds the task done (a stuck arm and a thing
 //! slipped out of the basket are the faults of things here: `first_hits`,
-//! `first_slips`). A fault that cannot be
+//! `first_slips`, `first_grasps_fail`). A fault that cannot be
 //! recovered from by nature (a person who never answers) is a failure whose reason the
 //! record says.
 
@@ -187,6 +187,25 @@ fn an_arm_stuck_twice_is_freed_twice() {
     let c = run("arm_stuck", "first_grasps_stick_twice");
     assert_done(&c);
     assert_eq!(c["assists"], 2, "{c}");
+}
+
+/// Two grasps in a row that close on nothing are bad luck, not a thing the robot cannot
+/// get past: it tries a third time and is done ("bring me an orange from the kitchen
+/// counter" gave up after the second).
+#[test]
+fn a_grasp_that_closed_on_nothing_twice_is_tried_a_third_time() {
+    let c = run("grasp_fails_twice", "first_grasps_close_on_nothing_twice");
+    assert_done(&c);
+    let closed = c["setbacks"]
+        .as_array()
+        .map(|s| {
+            s.iter()
+                .filter_map(Value::as_str)
+                .filter(|r| r.contains("closed on nothing"))
+                .count()
+        })
+        .unwrap_or_default();
+    assert_eq!(closed, 2, "{c}");
 }
 
 /// A person who never answers to their name cannot be met, by nature: the command is

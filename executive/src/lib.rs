@@ -179,8 +179,9 @@ pub struct Order {
     /// How often no plan was left and the robot forgot where it had not found people,
     /// to look for them again (people move, looks miss).
     looked_again: u32,
-    /// The last action that failed, and why: the same failure twice means giving up.
-    last_failure: Option<(ActionCall, Replan)>,
+    /// The last action that failed, why, and how many times in a row it failed so: the
+    /// same failure twice (a grasp's, three times) means giving up.
+    last_failure: Option<(ActionCall, Replan, u32)>,
     /// Why actions failed, in order, for the sentence that gives up.
     failures: Vec<Replan>,
     /// Taken back from a memory as the order being served: whom it asked about what

@@ -435,7 +435,11 @@ fn plan_fetch(sim: &mut Sim, r: &mut Running, f: &Location) -> Result<(), String
     }
     let grasp = match sim.armed.grasp.take() {
         Some(g) => Some(g),
-        None if sim.chance_fault(sim.rates.grasp_fail) => Some((Report::Failed, None)),
+        None if sim.chance_fault(sim.rates.grasp_fail)
+            || sim.fetches <= sim.rates.first_grasps_fail =>
+        {
+            Some((Report::Failed, None))
+        }
         None => None,
     };
     r.finish = Finish::Done(Deed::Fetch {

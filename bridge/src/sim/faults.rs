@@ -21,6 +21,9 @@ pub struct FaultRates {
     pub vision: Vision,
     /// Per fetch: the gripper closes on nothing and the fetch fails.
     pub grasp_fail: f64,
+    /// How many of the first fetches close on nothing for sure, before `grasp_fail`
+    /// applies.
+    pub first_grasps_fail: u32,
     /// Per fetch: the gripper hits the can and the fetch fails.
     pub hit: f64,
     /// Whether a hit leaves the arm stuck (every manipulation fails until a person frees
@@ -184,6 +187,7 @@ impl Default for FaultRates {
             hit: 0.0,
             hit_sticks: false,
             first_hits: 0,
+            first_grasps_fail: 0,
             first_slips: 0,
             slip: 0.0,
             move_between_orders: 0.0,

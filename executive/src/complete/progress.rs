@@ -7,6 +7,9 @@ use crate::{Abandoned, ActionEnd, ActionRole, Difference, Executive, Note, Repla
 use steward_core::robot::Outcome as ActOutcome;
 use steward_reasoner::state::{State, show};
 
+/// How many times in a row a grasp may fail the same way before the robot gives up.
+const GRASP_TRIES: u32 = 3;
+
 impl Executive {
     /// The current action's result (and answer) are in: ground, progress, compare.
     pub(crate) fn complete_step(&mut self) {
@@ -136,20 +139,27 @@ impl Executive {
         }
     }
 
-    /// The step failed: plan again, or, when the same action failed the same way twice,
-    /// give up and say why.
+    /// The step failed: plan again, or, when the same action failed the same way twice
+    /// in a row (a grasp, three times), give up and say why.
     pub(super) fn failed(&mut self, r: &Running, why: Replan) {
-        // The same action failing the same way again: the robot cannot get past it.
+        // A grasp that closed on nothing is bad luck as often as not, and teams try a
+        // grasp a third time; anything else failing the same way again is something the
+        // robot cannot get past.
+        let tries = if self.roles.is(&r.call.name, ActionRole::Grasp) {
+            GRASP_TRIES
+        } else {
+            2
+        };
         let c = self.current.as_mut().expect("current");
         // (An action at another place, as a search goes on, is not the same failure.)
         let mut key = r.call.clone();
         key.args.push(r.from.clone().unwrap_or_default());
-        let again = c
-            .order
-            .last_failure
-            .as_ref()
-            .is_some_and(|(a, w)| *a == key && *w == why);
-        c.order.last_failure = Some((key, why.clone()));
+        let times = match &c.order.last_failure {
+            Some((a, w, n)) if *a == key && *w == why => n + 1,
+            _ => 1,
+        };
+        let again = times >= tries;
+        c.order.last_failure = Some((key, why.clone(), times));
         if c.order.failures.last() != Some(&why) {
             c.order.failures.push(why.clone());
         }
