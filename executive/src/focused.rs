@@ -8,7 +8,7 @@ use std::sync::Arc;
 use steward_reasoner::asp::Term;
 use steward_reasoner::bc::{ConstKind, Description};
 use steward_reasoner::cautious::{Closer, Progressor};
-use steward_reasoner::focus::{narrow, needed};
+use steward_reasoner::focus::{meant, narrow, needed};
 use steward_reasoner::goal::Goal;
 use steward_reasoner::planner::{Deadline, GoalId, PlanError, Planner};
 use steward_reasoner::state::State;
@@ -85,7 +85,9 @@ const OF_ONE_THING: [FluentRole; 9] = [
 /// Anything else the state mentions is kept, whatever it is.
 pub fn plan_kept(d: &Description, roles: &Roles, goal: &Goal, state: &State) -> BTreeSet<Term> {
     let all = needed(d, goal, state);
-    let for_goal = needed(d, goal, &State::new());
+    // Every object the goal may mean, and not only those alike left in for it: a fruit
+    // seen far off is still one the goal may take.
+    let for_goal = meant(d, goal);
     let defaults = State::initial_shared(d);
     let robot_at = state.get(&roles.robot_at()).cloned();
     let held = |v: &Term| roles.is_carrier(&v.to_string());

@@ -9,7 +9,7 @@
 //! touch it.
 
 use crate::asp::Term;
-use crate::bc::model::{Description, SortId};
+use crate::bc::model::{Description, Lit, SortId};
 use crate::goal::{Goal, GoalLit};
 use crate::state::State;
 use std::collections::BTreeSet;
@@ -41,12 +41,29 @@ pub fn focus(d: &Description, goal: &Goal, state: &State) -> Focused {
         .collect();
     let in_focus: BTreeSet<Term> = d.focus.iter().flat_map(|&f| d.objects(f)).collect();
     let mut keep = BTreeSet::new();
+    let alike = Alike::of(d);
+    let known = mentioned_in(d, state, &[]);
     // What the goal names: its sorts, and any object it mentions.
     for r in &goal.rules {
+        // How many objects of a sort a rule may need at once ("a fruit and a banana").
+        let wanted = |sort: SortId| {
+            r.body
+                .iter()
+                .filter(|l| match l {
+                    GoalLit::Sort {
+                        sort: s,
+                        negated: false,
+                        ..
+                    } => d.is_subsort(*s, sort) || d.is_subsort(sort, *s),
+                    _ => false,
+                })
+                .count()
+                .max(1)
+        };
         for l in &r.body {
             match l {
                 GoalLit::Sort { sort, .. } if subtree.contains(sort) => {
-                    keep.extend(unmet(d, *sort))
+                    keep.extend(alike.representatives(unmet(d, *sort), &known, wanted(*sort)))
                 }
                 GoalLit::Fluent { holds, .. } => {
                     for t in holds.args.iter().chain(std::iter::once(&holds.value)) {
@@ -60,6 +77,119 @@ pub fn focus(d: &Description, goal: &Goal, state: &State) -> Focused {
     // What the state knows beyond the defaults.
     keep.extend(mentioned_in(d, state, &[]));
     narrow(d, &keep, state)
+}
+
+/// The objects a goal may mean: those of the sorts it names (as [`unmet`] gives them)
+/// and those it mentions, before objects alike are left out for one of them.
+pub fn meant(d: &Description, goal: &Goal) -> BTreeSet<Term> {
+    let subtree: BTreeSet<SortId> = (0..d.sorts.len())
+        .filter(|&s| d.focus.iter().any(|&f| d.is_subsort(s, f)))
+        .collect();
+    let in_focus: BTreeSet<Term> = d.focus.iter().flat_map(|&f| d.objects(f)).collect();
+    let mut out = BTreeSet::new();
+    for l in goal.rules.iter().flat_map(|r| &r.body) {
+        match l {
+            GoalLit::Sort { sort, .. } if subtree.contains(sort) => out.extend(unmet(d, *sort)),
+            GoalLit::Fluent { holds, .. } => {
+                for t in holds.args.iter().chain(std::iter::once(&holds.value)) {
+                    mentioned(t, &in_focus, &mut out);
+                }
+            }
+            _ => {}
+        }
+    }
+    out
+}
+
+/// Which objects the laws cannot tell apart: those in the same sorts of the ones the
+/// laws speak of (the sort of a constant's argument or value, of a law's variable),
+/// and named by no law. Of objects alike that the state knows nothing of, a plan needs
+/// only as many as its goal asks for: "a fruit" is any of eight fruits, unseen and
+/// untold, and a plan for one of them is a plan for each (the look for it sees every
+/// fruit there; one seen is known, and kept). Eight alike make the search prove eight
+/// times over that no shorter plan exists.
+struct Alike {
+    /// The sorts the laws speak of, each with its objects.
+    spoken: Vec<BTreeSet<Term>>,
+    /// The objects a law names.
+    named: BTreeSet<Term>,
+}
+
+impl Alike {
+    fn of(d: &Description) -> Alike {
+        let mut sorts: BTreeSet<SortId> = BTreeSet::new();
+        for c in &d.constants {
+            sorts.extend(c.args.iter().copied());
+            sorts.insert(c.value);
+        }
+        sorts.extend(d.variables.values().map(|(s, _)| *s));
+        let mut named = BTreeSet::new();
+        let in_focus: BTreeSet<Term> = d.focus.iter().flat_map(|&f| d.objects(f)).collect();
+        let mut name = |t: &Term| mentioned(t, &in_focus, &mut named);
+        let mut lit = |l: &Lit| match l {
+            Lit::Holds(h) => {
+                h.args.iter().for_each(&mut name);
+                name(&h.value);
+            }
+            Lit::Compare(_, a, b) => {
+                name(a);
+                name(b);
+            }
+        };
+        for law in &d.laws {
+            sorts.extend(law.vars.values().copied());
+            sorts.extend(law.guards.iter().map(|(_, s)| *s));
+            if let Some(h) = &law.head {
+                lit(&Lit::Holds(h.clone()));
+            }
+            law.body
+                .iter()
+                .chain(&law.ifcons)
+                .chain(&law.after)
+                .for_each(&mut lit);
+        }
+        for c in &d.initial {
+            sorts.extend(c.vars.values().copied());
+            sorts.extend(c.guards.iter().map(|(_, s)| *s));
+            c.lits.iter().for_each(&mut lit);
+        }
+        let spoken = sorts
+            .into_iter()
+            .map(|s| d.objects(s).into_iter().collect())
+            .collect();
+        Alike { spoken, named }
+    }
+
+    /// Of `objects`: those `known` (which the state keeps anyway) and those a law names
+    /// left to the caller; of the rest, the first `wanted` of each set alike.
+    fn representatives(
+        &self,
+        objects: Vec<Term>,
+        known: &BTreeSet<Term>,
+        wanted: usize,
+    ) -> Vec<Term> {
+        let mut taken: Vec<(Vec<bool>, usize)> = Vec::new();
+        let mut out = Vec::new();
+        for o in objects {
+            if known.contains(&o) || self.named.contains(&o) {
+                out.push(o);
+                continue;
+            }
+            let key: Vec<bool> = self.spoken.iter().map(|s| s.contains(&o)).collect();
+            match taken.iter_mut().find(|(k, _)| *k == key) {
+                Some((_, n)) if *n >= wanted => {}
+                Some((_, n)) => {
+                    *n += 1;
+                    out.push(o);
+                }
+                None => {
+                    taken.push((key, 1));
+                    out.push(o);
+                }
+            }
+        }
+        out
+    }
 }
 
 /// The objects of a sort a goal may mean when it names the sort: all of them, or, for a
@@ -209,5 +339,37 @@ mod tests {
                 .values()
                 .all(|(c, _)| !c.to_string().contains("water1"))
         );
+    }
+
+    /// Guards the planning timeouts of "find a fruit": of the drinks the robot knows
+    /// nothing of, a plan for "a drink" keeps one (a plan for one is a plan for each),
+    /// two for a goal that wants two, and every drink the state knows something of.
+    #[test]
+    fn of_drinks_alike_and_unknown_a_goal_for_a_drink_keeps_one() {
+        let d = serve_drink(&Home::paper(), None).unwrap();
+        let drinks = d.objects(d.sort("drink").unwrap());
+        assert!(drinks.len() > 2, "{drinks:?}");
+        let goal = Goal::parse("obtained(O,alice), drink(O)", &d).unwrap();
+        let mut s = State::initial(&d);
+        let f = focus(&d, &goal, &s);
+        assert_eq!(f.kept, vec![drinks[0].clone(), Term::sym("alice")]);
+        assert_eq!(meant(&d, &goal).len(), drinks.len() + 1);
+        let two = Goal::parse(
+            "obtained(O1,alice), obtained(O2,alice), drink(O1), drink(O2), O1 != O2",
+            &d,
+        )
+        .unwrap();
+        assert_eq!(
+            focus(&d, &two, &s).kept,
+            vec![drinks[0].clone(), drinks[1].clone(), Term::sym("alice")]
+        );
+        // The robot saw the last drink on a table: it is kept beside one unknown.
+        let seen = drinks.last().unwrap().clone();
+        s.set(
+            Term::app("believeobjloc", vec![seen.clone(), Term::sym("endtable1")]),
+            Term::sym("true"),
+        );
+        let f = focus(&d, &goal, &s);
+        assert_eq!(f.kept, vec![drinks[0].clone(), seen, Term::sym("alice")]);
     }
 }
