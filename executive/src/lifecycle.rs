@@ -319,11 +319,51 @@ impl Executive {
         }
     }
 
+    /// What was searched, and where things were not found, belong to the order that
+    /// searched: people move things between orders, and a look that found no pepsi on
+    /// the end table for Alice says nothing of it when Bob says it is there now. Where
+    /// things were seen stays (with memory).
+    /// Whether anything was forgotten.
+    fn forget_the_search(&mut self) -> bool {
+        let roles = &self.roles;
+        let searched: Vec<Term> = self
+            .state
+            .values()
+            .filter(|(c, v)| roles.plays(c, FluentRole::Searched) && v.name() == Some("true"))
+            .map(|(c, _)| c.clone())
+            .collect();
+        let initial = State::initial_shared(&self.description);
+        for c in searched.iter().cloned() {
+            match initial.get(&c) {
+                Some(v) => self.state.set(c, v.clone()),
+                None => self.state.forget(&c),
+            }
+        }
+        let not_found: Vec<(Term, Term)> = self
+            .state
+            .exclusions()
+            .filter(|(c, v)| {
+                roles.plays(c, FluentRole::Located)
+                    && v.name().is_some_and(|h| self.home.location(h).is_some())
+            })
+            .cloned()
+            .collect();
+        let forgot = !searched.is_empty() || !not_found.is_empty();
+        for (c, v) in not_found {
+            self.state.include(&c, &v);
+        }
+        forgot
+    }
+
     /// Without memory across orders, what the robot learned is forgotten when an order
     /// ends: where things and people are, planes, distances, what was searched. What the
     /// robot knows of itself (where it is, what it carries) stays.
     fn between_orders(&mut self) {
+        let forgot = self.forget_the_search();
         if self.config.remember {
+            if forgot {
+                self.reclose();
+            }
             return;
         }
         let learned = [
@@ -375,7 +415,12 @@ impl Executive {
                 self.state.forget(&c);
             }
         }
-        // What static laws derived from what was forgotten goes with it.
+        self.reclose();
+    }
+
+    /// What static laws derived from what was forgotten goes with it, and the state is
+    /// closed again.
+    fn reclose(&mut self) {
         self.forget_derived();
         if let Err(e) = self.apply(&State::new(), &BTreeSet::new(), None) {
             self.notes.push(Note::Problem(e));

@@ -434,7 +434,7 @@ fn looked(
 
 /// What a look standing at furniture showed of the things it was not for: the sweep
 /// covers the furniture, so a thing not in it is not there (one look for an apple that
-/// saw no fruit is as good as a look for each fruit). Only news: a thing the state
+/// saw no fruit tells as much of every fruit). Only news: a thing the state
 /// believes there, one the robot carries, and the one looked for (see [`looked`]) are
 /// left as they are.
 #[allow(clippy::too_many_arguments)]
@@ -465,8 +465,9 @@ fn swept(
                 && !held.iter().any(|h| h == x)
                 && !is_true(state, ctx.roles, FluentRole::BelievedAt, &[x, fu])
         });
+    // Not there, but not searched for either: a search for it has not begun (the
+    // serve-drink laws ask a person first).
     for thing in unseen {
-        f.set(FluentRole::Searched, &[thing, fu], t(TRUE));
         f.exclude(FluentRole::Located, &[thing], t(fu));
     }
 }

@@ -47,6 +47,11 @@ impl State {
         self.excluded.insert((fluent, value));
     }
 
+    /// The fluent is no longer known not to have this value.
+    pub fn include(&mut self, fluent: &Term, value: &Term) {
+        self.excluded.remove(&(fluent.clone(), value.clone()));
+    }
+
     /// Forgets all that is known of a fluent: it is open again.
     pub fn forget(&mut self, fluent: &Term) {
         self.values.remove(fluent);

@@ -143,9 +143,11 @@ impl Executive {
     /// in a row (a grasp, three times), give up and say why.
     pub(super) fn failed(&mut self, r: &Running, why: Replan) {
         // A grasp that closed on nothing is bad luck as often as not, and teams try a
-        // grasp a third time; anything else failing the same way again is something the
-        // robot cannot get past.
-        let tries = if self.roles.is(&r.call.name, ActionRole::Grasp) {
+        // grasp a third time; anything else failing the same way again (a grasp the
+        // robot gives no answer to included) is something the robot cannot get past.
+        let tries = if self.roles.is(&r.call.name, ActionRole::Grasp)
+            && matches!(why, Replan::Failed { .. })
+        {
             GRASP_TRIES
         } else {
             2

@@ -158,9 +158,9 @@ fn a_thing_seen_elsewhere_is_not_believed_where_the_robot_looked() {
 }
 
 /// A look for the pepsi at the end table that saw nothing there says that no other
-/// thing is there either (a look for an apple that saw no fruit is a look for every
-/// fruit: "look for a fruit in the kitchen" checked seven fruits one by one on each
-/// table, and gave up after 13 replans). A thing believed there stays believed.
+/// thing is there either ("look for a fruit in the kitchen" checked seven fruits one by
+/// one on each table, and gave up after 13 replans). A thing believed there stays
+/// believed.
 #[test]
 fn a_look_that_saw_nothing_is_a_look_for_every_thing() {
     let home = Home::paper();
@@ -221,12 +221,11 @@ fn a_look_that_saw_nothing_is_a_look_for_every_thing() {
             "{thing} may still be on the end table: {:?}",
             o.facts
         );
-        assert_eq!(
-            o.facts.get(&searched(thing)),
-            Some(&Term::sym("true")),
-            "{thing}"
-        );
     }
+    // Only the pepsi was searched for: a search for the others has not begun (the
+    // serve-drink laws would search for them without asking first).
+    assert_eq!(o.facts.get(&searched("pepsi1")), Some(&Term::sym("true")));
+    assert_eq!(o.facts.get(&searched("coke1")), None);
     assert!(!excluded("coke2"), "{:?}", o.facts);
     assert_eq!(o.facts.get(&searched("coke2")), None);
 }
