@@ -154,9 +154,20 @@ fn a_stranger_is_remembered_across_restarts() {
 
     let (mut robot, mut serve, room) = start(&["--memory", memory]);
     room.hear("dave", "bring me a coke");
-    serve.wait_for("robot: Dave, where is the coke?", WAIT);
-    room.hear("dave", "on the side table");
-    serve.wait_for("robot: Here is your coke, Dave.", WAIT);
+    // A robot that sees the coke on its way to Dave need not ask him (on a busy machine
+    // the percept can come before the question: "going to Dave", then "going to the
+    // side table"); one that does not asks.
+    let (asked, _) = serve.wait_for_any(
+        &[
+            "robot: Dave, where is the coke?",
+            "robot: Here is your coke, Dave.",
+        ],
+        WAIT,
+    );
+    if asked == 0 {
+        room.hear("dave", "on the side table");
+        serve.wait_for("robot: Here is your coke, Dave.", WAIT);
+    }
     serve.kill();
     robot.kill();
     let t = serve.text();

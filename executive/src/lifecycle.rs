@@ -322,32 +322,24 @@ impl Executive {
     /// What was searched, and where things were not found, belong to the order that
     /// searched: people move things between orders, and a look that found no pepsi on
     /// the end table for Alice says nothing of it when Bob says it is there now. Where
-    /// things were seen stays (with memory).
-    /// Whether anything was forgotten.
+    /// things were seen stays (with memory). Whether anything was forgotten.
     fn forget_the_search(&mut self) -> bool {
-        let roles = &self.roles;
         let searched: Vec<Term> = self
             .state
             .values()
-            .filter(|(c, v)| roles.plays(c, FluentRole::Searched) && v.name() == Some("true"))
+            .filter(|(c, v)| self.roles.plays(c, FluentRole::Searched) && v.name() == Some("true"))
             .map(|(c, _)| c.clone())
             .collect();
-        let initial = State::initial_shared(&self.description);
-        for c in searched.iter().cloned() {
-            match initial.get(&c) {
-                Some(v) => self.state.set(c, v.clone()),
-                None => self.state.forget(&c),
-            }
-        }
         let not_found: Vec<(Term, Term)> = self
             .state
             .exclusions()
             .filter(|(c, v)| {
-                roles.plays(c, FluentRole::Located)
+                self.roles.plays(c, FluentRole::Located)
                     && v.name().is_some_and(|h| self.home.location(h).is_some())
             })
             .cloned()
             .collect();
+        self.reset(&searched);
         let forgot = !searched.is_empty() || !not_found.is_empty();
         for (c, v) in not_found {
             self.state.include(&c, &v);
@@ -391,19 +383,13 @@ impl Executive {
                     .and_then(Term::name)
                     .is_some_and(|h| self.roles.is_carrier(h))
         };
-        let initial = State::initial_shared(&self.description);
         let forget: Vec<Term> = self
             .state
             .values()
             .filter(|(c, v)| learned.iter().any(|r| self.roles.plays(c, *r)) && !carried(c, v))
             .map(|(c, _)| c.clone())
             .collect();
-        for c in forget {
-            match initial.get(&c) {
-                Some(v) => self.state.set(c, v.clone()),
-                None => self.state.forget(&c),
-            }
-        }
+        self.reset(&forget);
         let excluded: Vec<(Term, Term)> = self
             .state
             .exclusions()
@@ -416,6 +402,17 @@ impl Executive {
             }
         }
         self.reclose();
+    }
+
+    /// Each of `fluents` back to its initial value, or open where it has none.
+    fn reset(&mut self, fluents: &[Term]) {
+        let initial = State::initial_shared(&self.description);
+        for c in fluents {
+            match initial.get(c) {
+                Some(v) => self.state.set(c.clone(), v.clone()),
+                None => self.state.forget(c),
+            }
+        }
     }
 
     /// What static laws derived from what was forgotten goes with it, and the state is

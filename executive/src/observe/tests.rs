@@ -109,7 +109,6 @@ fn a_thing_seen_elsewhere_is_not_believed_where_the_robot_looked() {
     let home = Home::paper();
     let d = serve_drink(&home, None).expect("the serve-drink laws");
     let roles = Roles::of(&d).expect("the roles");
-    let cfg = GroundConfig::default();
     let mut symbols = Symbols::from_home(&home);
     let mut state = State::initial(&d);
     state.set(roles.robot_at(), Term::sym("endtable1"));
@@ -123,23 +122,7 @@ fn a_thing_seen_elsewhere_is_not_believed_where_the_robot_looked() {
         Point3::new(1.3, 0.0, -0.4),
         false,
     );
-    let call = ActionCall {
-        name: "checkdistance".into(),
-        args: vec!["pepsi1".into()],
-    };
-    let ctx = Context {
-        home: &home,
-        roles: &roles,
-        cfg: &cfg,
-    };
-    let o = result(
-        &call,
-        &report,
-        &state,
-        Some("endtable1"),
-        &ctx,
-        &mut symbols,
-    );
+    let o = look_for_the_pepsi_at_the_end_table(&report, &state, &home, &roles, &mut symbols);
     let on_table = roles
         .term(FluentRole::BelievedAt, &["pepsi1", "diningtable1"])
         .expect("believeobjloc");
@@ -166,7 +149,6 @@ fn a_look_that_saw_nothing_is_a_look_for_every_thing() {
     let home = Home::paper();
     let d = serve_drink(&home, None).expect("the serve-drink laws");
     let roles = Roles::of(&d).expect("the roles");
-    let cfg = GroundConfig::default();
     let mut symbols = Symbols::from_home(&home);
     let mut state = State::initial(&d);
     state.set(roles.robot_at(), Term::sym("endtable1"));
@@ -187,23 +169,7 @@ fn a_look_that_saw_nothing_is_a_look_for_every_thing() {
     report.outcome = Outcome::Failed {
         reason: "no pepsi in view".into(),
     };
-    let call = ActionCall {
-        name: "checkdistance".into(),
-        args: vec!["pepsi1".into()],
-    };
-    let ctx = Context {
-        home: &home,
-        roles: &roles,
-        cfg: &cfg,
-    };
-    let o = result(
-        &call,
-        &report,
-        &state,
-        Some("endtable1"),
-        &ctx,
-        &mut symbols,
-    );
+    let o = look_for_the_pepsi_at_the_end_table(&report, &state, &home, &roles, &mut symbols);
     let located = |thing: &str| roles.term(FluentRole::Located, &[thing]).expect("objloc");
     let searched = |thing: &str| {
         roles
@@ -228,4 +194,25 @@ fn a_look_that_saw_nothing_is_a_look_for_every_thing() {
     assert_eq!(o.facts.get(&searched("coke1")), None);
     assert!(!excluded("coke2"), "{:?}", o.facts);
     assert_eq!(o.facts.get(&searched("coke2")), None);
+}
+
+/// What `checkdistance(pepsi1)` with this report shows, the robot at the end table.
+fn look_for_the_pepsi_at_the_end_table(
+    report: &ActionReport,
+    state: &State,
+    home: &Home,
+    roles: &Roles,
+    symbols: &mut Symbols,
+) -> super::Observed {
+    let call = ActionCall {
+        name: "checkdistance".into(),
+        args: vec!["pepsi1".into()],
+    };
+    let cfg = GroundConfig::default();
+    let ctx = Context {
+        home,
+        roles,
+        cfg: &cfg,
+    };
+    result(&call, report, state, Some("endtable1"), &ctx, symbols)
 }
