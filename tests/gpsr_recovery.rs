@@ -190,8 +190,8 @@ fn an_arm_stuck_twice_is_freed_twice() {
 }
 
 /// Two grasps in a row that close on nothing are bad luck, not a thing the robot cannot
-/// get past: it tries a third time and is done ("bring me an orange from the kitchen
-/// counter" gave up after the second).
+/// get past: it tries a third time and is done (a fetch from the kitchen counter of the
+/// generator's corpus gave up after the second).
 #[test]
 fn a_grasp_that_closed_on_nothing_twice_is_tried_a_third_time() {
     let c = run("grasp_fails_twice", "first_grasps_close_on_nothing_twice");

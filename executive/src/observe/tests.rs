@@ -106,12 +106,7 @@ fn pepsi_seen(camera: Isometry3<f64>, position: Point3<f64>, holding: bool) -> A
 /// the coffee table from the TV table, ended "I could not find the mayonaise").
 #[test]
 fn a_thing_seen_elsewhere_is_not_believed_where_the_robot_looked() {
-    let home = Home::paper();
-    let d = serve_drink(&home, None).expect("the serve-drink laws");
-    let roles = Roles::of(&d).expect("the roles");
-    let mut symbols = Symbols::from_home(&home);
-    let mut state = State::initial(&d);
-    state.set(roles.robot_at(), Term::sym("endtable1"));
+    let (home, roles, mut symbols, mut state) = at_the_end_table();
     let at_end_table = roles
         .term(FluentRole::BelievedAt, &["pepsi1", "endtable1"])
         .expect("believeobjloc");
@@ -146,12 +141,7 @@ fn a_thing_seen_elsewhere_is_not_believed_where_the_robot_looked() {
 /// believed.
 #[test]
 fn a_look_that_saw_nothing_is_a_look_for_every_thing() {
-    let home = Home::paper();
-    let d = serve_drink(&home, None).expect("the serve-drink laws");
-    let roles = Roles::of(&d).expect("the roles");
-    let mut symbols = Symbols::from_home(&home);
-    let mut state = State::initial(&d);
-    state.set(roles.robot_at(), Term::sym("endtable1"));
+    let (home, roles, mut symbols, mut state) = at_the_end_table();
     let believed = |thing: &str| {
         roles
             .term(FluentRole::BelievedAt, &[thing, "endtable1"])
@@ -215,4 +205,15 @@ fn look_for_the_pepsi_at_the_end_table(
         cfg: &cfg,
     };
     result(&call, report, state, Some("endtable1"), &ctx, symbols)
+}
+
+/// The paper's home and laws, the robot at the end table.
+fn at_the_end_table() -> (Home, Roles, Symbols, State) {
+    let home = Home::paper();
+    let d = serve_drink(&home, None).expect("the serve-drink laws");
+    let roles = Roles::of(&d).expect("the roles");
+    let symbols = Symbols::from_home(&home);
+    let mut state = State::initial(&d);
+    state.set(roles.robot_at(), Term::sym("endtable1"));
+    (home, roles, symbols, state)
 }

@@ -41,9 +41,6 @@ pub fn program_text(program: &Program, check: &[Block]) -> String {
 pub fn new_control(extra: &[&str]) -> Result<Control, PlanError> {
     let mut args = vec!["--warn=none".to_string()];
     args.extend(extra.iter().map(|s| s.to_string()));
-    if let Ok(x) = std::env::var("STEWARD_CLINGO_ARGS") {
-        args.extend(x.split_whitespace().map(str::to_string));
-    }
     let _lock = clingo_lock();
     Ok(clingo::control(args)?)
 }
